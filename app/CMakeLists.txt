@@ -1,0 +1,12 @@
+# What both executables share: registry and plugin set-up.
+add_library(voxflow_app_common STATIC common/app_setup.cpp)
+target_include_directories(voxflow_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxflow_app_common PUBLIC voxflow::processors)
+
+file(GLOB VOXFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/*.cpp)
+add_executable(voxflow ${VOXFLOW_CLI_SOURCES})
+target_link_libraries(voxflow PRIVATE voxflow_app_common)
+
+if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
+  add_subdirectory(editor)
+endif()

@@ -1,0 +1,42 @@
+#pragma once
+// The `voxflow` command line: one function per command, each returning the
+// process exit code (0 ok, 1 the work failed, 2 usage error).
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace voxflow::cli {
+
+inline constexpr int kOk = 0;
+inline constexpr int kFailed = 1;
+inline constexpr int kUsage = 2;
+
+// A command-line mistake: printed with the command's usage, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::vector<std::string> positional;
+  std::vector<std::filesystem::path> plugins;  // --plugin F (repeatable)
+  std::optional<std::filesystem::path> out;    // --out DIR
+  std::optional<glm::ivec2> size;              // --size WxH
+  std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
+  bool help = false;
+};
+
+// Parses the arguments after the command name; `allowed` lists the options
+// the command takes ("--plugin", "--out", ...). Throws UsageError.
+Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed);
+
+int processorsCommand(const std::vector<std::string>& args);
+int validateCommand(const std::vector<std::string>& args);
+int renderCommand(const std::vector<std::string>& args);
+int infoCommand(const std::vector<std::string>& args);
+
+}  // namespace voxflow::cli

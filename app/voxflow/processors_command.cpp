@@ -1,0 +1,64 @@
+// voxflow processors: the registered processor types as JSON.
+#include <iostream>
+
+#include "cli.h"
+#include "common/app_setup.h"
+
+namespace voxflow::cli {
+namespace {
+
+const char* kHelp = R"(usage: voxflow processors [--plugin F]...
+
+Prints a JSON array with one object per registered processor type:
+  type, category, display_name, description, origin (the plugin that provides it),
+  inports and outports (name, data type, optional/multi), and properties (id, type, default,
+  plus range or options where they apply).
+)";
+
+nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
+  auto proc = entry.create();
+  nlohmann::ordered_json j;
+  j["type"] = entry.info->type;
+  j["category"] = entry.info->category;
+  j["display_name"] = entry.info->displayName;
+  j["description"] = entry.info->description;
+  j["origin"] = entry.origin;
+  j["sink"] = entry.info->isSink;
+  j["inports"] = nlohmann::ordered_json::array();
+  for (auto* in : proc->inports()) {
+    nlohmann::ordered_json p{{"name", in->name()}, {"data_type", in->dataType()}};
+    if (in->isOptional()) p["optional"] = true;
+    if (in->isMulti()) p["multi"] = true;
+    if (!in->description().empty()) p["description"] = in->description();
+    j["inports"].push_back(p);
+  }
+  j["outports"] = nlohmann::ordered_json::array();
+  for (auto* out : proc->outports()) {
+    nlohmann::ordered_json p{{"name", out->name()}, {"data_type", out->dataType()}};
+    if (!out->description().empty()) p["description"] = out->description();
+    j["outports"].push_back(p);
+  }
+  j["properties"] = nlohmann::ordered_json::array();
+  for (auto* prop : proc->properties()) j["properties"].push_back(nlohmann::ordered_json::parse(prop->describe().dump()));
+  return j;
+}
+
+}  // namespace
+
+int processorsCommand(const std::vector<std::string>& args) {
+  auto options = parseOptions(args, {"--plugin"});
+  if (options.help) {
+    std::cout << kHelp;
+    return kOk;
+  }
+  if (!options.positional.empty()) throw UsageError("unexpected argument '" + options.positional.front() + "'");
+  AppSetup setup;
+  setUpApplication(setup, options.plugins);
+  for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
+  auto list = nlohmann::ordered_json::array();
+  for (const auto* entry : setup.registry.all()) list.push_back(describe(*entry));
+  std::cout << list.dump(2) << "\n";
+  return kOk;
+}
+
+}  // namespace voxflow::cli

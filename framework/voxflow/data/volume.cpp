@@ -1,0 +1,121 @@
+#include "voxflow/data/volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace voxflow {
+namespace {
+
+std::string dimsText(glm::ivec3 d) {
+  return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
+template <typename T>
+T load(const std::byte* p) {
+  // memcpy, not a cast: the bytes carry no alignment or type guarantee.
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+
+template <typename T>
+glm::dvec2 rangeOf(std::span<const std::byte> bytes) {
+  const std::size_t n = bytes.size() / sizeof(T);
+  if (n == 0) return {0.0, 0.0};
+  // Copying into a typed buffer chunk-wise keeps the min/max loop free of
+  // aliasing doubts so the compiler vectorises it: the range of a 256^3
+  // phantom step costs milliseconds, not a noticeable part of a second.
+  T lo = std::numeric_limits<T>::max();
+  T hi = std::numeric_limits<T>::lowest();
+  constexpr std::size_t kChunk = 4096;
+  T buf[kChunk];
+  for (std::size_t i = 0; i < n; i += kChunk) {
+    const std::size_t m = std::min(kChunk, n - i);
+    std::memcpy(buf, bytes.data() + i * sizeof(T), m * sizeof(T));
+    if constexpr (std::is_floating_point_v<T>) {
+      for (std::size_t j = 0; j < m; ++j) {
+        if (!std::isfinite(buf[j])) continue;  // NaN/inf would poison the range
+        lo = std::min(lo, buf[j]);
+        hi = std::max(hi, buf[j]);
+      }
+    } else if (m == kChunk) {
+      // A constant trip count: GCC's -O2 cost model vectorises only this form.
+      for (std::size_t j = 0; j < kChunk; ++j) {
+        lo = buf[j] < lo ? buf[j] : lo;
+        hi = buf[j] > hi ? buf[j] : hi;
+      }
+    } else {
+      for (std::size_t j = 0; j < m; ++j) {
+        lo = buf[j] < lo ? buf[j] : lo;
+        hi = buf[j] > hi ? buf[j] : hi;
+      }
+    }
+  }
+  if (lo > hi) return {0.0, 0.0};  // only non-finite floats
+  return {static_cast<double>(lo), static_cast<double>(hi)};
+}
+
+}  // namespace
+
+Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, glm::vec3 spacing)
+    : dims_(dims), type_(type), voxels_(std::move(voxels)), spacing_(spacing) {
+  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
+    throw std::invalid_argument("Volume: dimensions " + dimsText(dims) + " must be positive");
+  }
+  if (!(spacing.x > 0.0f && spacing.y > 0.0f && spacing.z > 0.0f) ||
+      !std::isfinite(spacing.x) || !std::isfinite(spacing.y) || !std::isfinite(spacing.z)) {
+    throw std::invalid_argument("Volume: spacing must be positive and finite");
+  }
+  const std::size_t expected = voxelCount() * voxelSize(type);
+  if (voxels_.size() != expected) {
+    throw std::invalid_argument("Volume: " + dimsText(dims) + " " + std::string(voxelTypeName(type)) +
+                                " needs " + std::to_string(expected) + " bytes, got " +
+                                std::to_string(voxels_.size()));
+  }
+  switch (type_) {
+    case VoxelType::UInt8: range_ = rangeOf<std::uint8_t>(voxels_); break;
+    case VoxelType::Int16: range_ = rangeOf<std::int16_t>(voxels_); break;
+    case VoxelType::UInt16: range_ = rangeOf<std::uint16_t>(voxels_); break;
+    case VoxelType::Float32: range_ = rangeOf<float>(voxels_); break;
+  }
+  // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
+  const glm::vec3 extent = worldExtent();
+  modelToWorld_ = glm::translate(glm::mat4(1.0f), -0.5f * extent) * glm::scale(glm::mat4(1.0f), extent);
+}
+
+std::size_t Volume::voxelCount() const {
+  return static_cast<std::size_t>(dims_.x) * static_cast<std::size_t>(dims_.y) *
+         static_cast<std::size_t>(dims_.z);
+}
+
+double Volume::valueAt(int x, int y, int z) const {
+  if (x < 0 || y < 0 || z < 0 || x >= dims_.x || y >= dims_.y || z >= dims_.z) {
+    throw std::out_of_range("Volume::valueAt(" + std::to_string(x) + "," + std::to_string(y) + "," +
+                            std::to_string(z) + ") outside " + dimsText(dims_));
+  }
+  const std::size_t i =
+      (static_cast<std::size_t>(z) * dims_.y + static_cast<std::size_t>(y)) * dims_.x + x;
+  const std::byte* p = voxels_.data() + i * voxelSize(type_);
+  switch (type_) {
+    case VoxelType::UInt8: return load<std::uint8_t>(p);
+    case VoxelType::Int16: return load<std::int16_t>(p);
+    case VoxelType::UInt16: return load<std::uint16_t>(p);
+    case VoxelType::Float32: return load<float>(p);
+  }
+  return 0.0;
+}
+
+float Volume::normalizedAt(int x, int y, int z) const {
+  const double width = range_.y - range_.x;
+  if (width <= 0.0) return 0.0f;  // a constant volume maps to the bottom of the TF
+  return static_cast<float>(std::clamp((valueAt(x, y, z) - range_.x) / width, 0.0, 1.0));
+}
+
+}  // namespace voxflow

@@ -1,0 +1,26 @@
+#pragma once
+// The scalar types a voxel can have, with their sizes and names.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace voxflow {
+
+enum class VoxelType { UInt8, Int16, UInt16, Float32 };
+
+constexpr std::size_t voxelSize(VoxelType t) {
+  switch (t) {
+    case VoxelType::UInt8: return 1;
+    case VoxelType::Int16: return 2;
+    case VoxelType::UInt16: return 2;
+    case VoxelType::Float32: return 4;
+  }
+  return 0;
+}
+
+// "uint8", "int16", "uint16", "float32": the names used in JSON and the CLI.
+std::string_view voxelTypeName(VoxelType t);
+std::optional<VoxelType> voxelTypeFromName(std::string_view name);
+
+}  // namespace voxflow

@@ -1,0 +1,12 @@
+#pragma once
+// One shader source file compiled into a library by voxflow_embed_shaders()
+// (cmake/EmbedShaders.cmake): its name relative to the library's source
+// folder (e.g. "raycaster/raycaster.frag") and its text.
+namespace voxflow::gl {
+
+struct ShaderFile {
+  const char* name;
+  const char* source;
+};
+
+}  // namespace voxflow::gl

@@ -1,0 +1,63 @@
+#pragma once
+// Reading NIfTI-1 single files (.nii, .nii.gz), 3D or 4D.
+//
+// Own parser on zlib rather than nifticlib: nifticlib prints to stderr and
+// trusts the header's sizes; here every size the header claims is checked
+// against what the file holds, and a lying header becomes one
+// std::runtime_error that names the file, what the header says and what the
+// file has ("ch2.nii.gz: header says 181x217x181 uint8 (7.1 MB of voxels from
+// byte 352) but the file holds only 3.2 MB of voxels"). Nothing is printed.
+//
+// What is read, and how:
+//  - Byte order: either; detected from sizeof_hdr (348), data swapped to the
+//    machine's order.
+//  - Datatypes: uint8, int16, uint16, float32 are kept as they are; int8
+//    becomes int16 (exact); int32, uint32, int64, uint64 and float64 become
+//    float32 (large integers lose precision). Complex, RGB, binary: an error.
+//  - Scaling: when scl_slope is finite, non-zero and (slope != 1 or
+//    inter != 0), every voxel becomes float32 `stored * slope + inter`, the
+//    real-world value; otherwise stored values are kept (slope 0 means "no
+//    scaling" in the standard, slope 1 / inter 0 changes nothing).
+//  - Spacing: |pixdim[1..3]| in mm (xyzt_units metres / microns converted;
+//    unknown units taken as mm); 0 or non-finite spacing becomes 1.
+//  - Time: dim[4] steps at times i * pixdim[4] in seconds (msec/usec
+//    converted); a TR of 0 or less gives times 0, 1, 2, ... dim[5..7] must be 1.
+//  - vox_offset below 348 (some old writers leave it 0) is taken as 352.
+//  - Orientation (qform/sform) is not applied: the volume keeps Volume's
+//    default placement, centred at the origin, axes along the voxel grid.
+//  - Not supported, each a clear error: NIfTI-2, .hdr/.img pairs, Analyze.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "voxflow/data/volume_sequence.h"
+#include "voxflow/data/voxel_type.h"
+
+namespace voxflow {
+
+// What the header of a NIfTI-1 file says, after validation.
+struct NiftiHeaderInfo {
+  glm::ivec3 dimensions{0};
+  int timesteps = 1;
+  glm::vec3 spacing{1.0f};      // mm
+  double timeStep = 1.0;        // seconds between steps (1 when the header has none)
+  std::string storedType;       // the file's datatype: "uint8", "int16", "float64", ...
+  VoxelType voxelType{};        // what readNifti() returns
+  bool scaled = false;          // scl_slope/scl_inter applied (voxelType is float32)
+  double sclSlope = 0.0, sclInter = 0.0;
+  bool bigEndian = false;
+  bool compressed = false;      // gzip
+  std::uint64_t dataOffset = 0; // vox_offset as used
+  std::string description;      // descrip, trimmed
+};
+
+// Reads and checks the header only (cheap: no voxel data is read, though the
+// size check of a .nii.gz has to wait for readNifti()).
+NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path);
+
+// Reads the whole file. A 3D file gives a one-step sequence at time 0.
+VolumeSequence readNifti(const std::filesystem::path& path);
+
+}  // namespace voxflow

@@ -1,0 +1,25 @@
+#pragma once
+// JSON forms of GLM vectors and matrices: plain arrays ([x, y, z]), so
+// workspaces stay readable and hand-editable.
+#include <nlohmann/json.hpp>
+#include <glm/glm.hpp>
+
+namespace glm {
+
+template <length_t L, typename T, qualifier Q>
+void to_json(nlohmann::json& j, const vec<L, T, Q>& v) {
+  j = nlohmann::json::array();
+  for (length_t i = 0; i < L; ++i) j.push_back(v[i]);
+}
+
+template <length_t L, typename T, qualifier Q>
+void from_json(const nlohmann::json& j, vec<L, T, Q>& v) {
+  if (!j.is_array() || j.size() != static_cast<std::size_t>(L))
+    throw nlohmann::json::type_error::create(302, "expected an array of " + std::to_string(L) + " numbers", &j);
+  for (length_t i = 0; i < L; ++i) {
+    if (!j[i].is_number()) throw nlohmann::json::type_error::create(302, "expected numbers in the array", &j);
+    v[i] = j[i].get<T>();
+  }
+}
+
+}  // namespace glm

@@ -1,0 +1,88 @@
+#pragma once
+// The graph: processors (owned, by unique id), connections between their
+// ports, and property links. Every change to a graph goes through here, from
+// the CLI, the workspace loader and the editor alike, and each is checked:
+// a connection must join equal data types and must not close a cycle.
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "voxflow/processor.h"
+#include "voxflow/property_link.h"
+
+namespace voxflow {
+
+// A refused change, with a message that names what was involved.
+class NetworkError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Connection {
+  Outport* from;
+  Inport* to;
+};
+
+class Network {
+ public:
+  Network() = default;
+  ~Network();
+  Network(const Network&) = delete;
+  Network& operator=(const Network&) = delete;
+
+  // Adds a processor under `id` (letters, digits, '_' and '-'); an empty id
+  // picks one from the type ("raycaster", "raycaster2"). Throws NetworkError
+  // for a taken or malformed id.
+  Processor& add(std::unique_ptr<Processor> processor, std::string id = {});
+  // Disconnects and unlinks it first; returns it (the caller may drop it).
+  std::unique_ptr<Processor> remove(std::string_view id);
+  Processor* find(std::string_view id) const;
+  const std::vector<std::unique_ptr<Processor>>& processors() const { return processors_; }
+  std::string uniqueId(std::string_view base) const;
+
+  // Why `from` may not be connected to `to`, or nullopt. The message names
+  // both ports and both types ("cannot connect source.volume (Volume) to
+  // canvas.image (Image): the data types differ").
+  std::optional<std::string> whyNotConnectable(const Outport& from, const Inport& to) const;
+  // Throws NetworkError with that message. Replaces an existing connection
+  // of a single inport.
+  void connect(Outport& from, Inport& to);
+  // By "processor.port" paths; throws NetworkError for unknown ends too.
+  void connect(std::string_view fromPath, std::string_view toPath);
+  void disconnect(Outport& from, Inport& to);
+  bool isConnected(const Outport& from, const Inport& to) const;
+  // In processor order, then port order, then connection order.
+  std::vector<Connection> connections() const;
+
+  // Throws NetworkError for unknown properties, a link to itself, or types
+  // that cannot be linked. Copies from -> to at once.
+  void addLink(const PropertyLink& link);
+  void removeLink(const PropertyLink& link);
+  const std::vector<PropertyLink>& links() const { return links_; }
+
+  Outport* findOutport(std::string_view path) const;  // "processor.port"
+  Inport* findInport(std::string_view path) const;
+  Property* findProperty(std::string_view path) const;  // "processor.property"
+  Property* findProperty(const PropertyPath& path) const;
+
+  // The processors feeding `p` directly (through its inports).
+  std::vector<Processor*> predecessors(const Processor& p) const;
+  // Whether `to` can be reached from `from` by following connections downstream.
+  bool isDownstream(const Processor& from, const Processor& to) const;
+
+ private:
+  friend class Processor;
+  // Follows the links of a property that just changed.
+  void propagateLinks(Property& changed);
+
+  std::vector<std::unique_ptr<Processor>> processors_;
+  std::vector<PropertyLink> links_;
+  std::vector<const Property*> propagating_;  // guards against link cycles
+};
+
+// Splits "processor.port" at its first dot; nullopt without one.
+std::optional<std::pair<std::string, std::string>> splitPath(std::string_view path);
+
+}  // namespace voxflow

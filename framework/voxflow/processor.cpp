@@ -1,0 +1,139 @@
+#include "voxflow/processor.h"
+
+#include <stdexcept>
+
+#include "voxflow/event.h"
+#include "voxflow/network.h"
+
+namespace voxflow {
+
+Processor::Processor(const ProcessorInfo& info) : info_(info) {}
+Processor::~Processor() = default;
+
+Inport* Processor::inport(std::string_view name) const {
+  for (auto* p : inports_)
+    if (p->name() == name) return p;
+  return nullptr;
+}
+
+Outport* Processor::outport(std::string_view name) const {
+  for (auto* p : outports_)
+    if (p->name() == name) return p;
+  return nullptr;
+}
+
+Property* Processor::property(std::string_view id) const {
+  for (auto* p : properties_)
+    if (p->id() == id) return p;
+  return nullptr;
+}
+
+void Processor::addPort(Inport& port) {
+  if (inport(port.name())) throw std::logic_error(info_.type + ": two inports named '" + port.name() + "'");
+  port.owner_ = this;
+  inports_.push_back(&port);
+}
+
+void Processor::addPort(Outport& port) {
+  if (outport(port.name())) throw std::logic_error(info_.type + ": two outports named '" + port.name() + "'");
+  port.owner_ = this;
+  outports_.push_back(&port);
+}
+
+void Processor::addProperty(Property& p) {
+  if (property(p.id())) throw std::logic_error(info_.type + ": two properties with id '" + p.id() + "'");
+  p.owner_ = this;
+  properties_.push_back(&p);
+}
+
+void Processor::invalidate(InvalidationLevel level) {
+  const bool wasValid = isValid();
+  if (level > level_) level_ = level;
+  // Downstream is already invalid when this one was: the invariant that an
+  // invalid processor's consumers are invalid keeps this walk linear.
+  if (!wasValid) return;
+  for (auto* out : outports_)
+    for (auto* in : out->connections()) in->owner()->invalidate(InvalidationLevel::InvalidOutput);
+}
+
+void Processor::propertyChanged(Property& property) {
+  invalidate(property.invalidationLevel());
+  if (network_) network_->propagateLinks(property);
+}
+
+std::optional<std::string> Processor::notReadyReason() const {
+  for (auto* in : inports_) {
+    if (in->isOptional() && !in->isConnected()) continue;
+    if (!in->isConnected()) return "nothing is connected to inport '" + in->name() + "' (" +
+                                   std::string(in->dataType()) + ")";
+    if (!in->hasData()) {
+      for (auto* o : in->connections())
+        if (!o->hasData()) return "no data on inport '" + in->name() + "' (" + o->path() + " has none)";
+    }
+  }
+  return std::nullopt;
+}
+
+ProcessorStatus Processor::status() const {
+  if (error_) return ProcessorStatus::error(*error_);
+  if (auto reason = notReadyReason()) return ProcessorStatus::notReady(*reason);
+  return ProcessorStatus::ready();
+}
+
+void Processor::run(EvaluationContext& ctx) {
+  error_.reset();
+  if (notReadyReason()) {
+    for (auto* o : outports_) o->clearData();
+    // Stays invalid: it runs as soon as its inputs arrive.
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (level_ == InvalidationLevel::InvalidResources) initializeResources(ctx);
+    process(ctx);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    for (auto* o : outports_) o->clearData();
+  }
+  stats_.runCount++;
+  stats_.lastRunTime =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
+  // A failed processor is also "valid": it is not retried until something
+  // it depends on changes, so a broken file is not re-read every frame.
+  level_ = InvalidationLevel::Valid;
+}
+
+void Processor::updateRequestedSizes() {
+  glm::ivec2 size(0);
+  for (auto* out : outports_) size = glm::max(size, out->requestedSize());
+  for (auto* in : inports_) in->setRequestedSize(size);
+}
+
+void Processor::propagateEvent(Event& event) {
+  if (!event.visited_.insert(this).second) return;
+  handleEvent(event);
+  if (!event.isHandled()) forwardEvent(event);
+}
+
+void Processor::handleEvent(Event& event) {
+  for (auto* p : properties_) {
+    p->handleEvent(event);
+    if (event.isHandled()) return;
+  }
+}
+
+void Processor::forwardEvent(Event& event) {
+  for (auto* in : inports_) {
+    forwardTo(*in, event);
+    if (event.isHandled()) return;
+  }
+}
+
+void Processor::forwardTo(Inport& port, Event& event) {
+  for (auto* out : port.connections()) {
+    out->owner()->propagateEvent(event);
+    if (event.isHandled()) return;
+  }
+}
+
+}  // namespace voxflow

@@ -1,0 +1,127 @@
+#pragma once
+// A node of the network. A processor declares its ports and properties in
+// its constructor (and does nothing else there), and does its work in
+// process(). Its class's static ProcessorInfo says what it is.
+//
+//   class Threshold : public Processor {
+//    public:
+//     static const ProcessorInfo processorInfo;
+//     Threshold() : Processor(processorInfo) { addPort(in_); addPort(out_); addProperty(level_); }
+//    protected:
+//     void process(EvaluationContext&) override { out_.setData(...in_.data()...); }
+//    private:
+//     DataInport<Volume> in_{"volume"};
+//     DataOutport<Volume> out_{"volume"};
+//     FloatProperty level_{"level", "Level", 0.5f, 0.0f, 1.0f};
+//   };
+//
+// The evaluator calls run(), which checks readiness, rebuilds resources when
+// they are invalid, calls process(), times it, and turns an exception into
+// the processor's error status (never a crash).
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "voxflow/evaluation_context.h"
+#include "voxflow/invalidation.h"
+#include "voxflow/port.h"
+#include "voxflow/processor_info.h"
+#include "voxflow/processor_status.h"
+#include "voxflow/property.h"
+
+namespace voxflow {
+
+class Event;
+class Network;
+
+struct RunStats {
+  std::uint64_t runCount = 0;
+  std::chrono::microseconds lastRunTime{0};
+};
+
+class Processor {
+ public:
+  explicit Processor(const ProcessorInfo& info);
+  virtual ~Processor();
+  Processor(const Processor&) = delete;
+  Processor& operator=(const Processor&) = delete;
+
+  const ProcessorInfo& info() const { return info_; }
+  const std::string& id() const { return id_; }
+  bool isSink() const { return info_.isSink; }
+
+  const std::vector<Inport*>& inports() const { return inports_; }
+  const std::vector<Outport*>& outports() const { return outports_; }
+  const std::vector<Property*>& properties() const { return properties_; }
+  Inport* inport(std::string_view name) const;
+  Outport* outport(std::string_view name) const;
+  Property* property(std::string_view id) const;
+
+  // Marks this processor at least `level` invalid and everything downstream
+  // of it InvalidOutput, so the next evaluation re-runs exactly those.
+  void invalidate(InvalidationLevel level = InvalidationLevel::InvalidOutput);
+  InvalidationLevel invalidationLevel() const { return level_; }
+  bool isValid() const { return level_ == InvalidationLevel::Valid; }
+
+  // Ready (inputs present), not ready (and why), or the error of the last run.
+  ProcessorStatus status() const;
+  const RunStats& stats() const { return stats_; }
+
+  // Called by the evaluator for an invalid processor.
+  void run(EvaluationContext& ctx);
+
+  // Delivers an event here, then (unless handled) upstream; see event.h.
+  void propagateEvent(Event& event);
+
+  // Sets the requested size of the inports from that of the outports
+  // (render sizes travel from the canvas upstream). Default: every inport
+  // asks for the largest size asked of any outport; a canvas asks for its
+  // size, a split view for half of its width.
+  virtual void updateRequestedSizes();
+
+  // Opaque per-node state of the editor (node position), saved in workspaces.
+  nlohmann::json& editorData() { return editorData_; }
+  const nlohmann::json& editorData() const { return editorData_; }
+
+ protected:
+  void addPort(Inport& port);
+  void addPort(Outport& port);
+  void addProperty(Property& property);
+
+  virtual void process(EvaluationContext& ctx) = 0;
+  // Rebuild shaders and buffers; runs before process() when the processor is
+  // InvalidResources (a property that changes a #define, the first run).
+  virtual void initializeResources(EvaluationContext&) {}
+  // Why the processor cannot run now, or nullopt. Default: every required
+  // inport is connected and has data.
+  virtual std::optional<std::string> notReadyReason() const;
+  // Handle an event arriving here. Default: offer it to the properties (a
+  // camera's trackball).
+  virtual void handleEvent(Event& event);
+  // Pass an unhandled event upstream. Default: to every inport's sources;
+  // layout processors override it to rewrite coordinates per inport.
+  virtual void forwardEvent(Event& event);
+  static void forwardTo(Inport& port, Event& event);
+
+ private:
+  friend class Network;
+  friend class Property;
+  void propertyChanged(Property& property);
+
+  const ProcessorInfo& info_;
+  std::string id_;
+  Network* network_ = nullptr;
+  std::vector<Inport*> inports_;
+  std::vector<Outport*> outports_;
+  std::vector<Property*> properties_;
+  InvalidationLevel level_ = InvalidationLevel::InvalidResources;
+  std::optional<std::string> error_;
+  RunStats stats_;
+  nlohmann::json editorData_ = nlohmann::json::object();
+};
+
+}  // namespace voxflow

@@ -1,0 +1,71 @@
+#pragma once
+// Workspaces: networks as JSON files.
+//
+//   {"format": "voxflow-workspace", "version": 1,
+//    "processors": [{"id": "source", "type": "VolumeSource",
+//                    "properties": {"phantom": "vessels"}, "editor": {"x": 40, "y": 80}}],
+//    "connections": [["source.volume", "raycaster.volume"]],
+//    "links": [{"from": "left.camera", "to": "right.camera", "both": true}]}
+//
+// Processors are stored by stable id and type, properties by id and only
+// when they differ from the default, file paths relative to the workspace
+// file. Loading collects every problem with where it is (a JSON pointer plus
+// the processor and property) instead of stopping at the first, and builds
+// what it can. Saving is atomic.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "voxflow/network.h"
+#include "voxflow/serialize_context.h"
+
+namespace voxflow {
+
+class ProcessorRegistry;
+
+inline constexpr const char* kWorkspaceFormat = "voxflow-workspace";
+inline constexpr int kWorkspaceVersion = 1;
+
+struct Problem {
+  std::string where;  // "/processors/2/properties/mode (processor 'raycaster', property 'mode')"
+  std::string what;   // "'foo' is not an option (choose one of: dvr, mip, iso)"
+  std::string toString() const { return where.empty() ? what : where + ": " + what; }
+};
+
+struct LoadedWorkspace {
+  std::unique_ptr<Network> network;  // never null; holds what could be built
+  std::vector<Problem> problems;
+  bool ok() const { return problems.empty(); }
+};
+
+// Upgrades a workspace of `fromVersion` to fromVersion + 1 in place.
+struct WorkspaceMigration {
+  int fromVersion;
+  std::function<void(nlohmann::json&)> upgrade;
+};
+// The migrations this version knows (none yet: version 1 is the first).
+const std::vector<WorkspaceMigration>& workspaceMigrations();
+// Applies `migrations` until the workspace has kWorkspaceVersion; reports a
+// version that is missing, newer than this program, or has no migration.
+void migrateWorkspace(nlohmann::json& workspace, const std::vector<WorkspaceMigration>& migrations,
+                      std::vector<Problem>& problems);
+
+LoadedWorkspace loadWorkspace(const std::filesystem::path& file, const ProcessorRegistry& registry);
+// `source` names the input in messages (a file name, "<editor>").
+LoadedWorkspace workspaceFromJson(const nlohmann::json& workspace, const ProcessorRegistry& registry,
+                                  const SerializeContext& ctx = {});
+LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry& registry,
+                                  const SerializeContext& ctx = {});
+
+nlohmann::ordered_json workspaceToJson(const Network& network, const ProcessorRegistry& registry,
+                                       const SerializeContext& ctx = {});
+std::string workspaceToText(const Network& network, const ProcessorRegistry& registry,
+                            const SerializeContext& ctx = {});
+// Atomic: the previous file survives any failure. Throws std::runtime_error.
+void saveWorkspace(const Network& network, const ProcessorRegistry& registry, const std::filesystem::path& file);
+
+}  // namespace voxflow

@@ -1,0 +1,36 @@
+#pragma once
+// Canvas: the sink that shows an image. `voxflow render` writes each
+// canvas's image to <id>.png; the editor shows it in a panel. Its size is
+// the render size it asks of everything upstream; mouse events over it
+// enter the network here and travel upstream.
+//
+// Inports:  image (Image)
+// Properties: size (ivec2, pixels)
+#include "voxflow/numeric_property.h"
+#include "voxflow/ports/image_port.h"
+#include "voxflow/processor.h"
+
+namespace voxflow {
+
+class Canvas : public Processor {
+ public:
+  static const ProcessorInfo processorInfo;
+  Canvas();
+
+  // The image last shown, or null.
+  std::shared_ptr<const Image> image() const { return image_; }
+  glm::ivec2 size() const { return size_.get(); }
+  void setSize(glm::ivec2 size) { size_.set(size); }
+
+  void updateRequestedSizes() override { imageIn_.setRequestedSize(size_.get()); }
+
+ protected:
+  void process(EvaluationContext& ctx) override;
+
+ private:
+  ImageInport imageIn_{"image", "The image to show"};
+  IVec2Property size_{"size", "Size", {512, 512}, {1, 1}, {8192, 8192}};
+  std::shared_ptr<const Image> image_;
+};
+
+}  // namespace voxflow

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The test command: installs the dependencies, builds, fetches the real
+# volumes the tests use (tests that need them skip with a message when the
+# fetch is impossible), and runs every test (unit, gl, cli, editor).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+bash scripts/fetch-data.sh || echo "run-tests: could not fetch the real data; tests that need it will be skipped"
+cd build
+ctest --output-on-failure -j"$(nproc)" "$@"

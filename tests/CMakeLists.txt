@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(plugins)
+
+# One executable per test file, so a feature's tests build and run on their
+# own (`ninja unit_test_evaluator && build/bin/unit_test_evaluator`).
+function(voxflow_add_test_dir dir label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(src IN LISTS sources)
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${label}_${name})
+    add_executable(${target} ${src})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${target} PRIVATE voxflow::processors voxflow::ports GTest::gmock GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE
+      VOXFLOW_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+      VOXFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      VOXFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_dependencies(${target} voxflow_example_plugin voxflow_bad_abi_plugin voxflow_no_entry_plugin)
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+# Unit tests need no GL context; GL tests make a headless EGL context on
+# Mesa llvmpipe and are labelled `gl` so they can be run apart (ctest -L gl).
+voxflow_add_test_dir(unit unit)
+voxflow_add_test_dir(gl gl)
+
+# CLI tests: run the real binaries the way a user does.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script IN LISTS cli_tests)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()

@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include "standard_processors.h"
+#include "voxflow/plugin_loader.h"
+#include "voxflow/processor_registry.h"
+
+using namespace voxflow;
+
+TEST(Registry, IsAnOrdinaryObjectAndRefusesDuplicates) {
+  ProcessorRegistry a, b;
+  PluginLoader la, lb;
+  la.registerEntry(standardProcessorsEntry(), a);
+  EXPECT_FALSE(a.all().empty());
+  EXPECT_TRUE(b.all().empty());  // no hidden global
+  EXPECT_THROW(la.registerEntry(standardProcessorsEntry(), a), PluginError);
+  EXPECT_EQ(a.create("NoSuchType"), nullptr);
+}
+
+// Every registered processor (standard and the example plugin's) can be
+// created, reset every property to its default through JSON, describe
+// itself, and be destroyed.
+TEST(Registry, EveryProcessorCreatesSetsDefaultsAndDestroys) {
+  ProcessorRegistry registry;
+  PluginLoader loader;
+  loader.registerEntry(standardProcessorsEntry(), registry);
+  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registry);
+  ASSERT_GE(registry.all().size(), 2u);
+  for (const auto* entry : registry.all()) {
+    SCOPED_TRACE(entry->info->type);
+    auto proc = entry->create();
+    ASSERT_TRUE(proc);
+    EXPECT_EQ(proc->info().type, entry->info->type);
+    EXPECT_FALSE(entry->info->category.empty());
+    EXPECT_FALSE(entry->info->description.empty());
+    for (auto* prop : proc->properties()) {
+      SCOPED_TRACE(prop->id());
+      EXPECT_FALSE(prop->fromJson(prop->defaultJson())) << "its own default does not validate";
+      EXPECT_TRUE(prop->isDefault());
+      auto d = prop->describe();
+      EXPECT_EQ(d["id"], prop->id());
+      EXPECT_FALSE(d["type"].get<std::string>().empty());
+    }
+    for (auto* port : proc->inports()) EXPECT_FALSE(port->dataType().empty());
+    for (auto* port : proc->outports()) EXPECT_FALSE(port->dataType().empty());
+    proc.reset();
+  }
+}
