@@ -1,13 +1,14 @@
 #include "standard_processors.h"
 
-#include "canvas/canvas.h"
-#include "voxflow/processor_registry.h"
+#include "processor_groups.h"
 
 namespace voxflow {
 namespace {
 
 void registerStandardProcessors(ProcessorRegistry& registry) {
-  registry.add<Canvas>();
+  registerRenderingProcessors(registry);
+  registerMotionProcessors(registry);
+  registerDepthProcessors(registry);
 }
 
 }  // namespace

@@ -34,3 +34,8 @@ foreach(script IN LISTS cli_tests)
            COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+
+# Editor tests: scripted sessions in a real window under Xvfb (tests/editor).
+if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
+  add_subdirectory(editor)
+endif()

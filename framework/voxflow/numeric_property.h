@@ -18,6 +18,7 @@ template <class T> struct NumericTraits;
 template <> struct NumericTraits<int> { static constexpr const char* name = "int"; static constexpr int components = 1; };
 template <> struct NumericTraits<float> { static constexpr const char* name = "float"; static constexpr int components = 1; };
 template <> struct NumericTraits<glm::ivec2> { static constexpr const char* name = "ivec2"; static constexpr int components = 2; };
+template <> struct NumericTraits<glm::ivec3> { static constexpr const char* name = "ivec3"; static constexpr int components = 3; };
 template <> struct NumericTraits<glm::vec2> { static constexpr const char* name = "vec2"; static constexpr int components = 2; };
 template <> struct NumericTraits<glm::vec3> { static constexpr const char* name = "vec3"; static constexpr int components = 3; };
 template <> struct NumericTraits<glm::vec4> { static constexpr const char* name = "vec4"; static constexpr int components = 4; };
@@ -102,6 +103,7 @@ class NumericProperty : public ValueProperty<T> {
 using IntProperty = NumericProperty<int>;
 using FloatProperty = NumericProperty<float>;
 using IVec2Property = NumericProperty<glm::ivec2>;
+using IVec3Property = NumericProperty<glm::ivec3>;
 using Vec2Property = NumericProperty<glm::vec2>;
 using Vec3Property = NumericProperty<glm::vec3>;
 using Vec4Property = NumericProperty<glm::vec4>;

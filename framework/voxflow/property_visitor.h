@@ -24,6 +24,7 @@ class PropertyVisitor {
   virtual void visit(NumericProperty<int>&) = 0;
   virtual void visit(NumericProperty<float>&) = 0;
   virtual void visit(NumericProperty<glm::ivec2>&) = 0;
+  virtual void visit(NumericProperty<glm::ivec3>&) = 0;
   virtual void visit(NumericProperty<glm::vec2>&) = 0;
   virtual void visit(NumericProperty<glm::vec3>&) = 0;
   virtual void visit(NumericProperty<glm::vec4>&) = 0;

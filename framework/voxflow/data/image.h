@@ -6,6 +6,9 @@
 // the pixels directly, where they are exact and easy to test. On llvmpipe the
 // read-back is a memcpy; see docs/architecture.md for the trade-off.
 //
+// Colour is premultiplied by alpha (what front-to-back compositing yields,
+// and what makes "over" a single multiply-add); writePng un-premultiplies.
+//
 // Depth is linear and normalised: 0 at depthRange().x (the nearest point of
 // the rendered scene), 1 at depthRange().y, both distances from the eye in
 // world units (mm). Exactly 1.0 means "nothing was hit" (background).

@@ -51,7 +51,10 @@ std::size_t GzipReader::read(void* dst, std::size_t n) {
       break;
     }
     if (got < 0 || (code != Z_OK && code != Z_STREAM_END)) {
-      const std::string why = code == Z_ERRNO ? std::strerror(errno) : (message ? message : "unknown error");
+      std::string why = code == Z_ERRNO ? std::strerror(errno) : (message ? message : "unknown error");
+      // zlib prefixes its message with the path we name already.
+      const std::string prefix = path_.string() + ": ";
+      if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
       throw std::runtime_error(path_.string() + ": " +
                                (code == Z_DATA_ERROR ? "corrupt compressed data: " : "read error: ") +
                                why + " (after " + std::to_string(position_) + " bytes)");

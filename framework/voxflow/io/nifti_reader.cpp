@@ -100,8 +100,7 @@ ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char*
   } else if (sizeofHdr == 540 || swapped32(sizeofHdr) == 540) {
     fail(path, "is a NIfTI-2 file; only NIfTI-1 is supported");
   } else {
-    fail(path, "not a NIfTI-1 file (its first 4 bytes say a " + std::to_string(sizeofHdr) +
-                   "-byte header, NIfTI-1 has 348)");
+    fail(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeofHdr) + ", must be 348)");
   }
   const char* magic = reinterpret_cast<const char*>(h + kOffMagic);
   if (std::memcmp(magic, "ni1", 4) == 0) {

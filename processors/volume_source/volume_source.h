@@ -1,0 +1,73 @@
+#pragma once
+// VolumeSource: where volumes enter a network. Reads a file (NIfTI-1 .nii /
+// .nii.gz, 3D or 4D; a raw file described by its .json sidecar), a raw file
+// described by the raw_* properties, or makes one of the built-in phantoms
+// with known geometry (golf ball, heart, vessels).
+//
+// Outports:
+//   sequence (VolumeSequence)  every time step (a 3D file is one step)
+//   volume (Volume)            the step chosen by `timestep`
+// Properties:
+//   source        phantom | file | raw
+//   phantom       golfball | heart | vessels      (source = phantom)
+//   phantom_size  grid size of the phantom (n^3)
+//   file          the file to read                 (source = file or raw)
+//   raw_dimensions, raw_voxel_type, raw_spacing, raw_big_endian,
+//   raw_header_offset, raw_timesteps               (source = raw)
+//   timestep      which step `volume` shows (clamped to the steps there are)
+//
+// A file is read once per change of what to read; choosing another time
+// step re-runs the source but reads nothing. A missing, unreadable or lying
+// file is the error status, with the reader's reason.
+#include <string>
+
+#include "voxflow/bool_property.h"
+#include "voxflow/file_path_property.h"
+#include "voxflow/numeric_property.h"
+#include "voxflow/option_property.h"
+#include "voxflow/ports/volume_port.h"
+#include "voxflow/ports/volume_sequence_port.h"
+#include "voxflow/processor.h"
+
+namespace voxflow {
+
+class VolumeSource : public Processor {
+ public:
+  static const ProcessorInfo processorInfo;
+  VolumeSource();
+
+  // How many reads or phantom generations happened (for tests of laziness).
+  int loadCount() const { return loads_; }
+
+ protected:
+  void process(EvaluationContext& ctx) override;
+
+ private:
+  std::string loadKey() const;
+  std::shared_ptr<const VolumeSequence> load(EvaluationContext& ctx) const;
+
+  VolumeSequenceOutport sequenceOut_{"sequence", "Every time step"};
+  VolumeOutport volumeOut_{"volume", "The chosen time step"};
+  OptionProperty source_{"source", "Source", {{"phantom", "Built-in phantom"}, {"file", "File"}, {"raw", "Raw file"}},
+                         "phantom"};
+  OptionProperty phantom_{"phantom", "Phantom",
+                          {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"}},
+                          "golfball"};
+  IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
+  FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .json .raw .dat"};
+  IVec3Property rawDimensions_{"raw_dimensions", "Raw dimensions", {1, 1, 1}, {1, 1, 1}, {4096, 4096, 4096}};
+  OptionProperty rawVoxelType_{"raw_voxel_type", "Raw voxel type",
+                               {{"uint8", "uint8"}, {"int16", "int16"}, {"uint16", "uint16"}, {"float32", "float32"}},
+                               "uint8"};
+  Vec3Property rawSpacing_{"raw_spacing", "Raw spacing (mm)", {1, 1, 1}, {1e-4f, 1e-4f, 1e-4f}, {1e4f, 1e4f, 1e4f}};
+  BoolProperty rawBigEndian_{"raw_big_endian", "Raw big-endian", false};
+  IntProperty rawHeaderOffset_{"raw_header_offset", "Raw header offset (bytes)", 0, 0, 1 << 30};
+  IntProperty rawTimesteps_{"raw_timesteps", "Raw time steps", 1, 1, 4096};
+  IntProperty timestep_{"timestep", "Time step", 0, 0, 4095};
+
+  std::string loadedKey_;
+  std::shared_ptr<const VolumeSequence> loaded_;
+  int loads_ = 0;
+};
+
+}  // namespace voxflow
