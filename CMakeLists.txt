@@ -35,7 +35,6 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
-include(cmake/FindNiftiLibs.cmake)
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(framework)

@@ -20,6 +20,7 @@ function(voxflow_embed_shaders)
     COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DBASE=${ARG_BASE} -DFUNCTION=${ARG_FUNCTION}
             "-DFILES=${ARG_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
     DEPENDS ${deps} ${PROJECT_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
-    COMMENT "Embedding shaders for ${ARG_TARGET}")
+    COMMENT "Embedding shaders for ${ARG_TARGET}"
+    VERBATIM)  # keeps the ";" of the FILES list from the shell
   target_sources(${ARG_TARGET} PRIVATE ${out})
 endfunction()

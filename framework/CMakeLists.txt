@@ -10,4 +10,4 @@ target_include_directories(voxflow_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(voxflow_framework PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(voxflow_framework
   PUBLIC nlohmann_json::nlohmann_json glm::glm OpenGL::OpenGL OpenGL::EGL
-  PRIVATE PNG::PNG ZLIB::ZLIB voxflow::nifti Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})

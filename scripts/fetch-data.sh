@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fetches the real volumes listed in /work/shared/DATA.md into a cache folder
+# Fetches the real volumes listed in ../shared/DATA.md (the project's data notes) into a cache folder
 # (git-ignored) for the tests and demos that use real data.
 #
 #   scripts/fetch-data.sh            -> <repo>/data-cache/

@@ -135,7 +135,7 @@ class NiftiFiles : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { if (!std::getenv("KEEP")) fs::remove_all(dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& bytes) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << bytes;
@@ -350,6 +350,10 @@ TEST_F(NiftiFiles, TimeStepsInOtherUnits) {
   s.pixdim[4] = 250000.0f;
   s.units = NIFTI_UNITS_MM | NIFTI_UNITS_USEC;
   EXPECT_DOUBLE_EQ(readNifti(write("us.nii", niftiBytes(s, pack(ramp8(3))))).time(1), 0.25);
+  s.pixdim[4] = 1500.0f;  // "1500 s": milliseconds written under the seconds code
+  s.units = NIFTI_UNITS_MM | NIFTI_UNITS_SEC;
+  EXPECT_DOUBLE_EQ(readNifti(write("fsl.nii", niftiBytes(s, pack(ramp8(3))))).time(1), 1.5);
+  EXPECT_TRUE(readNiftiHeader(dir_ / "fsl.nii").timeStepAssumedMilliseconds);
   s.pixdim[4] = 0.0f;  // no TR: steps are numbered
   EXPECT_DOUBLE_EQ(readNifti(write("none.nii", niftiBytes(s, pack(ramp8(3))))).time(2), 2.0);
 }

@@ -36,7 +36,14 @@ std::vector<unsigned char> Image::rgba8() const {
     return static_cast<unsigned char>(std::lround(std::min(v, 1.0f) * 255.0f));
   };
   for (std::size_t i = 0; i < color_.size(); ++i) {
-    for (int c = 0; c < 4; ++c) out[4 * i + c] = to8(color_[i][c]);
+    // Stored premultiplied; files and textures want straight alpha.
+    const glm::vec4 c = color_[i];
+    const float a = c.a;
+    const glm::vec3 rgb = a > 0.0f && a < 1.0f ? glm::vec3(c) / a : glm::vec3(c);
+    out[4 * i + 0] = to8(rgb.r);
+    out[4 * i + 1] = to8(rgb.g);
+    out[4 * i + 2] = to8(rgb.b);
+    out[4 * i + 3] = to8(a);
   }
   return out;
 }
@@ -93,7 +100,9 @@ Image readPng(const std::filesystem::path& path) {
   Image image(static_cast<int>(png.width), static_cast<int>(png.height));
   auto& colors = image.colors();
   for (std::size_t i = 0; i < colors.size(); ++i) {
-    colors[i] = glm::vec4(pixels[4 * i], pixels[4 * i + 1], pixels[4 * i + 2], pixels[4 * i + 3]) / 255.0f;
+    const glm::vec4 straight =
+        glm::vec4(pixels[4 * i], pixels[4 * i + 1], pixels[4 * i + 2], pixels[4 * i + 3]) / 255.0f;
+    colors[i] = glm::vec4(glm::vec3(straight) * straight.a, straight.a);  // premultiply
   }
   return image;
 }

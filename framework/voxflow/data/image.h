@@ -46,7 +46,8 @@ class Image {
     return depthRange_.x + normalized * (depthRange_.y - depthRange_.x);
   }
 
-  // Colour as 8-bit RGBA, rows top to bottom (for PNG files and textures).
+  // Colour as 8-bit straight (un-premultiplied) RGBA, rows top to bottom,
+  // for PNG files and textures.
   std::vector<unsigned char> rgba8() const;
 
  private:
@@ -62,7 +63,8 @@ class Image {
 // temporary file next to `path` and renames it, so `path` is either the old
 // file or the complete new one. Throws std::runtime_error saying what failed.
 void writePng(const Image& image, const std::filesystem::path& path);
-// Reads an 8-bit RGB/RGBA PNG (depth is set to 1). Throws std::runtime_error.
+// Reads an 8-bit RGB/RGBA PNG (premultiplying; depth is set to 1). Throws
+// std::runtime_error.
 Image readPng(const std::filesystem::path& path);
 
 }  // namespace voxflow

@@ -188,7 +188,14 @@ ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char*
     case 24: timeScale = 1e-6; break;
     default: break;  // Hz, ppm, rad/s: the 4th axis is not time
   }
-  const double tr = static_cast<double>(f.get<float>(kOffPixdim + 16)) * timeScale;
+  double tr = static_cast<double>(f.get<float>(kOffPixdim + 16)) * timeScale;
+  if ((units & 0x38) <= 8 && tr >= 100.0) {
+    // "Seconds" (or no unit) with a TR of minutes: old FSL wrote the TR in
+    // milliseconds under the seconds code (nibabel's example4d.nii.gz says
+    // 2000 "s"). No MR series steps that slowly, so read it as milliseconds.
+    tr *= 1e-3;
+    info.timeStepAssumedMilliseconds = true;
+  }
   info.timeStep = (std::isfinite(tr) && tr > 0.0) ? tr : 1.0;
 
   const float voxOffset = f.get<float>(kOffVoxOffset);

@@ -22,6 +22,8 @@
 //    unknown units taken as mm); 0 or non-finite spacing becomes 1.
 //  - Time: dim[4] steps at times i * pixdim[4] in seconds (msec/usec
 //    converted); a TR of 0 or less gives times 0, 1, 2, ... dim[5..7] must be 1.
+//    A TR of 100 or more in "seconds" (or no unit) is read as milliseconds:
+//    old FSL wrote milliseconds under the seconds code (example4d.nii.gz).
 //  - vox_offset below 348 (some old writers leave it 0) is taken as 352.
 //  - Orientation (qform/sform) is not applied: the volume keeps Volume's
 //    default placement, centred at the origin, axes along the voxel grid.
@@ -43,6 +45,7 @@ struct NiftiHeaderInfo {
   int timesteps = 1;
   glm::vec3 spacing{1.0f};      // mm
   double timeStep = 1.0;        // seconds between steps (1 when the header has none)
+  bool timeStepAssumedMilliseconds = false;  // the ">= 100 s" rule above applied
   std::string storedType;       // the file's datatype: "uint8", "int16", "float64", ...
   VoxelType voxelType{};        // what readNifti() returns
   bool scaled = false;          // scl_slope/scl_inter applied (voxelType is float32)
