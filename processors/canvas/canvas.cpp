@@ -11,6 +11,8 @@ Canvas::Canvas() : Processor(processorInfo) {
   addProperty(size_);
 }
 
-void Canvas::process(EvaluationContext&) { image_ = imageIn_.data(); }
+// Nothing to compute: the image is read from the inport when shown. Running
+// at all matters: it records that the canvas saw its input (run counters).
+void Canvas::process(EvaluationContext&) {}
 
 }  // namespace voxflow

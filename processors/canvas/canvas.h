@@ -17,8 +17,8 @@ class Canvas : public Processor {
   static const ProcessorInfo processorInfo;
   Canvas();
 
-  // The image last shown, or null.
-  std::shared_ptr<const Image> image() const { return image_; }
+  // The image on the inport now, or null (upstream not ready or failed).
+  std::shared_ptr<const Image> image() const { return imageIn_.data(); }
   glm::ivec2 size() const { return size_.get(); }
   void setSize(glm::ivec2 size) { size_.set(size); }
 
@@ -30,7 +30,6 @@ class Canvas : public Processor {
  private:
   ImageInport imageIn_{"image", "The image to show"};
   IVec2Property size_{"size", "Size", {512, 512}, {1, 1}, {8192, 8192}};
-  std::shared_ptr<const Image> image_;
 };
 
 }  // namespace voxflow

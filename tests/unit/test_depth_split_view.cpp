@@ -173,35 +173,55 @@ TEST(SplitView, AHundredCursorMovesNeverReRunTheFrontRenderer) {
   EXPECT_EQ(planeChanges, 100);
 }
 
-TEST(SplitView, DragsAreRewrittenIntoTheViewWhereTheyBeganAndTurnTheFrontCameraAndTheSideWithIt) {
+TEST(SplitView, FrontViewDragsGoUpstreamInFrontViewCoordinatesAndTurnBothCameras) {
   Net n;
   n.evaluate();
   const Camera before = n.front.camera.get();
-  auto press = mouse(MouseEvent::Action::Press, {150, 50}, MouseButton::Left);  // in the side view
-  auto drag = mouse(MouseEvent::Action::Move, {170, 50}, MouseButton::Left);
-  auto release = mouse(MouseEvent::Action::Release, {170, 50}, MouseButton::Left);
-  n.canvas.propagateEvent(press);
-  n.canvas.propagateEvent(drag);
-  n.canvas.propagateEvent(release);
-  ASSERT_EQ(n.front.events.size(), 3u);
+  auto press = mouse(MouseEvent::Action::Press, {50, 50}, MouseButton::Left);
+  auto drag = mouse(MouseEvent::Action::Move, {70, 50}, MouseButton::Left);
+  auto past = mouse(MouseEvent::Action::Move, {120, 50}, MouseButton::Left);  // past the middle
+  auto release = mouse(MouseEvent::Action::Release, {120, 50}, MouseButton::Left);
+  for (auto* e : {&press, &drag, &past, &release}) n.canvas.propagateEvent(*e);
+  ASSERT_EQ(n.front.events.size(), 4u);
   EXPECT_EQ(n.front.events[1].position(), glm::vec2(70, 50));
   EXPECT_EQ(n.front.events[1].viewSize(), glm::ivec2(100, 100));
+  EXPECT_EQ(n.front.events[2].position(), glm::vec2(120, 50));  // still the front's frame
   EXPECT_TRUE(n.side.events.empty());
   EXPECT_NE(n.front.camera.get().eye, before.eye);
-  // Linked both ways: the split view's camera followed, and the side camera
-  // follows at the next evaluation; both renderers re-run.
+  EXPECT_EQ(n.split.cursor(), glm::vec2(0.5f, 0.5f));  // drags do not move the cut here
+  // Linked both ways: the split view's camera followed; the side camera
+  // follows at the next evaluation, and both renderers re-run.
   EXPECT_EQ(static_cast<CameraProperty*>(n.split.property("camera"))->get(), n.front.camera.get());
   n.evaluate();
   EXPECT_EQ(n.side.camera.get(), SplitView::sideCamera(n.front.camera.get()));
   EXPECT_EQ(n.front.stats().runCount, 2u);
   EXPECT_EQ(n.side.stats().runCount, 2u);
-  // A drag that began in the front view stays in its coordinates past the middle.
-  auto press2 = mouse(MouseEvent::Action::Press, {90, 50}, MouseButton::Left);
-  auto drag2 = mouse(MouseEvent::Action::Move, {120, 50}, MouseButton::Left);
-  n.canvas.propagateEvent(press2);
-  n.canvas.propagateEvent(drag2);
-  EXPECT_EQ(n.front.events.back().position(), glm::vec2(120, 50));
-  EXPECT_EQ(n.split.cursor(), glm::vec2(0.5f, 0.5f));  // drags do not move the cut
+}
+
+TEST(SplitView, SideViewDragsTurnTheLinkedCameraWithoutGoingUpstream) {
+  Net n;
+  n.evaluate();
+  const Camera before = n.front.camera.get();
+  auto press = mouse(MouseEvent::Action::Press, {150, 50}, MouseButton::Left);
+  auto drag = mouse(MouseEvent::Action::Move, {170, 50}, MouseButton::Left);
+  auto release = mouse(MouseEvent::Action::Release, {170, 50}, MouseButton::Left);
+  for (auto* e : {&press, &drag, &release}) {
+    n.canvas.propagateEvent(*e);
+    EXPECT_TRUE(e->isHandled());
+  }
+  EXPECT_TRUE(n.front.events.empty());
+  EXPECT_TRUE(n.side.events.empty());
+  // The same turn as the front trackball makes for that drag in a 100 x 100 view.
+  CameraProperty reference{"reference", "Reference", before};
+  reference.rotate({0.5f, 0.5f}, {0.7f, 0.5f});
+  EXPECT_EQ(n.front.camera.get(), reference.get());
+  n.evaluate();
+  EXPECT_EQ(n.side.camera.get(), SplitView::sideCamera(n.front.camera.get()));
+  // The wheel over the side view zooms the front camera.
+  MouseEvent wheel(MouseEvent::Action::Wheel, {150, 50}, {200, 100}, MouseButton::None, NoModifier, 1.0f);
+  n.canvas.propagateEvent(wheel);
+  EXPECT_LT(glm::length(n.front.camera.get().eye - n.front.camera.get().center),
+            glm::length(before.eye - before.center));
 }
 
 TEST(SplitView, TheHorizontalLineContinuesThroughTheSideView) {
@@ -252,6 +272,7 @@ TEST(SplitView, WithACrossHairAndALegendTheFrontRendererIsStillAskedForHalfTheWi
   net.connect("crosshair.depths", "legend.depths");
   net.connect("legend.image", "canvas.image");
   net.addLink({{"split", "cursor"}, {"crosshair", "position"}, true});
+  net.addLink({{"split", "side_clip_plane"}, {"side", "clip_plane"}, false});
   Evaluator evaluator(net);
   EvaluationContext ctx;
   evaluator.evaluate(ctx);
@@ -264,7 +285,7 @@ TEST(SplitView, WithACrossHairAndALegendTheFrontRendererIsStillAskedForHalfTheWi
   MouseEvent move(MouseEvent::Action::Move, {60, 30}, {300, 120});
   canvas.propagateEvent(move);
   EXPECT_TRUE(move.isHandled());
-  EXPECT_EQ(net.find("crosshair")->property("position")->toJson(), nlohmann::json::array({0.4, 0.25}));
+  EXPECT_EQ(static_cast<Vec2Property*>(net.find("crosshair")->property("position"))->get(), glm::vec2(0.4f, 0.25f));
   auto report = evaluator.evaluate(ctx);
   for (auto* p : report.ran) EXPECT_NE(p, &front);
   EXPECT_EQ(front.stats().runCount, 1u);

@@ -67,7 +67,9 @@ TEST(EdgeDetect, SobelOnAlphaFindsTheDiscRimAndOnlyIt) {
   EXPECT_NEAR(m.area, circumference, 0.2f * circumference);
   // Full-coverage pixels carry exactly the edge colour, premultiplied.
   for (const auto& px : edges.colors()) {
-    if (px.a == 1.0f) EXPECT_EQ(px, glm::vec4(0.2f, 0.6f, 1.0f, 1.0f));
+    if (px.a == 1.0f) {
+      EXPECT_EQ(px, glm::vec4(0.2f, 0.6f, 1.0f, 1.0f));
+    }
   }
   // Transparent elsewhere: composes over other images.
   EXPECT_EQ(edges.color(64, 60), glm::vec4(0.0f));

@@ -1,0 +1,88 @@
+#pragma once
+// The open workspace: the framework's Network (the only graph state there
+// is), the file it came from, its undo history and whether it has unsaved
+// changes. Node positions are the processors' editorData() {"x", "y"}.
+//
+// Changes are made elsewhere (EditorActions, the property panel, canvas
+// interaction), always through the Network / Property API; whoever makes one
+// calls markChanged(), and commit() records an undo step at the next quiet
+// moment (no button held, no widget being dragged), so that a slider drag
+// is one step, not one per frame.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "log.h"
+#include "undo_stack.h"
+#include "voxflow/network.h"
+#include "voxflow/processor_registry.h"
+#include "voxflow/serialize_context.h"
+#include "voxflow/workspace.h"
+
+namespace voxflow::editor {
+
+class Document {
+ public:
+  Document(const ProcessorRegistry& registry, Log& log);
+  ~Document();
+
+  Network& network() { return *network_; }
+  const Network& network() const { return *network_; }
+  // Changes whenever network() is replaced by another object (new, open),
+  // so views can drop what they cached about the old one.
+  unsigned generation() const { return generation_; }
+
+  const std::filesystem::path& path() const { return path_; }
+  bool isDirty() const;
+  // "mip.json* - Voxflow editor"
+  std::string title() const;
+
+  // Replaces the network by an empty one.
+  void reset();
+  // Loads a workspace file; what could be built replaces the network even
+  // when there are problems (they are returned and logged). A file that
+  // cannot be read at all leaves everything as it was and returns its problem.
+  std::vector<Problem> open(const std::filesystem::path& file);
+  // Builds the network from workspace text (an autosave) as an unsaved,
+  // untitled (or `origin`-titled) document.
+  std::vector<Problem> restore(const std::string& text, const std::filesystem::path& origin);
+  // Atomic (saveWorkspace). Throws std::runtime_error.
+  void save(const std::filesystem::path& file);
+
+  void markChanged();
+  bool hasPendingChange() const { return pending_; }
+  double secondsSinceChange() const;
+  // Records an undo step when the network differs from the last recorded
+  // state. Returns whether one was recorded.
+  bool commit();
+  bool canUndo() const { return undo_.canUndo() || pending_; }
+  bool canRedo() const { return undo_.canRedo(); }
+  // Returns false when there was nothing to undo/redo.
+  bool undo();
+  bool redo();
+  std::size_t undoSteps() const { return undo_.index(); }
+
+  // The workspace as JSON text with absolute paths (undo states, autosave).
+  std::string snapshot() const;
+
+ private:
+  void adopt(std::unique_ptr<Network> network);
+  void restoreState(const std::string& state);
+
+  const ProcessorRegistry& registry_;
+  Log& log_;
+  std::unique_ptr<Network> network_;
+  unsigned generation_ = 0;
+  std::filesystem::path path_;
+  UndoStack undo_;
+  std::size_t savedId_ = 0;
+  bool pending_ = false;
+  double lastChange_ = 0.0;
+};
+
+// Gives every processor without a position in editorData() one, in layers
+// by distance from the sources, so hand-written workspaces look tidy.
+void placeUnplacedProcessors(Network& network);
+
+}  // namespace voxflow::editor

@@ -1,0 +1,192 @@
+#include "editor_actions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace voxflow::editor {
+namespace {
+
+// Whole numbers are stored as integers, so hand-edited workspaces stay tidy.
+nlohmann::json coordinate(float v) {
+  if (v == std::floor(v) && std::abs(v) < 1e9f) return static_cast<long long>(v);
+  return v;
+}
+
+std::string listIds(const Network& net) {
+  std::string s;
+  for (auto& p : net.processors()) s += (s.empty() ? "" : ", ") + p->id();
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+Processor& EditorActions::processor(const std::string& id) {
+  Processor* p = doc_.network().find(id);
+  if (!p) throw ActionError("no processor '" + id + "' (the network has: " + listIds(doc_.network()) + ")");
+  return *p;
+}
+
+Property& EditorActions::property(const std::string& path) {
+  auto parts = splitPath(path);
+  if (!parts) throw ActionError("'" + path + "' is not of the form processor.property");
+  Processor& p = processor(parts->first);
+  Property* prop = p.property(parts->second);
+  if (!prop) {
+    std::string known;
+    for (auto* q : p.properties()) known += (known.empty() ? "" : ", ") + q->id();
+    throw ActionError(p.info().type + " '" + p.id() + "' has no property '" + parts->second + "' (it has: " +
+                      (known.empty() ? "none" : known) + ")");
+  }
+  return *prop;
+}
+
+glm::vec2 EditorActions::positionOf(const Processor& p) {
+  const auto& e = p.editorData();
+  if (e.is_object() && e.contains("x") && e.contains("y") && e["x"].is_number() && e["y"].is_number())
+    return {e["x"].get<float>(), e["y"].get<float>()};
+  return {0.0f, 0.0f};
+}
+
+Processor& EditorActions::addProcessor(const std::string& type, const std::string& id,
+                                       std::optional<glm::vec2> position) {
+  auto proc = setup_.registry.create(type);
+  if (!proc) {
+    std::string known;
+    for (auto* r : setup_.registry.all()) known += (known.empty() ? "" : ", ") + r->info->type;
+    throw ActionError("unknown processor type '" + type + "' (registered: " + known + ")");
+  }
+  Processor* added = nullptr;
+  try {
+    added = &doc_.network().add(std::move(proc), id);
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+  if (!position) {
+    float maxY = -80.0f, x = 40.0f;
+    for (const auto& p : doc_.network().processors()) {
+      if (p.get() == added) continue;
+      const glm::vec2 q = positionOf(*p);
+      if (q.y > maxY) {
+        maxY = q.y;
+        x = q.x;
+      }
+    }
+    position = glm::vec2(x, maxY + 110.0f);
+  }
+  added->editorData() = {{"x", coordinate(position->x)}, {"y", coordinate(position->y)}};
+  doc_.markChanged();
+  log_.info("added " + type + " '" + added->id() + "'");
+  return *added;
+}
+
+void EditorActions::removeProcessors(const std::vector<std::string>& ids) {
+  for (const auto& id : ids) {
+    processor(id);  // throws for an unknown id
+    doc_.network().remove(id);
+    log_.info("removed '" + id + "'");
+  }
+  if (!ids.empty()) doc_.markChanged();
+}
+
+void EditorActions::connect(Outport& from, Inport& to) {
+  if (auto why = doc_.network().whyNotConnectable(from, to)) throw ActionError(*why);
+  try {
+    doc_.network().connect(from, to);
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+  doc_.markChanged();
+  log_.info("connected " + from.path() + " -> " + to.path());
+}
+
+void EditorActions::connect(const std::string& fromPath, const std::string& toPath) {
+  Outport* from = doc_.network().findOutport(fromPath);
+  Inport* to = doc_.network().findInport(toPath);
+  if (!from) throw ActionError("no outport '" + fromPath + "'");
+  if (!to) throw ActionError("no inport '" + toPath + "'");
+  connect(*from, *to);
+}
+
+void EditorActions::disconnect(Outport& from, Inport& to) {
+  if (!doc_.network().isConnected(from, to))
+    throw ActionError(from.path() + " is not connected to " + to.path());
+  doc_.network().disconnect(from, to);
+  doc_.markChanged();
+  log_.info("disconnected " + from.path() + " -> " + to.path());
+}
+
+void EditorActions::disconnect(const std::string& fromPath, const std::string& toPath) {
+  Outport* from = doc_.network().findOutport(fromPath);
+  Inport* to = doc_.network().findInport(toPath);
+  if (!from) throw ActionError("no outport '" + fromPath + "'");
+  if (!to) throw ActionError("no inport '" + toPath + "'");
+  disconnect(*from, *to);
+}
+
+void EditorActions::addLink(const std::string& fromPath, const std::string& toPath, bool bidirectional) {
+  auto from = splitPath(fromPath), to = splitPath(toPath);
+  if (!from || !to) throw ActionError("link ends must be of the form processor.property");
+  try {
+    doc_.network().addLink({{from->first, from->second}, {to->first, to->second}, bidirectional});
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+  doc_.markChanged();
+  log_.info("linked " + fromPath + (bidirectional ? " <-> " : " -> ") + toPath);
+}
+
+void EditorActions::removeLink(const PropertyLink& link) {
+  const auto& links = doc_.network().links();
+  if (std::find(links.begin(), links.end(), link) == links.end())
+    throw ActionError("no link from " + link.from.toString() + " to " + link.to.toString());
+  doc_.network().removeLink(link);
+  doc_.markChanged();
+  log_.info("unlinked " + link.from.toString() + " and " + link.to.toString());
+}
+
+void EditorActions::setProperty(const std::string& path, const std::string& text) {
+  Property& prop = property(path);
+  if (auto err = prop.setFromString(text)) throw ActionError(path + ": " + *err);
+  doc_.markChanged();
+}
+
+void EditorActions::setPropertyJson(const std::string& path, const nlohmann::json& value) {
+  Property& prop = property(path);
+  if (auto err = prop.fromJson(value)) throw ActionError(path + ": " + *err);
+  doc_.markChanged();
+}
+
+void EditorActions::resetProperty(const std::string& path) {
+  property(path).resetToDefault();
+  doc_.markChanged();
+}
+
+void EditorActions::moveProcessor(const std::string& id, glm::vec2 position) {
+  Processor& p = processor(id);
+  if (!p.editorData().is_object()) p.editorData() = nlohmann::json::object();
+  p.editorData()["x"] = coordinate(position.x);
+  p.editorData()["y"] = coordinate(position.y);
+  doc_.markChanged();
+}
+
+void EditorActions::loadPlugin(const std::filesystem::path& file) {
+  const auto before = setup_.registry.all().size();
+  try {
+    setup_.plugins.load(file, setup_.registry);
+  } catch (const PluginError& e) {
+    throw ActionError(e.what());
+  }
+  const auto& plugin = setup_.plugins.plugins().back();
+  log_.info("loaded plugin '" + plugin.name + "' from " + file.string() + ": " +
+            std::to_string(setup_.registry.all().size() - before) + " processor type(s)");
+}
+
+int EditorActions::loadPluginFolder(const std::filesystem::path& dir) {
+  const auto before = setup_.plugins.plugins().size();
+  for (const auto& err : setup_.plugins.loadDirectory(dir, setup_.registry)) log_.error(err);
+  const int added = static_cast<int>(setup_.plugins.plugins().size() - before);
+  log_.info("loaded " + std::to_string(added) + " plugin(s) from " + dir.string());
+  return added;
+}
+
+}  // namespace voxflow::editor

@@ -1,0 +1,735 @@
+#include "editor_app.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui_stdlib.h>
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "canvas/canvas.h"
+#include "voxflow/data/image.h"
+#include "voxflow/evaluator.h"
+#include "voxflow/gl/errors.h"
+#include "voxflow/gl/gl.h"
+#include "ui_targets.h"
+
+namespace voxflow::editor {
+namespace {
+
+constexpr float kLeftWidth = 250.0f;
+constexpr float kRightWidth = 390.0f;
+constexpr float kBottomHeight = 190.0f;
+constexpr double kAutosaveSeconds = 30.0;
+
+double seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+}  // namespace
+
+EditorApp::EditorApp(const EditorOptions& options)
+    : scripted_(options.script.has_value()),
+      context_(std::make_unique<GlfwContext>(options.windowSize, "Voxflow editor")),
+      state_(),
+      document_(setup_.registry, log_),
+      actions_(document_, setup_, log_),
+      networkView_(document_, actions_, setup_.registry, selection_, log_),
+      processorList_(setup_.registry, actions_, networkView_, selection_, log_),
+      propertyPanel_(document_, files_),
+      canvases_(document_, log_),
+      time_(document_, actions_, log_) {
+  log_.info("OpenGL: " + context_->description());
+  setUpApplication(setup_, options.plugins);
+  for (const auto& w : setup_.warnings) log_.warning(w);
+  log_.info(std::to_string(setup_.registry.all().size()) + " processor types registered");
+
+  evaluation_.gl = context_.get();
+  evaluation_.volumeTextures = &volumeTextures_;
+  evaluation_.progress = [this, last = 0.0](float fraction, std::string_view what) mutable {
+    const double now = seconds();
+    if (fraction >= 1.0f || now - last > 0.5) {
+      last = now;
+      log_.info(std::to_string(static_cast<int>(fraction * 100.0f + 0.5f)) + "% " + std::string(what));
+    }
+  };
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; canvases are placed anew
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0.0f;
+  ImGui_ImplGlfw_InitForOpenGL(context_->window(), true);
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+  imguiReady_ = true;
+  glfwSwapInterval(scripted_ ? 0 : 1);
+
+  if (options.script) script_ = ScriptRunner::fromFile(*options.script);
+  if (options.workspace) {
+    auto problems = openWorkspace(*options.workspace);
+    if (!problems.empty() && !scripted_) {
+      loadProblems_ = problems;
+      showProblems_ = true;
+    }
+  }
+  if (!scripted_) {
+    orphans_ = state_.orphanedAutosaves();
+    askRestore_ = !orphans_.empty();
+  }
+  lastAutosave_ = seconds();
+}
+
+EditorApp::~EditorApp() {
+  // GL objects go while the context is current, before it does.
+  context_->makeCurrent();
+  canvases_.releaseTextures();
+  document_.reset();
+  volumeTextures_.clear();
+  if (imguiReady_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  state_.removeAutosave();
+}
+
+void EditorApp::tryAction(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const std::exception& e) {
+    log_.error(e.what());
+  }
+}
+
+// ---------------------------------------------------------------- operations
+
+void EditorApp::newWorkspace() {
+  document_.reset();
+  selection_.clear();
+  log_.info("new workspace");
+}
+
+std::vector<Problem> EditorApp::openWorkspace(const std::filesystem::path& file) {
+  auto problems = document_.open(file);
+  selection_.clear();
+  if (!document_.path().empty() && document_.path() == std::filesystem::absolute(file).lexically_normal()) {
+    state_.addRecent(file);
+    log_.info("opened " + file.string() + " (" + std::to_string(document_.network().processors().size()) +
+              " processors)");
+  }
+  for (const auto& p : problems) log_.error(p.toString());
+  return problems;
+}
+
+void EditorApp::saveWorkspace(const std::filesystem::path& file) {
+  document_.save(file);
+  state_.addRecent(file);
+  state_.removeAutosave();
+  lastAutosaveText_.clear();
+  log_.info("saved " + file.string());
+}
+
+bool EditorApp::undo() {
+  const bool done = document_.undo();
+  selection_.prune(document_.network());
+  log_.info(done ? "undo" : "nothing to undo");
+  return done;
+}
+
+bool EditorApp::redo() {
+  const bool done = document_.redo();
+  selection_.prune(document_.network());
+  log_.info(done ? "redo" : "nothing to redo");
+  return done;
+}
+
+// GL errors are queued per context: one left by the UI would be reported by
+// the next processor that checks (gl::throwOnError). Drain them, and say
+// where they came from.
+static void drainGlErrors(Log& log, const char* where) {
+  for (int i = 0; i < 16; ++i) {
+    const GLenum e = glGetError();
+    if (e == GL_NO_ERROR) return;
+    log.warning(std::string("OpenGL error ") + gl::errorName(e) + " " + where);
+  }
+}
+
+void EditorApp::evaluate() {
+  drainGlErrors(log_, "before evaluating");
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    Evaluator evaluator(document_.network());
+    const auto report = evaluator.evaluate(evaluation_);
+    if (!report.ran.empty()) {
+      lastEvaluationRan_ = report.ran.size();
+      lastEvaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+  } catch (const std::exception& e) {
+    log_.error(std::string("evaluation failed: ") + e.what());
+  }
+  // Processors may leave their framebuffer, program and vertex array bound.
+  // Unbind them: the UI renderer restores what it found bound, and a program
+  // deleted meanwhile (its processor removed) would then be an error.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  glBindVertexArray(0);
+  glActiveTexture(GL_TEXTURE0);
+  logStatusChanges();
+}
+
+void EditorApp::logStatusChanges() {
+  for (const auto& p : document_.network().processors()) {
+    const auto status = p->status();
+    auto& last = lastStatus_[p->id()];
+    const std::string now = status.toString();
+    if (now != last && status.isError()) log_.error(p->id() + ": " + now);
+    last = now;
+  }
+}
+
+void EditorApp::exportCanvas(const std::string& canvasId, const std::filesystem::path& file,
+                             std::optional<glm::ivec2> size) {
+  auto* canvas = dynamic_cast<Canvas*>(document_.network().find(canvasId));
+  if (!canvas) throw ActionError("no canvas '" + canvasId + "'");
+  const glm::ivec2 old = canvas->size();
+  const glm::ivec2 wanted = size.value_or(old);
+  if (wanted != old) canvas->setSize(wanted);
+  evaluate();
+  auto image = canvas->image();
+  if (wanted != old) canvas->setSize(old);  // the next frame renders at the old size again
+  if (!image) {
+    std::string why = "canvas '" + canvasId + "' has no image: " + canvas->status().toString();
+    for (auto* p : Evaluator(document_.network()).order())
+      if (!p->status().isReady() && p != canvas) why += "; " + p->id() + ": " + p->status().toString();
+    throw ActionError(why);
+  }
+  if (image->size() != wanted)
+    log_.warning("canvas '" + canvasId + "' got a " + std::to_string(image->width()) + "x" +
+                 std::to_string(image->height()) + " image, not the requested size");
+  try {
+    writePng(*image, file);
+  } catch (const std::exception& e) {
+    throw ActionError(e.what());
+  }
+  log_.info("exported canvas '" + canvasId + "' (" + std::to_string(image->width()) + "x" +
+            std::to_string(image->height()) + ") to " + file.string());
+}
+
+void EditorApp::requestScreenshot(const std::filesystem::path& file, int framesFromNow) {
+  screenshotFile_ = file;
+  screenshotDelay_ = framesFromNow;
+}
+
+void EditorApp::takeScreenshot(const std::filesystem::path& file) {
+  const glm::ivec2 size = context_->framebufferSize();
+  std::vector<unsigned char> pixels(static_cast<std::size_t>(size.x) * size.y * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  Image image(size.x, size.y);
+  for (int y = 0; y < size.y; ++y)
+    for (int x = 0; x < size.x; ++x) {
+      const unsigned char* p = &pixels[(static_cast<std::size_t>(size.y - 1 - y) * size.x + x) * 4];
+      image.color(x, y) = glm::vec4(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f);
+    }
+  try {
+    writePng(image, file);
+    log_.info("screenshot " + file.string() + " (" + std::to_string(size.x) + "x" + std::to_string(size.y) + ")");
+  } catch (const std::exception& e) {
+    log_.error(e.what());
+    if (script_) throw;
+  }
+}
+
+// ---------------------------------------------------------------- frame loop
+
+int EditorApp::run() {
+  double last = seconds();
+  while (!quit_) {
+    // Sleep while nothing happens; stay live while something is running.
+    bool busy = scripted_ || time_.isPlaying() || document_.hasPendingChange() || screenshotFile_;
+    for (const auto& p : document_.network().processors())
+      if (!p->isValid() && p->status().isReady()) busy = true;
+    if (busy) glfwPollEvents();
+    else glfwWaitEventsTimeout(0.5);
+    if (glfwWindowShouldClose(context_->window())) {
+      glfwSetWindowShouldClose(context_->window(), GLFW_FALSE);
+      if (scripted_) quit_ = true;
+      else confirmThen(Pending::Quit);
+    }
+    const double now = seconds();
+    frame(now - last);
+    last = now;
+  }
+  return exitCode_;
+}
+
+void EditorApp::frame(double dt) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  input_.apply();
+  ImGui::NewFrame();
+  uiTargets().newFrame();
+
+  if (script_) {
+    const auto state = script_->advance(*this);
+    if (state == ScriptRunner::State::Failed) {
+      std::cerr << "voxflow-editor: script failed: " << script_->failure() << "\n";
+      exitCode_ = 1;
+      quit_ = true;
+    } else if (state == ScriptRunner::State::Finished) {
+      exitCode_ = script_->exitCode();
+      quit_ = true;
+    }
+  }
+  evaluate();
+  selection_.prune(document_.network());
+  drawLayout();
+  drawModals();
+  files_.draw();
+  shortcuts();
+  maybeCommit();
+  maybeAutosave(seconds());
+  context_->setTitle(document_.title());
+
+  ImGui::Render();
+  const glm::ivec2 fb = context_->framebufferSize();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb.x, fb.y);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  drainGlErrors(log_, "drawing the user interface");
+  if (screenshotFile_) {
+    if (screenshotDelay_ > 0) {
+      --screenshotDelay_;
+    } else {
+      const auto file = *screenshotFile_;
+      screenshotFile_.reset();
+      try {
+        takeScreenshot(file);
+      } catch (const std::exception& e) {
+        std::cerr << "voxflow-editor: screenshot failed: " << e.what() << "\n";
+        exitCode_ = 1;
+        quit_ = true;
+      }
+    }
+  }
+  glfwSwapBuffers(context_->window());
+  (void)dt;
+}
+
+void EditorApp::maybeCommit() {
+  // An undo step once the user has finished: no button held, no widget
+  // being edited, and a moment of quiet (a wheel zoom is one step).
+  if (!document_.hasPendingChange() || time_.isPlaying() || scripted_) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  for (bool down : io.MouseDown)
+    if (down) return;
+  if (ImGui::IsAnyItemActive() || document_.secondsSinceChange() < 0.3) return;
+  document_.commit();
+}
+
+void EditorApp::maybeAutosave(double now) {
+  if (scripted_ || now - lastAutosave_ < kAutosaveSeconds) return;
+  lastAutosave_ = now;
+  if (document_.isDirty()) autosaveNow();
+}
+
+void EditorApp::autosaveNow() {
+  std::string text = document_.snapshot();
+  if (text == lastAutosaveText_) return;
+  if (auto err = state_.autosave(text, document_.path())) log_.warning("autosave failed: " + *err);
+  else lastAutosaveText_ = std::move(text);
+}
+
+void EditorApp::restoreAutosave(const EditorState::Orphan& o) {
+  auto problems = document_.restore(o.text, o.origin);
+  selection_.clear();
+  for (const auto& p : problems) log_.error("restoring: " + p.toString());
+  log_.info("restored unsaved work of " + (o.origin.empty() ? std::string("an untitled workspace") : o.origin.string()) +
+            " from " + o.file.string());
+  EditorState::discard(o);
+}
+
+// ---------------------------------------------------------------- layout
+
+void EditorApp::drawLayout() {
+  drawMenuBar();
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const glm::vec2 origin(vp->WorkPos.x, vp->WorkPos.y), size(vp->WorkSize.x, vp->WorkSize.y);
+  const float middleH = size.y - kBottomHeight;
+  const float centreW = size.x - kLeftWidth - kRightWidth;
+
+  ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y));
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, middleH));
+  if (ImGui::Begin("Processors", nullptr, kPanelFlags)) processorList_.draw();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(origin.x + kLeftWidth, origin.y));
+  ImGui::SetNextWindowSize(ImVec2(centreW, middleH));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  const std::string networkTitle = "Network - " + (document_.path().empty() ? std::string("untitled")
+                                                                           : document_.path().filename().string()) +
+                                   (document_.isDirty() ? " (unsaved changes)" : "") + "###network";
+  if (ImGui::Begin(networkTitle.c_str(), nullptr,
+                   kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
+    networkView_.draw();
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  ImGui::SetNextWindowPos(ImVec2(origin.x + size.x - kRightWidth, origin.y));
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, middleH));
+  if (ImGui::Begin("Properties", nullptr, kPanelFlags)) propertyPanel_.draw(selection_.primary(document_.network()));
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y + middleH));
+  ImGui::SetNextWindowSize(ImVec2(size.x, kBottomHeight));
+  if (ImGui::Begin("Time and log", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
+    time_.draw(ImGui::GetIO().DeltaTime);
+    ImGui::SameLine();
+    ImGui::TextDisabled("| last evaluation: %zu ran, %.0f ms", lastEvaluationRan_, lastEvaluationMs_);
+    ImGui::Separator();
+    drawLog();
+  }
+  ImGui::End();
+
+  // Canvases float over the right part of the network view.
+  canvases_.draw(origin + glm::vec2(kLeftWidth + centreW - 8.0f, 28.0f),
+                 glm::vec2(centreW * 0.62f, middleH - 90.0f), [this](const std::string& id) {
+                   auto* c = dynamic_cast<Canvas*>(document_.network().find(id));
+                   exportCanvasId_ = id;
+                   exportSize_ = c ? c->size() : glm::ivec2(512);
+                   const auto dir = document_.path().empty() ? std::filesystem::current_path()
+                                                             : document_.path().parent_path();
+                   exportPath_ = (dir / (id + ".png")).string();
+                   showExport_ = true;
+                 });
+}
+
+void EditorApp::drawLog() {
+  if (ImGui::SmallButton("Clear")) log_.clear();
+  ImGui::SameLine();
+  ImGui::TextDisabled("log (%zu)", log_.entries().size());
+  ImGui::BeginChild("log_entries", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+  for (const auto& e : log_.entries()) {
+    const ImVec4 color = e.level == Log::Level::Error     ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f)
+                         : e.level == Log::Level::Warning ? ImVec4(0.95f, 0.8f, 0.35f, 1.0f)
+                                                          : ImVec4(0.8f, 0.82f, 0.86f, 1.0f);
+    ImGui::TextColored(ImVec4(0.5f, 0.5f, 0.55f, 1.0f), "%7.2f", e.time);
+    ImGui::SameLine();
+    ImGui::TextColored(color, "%s", e.text.c_str());
+  }
+  if (log_.entries().size() != lastLogSize_) {
+    ImGui::SetScrollHereY(1.0f);
+    lastLogSize_ = log_.entries().size();
+  }
+  ImGui::EndChild();
+}
+
+namespace {
+
+// Menu entries that scripts can point at ("menu:LABEL").
+bool menuItem(const char* label, const char* shortcut = nullptr, bool selected = false, bool enabled = true) {
+  const bool clicked = ImGui::MenuItem(label, shortcut, selected, enabled);
+  uiTargets().recordLastItem(std::string("menu:") + label);
+  return clicked;
+}
+bool menuItem(const char* label, const char* shortcut, bool* selected) {
+  const bool clicked = ImGui::MenuItem(label, shortcut, selected);
+  uiTargets().recordLastItem(std::string("menu:") + label);
+  return clicked;
+}
+bool beginMenu(const char* label, bool enabled = true) {
+  const bool open = ImGui::BeginMenu(label, enabled);
+  uiTargets().recordLastItem(std::string("menu:") + label);
+  return open;
+}
+bool button(const char* label, const char* target) {
+  const bool clicked = ImGui::Button(label);
+  uiTargets().recordLastItem(target);
+  return clicked;
+}
+
+}  // namespace
+
+void EditorApp::drawMenuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (beginMenu("File")) {
+    if (menuItem("New", "Ctrl+N")) confirmThen(Pending::New);
+    if (menuItem("Open...", "Ctrl+O")) confirmThen(Pending::Open);
+    if (beginMenu("Open recent", !state_.recent().empty())) {
+      for (const auto& f : state_.recent())
+        if (menuItem(f.string().c_str())) confirmThen(Pending::OpenFile, f);
+      ImGui::EndMenu();
+    }
+    if (menuItem("Save", "Ctrl+S")) saveOrSaveAs();
+    if (menuItem("Save as...", "Ctrl+Shift+S")) chooseSaveAs();
+    ImGui::Separator();
+    if (beginMenu("Export canvas to PNG")) {
+      bool any = false;
+      for (const auto& p : document_.network().processors())
+        if (auto* c = dynamic_cast<Canvas*>(p.get())) {
+          any = true;
+          if (menuItem(c->id().c_str())) {
+            exportCanvasId_ = c->id();
+            exportSize_ = c->size();
+            exportPath_ = ((document_.path().empty() ? std::filesystem::current_path()
+                                                     : document_.path().parent_path()) /
+                           (c->id() + ".png"))
+                              .string();
+            showExport_ = true;
+          }
+        }
+      if (!any) ImGui::TextDisabled("the network has no canvas");
+      ImGui::EndMenu();
+    }
+    if (menuItem("Screenshot of the window...", "F12"))
+      files_.open("Save screenshot", FileDialog::Mode::Save, ".png", "screenshot.png",
+                  [this](const std::filesystem::path& f) { requestScreenshot(f, 1); });
+    ImGui::Separator();
+    if (menuItem("Quit", "Ctrl+Q")) confirmThen(Pending::Quit);
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Edit")) {
+    if (menuItem("Undo", "Ctrl+Z", false, document_.canUndo())) undo();
+    if (menuItem("Redo", "Ctrl+Shift+Z", false, document_.canRedo())) redo();
+    ImGui::Separator();
+    if (menuItem("Delete selected", "Del", false, !selection_.empty())) {
+      const auto ids = selection_.ids();
+      selection_.clear();
+      tryAction([&] { actions_.removeProcessors(ids); });
+    }
+    if (menuItem("Select all", "Ctrl+A"))
+      for (const auto& p : document_.network().processors()) selection_.add(p->id());
+    ImGui::EndMenu();
+  }
+  if (beginMenu("View")) {
+    if (menuItem("Frame the network", "F")) networkView_.frameAll();
+    ImGui::Separator();
+    ImGui::TextDisabled("canvases");
+    for (const auto& p : document_.network().processors())
+      if (dynamic_cast<Canvas*>(p.get())) {
+        bool visible = canvases_.isVisible(p->id());
+        if (menuItem(p->id().c_str(), nullptr, &visible)) canvases_.setVisible(p->id(), visible);
+      }
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Plugins")) {
+    if (menuItem("Load plugin..."))
+      files_.open("Load plugin", FileDialog::Mode::Open, ".so", std::filesystem::current_path(),
+                  [this](const std::filesystem::path& f) { tryAction([&] { actions_.loadPlugin(f); }); });
+    if (menuItem("Load plugin folder..."))
+      files_.open("Load every plugin of a folder", FileDialog::Mode::Folder, "", std::filesystem::current_path(),
+                  [this](const std::filesystem::path& f) { tryAction([&] { actions_.loadPluginFolder(f); }); });
+    const auto path = PluginLoader::pathFromEnvironment();
+    if (menuItem("Reload VOXFLOW_PLUGIN_PATH", nullptr, false, !path.empty()))
+      for (const auto& entry : path) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(entry, ec)) tryAction([&] { actions_.loadPluginFolder(entry); });
+        else tryAction([&] { actions_.loadPlugin(entry); });
+      }
+    ImGui::Separator();
+    ImGui::TextDisabled("loaded");
+    for (const auto& p : setup_.plugins.plugins()) {
+      int count = 0;
+      for (auto* r : setup_.registry.all()) count += r->origin == p.name;
+      ImGui::Text("%s: %d processor(s)%s%s", p.name.c_str(), count, p.file.empty() ? "" : " from ",
+                  p.file.string().c_str());
+    }
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Help")) {
+    if (menuItem("About")) showAbout_ = true;
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void EditorApp::shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || files_.isOpen()) return;
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) {
+    if (io.KeyShift) redo();
+    else undo();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) confirmThen(Pending::New);
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) confirmThen(Pending::Open);
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    if (io.KeyShift) chooseSaveAs();
+    else saveOrSaveAs();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) confirmThen(Pending::Quit);
+  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false))
+    files_.open("Save screenshot", FileDialog::Mode::Save, ".png", "screenshot.png",
+                [this](const std::filesystem::path& f) { requestScreenshot(f, 1); });
+}
+
+// ---------------------------------------------------------------- files and dialogs
+
+void EditorApp::confirmThen(Pending action, std::filesystem::path file) {
+  pending_ = action;
+  pendingFile_ = std::move(file);
+  if (document_.commit(), document_.isDirty()) askDiscard_ = true;
+  else doPending();
+}
+
+void EditorApp::doPending() {
+  const Pending p = pending_;
+  pending_ = Pending::None;
+  switch (p) {
+    case Pending::New: newWorkspace(); break;
+    case Pending::Open: chooseOpen(); break;
+    case Pending::OpenFile: openWorkspace(pendingFile_); break;
+    case Pending::Quit: quit_ = true; break;
+    case Pending::None: break;
+  }
+}
+
+void EditorApp::chooseOpen() {
+  const auto start = document_.path().empty() ? std::filesystem::current_path() : document_.path().parent_path();
+  files_.open("Open workspace", FileDialog::Mode::Open, ".json", start, [this](const std::filesystem::path& f) {
+    auto problems = openWorkspace(f);
+    if (!problems.empty()) {
+      loadProblems_ = problems;
+      showProblems_ = true;
+    }
+  });
+}
+
+void EditorApp::chooseSaveAs() {
+  const auto start = document_.path().empty() ? std::filesystem::current_path() / "untitled.json" : document_.path();
+  files_.open("Save workspace as", FileDialog::Mode::Save, ".json", start,
+              [this](const std::filesystem::path& f) { tryAction([&] { saveWorkspace(f); }); });
+}
+
+void EditorApp::saveOrSaveAs() {
+  if (document_.path().empty()) chooseSaveAs();
+  else tryAction([&] { saveWorkspace(document_.path()); });
+}
+
+void EditorApp::drawModals() {
+  if (askDiscard_) {
+    ImGui::OpenPopup("Unsaved changes");
+    askDiscard_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", document_.path().empty() ? "The workspace"
+                                                                    : document_.path().filename().string().c_str());
+    if (button("Save", "dialog:Save changes")) {
+      ImGui::CloseCurrentPopup();
+      if (document_.path().empty()) {
+        pending_ = Pending::None;
+        chooseSaveAs();
+      } else {
+        bool saved = false;
+        tryAction([&] {
+          saveWorkspace(document_.path());
+          saved = true;
+        });
+        if (saved) doPending();
+      }
+    }
+    ImGui::SameLine();
+    if (button("Discard changes", "dialog:Discard changes")) {
+      ImGui::CloseCurrentPopup();
+      doPending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      pending_ = Pending::None;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  if (askRestore_) {
+    ImGui::OpenPopup("Restore unsaved work?");
+    askRestore_ = false;
+  }
+  if (ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("An editor that did not exit normally left unsaved work:");
+    for (std::size_t i = 0; i < orphans_.size(); ++i) {
+      const auto& o = orphans_[i];
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::BulletText("%s (%s)", o.origin.empty() ? "untitled" : o.origin.string().c_str(),
+                        o.file.filename().string().c_str());
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Restore")) {
+        restoreAutosave(o);
+        orphans_.clear();
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Discard")) {
+        EditorState::discard(o);
+        orphans_.erase(orphans_.begin() + static_cast<long>(i));
+        if (orphans_.empty()) ImGui::CloseCurrentPopup();
+      }
+      ImGui::PopID();
+      if (orphans_.empty()) break;
+    }
+    if (ImGui::Button("Decide later")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (showProblems_) {
+    ImGui::OpenPopup("Workspace problems");
+    showProblems_ = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(720, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal("Workspace problems")) {
+    ImGui::TextWrapped("The workspace loaded with %zu problem(s); what could be built is shown:", loadProblems_.size());
+    for (const auto& p : loadProblems_) ImGui::BulletText("%s", p.toString().c_str());
+    if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (showExport_) {
+    ImGui::OpenPopup("Export canvas");
+    showExport_ = false;
+  }
+  if (ImGui::BeginPopupModal("Export canvas", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Render canvas '%s' at a chosen size and save it as PNG.", exportCanvasId_.c_str());
+    ImGui::SetNextItemWidth(200);
+    ImGui::InputInt2("size (pixels)", &exportSize_.x);
+    exportSize_ = glm::clamp(exportSize_, glm::ivec2(1), glm::ivec2(8192));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x2")) exportSize_ *= 2;
+    ImGui::SetNextItemWidth(460);
+    ImGui::InputText("file", &exportPath_);
+    if (button("Export", "dialog:Export")) {
+      tryAction([&] { exportCanvas(exportCanvasId_, exportPath_, exportSize_); });
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (showAbout_) {
+    ImGui::OpenPopup("About");
+    showAbout_ = false;
+  }
+  if (ImGui::BeginPopupModal("About", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Voxflow editor");
+    ImGui::Text("OpenGL: %s", context_->description().c_str());
+    ImGui::Text("Dear ImGui %s", IMGUI_VERSION);
+    ImGui::Text("state folder: %s", state_.folder().string().c_str());
+    if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace voxflow::editor

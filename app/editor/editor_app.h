@@ -1,0 +1,144 @@
+#pragma once
+// The editor application: the window, the frame loop, the layout of the
+// panels, menus, shortcuts and dialogs, and the operations they share with
+// scripts (open, save, export, screenshot, undo).
+//
+// Each frame: poll input, run a script step (if scripted), evaluate the
+// network (only invalid processors run), draw the panels, record an undo
+// step if the user has finished a change, autosave if due, render, take a
+// requested screenshot, swap.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "canvas_view.h"
+#include "common/app_setup.h"
+#include "document.h"
+#include "editor_actions.h"
+#include "editor_options.h"
+#include "editor_state.h"
+#include "file_dialog.h"
+#include "glfw_context.h"
+#include "log.h"
+#include "network_view.h"
+#include "processor_list.h"
+#include "property_panel.h"
+#include "script_runner.h"
+#include "selection.h"
+#include "synthetic_input.h"
+#include "time_control.h"
+#include "voxflow/evaluation_context.h"
+#include "voxflow/gl/volume_textures.h"
+
+namespace voxflow::editor {
+
+class EditorApp {
+ public:
+  // Opens the window (throws gl::Unavailable without a display) and loads
+  // plugins (throws PluginError for a bad --plugin).
+  explicit EditorApp(const EditorOptions& options);
+  ~EditorApp();
+
+  // The frame loop; returns the exit status.
+  int run();
+
+  // Operations shared by menus, shortcuts and scripts (no confirmation asked).
+  void newWorkspace();
+  std::vector<Problem> openWorkspace(const std::filesystem::path& file);
+  void saveWorkspace(const std::filesystem::path& file);  // throws
+  bool undo();
+  bool redo();
+  // Renders `canvasId` at `size` (default: its own), writes the PNG and
+  // restores the canvas size. Throws ActionError.
+  void exportCanvas(const std::string& canvasId, const std::filesystem::path& file,
+                    std::optional<glm::ivec2> size = std::nullopt);
+  // Captures the whole window `framesFromNow` frames later (0: this frame).
+  void requestScreenshot(const std::filesystem::path& file, int framesFromNow = 0);
+  // Runs what is invalid now.
+  void evaluate();
+  // Writes the autosave file now (also done every 30 s while there are unsaved changes).
+  void autosaveNow();
+  // Autosaves left by editors that did not exit normally (crashed).
+  std::vector<EditorState::Orphan> orphanedAutosaves() const { return state_.orphanedAutosaves(); }
+  // Takes over an orphaned autosave as an unsaved document and removes the file.
+  void restoreAutosave(const EditorState::Orphan& orphan);
+
+  Document& document() { return document_; }
+  EditorActions& actions() { return actions_; }
+  CanvasView& canvases() { return canvases_; }
+  TimeControl& time() { return time_; }
+  Selection& selection() { return selection_; }
+  SyntheticInput& input() { return input_; }
+  NetworkView& networkView() { return networkView_; }
+  Log& log() { return log_; }
+
+ private:
+  enum class Pending { None, New, Open, OpenFile, Quit };
+
+  void frame(double dt);
+  void drawLayout();
+  void drawMenuBar();
+  void drawLog();
+  void drawModals();
+  void shortcuts();
+  void maybeCommit();
+  void maybeAutosave(double now);
+  void takeScreenshot(const std::filesystem::path& file);
+  // Runs `action` now, or after asking when there are unsaved changes.
+  void confirmThen(Pending action, std::filesystem::path file = {});
+  void doPending();
+  void chooseOpen();
+  void chooseSaveAs();
+  void saveOrSaveAs();
+  void tryAction(const std::function<void()>& action);
+  void logStatusChanges();
+
+  bool scripted_;
+  // Declaration order is destruction order reversed: the context outlives
+  // every GL object (textures, processors), the plugins every network.
+  std::unique_ptr<GlfwContext> context_;
+  AppSetup setup_;
+  Log log_;
+  EditorState state_;
+  Document document_;
+  EditorActions actions_;
+  Selection selection_;
+  FileDialog files_;
+  NetworkView networkView_;
+  ProcessorList processorList_;
+  PropertyPanel propertyPanel_;
+  CanvasView canvases_;
+  TimeControl time_;
+  std::optional<ScriptRunner> script_;
+  SyntheticInput input_;
+  gl::VolumeTextures volumeTextures_;
+  EvaluationContext evaluation_;
+  bool imguiReady_ = false;
+
+  bool quit_ = false;
+  int exitCode_ = 0;
+  Pending pending_ = Pending::None;
+  std::filesystem::path pendingFile_;
+  bool askDiscard_ = false;
+  std::optional<std::filesystem::path> screenshotFile_;
+  int screenshotDelay_ = 0;
+  std::string exportCanvasId_;
+  glm::ivec2 exportSize_{512, 512};
+  std::string exportPath_;
+  bool showExport_ = false;
+  std::vector<EditorState::Orphan> orphans_;
+  bool askRestore_ = false;
+  std::vector<Problem> loadProblems_;
+  bool showProblems_ = false;
+  bool showAbout_ = false;
+  double lastAutosave_ = 0.0;
+  std::string lastAutosaveText_;
+  std::map<std::string, std::string> lastStatus_;
+  std::size_t lastLogSize_ = 0;
+  double lastEvaluationMs_ = 0.0;
+  std::size_t lastEvaluationRan_ = 0;
+};
+
+}  // namespace voxflow::editor

@@ -1,0 +1,301 @@
+#include "property_panel.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+#include <imgui_stdlib.h>
+
+#include <cmath>
+
+#include "ui_targets.h"
+
+#include "voxflow/bool_property.h"
+#include "voxflow/camera_property.h"
+#include "voxflow/color_property.h"
+#include "voxflow/file_path_property.h"
+#include "voxflow/numeric_property.h"
+#include "voxflow/option_property.h"
+#include "voxflow/ports/volume_port.h"
+#include "voxflow/ports/volume_sequence_port.h"
+#include "voxflow/string_property.h"
+#include "voxflow/transfer_function_property.h"
+
+namespace voxflow::editor {
+namespace {
+
+constexpr float kLabelWidth = 130.0f;
+
+template <class T>
+float minComponent(const T& v) {
+  if constexpr (std::is_arithmetic_v<T>) return static_cast<float>(v);
+  else {
+    float m = static_cast<float>(v[0]);
+    for (int i = 1; i < T::length(); ++i) m = std::min(m, static_cast<float>(v[i]));
+    return m;
+  }
+}
+template <class T>
+float maxComponent(const T& v) {
+  if constexpr (std::is_arithmetic_v<T>) return static_cast<float>(v);
+  else {
+    float m = static_cast<float>(v[0]);
+    for (int i = 1; i < T::length(); ++i) m = std::max(m, static_cast<float>(v[i]));
+    return m;
+  }
+}
+
+template <class T, class = void> struct ComponentOf { using type = T; };
+template <class T> struct ComponentOf<T, std::void_t<typename T::value_type>> { using type = typename T::value_type; };
+
+// Sliders for ranges a slider can show, drag fields otherwise.
+template <class T>
+bool numericWidget(NumericProperty<T>& p) {
+  T value = p.get();
+  const float lo = minComponent(p.minValue()), hi = maxComponent(p.maxValue());
+  const float range = hi - lo;
+  using C = typename ComponentOf<T>::type;
+  constexpr bool integral = std::is_integral_v<C>;
+  constexpr int n = detail::NumericTraits<T>::components;
+  const ImGuiDataType type = integral ? ImGuiDataType_S32 : ImGuiDataType_Float;
+  C* data;
+  if constexpr (std::is_arithmetic_v<T>) data = &value;
+  else data = &value[0];
+  const C cmin = static_cast<C>(lo), cmax = static_cast<C>(hi);
+  const char* format = integral ? "%d" : (range <= 10.0f ? "%.3f" : "%.2f");
+  bool edited;
+  if (n == 1 && range <= (integral ? 4096.0f : 1.0e4f)) {
+    edited = ImGui::SliderScalar("##value", type, data, &cmin, &cmax, format, ImGuiSliderFlags_AlwaysClamp);
+  } else {
+    float speed = integral ? std::max(1.0f, range / 2000.0f) : std::max(range / 1000.0f, 1e-4f);
+    if (!std::isfinite(speed) || range > 1.0e5f) speed = std::max(0.01f, std::abs(maxComponent(value)) * 0.01f);
+    edited = ImGui::DragScalarN("##value", type, data, n, speed, &cmin, &cmax, format, ImGuiSliderFlags_AlwaysClamp);
+  }
+  if (edited) p.set(value);
+  return edited;
+}
+
+}  // namespace
+
+std::shared_ptr<const Volume> PropertyPanel::inputVolume(const Processor& p) const {
+  for (Inport* in : p.inports()) {
+    if (!in->hasData()) continue;
+    if (in->dataType() == DataTraits<Volume>::name()) return static_cast<const VolumeInport*>(in)->data();
+    if (in->dataType() == DataTraits<VolumeSequence>::name())
+      if (auto s = static_cast<const VolumeSequenceInport*>(in)->data(); s && s->size() > 0) return s->step(0);
+  }
+  return nullptr;
+}
+
+void PropertyPanel::label(Property& p) {
+  ImGui::AlignTextToFramePadding();
+  const bool modified = !p.isDefault();
+  ImGui::PushStyleColor(ImGuiCol_Text, modified ? IM_COL32(255, 255, 255, 255) : IM_COL32(175, 180, 190, 255));
+  // Long names are cut at the widget column (the tooltip has them whole).
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::PushClipRect(at, ImVec2(at.x + kLabelWidth - 8.0f, at.y + ImGui::GetFrameHeight()), true);
+  ImGui::TextUnformatted(p.displayName().c_str());
+  ImGui::PopClipRect();
+  ImGui::PopStyleColor();
+  std::vector<const PropertyLink*> links;
+  if (p.owner())
+    for (const auto& l : doc_.network().links())
+      if ((l.from.processor == p.owner()->id() && l.from.property == p.id()) ||
+          (l.to.processor == p.owner()->id() && l.to.property == p.id()))
+        links.push_back(&l);
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::Text("%s", p.displayName().c_str());
+    ImGui::Text("%s (%s)%s", p.id().c_str(), std::string(p.typeName()).c_str(), modified ? ", changed" : "");
+    if (!p.description().empty()) ImGui::TextUnformatted(p.description().c_str());
+    ImGui::TextDisabled("default: %s", p.defaultJson().dump().c_str());
+    for (auto* l : links)
+      ImGui::Text("linked: %s %s %s", l->from.toString().c_str(), l->bidirectional ? "<->" : "->",
+                  l->to.toString().c_str());
+    ImGui::TextDisabled("right-click to reset");
+    ImGui::EndTooltip();
+  }
+  if (ImGui::BeginPopupContextItem("property_menu")) {
+    if (ImGui::MenuItem("Reset to default", nullptr, false, modified)) {
+      p.resetToDefault();
+      changed();
+    }
+    if (p.owner() && ImGui::MenuItem("Copy path")) ImGui::SetClipboardText((p.owner()->id() + "." + p.id()).c_str());
+    ImGui::EndPopup();
+  }
+  if (!links.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.15f, 1.0f), "(linked)");
+  }
+  ImGui::SameLine(kLabelWidth);
+  ImGui::SetNextItemWidth(-1.0f);
+}
+
+bool PropertyPanel::textField(const std::string& current, std::string& out) {
+  const ImGuiID id = ImGui::GetID("##text");
+  const std::string key = std::to_string(id);
+  auto& buffer = textBuffers_[key];
+  if (ImGui::GetActiveID() != id) buffer = current;
+  const bool enter = ImGui::InputText("##text", &buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  if ((enter || ImGui::IsItemDeactivatedAfterEdit()) && buffer != current) {
+    out = buffer;
+    return true;
+  }
+  return false;
+}
+
+void PropertyPanel::draw(Processor* p) {
+  current_ = p;
+  if (!p) {
+    ImGui::TextDisabled("Select a processor in the network to edit its properties.");
+    return;
+  }
+  const auto status = p->status();
+  ImGui::Text("%s", p->id().c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s (%s)", p->info().displayName.c_str(), p->info().type.c_str());
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextDisabled("%s", p->info().description.c_str());
+  const ImVec4 color = status.isError()                                      ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
+                       : status.kind() == ProcessorStatus::Kind::NotReady ? ImVec4(0.95f, 0.75f, 0.3f, 1.0f)
+                                                                          : ImVec4(0.45f, 0.85f, 0.45f, 1.0f);
+  ImGui::TextColored(color, "%s", status.toString().c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::TextDisabled("runs: %llu, last %.1f ms", static_cast<unsigned long long>(p->stats().runCount),
+                      p->stats().lastRunTime.count() / 1000.0);
+  ImGui::Separator();
+  for (Property* prop : p->properties()) {
+    ImGui::PushID(prop->id().c_str());
+    prop->accept(*this);
+    uiTargets().recordLastItem("property:" + p->id() + "." + prop->id());
+    ImGui::PopID();
+  }
+  if (p->properties().empty()) ImGui::TextDisabled("no properties");
+}
+
+void PropertyPanel::visit(BoolProperty& p) {
+  label(p);
+  bool v = p.get();
+  if (ImGui::Checkbox("##value", &v)) {
+    p.set(v);
+    changed();
+  }
+}
+
+void PropertyPanel::visit(NumericProperty<int>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<float>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<glm::ivec2>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<glm::ivec3>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<glm::vec2>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<glm::vec3>& p) { label(p); if (numericWidget(p)) changed(); }
+void PropertyPanel::visit(NumericProperty<glm::vec4>& p) { label(p); if (numericWidget(p)) changed(); }
+
+void PropertyPanel::visit(OptionProperty& p) {
+  label(p);
+  const int index = p.selectedIndex();
+  const auto& options = p.options();
+  const char* preview = index >= 0 && index < static_cast<int>(options.size()) ? options[index].label.c_str() : "";
+  if (ImGui::BeginCombo("##value", preview)) {
+    for (int i = 0; i < static_cast<int>(options.size()); ++i) {
+      const bool picked = ImGui::Selectable(options[i].label.c_str(), i == index);
+      uiTargets().recordLastItem("option:" + options[i].label);
+      if (picked && i != index) {
+        p.select(i);
+        changed();
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", options[i].id.c_str());
+    }
+    ImGui::EndCombo();
+  }
+}
+
+void PropertyPanel::visit(StringProperty& p) {
+  label(p);
+  std::string text;
+  if (textField(p.get(), text)) {
+    p.set(text);
+    changed();
+  }
+}
+
+void PropertyPanel::visit(FilePathProperty& p) {
+  label(p);
+  ImGui::SetNextItemWidth(-40.0f);
+  std::string text;
+  if (textField(p.get().string(), text)) {
+    p.set(text);
+    changed();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("...")) {
+    const std::string path = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
+    files_.open("Choose " + p.displayName(), FileDialog::Mode::Open, p.filter(), p.get(),
+                [this, path](const std::filesystem::path& file) {
+                  auto parts = splitPath(path);
+                  if (!parts) return;
+                  if (Property* prop = doc_.network().findProperty(PropertyPath{parts->first, parts->second})) {
+                    prop->fromJson(file.string());
+                    changed();
+                  }
+                });
+  }
+}
+
+void PropertyPanel::visit(ColorProperty& p) {
+  label(p);
+  glm::vec4 c = p.get();
+  if (ImGui::ColorEdit4("##value", &c.r, ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_Float)) {
+    p.set(c);
+    changed();
+  }
+}
+
+void PropertyPanel::visit(CameraProperty& p) {
+  ImGui::AlignTextToFramePadding();
+  const bool open = ImGui::TreeNodeEx(p.displayName().c_str(), ImGuiTreeNodeFlags_SpanAvailWidth);
+  ImGui::SameLine(kLabelWidth);
+  if (ImGui::SmallButton("Reset")) {
+    p.resetToDefault();
+    changed();
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("drag in the canvas to rotate, wheel to zoom");
+  if (!open) return;
+  Camera c = p.get();
+  bool edited = false;
+  auto row = [&](const char* name, auto&& widget) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(name);
+    ImGui::SameLine(kLabelWidth);
+    ImGui::SetNextItemWidth(-1.0f);
+    edited |= widget();
+  };
+  row("eye", [&] { return ImGui::DragFloat3("##eye", &c.eye.x, 1.0f); });
+  row("centre", [&] { return ImGui::DragFloat3("##center", &c.center.x, 1.0f); });
+  row("up", [&] { return ImGui::DragFloat3("##up", &c.up.x, 0.01f); });
+  row("field of view", [&] { return ImGui::SliderFloat("##fov", &c.fovY, 1.0f, 150.0f, "%.1f deg"); });
+  row("near / far", [&] { return ImGui::DragFloatRange2("##clip", &c.nearPlane, &c.farPlane, 1.0f, 0.001f, 1e6f); });
+  if (edited && !p.fromJson(nlohmann::json(c))) changed();
+  ImGui::TreePop();
+}
+
+void PropertyPanel::visit(TransferFunctionProperty& p) {
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(p.displayName().c_str());
+  ImGui::SameLine(kLabelWidth);
+  if (ImGui::SmallButton("Reset")) {
+    p.resetToDefault();
+    changed();
+  }
+  std::shared_ptr<const Volume> volume = p.owner() ? inputVolume(*p.owner()) : nullptr;
+  if (tfEditor_.draw(p, histogram_.get(volume))) changed();
+}
+
+void PropertyPanel::visitOther(Property& p) {
+  label(p);
+  std::string text;
+  if (textField(p.toJson().dump(), text)) {
+    if (auto err = p.setFromString(text)) ImGui::SetTooltip("%s", err->c_str());
+    else changed();
+  }
+}
+
+}  // namespace voxflow::editor

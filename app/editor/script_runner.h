@@ -1,0 +1,69 @@
+#pragma once
+// `voxflow-editor --script FILE`: replays a list of actions through the
+// editor's own code paths (EditorActions, CanvasView::mouse, the file
+// operations, undo) one step per frame in the real window, so that a test
+// under xvfb-run drives exactly what a user drives. The format is one step
+// per line, documented in docs/editor.md:
+//
+//   add VolumeSource source 40 40
+//   connect source.volume raycaster.volume
+//   fail connect source.volume canvas.image     # must be refused
+//   set raycaster.mode mip
+//   drag canvas 100 100 180 120 left
+//   save /tmp/out.json
+//   export canvas /tmp/canvas.png
+//   quit
+//
+// A step that fails (or is unknown) stops the script: the editor exits with
+// status 1 and prints "FILE:LINE: STEP: why".
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace voxflow::editor {
+
+class EditorApp;
+
+struct ScriptStep {
+  int line = 0;
+  std::string text;                 // the whole line, for messages
+  std::vector<std::string> words;   // split at blanks, "quoted words" kept whole
+  std::string rest;                 // the text after the first two words (for `set`)
+};
+
+class ScriptRunner {
+ public:
+  enum class State { Running, Finished, Failed };
+
+  // Throws std::runtime_error when the file cannot be read.
+  static ScriptRunner fromFile(const std::filesystem::path& file);
+  static std::vector<ScriptStep> parse(const std::string& text);
+  ScriptRunner(std::filesystem::path name, std::vector<ScriptStep> steps)
+      : name_(std::move(name)), steps_(std::move(steps)) {}
+
+  // Called once per frame (between NewFrame and Render): runs the next step
+  // unless it is waiting for frames to pass.
+  State advance(EditorApp& app);
+  State state() const { return state_; }
+  const std::string& failure() const { return failure_; }
+  int exitCode() const { return exitCode_; }
+
+ private:
+  // Runs one step; throws std::exception with the reason when it fails.
+  void run(EditorApp& app, const ScriptStep& step, std::size_t firstWord);
+
+  std::filesystem::path name_;
+  std::vector<ScriptStep> steps_;
+  std::size_t next_ = 0;
+  int waitFrames_ = 0;
+  State state_ = State::Running;
+  std::string failure_;
+  int exitCode_ = 0;
+  std::map<std::string, nlohmann::json> remembered_;
+};
+
+}  // namespace voxflow::editor

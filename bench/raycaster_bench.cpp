@@ -1,0 +1,338 @@
+// bench_raycaster: frame time and samples per second of the RayCaster (DVR,
+// MIP, isosurface) on a 256^3 uint8 volume into 512 x 512 at about 400
+// samples per ray, against a bare fragment-shader ray march of the same size
+// measured in the same run. Not a test: run it by hand (docs/performance.md).
+//
+//   build/bin/bench_raycaster [--rounds N] [--size S] [--image PIXELS] [--only TEXT]
+//
+// (defaults: 5 rounds, a 256^3 volume, a 512 x 512 image, every case; --only
+// keeps the RayCaster cases whose name contains TEXT).
+//
+// Every case is run `rounds` times, interleaved (bare, RayCaster cases, bare,
+// ...), so that load from other processes hits all alike; the best (lowest)
+// time of each case is reported, with the process CPU time of that frame
+// (llvmpipe's threads included), which shared machines disturb less than
+// wall time.
+//
+// Samples: the bare loop takes exactly 400 per pixel. For the RayCaster the
+// count is the number of sample positions on each pixel's ray inside the
+// volume, computed here on the CPU with the RayCaster's own ray set-up
+// (entry/exit, step); early ray termination (DVR) and first-hit exit (ISO)
+// take fewer, so those rows give "samples" as the positions the ray would
+// have without them. The "every sample" DVR case uses a transfer function too
+// faint to terminate any ray, so there every counted sample is taken.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "canvas/canvas.h"
+#include "raycaster/raycaster.h"
+#include "voxflow/evaluator.h"
+#include "voxflow/gl/egl_context.h"
+#include "voxflow/gl/fullscreen_pass.h"
+#include "voxflow/gl/render_target.h"
+#include "voxflow/gl/shader_sources.h"
+#include "voxflow/gl/volume_textures.h"
+#include "voxflow/network.h"
+#include "voxflow/phantoms/phantom.h"
+#include "voxflow/processor.h"
+#include "voxflow/ports/volume_port.h"
+
+using namespace voxflow;
+
+namespace {
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double wallMs = 1e30;
+  double cpuMs = 1e30;
+};
+
+// Measures `frame` once and keeps the best.
+void measure(Timing& best, const std::function<void()>& frame) {
+  const double c0 = cpuSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  frame();
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = (cpuSeconds() - c0) * 1e3;
+  if (wall < best.wallMs) best = {wall, cpu};
+}
+
+// The volume handed to the RayCaster by a processor of our own, so the bench
+// controls exactly which Volume (and texture) is used.
+class FixedVolume : public Processor {
+ public:
+  static const ProcessorInfo processorInfo;
+  explicit FixedVolume(std::shared_ptr<const Volume> v) : Processor(processorInfo), volume_(std::move(v)) {
+    addPort(out_);
+  }
+
+ protected:
+  void process(EvaluationContext&) override { out_.setData(volume_); }
+
+ private:
+  std::shared_ptr<const Volume> volume_;
+  VolumeOutport out_{"volume"};
+};
+const ProcessorInfo FixedVolume::processorInfo{"FixedVolume", "Fixed volume", "Bench", "a given volume"};
+
+// Sample positions of every pixel's ray, as raycaster.frag places them.
+double countSamples(const Camera& cam, const Volume& volume, glm::ivec2 size, float rate) {
+  const glm::mat4 toModel = glm::inverse(volume.modelToWorld());
+  const float step = RayCaster::stepLength(volume.modelToWorld(), volume.dimensions(), rate);
+  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
+  double total = 0.0;
+  for (int y = 0; y < size.y; ++y) {
+    for (int x = 0; x < size.x; ++x) {
+      const glm::vec3 dir = cam.rayDirection({(x + 0.5f) / size.x, (y + 0.5f) / size.y}, aspect);
+      const float cosAngle = glm::dot(dir, cam.forward());
+      const glm::vec3 o = glm::vec3(toModel * glm::vec4(cam.eye, 1.0f));
+      const glm::vec3 d = glm::mat3(toModel) * dir;
+      float tEnter = cam.nearPlane / cosAngle, tExit = cam.farPlane / cosAngle;
+      for (int i = 0; i < 3; ++i) {
+        const float di = std::abs(d[i]) < 1e-20f ? 1e-20f : d[i];
+        float a = -o[i] / di, b = (1.0f - o[i]) / di;
+        tEnter = std::max(tEnter, std::min(a, b));
+        tExit = std::min(tExit, std::max(a, b));
+      }
+      const float span = tExit - tEnter;
+      if (span > 0.0f) total += std::max(0.0, std::ceil(span / step - 0.5));
+    }
+  }
+  return total;
+}
+
+// The bare loop: straight through the volume along -z, one fetch and a max
+// per step; UNROLL samples per loop trip (1: the plain loop of the issue's
+// reference figure; 8: the trip structure the RayCaster's loops use).
+const char* kBareShader = R"(
+in vec2 texCoord;
+uniform sampler3D volume;
+uniform int steps;
+layout(location = 0) out vec4 color;
+layout(location = 1) out float depth;
+void main() {
+  vec3 p = vec3(texCoord, 1.0);
+  vec3 d = vec3(0.0, 0.0, -1.0 / float(steps));
+  float m = 0.0;
+  for (int i = 0; i < steps; i += UNROLL) {
+    for (int k = 0; k < UNROLL; ++k) {
+      m = max(m, texture(volume, p).CHANNEL);
+      p += d;
+    }
+  }
+  color = vec4(m, m, m, 1.0);
+  depth = 0.5;
+}
+)";
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int rounds = 5;
+  int volumeSize = 256;
+  int imageSide = 512;
+  std::string only;  // case names containing this (all when empty)
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) volumeSize = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--image") && i + 1 < argc) imageSide = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: %s [--rounds N] [--size S] [--image PIXELS] [--only TEXT]\n", argv[0]);
+      return 2;
+    }
+  }
+  const glm::ivec2 imageSize{imageSide, imageSide};
+  const int bareSteps = 400;
+  const float rate = 400.0f / static_cast<float>(volumeSize);  // 400 samples along the axis
+
+  std::unique_ptr<gl::Context> context = gl::createHeadlessContext();
+  std::printf("GL: %s\n", context->description().c_str());
+  const auto volume = makePhantom(Phantom::Heart, volumeSize).step(0);
+  std::printf("volume: heart phantom %d^3 uint8, %.0f mm; image %dx%d; sampling rate %.4f/voxel\n", volumeSize,
+              volume->worldExtent().x, imageSize.x, imageSize.y, rate);
+
+  gl::VolumeTextures textures;
+  EvaluationContext ctx;
+  ctx.gl = context.get();
+  ctx.volumeTextures = &textures;
+
+  // The RayCaster network: FixedVolume -> RayCaster -> Canvas.
+  auto network = std::make_unique<Network>();
+  network->add(std::make_unique<FixedVolume>(volume), "source");
+  auto* raycaster = static_cast<RayCaster*>(&network->add(std::make_unique<RayCaster>(), "raycaster"));
+  auto* canvas = static_cast<Canvas*>(&network->add(std::make_unique<Canvas>(), "canvas"));
+  network->connect("source.volume", "raycaster.volume");
+  network->connect("raycaster.image", "canvas.image");
+  canvas->setSize(imageSize);
+  // Along -z, a narrow field of view so that (nearly) every pixel's ray runs
+  // front face to back face: the front face just fills the view.
+  Camera cam;
+  const float half = 0.5f * volume->worldExtent().x;
+  cam.fovY = 5.0f;
+  cam.eye = {0.0f, 0.0f, half + half / std::tan(glm::radians(cam.fovY * 0.5f))};
+  cam.farPlane = 20000.0f;
+  auto set = [&](const char* prop, const nlohmann::json& value) {
+    if (auto err = raycaster->property(prop)->fromJson(value)) {
+      std::fprintf(stderr, "%s: %s\n", prop, err->c_str());
+      std::exit(1);
+    }
+  };
+  set("camera", cam);
+  set("sampling_rate", rate);
+  Evaluator evaluator(*network);
+  const auto warm = [&] {
+    evaluator.evaluate(ctx);
+    if (!raycaster->status().isReady()) {
+      std::fprintf(stderr, "RayCaster: %s\n", raycaster->status().toString().c_str());
+      std::exit(1);
+    }
+  };
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  auto t0 = std::chrono::steady_clock::now();
+  textures.get(volume);
+  glFinish();
+  std::printf("upload of the volume texture: %.0f ms\n", since(t0));
+  t0 = std::chrono::steady_clock::now();
+  warm();  // builds the DVR program, packs the volume, renders
+  const double firstFrame = since(t0);
+  raycaster->invalidate(InvalidationLevel::InvalidResources);
+  t0 = std::chrono::steady_clock::now();
+  warm();  // builds the program again and renders, no packing
+  const double rebuiltFrame = since(t0);
+  raycaster->invalidate();
+  t0 = std::chrono::steady_clock::now();
+  warm();  // renders only
+  const double plainFrame = since(t0);
+  std::printf("first frame %.0f ms = packing %.0f ms + program build %.0f ms + frame %.0f ms\n", firstFrame,
+              firstFrame - rebuiltFrame, rebuiltFrame - plainFrame, plainFrame);
+  const double raySamples = countSamples(cam, *volume, imageSize, rate);
+  std::printf("RayCaster samples per frame: %.1f M (%.0f per pixel on average)\n", raySamples / 1e6,
+              raySamples / (imageSize.x * imageSize.y));
+
+  struct Case {
+    std::string name;
+    std::string mode;
+    nlohmann::json tf;
+    std::string shading = "phong";
+    Timing best;
+  };
+  // A transfer function too faint for any ray to reach the termination
+  // opacity: every sample is taken and composited.
+  const nlohmann::json faint = nlohmann::json::array(
+      {{{"pos", 0.0}, {"color", {0.0, 0.0, 0.0, 0.0}}}, {{"pos", 0.1}, {"color", {0.8, 0.6, 0.5, 0.001}}},
+       {{"pos", 1.0}, {"color", {1.0, 1.0, 1.0, 0.004}}}});
+  std::vector<Case> cases{{"RayCaster MIP", "mip", "phantom"},
+                          {"RayCaster DVR phong, every sample", "dvr", faint},
+                          {"RayCaster DVR none, every sample", "dvr", faint, "none"},
+                          {"RayCaster DVR phong, preset phantom", "dvr", "phantom"},
+                          {"RayCaster ISO phong", "iso", "phantom"}};
+  std::erase_if(cases, [&](const Case& c) { return c.name.find(only) == std::string::npos; });
+  for (auto& c : cases) {  // build each variant once (not timed)
+    set("mode", c.mode);
+    set("shading", c.shading);
+    set("transfer_function", c.tf);
+    warm();
+  }
+
+  // The bare loops, on the volume's own R8 texture and on the RayCaster's packed RGBA8 one.
+  gl::RenderTarget target(imageSize.x, imageSize.y);
+  gl::FullscreenPass pass;
+  auto bareProgram = [&](const std::string& channel, int unroll = 1) {
+    const auto sources = gl::ShaderSources::fromStrings({{"bare.frag", replaced(kBareShader, "CHANNEL", channel)}});
+    gl::Program p = gl::buildProgram(sources, gl::kFullscreenVertexShader, "bare.frag",
+                                     {"UNROLL " + std::to_string(unroll)});
+    p.setSampler("volume", 0);
+    p.setUniform("steps", bareSteps);
+    return p;
+  };
+  gl::Program bareR8 = bareProgram("r");
+  gl::Program bareRgba8 = bareProgram("a");
+  gl::Program bareR8Unrolled = bareProgram("r", 8);
+  const gl::Texture& r8 = textures.get(volume);
+  // The packed texture: make a second, identical one here (the RayCaster's is private).
+  gl::Texture rgba8 = gl::Texture::create3D(GL_RGBA8, volume->dimensions());
+  {
+    std::vector<std::uint8_t> texels(volume->voxelCount() * 4);
+    const auto bytes = volume->bytes();
+    for (std::size_t i = 0; i < volume->voxelCount(); ++i) {
+      texels[4 * i] = texels[4 * i + 1] = texels[4 * i + 2] = 128;
+      texels[4 * i + 3] = static_cast<std::uint8_t>(bytes[i]);
+    }
+    rgba8.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+  }
+  auto bareFrame = [&](const gl::Program& p, const gl::Texture& t) {
+    return [&] {
+      t.bind(0);
+      target.clear();
+      target.bind();
+      pass.draw(p);
+      Image image = target.readImage();  // the RayCaster reads back too
+      (void)image;
+    };
+  };
+  Timing bareR8Best, bareRgba8Best, bareUnrolledBest;
+  bareFrame(bareR8, r8)();  // warm-up
+  bareFrame(bareRgba8, rgba8)();
+  bareFrame(bareR8Unrolled, r8)();
+
+  for (int r = 0; r < rounds; ++r) {
+    measure(bareR8Best, bareFrame(bareR8, r8));
+    for (auto& c : cases) {
+      set("mode", c.mode);
+      set("shading", c.shading);
+      set("transfer_function", c.tf);
+      evaluator.evaluate(ctx);  // rebuilds the variant's program if the mode changed (not timed below)
+      raycaster->invalidate();
+      measure(c.best, [&] { evaluator.evaluate(ctx); });
+    }
+    measure(bareRgba8Best, bareFrame(bareRgba8, rgba8));
+    measure(bareUnrolledBest, bareFrame(bareR8Unrolled, r8));
+    std::fprintf(stderr, "round %d/%d done\n", r + 1, rounds);
+  }
+
+  const double bareSamples = static_cast<double>(imageSize.x) * imageSize.y * bareSteps;
+  const double bareWallNs = bareR8Best.wallMs * 1e6 / bareSamples;
+  const double bareCpuNs = bareR8Best.cpuMs * 1e6 / bareSamples;
+  const double rgbaWallNs = bareRgba8Best.wallMs * 1e6 / bareSamples;
+  auto row = [&](const std::string& name, const Timing& t, double samples) {
+    const double wallNs = t.wallMs * 1e6 / samples, cpuNs = t.cpuMs * 1e6 / samples;
+    std::printf("%-38s %8.1f ms %8.1f ms %7.1f M %8.1f M/s %7.2fx %7.2fx %7.2fx\n", name.c_str(), t.wallMs, t.cpuMs,
+                samples / 1e6, samples / t.wallMs / 1e3, wallNs / bareWallNs, cpuNs / bareCpuNs, wallNs / rgbaWallNs);
+  };
+  std::printf("\n%-38s %11s %11s %9s %12s %8s %8s %8s\n", "case (best of rounds)", "frame wall", "frame cpu",
+              "samples", "samples/s", "vs bare", "(cpu)", "vs RGBA8");
+  row("bare loop, R8 (the volume's texture)", bareR8Best, bareSamples);
+  row("bare loop, RGBA8 (packed texture)", bareRgba8Best, bareSamples);
+  row("bare loop, R8, 8 samples a trip", bareUnrolledBest, bareSamples);
+  for (const auto& c : cases) row(c.name, c.best, raySamples);
+  std::printf("\nvs bare = wall time per sample / that of the bare R8 loop (the target: <= 1.2); (cpu) the same\n"
+              "by process CPU time; vs RGBA8 = against the bare loop on the packed texture format.\n");
+
+  network.reset();  // GL objects go while the context is current
+  textures.clear();
+  return 0;
+}

@@ -1,0 +1,266 @@
+// raycaster/raycaster.frag: one ray per pixel through the volume (see
+// raycaster.h for what each mode computes). Drawn by a FullscreenPass.
+//
+// Defines: exactly one of MODE_DVR, MODE_MIP, MODE_ISO; one of SHADING_PHONG,
+// SHADING_TONE, SHADING_NONE; optionally CLIP and HIGHLIGHT. Variants are
+// defines rather than uniforms because llvmpipe executes both sides of every
+// branch, uniform or not: a feature that is off must cost nothing.
+//
+// Outputs follow gl/render_target.h: premultiplied colour, and depth that is
+// linear in the distance from the eye, 0 at depthRange.x, 1 at depthRange.y,
+// exactly 1 where the ray hits nothing.
+#include "shading.glsl"
+
+in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
+layout(location = 0) out vec4 outColor;
+layout(location = 1) out float outDepth;
+
+// The packed volume (pack_volume.glsl): rgb normal * confidence, a value.
+uniform sampler3D packedVolume;
+// a -> transfer function texture coordinate (value mapping and table layout in one).
+uniform vec2 packedToTf;
+// a -> normalised value.
+uniform vec2 packedToValue;
+// The volume's own texture and its mapping to normalised values (ISO refinement).
+uniform sampler3D volume;
+uniform vec2 volumeToValue;
+uniform vec3 voxelModel;       // one voxel in model units (1 / dims)
+uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world gradient
+// rgb: colour; a: sqrt(opacity), for DVR already corrected for the step.
+uniform sampler2D transferFunction;
+
+// Camera: pixel ray = normalize(forward + x * tanHalfFov.x * right + y * tanHalfFov.y * up)
+// for the pixel's x, y in [-1,1] (Camera::rayDirection).
+uniform vec3 eye;
+uniform vec3 camForward;
+uniform vec3 camRight;
+uniform vec3 camUp;
+uniform vec2 tanHalfFov;    // (tan(fov/2) * aspect, tan(fov/2))
+uniform vec2 nearFarPlane;  // the camera's near and far plane distances
+uniform mat4 worldToModel;
+uniform float stepLength;   // world units between samples
+uniform vec2 depthRange;    // world distances of depth 0 and depth 1
+
+uniform float depthThreshold;    // DVR
+uniform float earlyTermination;  // DVR
+uniform float isoRaw;            // ISO: iso value in the packed texture's units
+uniform float isoValue;          // ISO: normalised
+uniform vec3 isoColor;           // ISO: surface colour
+
+// In model space: dot(xyz, p) - w is the signed world distance from the plane.
+uniform vec4 clipPlaneModel;
+uniform vec3 clipNormalWorld;
+uniform float highlightHalfThickness;
+uniform vec3 highlightColor;
+
+// Samples per trip of the ray-march loops. Their loop condition (end of the
+// ray, early termination, first hit) is tested once per kUnroll samples and
+// the samples past the end are masked off: on llvmpipe a per-sample `break`
+// makes every later assignment in the loop a masked one and costs about a
+// third of the DVR loop.
+const int kUnroll = 8;
+
+// A fixed pseudo-random number in [0,1) per pixel (PCG hash).
+float pixelJitter(uvec2 pixel) {
+  uint v = pixel.x * 1973u + pixel.y * 9277u + 26699u;
+  v = v * 747796405u + 2891336453u;
+  v = ((v >> ((v >> 28u) + 4u)) ^ v) * 277803737u;
+  v = (v >> 22u) ^ v;
+  return float(v >> 8u) * (1.0 / 16777216.0);
+}
+
+float normalizedDepth(float t) {
+  return clamp((t - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
+}
+
+#if defined(MODE_ISO)
+float valueAt(vec3 p) {
+  return texture(volume, p).r * volumeToValue.x + volumeToValue.y;
+}
+// Sobel-style gradient at p (as pack_volume.glsl computes it per voxel):
+// central differences smoothed with (1,2,1)/4 across, in voxel steps.
+vec3 worldGradient(vec3 p) {
+  vec3 g = vec3(0.0);
+  for (int c = -1; c <= 1; ++c) {
+    for (int b = -1; b <= 1; ++b) {
+      float w = (c == 0 ? 0.5 : 0.25) * (b == 0 ? 0.5 : 0.25);
+      vec3 ox = voxelModel * vec3(1.0, b, c);
+      vec3 oy = voxelModel * vec3(b, 1.0, c);
+      vec3 oz = voxelModel * vec3(b, c, 1.0);
+      vec3 mx = voxelModel * vec3(-1.0, b, c);
+      vec3 my = voxelModel * vec3(b, -1.0, c);
+      vec3 mz = voxelModel * vec3(b, c, -1.0);
+      g += w * vec3(valueAt(p + ox) - valueAt(p + mx), valueAt(p + oy) - valueAt(p + my),
+                    valueAt(p + oz) - valueAt(p + mz));
+    }
+  }
+  return gradientToWorld * g;
+}
+#endif
+
+void main() {
+  vec2 ndc = texCoord * 2.0 - 1.0;
+  vec3 dir = normalize(camForward + ndc.x * tanHalfFov.x * camRight + ndc.y * tanHalfFov.y * camUp);
+  float cosAngle = dot(dir, camForward);
+  float tMin = nearFarPlane.x / cosAngle;
+  float tMax = nearFarPlane.y / cosAngle;
+
+  // Slab test against the unit cube in model space; t stays the world
+  // distance along `dir` because the model ray is not renormalised.
+  vec3 o = (worldToModel * vec4(eye, 1.0)).xyz;
+  vec3 d = mat3(worldToModel) * dir;
+  vec3 dSafe = mix(d, vec3(1e-20), lessThan(abs(d), vec3(1e-20)));
+  vec3 inv = 1.0 / dSafe;
+  vec3 ta = -o * inv;
+  vec3 tb = (1.0 - o) * inv;
+  vec3 tLow = min(ta, tb);
+  vec3 tHigh = max(ta, tb);
+  float tEnter = max(max(tLow.x, tLow.y), max(tLow.z, tMin));
+  float tExit = min(min(tHigh.x, tHigh.y), min(tHigh.z, tMax));
+  bool enteredAtPlane = false;
+
+#if defined(CLIP) || defined(HIGHLIGHT)
+  // Signed distance from the plane along the ray: planeAt0 + t * planeRate.
+  float planeAt0 = dot(clipPlaneModel.xyz, o) - clipPlaneModel.w;
+  float planeRate = dot(clipPlaneModel.xyz, d);
+#endif
+#if defined(CLIP)
+  // Keep dot(n, p) >= w.
+  if (abs(planeRate) > 1e-12) {
+    float tPlane = -planeAt0 / planeRate;
+    if (planeRate > 0.0) {
+      enteredAtPlane = tPlane > tEnter;
+      tEnter = max(tEnter, tPlane);
+    } else {
+      tExit = min(tExit, tPlane);
+    }
+  } else if (planeAt0 < 0.0) {
+    tExit = tEnter - 1.0;
+  }
+#endif
+
+#if defined(MODE_DVR)
+  // DVR offsets each ray's samples by a per-pixel pseudo-random fraction of
+  // a step, which turns the "wood grain" rings that equally spaced samples
+  // draw on sharp surfaces into fine, fixed noise. MIP and ISO keep the
+  // samples at t = entry + (i + 0.5) * step (ISO refines its hit anyway).
+  float phase = pixelJitter(uvec2(gl_FragCoord.xy));
+#else
+  float phase = 0.5;
+#endif
+  float span = tExit - tEnter;
+  int steps = span > 0.0 ? int(ceil(span / stepLength - phase)) : 0;
+  vec3 p = o + (tEnter + phase * stepLength) * d;
+  vec3 dp = d * stepLength;
+#if defined(HIGHLIGHT)
+  float planeDistance = planeAt0 + (tEnter + phase * stepLength) * planeRate;
+  float planeStep = planeRate * stepLength;
+#endif
+
+  // Headlight from above-left of the eye.
+  vec3 L = normalize(-camForward + 0.35 * camUp - 0.25 * camRight);
+  vec3 H = normalize(L - dir);
+
+#if defined(MODE_DVR)
+  vec4 acc = vec4(0.0);
+  int depthIndex = -1;
+  for (int i = 0; i < steps && acc.a < earlyTermination; i += kUnroll) {
+    for (int k = 0; k < kUnroll; ++k) {
+      vec4 s = texture(packedVolume, p);
+      vec4 c = texture(transferFunction, vec2(s.a * packedToTf.x + packedToTf.y, 0.5));
+      float alpha = i + k < steps ? c.a * c.a : 0.0;
+      vec3 rgb = shadeSample(c.rgb, s.rgb * 2.0 - 1.0, L, H);
+#if defined(HIGHLIGHT)
+      bool cut = abs(planeDistance) < highlightHalfThickness && alpha > 0.0;
+      rgb = cut ? highlightColor : rgb;
+      alpha = cut ? 1.0 : alpha;
+      planeDistance += planeStep;
+#endif
+      float w = (1.0 - acc.a) * alpha;
+      acc += vec4(rgb * w, w);
+      depthIndex = (depthIndex < 0 && acc.a > 0.0 && acc.a >= depthThreshold) ? i + k : depthIndex;
+      p += dp;
+    }
+  }
+  outColor = acc;
+  outDepth = depthIndex >= 0 ? normalizedDepth(tEnter + (float(depthIndex) + phase) * stepLength) : 1.0;
+
+#elif defined(MODE_MIP)
+  float m = -1.0;
+  int maxIndex = -1;
+#if defined(HIGHLIGHT)
+  int cutIndex = -1;
+#endif
+  for (int i = 0; i < steps; i += kUnroll) {
+    for (int k = 0; k < kUnroll; ++k) {
+      float a = texture(packedVolume, p).a;
+      bool greater = a > m && i + k < steps;
+      m = greater ? a : m;
+      maxIndex = greater ? i + k : maxIndex;
+#if defined(HIGHLIGHT)
+      float visible = texture(transferFunction, vec2(a * packedToTf.x + packedToTf.y, 0.5)).a;
+      bool cut = cutIndex < 0 && i + k < steps && abs(planeDistance) < highlightHalfThickness && visible > 0.0;
+      cutIndex = cut ? i + k : cutIndex;
+      planeDistance += planeStep;
+#endif
+      p += dp;
+    }
+  }
+  vec4 c = maxIndex >= 0 ? texture(transferFunction, vec2(m * packedToTf.x + packedToTf.y, 0.5)) : vec4(0.0);
+  float alpha = c.a;
+  outColor = vec4(c.rgb * alpha, alpha);
+  outDepth = alpha > 0.0 ? normalizedDepth(tEnter + (float(maxIndex) + 0.5) * stepLength) : 1.0;
+#if defined(HIGHLIGHT)
+  if (cutIndex >= 0) {
+    outColor = vec4(highlightColor, 1.0);
+    outDepth = normalizedDepth(tEnter + (float(cutIndex) + 0.5) * stepLength);
+  }
+#endif
+
+#elif defined(MODE_ISO)
+  int hitIndex = -1;
+  for (int i = 0; i < steps && hitIndex < 0; i += kUnroll) {
+    for (int k = 0; k < kUnroll; ++k) {
+      float a = texture(packedVolume, p).a;
+      bool hit = hitIndex < 0 && i + k < steps && a >= isoRaw;
+      hitIndex = hit ? i + k : hitIndex;
+      p += dp;
+    }
+  }
+  outColor = vec4(0.0);
+  outDepth = 1.0;
+  if (hitIndex >= 0) {
+    // Bisection between the previous sample (or the ray's start) and the hit.
+    float hi = tEnter + (float(hitIndex) + 0.5) * stepLength;
+    float lo = hitIndex > 0 ? hi - stepLength : tEnter;
+    bool cap = hitIndex == 0 && valueAt(o + lo * d) >= isoValue;
+    float t = lo;
+    if (!cap) {
+      for (int k = 0; k < 8; ++k) {
+        float mid = 0.5 * (lo + hi);
+        bool inside = valueAt(o + mid * d) >= isoValue;
+        hi = inside ? mid : hi;
+        lo = inside ? lo : mid;
+      }
+      t = 0.5 * (lo + hi);
+    }
+    vec3 q = o + t * d;
+    vec3 n;
+    if (cap) {
+      n = enteredAtPlane ? clipNormalWorld : -dir;
+    } else {
+      vec3 g = worldGradient(q);
+      float gLength = length(g);
+      n = gLength > 0.0 ? -g / gLength : -dir;  // outwards: towards lower values
+    }
+    n = faceforward(n, dir, n);
+    vec3 rgb = shadeSurface(isoColor, n, L, H);
+#if defined(HIGHLIGHT)
+    float qDistance = planeAt0 + t * planeRate;
+    rgb = abs(qDistance) < highlightHalfThickness ? highlightColor : rgb;
+#endif
+    outColor = vec4(rgb, 1.0);
+    outDepth = normalizedDepth(t);
+  }
+#endif
+}
