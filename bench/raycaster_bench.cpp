@@ -245,11 +245,15 @@ int main(int argc, char** argv) {
   const nlohmann::json faint = nlohmann::json::array(
       {{{"pos", 0.0}, {"color", {0.0, 0.0, 0.0, 0.0}}}, {{"pos", 0.1}, {"color", {0.8, 0.6, 0.5, 0.001}}},
        {{"pos", 1.0}, {"color", {1.0, 1.0, 1.0, 0.004}}}});
-  std::vector<Case> cases{{"RayCaster MIP", "mip", "phantom"},
-                          {"RayCaster DVR phong, every sample", "dvr", faint},
-                          {"RayCaster DVR none, every sample", "dvr", faint, "none"},
-                          {"RayCaster DVR phong, preset phantom", "dvr", "phantom"},
-                          {"RayCaster ISO phong", "iso", "phantom"}};
+  std::vector<Case> cases;
+  auto addCase = [&](std::string name, std::string mode, nlohmann::json tf, std::string shading = "phong") {
+    cases.push_back(Case{std::move(name), std::move(mode), std::move(tf), std::move(shading), Timing{}});
+  };
+  addCase("RayCaster MIP", "mip", "phantom");
+  addCase("RayCaster DVR phong, every sample", "dvr", faint);
+  addCase("RayCaster DVR none, every sample", "dvr", faint, "none");
+  addCase("RayCaster DVR phong, preset phantom", "dvr", "phantom");
+  addCase("RayCaster ISO phong", "iso", "phantom");
   std::erase_if(cases, [&](const Case& c) { return c.name.find(only) == std::string::npos; });
   for (auto& c : cases) {  // build each variant once (not timed)
     set("mode", c.mode);

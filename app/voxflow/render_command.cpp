@@ -22,7 +22,8 @@ printing each path. DIR defaults to the current folder and is created if needed.
   --size WxH             render every canvas at this size instead of its own
   --set PROC.PROP=VALUE  set a property before rendering (repeatable); VALUE is
                          JSON or plain text: --set raycaster.mode=mip
-                         --set crosshair.position=120,80 --set canvas.size=[800,600]
+                         --set crosshair.position=0.57,0.08 (normalised, (0,0) top-left)
+                         --set canvas.size=[800,600]
 )";
 
 std::string listIds(const Network& net) {

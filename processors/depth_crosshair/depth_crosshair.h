@@ -13,8 +13,10 @@
 //                     top-left corner, (1,1) the bottom-right: the cursor is in
 //                     pixel (floor(x*width), floor(y*height)). Normalised so a
 //                     workspace shows the same spot at any render size.
-//                     Headless: --set crosshair.position=0.38,0.39
-//                     (the CLI reads "X,Y" as the JSON array [X, Y]).
+//                     Headless: --set crosshair.position=0.57,0.08 (the CLI
+//                     reads "X,Y" as the JSON array [X, Y]; the cursor of
+//                     workspaces/fig2-*.json). Pixel values such as 120,80
+//                     are refused: "outside the range [0, 0] to [1, 1]".
 //   thickness         int, line width in pixels (centred on the cursor pixel)
 //   mapping           absolute | relative (see depth_mapping.h)
 //   tolerance         float, relative mapping: depths closer than this

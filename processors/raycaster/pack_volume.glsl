@@ -9,7 +9,13 @@
 // confidence = |gradient| / gradientReference, at most 1: where the volume is
 // flat the gradient has no direction and the shading fades out.
 // Defines: PACK_RGBA8 or PACK_RGBA16 (the image format).
+// Work: each invocation walks up one (x, y) column for a chunk of kChunk
+// slices, keeping the 3x3 neighbourhoods of the slices below, at and above
+// the current voxel in registers, so that each step fetches 9 texels rather
+// than the 27 of the gradient's 3x3x3 neighbourhood. (Shared memory tiles
+// would fetch fewer, but barriers are slow on llvmpipe.)
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+const int kChunk = 16;  // slices per invocation; the dispatch's z is ceil(dims.z / kChunk)
 
 uniform sampler3D volume;   // the volume's own texture (VolumeTextures)
 uniform float valueScale;   // texel -> normalised value
@@ -27,35 +33,52 @@ layout(rgba8) uniform writeonly image3D packedImage;
 layout(rgba16) uniform writeonly image3D packedImage;
 #endif
 
-float valueAt(ivec3 i) {
-  return texelFetch(volume, clamp(i, ivec3(0), dims - 1), 0).r * valueScale + valueOffset;
+// The raw texels of the 3x3 neighbourhood of (xy) in slice z, clamped to the
+// volume; index (dy + 1) * 3 + (dx + 1).
+void loadSlice(ivec2 xy, int z, out float s[9]) {
+  int zc = clamp(z, 0, dims.z - 1);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      s[(dy + 1) * 3 + dx + 1] =
+          texelFetch(volume, ivec3(clamp(xy + ivec2(dx, dy), ivec2(0), dims.xy - 1), zc), 0).r;
 }
 
 void main() {
-  ivec3 i = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(i, dims))) return;
-  float texel = texelFetch(volume, i, 0).r;
-  // Sobel-style gradient: the central difference along each axis, smoothed
-  // with weights (1,2,1)/4 over the two others. Equal to the plain central
-  // difference for a linear field, but much smoother on the staircase of
-  // voxelised surfaces (no terraces in the shading).
-  vec3 g = vec3(0.0);
-  for (int c = -1; c <= 1; ++c) {
-    for (int b = -1; b <= 1; ++b) {
-      float w = (c == 0 ? 0.5 : 0.25) * (b == 0 ? 0.5 : 0.25);
-      g.x += w * (valueAt(i + ivec3(1, b, c)) - valueAt(i + ivec3(-1, b, c)));
-      g.y += w * (valueAt(i + ivec3(b, 1, c)) - valueAt(i + ivec3(b, -1, c)));
-      g.z += w * (valueAt(i + ivec3(b, c, 1)) - valueAt(i + ivec3(b, c, -1)));
+  ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
+  if (xy.x >= dims.x || xy.y >= dims.y) return;
+  int z0 = int(gl_GlobalInvocationID.z) * kChunk;
+  int z1 = min(z0 + kChunk, dims.z);
+  float below[9], here[9], above[9];
+  loadSlice(xy, z0 - 1, below);
+  loadSlice(xy, z0, here);
+  for (int z = z0; z < z1; ++z) {
+    loadSlice(xy, z + 1, above);
+    // Sobel-style gradient: the central difference along each axis,
+    // smoothed with weights (1,2,1)/4 over the two others. Equal to the
+    // plain central difference for a linear field, but much smoother on the
+    // staircase of voxelised surfaces (no terraces in the shading).
+    const float w[3] = float[3](0.25, 0.5, 0.25);
+    vec3 g = vec3(0.0);
+    for (int b = 0; b < 3; ++b) {
+      // x: rows b of the three slices; y: columns b; z: all nine of above - below.
+      g.x += w[b] * (0.25 * (below[b * 3 + 2] - below[b * 3]) + 0.5 * (here[b * 3 + 2] - here[b * 3]) +
+                     0.25 * (above[b * 3 + 2] - above[b * 3]));
+      g.y += w[b] * (0.25 * (below[6 + b] - below[b]) + 0.5 * (here[6 + b] - here[b]) +
+                     0.25 * (above[6 + b] - above[b]));
+      for (int c = 0; c < 3; ++c) g.z += w[b] * w[c] * (above[b * 3 + c] - below[b * 3 + c]);
     }
-  }
-  vec3 world = gradientToWorld * g;
-  float len = length(world);
-  vec3 n = len > 0.0 ? world / len : vec3(0.0);
-  float confidence = clamp(len / gradientReference, 0.0, 1.0);
+    vec3 world = gradientToWorld * (g * valueScale);
+    float len = length(world);
+    vec3 n = len > 0.0 ? world / len : vec3(0.0);
+    float confidence = clamp(len / gradientReference, 0.0, 1.0);
+    float texel = here[4];
 #if defined(PACK_RGBA8)
-  float value = texel;
+    float value = texel;
 #else
-  float value = clamp(texel * valueScale + valueOffset, 0.0, 1.0);
+    float value = clamp(texel * valueScale + valueOffset, 0.0, 1.0);
 #endif
-  imageStore(packedImage, i, vec4(n * confidence * 0.5 + 0.5, value));
+    imageStore(packedImage, ivec3(xy, z), vec4(n * confidence * 0.5 + 0.5, value));
+    below = here;
+    here = above;
+  }
 }

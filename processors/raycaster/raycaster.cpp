@@ -149,8 +149,9 @@ const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::s
   program.setUniform("packedImage", 0);
   glBindImageTexture(0, entry->texture.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
   program.use();
+  constexpr int kSlicesPerGroup = 16;  // kChunk in pack_volume.glsl
   glDispatchCompute(static_cast<GLuint>((dims.x + 7) / 8), static_cast<GLuint>((dims.y + 7) / 8),
-                    static_cast<GLuint>(dims.z));
+                    static_cast<GLuint>((dims.z + kSlicesPerGroup - 1) / kSlicesPerGroup));
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
   gl::throwOnError("RayCaster: deriving the packed volume texture");

@@ -53,7 +53,8 @@ expect-processors 0
 ui-click-item menu:File
 ui-click-item menu:Open...
 frames 2
-ui-click-item file:untitled.json double
+ui-click-item file:untitled.json
+ui-click-item dialog:Open
 expect-processors 3
 expect-connected raycaster.image canvas.image
 expect raycaster.mode "dvr"

@@ -3,7 +3,8 @@
 # an inport connects, onto a refusing inport changes nothing and logs why,
 # dragging a connection off its inport disconnects, Ctrl+Z / Ctrl+Shift+Z
 # undo and redo, a node is dragged, a click selects and Delete removes,
-# hovering the canvas moves the cross-hair, dragging it turns the camera.
+# hovering the canvas moves the cross-hair, dragging it turns the camera,
+# File > Quit with unsaved changes asks, and Discard quits.
 source "$(dirname "$0")/lib.sh"
 if registered RayCaster; then renderer=RayCaster; r=raycaster
 elif registered SliceRenderer; then renderer=SliceRenderer; r=slice
@@ -62,7 +63,12 @@ expect-processors 3
 ui-key ctrl+z
 expect-processors 4
 expect-connected crosshair.image canvas.image
-quit
+ui-click-item menu:File
+ui-click-item menu:Quit
+expect-processors 4       # still running: unsaved changes, so it asks first
+ui-click-item "dialog:Discard changes"
+frames 5
+quit 9                    # not reached: discarding quits
 SCRIPT
 } >"$TMP/ui.txt"
 session 0 "the widgets do what the mouse and keys ask" "$TMP/ui.txt"

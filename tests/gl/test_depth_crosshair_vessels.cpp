@@ -110,6 +110,8 @@ TEST_F(DepthCrosshairVessels, TheRenderedDepthsAreTheVesselsKnownDepths) {
     // MIP depth = where the maximum is first reached: about a voxel (1.25 mm)
     // inside the front surface.
     EXPECT_NEAR(img.worldDepth(d), probeDistance_[i], 3.0f) << "vessel " << i;
+    RecordProperty("vessel" + std::to_string(i) + "_mm",
+                   std::to_string(img.worldDepth(d)) + " (surface " + std::to_string(probeDistance_[i]) + ")");
   }
 }
 
@@ -130,6 +132,7 @@ TEST_F(DepthCrosshairVessels, RelativeMappingGivesThreeDistinctBandsInDepthOrder
   EXPECT_GT(nearC.r - midC.r, 0.2f);
   EXPECT_GT(midC.r - farC.r, 0.2f);
   for (auto c : {nearC, midC, farC}) EXPECT_EQ(glm::vec3(c.g, c.b, 1.0f - c.a), glm::vec3(0.0f));
+  RecordProperty("relative_red", std::to_string(nearC.r) + " " + std::to_string(midC.r) + " " + std::to_string(farC.r));
 
   // Absolute: still in order, but closer shades (the vessels span only
   // part of the depth range).
@@ -139,6 +142,7 @@ TEST_F(DepthCrosshairVessels, RelativeMappingGivesThreeDistinctBandsInDepthOrder
   EXPECT_GT(a0.r, a1.r);
   EXPECT_GT(a1.r, a2.r);
   EXPECT_LT(a0.r - a2.r, nearC.r - farC.r);
+  RecordProperty("absolute_red", std::to_string(a0.r) + " " + std::to_string(a1.r) + " " + std::to_string(a2.r));
   // Absolute colour = 1 - depth on red -> black.
   const glm::ivec2 c0 = pixel({probes_[0].x, cursor_.y});
   EXPECT_NEAR(a0.r, 1.0f - rendered().depth(c0.x, c0.y), 1e-6f);

@@ -133,6 +133,7 @@ TEST_F(SplitViewVessels, AVesselCrossingThePlaneShowsRedInTheSideViewWhereItCros
   const glm::vec2 at = project(sideCamera(), a + t * (b - a));
   const int red = redNear(sideImage(), at, 3);
   EXPECT_GE(red, 4) << "at " << at.x << "," << at.y;
+  RecordProperty("red_pixels_at_crossing", red);
   // The same in the split view's right half.
   int redOut = 0;
   const glm::ivec2 c(at * glm::vec2(kView));
