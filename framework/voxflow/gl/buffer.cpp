@@ -13,6 +13,7 @@ Buffer Buffer::create(std::size_t bytes, const void* data, GLbitfield flags) {
   glCreateBuffers(1, &name);
   b.handle_.reset(name);
   b.size_ = bytes;
+  discardPendingErrors();
   glNamedBufferStorage(name, static_cast<GLsizeiptr>(bytes), data, flags);
   throwOnError("allocating a buffer of " + std::to_string(bytes) + " bytes");
   return b;

@@ -21,6 +21,11 @@ std::string errorName(GLenum code) {
   return buf;
 }
 
+void discardPendingErrors() {
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+  }
+}
+
 void throwOnError(std::string_view what) {
   const GLenum first = glGetError();
   if (first == GL_NO_ERROR) return;

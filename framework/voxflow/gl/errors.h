@@ -41,5 +41,9 @@ std::string errorName(GLenum code);
 // this is for the places where a failure is plausible and must not pass
 // silently (allocation), not for every call.
 void throwOnError(std::string_view what);
+// Drops errors queued by earlier, unrelated calls (another library's, a
+// window toolkit's), so the throwOnError that follows blames only its own
+// operation. Call it right before the operation to be checked.
+void discardPendingErrors();
 
 }  // namespace voxflow::gl

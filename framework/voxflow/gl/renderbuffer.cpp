@@ -13,6 +13,7 @@ Renderbuffer Renderbuffer::create(GLenum internalFormat, glm::ivec2 size) {
   r.handle_.reset(name);
   r.internalFormat_ = internalFormat;
   r.size_ = size;
+  discardPendingErrors();
   glNamedRenderbufferStorage(name, internalFormat, size.x, size.y);
   throwOnError("allocating a " + std::to_string(size.x) + "x" + std::to_string(size.y) +
                " renderbuffer");

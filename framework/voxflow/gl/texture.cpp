@@ -82,6 +82,7 @@ Texture Texture::create2D(GLenum internalFormat, glm::ivec2 size, int levels) {
   t.target_ = GL_TEXTURE_2D;
   t.internalFormat_ = internalFormat;
   t.size_ = {size, 1};
+  discardPendingErrors();
   glTextureStorage2D(name, levels, internalFormat, size.x, size.y);
   throwOnError("allocating a " + sizeText(t.size_, false) + " texture");
   t.setFilter(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
@@ -104,6 +105,7 @@ Texture Texture::create3D(GLenum internalFormat, glm::ivec3 size) {
   t.target_ = GL_TEXTURE_3D;
   t.internalFormat_ = internalFormat;
   t.size_ = size;
+  discardPendingErrors();
   glTextureStorage3D(name, 1, internalFormat, size.x, size.y, size.z);
   throwOnError("allocating a " + sizeText(size, true) + " 3D texture");
   t.setFilter(GL_LINEAR, GL_LINEAR);
