@@ -121,6 +121,7 @@ const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::s
   if (auto it = packed_.find(volume.get()); it != packed_.end()) return it->second->texture;
 
   const gl::Texture& source = ctx.volumeTextures->get(volume);
+  gl::discardPendingErrors();  // the check below blames only the packing
   const bool rgba8 = volume->voxelType() == VoxelType::UInt8;
   gl::Program& program = rgba8 ? packProgram8_ : packProgram16_;
   if (!program)
