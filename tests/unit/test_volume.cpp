@@ -144,3 +144,17 @@ TEST(VolumeSequence, ChecksItsSteps) {
 
 }  // namespace
 }  // namespace voxflow
+
+TEST(VolumeSequence, StepsShareOneDataRangeSoOneTransferFunctionMeansTheSameAtEveryStep) {
+  auto make = [](std::uint8_t lo, std::uint8_t hi) {
+    std::vector<std::byte> v{std::byte{lo}, std::byte{hi}};
+    return std::make_shared<voxflow::Volume>(glm::ivec3(2, 1, 1), voxflow::VoxelType::UInt8, std::move(v));
+  };
+  auto seq = voxflow::VolumeSequence::withSharedDataRange({make(10, 100), make(20, 200)}, {0.0, 1.0});
+  EXPECT_EQ(seq.step(0)->valueRange(), glm::dvec2(10, 100));  // what is stored
+  EXPECT_EQ(seq.step(0)->dataRange(), glm::dvec2(10, 200));   // what maps to [0,1]
+  EXPECT_EQ(seq.step(1)->dataRange(), glm::dvec2(10, 200));
+  // Value 100 means the same at both steps.
+  EXPECT_NEAR(seq.step(0)->normalizedAt(1, 0, 0), 90.0f / 190.0f, 1e-6);
+  EXPECT_NEAR(seq.step(1)->normalizedAt(0, 0, 0), 10.0f / 190.0f, 1e-6);
+}

@@ -85,6 +85,7 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
     case VoxelType::UInt16: range_ = rangeOf<std::uint16_t>(voxels_); break;
     case VoxelType::Float32: range_ = rangeOf<float>(voxels_); break;
   }
+  dataRange_ = range_;
   // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
   const glm::vec3 extent = worldExtent();
   modelToWorld_ = glm::translate(glm::mat4(1.0f), -0.5f * extent) * glm::scale(glm::mat4(1.0f), extent);
@@ -113,9 +114,9 @@ double Volume::valueAt(int x, int y, int z) const {
 }
 
 float Volume::normalizedAt(int x, int y, int z) const {
-  const double width = range_.y - range_.x;
+  const double width = dataRange_.y - dataRange_.x;
   if (width <= 0.0) return 0.0f;  // a constant volume maps to the bottom of the TF
-  return static_cast<float>(std::clamp((valueAt(x, y, z) - range_.x) / width, 0.0, 1.0));
+  return static_cast<float>(std::clamp((valueAt(x, y, z) - dataRange_.x) / width, 0.0, 1.0));
 }
 
 }  // namespace voxflow

@@ -32,8 +32,14 @@ class Volume {
 
   // The smallest and largest value actually stored.
   glm::dvec2 valueRange() const { return range_; }
+  // The range that maps onto [0,1] for transfer functions: valueRange()
+  // unless set. The steps of a time series share one (see
+  // VolumeSequence::withSharedDataRange), so one transfer function means the
+  // same tissue at every step and differences between steps are real.
+  glm::dvec2 dataRange() const { return dataRange_; }
+  void setDataRange(glm::dvec2 range) { dataRange_ = range; }
   double valueAt(int x, int y, int z) const;
-  // valueAt mapped to [0,1] by valueRange(): what a transfer function sees.
+  // valueAt mapped to [0,1] by dataRange(): what a transfer function sees.
   float normalizedAt(int x, int y, int z) const;
 
   // Model space is the unit cube [0,1]^3 over the grid's extent (voxel
@@ -49,6 +55,7 @@ class Volume {
   std::vector<std::byte> voxels_;
   glm::vec3 spacing_;
   glm::dvec2 range_{0.0, 0.0};
+  glm::dvec2 dataRange_{0.0, 0.0};
   glm::mat4 modelToWorld_{1.0f};
 };
 

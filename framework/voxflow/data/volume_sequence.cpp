@@ -1,5 +1,6 @@
 #include "voxflow/data/volume_sequence.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,24 @@ VolumeSequence::VolumeSequence(std::vector<std::shared_ptr<const Volume>> steps,
                                   " differs from step 0 in dimensions or voxel type");
     }
   }
+}
+
+VolumeSequence VolumeSequence::withSharedDataRange(std::vector<std::shared_ptr<Volume>> steps,
+                                                   std::vector<double> times) {
+  glm::dvec2 range(0.0);
+  bool first = true;
+  for (const auto& s : steps) {
+    if (!s) continue;
+    const glm::dvec2 r = s->valueRange();
+    range = first ? r : glm::dvec2(std::min(range.x, r.x), std::max(range.y, r.y));
+    first = false;
+  }
+  std::vector<std::shared_ptr<const Volume>> shared;
+  for (auto& s : steps) {
+    if (s) s->setDataRange(range);
+    shared.push_back(std::move(s));
+  }
+  return VolumeSequence(std::move(shared), std::move(times));
 }
 
 }  // namespace voxflow

@@ -14,6 +14,9 @@ class VolumeSequence {
   // Throws std::invalid_argument when steps are empty, times and steps differ
   // in count, or the steps do not share dimensions and voxel type.
   VolumeSequence(std::vector<std::shared_ptr<const Volume>> steps, std::vector<double> times);
+  // The same, after giving every step the union of their value ranges as
+  // its data range: how readers and phantoms make time series.
+  static VolumeSequence withSharedDataRange(std::vector<std::shared_ptr<Volume>> steps, std::vector<double> times);
 
   std::size_t size() const { return steps_.size(); }
   const std::shared_ptr<const Volume>& step(std::size_t i) const { return steps_.at(i); }

@@ -41,7 +41,7 @@ GLenum VolumeTextures::internalFormat(VoxelType type) {
 
 ValueMapping VolumeTextures::valueMapping(const Volume& volume) {
   // v = s * k, normalised n = (v - min) / (max - min) = s * k/(max-min) - min/(max-min).
-  const glm::dvec2 range = volume.valueRange();
+  const glm::dvec2 range = volume.dataRange();
   const double width = range.y - range.x;
   if (!(width > 0.0)) return {0.0f, 0.0f};  // constant volume: 0, as normalizedAt
   const double k = sampleDivisor(volume.voxelType());

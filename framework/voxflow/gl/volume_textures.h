@@ -17,7 +17,7 @@
 //   int16    GL_R16_SNORM   s = v / 32767 (-32768 reads as -32767: off by 1/65535 of
 //                           the type's range, and only there)
 //   float32  GL_R32F        s = v
-// ValueMapping turns s into the volume's normalised value, valueRange()
+// ValueMapping turns s into the volume's normalised value, dataRange()
 // mapped to [0,1], as Volume::normalizedAt gives it (a constant volume: 0):
 //   float normalized = texture(volume, p).r * valueScale + valueOffset;
 // All textures filter linearly and clamp to the edge; texture coordinates

@@ -329,7 +329,7 @@ VolumeSequence readNifti(const std::filesystem::path& path) {
                    io::formatByteCount(in.position()) + ")");
   }
 
-  std::vector<std::shared_ptr<const Volume>> steps;
+  std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const bool swap = io::needsSwap(h.bigEndian);
   for (int t = 0; t < h.timesteps; ++t) {
@@ -340,11 +340,11 @@ VolumeSequence readNifti(const std::filesystem::path& path) {
                      (in.truncated() ? " (the gzip stream is cut off)" : ""));
     }
     if (swap) io::swapBytesInPlace(raw, p.storedSize);
-    steps.push_back(std::make_shared<const Volume>(h.dimensions, h.voxelType, convert(p, std::move(raw)),
+    steps.push_back(std::make_shared<Volume>(h.dimensions, h.voxelType, convert(p, std::move(raw)),
                                                    h.spacing));
     times.push_back(t * h.timeStep);
   }
-  return VolumeSequence(std::move(steps), std::move(times));
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
 }  // namespace voxflow

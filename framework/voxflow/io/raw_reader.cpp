@@ -41,7 +41,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
   in.seekg(static_cast<std::streamoff>(d.headerOffset));
-  std::vector<std::shared_ptr<const Volume>> steps;
+  std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const bool swap = io::needsSwap(d.bigEndian);
   for (int t = 0; t < d.timesteps; ++t) {
@@ -52,10 +52,10 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
                                " (the file changed while reading?)");
     }
     if (swap) io::swapBytesInPlace(voxels, voxelSize(d.voxelType));
-    steps.push_back(std::make_shared<const Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
+    steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
     times.push_back(t);
   }
-  return VolumeSequence(std::move(steps), std::move(times));
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
 }  // namespace voxflow

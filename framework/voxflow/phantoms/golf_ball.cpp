@@ -108,7 +108,7 @@ VolumeSequence makeGolfBall(int size, const GolfBallGeometry& g) {
   const float perUnit = static_cast<float>(size);
   const float voxel = 1.0f / perUnit;
   const float pitLayer = g.dimpleDepth * g.radius + voxel;  // below it no pit reaches
-  std::vector<std::shared_ptr<const Volume>> steps;
+  std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   for (int t = 0; t < g.steps; ++t) {
     std::vector<std::byte> voxels = phantom_raster::blankGrid(size);
@@ -120,11 +120,11 @@ VolumeSequence makeGolfBall(int size, const GolfBallGeometry& g) {
       const float sdf = sphere < -pitLayer ? sphere : g.signedDistance(p, t);
       v = phantom_raster::toByte(g.intensity * phantom_raster::coverage(sdf, perUnit));
     });
-    steps.push_back(std::make_shared<const Volume>(glm::ivec3(size), VoxelType::UInt8, std::move(voxels),
+    steps.push_back(std::make_shared<Volume>(glm::ivec3(size), VoxelType::UInt8, std::move(voxels),
                                                    glm::vec3(g.worldSize / perUnit)));
     times.push_back(t * g.secondsPerStep);
   }
-  return VolumeSequence(std::move(steps), std::move(times));
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
 }  // namespace voxflow

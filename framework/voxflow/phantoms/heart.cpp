@@ -95,7 +95,7 @@ VolumeSequence makeHeart(int size, const HeartGeometry& g) {
   for (const auto& v : g.vertebrae()) paint(c, size, v, g.intensity(HeartTissue::Bone));
   for (const auto& d : g.discs()) paint(c, size, d, g.intensity(HeartTissue::Disc));
 
-  std::vector<std::shared_ptr<const Volume>> steps;
+  std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const glm::vec3 spacing(g.worldSize / static_cast<float>(size));
   for (int t = 0; t < g.steps; ++t) {
@@ -105,10 +105,10 @@ VolumeSequence makeHeart(int size, const HeartGeometry& g) {
     paint(v, size, g.rightVentricleInner(t), g.intensity(HeartTissue::Blood));
     paint(v, size, g.leftVentricleOuter(t), g.intensity(HeartTissue::Myocardium));
     paint(v, size, g.leftVentricleInner(t), g.intensity(HeartTissue::Blood));
-    steps.push_back(std::make_shared<const Volume>(glm::ivec3(size), VoxelType::UInt8, std::move(voxels), spacing));
+    steps.push_back(std::make_shared<Volume>(glm::ivec3(size), VoxelType::UInt8, std::move(voxels), spacing));
     times.push_back(t * g.secondsPerStep);
   }
-  return VolumeSequence(std::move(steps), std::move(times));
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
 }  // namespace voxflow
