@@ -104,9 +104,15 @@ void Processor::run(EvaluationContext& ctx) {
 }
 
 void Processor::updateRequestedSizes() {
-  glm::ivec2 size(0);
-  for (auto* out : outports_) size = glm::max(size, out->requestedSize());
-  for (auto* in : inports_) in->setRequestedSize(size);
+  // An inport passes on what is asked of the outports of its own data type:
+  // an image operator asks its input image for its output's size, while a
+  // volume inport, or a side-data inport next to an image, asks for nothing.
+  for (auto* in : inports_) {
+    glm::ivec2 size(0);
+    for (auto* out : outports_)
+      if (out->dataType() == in->dataType()) size = glm::max(size, out->requestedSize());
+    in->setRequestedSize(size);
+  }
 }
 
 void Processor::propagateEvent(Event& event) {

@@ -79,8 +79,8 @@ class Processor {
 
   // Sets the requested size of the inports from that of the outports
   // (render sizes travel from the canvas upstream). Default: every inport
-  // asks for the largest size asked of any outport; a canvas asks for its
-  // size, a split view for half of its width.
+  // asks for the largest size asked of an outport of its data type; a
+  // canvas asks for its size, a split view for half of its width.
   virtual void updateRequestedSizes();
 
   // Opaque per-node state of the editor (node position), saved in workspaces.

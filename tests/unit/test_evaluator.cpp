@@ -3,6 +3,9 @@
 #include "test_processors.h"
 #include "voxflow/evaluator.h"
 #include "voxflow/network.h"
+#include "voxflow/plugin_loader.h"
+#include "canvas/canvas.h"
+#include "standard_processors.h"
 
 using namespace voxflow;
 using namespace voxflow::test;
@@ -157,4 +160,28 @@ TEST(Evaluator, MultiInportSeesAllItsConnections) {
   EvaluationContext ctx;
   ev.evaluate(ctx);
   EXPECT_DOUBLE_EQ(sink.last, 6.0);
+}
+
+TEST(Evaluator, RenderSizesTravelFromTheCanvasUpstreamAndAChangeReRunsTheProducer) {
+  ProcessorRegistry registry;
+  PluginLoader loader;
+  loader.registerEntry(standardProcessorsEntry(), registry);
+  Network net;
+  auto& background = net.add(registry.create("Background"), "background");
+  auto& canvas = net.add(registry.create("Canvas"), "canvas");
+  net.connect("background.image", "canvas.image");
+  ASSERT_FALSE(canvas.property("size")->fromJson({100, 80}));
+  Evaluator ev(net);
+  EvaluationContext ctx;
+  ev.evaluate(ctx);
+  EXPECT_EQ(background.outport("image")->requestedSize(), glm::ivec2(100, 80));
+  auto image = static_cast<Canvas&>(canvas).image();
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->size(), glm::ivec2(100, 80));
+  EXPECT_TRUE(ev.evaluate(ctx).ran.empty());
+  ASSERT_FALSE(canvas.property("size")->fromJson({64, 32}));
+  auto ran = ev.evaluate(ctx).ran;
+  ASSERT_EQ(ran.size(), 2u);
+  EXPECT_EQ(ran[0]->id(), "background");
+  EXPECT_EQ(static_cast<Canvas&>(canvas).image()->size(), glm::ivec2(64, 32));
 }
