@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-renders}"
 bash scripts/install-deps.sh
-bash scripts/build.sh
+bash scripts/build.sh voxflow
 bash scripts/fetch-data.sh || echo "render-figures: could not fetch the real data; workspaces that need it will fail"
 mkdir -p "$out"
 status=0
