@@ -19,6 +19,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <nifti/nifti1.h>
 
 #include "voxflow/io/nifti_reader.h"
@@ -126,21 +128,8 @@ std::string gzipStored(const std::string& data) {
   return out;
 }
 
-class NiftiFiles : public ::testing::Test {
+class NiftiFiles : public voxflow::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("voxflow-test-nifti-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& bytes) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
   // Reads `path` expecting an error; returns its message (and checks that
   // nothing was printed on the way).
   static std::string errorOf(const fs::path& path) {
@@ -160,7 +149,6 @@ class NiftiFiles : public ::testing::Test {
     EXPECT_NE(message.find(path.filename().string()), std::string::npos) << "message must name the file: " << message;
     return message;
   }
-  fs::path dir_;
 };
 
 // The first step, kept alive (a reference into a temporary sequence would dangle).

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_dir_test.h"
+
 #include "voxflow/io/raw_description_json.h"
 #include "voxflow/io/raw_reader.h"
 
@@ -31,22 +33,8 @@ std::string pack(const std::vector<T>& values, bool bigEndian) {
   return out;
 }
 
-class RawFiles : public ::testing::Test {
+class RawFiles : public voxflow::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("voxflow-test-raw-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& bytes) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
-  fs::path dir_;
 };
 
 TEST_F(RawFiles, ReadsLittleEndianInt16AfterAnOddHeader) {

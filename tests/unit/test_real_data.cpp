@@ -1,4 +1,4 @@
-// The real volumes of /work/shared/DATA.md, read from the data cache that
+// The real volumes of ../shared/DATA.md, read from the data cache that
 // scripts/fetch-data.sh fills (default <repo>/data-cache, or
 // $VOXFLOW_DATA_DIR). Skipped, with a message saying how to get the data,
 // when the cache is not there.
