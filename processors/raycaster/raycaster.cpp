@@ -46,11 +46,8 @@ glm::mat3 gradientToWorldMatrix(const glm::mat4& modelToWorld, glm::ivec3 dims) 
 
 }  // namespace
 
-struct RayCaster::Packed {
-  std::weak_ptr<const Volume> volume;
-  gl::Texture texture;
-  bool rgba8 = true;
-};
+// uint8 volumes pack into RGBA8; the 16-bit and float ones keep 16 bits.
+static bool isPackedAsRgba8(const Volume& volume) { return volume.voxelType() == VoxelType::UInt8; }
 
 const ProcessorInfo RayCaster::processorInfo{
     "RayCaster", "Ray Caster", "Rendering",
@@ -117,49 +114,44 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
 }
 
 const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
-  std::erase_if(packed_, [](const auto& kv) { return kv.second->volume.expired(); });
-  if (auto it = packed_.find(volume.get()); it != packed_.end()) return it->second->texture;
+  // Shared through the volume texture cache: every RayCaster on this volume
+  // (a split view's two, a motion composite's seven) uses one copy.
+  return ctx.volumeTextures->derived(volume, "raycaster/packed", [&](const gl::Texture& source) {
+    gl::discardPendingErrors();  // the check below blames only the packing
+    const bool rgba8 = isPackedAsRgba8(*volume);
+    gl::Program& program = rgba8 ? packProgram8_ : packProgram16_;
+    if (!program)
+      program = gl::buildComputeProgram(shaderSources(), "raycaster/pack_volume.glsl",
+                                        {rgba8 ? "PACK_RGBA8" : "PACK_RGBA16"});
+    const glm::ivec3 dims = volume->dimensions();
+    const GLenum format = rgba8 ? GL_RGBA8 : GL_RGBA16;
+    gl::Texture packed = gl::Texture::create3D(format, dims);
+    packed.setFilter(GL_LINEAR, GL_LINEAR);
+    packed.setWrap(GL_CLAMP_TO_EDGE);
 
-  const gl::Texture& source = ctx.volumeTextures->get(volume);
-  gl::discardPendingErrors();  // the check below blames only the packing
-  const bool rgba8 = volume->voxelType() == VoxelType::UInt8;
-  gl::Program& program = rgba8 ? packProgram8_ : packProgram16_;
-  if (!program)
-    program = gl::buildComputeProgram(shaderSources(), "raycaster/pack_volume.glsl",
-                                      {rgba8 ? "PACK_RGBA8" : "PACK_RGBA16"});
-  const glm::ivec3 dims = volume->dimensions();
-  const GLenum format = rgba8 ? GL_RGBA8 : GL_RGBA16;
-  auto entry = std::make_unique<Packed>();
-  entry->volume = volume;
-  entry->rgba8 = rgba8;
-  entry->texture = gl::Texture::create3D(format, dims);
-  entry->texture.setFilter(GL_LINEAR, GL_LINEAR);
-  entry->texture.setWrap(GL_CLAMP_TO_EDGE);
-
-  const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
-  const glm::mat4 m = volume->modelToWorld();
-  const glm::mat3 gradientToWorld = gradientToWorldMatrix(m, dims);
-  const float voxel = stepLength(m, dims, 1.0f);
-  source.bind(0);
-  program.setSampler("volume", 0);
-  program.setUniform("valueScale", mapping.scale);
-  program.setUniform("valueOffset", mapping.offset);
-  program.setUniform("dims", dims);
-  program.setUniform("gradientToWorld", gradientToWorld);
-  program.setUniform("gradientReference", kGradientReferencePerVoxel / voxel);
-  program.setUniform("packedImage", 0);
-  glBindImageTexture(0, entry->texture.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
-  program.use();
-  constexpr int kSlicesPerGroup = 16;  // kChunk in pack_volume.glsl
-  glDispatchCompute(static_cast<GLuint>((dims.x + 7) / 8), static_cast<GLuint>((dims.y + 7) / 8),
-                    static_cast<GLuint>((dims.z + kSlicesPerGroup - 1) / kSlicesPerGroup));
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-  glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
-  gl::throwOnError("RayCaster: deriving the packed volume texture");
-  ++packs_;
-  const gl::Texture& result = entry->texture;
-  packed_[volume.get()] = std::move(entry);
-  return result;
+    const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
+    const glm::mat4 m = volume->modelToWorld();
+    const glm::mat3 gradientToWorld = gradientToWorldMatrix(m, dims);
+    const float voxel = stepLength(m, dims, 1.0f);
+    source.bind(0);
+    program.setSampler("volume", 0);
+    program.setUniform("valueScale", mapping.scale);
+    program.setUniform("valueOffset", mapping.offset);
+    program.setUniform("dims", dims);
+    program.setUniform("gradientToWorld", gradientToWorld);
+    program.setUniform("gradientReference", kGradientReferencePerVoxel / voxel);
+    program.setUniform("packedImage", 0);
+    glBindImageTexture(0, packed.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
+    program.use();
+    constexpr int kSlicesPerGroup = 16;  // kChunk in pack_volume.glsl
+    glDispatchCompute(static_cast<GLuint>((dims.x + 7) / 8), static_cast<GLuint>((dims.y + 7) / 8),
+                      static_cast<GLuint>((dims.z + kSlicesPerGroup - 1) / kSlicesPerGroup));
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
+    gl::throwOnError("RayCaster: deriving the packed volume texture");
+    ++packs_;
+    return packed;
+  });
 }
 
 void RayCaster::updateTransferTexture(float samplingRate) {
@@ -214,7 +206,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y);
 
   const gl::Texture& packed = packedTexture(ctx, volume);
-  const bool rgba8 = packed_.at(volume.get())->rgba8;
+  const bool rgba8 = isPackedAsRgba8(*volume);
   const gl::Texture& original = ctx.volumeTextures->get(volume);
   const float rate = samplingRate_.get();
   updateTransferTexture(rate);

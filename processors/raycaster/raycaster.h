@@ -103,9 +103,10 @@
 // sides of every branch, so an on-the-fly gradient would cost six more
 // fetches per sample, visible or not. uint8 volumes pack into RGBA8 (the
 // value's byte exact), others into RGBA16 (the normalised value). These
-// derived textures are kept per live volume (all steps of a sequence, so
-// switching steps costs nothing) and dropped when the volume dies; they
-// belong to this RayCaster (two RayCasters on one volume derive it twice).
+// derived textures live in ctx.volumeTextures next to the volume's own
+// (VolumeTextures::derived): one per live volume, shared by every RayCaster
+// that shows it, kept for all steps of a sequence (switching steps costs
+// nothing) and dropped when the volume dies.
 // The transfer function becomes a 4096-entry table read with GL_NEAREST:
 // RGBA8 with sqrt(opacity per step) for DVR (the cheapest fetch; the square
 // root keeps small opacities precise), RGBA32F for MIP and ISO (read once per
@@ -166,7 +167,6 @@ class RayCaster : public Processor {
   void process(EvaluationContext& ctx) override;
 
  private:
-  struct Packed;
   const gl::Texture& packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   void updateTransferTexture(float samplingRate);
   static void requireGl(const EvaluationContext& ctx);
@@ -205,7 +205,6 @@ class RayCaster : public Processor {
   std::unique_ptr<gl::RenderTarget> target_;
   gl::Texture transferTexture_;
   std::string transferKey_;
-  std::map<const Volume*, std::unique_ptr<Packed>> packed_;
   int packs_ = 0;
   int programBuilds_ = 0;
 };

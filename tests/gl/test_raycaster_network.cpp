@@ -192,4 +192,26 @@ TEST_F(RayCasterGlTest, MouseDragsOnTheCanvasRotateTheCamera) {
 }
 
 }  // namespace
+TEST_F(RayCasterGlTest, TwoRayCastersOnOneVolumeShareItsUploadAndItsDerivedTexture) {
+  net_ = std::make_unique<Network>();
+  auto* source = static_cast<VolumeSource*>(&net_->add(std::make_unique<VolumeSource>(), "source"));
+  auto* front = static_cast<RayCaster*>(&net_->add(std::make_unique<RayCaster>(), "front"));
+  auto* side = static_cast<RayCaster*>(&net_->add(std::make_unique<RayCaster>(), "side"));
+  auto* left = static_cast<Canvas*>(&net_->add(std::make_unique<Canvas>(), "left"));
+  auto* right = static_cast<Canvas*>(&net_->add(std::make_unique<Canvas>(), "right"));
+  net_->connect("source.volume", "front.volume");
+  net_->connect("source.volume", "side.volume");
+  net_->connect("front.image", "left.image");
+  net_->connect("side.image", "right.image");
+  set(source, "phantom_size", 32);
+  left->setSize({24, 24});
+  right->setSize({24, 24});
+  evaluator_ = std::make_unique<Evaluator>(*net_);
+  evaluator_->evaluate(ctx_);
+  ASSERT_TRUE(left->image() && right->image());
+  EXPECT_EQ(textures_.uploadCount(), 1u);
+  EXPECT_EQ(textures_.derivedCount(), 1u);
+  EXPECT_EQ(front->packCount() + side->packCount(), 1);
+}
+
 }  // namespace voxflow::test

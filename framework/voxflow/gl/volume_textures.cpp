@@ -68,6 +68,16 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
   return e.texture;
 }
 
+const Texture& VolumeTextures::derived(const std::shared_ptr<const Volume>& volume, const std::string& kind,
+                                       const Derive& make) {
+  const Texture& source = get(volume);  // also drops dead entries
+  Entry& e = entries_.at(volume.get());
+  if (auto it = e.derived.find(kind); it != e.derived.end()) return it->second;
+  Texture texture = make(source);
+  ++derivations_;
+  return e.derived.emplace(kind, std::move(texture)).first->second;
+}
+
 std::size_t VolumeTextures::releaseExpired() {
   return std::erase_if(entries_, [](const auto& kv) { return kv.second.volume.expired(); });
 }

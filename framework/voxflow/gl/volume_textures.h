@@ -23,7 +23,10 @@
 // All textures filter linearly and clamp to the edge; texture coordinates
 // are the volume's model space ([0,1]^3, voxel centres at (i+0.5)/dims).
 #include <cstddef>
+#include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <unordered_map>
 
 #include "voxflow/data/volume.h"
@@ -53,6 +56,16 @@ class VolumeTextures {
   // releaseExpired() drops it, or clear().
   const Texture& get(const std::shared_ptr<const Volume>& volume);
 
+  // A texture computed from the volume's texture (the RayCaster's packed
+  // value + gradient texture, say): made by `make` once per volume and
+  // `kind`, then shared by everyone who asks for the same kind, and freed
+  // with the volume's own texture. Seven ray casters over a seven-step
+  // sequence therefore hold seven derived textures, not forty-nine.
+  using Derive = std::function<Texture(const Texture& volumeTexture)>;
+  const Texture& derived(const std::shared_ptr<const Volume>& volume, const std::string& kind, const Derive& make);
+  // Derived textures made so far (for tests and statistics).
+  std::size_t derivedCount() const { return derivations_; }
+
   // Maps the texture's sampled value to `volume`'s normalised value.
   static ValueMapping valueMapping(const Volume& volume);
   static GLenum internalFormat(VoxelType type);
@@ -72,9 +85,11 @@ class VolumeTextures {
     std::weak_ptr<const Volume> volume;
     Texture texture;
     std::size_t bytes = 0;
+    std::map<std::string, Texture, std::less<>> derived;
   };
   std::unordered_map<const Volume*, Entry> entries_;
   std::size_t uploads_ = 0;
+  std::size_t derivations_ = 0;
 };
 
 }  // namespace voxflow::gl
