@@ -59,8 +59,6 @@ class Outport : public Port {
   glm::ivec2 requestedSize_{0, 0};
 };
 
-class Outport;
-
 class Inport : public Port {
  public:
   enum class Kind { Single, Multi };
