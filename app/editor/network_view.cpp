@@ -217,19 +217,30 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
     }
   }
   for (const auto& l : doc_.network().links()) {
-    Processor* a = doc_.network().find(l.from.processor);
-    Processor* b = doc_.network().find(l.to.processor);
-    if (!a || !b) continue;
-    const glm::vec2 pa = toScreen(EditorActions::positionOf(*a)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
-    const glm::vec2 pb = toScreen(EditorActions::positionOf(*b)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
-    const float bulge = std::max(50.0f * zoom_, glm::length(pb - pa) * 0.3f);
-    const glm::vec2 curve[4] = {pa, pa + glm::vec2(bulge, 0), pb + glm::vec2(bulge, 0), pb};
+    glm::vec2 curve[4];
+    if (!linkCurve(l, curve)) continue;
     if (distanceToCurve(curve, mouse) < 5.0f) {
       h.link = l;
       return h;
     }
   }
   return h;
+}
+
+bool NetworkView::linkCurve(const PropertyLink& l, glm::vec2 (&curve)[4]) const {
+  // From the right edge of one node to the right edge of the other, bulging
+  // outwards, so links stay clear of the port connections on the left/bottom.
+  Processor* a = doc_.network().find(l.from.processor);
+  Processor* b = doc_.network().find(l.to.processor);
+  if (!a || !b) return false;
+  const glm::vec2 pa = toScreen(EditorActions::positionOf(*a)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
+  const glm::vec2 pb = toScreen(EditorActions::positionOf(*b)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
+  const float bulge = std::max(50.0f * zoom_, glm::length(pb - pa) * 0.3f);
+  curve[0] = pa;
+  curve[1] = pa + glm::vec2(bulge, 0);
+  curve[2] = pb + glm::vec2(bulge, 0);
+  curve[3] = pb;
+  return true;
 }
 
 void NetworkView::drawGrid(ImDrawList* dl) const {
@@ -258,13 +269,8 @@ void NetworkView::drawConnections(ImDrawList* dl, const Hover& hover) const {
 
 void NetworkView::drawLinks(ImDrawList* dl, const Hover& hover) const {
   for (const auto& l : doc_.network().links()) {
-    Processor* a = doc_.network().find(l.from.processor);
-    Processor* b = doc_.network().find(l.to.processor);
-    if (!a || !b) continue;
-    const glm::vec2 pa = toScreen(EditorActions::positionOf(*a)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
-    const glm::vec2 pb = toScreen(EditorActions::positionOf(*b)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
-    const float bulge = std::max(50.0f * zoom_, glm::length(pb - pa) * 0.3f);
-    const glm::vec2 curve[4] = {pa, pa + glm::vec2(bulge, 0), pb + glm::vec2(bulge, 0), pb};
+    glm::vec2 curve[4];
+    if (!linkCurve(l, curve)) continue;
     const bool hot = hover.link && *hover.link == l;
     dashedCurve(dl, curve, rgba(kLinkColor, hot ? 1.0f : 0.85f), hot ? 3.5f : 2.0f);
     // Arrow heads show the direction; a bidirectional link has two.
@@ -272,8 +278,8 @@ void NetworkView::drawLinks(ImDrawList* dl, const Hover& hover) const {
       const glm::vec2 d = glm::normalize(tip - from) * 9.0f, n(-d.y, d.x);
       dl->AddTriangleFilled(iv(tip), iv(tip - d + n * 0.5f), iv(tip - d - n * 0.5f), rgba(kLinkColor));
     };
-    arrow(pb, bezierPoint(curve, 0.92f));
-    if (l.bidirectional) arrow(pa, bezierPoint(curve, 0.08f));
+    arrow(curve[3], bezierPoint(curve, 0.92f));
+    if (l.bidirectional) arrow(curve[0], bezierPoint(curve, 0.08f));
     if (hot) {
       ImGui::BeginTooltip();
       ImGui::Text("property link %s %s %s", l.from.toString().c_str(), l.bidirectional ? "<->" : "->",

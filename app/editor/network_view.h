@@ -74,6 +74,8 @@ class NetworkView {
   glm::vec2 inportPosition(const Processor& p, std::size_t i) const;
   glm::vec2 outportPosition(const Processor& p, std::size_t i) const;
   Hover hitTest(glm::vec2 mouse) const;
+  // The screen-space bezier of a property link; false if an end is gone.
+  bool linkCurve(const PropertyLink& link, glm::vec2 (&curve)[4]) const;
   void drawGrid(ImDrawList* dl) const;
   void drawConnections(ImDrawList* dl, const Hover& hover) const;
   void drawLinks(ImDrawList* dl, const Hover& hover) const;

@@ -43,6 +43,15 @@ Difference compare(const Image& a, const Image& b) {
 
 class RayCasterGolden : public RayCasterGlTest {
  protected:
+  // The golf ball at step 3 as an isosurface, close up (both shading goldens).
+  void buildIsoGolfBall() {
+    build(makePhantom(Phantom::GolfBall, 64).step(3), 64, true);
+    Camera c;
+    c.eye = {0.0f, 0.0f, 150.0f};
+    set("camera", c);
+    set("mode", "iso");
+    set("iso_value", 0.4f);
+  }
   void checkGolden(const std::string& name) {
     auto image = render();
     ASSERT_TRUE(image);
@@ -78,22 +87,12 @@ TEST_F(RayCasterGolden, MipVessels) {
 }
 
 TEST_F(RayCasterGolden, IsoGolfBallPhong) {
-  build(makePhantom(Phantom::GolfBall, 64).step(3), 64, true);
-  Camera c;
-  c.eye = {0.0f, 0.0f, 150.0f};
-  set("camera", c);
-  set("mode", "iso");
-  set("iso_value", 0.4f);
+  buildIsoGolfBall();
   checkGolden("iso_golfball_phong");
 }
 
 TEST_F(RayCasterGolden, IsoGolfBallTone) {
-  build(makePhantom(Phantom::GolfBall, 64).step(3), 64, true);
-  Camera c;
-  c.eye = {0.0f, 0.0f, 150.0f};
-  set("camera", c);
-  set("mode", "iso");
-  set("iso_value", 0.4f);
+  buildIsoGolfBall();
   set("shading", "tone");
   checkGolden("iso_golfball_tone");
 }
