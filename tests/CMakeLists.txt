@@ -35,6 +35,17 @@ foreach(script IN LISTS cli_tests)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
 
+# The bad-input catalogue (tests/robustness/*.sh, see lib.sh there): hostile
+# inputs to the real binaries, each with its exit code, message and bounds.
+file(GLOB robustness_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/*.sh)
+list(FILTER robustness_tests EXCLUDE REGEX "/lib\\.sh$")
+foreach(script IN LISTS robustness_tests)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME robustness.${name}
+           COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(robustness.${name} PROPERTIES LABELS robustness)
+endforeach()
+
 # Editor tests: scripted sessions in a real window under Xvfb (tests/editor).
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
