@@ -1,6 +1,7 @@
 #include "standard_processors.h"
 
 #include "processor_groups.h"
+#include "voxflow/composite.h"
 
 namespace voxflow {
 namespace {
@@ -9,6 +10,7 @@ void registerStandardProcessors(ProcessorRegistry& registry) {
   registerRenderingProcessors(registry);
   registerMotionProcessors(registry);
   registerDepthProcessors(registry);
+  registry.add<Composite>();  // the generic composite (groups made in the editor)
 }
 
 }  // namespace

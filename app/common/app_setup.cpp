@@ -1,6 +1,7 @@
 #include "common/app_setup.h"
 
 #include "standard_processors.h"
+#include "voxflow/composite_file.h"
 
 namespace voxflow {
 
@@ -18,7 +19,11 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
       }
     }
   }
-  for (const auto& file : pluginFiles) setup.plugins.load(file, setup.registry);
+  for (const auto& file : pluginFiles) {
+    // A composite file is a processor type made without C++.
+    if (isCompositeFile(file)) registerCompositeFile(setup.registry, file);
+    else setup.plugins.load(file, setup.registry);
+  }
 }
 
 }  // namespace voxflow

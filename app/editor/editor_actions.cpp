@@ -1,5 +1,11 @@
 #include "editor_actions.h"
 
+#include "voxflow/composite.h"
+#include "voxflow/composite_file.h"
+#include "voxflow/grouping.h"
+#include "voxflow/missing_processor.h"
+#include "voxflow/workspace.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,12 +152,14 @@ void EditorActions::removeLink(const PropertyLink& link) {
 
 void EditorActions::setProperty(const std::string& path, const std::string& text) {
   Property& prop = property(path);
+  if (prop.isDerived()) throw ActionError(path + " is derived (computed by its processor) and cannot be set");
   if (auto err = prop.setFromString(text)) throw ActionError(path + ": " + *err);
   doc_.markChanged();
 }
 
 void EditorActions::setPropertyJson(const std::string& path, const nlohmann::json& value) {
   Property& prop = property(path);
+  if (prop.isDerived()) throw ActionError(path + " is derived (computed by its processor) and cannot be set");
   if (auto err = prop.fromJson(value)) throw ActionError(path + ": " + *err);
   doc_.markChanged();
 }
@@ -170,6 +178,16 @@ void EditorActions::moveProcessor(const std::string& id, glm::vec2 position) {
 }
 
 void EditorActions::loadPlugin(const std::filesystem::path& file) {
+  if (isCompositeFile(file)) {
+    try {
+      registerCompositeFile(setup_.registry, file);
+    } catch (const std::runtime_error& e) {
+      throw ActionError(e.what());
+    }
+    log_.info("registered the composite type of " + file.string());
+    replacePlaceholders();
+    return;
+  }
   const auto before = setup_.registry.all().size();
   try {
     setup_.plugins.load(file, setup_.registry);
@@ -179,6 +197,68 @@ void EditorActions::loadPlugin(const std::filesystem::path& file) {
   const auto& plugin = setup_.plugins.plugins().back();
   log_.info("loaded plugin '" + plugin.name + "' from " + file.string() + ": " +
             std::to_string(setup_.registry.all().size() - before) + " processor type(s)");
+  replacePlaceholders();
+}
+
+void EditorActions::replacePlaceholders() {
+  const SerializeContext ctx{doc_.path().empty() ? std::filesystem::current_path() : doc_.path().parent_path()};
+  std::size_t missing = 0;
+  for (const auto& p : doc_.network().processors()) missing += dynamic_cast<const MissingProcessor*>(p.get()) != nullptr;
+  if (missing == 0) return;
+  for (const auto& problem : voxflow::replacePlaceholders(doc_.network(), setup_.registry, ctx))
+    log_.error(problem.toString());
+  std::size_t left = 0;
+  for (const auto& p : doc_.network().processors()) left += dynamic_cast<const MissingProcessor*>(p.get()) != nullptr;
+  if (left < missing) {
+    log_.info(std::to_string(missing - left) + " placeholder(s) became real processors");
+    doc_.markChanged();
+  }
+}
+
+std::string EditorActions::group(const std::vector<std::string>& ids, const std::string& compositeId) {
+  try {
+    Composite& c = groupIntoComposite(doc_.network(), ids, compositeId);
+    doc_.markChanged();
+    log_.info("grouped " + std::to_string(ids.size()) + " processor(s) into " + c.id());
+    return c.id();
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+}
+
+std::vector<std::string> EditorActions::ungroup(const std::string& id) {
+  try {
+    auto ids = ungroupComposite(doc_.network(), id);
+    doc_.markChanged();
+    return ids;
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+}
+
+void EditorActions::saveComposite(const std::string& id, const std::string& type, const std::filesystem::path& file) {
+  auto* c = dynamic_cast<Composite*>(&processor(id));
+  if (!c) throw ActionError(id + " is not a Composite (group processors first)");
+  if (setup_.registry.find(type)) throw ActionError("a processor type '" + type + "' exists already");
+  try {
+    saveCompositeFile(*c, {type, type, "made in the editor from " + id}, setup_.registry, file);
+    registerCompositeFile(setup_.registry, file);
+  } catch (const std::runtime_error& e) {
+    throw ActionError(e.what());
+  }
+  log_.info("saved composite type " + type + " to " + file.string());
+}
+
+void EditorActions::setTimeTarget(const std::string& path) {
+  std::vector<PropertyPath> targets;
+  if (!path.empty()) {
+    Property& p = property(path);
+    if (p.typeName() != "int") throw ActionError("'" + path + "' is not an int property, so it cannot drive time");
+    auto parts = splitPath(path);
+    targets.push_back({parts->first, parts->second});
+  }
+  doc_.network().setTimeTargets(std::move(targets));
+  doc_.markChanged();
 }
 
 int EditorActions::loadPluginFolder(const std::filesystem::path& dir) {

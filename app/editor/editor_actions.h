@@ -54,10 +54,25 @@ class EditorActions {
   // Loads every lib*.so of a folder; returns how many plugins were added.
   int loadPluginFolder(const std::filesystem::path& dir);
 
+  // Groups processors into one Composite (voxflow/grouping.h); returns its id.
+  std::string group(const std::vector<std::string>& ids, const std::string& compositeId = {});
+  // Takes a Composite apart again; returns the ids of what was inside.
+  std::vector<std::string> ungroup(const std::string& id);
+  // Saves a Composite as a composite file and registers its type, so that it
+  // appears in the processor list as a processor made without C++.
+  void saveComposite(const std::string& id, const std::string& type, const std::filesystem::path& file);
+
+  // What drives the time: the time slider's target, saved with the workspace.
+  // Empty: the properties that offer themselves (TimeStepSelector.current).
+  void setTimeTarget(const std::string& path);
+
   Processor& processor(const std::string& id);
   Property& property(const std::string& path);
 
  private:
+  // After a plugin loads: placeholders of its types become real processors.
+  void replacePlaceholders();
+
   Document& doc_;
   AppSetup& setup_;
   Log& log_;

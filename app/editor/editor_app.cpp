@@ -294,6 +294,14 @@ void EditorApp::frame(double dt) {
   evaluate();
   selection_.prune(document_.network());
   drawLayout();
+  if (const std::string id = networkView_.takeSaveCompositeRequest(); !id.empty())
+    files_.open("Save the composite as a processor type", FileDialog::Mode::Save, ".composite.json",
+                id + ".composite.json", [this, id](const std::filesystem::path& f) {
+                  // The type is named after the file: HeartEdges.composite.json -> HeartEdges.
+                  std::string type = f.filename().string();
+                  type = type.substr(0, type.find('.'));
+                  tryAction([&] { actions_.saveComposite(id, type, f); });
+                });
   drawModals();
   files_.draw();
   shortcuts();
@@ -512,6 +520,10 @@ void EditorApp::drawMenuBar() {
     }
     if (menuItem("Select all", "Ctrl+A"))
       for (const auto& p : document_.network().processors()) selection_.add(p->id());
+    if (menuItem("Group selected into a composite", "Ctrl+G", false, !selection_.empty())) {
+      const auto ids = selection_.ids();
+      tryAction([&] { selection_.set(actions_.group(ids)); });
+    }
     ImGui::EndMenu();
   }
   if (beginMenu("View")) {

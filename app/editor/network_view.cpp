@@ -1,5 +1,7 @@
 #include "network_view.h"
 
+#include "voxflow/composite.h"
+
 #include <imgui.h>
 #include <imgui_internal.h>
 
@@ -672,6 +674,22 @@ void NetworkView::contextMenus() {
           if (ImGui::MenuItem((c.from->path() + " -> " + c.to->path()).c_str()))
             tryAction([&] { actions_.disconnect(*c.from, *c.to); });
         ImGui::EndMenu();
+      }
+      ImGui::Separator();
+      // Composites: a selection becomes one node, and a Composite comes apart.
+      const auto groupIds = selection_.ids().size() > 1 ? selection_.ids() : std::vector<std::string>{p->id()};
+      if (ImGui::MenuItem(("Group " + std::to_string(groupIds.size()) + " into a composite").c_str(), "Ctrl+G"))
+        tryAction([&] {
+          const std::string id = actions_.group(groupIds);
+          selection_.set(id);
+        });
+      if (dynamic_cast<Composite*>(p)) {
+        if (ImGui::MenuItem("Ungroup")) {
+          selection_.clear();
+          tryAction([&] { actions_.ungroup(p->id()); });
+        }
+        if (ImGui::MenuItem("Save as a processor type..."))
+          saveCompositeRequest_ = p->id();
       }
       ImGui::Separator();
       const std::string label = selection_.ids().size() > 1

@@ -17,6 +17,7 @@
 // the processors' editorData(), changed through EditorActions.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -36,6 +37,8 @@ class NetworkView {
  public:
   NetworkView(Document& document, EditorActions& actions, const ProcessorRegistry& registry, Selection& selection,
               Log& log);
+  // The composite whose "Save as a processor type..." was chosen (once).
+  std::string takeSaveCompositeRequest() { return std::exchange(saveCompositeRequest_, {}); }
 
   // Draws into the current ImGui window, filling its content region.
   void draw();
@@ -111,6 +114,7 @@ class NetworkView {
 
   // What a context menu was opened on.
   std::string menuNode_;
+  std::string saveCompositeRequest_;  // "Save as a processor type..." chosen on this composite
   std::optional<Connection> menuConnection_;
   std::optional<PropertyLink> menuLink_;
   glm::vec2 menuGraphPos_{0.0f};

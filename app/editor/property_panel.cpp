@@ -164,7 +164,10 @@ void PropertyPanel::draw(Processor* p) {
   ImGui::Separator();
   for (Property* prop : p->properties()) {
     ImGui::PushID(prop->id().c_str());
+    // A derived property is computed by its processor: shown, not edited.
+    ImGui::BeginDisabled(prop->isDerived());
     prop->accept(*this);
+    ImGui::EndDisabled();
     uiTargets().recordLastItem("property:" + p->id() + "." + prop->id());
     ImGui::PopID();
   }

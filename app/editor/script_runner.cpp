@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "canvas/canvas.h"
@@ -24,7 +25,8 @@ const char* kSteps =
     "new, open, save, add, remove, connect, disconnect, link, unlink, set, reset, move, select, undo, redo, "
     "time, time-target, speed, play, pause, mouse, drag, wheel, export, screenshot, frames, evaluate, plugin, "
     "expect, expect-status, expect-connected, expect-not-connected, expect-processors, expect-dirty, "
-    "expect-clean, expect-no-errors, remember, expect-changed, autosave, crash, restore-autosave, fail, log, quit, "
+    "expect-clean, expect-no-errors, remember, expect-changed, remember-runs, expect-ran, expect-ran-within, "
+    "group, ungroup, save-composite, autosave, crash, restore-autosave, fail, log, quit, "
     "ui-connect, ui-disconnect, ui-move, ui-select, ui-canvas-drag, ui-canvas-move, ui-click, ui-drag, ui-key, "
     "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag";
 
@@ -401,6 +403,47 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
     for (const auto& p : doc.network().processors())
       if (p->status().isError()) errors += "\n  " + p->id() + ": " + p->status().toString();
     if (!errors.empty()) throw StepError("processors failed:" + errors);
+  } else if (cmd == "remember-runs") {
+    // Run counts now, for expect-ran / expect-ran-within after some steps.
+    need(w, at, 0, 0, "remember-runs");
+    app.evaluate();
+    rememberedRuns_.clear();
+    for (const auto& p : doc.network().processors()) rememberedRuns_[p->id()] = p->stats().runCount;
+  } else if (cmd == "expect-ran" || cmd == "expect-ran-within") {
+    // expect-ran PROC...: each ran since remember-runs. expect-ran-within
+    // PROC...: something ran, and nothing outside the list did.
+    need(w, at, 1, 10000, "expect-ran | expect-ran-within PROC...");
+    app.evaluate();
+    std::set<std::string> listed;
+    for (std::size_t i = 1; i <= args; ++i) listed.insert(arg(i));
+    std::string ran, outside;
+    for (const auto& p : doc.network().processors()) {
+      auto it = rememberedRuns_.find(p->id());
+      const bool didRun = p->stats().runCount != (it == rememberedRuns_.end() ? 0 : it->second);
+      if (didRun) ran += " " + p->id();
+      if (didRun && !listed.count(p->id())) outside += " " + p->id();
+      if (cmd == "expect-ran" && listed.count(p->id()) && !didRun) throw StepError(p->id() + " did not run");
+    }
+    if (cmd == "expect-ran-within" && ran.empty()) throw StepError("nothing ran");
+    if (cmd == "expect-ran-within" && !outside.empty()) throw StepError("these ran too:" + outside + " (ran:" + ran + ")");
+  } else if (cmd == "group") {
+    need(w, at, 1, 10000, "group PROC... [as ID]");
+    std::vector<std::string> ids;
+    std::string as;
+    for (std::size_t i = 1; i <= args; ++i) {
+      if (arg(i) == "as" && i + 1 == args) {
+        as = arg(i + 1);
+        break;
+      }
+      ids.push_back(arg(i));
+    }
+    actions.group(ids, as);
+  } else if (cmd == "ungroup") {
+    need(w, at, 1, 1, "ungroup ID");
+    actions.ungroup(arg(1));
+  } else if (cmd == "save-composite") {
+    need(w, at, 3, 3, "save-composite ID TYPE FILE");
+    actions.saveComposite(arg(1), arg(2), arg(3));
   } else if (cmd == "remember") {
     need(w, at, 1, 1, "remember PROC.PROP");
     remembered_[arg(1)] = actions.property(arg(1)).toJson();

@@ -64,6 +64,7 @@ class ScriptRunner {
   std::string failure_;
   int exitCode_ = 0;
   std::map<std::string, nlohmann::json> remembered_;
+  std::map<std::string, std::uint64_t> rememberedRuns_;  // remember-runs: run count per processor
 };
 
 }  // namespace voxflow::editor

@@ -10,21 +10,32 @@
 namespace voxflow::editor {
 namespace {
 
-IntProperty* intProperty(Network& net, const std::string& path) {
-  auto parts = splitPath(path);
-  if (!parts) return nullptr;
-  return dynamic_cast<IntProperty*>(net.findProperty(PropertyPath{parts->first, parts->second}));
-}
-
 // The step count of a volume sequence the processor makes or gets.
 std::optional<int> sequenceLength(const Processor& p) {
   for (Outport* o : p.outports())
     if (o->dataType() == DataTraits<VolumeSequence>::name() && o->hasData())
-      return static_cast<int>(static_cast<const VolumeSequenceOutport*>(o)->data()->size());
+      return static_cast<int>(std::static_pointer_cast<const VolumeSequence>(o->anyData())->size());
   for (Inport* i : p.inports())
     if (i->dataType() == DataTraits<VolumeSequence>::name() && i->hasData())
-      return static_cast<int>(static_cast<const VolumeSequenceInport*>(i)->data()->size());
+      return static_cast<int>(std::static_pointer_cast<const VolumeSequence>(i->connections().front()->anyData())->size());
   return std::nullopt;
+}
+
+// Where the property is reached from the top: "proc.prop" (a composite's
+// exposed property is its inner processor's, listed under the composite).
+std::string pathOf(const Network& net, const Property* prop) {
+  for (const auto& p : net.processors())
+    for (const Property* q : p->properties())
+      if (q == prop) return p->id() + "." + prop->id();
+  return {};
+}
+
+// The top-level processor that lists the property.
+const Processor* listedBy(const Network& net, const Property* prop) {
+  for (const auto& p : net.processors())
+    for (const Property* q : p->properties())
+      if (q == prop) return p.get();
+  return nullptr;
 }
 
 }  // namespace
@@ -37,40 +48,39 @@ std::vector<std::string> TimeControl::candidates(const Network& net) {
   return out;
 }
 
-std::string TimeControl::target() const {
-  Network& net = doc_.network();
-  if (!chosen_.empty() && intProperty(net, chosen_)) return chosen_;
-  for (const auto& p : net.processors())
-    for (Property* prop : p->properties())
-      if (dynamic_cast<IntProperty*>(prop) && (prop->id() == "timestep" || prop->id() == "current"))
-        return p->id() + "." + prop->id();
-  return {};
+std::vector<std::string> TimeControl::targets() const {
+  const Network& net = doc_.network();
+  std::vector<std::string> out;
+  for (const Property* p : net.timeProperties())
+    if (auto path = pathOf(net, p); !path.empty()) out.push_back(path);
+  return out;
 }
 
-void TimeControl::setTarget(const std::string& path) {
-  if (!path.empty() && !intProperty(doc_.network(), path))
-    throw ActionError("'" + path + "' is not an int property, so it cannot be the time target");
-  chosen_ = path;
-}
+void TimeControl::setTarget(const std::string& path) { actions_.setTimeTarget(path); }
 
 std::pair<int, int> TimeControl::range() const {
-  const std::string t = target();
-  IntProperty* prop = t.empty() ? nullptr : intProperty(doc_.network(), t);
+  const Network& net = doc_.network();
+  const auto props = net.timeProperties();
+  if (props.empty()) return {0, 0};
+  auto* prop = dynamic_cast<const IntProperty*>(props.front());
   if (!prop) return {0, 0};
-  if (auto n = sequenceLength(*prop->owner())) return {0, std::max(0, *n - 1)};
+  if (const Processor* owner = listedBy(net, prop))
+    if (auto n = sequenceLength(*owner)) return {0, std::max(0, *n - 1)};
   return {prop->minValue(), std::min(prop->maxValue(), prop->minValue() + 99)};
 }
 
 void TimeControl::setTime(int step) {
-  const std::string t = target();
-  if (t.empty()) throw ActionError("there is no time target (no int property named 'timestep' or 'current')");
+  const auto paths = targets();
+  if (paths.empty())
+    throw ActionError("nothing drives time: no TimeStepSelector or MotionEdges, and no time target is chosen");
   const auto [lo, hi] = range();
-  actions_.setPropertyJson(t, std::clamp(step, lo, hi));
+  for (const auto& t : paths) actions_.setPropertyJson(t, std::clamp(step, lo, hi));
 }
 
 void TimeControl::draw(double dt) {
-  const std::string t = target();
-  IntProperty* prop = t.empty() ? nullptr : intProperty(doc_.network(), t);
+  const auto paths = targets();
+  const auto props = doc_.network().timeProperties();
+  auto* prop = props.empty() ? nullptr : dynamic_cast<IntProperty*>(props.front());
   ImGui::BeginDisabled(prop == nullptr);
   if (ImGui::Button(playing_ ? "Pause" : "Play", ImVec2(52, 0))) playing_ = !playing_;
   ImGui::SameLine();
@@ -92,15 +102,25 @@ void TimeControl::draw(double dt) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::SetNextItemWidth(200);
-  const std::string preview = t.empty() ? "no time target" : (chosen_.empty() ? t + " (auto)" : t);
+  const bool automatic = doc_.network().timeTargets().empty();
+  std::string preview = paths.empty() ? "no time target" : paths.front();
+  if (paths.size() > 1) preview += " +" + std::to_string(paths.size() - 1);
+  if (automatic && !paths.empty()) preview += " (auto)";
   if (ImGui::BeginCombo("##target", preview.c_str())) {
-    if (ImGui::Selectable("automatic (timestep / current)", chosen_.empty())) chosen_.clear();
+    auto choose = [&](const std::string& path) {
+      try {
+        setTarget(path);
+      } catch (const std::exception& e) {
+        log_.error(e.what());
+      }
+    };
+    if (ImGui::Selectable("automatic (time step selectors)", automatic)) choose({});
     for (const auto& c : candidates(doc_.network()))
-      if (ImGui::Selectable(c.c_str(), c == chosen_)) chosen_ = c;
+      if (ImGui::Selectable(c.c_str(), !automatic && paths.size() == 1 && c == paths.front())) choose(c);
     ImGui::EndCombo();
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("the int property the time slider drives; link it to other processors' time steps");
+    ImGui::SetTooltip("what the time slider drives; a choice is saved with the workspace");
 
   if (!prop) {
     playing_ = false;

@@ -1,14 +1,13 @@
 #pragma once
 // The global time slider, with play/pause, speed and looping.
 //
-// It drives one integer property, the "time target" (proc.property): by
-// default the first int property named "timestep" or "current" in the
-// network (VolumeSource.timestep, a TimeStepSelector's current), or any int
-// property the user picks. Other views follow it through property links, as
-// everywhere else in the framework (link the target to each processor's
-// time step). The range is the number of time steps of the volume sequence
-// the target's processor produces or receives, if it has one, and the
-// property's own range (capped at 0..99) otherwise.
+// It drives the network's time (Network::timeProperties): the properties
+// the workspace names in its "time" section, or else every property that
+// offers itself as time (TimeStepSelector.current, MotionEdges.current).
+// Choosing a target here sets the network's time targets, so it is saved
+// with the workspace. The range is the number of time steps of the volume
+// sequence the first target's processor receives or produces, if it has
+// one, and the property's own range (capped at 0..99) otherwise.
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -30,11 +29,12 @@ class TimeControl {
   void setSpeed(float stepsPerSecond) { speed_ = std::max(0.1f, stepsPerSecond); }
   // The same path as the slider: sets the target to `step` (clamped).
   void setTime(int step);
-  // Chooses the target; empty: automatic. Throws ActionError for a path
-  // that is not an int property.
+  // Chooses the target; empty: automatic (what offers itself). Throws
+  // ActionError for a path that is not an int property.
   void setTarget(const std::string& path);
-  // The target in use now (automatic or chosen), or empty when there is none.
-  std::string target() const;
+  // The targets in use now ("proc.prop", automatic or chosen); empty when
+  // nothing drives time.
+  std::vector<std::string> targets() const;
   // [first, last] step of the target.
   std::pair<int, int> range() const;
 
@@ -44,7 +44,6 @@ class TimeControl {
   Document& doc_;
   EditorActions& actions_;
   Log& log_;
-  std::string chosen_;
   bool playing_ = false;
   bool loop_ = true;
   float speed_ = 4.0f;  // steps per second

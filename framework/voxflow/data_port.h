@@ -3,6 +3,10 @@
 // outport shares its result with every consumer, nobody copies it, and a
 // result stays cached on its outport while its processor is valid.
 //
+// Any outport of the same data type name feeds a DataInport<T> (a typed
+// outport or a generic relay), because the data is held type-erased in
+// Outport and the type name was checked when the connection was made.
+//
 // Each data type names itself through DataTraits<T> (see ports/): the name
 // checks connections, the colour marks the port in the editor.
 #include <memory>
@@ -23,14 +27,9 @@ class DataOutport : public Outport {
       : Outport(std::move(name), std::move(description)) {}
   std::string_view dataType() const override { return DataTraits<T>::name(); }
   glm::vec3 dataColor() const override { return DataTraits<T>::color(); }
-  bool hasData() const override { return data_ != nullptr; }
-  void clearData() override { data_.reset(); }
 
-  void setData(std::shared_ptr<const T> data) { data_ = std::move(data); }
-  const std::shared_ptr<const T>& data() const { return data_; }
-
- private:
-  std::shared_ptr<const T> data_;
+  void setData(std::shared_ptr<const T> data) { setAnyData(std::move(data)); }
+  std::shared_ptr<const T> data() const { return std::static_pointer_cast<const T>(anyData()); }
 };
 
 template <class T>
@@ -45,13 +44,13 @@ class DataInport : public Inport {
   // The data of the first connection, or null.
   std::shared_ptr<const T> data() const {
     if (connections().empty()) return nullptr;
-    return static_cast<const DataOutport<T>*>(connections().front())->data();
+    return std::static_pointer_cast<const T>(connections().front()->anyData());
   }
   // The data of every connection, in connection order (null entries skipped).
   std::vector<std::shared_ptr<const T>> allData() const {
     std::vector<std::shared_ptr<const T>> out;
     for (auto* o : connections())
-      if (auto d = static_cast<const DataOutport<T>*>(o)->data()) out.push_back(d);
+      if (auto d = std::static_pointer_cast<const T>(o->anyData())) out.push_back(d);
     return out;
   }
 };

@@ -44,8 +44,9 @@ EvaluationReport Evaluator::evaluate(EvaluationContext& ctx) {
   EvaluationReport report;
   const auto processors = order();
   propagateSizes(processors);
+  for (Processor* p : processors) p->updateDerived();
   for (Processor* p : processors) {
-    if (p->isValid()) continue;
+    if (!p->needsRun()) continue;
     const auto before = p->stats().runCount;
     p->run(ctx);
     if (p->stats().runCount != before) report.ran.push_back(p);

@@ -3,10 +3,20 @@
 //
 // The order is built backwards from the sinks (canvases, writers): every
 // processor some sink depends on, sorted so that producers come before their
-// consumers. A processor with no sink downstream is never run. A valid
-// processor is skipped and its outports keep their cached data. Each run is
-// counted and timed on the processor (Processor::stats), so tests and the
-// editor can see exactly what ran.
+// consumers. A processor with no sink downstream is never run. An evaluation
+// has three stages:
+//   1. sizes:   requested render sizes travel from the sinks upstream
+//               (Processor::updateRequestedSizes), consumers first;
+//   2. derived: each processor computes its derived properties
+//               (Processor::updateDerived), producers first, so a derived
+//               value reaches the processors its links lead to (never
+//               upstream ones: Network::addLink refuses that) before they run;
+//   3. run:     producers first, every processor that is invalid or whose
+//               inports read changed data (Processor::needsRun). A valid
+//               processor with unchanged inputs is skipped and its outports
+//               keep their cached data.
+// Each run is counted and timed on the processor (Processor::stats), so
+// tests and the editor can see exactly what ran.
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +39,9 @@ class Evaluator {
   std::vector<Processor*> order() const;
   EvaluationReport evaluate(EvaluationContext& ctx);
   std::uint64_t evaluationCount() const { return evaluations_; }
+  // Stage 1 alone, for a composite that must know what its inside asks of
+  // its inports before its own network runs.
+  void propagateSizes() { propagateSizes(order()); }
 
  private:
   void propagateSizes(const std::vector<Processor*>& order);

@@ -77,6 +77,55 @@ std::unique_ptr<Processor> Network::remove(std::string_view id) {
   return owned;
 }
 
+std::vector<std::string> Network::replace(std::string_view id, std::unique_ptr<Processor> replacement) {
+  auto it = std::find_if(processors_.begin(), processors_.end(), [&](auto& p) { return p->id() == id; });
+  if (it == processors_.end()) throw NetworkError("no processor '" + std::string(id) + "' to replace");
+  Processor& old = **it;
+  struct Edge {
+    Outport* from;
+    std::string fromName;
+    Inport* to;
+    std::string toName;
+  };
+  std::vector<Edge> edges;
+  for (auto* in : old.inports_)
+    for (auto* out : in->connections_) edges.push_back({out, {}, nullptr, in->name()});
+  for (auto* out : old.outports_)
+    for (auto* in : out->connections_) edges.push_back({nullptr, out->name(), in, {}});
+  for (auto& e : edges) {
+    if (e.from) disconnect(*e.from, *old.inport(e.toName));
+    else disconnect(*old.outport(e.fromName), *e.to);
+  }
+  replacement->id_ = old.id_;
+  replacement->network_ = this;
+  replacement->invalidate(InvalidationLevel::InvalidResources);
+  old.network_ = nullptr;
+  std::unique_ptr<Processor> dropped = std::move(*it);
+  *it = std::move(replacement);
+  Processor& now = **it;
+  std::vector<std::string> lost;
+  for (auto& e : edges) {
+    Outport* from = e.from ? e.from : now.outport(e.fromName);
+    Inport* to = e.to ? e.to : now.inport(e.toName);
+    const std::string what = (e.from ? e.from->path() : now.id() + "." + e.fromName) + " -> " +
+                             (e.to ? e.to->path() : now.id() + "." + e.toName);
+    if (!from || !to) {
+      lost.push_back(what + ": " + now.info().type + " has no such port");
+      continue;
+    }
+    if (auto why = whyNotConnectable(*from, *to)) lost.push_back(*why);
+    else connect(*from, *to);
+  }
+  for (const auto& l : std::vector<PropertyLink>(links_)) {
+    if (l.from.processor != now.id() && l.to.processor != now.id()) continue;
+    if (findProperty(l.from) && findProperty(l.to)) continue;
+    lost.push_back("link " + l.from.toString() + " -> " + l.to.toString() + ": " + now.info().type +
+                   " has no such property");
+    removeLink(l);
+  }
+  return lost;
+}
+
 Processor* Network::find(std::string_view id) const {
   for (auto& p : processors_)
     if (p->id() == id) return p.get();
@@ -109,6 +158,17 @@ std::optional<std::string> Network::whyNotConnectable(const Outport& from, const
     return "cannot connect " + ends + ": it would close a cycle (" + from.owner()->id() +
            " already depends on " + to.owner()->id() + ")";
   if (isConnected(from, to)) return "cannot connect " + ends + ": they are already connected";
+  // A derived property must not end up writing upstream of its processor.
+  for (const auto& l : links_) {
+    const Property* source = findProperty(l.from);
+    if (!source || !source->isDerived()) continue;
+    const Processor* x = find(l.from.processor);
+    const Processor* y = find(l.to.processor);
+    auto reaches = [&](const Processor* a, const Processor* b) { return a == b || isDownstream(*a, *b); };
+    if (x && y && reaches(y, from.owner()) && reaches(to.owner(), x))
+      return "cannot connect " + ends + ": the derived " + l.from.toString() + " is linked to " + l.to.toString() +
+             ", which would then be upstream of " + x->id();
+  }
   return std::nullopt;
 }
 
@@ -187,13 +247,24 @@ void Network::addLink(const PropertyLink& link) {
   if (!from) throw NetworkError("cannot link: no property '" + link.from.toString() + "'");
   if (!to) throw NetworkError("cannot link: no property '" + link.to.toString() + "'");
   if (from == to) throw NetworkError("cannot link " + link.from.toString() + " to itself");
-  if (!from->canLinkTo(*to))
+  if (!from->canLinkTo(*to) && !to->canLinkTo(*from))  // either side may accept (a placeholder's takes anything)
     throw NetworkError("cannot link " + link.from.toString() + " (" + std::string(from->typeName()) + ") to " +
                        link.to.toString() + " (" + std::string(to->typeName()) + "): the types differ");
   for (const auto& l : links_)
     if ((l.from == link.from && l.to == link.to) || (l.from == link.to && l.to == link.from))
       throw NetworkError("properties " + link.from.toString() + " and " + link.to.toString() +
                          " are already linked");
+  if (to->isDerived() || (link.bidirectional && from->isDerived()))
+    throw NetworkError("cannot link to " + (to->isDerived() ? link.to : link.from).toString() +
+                       ": it is derived (computed by its processor), so it can only be the source of a one-way link");
+  if (from->isDerived()) {
+    const Processor* source = find(link.from.processor);
+    const Processor* target = find(link.to.processor);
+    if (target != source && isDownstream(*target, *source))
+      throw NetworkError("cannot link " + link.from.toString() + " to " + link.to.toString() + ": " +
+                         link.to.processor + " is upstream of " + link.from.processor +
+                         ", and a processor never writes a property of a processor it depends on");
+  }
   links_.push_back(link);
   to->copyValueFrom(*from);
 }
@@ -206,19 +277,52 @@ void Network::propagateLinks(Property& changed) {
   if (links_.empty()) return;
   if (std::find(propagating_.begin(), propagating_.end(), &changed) != propagating_.end()) return;
   propagating_.push_back(&changed);
-  const auto& owner = changed.owner()->id();
-  // Copy: a link target's change may not add links, but be safe anyway.
-  const auto links = links_;
+  // By identity, not by owner id: a composite's exposed property is an
+  // inner processor's, reached here under the composite's id.
+  const auto links = links_;  // a link target's change may not add links, but be safe anyway
   for (const auto& l : links) {
     const PropertyPath* target = nullptr;
-    if (l.from.processor == owner && l.from.property == changed.id()) target = &l.to;
-    else if (l.bidirectional && l.to.processor == owner && l.to.property == changed.id()) target = &l.from;
+    if (l.from.property == changed.id() || l.to.property == changed.id()) {
+      if (findProperty(l.from) == &changed) target = &l.to;
+      else if (l.bidirectional && findProperty(l.to) == &changed) target = &l.from;
+    }
     if (!target) continue;
     Property* dst = findProperty(*target);
     if (dst && std::find(propagating_.begin(), propagating_.end(), dst) == propagating_.end())
       dst->copyValueFrom(changed);
   }
   propagating_.pop_back();
+}
+
+std::vector<Property*> Network::timeProperties() const {
+  std::vector<Property*> out;
+  if (!timeTargets_.empty()) {
+    for (const auto& t : timeTargets_)
+      if (Property* p = findProperty(t)) out.push_back(p);
+    return out;
+  }
+  // The strongest offer present wins: selectors' steps over a source's.
+  auto best = Property::TimeOffer::None;
+  for (const auto& p : processors_)
+    for (Property* prop : p->properties()) {
+      if (prop->timeOffer() == Property::TimeOffer::None) continue;
+      if (prop->timeOffer() > best) {
+        best = prop->timeOffer();
+        out.clear();
+      }
+      if (prop->timeOffer() == best) out.push_back(prop);
+    }
+  return out;
+}
+
+void Network::setTime(int step) {
+  const auto targets = timeProperties();
+  if (targets.empty())
+    throw NetworkError(timeTargets_.empty()
+                           ? "nothing drives time: no TimeStepSelector or MotionEdges, and the workspace names no \"time\""
+                           : "the workspace's \"time\" names no property of this network");
+  for (Property* p : targets)
+    if (auto err = p->fromJson(step)) throw NetworkError("cannot set the time on " + p->owner()->id() + "." + p->id() + ": " + *err);
 }
 
 }  // namespace voxflow

@@ -39,6 +39,11 @@ class Network {
   // Disconnects and unlinks it first; returns it (the caller may drop it).
   std::unique_ptr<Processor> remove(std::string_view id);
   Processor* find(std::string_view id) const;
+  // Puts `replacement` where processor `id` is (same id, same place in the
+  // order), moves its connections to the replacement's ports of the same
+  // names and keeps its links. Returns what could not be moved, one message
+  // per connection or link. Throws NetworkError for an unknown id.
+  std::vector<std::string> replace(std::string_view id, std::unique_ptr<Processor> replacement);
   const std::vector<std::unique_ptr<Processor>>& processors() const { return processors_; }
   std::string uniqueId(std::string_view base) const;
 
@@ -67,6 +72,21 @@ class Network {
   Property* findProperty(std::string_view path) const;  // "processor.property"
   Property* findProperty(const PropertyPath& path) const;
 
+  // What drives the network's time step. A workspace may name properties
+  // ("time": "select_0.current"); without that, the properties that offer
+  // themselves as time (Property::timeOffer: TimeStepSelector.current,
+  // MotionEdges.current; VolumeSource.timestep where neither exists) drive
+  // it. Setting the time sets them all.
+  void setTimeTargets(std::vector<PropertyPath> targets) { timeTargets_ = std::move(targets); }
+  const std::vector<PropertyPath>& timeTargets() const { return timeTargets_; }
+  std::vector<Property*> timeProperties() const;
+  // Throws NetworkError when nothing drives time, or a target is not an int property.
+  void setTime(int step);
+
+  // The composite processor this network is the inside of (null at the top).
+  Processor* owner() const { return owner_; }
+  void setOwner(Processor* owner) { owner_ = owner; }
+
   // The processors feeding `p` directly (through its inports).
   std::vector<Processor*> predecessors(const Processor& p) const;
   // Whether `to` can be reached from `from` by following connections downstream.
@@ -80,6 +100,8 @@ class Network {
   std::vector<std::unique_ptr<Processor>> processors_;
   std::vector<PropertyLink> links_;
   std::vector<const Property*> propagating_;  // guards against link cycles
+  std::vector<PropertyPath> timeTargets_;
+  Processor* owner_ = nullptr;
 };
 
 // Splits "processor.port" at its first dot; nullopt without one.

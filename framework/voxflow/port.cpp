@@ -13,4 +13,17 @@ bool Inport::hasData() const {
   return true;
 }
 
+bool Inport::hasChanged() const {
+  if (!everSeen_ || seen_.size() != connections_.size()) return true;
+  for (std::size_t i = 0; i < connections_.size(); ++i)
+    if (seen_[i].from != connections_[i] || seen_[i].version != connections_[i]->version()) return true;
+  return false;
+}
+
+void Inport::markSeen() {
+  seen_.clear();
+  for (auto* o : connections_) seen_.push_back({o, o->version()});
+  everSeen_ = true;
+}
+
 }  // namespace voxflow

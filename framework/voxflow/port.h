@@ -4,6 +4,8 @@
 // Connections are made only through Network::connect, which checks that
 // both ends carry the same data type; ports keep the resulting links so the
 // evaluator can walk the graph without a lookup.
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,12 +42,25 @@ class Port {
   Processor* owner_ = nullptr;
 };
 
+// An outport holds its latest result type-erased, so that generic ports (a
+// composite's relays, a missing processor's placeholders) carry any data
+// type; DataOutport<T> gives typed access. Every change of the held data
+// (a different object, or none) counts up `version()`: that is how an inport
+// knows whether what it reads changed since its processor last ran.
 class Outport : public Port {
  public:
   using Port::Port;
   const std::vector<Inport*>& connections() const { return connections_; }
-  virtual bool hasData() const = 0;
-  virtual void clearData() = 0;
+  bool hasData() const { return data_ != nullptr; }
+  void clearData() { setAnyData(nullptr); }
+  const std::shared_ptr<const void>& anyData() const { return data_; }
+  // Setting the object it already holds is no change: consumers stay valid.
+  void setAnyData(std::shared_ptr<const void> data) {
+    if (data == data_) return;
+    data_ = std::move(data);
+    ++version_;
+  }
+  std::uint64_t version() const { return version_; }
 
   // For image ports: the pixel size the consumers ask for (the largest
   // request of the connected inports), set by the evaluator from the sinks
@@ -57,6 +72,8 @@ class Outport : public Port {
   friend class Evaluator;
   std::vector<Inport*> connections_;
   glm::ivec2 requestedSize_{0, 0};
+  std::shared_ptr<const void> data_;
+  std::uint64_t version_ = 0;
 };
 
 class Inport : public Port {
@@ -73,6 +90,10 @@ class Inport : public Port {
   bool isConnected() const { return !connections_.empty(); }
   // Connected, and every connected outport holds data.
   bool hasData() const;
+  // Whether what this inport reads changed since its processor last ran:
+  // another connection, or new data on one (Processor::run marks it seen).
+  bool hasChanged() const;
+  void markSeen();
 
   // For image inports: the pixel size this consumer wants (see
   // Processor::updateRequestedSizes).
@@ -85,6 +106,13 @@ class Inport : public Port {
   bool optional_;
   Kind kind_;
   std::vector<Outport*> connections_;
+  struct Seen {
+    const Outport* from;
+    std::uint64_t version;
+    bool operator==(const Seen&) const = default;
+  };
+  std::vector<Seen> seen_;
+  bool everSeen_ = false;
 };
 
 }  // namespace voxflow

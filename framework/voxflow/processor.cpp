@@ -46,15 +46,36 @@ void Processor::addProperty(Property& p) {
   properties_.push_back(&p);
 }
 
-void Processor::invalidate(InvalidationLevel level) {
-  const bool wasValid = isValid();
-  if (level > level_) level_ = level;
-  // Downstream is already invalid when this one was: the invariant that an
-  // invalid processor's consumers are invalid keeps this walk linear.
-  if (!wasValid) return;
-  for (auto* out : outports_)
-    for (auto* in : out->connections()) in->owner()->invalidate(InvalidationLevel::InvalidOutput);
+void Processor::exposeProperty(Property& p) {
+  if (property(p.id())) throw std::logic_error(info_.type + ": two properties with id '" + p.id() + "'");
+  properties_.push_back(&p);
 }
+
+void Processor::invalidate(InvalidationLevel level) {
+  if (level > level_) level_ = level;
+  if (network_ && network_->owner()) network_->owner()->invalidate(InvalidationLevel::InvalidOutput);
+}
+
+bool Processor::needsRun() const {
+  if (!isValid()) return true;
+  for (auto* in : inports_)
+    if (in->hasChanged()) return true;
+  return false;
+}
+
+std::vector<Property*> Processor::modifiedProperties() const {
+  std::vector<Property*> out;
+  for (auto* p : properties_)
+    if (p->isModified()) out.push_back(p);
+  return out;
+}
+
+void Processor::removePort(Port& port) {
+  std::erase(inports_, &port);
+  std::erase(outports_, &port);
+}
+
+void Processor::removeProperty(Property& property) { std::erase(properties_, &property); }
 
 void Processor::propertyChanged(Property& property) {
   invalidate(property.invalidationLevel());
@@ -88,13 +109,22 @@ void Processor::run(EvaluationContext& ctx) {
     return;
   }
   const auto start = std::chrono::steady_clock::now();
+  bool done = false;
   try {
     if (level_ == InvalidationLevel::InvalidResources) initializeResources(ctx);
     process(ctx);
+    done = true;
   } catch (const std::exception& e) {
     error_ = e.what();
     for (auto* o : outports_) o->clearData();
   }
+  // What it read is seen either way: a failure is not retried until
+  // something changes. Property changes count as handled only when the work
+  // they asked for was done, so the next run (after a fix) redoes it.
+  for (auto* in : inports_) in->markSeen();
+  if (done)
+    for (auto* p : properties_)
+      if (p->owner_ == this) p->modified_ = false;  // a composite's exposed ones are its inner processors' to clear
   stats_.runCount++;
   stats_.lastRunTime =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);

@@ -61,11 +61,17 @@ class Processor {
   Outport* outport(std::string_view name) const;
   Property* property(std::string_view id) const;
 
-  // Marks this processor at least `level` invalid and everything downstream
-  // of it InvalidOutput, so the next evaluation re-runs exactly those.
+  // Marks this processor at least `level` invalid. Nothing downstream is
+  // touched: a consumer re-runs when the data on one of its inports changes
+  // (Inport::hasChanged), so an outport whose data stays the same object
+  // re-runs nobody. Inside a composite, the composite is invalidated too.
   void invalidate(InvalidationLevel level = InvalidationLevel::InvalidOutput);
   InvalidationLevel invalidationLevel() const { return level_; }
   bool isValid() const { return level_ == InvalidationLevel::Valid; }
+  // Invalid, or an inport reads changed data: the next evaluation runs it.
+  bool needsRun() const;
+  // The network this processor is in (null before it is added).
+  Network* network() const { return network_; }
 
   // Ready (inputs present), not ready (and why), or the error of the last run.
   ProcessorStatus status() const;
@@ -83,6 +89,16 @@ class Processor {
   // canvas asks for its size, a split view for half of its width.
   virtual void updateRequestedSizes();
 
+  // The derived stage: computes this processor's derived properties
+  // (Property::isDerived) from its other properties and requested sizes.
+  // The evaluator calls it after the size pass, producers first, before
+  // anything runs; links carry derived values on to processors that are
+  // not upstream of this one. Default: nothing is derived.
+  virtual void updateDerived() {}
+
+  // The properties whose values changed since the last successful run.
+  std::vector<Property*> modifiedProperties() const;
+
   // Opaque per-node state of the editor (node position), saved in workspaces.
   nlohmann::json& editorData() { return editorData_; }
   const nlohmann::json& editorData() const { return editorData_; }
@@ -91,6 +107,13 @@ class Processor {
   void addPort(Inport& port);
   void addPort(Outport& port);
   void addProperty(Property& property);
+  // Lists a property of another processor (inside a composite) among this
+  // one's: the same object, not a copy; it stays its processor's.
+  void exposeProperty(Property& property);
+  // Removes a port or property added before (composites and placeholders
+  // whose ports change); it must be disconnected/unlinked first.
+  void removePort(Port& port);
+  void removeProperty(Property& property);
 
   virtual void process(EvaluationContext& ctx) = 0;
   // Rebuild shaders and buffers; runs before process() when the processor is

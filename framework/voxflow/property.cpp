@@ -8,6 +8,7 @@ Property::Property(std::string id, std::string displayName, InvalidationLevel le
     : id_(std::move(id)), displayName_(std::move(displayName)), level_(level) {}
 
 void Property::notifyChanged() {
+  modified_ = true;
   if (owner_) owner_->propertyChanged(*this);
 }
 

@@ -38,6 +38,26 @@ class Property {
   void setInvalidationLevel(InvalidationLevel l) { level_ = l; }
   Processor* owner() const { return owner_; }
 
+  // Whether the value changed since its processor last ran successfully
+  // (true until the first run), so process() can redo only what a change
+  // affects instead of keeping private change keys.
+  bool isModified() const { return modified_; }
+
+  // A derived property is computed by its processor from other values in
+  // the derived stage (Processor::updateDerived), before anything runs. It
+  // is read-only in the editor, never saved, and may only be the source of
+  // a link, never its target.
+  bool isDerived() const { return derived_; }
+  void setDerived(bool derived = true) { derived_ = derived; }
+
+  // An int property that is a time step offers itself as the network's
+  // time: what drives time when a workspace names nothing (see
+  // Network::timeProperties). A step selector's step is the time; a
+  // source's own step only where no selector exists (OnlyIfNoOther).
+  enum class TimeOffer { None, OnlyIfNoOther, Yes };
+  TimeOffer timeOffer() const { return timeOffer_; }
+  void setTimeOffer(TimeOffer offer) { timeOffer_ = offer; }
+
   // "bool", "int", "float", "vec3", "color", "option", "string", "path",
   // "camera", "transfer_function", ...: the type in JSON listings; two
   // properties of the same type name can be linked.
@@ -82,6 +102,9 @@ class Property {
   std::string description_;
   InvalidationLevel level_;
   Processor* owner_ = nullptr;
+  bool modified_ = true;
+  bool derived_ = false;
+  TimeOffer timeOffer_ = TimeOffer::None;
 };
 
 // "expected a number, got a string": the JSON type name of a value.

@@ -28,6 +28,13 @@ class ValueProperty : public Property {
     notifyChanged();
   }
 
+  // For a processor that uses a property of another with a default of its
+  // own (a composite's inner renderer): sets the default and the value.
+  void setDefaultValue(T value) {
+    default_ = constrain(std::move(value));
+    set(default_);
+  }
+
   bool isDefault() const override { return value_ == default_; }
   void resetToDefault() override { set(default_); }
 

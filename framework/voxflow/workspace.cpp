@@ -5,22 +5,31 @@
 #include <sstream>
 
 #include "voxflow/atomic_file.h"
+#include "voxflow/composite.h"
+#include "voxflow/missing_processor.h"
 #include "voxflow/processor_registry.h"
 
 namespace voxflow {
 namespace {
 
 using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
 
 // Collects problems with their place in the document.
+// Inside a composite, places are prefixed with where the composite is.
 class Problems {
  public:
-  explicit Problems(std::vector<Problem>& out) : out_(out) {}
-  void add(std::string where, std::string what) { out_.push_back({std::move(where), std::move(what)}); }
+  explicit Problems(std::vector<Problem>& out, std::string prefix = {}) : out_(out), prefix_(std::move(prefix)) {}
+  void add(std::string where, std::string what) { out_.push_back({prefix_ + where, std::move(what)}); }
+  Problems nested(const std::string& pointer) const { return Problems(out_, prefix_ + pointer); }
 
  private:
   std::vector<Problem>& out_;
+  std::string prefix_;
 };
+
+void loadCompositeDefinition(Composite& composite, const json& definition, const ProcessorRegistry& registry,
+                             const SerializeContext& ctx, Problems problems);
 
 std::string at(std::string_view pointer, std::string_view context) {
   std::string s(pointer);
@@ -45,12 +54,15 @@ void loadProperties(Processor& proc, const json& props, const std::string& point
       problems.add(where, proc.info().type + " has no property '" + key + "' (it has: " + known + ")");
       continue;
     }
+    if (p->isDerived()) continue;  // computed by its processor; older workspaces saved it
     if (auto err = p->fromJson(value, ctx)) problems.add(where, *err);
   }
 }
 
-void loadProcessors(const json& list, Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx,
-                    Problems& problems) {
+// `ordered` is the same list with its keys in the file's order (when the
+// text is at hand), so a placeholder saves its entry back unchanged.
+void loadProcessors(const json& list, const ojson* ordered, Network& net, const ProcessorRegistry& registry,
+                    const SerializeContext& ctx, Problems& problems) {
   if (!list.is_array()) {
     problems.add("/processors", "must be an array of processors, not " + jsonTypeName(list));
     return;
@@ -76,7 +88,14 @@ void loadProcessors(const json& list, Network& net, const ProcessorRegistry& reg
         hint = "it was saved from plugin '" + entry["plugin"].get<std::string>() + "'; ";
       problems.add(at(pointer + "/type", processorContext(idText)),
                    "unknown processor type '" + typeText + "' (" + hint +
-                       "is the plugin that provides it loaded? use --plugin FILE or VOXFLOW_PLUGIN_PATH)");
+                       "is the plugin that provides it loaded? use --plugin FILE or VOXFLOW_PLUGIN_PATH); "
+                       "kept as a placeholder, so saving loses nothing");
+      const bool haveOrdered = ordered && ordered->is_array() && i < ordered->size();
+      try {
+        net.add(std::make_unique<MissingProcessor>(haveOrdered ? (*ordered)[i] : ojson::parse(entry.dump())), idText);
+      } catch (const NetworkError& e) {
+        problems.add(at(pointer + "/id", processorContext(idText)), e.what());
+      }
       continue;
     }
     Processor* added = nullptr;
@@ -85,6 +104,14 @@ void loadProcessors(const json& list, Network& net, const ProcessorRegistry& reg
     } catch (const NetworkError& e) {
       problems.add(at(pointer + "/id", processorContext(idText)), e.what());
       continue;
+    }
+    if (entry.contains("composite")) {
+      auto* composite = dynamic_cast<Composite*>(added);
+      if (composite && composite->savesInside())
+        loadCompositeDefinition(*composite, entry["composite"], registry, ctx, problems.nested(pointer + "/composite"));
+      else
+        problems.add(at(pointer + "/composite", processorContext(idText)),
+                     "only a processor of type Composite has a \"composite\" section");
     }
     if (entry.contains("properties")) loadProperties(*added, entry["properties"], pointer + "/properties", ctx, problems);
     if (entry.contains("editor")) added->editorData() = entry["editor"];
@@ -106,6 +133,16 @@ void loadConnections(const json& list, Network& net, Problems& problems) {
     const std::string from = c[0].get<std::string>(), to = c[1].get<std::string>();
     Outport* out = net.findOutport(from);
     Inport* in = net.findInport(to);
+    // A placeholder grows the ports its connections name, typed as the
+    // other end (both ends missing: a type neither can check).
+    auto placeholder = [&](const std::string& path) -> MissingProcessor* {
+      auto parts = splitPath(path);
+      return parts ? dynamic_cast<MissingProcessor*>(net.find(parts->first)) : nullptr;
+    };
+    static const GenericInport unknownIn("?", "unknown", glm::vec3(0.5f));
+    static const GenericOutport unknownOut("?", "unknown", glm::vec3(0.5f));
+    if (auto* m = placeholder(from); m && !out) out = &m->outportFor(splitPath(from)->second, in ? static_cast<const Inport&>(*in) : unknownIn);
+    if (auto* m = placeholder(to); m && !in) in = &m->inportFor(splitPath(to)->second, out ? static_cast<const Outport&>(*out) : unknownOut);
     auto describeMissing = [&](const std::string& path, bool outport) {
       auto parts = splitPath(path);
       if (!parts) return "'" + path + "' is not of the form processor.port";
@@ -153,6 +190,8 @@ void loadLinks(const json& list, Network& net, Problems& problems) {
       problems.add(pointer, "link ends must be of the form processor.property");
       continue;
     }
+    for (const auto& end : {*from, *to})
+      if (auto* m = dynamic_cast<MissingProcessor*>(net.find(end.first))) m->propertyFor(end.second);
     try {
       net.addLink({{from->first, from->second}, {to->first, to->second}, l.value("both", false)});
     } catch (const NetworkError& e) {
@@ -176,11 +215,6 @@ std::string lineColumn(std::string_view text, std::size_t offset) {
 }
 
 }  // namespace
-
-const std::vector<WorkspaceMigration>& workspaceMigrations() {
-  static const std::vector<WorkspaceMigration> migrations;  // immutable table, not state
-  return migrations;
-}
 
 void migrateWorkspace(json& ws, const std::vector<WorkspaceMigration>& migrations, std::vector<Problem>& problems) {
   if (!ws.contains("version") || !ws["version"].is_number_integer()) {
@@ -207,7 +241,67 @@ void migrateWorkspace(json& ws, const std::vector<WorkspaceMigration>& migration
   }
 }
 
-LoadedWorkspace workspaceFromJson(const json& input, const ProcessorRegistry& registry, const SerializeContext& ctx) {
+namespace {
+
+void loadCompositeDefinition(Composite& composite, const json& def, const ProcessorRegistry& registry,
+                             const SerializeContext& ctx, Problems problems) {
+  if (!def.is_object() || !def.value("network", json()).is_object()) {
+    problems.add("", "a composite needs {\"network\": {...}, \"inports\", \"outports\", \"properties\"}");
+    return;
+  }
+  const json& net = def["network"];
+  Problems inside = problems.nested("/network");
+  loadProcessors(net.value("processors", json::array()), nullptr, composite.inner(), registry, ctx, inside);
+  loadConnections(net.value("connections", json::array()), composite.inner(), inside);
+  loadLinks(net.value("links", json::array()), composite.inner(), inside);
+  auto each = [&](const char* key, auto&& load) {
+    const json list = def.value(key, json::array());
+    if (!list.is_array()) return problems.add(std::string("/") + key, "must be an array");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      try {
+        load(list[i]);
+      } catch (const std::exception& e) {  // json type errors and NetworkError alike
+        problems.add(std::string("/") + key + "/" + std::to_string(i), e.what());
+      }
+    }
+  };
+  each("inports", [&](const json& p) {
+    composite.exposeInport(p.at("name").get<std::string>(), p.at("to").get<std::vector<std::string>>());
+  });
+  each("outports", [&](const json& p) {
+    composite.exposeOutport(p.at("name").get<std::string>(), p.at("from").get<std::string>());
+  });
+  each("properties", [&](const json& p) { composite.exposeInnerProperty(p.get<std::string>()); });
+}
+
+void loadTime(const json& value, Network& net, Problems& problems) {
+  std::vector<json> names;
+  if (value.is_string()) names.push_back(value);
+  else if (value.is_array()) names.assign(value.begin(), value.end());
+  else {
+    problems.add("/time", "must be \"processor.property\" or a list of them (the int properties that drive time)");
+    return;
+  }
+  std::vector<PropertyPath> targets;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string pointer = value.is_array() ? "/time/" + std::to_string(i) : "/time";
+    auto parts = names[i].is_string() ? splitPath(names[i].get<std::string>()) : std::nullopt;
+    if (!parts) {
+      problems.add(pointer, "a time target must be a \"processor.property\" string");
+      continue;
+    }
+    const Property* p = net.findProperty(PropertyPath{parts->first, parts->second});
+    if (!p) problems.add(pointer, "no property '" + names[i].get<std::string>() + "' to drive time");
+    else if (p->typeName() != "int")
+      problems.add(pointer, "'" + names[i].get<std::string>() + "' is a " + std::string(p->typeName()) +
+                                " property; time is driven by int properties (time steps)");
+    else targets.push_back({parts->first, parts->second});
+  }
+  net.setTimeTargets(std::move(targets));
+}
+
+LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorRegistry& registry,
+                     const SerializeContext& ctx) {
   LoadedWorkspace result{std::make_unique<Network>(), {}};
   Problems problems(result.problems);
   if (!input.is_object()) {
@@ -221,13 +315,24 @@ LoadedWorkspace workspaceFromJson(const json& input, const ProcessorRegistry& re
   migrateWorkspace(ws, workspaceMigrations(), result.problems);
   if (result.problems.size() != before) return result;
   for (const auto& [key, value] : ws.items()) {
-    if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links")
-      problems.add("/" + key, "unknown section '" + key + "' (known: format, version, processors, connections, links)");
+    if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links" &&
+        key != "time")
+      problems.add("/" + key,
+                   "unknown section '" + key + "' (known: format, version, processors, connections, links, time)");
   }
-  loadProcessors(ws.value("processors", json::array()), *result.network, registry, ctx, problems);
+  const ojson* orderedProcessors =
+      ordered && ordered->is_object() && ordered->contains("processors") ? &(*ordered)["processors"] : nullptr;
+  loadProcessors(ws.value("processors", json::array()), orderedProcessors, *result.network, registry, ctx, problems);
   loadConnections(ws.value("connections", json::array()), *result.network, problems);
   loadLinks(ws.value("links", json::array()), *result.network, problems);
+  if (ws.contains("time")) loadTime(ws["time"], *result.network, problems);
   return result;
+}
+
+}  // namespace
+
+LoadedWorkspace workspaceFromJson(const json& input, const ProcessorRegistry& registry, const SerializeContext& ctx) {
+  return load(input, nullptr, registry, ctx);
 }
 
 LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry& registry, const SerializeContext& ctx) {
@@ -242,7 +347,9 @@ LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry
     result.problems.push_back({lineColumn(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON: " + what});
     return result;
   }
-  return workspaceFromJson(parsed, registry, ctx);
+  // Again with the keys in the file's order, for placeholders to save back.
+  const ojson ordered = ojson::parse(text, nullptr, /*allow_exceptions=*/false);
+  return load(parsed, &ordered, registry, ctx);
 }
 
 LoadedWorkspace loadWorkspace(const std::filesystem::path& file, const ProcessorRegistry& registry) {
@@ -260,40 +367,117 @@ LoadedWorkspace loadWorkspace(const std::filesystem::path& file, const Processor
   return result;
 }
 
-nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegistry& registry,
-                                       const SerializeContext& ctx) {
-  using ojson = nlohmann::ordered_json;
-  ojson ws;
-  ws["format"] = kWorkspaceFormat;
-  ws["version"] = kWorkspaceVersion;
-  ws["processors"] = ojson::array();
+namespace {
+
+bool isCompositeRelay(const Processor& p) {
+  return p.info().type == "CompositeInput" || p.info().type == "CompositeOutput";
+}
+
+ojson compositeDefinitionToJson(const Composite& c, const ProcessorRegistry& registry, const SerializeContext& ctx);
+
+// processors, connections and links of `net`; the properties in `skip` (a
+// composite's exposed ones, saved at its level) are left out.
+void networkToJson(const Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx,
+                   const std::vector<const Property*>& skip, ojson& out) {
+  out["processors"] = ojson::array();
   for (const auto& p : net.processors()) {
+    if (isCompositeRelay(*p)) continue;
+    if (const auto* missing = dynamic_cast<const MissingProcessor*>(p.get())) {
+      out["processors"].push_back(missing->entryToSave());
+      continue;
+    }
     ojson entry;
     entry["id"] = p->id();
     entry["type"] = p->info().type;
     if (auto* reg = registry.find(p->info().type); reg && reg->origin != "standard") entry["plugin"] = reg->origin;
+    if (const auto* c = dynamic_cast<const Composite*>(p.get()); c && c->savesInside())
+      entry["composite"] = compositeDefinitionToJson(*c, registry, ctx);
     ojson props = ojson::object();
     for (auto* prop : p->properties())
-      if (!prop->isDefault()) props[prop->id()] = ojson::parse(prop->toJson(ctx).dump());
+      if (!prop->isDefault() && !prop->isDerived() && std::find(skip.begin(), skip.end(), prop) == skip.end())
+        props[prop->id()] = ojson::parse(prop->toJson(ctx).dump());
     if (!props.empty()) entry["properties"] = std::move(props);
     if (!p->editorData().empty()) entry["editor"] = ojson::parse(p->editorData().dump());
-    ws["processors"].push_back(std::move(entry));
+    out["processors"].push_back(std::move(entry));
   }
-  ws["connections"] = ojson::array();
-  for (const auto& c : net.connections()) ws["connections"].push_back({c.from->path(), c.to->path()});
-  ws["links"] = ojson::array();
+  out["connections"] = ojson::array();
+  for (const auto& c : net.connections())
+    if (!isCompositeRelay(*c.from->owner()) && !isCompositeRelay(*c.to->owner()))
+      out["connections"].push_back({c.from->path(), c.to->path()});
+  out["links"] = ojson::array();
   for (const auto& l : net.links()) {
     ojson link;
     link["from"] = l.from.toString();
     link["to"] = l.to.toString();
     if (l.bidirectional) link["both"] = true;
-    ws["links"].push_back(std::move(link));
+    out["links"].push_back(std::move(link));
+  }
+}
+
+ojson compositeDefinitionToJson(const Composite& c, const ProcessorRegistry& registry, const SerializeContext& ctx) {
+  ojson def;
+  std::vector<const Property*> exposed;
+  for (const auto& path : c.exposedPropertyPaths()) exposed.push_back(c.inner().findProperty(path));
+  def["network"] = ojson::object();
+  networkToJson(c.inner(), registry, ctx, exposed, def["network"]);
+  def["inports"] = ojson::array();
+  for (const auto& e : c.exposedInports()) def["inports"].push_back({{"name", e.outer->name()}, {"to", e.targets}});
+  def["outports"] = ojson::array();
+  for (const auto& e : c.exposedOutports()) def["outports"].push_back({{"name", e.outer->name()}, {"from", e.source}});
+  def["properties"] = c.exposedPropertyPaths();
+  return def;
+}
+
+}  // namespace
+
+nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegistry& registry,
+                                       const SerializeContext& ctx) {
+  ojson ws;
+  ws["format"] = kWorkspaceFormat;
+  ws["version"] = kWorkspaceVersion;
+  networkToJson(net, registry, ctx, {}, ws);
+  if (const auto& time = net.timeTargets(); time.size() == 1) {
+    ws["time"] = time.front().toString();
+  } else if (!time.empty()) {
+    ws["time"] = ojson::array();
+    for (const auto& t : time) ws["time"].push_back(t.toString());
   }
   return ws;
 }
 
 std::string workspaceToText(const Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx) {
   return workspaceToJson(net, registry, ctx).dump(2) + "\n";
+}
+
+nlohmann::ordered_json compositeToJson(const Composite& composite, const ProcessorRegistry& registry,
+                                       const SerializeContext& ctx) {
+  return compositeDefinitionToJson(composite, registry, ctx);
+}
+
+std::vector<Problem> loadComposite(Composite& composite, const json& definition, const ProcessorRegistry& registry,
+                                   const SerializeContext& ctx) {
+  std::vector<Problem> result;
+  loadCompositeDefinition(composite, definition, registry, ctx, Problems(result));
+  return result;
+}
+
+std::vector<Problem> replacePlaceholders(Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx) {
+  std::vector<Problem> result;
+  Problems problems(result);
+  std::vector<std::string> ids;
+  for (const auto& p : net.processors())
+    if (auto* m = dynamic_cast<const MissingProcessor*>(p.get()); m && registry.find(m->missingType()))
+      ids.push_back(p->id());
+  for (const auto& id : ids) {
+    const auto* missing = static_cast<const MissingProcessor*>(net.find(id));
+    const ojson entry = missing->entryToSave();
+    auto real = registry.create(missing->missingType());
+    if (entry.contains("properties"))
+      loadProperties(*real, json::parse(entry["properties"].dump()), "/" + id + "/properties", ctx, problems);
+    if (entry.contains("editor")) real->editorData() = json::parse(entry["editor"].dump());
+    for (auto& lost : net.replace(id, std::move(real))) problems.add(processorContext(id), lost);
+  }
+  return result;
 }
 
 void saveWorkspace(const Network& net, const ProcessorRegistry& registry, const std::filesystem::path& file) {

@@ -28,7 +28,7 @@ namespace voxflow {
 class ProcessorRegistry;
 
 inline constexpr const char* kWorkspaceFormat = "voxflow-workspace";
-inline constexpr int kWorkspaceVersion = 1;
+inline constexpr int kWorkspaceVersion = 2;
 
 struct Problem {
   std::string where;  // "/processors/2/properties/mode (processor 'raycaster', property 'mode')"
@@ -47,7 +47,7 @@ struct WorkspaceMigration {
   int fromVersion;
   std::function<void(nlohmann::json&)> upgrade;
 };
-// The migrations this version knows (none yet: version 1 is the first).
+// The migrations this version knows (workspace_migrations.cpp).
 const std::vector<WorkspaceMigration>& workspaceMigrations();
 // Applies `migrations` until the workspace has kWorkspaceVersion; reports a
 // version that is missing, newer than this program, or has no migration.
@@ -65,6 +65,22 @@ nlohmann::ordered_json workspaceToJson(const Network& network, const ProcessorRe
                                        const SerializeContext& ctx = {});
 std::string workspaceToText(const Network& network, const ProcessorRegistry& registry,
                             const SerializeContext& ctx = {});
+class Composite;
+// A generic composite's inside as JSON ({"network", "inports", "outports",
+// "properties"}, see composite.h), and back: builds the inside of an empty
+// Composite and reports every problem.
+nlohmann::ordered_json compositeToJson(const Composite& composite, const ProcessorRegistry& registry,
+                                       const SerializeContext& ctx = {});
+std::vector<Problem> loadComposite(Composite& composite, const nlohmann::json& definition,
+                                   const ProcessorRegistry& registry, const SerializeContext& ctx = {});
+
+// Turns every placeholder (MissingProcessor) whose type `registry` now knows
+// into the real processor, with the placeholder's properties, editor data,
+// connections and links. Returns what did not fit (a property the real type
+// lacks, a port it does not have).
+std::vector<Problem> replacePlaceholders(Network& network, const ProcessorRegistry& registry,
+                                         const SerializeContext& ctx = {});
+
 // Atomic: the previous file survives any failure. Throws std::runtime_error.
 void saveWorkspace(const Network& network, const ProcessorRegistry& registry, const std::filesystem::path& file);
 

@@ -134,7 +134,14 @@ void DepthCrosshair::process(EvaluationContext&) {
     readout->columnT[y] = d < 1.0f ? gradientPosition(d) : 1.0f;
   }
   imageOut_.setData(out);
-  depthsOut_.setData(readout);
+  // How background pixels are drawn changes the image, not the depths: the
+  // depths outport keeps its data, and what reads only it does not re-run.
+  const auto modified = modifiedProperties();
+  const bool depthsAffected =
+      imageIn_.hasChanged() || !depthsOut_.hasData() ||
+      std::any_of(modified.begin(), modified.end(),
+                  [&](const Property* p) { return p != &background_ && p != &backgroundColor_; });
+  if (depthsAffected) depthsOut_.setData(readout);
 }
 
 }  // namespace voxflow

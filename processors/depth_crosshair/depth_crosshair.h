@@ -7,7 +7,9 @@
 //
 // Inports:  image (Image with depth)
 // Outports: image (Image)              the input with the cross-hair drawn in
-//           depths (CrosshairDepths)   what lies under the lines, for DepthLegend
+//           depths (CrosshairDepths)   what lies under the lines, for DepthLegend;
+//                                      kept (nothing downstream of it re-runs)
+//                                      when only `background`/`background_color` change
 // Properties:
 //   position          vec2, NORMALISED image coordinates in [0,1]^2, (0,0) the
 //                     top-left corner, (1,1) the bottom-right: the cursor is in

@@ -6,38 +6,45 @@
 // steps, cold colours for the preceding and warm for the succeeding, older
 // steps thinner, composed by blending or by masking with the background.
 //
-// Design: MotionEdges owns an internal Network of the very atomic
-// processors a user would wire by hand (the fig1-motion-edges workspace
-// wires them so), and evaluates it with its own Evaluator:
+// Design: MotionEdges is a composite processor (voxflow/composite_processor.h):
+// its inside is a network of the very atomic processors a user would wire
+// by hand (the fig1-motion-edges workspace wires them so):
 //
-//   sequence -> select_<o> (TimeStepSelector, offset o, current shared)
-//            -> render_<o> (RayCaster or SliceRenderer)
+//   sequence -> select_<o> (TimeStepSelector, offset o)
+//            -> render_<o> (RayCaster, or slice_<o>: SliceRenderer)
 //            -> edges_<o>  (EdgeDetect; o != 0)
 //            -> stack_<o>  (Compositor blend: nearer in time on top)
-//            -> compose    (Compositor mask or blend with render_0) -> out
+//            -> compose    (Compositor mask or blend with the current step) -> image
 //
-// for o = -N..M. Nothing is duplicated: the ray casting is the RayCaster's,
-// the edges are EdgeDetect's. Before each run MotionEdges copies its
-// properties to the internal processors; a property only changes (and so
-// only invalidates) where its value really differs, so the internal
-// evaluator re-runs exactly what changed: a new edge colour re-runs only
-// the EdgeDetects and compositors, not the ray casters; a new current
-// time re-renders the steps. N, M and the renderer rebuild the internal
-// network. Its result is pixel for pixel that of the hand-wired network
+// for o = -N..M. select_0, render_0 and slice_0 always exist, and their
+// properties ARE MotionEdges' renderer and time properties (exposed, not
+// copied; saved once): every property of the RayCaster (clipping and plane
+// highlight included) and of the SliceRenderer, and the selector's current
+// and boundary. Inner links carry them to the renderers and selectors of
+// the other offsets. MotionEdges' own properties are the structure (N, M,
+// renderer: changing one rebuilds the offset branches), the edge look (set
+// on the inner EdgeDetects when it changes) and the composition. Only what
+// changed re-runs inside: a new edge colour re-runs the EdgeDetects and
+// compositors, not the ray casters; a new current step re-renders the
+// steps. Its result is pixel for pixel that of the hand-wired network
 // (tests/gl/test_motion_edges.cpp checks this).
 //
 // Inport:  sequence (VolumeSequence)
 // Outport: image (Image)  at the requested size (the canvas's)
 // Properties:
-//   current, boundary (clamp|wrap)           as TimeStepSelector
+//   current, boundary          select_0's (TimeStepSelector); current offers
+//                              itself as the network's time
 //   preceding (N, 0..8, 3), succeeding (M, 0..8, 3)
-//   renderer      raycaster | slice
-//   mode, transfer_function, sampling_rate, iso_value, shading, camera
-//                 passed to the RayCasters (same ids and defaults)
-//   slice_axis, slice_position, slice_region passed to the SliceRenderers
-//                                            (axis, position, region)
-//   kernel, channel, threshold               passed to the EdgeDetects
-//   cold_ramp, warm_ramp                     colour ramps (motion_colors.h)
+//   renderer                   raycaster | slice
+//   mode, transfer_function, sampling_rate, iso_value, shading, camera,
+//   dvr_depth_threshold, early_termination, clip_enabled, clip_plane,
+//   plane_highlight, plane_highlight_thickness, plane_highlight_color
+//                              render_0's (RayCaster)
+//   axis, slice, position, interpolation, keep_aspect, region
+//                              slice_0's (SliceRenderer; it takes
+//                              transfer_function from render_0)
+//   kernel, channel, threshold the EdgeDetects'
+//   cold_ramp, warm_ramp       colour ramps (motion_colors.h)
 //   thickness (px of t±1), thickness_falloff (per step, preceding),
 //   falloff_succeeding (bool)
 //   compose       mask (default: the current rendering unchanged, edges
@@ -47,65 +54,38 @@
 
 #include "motion_edges/motion_colors.h"
 #include "voxflow/bool_property.h"
-#include "voxflow/camera_property.h"
 #include "voxflow/color_property.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
+#include "voxflow/composite_processor.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"
-#include "voxflow/ports/image_port.h"
-#include "voxflow/ports/volume_sequence_port.h"
-#include "voxflow/processor.h"
 #include "voxflow/transfer_function_property.h"
 
 namespace voxflow {
 
-class MotionEdges : public Processor {
+class MotionEdges : public CompositeProcessor {
  public:
   static const ProcessorInfo processorInfo;
   MotionEdges();
   ~MotionEdges() override;
 
-  // The internal network (null before the first run), for tests and the
-  // editor's curiosity; ids as in the diagram above ("render_m1", "edges_p2").
-  const Network* internalNetwork() const { return net_.get(); }
-  // How often the internal network was (re)built.
+  // The inside, ids as in the diagram above ("render_m1", "edges_p2").
+  const Network* internalNetwork() const { return &inner(); }
+  // How often the offset branches were (re)built.
   int buildCount() const { return builds_; }
 
  protected:
   void process(EvaluationContext& ctx) override;
 
  private:
-  std::string structureKey() const;
-  void build();
-  void sync();
+  void buildBranches();
+  void applyEdgeLook();
+  void applyComposition();
+  Processor& currentRenderer() const;
 
-  VolumeSequenceInport in_{"sequence", "The time steps"};
-  ImageOutport out_{"image", "The current step with the edges of the preceding and succeeding steps"};
-
-  IntProperty current_{"current", "Current step", 0, 0, 4095};
-  OptionProperty boundary_{"boundary", "At the ends", {{"clamp", "Clamp to the first/last step"}, {"wrap", "Wrap around"}},
-                           "clamp"};
   IntProperty preceding_{"preceding", "Preceding steps (N)", 3, 0, 8};
   IntProperty succeeding_{"succeeding", "Succeeding steps (M)", 3, 0, 8};
   OptionProperty renderer_{"renderer", "Renderer", {{"raycaster", "Ray caster (3D)"}, {"slice", "Slice (2D)"}},
                            "raycaster"};
-  OptionProperty mode_{"mode", "Mode",
-                       {{"dvr", "Direct volume rendering"}, {"mip", "Maximum intensity projection"}, {"iso", "Isosurface"}},
-                       "dvr"};
-  TransferFunctionProperty transferFunction_{"transfer_function", "Transfer function", TransferFunction::preset("phantom")};
-  FloatProperty samplingRate_{"sampling_rate", "Sampling rate (samples per voxel)", 2.0f, 0.1f, 16.0f};
-  FloatProperty isoValue_{"iso_value", "Iso value", 0.5f, 0.0f, 1.0f};
-  OptionProperty shading_{"shading", "Shading", {{"phong", "Phong"}, {"tone", "Tone (cool to warm)"}, {"none", "None"}},
-                          "phong"};
-  CameraProperty camera_{"camera", "Camera", Camera{}};
-  OptionProperty sliceAxis_{"slice_axis", "Slice axis",
-                            {{"axial", "Axial (constant z)"}, {"coronal", "Coronal (constant y)"},
-                             {"sagittal", "Sagittal (constant x)"}},
-                            "axial"};
-  FloatProperty slicePosition_{"slice_position", "Slice position", 0.5f, 0.0f, 1.0f};
-  Vec4Property sliceRegion_{"slice_region", "Slice region (u0, v0, u1, v1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f),
-                            glm::vec4(1.0f)};
   OptionProperty kernel_{"kernel", "Edge kernel", {{"sobel", "Sobel"}, {"scharr", "Scharr"}, {"prewitt", "Prewitt"}},
                          "sobel"};
   OptionProperty channel_{"channel", "Edge channel",
@@ -125,9 +105,7 @@ class MotionEdges : public Processor {
   ColorProperty background_{"background_color", "Background colour", glm::vec4(0.0f)};
   FloatProperty tolerance_{"tolerance", "Tolerance", 0.01f, 0.0f, 1.0f};
 
-  std::unique_ptr<Network> net_;
-  std::unique_ptr<Evaluator> evaluator_;
-  std::string builtKey_;
+  std::vector<int> offsets_;  // of the built branches, in composition order
   int builds_ = 0;
 };
 

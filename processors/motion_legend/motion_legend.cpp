@@ -28,7 +28,7 @@ MotionLegend::MotionLegend() : Processor(processorInfo) {
   addPort(in_);
   addPort(out_);
   for (Property* p : std::initializer_list<Property*>{
-           &enabled_, &content_, &position_, &scale_, &title_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
+           &enabled_, &content_, &position_, &scale_, &title_, &current_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
            &thickness_, &falloff_, &falloffSucceeding_, &currentColor_, &succeedingColor_, &intersection_,
            &textColor_, &panelColor_})
     addProperty(*p);
@@ -73,7 +73,10 @@ void MotionLegend::process(EvaluationContext&) {
   const int rowHeight = std::max(lineHeight, static_cast<int>(std::ceil(maxThickness)) + 2) + 2 * s;
   int labelWidth = 0;
   for (const auto& e : entries) labelWidth = std::max(labelWidth, textSize(e.label, s).x);
-  const glm::ivec2 titleSize = title_.get().empty() ? glm::ivec2(0) : textSize(title_.get(), s);
+  std::string title = title_.get();
+  for (auto at = title.find("{t}"); at != std::string::npos; at = title.find("{t}", at))
+    title.replace(at, 3, std::to_string(current_.get()));
+  const glm::ivec2 titleSize = title.empty() ? glm::ivec2(0) : textSize(title, s);
   const int width = std::max(pad + swatchWidth + gap + labelWidth + pad, pad + titleSize.x + pad);
   const int height = pad + (titleSize.y > 0 ? titleSize.y + 2 * s : 0) + static_cast<int>(entries.size()) * rowHeight + pad - 2 * s;
 
@@ -88,7 +91,7 @@ void MotionLegend::process(EvaluationContext&) {
   const glm::vec4 text = premultiply(textColor_.get());
   int y = at.y + pad;
   if (titleSize.y > 0) {
-    drawText(*image, {at.x + pad, y}, title_.get(), text, s);
+    drawText(*image, {at.x + pad, y}, title, text, s);
     y += titleSize.y + 2 * s;
   }
   for (const auto& e : entries) {

@@ -16,7 +16,10 @@
 //   content            edges | difference | both
 //   position           top_left | top_right | bottom_left | bottom_right
 //   scale              text scale 1..4
-//   title              text above the key (empty: none)
+//   title              text above the key (empty: none); "{t}" in it is
+//                      replaced by `current` ("current step t = {t}")
+//   current            the current time step, for the title (link it from
+//                      MotionEdges.current or a TimeStepSelector's current)
 //   preceding, succeeding, cold_ramp, warm_ramp, thickness,
 //   thickness_falloff, falloff_succeeding      as in MotionEdges
 //   current_color, succeeding_color, intersection_shows   as in DifferenceCompositor
@@ -58,6 +61,7 @@ class MotionLegend : public Processor {
                             {"bottom_left", "Bottom left"}, {"bottom_right", "Bottom right"}},
                            "top_right"};
   IntProperty scale_{"scale", "Text scale", 1, 1, 4};
+  IntProperty current_{"current", "Current step (for {t} in the title)", 0, 0, 4095};
   StringProperty title_{"title", "Title", ""};
   IntProperty preceding_{"preceding", "Preceding steps (N)", 3, 0, 16};
   IntProperty succeeding_{"succeeding", "Succeeding steps (M)", 3, 0, 16};

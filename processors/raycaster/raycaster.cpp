@@ -110,7 +110,7 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   // VOXFLOW_SHADER_DIR is picked up by the next volume.
   packProgram8_ = gl::Program();
   packProgram16_ = gl::Program();
-  transferKey_.clear();  // the table's encoding depends on the mode
+  transferTexture_ = gl::Texture();  // the table's encoding depends on the mode
 }
 
 const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
@@ -156,9 +156,9 @@ const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::s
 
 void RayCaster::updateTransferTexture(float samplingRate) {
   const bool dvr = mode_.is("dvr");
-  const nlohmann::json tfJson = transferFunction_.get();
-  const std::string key = tfJson.dump() + (dvr ? "|dvr|" + std::to_string(samplingRate) : "|float");
-  if (key == transferKey_ && transferTexture_) return;
+  // The table depends on the function, the mode (its encoding) and, for
+  // DVR, the sampling rate (the opacity per step).
+  if (transferTexture_ && !transferFunction_.isModified() && (!dvr || samplingRate == transferSamplingRate_)) return;
   const auto& tf = transferFunction_.get();
   auto entry = [&](int i) {
     return glm::clamp(tf.evaluate(static_cast<float>(i) / (kTransferTableSize - 1)), 0.0f, 1.0f);
@@ -194,7 +194,7 @@ void RayCaster::updateTransferTexture(float samplingRate) {
     }
     transferTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   }
-  transferKey_ = key;
+  transferSamplingRate_ = samplingRate;
 }
 
 void RayCaster::process(EvaluationContext& ctx) {

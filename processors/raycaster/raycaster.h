@@ -204,7 +204,7 @@ class RayCaster : public Processor {
   gl::Program packProgram16_;
   std::unique_ptr<gl::RenderTarget> target_;
   gl::Texture transferTexture_;
-  std::string transferKey_;
+  float transferSamplingRate_ = 0.0f;  // of the DVR table in transferTexture_
   int packs_ = 0;
   int programBuilds_ = 0;
 };

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "raycaster/raycaster.h"
 #include "voxflow/event.h"
 
 namespace voxflow {
@@ -32,10 +33,15 @@ const ProcessorInfo SplitView::processorInfo{
     "Front view and a side view side by side with linked cameras; the side view shows only what lies "
     "behind the vertical plane through the eye and the cursor (computes the side camera and clip plane)."};
 
-SplitView::SplitView() : Processor(processorInfo) {
+SplitView::SplitView() : SplitView(std::make_unique<RayCaster>()) {}
+
+SplitView::SplitView(std::unique_ptr<Processor> sideRenderer) : CompositeProcessor(processorInfo) {
+  Network& net = inner();
+  net.add(std::move(sideRenderer), "side");
   addPort(frontIn_);
-  addPort(sideIn_);
+  exposeInport("volume", {"side.volume"}, "The volume the side view renders");
   addPort(imageOut_);
+  exposeOutport("side", "side.image", "The clipped side view alone");
   addProperty(cursor_);
   addProperty(camera_);
   addProperty(sideCamera_);
@@ -44,9 +50,16 @@ SplitView::SplitView() : Processor(processorInfo) {
   addProperty(lineColor_);
   addProperty(lineThickness_);
   addProperty(separatorWidth_);
+  addProperty(background_);
+  for (Property* p : net.find("side")->properties())
+    if (p->id() != "camera" && p->id() != "clip_enabled" && p->id() != "clip_plane") exposeInnerProperty("side." + p->id());
+  for (const char* on : {"side.clip_enabled", "side.plane_highlight"})
+    if (auto* p = dynamic_cast<BoolProperty*>(net.findProperty(on))) p->setDefaultValue(true);
+  sideCamera_.setDerived();
+  sideClipPlane_.setDerived();
   cursor_.setDescription("normalised [0,1]^2 in the front view, (0,0) top-left; --set split.cursor=X,Y");
-  sideCamera_.setDescription("output: link one way to the side renderer's camera");
-  sideClipPlane_.setDescription("output: link one way to the side renderer's clip_plane");
+  sideCamera_.setDescription("derived from camera: what the side view shows");
+  sideClipPlane_.setDescription("derived from camera and cursor: the cut of the side view");
 }
 
 Camera SplitView::sideCamera(const Camera& front) {
@@ -66,18 +79,25 @@ glm::vec4 SplitView::cuttingPlane(const Camera& front, glm::vec2 cursor, float a
   return glm::vec4(n, glm::dot(n, front.eye));
 }
 
-void SplitView::updateDerived() {
-  sideCamera_.set(sideCamera(camera_.get()));
-  sideClipPlane_.set(cuttingPlane(camera_.get(), cursor_.get(), frontAspect_));
-}
-
 void SplitView::updateRequestedSizes() {
   const glm::ivec2 size = imageOut_.requestedSize();
   const int fw = frontWidth(size.x);
   frontIn_.setRequestedSize({fw, size.y});
-  sideIn_.setRequestedSize({size.x - fw, size.y});
+  sideSize_ = {size.x - fw, size.y};
   if (fw > 0 && size.y > 0) frontAspect_ = static_cast<float>(fw) / static_cast<float>(size.y);
-  updateDerived();
+  CompositeProcessor::updateRequestedSizes();  // the side renderer inside
+}
+
+glm::ivec2 SplitView::innerRequestFor(const Outport& exposed) const {
+  return glm::max(exposed.requestedSize(), sideSize_);
+}
+
+void SplitView::updateDerived() {
+  sideCamera_.set(sideCamera(camera_.get()));
+  sideClipPlane_.set(cuttingPlane(camera_.get(), cursor_.get(), frontAspect_));
+  Network& net = inner();
+  net.findProperty("side.camera")->copyValueFrom(sideCamera_);
+  net.findProperty("side.clip_plane")->copyValueFrom(sideClipPlane_);
 }
 
 SplitView::View SplitView::viewAt(float x, int width) const {
@@ -127,9 +147,10 @@ void SplitView::forwardEvent(Event& event) {
   }
 }
 
-void SplitView::process(EvaluationContext&) {
+void SplitView::process(EvaluationContext& ctx) {
+  CompositeProcessor::process(ctx);  // renders the side view inside
   const auto front = frontIn_.data();
-  const auto side = sideIn_.data();
+  const auto side = std::static_pointer_cast<const Image>(outport("side")->anyData());
   const int fw = front->width(), sw = side->width();
   const int h = std::max(front->height(), side->height());
   auto out = std::make_shared<Image>(fw + sw, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
@@ -141,9 +162,12 @@ void SplitView::process(EvaluationContext&) {
       out->depth(x, y) = front->depth(x, y);
     }
   const float span = range.y - range.x;
+  const glm::vec4 bc = background_.get();
+  const glm::vec4 background(glm::vec3(bc) * bc.a, bc.a);
   for (int y = 0; y < side->height(); ++y)
     for (int x = 0; x < sw; ++x) {
-      out->color(fw + x, y) = side->color(x, y);
+      const glm::vec4& c = side->color(x, y);
+      out->color(fw + x, y) = c + (1.0f - c.a) * background;
       const float d = side->depth(x, y);
       if (d < 1.0f && span > 0.0f)
         out->depth(fw + x, y) = std::clamp((side->worldDepth(d) - range.x) / span, 0.0f, 0.99999f);

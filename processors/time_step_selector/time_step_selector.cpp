@@ -16,6 +16,7 @@ TimeStepSelector::TimeStepSelector() : Processor(processorInfo) {
   addProperty(offset_);
   addProperty(boundary_);
   current_.setDescription("Link this across selectors so one current time moves them all.");
+  current_.setTimeOffer(Property::TimeOffer::Yes);  // the network's time, unless the workspace names another
 }
 
 int TimeStepSelector::resolveStep(int current, int offset, int count, bool wrap) {

@@ -11,7 +11,8 @@
 // Outport:  volume (Volume)   the step itself (shared, not copied: a step
 //                             already on the GPU stays there)
 // Properties:
-//   current   int 0..4095   the current time step
+//   current   int 0..4095   the current time step; offers itself as the
+//                           network's time (Network::timeProperties)
 //   offset    int -64..64   added to current (negative: preceding steps)
 //   boundary  clamp | wrap  what current + offset outside 0..n-1 means:
 //                           the first/last step, or modulo n (cyclic data

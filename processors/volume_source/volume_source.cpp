@@ -20,6 +20,7 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
                                                       &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
                                                       &rawHeaderOffset_, &rawTimesteps_, &timestep_})
     addProperty(*p);
+  timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
 }
 
 std::string VolumeSource::loadKey() const {

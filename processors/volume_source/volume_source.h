@@ -14,7 +14,10 @@
 //   file          the file to read                 (source = file or raw)
 //   raw_dimensions, raw_voxel_type, raw_spacing, raw_big_endian,
 //   raw_header_offset, raw_timesteps               (source = raw)
-//   timestep      which step `volume` shows (clamped to the steps there are)
+//   timestep      which step `volume` shows (clamped to the steps there are);
+//                 the network's time where no TimeStepSelector or MotionEdges
+//                 is (their steps are the time otherwise). Changing it
+//                 changes `volume` only: consumers of `sequence` do not re-run
 //
 // A file is read once per change of what to read; choosing another time
 // step re-runs the source but reads nothing. A missing, unreadable or lying

@@ -66,21 +66,16 @@ class SplitViewVessels : public ::testing::Test {
     source_ = static_cast<GivenVolume*>(&net_.add(std::make_unique<GivenVolume>(), "source"));
     source_->setVolume(vessels());
     front_ = &net_.add(std::make_unique<RayCaster>(), "front");
-    side_ = &net_.add(std::make_unique<RayCaster>(), "side");
     split_ = static_cast<SplitView*>(&net_.add(std::make_unique<SplitView>(), "split"));
+    side_ = split_->inner().find("side");  // the split view's own side renderer
     canvas_ = static_cast<Canvas*>(&net_.add(std::make_unique<Canvas>(), "canvas"));
     canvas_->setSize({2 * kView, kView});
-    for (auto* rc : {front_, side_}) ASSERT_FALSE(rc->property("mode")->fromJson("mip"));
-    ASSERT_FALSE(side_->property("clip_enabled")->fromJson(true));
-    ASSERT_FALSE(side_->property("plane_highlight")->fromJson(true));
+    for (auto* p : {front_, static_cast<Processor*>(split_)}) ASSERT_FALSE(p->property("mode")->fromJson("mip"));
     net_.connect("source.volume", "front.volume");
-    net_.connect("source.volume", "side.volume");
+    net_.connect("source.volume", "split.volume");
     net_.connect("front.image", "split.front");
-    net_.connect("side.image", "split.side");
     net_.connect("split.image", "canvas.image");
     net_.addLink({{"front", "camera"}, {"split", "camera"}, true});
-    net_.addLink({{"split", "side_camera"}, {"side", "camera"}, false});
-    net_.addLink({{"split", "side_clip_plane"}, {"side", "clip_plane"}, false});
     // The cut: the vertical line through model x = 0.6 at mid depth; the
     // cursor low, so the horizontal line stays off what is measured.
     const glm::vec3 w = (glm::vec3(0.6f, 0.5f, 0.5f) - 0.5f) * 120.0f;

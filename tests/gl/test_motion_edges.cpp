@@ -243,7 +243,7 @@ TEST(GolfBallMotionEdgesNode, GivesTheSamePixelsAsTheHandWiredNetworkAndReRunsOn
   rig.evaluator->evaluate(rig.ctx);
   auto after = innerRuns();
   for (auto& [id, n] : after) {
-    const bool reruns = id.starts_with("edges_m") || id.starts_with("stack_") || id == "compose" || id == "result";
+    const bool reruns = id.starts_with("edges_m") || id.starts_with("stack_") || id == "compose" || id == "out-image";
     EXPECT_EQ(n, before[id] + (reruns ? 1 : 0)) << id;
   }
   // ... and a new current time re-renders every step, without rebuilding.
@@ -251,7 +251,13 @@ TEST(GolfBallMotionEdgesNode, GivesTheSamePixelsAsTheHandWiredNetworkAndReRunsOn
   set(*net_, "motion.current", 2);
   rig.evaluator->evaluate(rig.ctx);
   after = innerRuns();
-  for (auto& [id, n] : after) EXPECT_EQ(n, before[id] + (id == "sequence" ? 0 : 1)) << id;
+  // (slice_0, the slice renderer of renderer=slice, is not wired: it never
+  // runs. Step t-3 clamps to step 0 before and after: the same volume, so
+  // its renderer and edges do not re-run.)
+  auto stays = [](const std::string& id) {
+    return id == "in-sequence" || id == "slice_0" || id == "render_m3" || id == "edges_m3";
+  };
+  for (auto& [id, n] : after) EXPECT_EQ(n, before[id] + (stays(id) ? 0 : 1)) << id;
   EXPECT_EQ(motion.buildCount(), 1);
   set(*net_, "motion.preceding", 1);
   rig.evaluator->evaluate(rig.ctx);
@@ -267,8 +273,12 @@ TEST(GolfBallMotionEdgesRuns, MovingTheCurrentTimeReRunsTheSelectorsAndDownstrea
   for (auto& p : net_->processors()) before[p->id()] = p->stats().runCount;
   set(*net_, "select_0.current", 4);
   rig.evaluator->evaluate(rig.ctx);
-  for (auto& p : net_->processors())
-    EXPECT_EQ(p->stats().runCount, before[p->id()] + (p->id() == "source" ? 0 : 1)) << p->id();
+  // Step t+3 clamps to the last step before and after: its renderer and
+  // edges see the same volume and do not re-run.
+  for (auto& p : net_->processors()) {
+    const bool stays = p->id() == "source" || p->id() == "render_p3" || p->id() == "edges_p3";
+    EXPECT_EQ(p->stats().runCount, before[p->id()] + (stays ? 0 : 1)) << p->id();
+  }
   for (auto& p : net_->processors()) before[p->id()] = p->stats().runCount;
   set(*net_, "legend.succeeding_color", "#00ffff");
   set(*net_, "legend.text_color", "#ffff00");

@@ -97,6 +97,17 @@ TEST_F(RayCasterGlTest, AnUnchangedNetworkRunsNothingAgainAndUploadsOnce) {
   EXPECT_EQ(textures_.uploadCount(), 1u);
   EXPECT_EQ(raycaster_->packCount(), 1);
 
+  // A new transfer function re-runs the RayCaster (its table is rebuilt),
+  // never what depends only on the volume: no reload, upload or repacking.
+  set("transfer_function", kTransparent);
+  evaluator_->evaluate(ctx_);
+  EXPECT_EQ(runs(), (std::vector<std::uint64_t>{1, 3, 3, 3}));
+  EXPECT_EQ(textures_.uploadCount(), 1u);
+  EXPECT_EQ(raycaster_->packCount(), 1);
+  EXPECT_EQ(source->loadCount(), 1);
+  raycaster_->property("transfer_function")->resetToDefault();
+  evaluator_->evaluate(ctx_);
+
   // A mode change rebuilds the shader, still on the same textures.
   set("mode", "iso");
   evaluator_->evaluate(ctx_);

@@ -11,6 +11,7 @@
 #include "voxflow/evaluator.h"
 #include "voxflow/event.h"
 #include "voxflow/network.h"
+#include "voxflow/ports/volume_port.h"
 
 using namespace voxflow;
 
@@ -22,10 +23,12 @@ class FakeRenderer : public Processor {
  public:
   static inline const ProcessorInfo processorInfo{"TestFakeRenderer", "Fake Renderer", "Test", "Emits an image."};
   FakeRenderer() : Processor(processorInfo) {
+    addPort(volume);
     addPort(out);
     addProperty(camera);
     addProperty(clipPlane);
   }
+  VolumeInport volume{"volume", "unused", /*optional=*/true};
   ImageOutport out{"image"};
   CameraProperty camera{"camera", "Camera"};
   Vec4Property clipPlane{"clip_plane", "Clip plane", {0, 0, 1, 0}, {-1, -1, -1, -1e6f}, {1, 1, 1, 1e6f}};
@@ -49,8 +52,10 @@ class FakeRenderer : public Processor {
 struct Net {
   Network net;
   FakeRenderer& front = static_cast<FakeRenderer&>(net.add(std::make_unique<FakeRenderer>(), "front"));
-  FakeRenderer& side = static_cast<FakeRenderer&>(net.add(std::make_unique<FakeRenderer>(), "side"));
-  SplitView& split = static_cast<SplitView&>(net.add(std::make_unique<SplitView>(), "split"));
+  SplitView& split = static_cast<SplitView&>(
+      net.add(std::make_unique<SplitView>(std::make_unique<FakeRenderer>()), "split"));
+  // The side renderer is inside the split view, which derives its camera and plane.
+  FakeRenderer& side = static_cast<FakeRenderer&>(*split.inner().find("side"));
   Canvas& canvas = static_cast<Canvas&>(net.add(std::make_unique<Canvas>(), "canvas"));
   Evaluator evaluator{net};
   EvaluationContext ctx;
@@ -59,11 +64,8 @@ struct Net {
     side.color = {0.4f, 0.4f, 0.4f, 1.0f};
     canvas.setSize(size);
     net.connect("front.image", "split.front");
-    net.connect("side.image", "split.side");
     net.connect("split.image", "canvas.image");
     net.addLink({{"front", "camera"}, {"split", "camera"}, true});
-    net.addLink({{"split", "side_camera"}, {"side", "camera"}, false});
-    net.addLink({{"split", "side_clip_plane"}, {"side", "clip_plane"}, false});
   }
   const Image& evaluate() {
     evaluator.evaluate(ctx);
@@ -144,7 +146,8 @@ TEST(SplitView, AHoverOverTheFrontViewSetsTheCursorAndTheCutButNotTheFrontRender
   auto report = n.evaluator.evaluate(n.ctx);
   std::vector<std::string> ran;
   for (auto* p : report.ran) ran.push_back(p->id());
-  EXPECT_EQ(ran, (std::vector<std::string>{"side", "split", "canvas"}));
+  EXPECT_EQ(ran, (std::vector<std::string>{"split", "canvas"}));
+  EXPECT_EQ(n.side.stats().runCount, 2u);  // inside the split view
   // The side renderer got the plane through the new cursor (aspect 100/100).
   const glm::vec4 expected = SplitView::cuttingPlane(n.front.camera.get(), {0.25f, 0.4f}, 1.0f);
   EXPECT_EQ(n.plane(), expected);
@@ -259,20 +262,18 @@ TEST(SplitView, WithACrossHairAndALegendTheFrontRendererIsStillAskedForHalfTheWi
   // up to the front renderer.
   Network net;
   auto& front = static_cast<FakeRenderer&>(net.add(std::make_unique<FakeRenderer>(), "front"));
-  auto& side = static_cast<FakeRenderer&>(net.add(std::make_unique<FakeRenderer>(), "side"));
   net.add(std::make_unique<DepthCrosshair>(), "crosshair");
-  net.add(std::make_unique<SplitView>(), "split");
+  auto& split = static_cast<SplitView&>(net.add(std::make_unique<SplitView>(std::make_unique<FakeRenderer>()), "split"));
+  auto& side = static_cast<FakeRenderer&>(*split.inner().find("side"));
   net.add(std::make_unique<DepthLegend>(), "legend");
   auto& canvas = static_cast<Canvas&>(net.add(std::make_unique<Canvas>(), "canvas"));
   canvas.setSize({300, 120});
   net.connect("front.image", "crosshair.image");
   net.connect("crosshair.image", "split.front");
-  net.connect("side.image", "split.side");
   net.connect("split.image", "legend.image");
   net.connect("crosshair.depths", "legend.depths");
   net.connect("legend.image", "canvas.image");
   net.addLink({{"split", "cursor"}, {"crosshair", "position"}, true});
-  net.addLink({{"split", "side_clip_plane"}, {"side", "clip_plane"}, false});
   Evaluator evaluator(net);
   EvaluationContext ctx;
   evaluator.evaluate(ctx);

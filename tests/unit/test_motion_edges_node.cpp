@@ -47,7 +47,7 @@ TEST(MotionEdgesNode, EqualsTheHandWiredNetworkForBothCompositions) {
     c1.setSize({160, 160});
     c2.setSize({160, 160});
     set(net, "motion.renderer", "slice");
-    set(net, "motion.slice_position", 0.4);
+    set(net, "motion.position", 0.4);  // the inner SliceRenderer's own property
     set(net, "motion.transfer_function", kTf);
     set(net, "motion.current", 2);
     set(net, "motion.compose", mask ? "mask" : "blend");
@@ -86,7 +86,9 @@ TEST(MotionEdgesNode, RebuildsOnlyForStructureAndReportsInternalFailures) {
   ev.evaluate(ctx);
   ASSERT_TRUE(canvas.image()) << motion.status().toString();
   EXPECT_EQ(motion.buildCount(), 1);
-  EXPECT_EQ(motion.internalNetwork()->processors().size(), 1u + 7 + 7 + 6 + 5 + 1 + 1);
+  // in-sequence, 7 selectors, render_0 and slice_0 plus 6 offset renderers,
+  // 6 edge detectors, 5 stacks, compose, out-image.
+  EXPECT_EQ(motion.internalNetwork()->processors().size(), 1u + 7 + 8 + 6 + 5 + 1 + 1);
   set(net, "motion.thickness", 5.0f);
   set(net, "motion.compose", "blend");
   ev.evaluate(ctx);

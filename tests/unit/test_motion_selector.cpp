@@ -264,11 +264,14 @@ TEST(MotionEdgesOnSlices, MovingTheCurrentTimeReRunsTheSelectorsAndEverythingDow
   for (auto& p : s.net.processors()) before[p->id()] = p->stats().runCount;
   set(s.net, "select_m3.current", 4);  // any selector: the link moves them all
   const auto report = s.evaluator.evaluate(s.ctx);
+  // Step t+3 clamps to the last step (6) before and after the move: the
+  // same volume, so its renderer and edge detector do not re-run.
+  auto unchangedStep = [](const std::string& id) { return id == "render_p3" || id == "edges_p3"; };
   for (auto& p : s.net.processors()) {
-    const bool shouldRun = p->id() != "source";
+    const bool shouldRun = p->id() != "source" && !unchangedStep(p->id());
     EXPECT_EQ(runs(p->id()), before[p->id()] + (shouldRun ? 1 : 0)) << p->id();
   }
-  EXPECT_EQ(report.ran.size(), s.net.processors().size() - 1);
+  EXPECT_EQ(report.ran.size(), s.net.processors().size() - 3);
   for (auto* id : {"select_m3", "select_0", "select_p3"})
     EXPECT_EQ(s.net.find(id)->property("current")->toJson(), 4) << id;
 }

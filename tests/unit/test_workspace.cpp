@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "test_processors.h"
+#include "voxflow/missing_processor.h"
 #include "voxflow/workspace.h"
 
 using namespace voxflow;
@@ -122,7 +123,8 @@ TEST(Workspace, ReportsEveryProblemAtOnceWithWhereItIs) {
   EXPECT_EQ(w.problems.size(), 12u) << ::testing::PrintToString(texts);
   // What could be built was built.
   EXPECT_NE(w.network->find("sink"), nullptr);
-  EXPECT_EQ(w.network->find("ghost"), nullptr);
+  // The unknown type is kept as a placeholder, so a save loses nothing.
+  EXPECT_NE(dynamic_cast<MissingProcessor*>(w.network->find("ghost")), nullptr);
 }
 
 TEST(Workspace, SyntaxErrorsSayLineAndColumn) {
@@ -149,11 +151,12 @@ TEST(Workspace, VersionsAreCheckedAndMigrated) {
     for (auto& c : ws["connections"]) pairs.push_back({c["out"], c["in"]});
     ws["connections"] = pairs;
   }}};
+  for (const auto& m : workspaceMigrations()) migrations.push_back(m);  // and on to the current version
   json old = {{"version", 0}, {"connections", {{{"out", "a.x"}, {"in", "b.y"}}}}};
   std::vector<Problem> problems;
   migrateWorkspace(old, migrations, problems);
   EXPECT_TRUE(problems.empty());
-  EXPECT_EQ(old["version"], 1);
+  EXPECT_EQ(old["version"], kWorkspaceVersion);
   EXPECT_EQ(old["connections"][0], json({"a.x", "b.y"}));
 }
 
