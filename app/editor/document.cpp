@@ -1,5 +1,7 @@
 #include "document.h"
 
+#include "voxflow/composite.h"
+
 #include <chrono>
 #include <functional>
 #include <map>
@@ -71,6 +73,36 @@ std::string Document::title() const {
 void Document::reset() {
   path_.clear();
   adopt(std::make_unique<Network>());
+}
+
+Network& Document::edited() {
+  Network* net = network_.get();
+  for (std::size_t i = 0; i < editedPath_.size(); ++i) {
+    auto* c = dynamic_cast<Composite*>(net->find(editedPath_[i]));
+    if (!c) {  // gone (undo, ungroup): back to the level that still exists
+      editedPath_.resize(i);
+      break;
+    }
+    net = &c->inner();
+  }
+  return *net;
+}
+
+void Document::enter(const std::string& id) {
+  Processor* p = edited().find(id);
+  if (!dynamic_cast<Composite*>(p))
+    throw std::runtime_error(p ? id + " is a " + p->info().type +
+                                     ": only a Composite is edited from inside (a C++ composite's inside is its code's)"
+                               : "no processor '" + id + "' to open");
+  editedPath_.push_back(id);
+  ++generation_;
+}
+
+bool Document::leave() {
+  if (editedPath_.empty()) return false;
+  editedPath_.pop_back();
+  ++generation_;
+  return true;
 }
 
 std::vector<Problem> Document::open(const std::filesystem::path& file) {

@@ -27,8 +27,20 @@ class Document {
   Document(const ProcessorRegistry& registry, Log& log);
   ~Document();
 
+  // The workspace's network: what is evaluated and saved.
   Network& network() { return *network_; }
   const Network& network() const { return *network_; }
+  // The network being edited: the workspace's, or the inside of a Composite
+  // opened with enter() (composites inside composites nest). The network
+  // view, the property panel and every EditorAction work on this one.
+  Network& edited();
+  // Opens the Composite `id` of the edited network for editing; throws
+  // std::runtime_error for anything else (a C++ composite's inside is made
+  // by its code). leave() goes up one level; false at the top.
+  void enter(const std::string& id);
+  bool leave();
+  // The ids of the composites entered, outermost first (empty at the top).
+  const std::vector<std::string>& editedPath() const { return editedPath_; }
   // Changes whenever network() is replaced by another object (new, open),
   // so views can drop what they cached about the old one.
   unsigned generation() const { return generation_; }
@@ -74,6 +86,7 @@ class Document {
   Log& log_;
   std::unique_ptr<Network> network_;
   unsigned generation_ = 0;
+  std::vector<std::string> editedPath_;
   std::filesystem::path path_;
   UndoStack undo_;
   std::size_t savedId_ = 0;

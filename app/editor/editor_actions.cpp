@@ -27,8 +27,8 @@ std::string listIds(const Network& net) {
 }  // namespace
 
 Processor& EditorActions::processor(const std::string& id) {
-  Processor* p = doc_.network().find(id);
-  if (!p) throw ActionError("no processor '" + id + "' (the network has: " + listIds(doc_.network()) + ")");
+  Processor* p = doc_.edited().find(id);
+  if (!p) throw ActionError("no processor '" + id + "' (the network has: " + listIds(doc_.edited()) + ")");
   return *p;
 }
 
@@ -63,13 +63,13 @@ Processor& EditorActions::addProcessor(const std::string& type, const std::strin
   }
   Processor* added = nullptr;
   try {
-    added = &doc_.network().add(std::move(proc), id);
+    added = &doc_.edited().add(std::move(proc), id);
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
   if (!position) {
     float maxY = -80.0f, x = 40.0f;
-    for (const auto& p : doc_.network().processors()) {
+    for (const auto& p : doc_.edited().processors()) {
       if (p.get() == added) continue;
       const glm::vec2 q = positionOf(*p);
       if (q.y > maxY) {
@@ -88,16 +88,16 @@ Processor& EditorActions::addProcessor(const std::string& type, const std::strin
 void EditorActions::removeProcessors(const std::vector<std::string>& ids) {
   for (const auto& id : ids) {
     processor(id);  // throws for an unknown id
-    doc_.network().remove(id);
+    doc_.edited().remove(id);
     log_.info("removed '" + id + "'");
   }
   if (!ids.empty()) doc_.markChanged();
 }
 
 void EditorActions::connect(Outport& from, Inport& to) {
-  if (auto why = doc_.network().whyNotConnectable(from, to)) throw ActionError(*why);
+  if (auto why = doc_.edited().whyNotConnectable(from, to)) throw ActionError(*why);
   try {
-    doc_.network().connect(from, to);
+    doc_.edited().connect(from, to);
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
@@ -106,24 +106,24 @@ void EditorActions::connect(Outport& from, Inport& to) {
 }
 
 void EditorActions::connect(const std::string& fromPath, const std::string& toPath) {
-  Outport* from = doc_.network().findOutport(fromPath);
-  Inport* to = doc_.network().findInport(toPath);
+  Outport* from = doc_.edited().findOutport(fromPath);
+  Inport* to = doc_.edited().findInport(toPath);
   if (!from) throw ActionError("no outport '" + fromPath + "'");
   if (!to) throw ActionError("no inport '" + toPath + "'");
   connect(*from, *to);
 }
 
 void EditorActions::disconnect(Outport& from, Inport& to) {
-  if (!doc_.network().isConnected(from, to))
+  if (!doc_.edited().isConnected(from, to))
     throw ActionError(from.path() + " is not connected to " + to.path());
-  doc_.network().disconnect(from, to);
+  doc_.edited().disconnect(from, to);
   doc_.markChanged();
   log_.info("disconnected " + from.path() + " -> " + to.path());
 }
 
 void EditorActions::disconnect(const std::string& fromPath, const std::string& toPath) {
-  Outport* from = doc_.network().findOutport(fromPath);
-  Inport* to = doc_.network().findInport(toPath);
+  Outport* from = doc_.edited().findOutport(fromPath);
+  Inport* to = doc_.edited().findInport(toPath);
   if (!from) throw ActionError("no outport '" + fromPath + "'");
   if (!to) throw ActionError("no inport '" + toPath + "'");
   disconnect(*from, *to);
@@ -133,7 +133,7 @@ void EditorActions::addLink(const std::string& fromPath, const std::string& toPa
   auto from = splitPath(fromPath), to = splitPath(toPath);
   if (!from || !to) throw ActionError("link ends must be of the form processor.property");
   try {
-    doc_.network().addLink({{from->first, from->second}, {to->first, to->second}, bidirectional});
+    doc_.edited().addLink({{from->first, from->second}, {to->first, to->second}, bidirectional});
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
@@ -142,10 +142,10 @@ void EditorActions::addLink(const std::string& fromPath, const std::string& toPa
 }
 
 void EditorActions::removeLink(const PropertyLink& link) {
-  const auto& links = doc_.network().links();
+  const auto& links = doc_.edited().links();
   if (std::find(links.begin(), links.end(), link) == links.end())
     throw ActionError("no link from " + link.from.toString() + " to " + link.to.toString());
-  doc_.network().removeLink(link);
+  doc_.edited().removeLink(link);
   doc_.markChanged();
   log_.info("unlinked " + link.from.toString() + " and " + link.to.toString());
 }
@@ -217,7 +217,7 @@ void EditorActions::replacePlaceholders() {
 
 std::string EditorActions::group(const std::vector<std::string>& ids, const std::string& compositeId) {
   try {
-    Composite& c = groupIntoComposite(doc_.network(), ids, compositeId);
+    Composite& c = groupIntoComposite(doc_.edited(), ids, compositeId);
     doc_.markChanged();
     log_.info("grouped " + std::to_string(ids.size()) + " processor(s) into " + c.id());
     return c.id();
@@ -228,7 +228,7 @@ std::string EditorActions::group(const std::vector<std::string>& ids, const std:
 
 std::vector<std::string> EditorActions::ungroup(const std::string& id) {
   try {
-    auto ids = ungroupComposite(doc_.network(), id);
+    auto ids = ungroupComposite(doc_.edited(), id);
     doc_.markChanged();
     return ids;
   } catch (const NetworkError& e) {
@@ -250,14 +250,26 @@ void EditorActions::saveComposite(const std::string& id, const std::string& type
 }
 
 void EditorActions::setTimeTarget(const std::string& path) {
+  // Time belongs to the workspace's network, wherever the editor is.
+  Network& net = doc_.network();
   std::vector<PropertyPath> targets;
   if (!path.empty()) {
-    Property& p = property(path);
-    if (p.typeName() != "int") throw ActionError("'" + path + "' is not an int property, so it cannot drive time");
+    Property* p = net.findProperty(path);
+    if (!p) throw ActionError("no property '" + path + "' in the workspace's network");
+    if (p->typeName() != "int") throw ActionError("'" + path + "' is not an int property, so it cannot drive time");
     auto parts = splitPath(path);
     targets.push_back({parts->first, parts->second});
   }
-  doc_.network().setTimeTargets(std::move(targets));
+  net.setTimeTargets(std::move(targets));
+  doc_.markChanged();
+}
+
+void EditorActions::setTime(int step) {
+  try {
+    doc_.network().setTime(step);
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
   doc_.markChanged();
 }
 

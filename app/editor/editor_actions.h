@@ -65,6 +65,8 @@ class EditorActions {
   // What drives the time: the time slider's target, saved with the workspace.
   // Empty: the properties that offer themselves (TimeStepSelector.current).
   void setTimeTarget(const std::string& path);
+  // Sets every property that drives the time to `step` (Network::setTime).
+  void setTime(int step);
 
   Processor& processor(const std::string& id);
   Property& property(const std::string& path);

@@ -139,14 +139,14 @@ void EditorApp::saveWorkspace(const std::filesystem::path& file) {
 
 bool EditorApp::undo() {
   const bool done = document_.undo();
-  selection_.prune(document_.network());
+  selection_.prune(document_.edited());
   log_.info(done ? "undo" : "nothing to undo");
   return done;
 }
 
 bool EditorApp::redo() {
   const bool done = document_.redo();
-  selection_.prune(document_.network());
+  selection_.prune(document_.edited());
   log_.info(done ? "redo" : "nothing to redo");
   return done;
 }
@@ -292,7 +292,7 @@ void EditorApp::frame(double dt) {
     }
   }
   evaluate();
-  selection_.prune(document_.network());
+  selection_.prune(document_.edited());
   drawLayout();
   if (const std::string id = networkView_.takeSaveCompositeRequest(); !id.empty())
     files_.open("Save the composite as a processor type", FileDialog::Mode::Save, ".composite.json",
@@ -398,7 +398,7 @@ void EditorApp::drawLayout() {
 
   ImGui::SetNextWindowPos(ImVec2(origin.x + size.x - kRightWidth, origin.y));
   ImGui::SetNextWindowSize(ImVec2(kRightWidth, middleH));
-  if (ImGui::Begin("Properties", nullptr, kPanelFlags)) propertyPanel_.draw(selection_.primary(document_.network()));
+  if (ImGui::Begin("Properties", nullptr, kPanelFlags)) propertyPanel_.draw(selection_.primary(document_.edited()));
   ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y + middleH));
@@ -519,7 +519,7 @@ void EditorApp::drawMenuBar() {
       tryAction([&] { actions_.removeProcessors(ids); });
     }
     if (menuItem("Select all", "Ctrl+A"))
-      for (const auto& p : document_.network().processors()) selection_.add(p->id());
+      for (const auto& p : document_.edited().processors()) selection_.add(p->id());
     if (menuItem("Group selected into a composite", "Ctrl+G", false, !selection_.empty())) {
       const auto ids = selection_.ids();
       tryAction([&] { selection_.set(actions_.group(ids)); });

@@ -124,19 +124,19 @@ void NetworkView::tryAction(const std::function<void()>& action) {
 
 std::optional<glm::vec2> NetworkView::portPosition(const std::string& path, bool outport) const {
   if (outport) {
-    Outport* o = doc_.network().findOutport(path);
+    Outport* o = doc_.edited().findOutport(path);
     if (!o) return std::nullopt;
     const auto& list = o->owner()->outports();
     return outportPosition(*o->owner(), std::find(list.begin(), list.end(), o) - list.begin());
   }
-  Inport* i = doc_.network().findInport(path);
+  Inport* i = doc_.edited().findInport(path);
   if (!i) return std::nullopt;
   const auto& list = i->owner()->inports();
   return inportPosition(*i->owner(), std::find(list.begin(), list.end(), i) - list.begin());
 }
 
 std::optional<glm::vec2> NetworkView::nodePosition(const std::string& id) const {
-  Processor* p = doc_.network().find(id);
+  Processor* p = doc_.edited().find(id);
   if (!p) return std::nullopt;
   return toScreen(EditorActions::positionOf(*p)) + glm::vec2(nodeSize().x * 0.5f, 10.0f * zoom_);
 }
@@ -162,7 +162,7 @@ glm::vec2 NetworkView::suggestPosition() {
 }
 
 void NetworkView::frameAll() {
-  const auto& procs = doc_.network().processors();
+  const auto& procs = doc_.edited().processors();
   zoom_ = 1.0f;
   if (procs.empty()) {
     pan_ = glm::vec2(0.0f);
@@ -182,7 +182,7 @@ void NetworkView::frameAll() {
 
 NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
   Hover h;
-  const auto& procs = doc_.network().processors();
+  const auto& procs = doc_.edited().processors();
   const float portRadius = std::max(kPortSize * zoom_ * 0.5f + 3.0f, 6.0f);
   // Ports first (they sit on the node edges), topmost node first.
   for (auto it = procs.rbegin(); it != procs.rend(); ++it) {
@@ -207,7 +207,7 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
       return h;
     }
   }
-  for (const auto& c : doc_.network().connections()) {
+  for (const auto& c : doc_.edited().connections()) {
     const auto& from = c.from->owner()->outports();
     const auto& to = c.to->owner()->inports();
     glm::vec2 curve[4];
@@ -218,7 +218,7 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
       return h;
     }
   }
-  for (const auto& l : doc_.network().links()) {
+  for (const auto& l : doc_.edited().links()) {
     glm::vec2 curve[4];
     if (!linkCurve(l, curve)) continue;
     if (distanceToCurve(curve, mouse) < 5.0f) {
@@ -232,8 +232,8 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
 bool NetworkView::linkCurve(const PropertyLink& l, glm::vec2 (&curve)[4]) const {
   // From the right edge of one node to the right edge of the other, bulging
   // outwards, so links stay clear of the port connections on the left/bottom.
-  Processor* a = doc_.network().find(l.from.processor);
-  Processor* b = doc_.network().find(l.to.processor);
+  Processor* a = doc_.edited().find(l.from.processor);
+  Processor* b = doc_.edited().find(l.to.processor);
   if (!a || !b) return false;
   const glm::vec2 pa = toScreen(EditorActions::positionOf(*a)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
   const glm::vec2 pb = toScreen(EditorActions::positionOf(*b)) + glm::vec2(nodeSize().x, nodeSize().y * 0.5f);
@@ -256,7 +256,7 @@ void NetworkView::drawGrid(ImDrawList* dl) const {
 }
 
 void NetworkView::drawConnections(ImDrawList* dl, const Hover& hover) const {
-  for (const auto& c : doc_.network().connections()) {
+  for (const auto& c : doc_.edited().connections()) {
     if (drag_ == Drag::Reconnect && c.to->path() == dragOriginInport_ && c.from->path() == dragOutport_) continue;
     const auto& from = c.from->owner()->outports();
     const auto& to = c.to->owner()->inports();
@@ -270,7 +270,7 @@ void NetworkView::drawConnections(ImDrawList* dl, const Hover& hover) const {
 }
 
 void NetworkView::drawLinks(ImDrawList* dl, const Hover& hover) const {
-  for (const auto& l : doc_.network().links()) {
+  for (const auto& l : doc_.edited().links()) {
     glm::vec2 curve[4];
     if (!linkCurve(l, curve)) continue;
     const bool hot = hover.link && *hover.link == l;
@@ -333,10 +333,10 @@ void NetworkView::drawNode(ImDrawList* dl, Processor& p, bool hovered) const {
 }
 
 void NetworkView::drawPorts(ImDrawList* dl, const Hover& hover) const {
-  Outport* dragFrom = (drag_ == Drag::Connect || drag_ == Drag::Reconnect) ? doc_.network().findOutport(dragOutport_)
+  Outport* dragFrom = (drag_ == Drag::Connect || drag_ == Drag::Reconnect) ? doc_.edited().findOutport(dragOutport_)
                                                                            : nullptr;
   const float s = std::max(kPortSize * zoom_, 6.0f) * 0.5f;
-  for (const auto& pp : doc_.network().processors()) {
+  for (const auto& pp : doc_.edited().processors()) {
     Processor& p = *pp;
     for (std::size_t i = 0; i < p.inports().size(); ++i) {
       Inport* in = p.inports()[i];
@@ -347,7 +347,7 @@ void NetworkView::drawPorts(ImDrawList* dl, const Hover& hover) const {
       float thick = 1.0f;
       if (dragFrom) {
         // While dragging a connection, inports say whether they would take it.
-        const bool ok = !doc_.network().whyNotConnectable(*dragFrom, *in);
+        const bool ok = !doc_.edited().whyNotConnectable(*dragFrom, *in);
         border = ok ? IM_COL32(120, 255, 120, 255) : IM_COL32(255, 80, 80, 200);
         thick = 2.0f;
       }
@@ -391,6 +391,17 @@ void NetworkView::draw() {
     size_ = gv(ImGui::GetContentRegionAvail());
     frameAll();
   }
+  // Inside a composite: where we are, and the way back up.
+  if (!doc_.editedPath().empty()) {
+    if (ImGui::SmallButton("Up")) {
+      doc_.leave();
+      selection_.clear();
+    }
+    ImGui::SameLine();
+    std::string where = "workspace";
+    for (const auto& id : doc_.editedPath()) where += " / " + id;
+    ImGui::TextDisabled("inside %s (its inports and outports are the in-* and out-* nodes)", where.c_str());
+  }
   origin_ = gv(ImGui::GetCursorScreenPos());
   size_ = glm::max(gv(ImGui::GetContentRegionAvail()), glm::vec2(50.0f));
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -415,13 +426,13 @@ void NetworkView::draw() {
 
   drawGrid(dl);
   drawConnections(dl, hover);
-  for (const auto& p : doc_.network().processors()) drawNode(dl, *p, hover.node == p.get());
+  for (const auto& p : doc_.edited().processors()) drawNode(dl, *p, hover.node == p.get());
   drawLinks(dl, hovered && drag_ == Drag::None ? hover : Hover{});
   drawPorts(dl, hover);
 
   // The connection being dragged, and why it would be refused.
   if (drag_ == Drag::Connect || drag_ == Drag::Reconnect) {
-    if (Outport* from = doc_.network().findOutport(dragOutport_)) {
+    if (Outport* from = doc_.edited().findOutport(dragOutport_)) {
       const auto& outs = from->owner()->outports();
       const glm::vec2 start =
           outportPosition(*from->owner(), std::find(outs.begin(), outs.end(), from) - outs.begin());
@@ -430,7 +441,7 @@ void NetworkView::draw() {
       if (hover.inport) {
         const auto& ins = hover.inport->owner()->inports();
         end = inportPosition(*hover.inport->owner(), std::find(ins.begin(), ins.end(), hover.inport) - ins.begin());
-        if (hover.inport->path() != dragOriginInport_) why = doc_.network().whyNotConnectable(*from, *hover.inport);
+        if (hover.inport->path() != dragOriginInport_) why = doc_.edited().whyNotConnectable(*from, *hover.inport);
       }
       glm::vec2 curve[4];
       connectionCurve(start, end, zoom_, curve);
@@ -455,7 +466,7 @@ void NetworkView::draw() {
     dl->AddRectFilled(iv(dragStart_), iv(mouse), IM_COL32(120, 160, 255, 40));
     dl->AddRect(iv(dragStart_), iv(mouse), IM_COL32(120, 160, 255, 200));
   }
-  if (doc_.network().processors().empty())
+  if (doc_.edited().processors().empty())
     dl->AddText(iv(origin_ + glm::vec2(20.0f, 20.0f)), IM_COL32(150, 150, 160, 255),
                 "Empty workspace: drag a processor here from the list on the left, or double-click one.");
   dl->PopClipRect();
@@ -492,7 +503,7 @@ void NetworkView::draw() {
     }
     if (ImGui::IsKeyPressed(GLFW_KEY_F) && !io.KeyCtrl) frameAll();
     if (ImGui::IsKeyPressed(GLFW_KEY_A) && io.KeyCtrl)
-      for (const auto& p : doc_.network().processors()) selection_.add(p->id());
+      for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
   }
 }
 
@@ -527,7 +538,7 @@ void NetworkView::handleMouse(const Hover& hover, bool hovered) {
         grabGraph_ = toGraph(mouse);
         dragStartPositions_.clear();
         for (const auto& sid : selection_.ids())
-          if (Processor* p = doc_.network().find(sid)) dragStartPositions_.emplace_back(sid, EditorActions::positionOf(*p));
+          if (Processor* p = doc_.edited().find(sid)) dragStartPositions_.emplace_back(sid, EditorActions::positionOf(*p));
       } else {
         if (!io.KeyCtrl && !io.KeyShift) selection_.clear();
         drag_ = Drag::Select;
@@ -564,7 +575,7 @@ void NetworkView::handleMouse(const Hover& hover, bool hovered) {
       if (moved_) {
         const glm::vec2 delta = toGraph(mouse) - grabGraph_;
         for (const auto& [id, start] : dragStartPositions_)
-          if (doc_.network().find(id)) actions_.moveProcessor(id, glm::round(start + delta));
+          if (doc_.edited().find(id)) actions_.moveProcessor(id, glm::round(start + delta));
       }
       break;
     case Drag::Pan:
@@ -586,17 +597,17 @@ void NetworkView::finishDrag(const Hover& hover) {
   switch (drag) {
     case Drag::Connect:
       if (hover.inport) {
-        Outport* from = doc_.network().findOutport(dragOutport_);
+        Outport* from = doc_.edited().findOutport(dragOutport_);
         if (from) tryAction([&] { actions_.connect(*from, *hover.inport); });
       }
       break;
     case Drag::Reconnect: {
-      Outport* from = doc_.network().findOutport(dragOutport_);
-      Inport* origin = doc_.network().findInport(dragOriginInport_);
+      Outport* from = doc_.edited().findOutport(dragOutport_);
+      Inport* origin = doc_.edited().findInport(dragOriginInport_);
       if (!from || !origin) break;
       if (hover.inport == origin) break;  // put back where it was
       if (hover.inport) {
-        if (auto why = doc_.network().whyNotConnectable(*from, *hover.inport)) {
+        if (auto why = doc_.edited().whyNotConnectable(*from, *hover.inport)) {
           log_.error(*why);
           break;
         }
@@ -611,7 +622,7 @@ void NetworkView::finishDrag(const Hover& hover) {
     }
     case Drag::Select: {
       const glm::vec2 lo = glm::min(dragStart_, mouse), hi = glm::max(dragStart_, mouse);
-      for (const auto& p : doc_.network().processors()) {
+      for (const auto& p : doc_.edited().processors()) {
         const glm::vec2 min = toScreen(EditorActions::positionOf(*p)), max = min + nodeSize();
         if (min.x <= hi.x && max.x >= lo.x && min.y <= hi.y && max.y >= lo.y) selection_.add(p->id());
       }
@@ -626,7 +637,7 @@ void NetworkView::linkMenu(Processor& p) {
   // Link one of this processor's properties to a linkable property elsewhere.
   for (Property* mine : p.properties()) {
     std::vector<std::pair<Processor*, Property*>> targets;
-    for (const auto& other : doc_.network().processors()) {
+    for (const auto& other : doc_.edited().processors()) {
       if (other.get() == &p) continue;
       for (Property* theirs : other->properties())
         if (mine->canLinkTo(*theirs)) targets.emplace_back(other.get(), theirs);
@@ -650,7 +661,7 @@ void NetworkView::linkMenu(Processor& p) {
 
 void NetworkView::contextMenus() {
   if (ImGui::BeginPopup("node_menu")) {
-    if (Processor* p = doc_.network().find(menuNode_)) {
+    if (Processor* p = doc_.edited().find(menuNode_)) {
       ImGui::TextDisabled("%s (%s)", p->id().c_str(), p->info().type.c_str());
       ImGui::Separator();
       if (ImGui::BeginMenu("Link property")) {
@@ -658,7 +669,7 @@ void NetworkView::contextMenus() {
         ImGui::EndMenu();
       }
       std::vector<PropertyLink> mine;
-      for (const auto& l : doc_.network().links())
+      for (const auto& l : doc_.edited().links())
         if (l.from.processor == p->id() || l.to.processor == p->id()) mine.push_back(l);
       if (ImGui::BeginMenu("Remove link", !mine.empty())) {
         for (const auto& l : mine)
@@ -667,7 +678,7 @@ void NetworkView::contextMenus() {
         ImGui::EndMenu();
       }
       std::vector<Connection> conns;
-      for (const auto& c : doc_.network().connections())
+      for (const auto& c : doc_.edited().connections())
         if (c.from->owner() == p || c.to->owner() == p) conns.push_back(c);
       if (ImGui::BeginMenu("Disconnect", !conns.empty())) {
         for (const auto& c : conns)
@@ -688,6 +699,11 @@ void NetworkView::contextMenus() {
           selection_.clear();
           tryAction([&] { actions_.ungroup(p->id()); });
         }
+        if (ImGui::MenuItem("Open (edit its inside)")) {
+          const std::string id = p->id();
+          selection_.clear();
+          tryAction([&] { doc_.enter(id); });
+        }
         if (ImGui::MenuItem("Save as a processor type..."))
           saveCompositeRequest_ = p->id();
       }
@@ -705,8 +721,8 @@ void NetworkView::contextMenus() {
   }
   if (ImGui::BeginPopup("connection_menu")) {
     if (menuConnection_) {
-      Outport* from = doc_.network().findOutport(menuConnection_->from->path());
-      Inport* to = doc_.network().findInport(menuConnection_->to->path());
+      Outport* from = doc_.edited().findOutport(menuConnection_->from->path());
+      Inport* to = doc_.edited().findInport(menuConnection_->to->path());
       if (from && to) {
         ImGui::TextDisabled("%s -> %s", from->path().c_str(), to->path().c_str());
         if (ImGui::MenuItem("Remove connection")) tryAction([&] { actions_.disconnect(*from, *to); });
@@ -737,7 +753,7 @@ void NetworkView::contextMenus() {
     }
     if (ImGui::MenuItem("Frame all", "F")) frameAll();
     if (ImGui::MenuItem("Select all", "Ctrl+A"))
-      for (const auto& p : doc_.network().processors()) selection_.add(p->id());
+      for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
     ImGui::EndPopup();
   }
 }

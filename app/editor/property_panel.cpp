@@ -97,7 +97,7 @@ void PropertyPanel::label(Property& p) {
   ImGui::PopStyleColor();
   std::vector<const PropertyLink*> links;
   if (p.owner())
-    for (const auto& l : doc_.network().links())
+    for (const auto& l : doc_.edited().links())
       if ((l.from.processor == p.owner()->id() && l.from.property == p.id()) ||
           (l.to.processor == p.owner()->id() && l.to.property == p.id()))
         links.push_back(&l);
@@ -234,7 +234,7 @@ void PropertyPanel::visit(FilePathProperty& p) {
                 [this, path](const std::filesystem::path& file) {
                   auto parts = splitPath(path);
                   if (!parts) return;
-                  if (Property* prop = doc_.network().findProperty(PropertyPath{parts->first, parts->second})) {
+                  if (Property* prop = doc_.edited().findProperty(PropertyPath{parts->first, parts->second})) {
                     prop->fromJson(file.string());
                     changed();
                   }

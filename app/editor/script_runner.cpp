@@ -26,7 +26,7 @@ const char* kSteps =
     "time, time-target, speed, play, pause, mouse, drag, wheel, export, screenshot, frames, evaluate, plugin, "
     "expect, expect-status, expect-connected, expect-not-connected, expect-processors, expect-dirty, "
     "expect-clean, expect-no-errors, remember, expect-changed, remember-runs, expect-ran, expect-ran-within, "
-    "group, ungroup, save-composite, autosave, crash, restore-autosave, fail, log, quit, "
+    "group, ungroup, save-composite, enter, leave, autosave, crash, restore-autosave, fail, log, quit, "
     "ui-connect, ui-disconnect, ui-move, ui-select, ui-canvas-drag, ui-canvas-move, ui-click, ui-drag, ui-key, "
     "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag";
 
@@ -222,7 +222,7 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
   } else if (cmd == "remove") {
     need(w, at, 1, 1000, "remove ID...");
     actions.removeProcessors(std::vector<std::string>(w.begin() + at + 1, w.end()));
-    app.selection().prune(doc.network());
+    app.selection().prune(doc.edited());
   } else if (cmd == "connect") {
     need(w, at, 2, 2, "connect PROC.OUTPORT PROC.INPORT");
     actions.connect(arg(1), arg(2));
@@ -237,7 +237,7 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
     need(w, at, 2, 2, "unlink PROC.PROP PROC.PROP");
     auto a = splitPath(arg(1)), b = splitPath(arg(2));
     if (!a || !b) throw StepError("link ends are PROC.PROP");
-    for (const auto& l : doc.network().links())
+    for (const auto& l : doc.edited().links())
       if (l.from == PropertyPath{a->first, a->second} && l.to == PropertyPath{b->first, b->second}) {
         actions.removeLink(l);
         return;
@@ -370,14 +370,14 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
         throw StepError(arg(1) + ": '" + arg(i) + "' is not in '" + status.toString() + "'");
   } else if (cmd == "expect-connected" || cmd == "expect-not-connected") {
     need(w, at, 2, 2, "expect-connected PROC.OUTPORT PROC.INPORT");
-    Outport* o = doc.network().findOutport(arg(1));
-    Inport* i = doc.network().findInport(arg(2));
-    const bool connected = o && i && doc.network().isConnected(*o, *i);
+    Outport* o = doc.edited().findOutport(arg(1));
+    Inport* i = doc.edited().findInport(arg(2));
+    const bool connected = o && i && doc.edited().isConnected(*o, *i);
     if (connected != (cmd == "expect-connected"))
       throw StepError(arg(1) + (connected ? " is" : " is not") + " connected to " + arg(2));
   } else if (cmd == "expect-processors") {
     need(w, at, 1, 1, "expect-processors N");
-    const int n = static_cast<int>(doc.network().processors().size());
+    const int n = static_cast<int>(doc.edited().processors().size());
     if (n != toInt(arg(1), "N"))
       throw StepError("the network has " + std::to_string(n) + " processor(s), expected " + arg(1));
   } else if (cmd == "expect-position") {
@@ -389,7 +389,7 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
       throw StepError(arg(1) + " is at " + std::to_string(p.x) + ", " + std::to_string(p.y));
   } else if (cmd == "expect-links") {
     need(w, at, 1, 1, "expect-links N");
-    const int n = static_cast<int>(doc.network().links().size());
+    const int n = static_cast<int>(doc.edited().links().size());
     if (n != toInt(arg(1), "N")) throw StepError("the network has " + std::to_string(n) + " link(s), expected " + arg(1));
   } else if (cmd == "expect-dirty" || cmd == "expect-clean") {
     need(w, at, 0, 0, "expect-dirty | expect-clean");
@@ -426,6 +426,16 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
     }
     if (cmd == "expect-ran-within" && ran.empty()) throw StepError("nothing ran");
     if (cmd == "expect-ran-within" && !outside.empty()) throw StepError("these ran too:" + outside + " (ran:" + ran + ")");
+  } else if (cmd == "enter") {
+    need(w, at, 1, 1, "enter COMPOSITE");
+    try {
+      doc.enter(arg(1));
+    } catch (const std::runtime_error& e) {
+      throw StepError(e.what());
+    }
+  } else if (cmd == "leave") {
+    need(w, at, 0, 0, "leave");
+    if (!doc.leave()) throw StepError("not inside a composite");
   } else if (cmd == "group") {
     need(w, at, 1, 10000, "group PROC... [as ID]");
     std::vector<std::string> ids;

@@ -4,6 +4,10 @@
 #include <map>
 #include <set>
 
+#include "voxflow/composite.h"
+#include "voxflow/missing_processor.h"
+#include "voxflow/workspace.h"
+
 namespace voxflow::editor {
 namespace {
 
@@ -34,17 +38,22 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
   std::vector<std::string> toRemove;
   for (const auto& p : net.processors()) {
     auto it = wanted.find(p->id());
-    if (it == wanted.end() || it->second->value("type", std::string()) != p->info().type) toRemove.push_back(p->id());
+    if (it == wanted.end() || it->second->value("type", std::string()) != p->info().type) {
+      toRemove.push_back(p->id());
+    } else if (auto* c = dynamic_cast<const Composite*>(p.get()); c && c->savesInside()) {
+      // A composite whose inside differs is made anew from the snapshot.
+      const json inside = it->second->value("composite", json());
+      if (json::parse(compositeToJson(*c, registry, ctx).dump()) != inside) toRemove.push_back(p->id());
+    }
   }
   for (const auto& id : toRemove) net.remove(id);
   for (const auto& entry : processors) {
     const std::string id = entry.value("id", std::string()), type = entry.value("type", std::string());
     if (id.empty() || net.find(id)) continue;
     auto proc = registry.create(type);
-    if (!proc) {
-      problems.push_back("processor '" + id + "': type '" + type + "' is not registered");
-      continue;
-    }
+    if (!proc) proc = std::make_unique<MissingProcessor>(nlohmann::ordered_json::parse(entry.dump()));  // kept, as on load
+    if (auto* c = dynamic_cast<Composite*>(proc.get()); c && entry.contains("composite"))
+      for (const auto& p : loadComposite(*c, entry["composite"], registry, ctx)) problems.push_back(id + ": " + p.toString());
     try {
       net.add(std::move(proc), id);
     } catch (const NetworkError& e) {
@@ -60,6 +69,8 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
   for (const auto& l : existing)
     if (std::find(wantedLinks.begin(), wantedLinks.end(), l) == wantedLinks.end()) net.removeLink(l);
   for (const auto& l : wantedLinks) {
+    for (const auto* end : {&l.from, &l.to})
+      if (auto* m = dynamic_cast<MissingProcessor*>(net.find(end->processor))) m->propertyFor(end->property);
     const auto& now = net.links();
     if (std::find(now.begin(), now.end(), l) != now.end()) continue;
     try {
@@ -76,6 +87,7 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
     if (!p) continue;
     const json props = entry.value("properties", json::object());
     for (Property* prop : p->properties()) {
+      if (prop->isDerived()) continue;  // recomputed, never saved
       const json target = props.contains(prop->id()) ? props[prop->id()] : prop->defaultJson(ctx);
       if (prop->toJson(ctx) == target) continue;
       if (auto err = prop->fromJson(target, ctx)) problems.push_back(p->id() + "." + prop->id() + ": " + *err);
@@ -89,6 +101,13 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
     if (!c.is_array() || c.size() != 2 || !c[0].is_string() || !c[1].is_string()) continue;
     Outport* out = net.findOutport(c[0].get<std::string>());
     Inport* in = net.findInport(c[1].get<std::string>());
+    // A placeholder grows the ports its connections name, as on load.
+    auto placeholder = [&](const json& path) {
+      auto parts = splitPath(path.get<std::string>());
+      return parts ? dynamic_cast<MissingProcessor*>(net.find(parts->first)) : nullptr;
+    };
+    if (auto* m = placeholder(c[0]); m && !out && in) out = &m->outportFor(splitPath(c[0].get<std::string>())->second, *in);
+    if (auto* m = placeholder(c[1]); m && !in && out) in = &m->inportFor(splitPath(c[1].get<std::string>())->second, *out);
     if (!out || !in) {
       problems.push_back("connection " + c[0].get<std::string>() + " -> " + c[1].get<std::string>() +
                          ": a port is missing");
@@ -111,6 +130,13 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
       }
     }
   }
+  // 5. What drives the time.
+  std::vector<PropertyPath> time;
+  const json t = ws.value("time", json());
+  for (const auto& name : t.is_array() ? t : (t.is_string() ? json::array({t}) : json::array()))
+    if (auto parts = name.is_string() ? splitPath(name.get<std::string>()) : std::nullopt)
+      time.push_back({parts->first, parts->second});
+  net.setTimeTargets(std::move(time));
   return problems;
 }
 

@@ -74,7 +74,7 @@ void TimeControl::setTime(int step) {
   if (paths.empty())
     throw ActionError("nothing drives time: no TimeStepSelector or MotionEdges, and no time target is chosen");
   const auto [lo, hi] = range();
-  for (const auto& t : paths) actions_.setPropertyJson(t, std::clamp(step, lo, hi));
+  actions_.setTime(std::clamp(step, lo, hi));
 }
 
 void TimeControl::draw(double dt) {

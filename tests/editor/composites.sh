@@ -14,6 +14,14 @@ expect-connected view.image canvas.image
 expect-no-errors
 export canvas $TMP/grouped.png
 save $TMP/grouped.json
+enter view
+expect-processors 4              # raycaster, background and the relays in-volume, out-image
+set background.color [1,0,0,1]
+leave
+export canvas $TMP/red.png
+fail leave                       # already at the top
+fail enter source                # only a Composite opens
+undo
 save-composite view MipView $TMP/MipView.composite.json
 add MipView second 300 300
 expect-processors 4
@@ -30,6 +38,7 @@ session 0 "group, save as a type, use it, ungroup" "$TMP/group.txt"
 check "grouping keeps the picture" "$COMPARE" "$TMP/flat.png" "$TMP/grouped.png" --max-diff 0
 check "ungrouping keeps the picture" "$COMPARE" "$TMP/flat.png" "$TMP/ungrouped.png" --max-diff 0
 check "the saved workspace holds the nested network" grep -q '"type": "Composite"' "$TMP/grouped.json"
+check "an edit inside the composite changes the picture" bash -c "! '$COMPARE' '$TMP/flat.png' '$TMP/red.png' --max-diff 0"
 check "the composite file was written" grep -q '"format": "voxflow-composite"' "$TMP/MipView.composite.json"
 
 # The saved grouped workspace renders from the CLI like the flat one.
