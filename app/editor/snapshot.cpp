@@ -106,8 +106,8 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
       auto parts = splitPath(path.get<std::string>());
       return parts ? dynamic_cast<MissingProcessor*>(net.find(parts->first)) : nullptr;
     };
-    if (auto* m = placeholder(c[0]); m && !out && in) out = &m->outportFor(splitPath(c[0].get<std::string>())->second, *in);
-    if (auto* m = placeholder(c[1]); m && !in && out) in = &m->inportFor(splitPath(c[1].get<std::string>())->second, *out);
+    if (auto* m = placeholder(c[0]); m && !out) out = &m->outportFor(splitPath(c[0].get<std::string>())->second, in);
+    if (auto* m = placeholder(c[1]); m && !in) in = &m->inportFor(splitPath(c[1].get<std::string>())->second, out);
     if (!out || !in) {
       problems.push_back("connection " + c[0].get<std::string>() + " -> " + c[1].get<std::string>() +
                          ": a port is missing");

@@ -43,18 +43,22 @@ nlohmann::ordered_json MissingProcessor::entryToSave() const {
   return out;
 }
 
-Inport& MissingProcessor::inportFor(const std::string& name, const Outport& from) {
+namespace {
+std::string typeOf(const Port* other) { return other ? std::string(other->dataType()) : "unknown"; }
+glm::vec3 colorOf(const Port* other) { return other ? other->dataColor() : glm::vec3(0.5f); }
+}  // namespace
+
+Inport& MissingProcessor::inportFor(const std::string& name, const Port* from) {
   if (Inport* existing = inport(name)) return *existing;
-  ownedInports_.push_back(std::make_unique<GenericInport>(name, std::string(from.dataType()), from.dataColor(),
-                                                     "of the missing type", true, Inport::Kind::Multi));
+  ownedInports_.push_back(std::make_unique<GenericInport>(name, typeOf(from), colorOf(from), "of the missing type",
+                                                          true, Inport::Kind::Multi));
   addPort(*ownedInports_.back());
   return *ownedInports_.back();
 }
 
-Outport& MissingProcessor::outportFor(const std::string& name, const Inport& to) {
+Outport& MissingProcessor::outportFor(const std::string& name, const Port* to) {
   if (Outport* existing = outport(name)) return *existing;
-  ownedOutports_.push_back(std::make_unique<GenericOutport>(name, std::string(to.dataType()), to.dataColor(),
-                                                       "of the missing type"));
+  ownedOutports_.push_back(std::make_unique<GenericOutport>(name, typeOf(to), colorOf(to), "of the missing type"));
   addPort(*ownedOutports_.back());
   return *ownedOutports_.back();
 }

@@ -57,9 +57,10 @@ class MissingProcessor : private MissingProcessorInfo, public Processor {
   nlohmann::ordered_json entryToSave() const;
 
   // Ports and properties are made on demand, for the connections and links
-  // that name them; the data type is that of the other end.
-  Inport& inportFor(const std::string& name, const Outport& from);
-  Outport& outportFor(const std::string& name, const Inport& to);
+  // that name them; the data type is that of the other end (null: the other
+  // end is a placeholder too, and the type is unknown).
+  Inport& inportFor(const std::string& name, const Port* from);
+  Outport& outportFor(const std::string& name, const Port* to);
   Property& propertyFor(const std::string& id);
 
  protected:

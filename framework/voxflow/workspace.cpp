@@ -139,10 +139,8 @@ void loadConnections(const json& list, Network& net, Problems& problems) {
       auto parts = splitPath(path);
       return parts ? dynamic_cast<MissingProcessor*>(net.find(parts->first)) : nullptr;
     };
-    static const GenericInport unknownIn("?", "unknown", glm::vec3(0.5f));
-    static const GenericOutport unknownOut("?", "unknown", glm::vec3(0.5f));
-    if (auto* m = placeholder(from); m && !out) out = &m->outportFor(splitPath(from)->second, in ? static_cast<const Inport&>(*in) : unknownIn);
-    if (auto* m = placeholder(to); m && !in) in = &m->inportFor(splitPath(to)->second, out ? static_cast<const Outport&>(*out) : unknownOut);
+    if (auto* m = placeholder(from); m && !out) out = &m->outportFor(splitPath(from)->second, in);
+    if (auto* m = placeholder(to); m && !in) in = &m->inportFor(splitPath(to)->second, out);
     auto describeMissing = [&](const std::string& path, bool outport) {
       auto parts = splitPath(path);
       if (!parts) return "'" + path + "' is not of the form processor.port";
