@@ -35,6 +35,10 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# tinygltf (Debian's libtinygltf-dev): one shared library and one header; its
+# CMake config is not relied upon, so the plain find_* calls work everywhere.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_library(TINYGLTF_LIBRARY tinygltf REQUIRED)
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(framework)

@@ -8,5 +8,6 @@ namespace voxflow {
 void registerRenderingProcessors(ProcessorRegistry& registry);  // register_rendering.cpp
 void registerMotionProcessors(ProcessorRegistry& registry);     // register_motion.cpp
 void registerDepthProcessors(ProcessorRegistry& registry);      // register_depth.cpp
+void registerGeometryProcessors(ProcessorRegistry& registry);   // register_geometry.cpp
 
 }  // namespace voxflow

@@ -9,6 +9,7 @@ void registerStandardProcessors(ProcessorRegistry& registry) {
   registerRenderingProcessors(registry);
   registerMotionProcessors(registry);
   registerDepthProcessors(registry);
+  registerGeometryProcessors(registry);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   nlohmann-json3-dev libglm-dev libpng-dev zlib1g-dev libnifti2-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
+  libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
 )

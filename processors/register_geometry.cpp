@@ -1,0 +1,14 @@
+// Registration of the geometry processors: meshes in and out, isosurfaces,
+// their rendering, silhouettes and the shared clipping plane.
+#include "mesh_source/mesh_source.h"
+#include "mesh_writer/mesh_writer.h"
+#include "processor_groups.h"
+
+namespace voxflow {
+
+void registerGeometryProcessors(ProcessorRegistry& registry) {
+  registry.add<MeshSource>();
+  registry.add<MeshWriter>();
+}
+
+}  // namespace voxflow
