@@ -1,5 +1,6 @@
 // Registration of the geometry processors: meshes in and out, isosurfaces,
 // their rendering, silhouettes and the shared clipping plane.
+#include "iso_surface_extractor/iso_surface_extractor.h"
 #include "mesh_source/mesh_source.h"
 #include "mesh_writer/mesh_writer.h"
 #include "processor_groups.h"
@@ -9,6 +10,7 @@ namespace voxflow {
 void registerGeometryProcessors(ProcessorRegistry& registry) {
   registry.add<MeshSource>();
   registry.add<MeshWriter>();
+  registry.add<IsoSurfaceExtractor>();
 }
 
 }  // namespace voxflow
