@@ -1,5 +1,6 @@
 // Registration of the geometry processors: meshes in and out, isosurfaces,
 // their rendering, silhouettes and the shared clipping plane.
+#include "geometry_renderer/geometry_renderer.h"
 #include "iso_surface_extractor/iso_surface_extractor.h"
 #include "mesh_source/mesh_source.h"
 #include "mesh_writer/mesh_writer.h"
@@ -11,6 +12,7 @@ void registerGeometryProcessors(ProcessorRegistry& registry) {
   registry.add<MeshSource>();
   registry.add<MeshWriter>();
   registry.add<IsoSurfaceExtractor>();
+  registry.add<GeometryRenderer>();
 }
 
 }  // namespace voxflow

@@ -1,0 +1,41 @@
+// geometry_renderer/geometry.frag: shades a mesh fragment and writes its
+// colour (premultiplied) and its linear depth (see gl/render_target.h).
+//
+// Defines: one of SHADING_TONE, SHADING_PHONG, SHADING_NONE (the formulas of
+// raycaster/shading.glsl, shared with the RayCaster's isosurfaces);
+// optionally CLIP (discard the negative side of clipPlane; back faces seen
+// through the cut are the cut face).
+#include "raycaster/shading.glsl"
+
+in vec3 worldPosition;
+in vec3 worldNormal;
+layout(location = 0) out vec4 outColor;
+layout(location = 1) out float outDepth;
+
+uniform vec3 eye;
+uniform vec3 lightWorld;    // unit, towards the light
+uniform vec2 depthRange;    // eye distances of depth 0 and depth 1
+uniform vec4 baseColor;     // straight RGBA of the part (alpha: opacity)
+uniform vec4 clipPlane;     // keep dot(xyz, p) >= w (CLIP)
+uniform vec3 cutColor;
+
+void main() {
+  vec3 toPoint = worldPosition - eye;
+  float distance = length(toPoint);
+  vec3 dir = toPoint / distance;
+  vec3 n = normalize(worldNormal);
+  vec3 color = baseColor.rgb;
+#if defined(CLIP)
+  if (dot(clipPlane.xyz, worldPosition) < clipPlane.w) discard;
+  if (!gl_FrontFacing) {
+    // The inside of a closed mesh, seen through the cut: the cut face.
+    n = clipPlane.xyz;
+    color = cutColor;
+  }
+#endif
+  n = faceforward(n, dir, n);  // two-sided: open meshes light from both sides
+  vec3 H = normalize(lightWorld - dir);
+  vec3 rgb = shadeSurface(color, n, lightWorld, H);
+  outColor = vec4(rgb * baseColor.a, baseColor.a);
+  outDepth = clamp((distance - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
+}
