@@ -1,5 +1,6 @@
 // Registration of the geometry processors: meshes in and out, isosurfaces,
 // their rendering, silhouettes and the shared clipping plane.
+#include "clipping_plane/clipping_plane.h"
 #include "geometry_renderer/geometry_renderer.h"
 #include "iso_surface_extractor/iso_surface_extractor.h"
 #include "mesh_source/mesh_source.h"
@@ -13,6 +14,7 @@ void registerGeometryProcessors(ProcessorRegistry& registry) {
   registry.add<MeshWriter>();
   registry.add<IsoSurfaceExtractor>();
   registry.add<GeometryRenderer>();
+  registry.add<ClippingPlane>();
 }
 
 }  // namespace voxflow

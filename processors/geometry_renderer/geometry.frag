@@ -28,9 +28,14 @@ void main() {
 #if defined(CLIP)
   if (dot(clipPlane.xyz, worldPosition) < clipPlane.w) discard;
   if (!gl_FrontFacing) {
-    // The inside of a closed mesh, seen through the cut: the cut face.
+    // The inside of a closed mesh, seen through the cut: the cut face. Its
+    // image depth is where this fragment's ray meets the plane. The depth
+    // test keeps the back face's own depth, so that an uncut front face
+    // (nearer than the back face, but maybe behind the plane) still wins.
     n = clipPlane.xyz;
     color = cutColor;
+    float rate = dot(clipPlane.xyz, dir);
+    if (abs(rate) > 1e-12) distance = (clipPlane.w - dot(clipPlane.xyz, eye)) / rate;
   }
 #endif
   n = faceforward(n, dir, n);  // two-sided: open meshes light from both sides

@@ -11,8 +11,10 @@
 //   clip (ClipPlane, optional) cuts the meshes: what lies on the negative
 //                            side is not drawn; the inside of a cut closed
 //                            mesh (its back faces, seen through the cut) is
-//                            drawn as a cut face: flat, lit as facing the
-//                            plane's normal, in cut_color
+//                            drawn as a cut face: lit as facing the plane's
+//                            normal, in cut_color, its image depth where the
+//                            pixel's ray meets the plane (the GL depth test
+//                            among meshes uses the back face's own depth)
 // Outports:
 //   image (Image)  premultiplied RGBA + linear normalised depth, at the size
 //                  asked for (512x512 when nobody asks); transparent

@@ -56,6 +56,8 @@ const ProcessorInfo RayCaster::processorInfo{
 
 RayCaster::RayCaster() : Processor(processorInfo) {
   addPort(volumeIn_);
+  addPort(geometryIn_);
+  addPort(clipIn_);
   addPort(imageOut_);
   for (Property* p : std::initializer_list<Property*>{
            &mode_, &transferFunction_, &samplingRate_, &isoValue_, &shading_, &camera_, &dvrDepthThreshold_,
@@ -101,8 +103,11 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   std::vector<std::string> defines;
   defines.push_back(mode_.is("mip") ? "MODE_MIP" : mode_.is("iso") ? "MODE_ISO" : "MODE_DVR");
   defines.push_back(shading_.is("tone") ? "SHADING_TONE" : shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG");
-  if (clipEnabled_.get()) defines.push_back("CLIP");
+  programClips_ = clipEnabled_.get() || clipIn_.data() != nullptr;
+  programGeometry_ = geometryIn_.data() != nullptr;
+  if (programClips_) defines.push_back("CLIP");
   if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
+  if (programGeometry_) defines.push_back("GEOMETRY");
   program_ = gl::Program();  // a failed build leaves no stale program behind
   program_ = gl::buildProgram(shaderSources(), gl::kFullscreenVertexShader, "raycaster/raycaster.frag", defines);
   ++programBuilds_;
@@ -197,12 +202,46 @@ void RayCaster::updateTransferTexture(float samplingRate) {
   transferKey_ = key;
 }
 
+// --- geometry input ------------------------------------------------------
+// The geometry image goes to two textures, rows as they are (row 0 = top;
+// the shader turns texCoord over). Returns the output's depth range: the
+// volume's and the geometry's together, so both depths fit.
+glm::vec2 RayCaster::bindGeometry(const Image& geometry, glm::vec2 volumeRange) {
+  const glm::ivec2 size = geometry.size();
+  if (!geometryColor_ || glm::ivec2(geometryColor_.size()) != size) {
+    geometryColor_ = gl::Texture::create2D(GL_RGBA32F, size);
+    geometryColor_.setFilter(GL_NEAREST, GL_NEAREST);
+    geometryColor_.setWrap(GL_CLAMP_TO_EDGE);
+    geometryDepth_ = gl::Texture::create2D(GL_R32F, size);
+    geometryDepth_.setFilter(GL_NEAREST, GL_NEAREST);
+    geometryDepth_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  geometryColor_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(geometry.colors()));
+  geometryDepth_.upload(GL_RED, GL_FLOAT, std::span<const float>(geometry.depths()));
+  bool any = false;
+  float nearest = 1.0f, farthest = 0.0f;
+  for (float d : geometry.depths())
+    if (d < 1.0f) {
+      any = true;
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
+    }
+  if (!any) return volumeRange;
+  return {std::min(volumeRange.x, geometry.worldDepth(nearest)),
+          std::max(volumeRange.y, geometry.worldDepth(farthest) * 1.0001f + 1e-3f)};
+}
+
 void RayCaster::process(EvaluationContext& ctx) {
   requireGl(ctx);
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
+  // A shared plane or geometry that came or went changes the shader variant.
+  const std::shared_ptr<const ClipPlane> sharedPlane = clipIn_.data();
+  const std::shared_ptr<const Image> geometry = geometryIn_.data();
+  if ((clipEnabled_.get() || sharedPlane) != programClips_ || (geometry != nullptr) != programGeometry_)
+    initializeResources(ctx);
   glm::ivec2 size = imageOut_.requestedSize();
-  if (size.x <= 0 || size.y <= 0) size = kDefaultSize;
+  if (size.x <= 0 || size.y <= 0) size = geometry ? geometry->size() : kDefaultSize;
   if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y);
 
   const gl::Texture& packed = packedTexture(ctx, volume);
@@ -220,7 +259,8 @@ void RayCaster::process(EvaluationContext& ctx) {
   const glm::mat4 modelToWorld = volume->modelToWorld();
   const glm::mat4 worldToModel = glm::inverse(modelToWorld);
   const glm::ivec3 dims = volume->dimensions();
-  const glm::vec2 range = depthRange(camera, modelToWorld);
+  glm::vec2 range = depthRange(camera, modelToWorld);
+  if (geometry) range = bindGeometry(*geometry, range);
   const float step = stepLength(modelToWorld, dims, rate);
 
   // Packed alpha -> normalised value -> transfer table coordinate.
@@ -235,8 +275,9 @@ void RayCaster::process(EvaluationContext& ctx) {
   else isoRaw = iso <= packedToValue.y ? -1.0f : 2.0f;  // constant volume: normalised value 0 everywhere
 
   // The clip plane in model space, as a signed world distance.
-  glm::vec3 normal = glm::vec3(clipPlane_.get());
-  float offset = clipPlane_.get().w;
+  const glm::vec4 plane = sharedPlane ? sharedPlane->asVec4() : clipPlane_.get();
+  glm::vec3 normal = glm::vec3(plane);
+  float offset = plane.w;
   if (glm::length(normal) < 1e-12f) normal = glm::vec3(1.0f, 0.0f, 0.0f);
   const float normalLength = glm::length(normal);
   normal /= normalLength;
@@ -274,6 +315,13 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("clipNormalWorld", normal);
   p.setUniform("highlightHalfThickness", 0.5f * planeHighlightThickness_.get());
   p.setUniform("highlightColor", glm::vec3(planeHighlightColor_.get()));
+  if (geometry) {
+    geometryColor_.bind(3);
+    geometryDepth_.bind(4);
+    p.setSampler("geometryColor", 3);
+    p.setSampler("geometryDepth", 4);
+    p.setUniform("geometryDepthRange", geometry->depthRange());
+  }
 
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);

@@ -53,6 +53,13 @@ uniform vec3 clipNormalWorld;
 uniform float highlightHalfThickness;
 uniform vec3 highlightColor;
 
+#if defined(GEOMETRY)
+// Opaque geometry in the same camera (an Image: rows top to bottom).
+uniform sampler2D geometryColor;  // premultiplied
+uniform sampler2D geometryDepth;  // linear normalised, 1 = nothing
+uniform vec2 geometryDepthRange;  // its eye distances of depth 0 and 1
+#endif
+
 // Samples per trip of the ray-march loops. Their loop condition (end of the
 // ray, early termination, first hit) is tested once per kUnroll samples and
 // the samples past the end are masked off: on llvmpipe a per-sample `break`
@@ -137,6 +144,17 @@ void main() {
   } else if (planeAt0 < 0.0) {
     tExit = tEnter - 1.0;
   }
+#endif
+
+#if defined(GEOMETRY)
+  // The geometry stops the ray where it is (its depth is the eye distance
+  // along this same ray, as t is).
+  vec2 geometryCoord = vec2(texCoord.x, 1.0 - texCoord.y);
+  vec4 geometryRgba = texture(geometryColor, geometryCoord);
+  float geometryNormalized = texture(geometryDepth, geometryCoord).r;
+  float tGeometry = geometryNormalized < 1.0
+                        ? mix(geometryDepthRange.x, geometryDepthRange.y, geometryNormalized) : 3.4e38;
+  tExit = min(tExit, tGeometry);
 #endif
 
 #if defined(MODE_DVR)
@@ -262,5 +280,11 @@ void main() {
     outColor = vec4(rgb, 1.0);
     outDepth = normalizedDepth(t);
   }
+#endif
+#if defined(GEOMETRY)
+  // What the ray gathered, over the geometry behind it; the depth is the
+  // volume's first hit, else the geometry's.
+  outColor += (1.0 - outColor.a) * geometryRgba;
+  outDepth = outDepth < 1.0 ? outDepth : (geometryNormalized < 1.0 ? normalizedDepth(tGeometry) : 1.0);
 #endif
 }

@@ -6,6 +6,19 @@
 //
 // Inports:
 //   volume (Volume)     the volume to render (required)
+//   geometry (Image, optional)  opaque geometry in the same camera (a
+//                       GeometryRenderer's image): each ray stops at the
+//                       geometry's depth (Image::worldDepth, the eye distance
+//                       along the ray), and the geometry's colour is composited
+//                       behind what the ray gathered, so an organ in front of
+//                       the volume hides it and one inside or behind it is
+//                       hidden where the volume is opaque. The output's depth
+//                       is the volume's where it has one, else the geometry's;
+//                       the depth range spans both. Translucent geometry (its
+//                       colour without depth) goes behind the whole ray.
+//   clip (ClipPlane, optional)  the shared clipping plane (a ClippingPlane):
+//                       while connected it replaces clip_enabled / clip_plane,
+//                       so the volume and the meshes cut by one plane.
 // Outports:
 //   image (Image)       premultiplied RGBA + linear normalised depth, at the
 //                       size the consumers ask for (the canvas size), 512x512
@@ -122,7 +135,7 @@
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
-// HIGHLIGHT), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
+// HIGHLIGHT, GEOMETRY), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
 // (the compute shader that packs the volume).
 #include <map>
 #include <memory>
@@ -137,6 +150,7 @@
 #include "voxflow/gl/texture.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"
+#include "voxflow/ports/clip_plane_port.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/processor.h"
@@ -169,9 +183,14 @@ class RayCaster : public Processor {
  private:
   const gl::Texture& packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   void updateTransferTexture(float samplingRate);
+  glm::vec2 bindGeometry(const Image& geometry, glm::vec2 volumeRange);
   static void requireGl(const EvaluationContext& ctx);
 
   VolumeInport volumeIn_{"volume", "The volume to render"};
+  // Geometry and shared plane (see the header comment); their pieces of the
+  // shader are under #if defined(GEOMETRY) and CLIP.
+  ImageInport geometryIn_{"geometry", "Opaque geometry that stops the rays (optional)", true};
+  ClipPlaneInport clipIn_{"clip", "A shared clipping plane (optional; overrides clip_plane)", true};
   ImageOutport imageOut_{"image", "Premultiplied colour and linear depth"};
 
   OptionProperty mode_{"mode", "Mode",
@@ -207,6 +226,10 @@ class RayCaster : public Processor {
   std::string transferKey_;
   int packs_ = 0;
   int programBuilds_ = 0;
+  bool programClips_ = false;     // the program was built with CLIP
+  bool programGeometry_ = false;  // ... with GEOMETRY
+  gl::Texture geometryColor_;
+  gl::Texture geometryDepth_;
 };
 
 }  // namespace voxflow
