@@ -6,6 +6,7 @@
 #include "mesh_source/mesh_source.h"
 #include "mesh_writer/mesh_writer.h"
 #include "processor_groups.h"
+#include "silhouette/silhouette.h"
 
 namespace voxflow {
 
@@ -15,6 +16,7 @@ void registerGeometryProcessors(ProcessorRegistry& registry) {
   registry.add<IsoSurfaceExtractor>();
   registry.add<GeometryRenderer>();
   registry.add<ClippingPlane>();
+  registry.add<Silhouette>();
 }
 
 }  // namespace voxflow
