@@ -17,7 +17,7 @@ uniform vec3 lightWorld;    // unit, towards the light
 uniform vec2 depthRange;    // eye distances of depth 0 and depth 1
 uniform vec4 baseColor;     // straight RGBA of the part (alpha: opacity)
 uniform vec4 clipPlane;     // keep dot(xyz, p) >= w (CLIP)
-uniform vec3 cutColor;
+uniform vec4 cutColor;     // a = 0: the part's own colour, darkened; 1: rgb
 
 void main() {
   vec3 toPoint = worldPosition - eye;
@@ -33,7 +33,6 @@ void main() {
     // test keeps the back face's own depth, so that an uncut front face
     // (nearer than the back face, but maybe behind the plane) still wins.
     n = clipPlane.xyz;
-    color = cutColor;
     float rate = dot(clipPlane.xyz, dir);
     if (abs(rate) > 1e-12) distance = (clipPlane.w - dot(clipPlane.xyz, eye)) / rate;
   }
@@ -41,6 +40,11 @@ void main() {
   n = faceforward(n, dir, n);  // two-sided: open meshes light from both sides
   vec3 H = normalize(lightWorld - dir);
   vec3 rgb = shadeSurface(color, n, lightWorld, H);
+#if defined(CLIP)
+  // The cut face is drawn flat, as cut surfaces in medical illustrations:
+  // it reads as a section, not as one more lit surface.
+  if (!gl_FrontFacing) rgb = mix(0.8 * baseColor.rgb, cutColor.rgb, cutColor.a);
+#endif
   outColor = vec4(rgb * baseColor.a, baseColor.a);
   outDepth = clamp((distance - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
 }

@@ -130,7 +130,7 @@ void GeometryRenderer::process(EvaluationContext& ctx) {
   p.setUniform("eye", camera.eye);
   p.setUniform("lightWorld", light);
   p.setUniform("depthRange", range);
-  p.setUniform("cutColor", glm::vec3(cutColor_.get()));
+  p.setUniform("cutColor", cutColor_.get());
   if (clip) p.setUniform("clipPlane", clip->asVec4());
 
   target_->clear(glm::vec4(0.0f), 1.0f);

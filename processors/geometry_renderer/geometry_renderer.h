@@ -11,8 +11,8 @@
 //   clip (ClipPlane, optional) cuts the meshes: what lies on the negative
 //                            side is not drawn; the inside of a cut closed
 //                            mesh (its back faces, seen through the cut) is
-//                            drawn as a cut face: lit as facing the plane's
-//                            normal, in cut_color, its image depth where the
+//                            drawn as a cut face: flat (unlit), in cut_color,
+//                            its image depth where the
 //                            pixel's ray meets the plane (the GL depth test
 //                            among meshes uses the back face's own depth)
 // Outports:
@@ -30,7 +30,9 @@
 //                  (-0.25, 0.35, 1): tone shading colours surfaces facing it
 //                  warm and those facing away cool
 //   opacity        float 0..1, default 1: multiplies every part's opacity
-//   cut_color      colour, default (0.8, 0.25, 0.2, 1)
+//   cut_color      colour of the cut faces, default (0, 0, 0, 0): its alpha
+//                  mixes from the part's own colour darkened (0.8 x; alpha
+//                  0) to cut_color's rgb (alpha 1)
 //
 // Depth: like RayCaster, the distance from the eye along the pixel's ray,
 // normalised by depthRange() = the eye distances of the front and back of
@@ -105,7 +107,7 @@ class GeometryRenderer : public Processor {
   Vec3Property lightDirection_{"light_direction", "Light direction (camera space)", {-0.25f, 0.35f, 1.0f},
                                {-1e3f, -1e3f, -1e3f}, {1e3f, 1e3f, 1e3f}};
   FloatProperty opacity_{"opacity", "Opacity", 1.0f, 0.0f, 1.0f};
-  ColorProperty cutColor_{"cut_color", "Cut face colour", glm::vec4(0.8f, 0.25f, 0.2f, 1.0f)};
+  ColorProperty cutColor_{"cut_color", "Cut face colour", glm::vec4(0.0f)};
 
   gl::Program program_;
   bool programClips_ = false;
