@@ -1,6 +1,7 @@
 #include "standard_processors.h"
 
 #include "processor_groups.h"
+#include "voxflow/composite.h"
 
 namespace voxflow {
 namespace {
@@ -10,6 +11,7 @@ void registerStandardProcessors(ProcessorRegistry& registry) {
   registerMotionProcessors(registry);
   registerDepthProcessors(registry);
   registerGeometryProcessors(registry);
+  registry.add<Composite>();  // the generic composite (groups made in the editor)
 }
 
 }  // namespace
