@@ -100,7 +100,8 @@ TEST(Silhouette, CreasesFromTheDepthsSecondDifference) {
   for (int y = 1; y < 15; ++y)
     for (int x = 1; x < 63; ++x) EXPECT_EQ(out.color(x, y).a, x == 32 ? 1.0f : 0.0f) << x << "," << y;
   rule.creaseThreshold = 0.0f;  // off
-  for (const glm::vec4& c : silhouette(in, rule).colors()) ASSERT_EQ(c.a, 0.0f);
+  const Image off = silhouette(in, rule);
+  for (const glm::vec4& c : off.colors()) ASSERT_EQ(c.a, 0.0f);
 }
 
 }  // namespace
