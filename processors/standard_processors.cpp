@@ -10,6 +10,7 @@ void registerStandardProcessors(ProcessorRegistry& registry) {
   registerRenderingProcessors(registry);
   registerMotionProcessors(registry);
   registerDepthProcessors(registry);
+  registerGeometryProcessors(registry);
   registry.add<Composite>();  // the generic composite (groups made in the editor)
 }
 
