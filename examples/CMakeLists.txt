@@ -3,4 +3,4 @@
 add_library(voxflow_example_plugin MODULE invert_plugin/image_invert.cpp invert_plugin/plugin.cpp)
 set_target_properties(voxflow_example_plugin PROPERTIES OUTPUT_NAME voxflow-example-plugin PREFIX lib)
 target_include_directories(voxflow_example_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(voxflow_example_plugin PRIVATE voxflow::framework voxflow::ports)
+target_link_libraries(voxflow_example_plugin PRIVATE voxflow::core)

@@ -3,4 +3,4 @@
 add_library(voxflow_ports INTERFACE)
 add_library(voxflow::ports ALIAS voxflow_ports)
 target_include_directories(voxflow_ports INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(voxflow_ports INTERFACE voxflow::framework)
+target_link_libraries(voxflow_ports INTERFACE voxflow::core)

@@ -8,6 +8,6 @@ add_library(voxflow_processors SHARED ${VOXFLOW_PROCESSOR_SOURCES})
 add_library(voxflow::processors ALIAS voxflow_processors)
 set_target_properties(voxflow_processors PROPERTIES OUTPUT_NAME voxflow-processors)
 target_include_directories(voxflow_processors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(voxflow_processors PUBLIC voxflow::framework voxflow::ports)
+target_link_libraries(voxflow_processors PUBLIC voxflow::core voxflow::gl)
 voxflow_embed_shaders(TARGET voxflow_processors FUNCTION standardProcessorShaders
                       BASE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${VOXFLOW_PROCESSOR_SHADERS})

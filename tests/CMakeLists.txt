@@ -16,7 +16,7 @@ function(voxflow_add_test_dir dir label)
       VOXFLOW_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
       VOXFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       VOXFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    add_dependencies(${target} voxflow_example_plugin voxflow_bad_abi_plugin voxflow_no_entry_plugin)
+    add_dependencies(${target} ${VOXFLOW_TEST_PLUGINS})
     gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()

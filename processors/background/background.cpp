@@ -1,5 +1,7 @@
 #include "background/background.h"
 
+#include "voxflow/image/premultiply.h"
+
 namespace voxflow {
 
 const ProcessorInfo Background::processorInfo{
@@ -20,7 +22,7 @@ glm::vec4 Background::backgroundAt(int y, int height) const {
     const float t = height > 1 ? static_cast<float>(y) / static_cast<float>(height - 1) : 0.0f;
     c = glm::mix(color_.get(), color2_.get(), t);
   }
-  return glm::vec4(glm::vec3(c) * c.a, c.a);
+  return premultiply(c);
 }
 
 void Background::process(EvaluationContext&) {

@@ -19,7 +19,7 @@
 //   tolerance         0..1, default 0.01
 //
 // CPU; exact per-pixel rules. The same function serves MotionEdges.
-#include "compositor/image_rules.h"
+#include "voxflow/image/image_rules.h"
 #include "voxflow/color_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"

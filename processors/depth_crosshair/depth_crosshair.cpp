@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "depth_crosshair/depth_mapping.h"
 #include "voxflow/event.h"
+#include "voxflow/image/depth_mapping.h"
+#include "voxflow/image/premultiply.h"
 
 namespace voxflow {
 
@@ -103,8 +104,7 @@ void DepthCrosshair::process(EvaluationContext&) {
   auto gradientPosition = [&](float d) { return readout->relative ? relative.map(d) : std::clamp(d, 0.0f, 1.0f); };
 
   const bool mark = background_.is("mark");
-  const glm::vec4 mc = backgroundColor_.get();
-  const glm::vec4 markColor(glm::vec3(mc) * mc.a, mc.a);  // premultiplied
+  const glm::vec4 markColor = premultiply(backgroundColor_.get());
   forEachPixel([&](int x, int y) {
     const float d = in->depth(x, y);
     if (!(d < 1.0f)) {

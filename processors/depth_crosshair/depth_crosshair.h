@@ -36,7 +36,7 @@
 // drags (which move the cursor too) and the wheel travel on upstream to the
 // camera. Only this processor and what is downstream of it re-run when the
 // cursor moves: the renderer upstream stays valid.
-#include "depth_crosshair/crosshair_depths.h"
+#include "voxflow/ports/crosshair_depths_port.h"
 #include "voxflow/color_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"

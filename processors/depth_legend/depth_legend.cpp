@@ -4,9 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "depth_crosshair/depth_mapping.h"
+#include "voxflow/image/depth_mapping.h"
 #include "voxflow/draw/draw.h"
 #include "voxflow/draw/text.h"
+#include "voxflow/image/premultiply.h"
 
 namespace voxflow {
 namespace {
@@ -20,8 +21,6 @@ std::string mm(float v) {
   std::snprintf(buf, sizeof buf, "%.1f", v);
   return buf;
 }
-
-glm::vec4 premultiplied(glm::vec4 c, float a) { return glm::vec4(glm::vec3(c) * a, a); }
 
 }  // namespace
 
@@ -112,8 +111,8 @@ void DepthLegend::process(EvaluationContext&) {
   const std::string& corner = corner_.get();
   if (corner == "top-right" || corner == "bottom-right") origin.x = out->width() - panelW - 8 * s;
   if (corner == "bottom-left" || corner == "bottom-right") origin.y = out->height() - height - 8 * s;
-  draw::fillRect(*out, origin, {panelW, height}, premultiplied({0.05f, 0.05f, 0.08f, 1.0f}, panelOpacity_.get()));
-  draw::strokeRect(*out, origin, {panelW, height}, premultiplied(grey, 0.8f), 1);
+  draw::fillRect(*out, origin, {panelW, height}, premultiply(glm::vec3(0.05f, 0.05f, 0.08f), panelOpacity_.get()));
+  draw::strokeRect(*out, origin, {panelW, height}, premultiply(glm::vec3(grey), 0.8f), 1);
 
   const auto& gradient = depths->gradient;
   auto ramp = [&](glm::ivec2 at, glm::ivec2 size, float t0, float t1) {
@@ -121,7 +120,7 @@ void DepthLegend::process(EvaluationContext&) {
       const float f = size.x > 1 ? static_cast<float>(x) / static_cast<float>(size.x - 1) : 0.0f;
       draw::fillRect(*out, {at.x + x, at.y}, {1, size.y}, depth::gradientColor(gradient, t0 + f * (t1 - t0)));
     }
-    draw::strokeRect(*out, at - glm::ivec2(1), size + glm::ivec2(2), premultiplied(grey, 0.9f), 1);
+    draw::strokeRect(*out, at - glm::ivec2(1), size + glm::ivec2(2), premultiply(glm::vec3(grey), 0.9f), 1);
   };
 
   int y = origin.y + pad;
@@ -153,7 +152,7 @@ void DepthLegend::process(EvaluationContext&) {
     draw::drawText(*out, {x0, y}, profileTitle, grey, s);
     // Mid grey, so that both ends of any gradient (black, too) show.
     draw::fillRect(*out, at, size, {0.45f, 0.45f, 0.45f, 1.0f});
-    draw::strokeRect(*out, at - glm::ivec2(1), size + glm::ivec2(2), premultiplied(grey, 0.6f), 1);
+    draw::strokeRect(*out, at - glm::ivec2(1), size + glm::ivec2(2), premultiply(glm::vec3(grey), 0.6f), 1);
     const float span = std::max(hi - lo, 1e-6f);
     const int n = static_cast<int>(rd.size());
     for (int c = 0; c < n; ++c) {
@@ -169,7 +168,7 @@ void DepthLegend::process(EvaluationContext&) {
     const int cursor = alongColumn ? depths->cursorPixel.y : depths->cursorPixel.x;
     const int cx = at.x + static_cast<int>(static_cast<float>(cursor) * static_cast<float>(size.x - 1) /
                                            static_cast<float>(std::max(n - 1, 1)));
-    draw::fillRect(*out, {cx, at.y}, {1, size.y}, premultiplied(white, 0.5f));
+    draw::fillRect(*out, {cx, at.y}, {1, size.y}, premultiply(glm::vec3(white), 0.5f));
   }
   imageOut_.setData(out);
 }

@@ -24,7 +24,7 @@
 //                  line (x = image column) or the vertical one (x = image row)
 //   max_bands      at most this many depths listed (the rest are counted)
 //   panel_opacity  opacity of the dark panel behind the legend
-#include "depth_crosshair/crosshair_depths.h"
+#include "voxflow/ports/crosshair_depths_port.h"
 #include "voxflow/bool_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"

@@ -15,7 +15,8 @@ DifferenceSet classifyDifference(const glm::vec4& current, const glm::vec4& succ
 glm::vec4 tintByBrightness(const glm::vec4& source, const glm::vec4& color) {
   // brightness(premultiplied) = luminance(straight) * alpha, so this is the
   // straight colour color.rgb * luminance(straight) at alpha source.a * color.a.
-  return {glm::vec3(color) * color.a * brightness(source), source.a * color.a};
+  const glm::vec4 tint = premultiply(color);
+  return {glm::vec3(tint) * brightness(source), source.a * tint.a};
 }
 
 Image differenceImage(const Image& current, const Image& succeeding, const DifferenceSettings& s) {

@@ -26,7 +26,7 @@
 //   coverage             background_color | alpha
 //   background_color     straight RGBA, default (0,0,0,0)
 //   tolerance            0..1, default 0.01
-#include "compositor/image_rules.h"
+#include "voxflow/image/image_rules.h"
 #include "voxflow/color_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"

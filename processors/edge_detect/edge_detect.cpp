@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compositor/image_rules.h"
+#include "voxflow/image/image_rules.h"
 
 namespace voxflow {
 
@@ -136,7 +136,7 @@ Image detectEdges(const Image& img, const EdgeSettings& s) {
         out.depths()[k] = std::min(out.depths()[k], d0);
       }
   }
-  const glm::vec4 color = image_rules::premultiply(s.color);
+  const glm::vec4 color = premultiply(s.color);
   for (std::size_t k = 0; k < coverage.size(); ++k) out.colors()[k] = color * coverage[k];
   return out;
 }

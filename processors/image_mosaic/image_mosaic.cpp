@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compositor/image_rules.h"
+#include "voxflow/image/image_rules.h"
 #include "voxflow/event.h"
 
 namespace voxflow {
@@ -67,7 +67,7 @@ void ImageMosaic::process(EvaluationContext&) {
             probe.rows * largest.y + (probe.rows - 1) * spacing_.get()};
   }
   const MosaicLayout l = mosaicLayout(size, static_cast<int>(images.size()), columns_.get(), spacing_.get());
-  Image out(size.x, size.y, image_rules::premultiply(background_.get()));
+  Image out(size.x, size.y, premultiply(background_.get()));
   if (!images.empty()) out.setDepthRange(images.front()->depthRange());
   for (std::size_t i = 0; i < images.size(); ++i) {
     const Image& src = *images[i];

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "compositor/image_rules.h"
+#include "voxflow/image/image_rules.h"
 #include "voxflow/draw/draw.h"
 #include "voxflow/draw/text.h"
 
@@ -83,7 +83,6 @@ void MotionLegend::process(EvaluationContext&) {
   if (position_.is("bottom_left") || position_.is("bottom_right")) at.y = image->height() - height - margin;
   panel_ = {at.x, at.y, width, height};
 
-  using image_rules::premultiply;
   fillRect(*image, at, {width, height}, premultiply(panelColor_.get()));
   const glm::vec4 text = premultiply(textColor_.get());
   int y = at.y + pad;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "voxflow/image/premultiply.h"
+
 namespace voxflow {
 namespace {
 
@@ -57,8 +59,7 @@ Image renderSlice(const Volume& volume, const SliceSettings& s, glm::ivec2 size)
   const std::vector<glm::vec4> lut = s.transferFunction.sample(1024);
   auto classify = [&](float value) {
     const int i = std::clamp(static_cast<int>(std::lround(value * 1023.0f)), 0, 1023);
-    const glm::vec4 c = lut[i];
-    return glm::vec4(glm::vec3(c) * c.a, c.a);
+    return premultiply(lut[i]);
   };
   // The slice's normalised values once (valueAt checks every index).
   std::vector<float> plane(static_cast<std::size_t>(nu) * nv);

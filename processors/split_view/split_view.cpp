@@ -6,6 +6,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "voxflow/event.h"
+#include "voxflow/image/premultiply.h"
 
 namespace voxflow {
 namespace {
@@ -149,8 +150,7 @@ void SplitView::process(EvaluationContext&) {
         out->depth(fw + x, y) = std::clamp((side->worldDepth(d) - range.x) / span, 0.0f, 0.99999f);
     }
 
-  const glm::vec4 lc = lineColor_.get();
-  const glm::vec4 line(glm::vec3(lc) * lc.a, lc.a);
+  const glm::vec4 line = premultiply(lineColor_.get());
   const int t = lineThickness_.get();
   const int cy = pixelOf(cursor_.get().y, h);
   const int y0 = cy - (t - 1) / 2, y1 = cy + t / 2;

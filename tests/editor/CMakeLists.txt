@@ -2,7 +2,7 @@
 # Xvfb (xvfb-run -a), labelled `editor`. A test exits 77 (reported as
 # skipped) when xvfb-run is not installed.
 add_executable(voxflow_image_compare image_compare.cpp)
-target_link_libraries(voxflow_image_compare PRIVATE voxflow::framework)
+target_link_libraries(voxflow_image_compare PRIVATE voxflow::core)
 
 file(GLOB editor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sh)
 list(FILTER editor_tests EXCLUDE REGEX "/lib\\.sh$")

@@ -1,6 +1,18 @@
-# Broken plugins for the loader's error paths.
-add_library(voxflow_bad_abi_plugin MODULE bad_abi_plugin.cpp)
-set_target_properties(voxflow_bad_abi_plugin PROPERTIES OUTPUT_NAME voxflow-bad-abi-plugin PREFIX lib)
-target_link_libraries(voxflow_bad_abi_plugin PRIVATE voxflow::framework)
+# Plugins for the loader's paths: broken ones for its error paths, and a
+# working one that links the core library only (the GL-free proof:
+# tests/unit/test_core_plugin.cpp, test_core_links.cpp).
+function(voxflow_test_plugin target file)
+  add_library(${target} MODULE ${file})
+  string(REPLACE "_" "-" name ${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} PREFIX lib)
+  target_link_libraries(${target} PRIVATE voxflow::core)
+endfunction()
+
+voxflow_test_plugin(voxflow_bad_abi_plugin bad_abi_plugin.cpp)
+voxflow_test_plugin(voxflow_volume_threshold_plugin volume_threshold_plugin.cpp)
+# No entry point, and linked to nothing of Voxflow.
 add_library(voxflow_no_entry_plugin MODULE no_entry_plugin.cpp)
 set_target_properties(voxflow_no_entry_plugin PROPERTIES OUTPUT_NAME voxflow-no-entry-plugin PREFIX lib)
+
+set(VOXFLOW_TEST_PLUGINS voxflow_example_plugin voxflow_bad_abi_plugin voxflow_volume_threshold_plugin
+    voxflow_no_entry_plugin PARENT_SCOPE)

@@ -7,7 +7,7 @@
 
 #include "canvas/canvas.h"
 #include "depth_crosshair/depth_crosshair.h"
-#include "depth_crosshair/depth_mapping.h"
+#include "voxflow/image/depth_mapping.h"
 #include "voxflow/camera_property.h"
 #include "voxflow/evaluator.h"
 #include "voxflow/event.h"

@@ -1,7 +1,7 @@
 // The depth colour coding of the cross-hair (paper section 4.1), as functions.
 #include <gtest/gtest.h>
 
-#include "depth_crosshair/depth_mapping.h"
+#include "voxflow/image/depth_mapping.h"
 
 using namespace voxflow;
 using namespace voxflow::depth;

@@ -10,6 +10,7 @@
 #include <png.h>
 
 #include "voxflow/atomic_file.h"
+#include "voxflow/image/premultiply.h"
 
 namespace voxflow {
 
@@ -102,7 +103,7 @@ Image readPng(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < colors.size(); ++i) {
     const glm::vec4 straight =
         glm::vec4(pixels[4 * i], pixels[4 * i + 1], pixels[4 * i + 2], pixels[4 * i + 3]) / 255.0f;
-    colors[i] = glm::vec4(glm::vec3(straight) * straight.a, straight.a);  // premultiply
+    colors[i] = premultiply(straight);
   }
   return image;
 }

@@ -1,16 +1,16 @@
 #pragma once
 // The per-pixel rules the image operators share (Compositor,
-// DifferenceCompositor, MotionEdges): when a pixel is "covered" (shows
-// something rather than the background), its brightness, and depth in a
-// common range. Pure functions on CPU images: exact and testable.
+// DifferenceCompositor, EdgeDetect, ImageMosaic, MotionEdges, MotionLegend):
+// when a pixel is "covered" (shows something rather than the background),
+// its brightness, and depth in a common range. Pure functions on CPU images:
+// exact and testable, and GL-free, so they live in the core library where a
+// plugin can use them too.
 #include <glm/glm.hpp>
 
 #include "voxflow/data/image.h"
+#include "voxflow/image/premultiply.h"
 
 namespace voxflow::image_rules {
-
-// Premultiplied RGBA from a straight colour (ColorProperty values are straight).
-inline glm::vec4 premultiply(glm::vec4 straight) { return {glm::vec3(straight) * straight.a, straight.a}; }
 
 // Rec. 709 luminance of a premultiplied pixel's colour: its brightness seen
 // over black. Linear, so brightness(c) = luminance(straight colour) * alpha.

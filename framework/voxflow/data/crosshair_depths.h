@@ -3,12 +3,12 @@
 // that print it (DepthLegend). A data type of its own so that the legend
 // reads the cross-hair's result instead of recomputing it: one mapping, one
 // set of numbers, and the legend can never disagree with the colours.
+// Its port kind is in voxflow/ports/crosshair_depths_port.h.
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "voxflow/data_port.h"
 #include "voxflow/transfer_function.h"
 
 namespace voxflow {
@@ -42,14 +42,5 @@ struct CrosshairDepths {
   std::vector<float> columnDepth;
   std::vector<float> columnT;
 };
-
-template <>
-struct DataTraits<CrosshairDepths> {
-  static std::string_view name() { return "CrosshairDepths"; }
-  static glm::vec3 color() { return {0.9f, 0.45f, 0.3f}; }
-};
-
-using CrosshairDepthsInport = DataInport<CrosshairDepths>;
-using CrosshairDepthsOutport = DataOutport<CrosshairDepths>;
 
 }  // namespace voxflow

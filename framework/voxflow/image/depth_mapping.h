@@ -1,6 +1,8 @@
 #pragma once
 // The colour coding of depth used by the DepthCrosshair (paper section 4.1)
-// as plain functions, so it can be tested without a network.
+// and read back by the DepthLegend, as plain functions, so it can be tested
+// without a network. In the core library: both processors (and plugins) use
+// the one copy.
 //
 // Depth is the Image's linear normalised depth: 0 nearest, 1 farthest,
 // exactly 1.0 = background. Every mapping returns a gradient position

@@ -1,4 +1,4 @@
-#include "depth_crosshair/depth_mapping.h"
+#include "voxflow/image/depth_mapping.h"
 
 #include <algorithm>
 
