@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(voxflow VERSION 0.1.0 LANGUAGES CXX)
+project(voxflow VERSION 0.2.0 LANGUAGES CXX)
 
 option(VOXFLOW_BUILD_TESTS "Build the unit and GL tests" ON)
 option(VOXFLOW_BUILD_EDITOR "Build the GLFW + Dear ImGui graph editor" ON)
@@ -19,12 +19,14 @@ if(CCACHE_PROGRAM)
 endif()
 
 # Everything lands in build/bin and build/lib; executables find the shared
-# libraries (and plugins) next to them through a relative RUNPATH.
+# libraries (and plugins) next to them through a relative RUNPATH, in the
+# build tree and in an installed one (which can therefore be moved).
+include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_BUILD_RPATH "$ORIGIN/../lib")
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_CXX_VISIBILITY_PRESET default)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -35,7 +37,6 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
-include(GNUInstallDirs)
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(framework)
@@ -50,3 +51,4 @@ endif()
 if(VOXFLOW_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+include(cmake/Install.cmake)

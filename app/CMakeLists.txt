@@ -2,10 +2,13 @@
 add_library(voxflow_app_common STATIC common/app_setup.cpp)
 target_include_directories(voxflow_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxflow_app_common PUBLIC voxflow::processors)
+target_compile_definitions(voxflow_app_common PRIVATE VOXFLOW_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 
 file(GLOB VOXFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/*.cpp)
 add_executable(voxflow ${VOXFLOW_CLI_SOURCES})
 target_link_libraries(voxflow PRIVATE voxflow_app_common)
+set_source_files_properties(voxflow/version_command.cpp voxflow/new_processor_command.cpp PROPERTIES
+                            COMPILE_DEFINITIONS VOXFLOW_VERSION="${PROJECT_VERSION}")
 
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)

@@ -8,6 +8,10 @@
 # which the library's code hands to a voxflow::gl::ShaderSources.
 # Setting VOXFLOW_SHADER_DIR at run time reads the files from disk instead,
 # so shaders can be edited without rebuilding.
+#
+# Installed with the CMake package (lib/cmake/voxflow/), so plugins built
+# against an installed Voxflow embed their shaders the same way.
+set(VOXFLOW_EMBED_SHADERS_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedShadersScript.cmake)
 function(voxflow_embed_shaders)
   cmake_parse_arguments(ARG "" "TARGET;FUNCTION;BASE" "FILES" ${ARGN})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${ARG_FUNCTION}.cpp)
@@ -18,8 +22,8 @@ function(voxflow_embed_shaders)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DBASE=${ARG_BASE} -DFUNCTION=${ARG_FUNCTION}
-            "-DFILES=${ARG_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
-    DEPENDS ${deps} ${PROJECT_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
+            "-DFILES=${ARG_FILES}" -P ${VOXFLOW_EMBED_SHADERS_SCRIPT}
+    DEPENDS ${deps} ${VOXFLOW_EMBED_SHADERS_SCRIPT}
     COMMENT "Embedding shaders for ${ARG_TARGET}"
     VERBATIM)  # keeps the ";" of the FILES list from the shell
   target_sources(${ARG_TARGET} PRIVATE ${out})

@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
+  dpkg-dev binutils  # the SDK check: cpack -G DEB (dpkg-shlibdeps), readelf
 )
 
 missing=()

@@ -50,3 +50,10 @@ endforeach()
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()
+
+# The plugin SDK end to end (tests/sdk/sdk_check.sh): install, scaffold and
+# build against the prefix, the out-of-tree example, the .deb. Label `sdk`.
+add_test(NAME sdk.install_scaffold_example_deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/sdk_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(sdk.install_scaffold_example_deb PROPERTIES LABELS sdk TIMEOUT 1500)

@@ -1,24 +1,53 @@
 #include "common/app_setup.h"
 
+#include <cstdlib>
+
 #include "standard_processors.h"
+
+#ifndef VOXFLOW_INSTALL_LIBDIR
+#define VOXFLOW_INSTALL_LIBDIR "lib"
+#endif
 
 namespace voxflow {
 
+std::filesystem::path installPrefix() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  return exe.parent_path().parent_path();
+}
+
+std::vector<PluginSearchEntry> pluginSearchPath() {
+  std::vector<PluginSearchEntry> out;
+  if (auto prefix = installPrefix(); !prefix.empty())
+    out.push_back({prefix / VOXFLOW_INSTALL_LIBDIR / "voxflow" / "plugins", "install", false});
+  std::filesystem::path data;
+  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg && std::filesystem::path(xdg).is_absolute())
+    data = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home)
+    data = std::filesystem::path(home) / ".local" / "share";
+  if (!data.empty()) out.push_back({data / "voxflow" / "plugins", "user", false});
+  for (auto& p : PluginLoader::pathFromEnvironment()) out.push_back({p, "VOXFLOW_PLUGIN_PATH", true});
+  return out;
+}
+
 void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>& pluginFiles) {
   setup.plugins.registerEntry(standardProcessorsEntry(), setup.registry);
-  for (const auto& entry : PluginLoader::pathFromEnvironment()) {
+  auto refused = [&](const PluginRecord& r) {
+    if (r.state == PluginRecord::State::Refused) setup.warnings.push_back(r.reason + " (from " + r.foundIn + ")");
+    for (const auto& c : r.conflicts) setup.warnings.push_back(c);
+  };
+  for (const auto& entry : pluginSearchPath()) {
     std::error_code ec;
-    if (std::filesystem::is_directory(entry, ec)) {
-      for (auto& w : setup.plugins.loadDirectory(entry, setup.registry)) setup.warnings.push_back(w);
-    } else {
-      try {
-        setup.plugins.load(entry, setup.registry);
-      } catch (const PluginError& e) {
-        setup.warnings.push_back(std::string(e.what()) + " (from VOXFLOW_PLUGIN_PATH)");
-      }
+    if (std::filesystem::is_directory(entry.path, ec)) {
+      const auto before = setup.plugins.records().size();
+      setup.plugins.loadDirectory(entry.path, setup.registry, entry.foundIn);
+      for (auto i = before; i < setup.plugins.records().size(); ++i) refused(setup.plugins.records()[i]);
+    } else if (entry.required || std::filesystem::exists(entry.path, ec)) {
+      refused(setup.plugins.tryLoad(entry.path, setup.registry, entry.foundIn));
     }
   }
-  for (const auto& file : pluginFiles) setup.plugins.load(file, setup.registry);
+  for (const auto& file : pluginFiles) refused(setup.plugins.tryLoad(file, setup.registry, "--plugin"));
 }
 
 }  // namespace voxflow

@@ -1,7 +1,15 @@
 #pragma once
 // The set of processor types an application session knows: the standard
-// processors, then every plugin on VOXFLOW_PLUGIN_PATH, then the plugins
-// named on the command line. Owned by main(); destroy networks first.
+// processors, then the plugins found on the plugin search path, in this
+// order (the first registration of a type wins):
+//   1. <prefix>/lib/voxflow/plugins       next to the installed program ("install")
+//   2. $XDG_DATA_HOME/voxflow/plugins     default ~/.local/share/voxflow/plugins ("user")
+//   3. the folders and files of VOXFLOW_PLUGIN_PATH (':'-separated)
+//   4. the files named by --plugin
+// A folder of 1 or 2 that does not exist is skipped silently; anything named
+// explicitly (3, 4) that is missing is reported. A plugin that cannot be
+// loaded is reported (warnings) and skipped: the session goes on without it.
+// Owned by main(); destroy networks first.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,11 +22,23 @@ namespace voxflow {
 struct AppSetup {
   ProcessorRegistry registry;
   PluginLoader plugins;
-  // Problems loading plugins from VOXFLOW_PLUGIN_PATH (reported, not fatal).
+  // Refused plugins and type conflicts, one line each, naming the files.
   std::vector<std::string> warnings;
 };
 
-// Throws PluginError when a plugin named in `pluginFiles` cannot be loaded.
+struct PluginSearchEntry {
+  std::filesystem::path path;  // a folder, or a single file (VOXFLOW_PLUGIN_PATH may name files)
+  std::string foundIn;         // "install", "user", "VOXFLOW_PLUGIN_PATH"
+  bool required;               // a missing path is reported
+};
+
+// The installation prefix of the running program: the folder above the one
+// holding the executable (<prefix>/bin/voxflow).
+std::filesystem::path installPrefix();
+// Entries 1-3 of the search path above, in order.
+std::vector<PluginSearchEntry> pluginSearchPath();
+
+// Never throws for a bad plugin; see warnings.
 void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>& pluginFiles);
 
 }  // namespace voxflow

@@ -176,6 +176,7 @@ void EditorActions::loadPlugin(const std::filesystem::path& file) {
   } catch (const PluginError& e) {
     throw ActionError(e.what());
   }
+  for (const auto& conflict : setup_.plugins.records().back().conflicts) log_.warning(conflict);
   const auto& plugin = setup_.plugins.plugins().back();
   log_.info("loaded plugin '" + plugin.name + "' from " + file.string() + ": " +
             std::to_string(setup_.registry.all().size() - before) + " processor type(s)");

@@ -38,5 +38,8 @@ int processorsCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);
 int infoCommand(const std::vector<std::string>& args);
+int pluginsCommand(const std::vector<std::string>& args);
+int versionCommand(const std::vector<std::string>& args);
+int newProcessorCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

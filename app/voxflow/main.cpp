@@ -18,8 +18,15 @@ Commands:
   processors [--plugin F]...
                        print every registered processor type as JSON
   info FILE            print JSON describing a volume file (dimensions, timesteps, spacing, ...)
+  plugins [--plugin F]...
+                       list the plugin search path and each plugin found: loaded or refused (why)
+  new-processor NAME [--dir DIR] [--kind image|volume|render]
+                       write a plugin project with one processor, its test and a README
+  --version            print the version, plugin ABI, compiler ABI tag and GL renderer
 
-Plugins are also loaded from the folders and files in VOXFLOW_PLUGIN_PATH (':'-separated).
+Plugins are loaded from <prefix>/lib/voxflow/plugins, $XDG_DATA_HOME/voxflow/plugins
+(default ~/.local/share/voxflow/plugins), the folders and files in VOXFLOW_PLUGIN_PATH
+(':'-separated) and --plugin, in that order; see 'voxflow plugins'.
 Run 'voxflow COMMAND --help' for a command's details.
 )";
 
@@ -43,6 +50,9 @@ int main(int argc, char** argv) {
     if (command == "validate") return validateCommand(args);
     if (command == "render") return renderCommand(args);
     if (command == "info") return infoCommand(args);
+    if (command == "plugins") return pluginsCommand(args);
+    if (command == "new-processor") return newProcessorCommand(args);
+    if (command == "--version" || command == "version") return versionCommand(args);
     std::cerr << "voxflow: unknown command '" << command << "'\n\n" << kUsageText;
     return kUsage;
   } catch (const UsageError& e) {

@@ -10,7 +10,7 @@ namespace {
 const char* kHelp = R"(usage: voxflow processors [--plugin F]...
 
 Prints a JSON array with one object per registered processor type:
-  type, category, display_name, description, origin (the plugin that provides it),
+  type, category, display_name, description, origin (the plugin that provides it), file (its library; absent for built-in types),
   inports and outports (name, data type, optional/multi), and properties (id, type, default,
   plus range or options where they apply).
 )";
@@ -23,6 +23,7 @@ nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
   j["display_name"] = entry.info->displayName;
   j["description"] = entry.info->description;
   j["origin"] = entry.origin;
+  if (!entry.file.empty()) j["file"] = entry.file.string();
   j["sink"] = entry.info->isSink;
   j["inports"] = nlohmann::ordered_json::array();
   for (auto* in : proc->inports()) {

@@ -28,53 +28,85 @@ void PluginLoader::registerEntry(const PluginEntry& entry, ProcessorRegistry& re
                       std::to_string(kCxxAbiTag) + "; rebuild it with the same compiler");
   if (!entry.registerProcessors || !entry.name)
     throw PluginError(where + " has an incomplete entry (no name or no register function)");
+  if (current_) current_->name = entry.name;
   for (const auto& p : plugins_)
     if (p.name == entry.name) throw PluginError(where + ": a plugin named '" + p.name + "' is already loaded" +
                                                 (p.file.empty() ? "" : " from '" + p.file.string() + "'"));
   const std::string previous = registry.origin();
-  registry.setOrigin(entry.name);
+  const std::filesystem::path previousFile = registry.originFile();
+  const std::size_t conflictsBefore = registry.conflicts().size();
+  registry.setOrigin(entry.name, file);
+  // The plugin boundary: nothing a plugin throws may escape into the host,
+  // and what it registered before failing goes again.
+  std::string failure;
   try {
     entry.registerProcessors(registry);
   } catch (const std::exception& e) {
-    registry.setOrigin(previous);
-    throw PluginError(where + " failed to register its processors: " + e.what());
-  }
-  registry.setOrigin(previous);
-  plugins_.push_back({entry.name, entry.description ? entry.description : "", file});
-}
-
-void PluginLoader::load(const std::filesystem::path& file, ProcessorRegistry& registry) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw PluginError("plugin '" + file.string() + "' does not exist");
-  const auto absolute = std::filesystem::absolute(file);
-  void* handle = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw PluginError("cannot load plugin '" + file.string() + "': " + ::dlerror());
-  ::dlerror();
-  void* symbol = ::dlsym(handle, kPluginEntrySymbol);
-  if (!symbol) {
-    ::dlclose(handle);
-    throw PluginError("'" + file.string() + "' is not a Voxflow plugin: it exports no '" +
-                      std::string(kPluginEntrySymbol) + "' function (define one with VOXFLOW_PLUGIN)");
-  }
-  using EntryFunction = const PluginEntry* (*)();
-  const PluginEntry* entry = reinterpret_cast<EntryFunction>(symbol)();
-  if (!entry) {
-    ::dlclose(handle);
-    throw PluginError("plugin '" + file.string() + "' returned no entry");
-  }
-  try {
-    registerEntry(*entry, registry, absolute);
+    failure = e.what();
   } catch (...) {
-    // Nothing of it was registered on an ABI mismatch; on a partial
-    // registration the registry holds pointers into it, so keep it loaded.
-    handles_.push_back(handle);
-    throw;
+    failure = "an exception that is not a std::exception";
   }
-  handles_.push_back(handle);
+  registry.setOrigin(previous, previousFile);
+  if (!failure.empty()) {
+    registry.removeOrigin(entry.name);
+    throw PluginError(where + " failed to register its processors: " + failure);
+  }
+  plugins_.push_back({entry.name, entry.description ? entry.description : "", file});
+  if (current_) {
+    for (const auto* r : registry.all())
+      if (r->origin == entry.name) current_->types.push_back(r->info->type);
+    for (std::size_t i = conflictsBefore; i < registry.conflicts().size(); ++i)
+      current_->conflicts.push_back(registry.conflicts()[i].message());
+  }
 }
 
-std::vector<std::string> PluginLoader::loadDirectory(const std::filesystem::path& dir, ProcessorRegistry& registry) {
+void PluginLoader::load(const std::filesystem::path& file, ProcessorRegistry& registry, std::string foundIn) {
+  const auto& record = tryLoad(file, registry, std::move(foundIn));
+  if (record.state == PluginRecord::State::Refused) throw PluginError(record.reason);
+}
+
+const PluginRecord& PluginLoader::tryLoad(const std::filesystem::path& file, ProcessorRegistry& registry,
+                                          std::string foundIn) {
+  PluginRecord& record = records_.emplace_back();
+  record.file = file;
+  record.foundIn = std::move(foundIn);
+  current_ = &record;
+  try {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) throw PluginError("plugin '" + file.string() + "' does not exist");
+    const auto absolute = std::filesystem::absolute(file);
+    record.file = absolute;
+    void* handle = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw PluginError("cannot load plugin '" + file.string() + "': " + ::dlerror());
+    ::dlerror();
+    void* symbol = ::dlsym(handle, kPluginEntrySymbol);
+    if (!symbol) {
+      ::dlclose(handle);
+      throw PluginError("'" + file.string() + "' is not a Voxflow plugin: it exports no '" +
+                        std::string(kPluginEntrySymbol) + "' function (define one with VOXFLOW_PLUGIN)");
+    }
+    using EntryFunction = const PluginEntry* (*)();
+    const PluginEntry* entry = reinterpret_cast<EntryFunction>(symbol)();
+    if (!entry) {
+      ::dlclose(handle);
+      throw PluginError("plugin '" + file.string() + "' returned no entry");
+    }
+    // Kept loaded even when refused below: a failed registration may have
+    // left static objects of the library referenced (e.g. in an exception).
+    handles_.push_back(handle);
+    if (entry->name) record.name = entry->name;  // known even when refused below
+    registerEntry(*entry, registry, absolute);
+    record.state = PluginRecord::State::Loaded;
+  } catch (const PluginError& e) {
+    record.state = PluginRecord::State::Refused;
+    record.reason = e.what();
+  }
+  current_ = nullptr;
+  return record;
+}
+
+std::vector<std::string> PluginLoader::loadDirectory(const std::filesystem::path& dir, ProcessorRegistry& registry,
+                                                     std::string foundIn) {
   std::vector<std::string> errors;
   std::error_code ec;
   std::vector<std::filesystem::path> files;
@@ -83,11 +115,8 @@ std::vector<std::string> PluginLoader::loadDirectory(const std::filesystem::path
   if (ec) errors.push_back("cannot read plugin folder '" + dir.string() + "': " + ec.message());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    try {
-      load(f, registry);
-    } catch (const PluginError& e) {
-      errors.push_back(e.what());
-    }
+    const auto& record = tryLoad(f, registry, foundIn);
+    if (record.state == PluginRecord::State::Refused) errors.push_back(record.reason);
   }
   return errors;
 }

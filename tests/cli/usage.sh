@@ -15,6 +15,6 @@ contains "$TMP/err" "unknown option '--colour'" "names the unknown option"
 expect 2 "render with a bad size" -- "$VOXFLOW" render x.json --size 12by4
 contains "$TMP/err" "WIDTHxHEIGHT" "explains the size format"
 expect 2 "option without its value" -- "$VOXFLOW" render x.json --out
-expect 1 "missing plugin file" -- "$VOXFLOW" processors --plugin /nonexistent/libx.so
+expect 0 "missing plugin file (reported, not fatal)" -- "$VOXFLOW" processors --plugin /nonexistent/libx.so
 contains "$TMP/err" "does not exist" "says the plugin file does not exist"
 finish

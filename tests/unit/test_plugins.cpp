@@ -88,3 +88,78 @@ TEST(Plugins, APluginFolderLoadsEveryLibraryAndReportsTheBadOnes) {
   EXPECT_NE(registry.find("ImageInvert"), nullptr);
   EXPECT_GE(errors.size(), 2u);  // the bad-ABI and no-entry fixtures
 }
+
+TEST(Plugins, AWrongCompilerTagIsRefusedWithBothTags) {
+  ProcessorRegistry registry;
+  PluginLoader loader;
+  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-bad-compiler-plugin.so", registry); });
+  EXPECT_NE(message.find("C++ ABI " + std::to_string(kCxxAbiTag + 7)), std::string::npos) << message;
+  EXPECT_NE(message.find(std::to_string(kCxxAbiTag)), std::string::npos) << message;
+  EXPECT_NE(message.find("libvoxflow-bad-compiler-plugin.so"), std::string::npos) << message;
+  EXPECT_TRUE(registry.all().empty());
+}
+
+// Registration that throws, a std::exception or anything else, is caught at
+// the plugin boundary: the plugin is refused, what it registered before
+// throwing is gone, and the loader goes on with the next plugin.
+TEST(Plugins, ARegistrationThatThrowsIsRefusedAndLeavesNothingBehind) {
+  struct Case {
+    const char* file;
+    const char* type;
+    const char* reason;
+  };
+  for (const Case& c : {Case{"libvoxflow-throwing-plugin.so", "HalfRegistered", "failed on purpose"},
+                        Case{"libvoxflow-throwing-non-std-plugin.so", "HalfRegisteredNonStd", "not a std::exception"}}) {
+    SCOPED_TRACE(c.file);
+    ProcessorRegistry registry;
+    PluginLoader loader;
+    const auto& record = loader.tryLoad(kPluginDir / c.file, registry, "test");
+    EXPECT_EQ(record.state, PluginRecord::State::Refused);
+    EXPECT_NE(record.reason.find(c.file), std::string::npos) << record.reason;
+    EXPECT_NE(record.reason.find("failed to register"), std::string::npos) << record.reason;
+    EXPECT_NE(record.reason.find(c.reason), std::string::npos) << record.reason;
+    EXPECT_EQ(registry.find(c.type), nullptr);
+    EXPECT_TRUE(loader.plugins().empty());
+    // The loader is still usable.
+    EXPECT_EQ(loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registry, "test").state,
+              PluginRecord::State::Loaded);
+    EXPECT_NE(registry.find("ImageInvert"), nullptr);
+  }
+}
+
+TEST(Plugins, ATypeConflictKeepsTheFirstAndNamesBothFiles) {
+  ProcessorRegistry registry;
+  PluginLoader loader;
+  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registry);
+  const auto& record = loader.tryLoad(kPluginDir / "libvoxflow-conflicting-plugin.so", registry, "test");
+  // The plugin loads; only its clashing type is refused.
+  EXPECT_EQ(record.state, PluginRecord::State::Loaded) << record.reason;
+  ASSERT_EQ(record.conflicts.size(), 1u);
+  const std::string& message = record.conflicts.front();
+  EXPECT_NE(message.find("'ImageInvert'"), std::string::npos) << message;
+  EXPECT_NE(message.find("libvoxflow-example-plugin.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("libvoxflow-conflicting-plugin.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("keeping the first"), std::string::npos) << message;
+  EXPECT_EQ(registry.find("ImageInvert")->origin, "example");
+  EXPECT_EQ(registry.find("ImageInvert")->file.filename(), "libvoxflow-example-plugin.so");
+  ASSERT_NE(registry.find("ConflictProbe"), nullptr);
+  EXPECT_EQ(registry.find("ConflictProbe")->origin, "conflicting");
+  EXPECT_EQ(record.types, std::vector<std::string>{"ConflictProbe"});
+}
+
+TEST(Plugins, EveryFileIsRecordedWithItsOutcome) {
+  ProcessorRegistry registry;
+  PluginLoader loader;
+  loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registry, "a");
+  loader.tryLoad(kPluginDir / "libvoxflow-bad-abi-plugin.so", registry, "b");
+  loader.tryLoad("/nonexistent/libnothing.so", registry, "c");
+  ASSERT_EQ(loader.records().size(), 3u);
+  EXPECT_EQ(loader.records()[0].state, PluginRecord::State::Loaded);
+  EXPECT_EQ(loader.records()[0].name, "example");
+  EXPECT_EQ(loader.records()[0].types, std::vector<std::string>{"ImageInvert"});
+  EXPECT_EQ(loader.records()[0].foundIn, "a");
+  EXPECT_EQ(loader.records()[1].state, PluginRecord::State::Refused);
+  EXPECT_EQ(loader.records()[1].name, "bad-abi");
+  EXPECT_NE(loader.records()[2].reason.find("does not exist"), std::string::npos);
+  EXPECT_NE(loader.records()[2].reason.find("/nonexistent/libnothing.so"), std::string::npos);
+}

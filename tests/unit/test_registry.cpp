@@ -45,3 +45,34 @@ TEST(Registry, EveryProcessorCreatesSetsDefaultsAndDestroys) {
     proc.reset();
   }
 }
+
+TEST(Registry, AFactoryThatThrowsANonStdExceptionIsReportedWithTheType) {
+  ProcessorRegistry registry;
+  static const ProcessorInfo info{"Thrower", "Thrower", "Test", "Its factory throws an int."};
+  registry.setOrigin("foreign", "/plugins/libforeign.so");
+  registry.add(info, []() -> std::unique_ptr<Processor> { throw 7; });
+  try {
+    registry.create("Thrower");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'Thrower'"), std::string::npos) << m;
+    EXPECT_NE(m.find("/plugins/libforeign.so"), std::string::npos) << m;
+    EXPECT_NE(m.find("not a std::exception"), std::string::npos) << m;
+  }
+}
+
+TEST(Registry, ASecondRegistrationOfATypeIsRecordedAndTheFirstKept) {
+  ProcessorRegistry registry;
+  static const ProcessorInfo a{"Twice", "Twice", "Test", "first"};
+  static const ProcessorInfo b{"Twice", "Twice", "Test", "second"};
+  registry.setOrigin("one", "/p/libone.so");
+  EXPECT_TRUE(registry.add(a, [] { return std::unique_ptr<Processor>(); }));
+  registry.setOrigin("two", "/p/libtwo.so");
+  EXPECT_FALSE(registry.add(b, [] { return std::unique_ptr<Processor>(); }));
+  EXPECT_EQ(registry.find("Twice")->info->description, "first");
+  ASSERT_EQ(registry.conflicts().size(), 1u);
+  const std::string m = registry.conflicts()[0].message();
+  EXPECT_NE(m.find("/p/libone.so"), std::string::npos) << m;
+  EXPECT_NE(m.find("/p/libtwo.so"), std::string::npos) << m;
+}
