@@ -11,7 +11,7 @@ using image_rules::CoverageRule;
 
 namespace {
 
-glm::vec4 pm(glm::vec4 straight) { return image_rules::premultiply(straight); }
+glm::vec4 pm(glm::vec4 straight) { return premultiply(straight); }
 
 // 4x1 images: [empty, a only, b only, both].
 struct Pair {
