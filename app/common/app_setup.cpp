@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "standard_processors.h"
+#include "voxflow/composite_file.h"
 
 #ifndef VOXFLOW_INSTALL_LIBDIR
 #define VOXFLOW_INSTALL_LIBDIR "lib"
@@ -47,7 +48,11 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
       refused(setup.plugins.tryLoad(entry.path, setup.registry, entry.foundIn));
     }
   }
-  for (const auto& file : pluginFiles) refused(setup.plugins.tryLoad(file, setup.registry, "--plugin"));
+  for (const auto& file : pluginFiles) {
+    // A composite file is a processor type made without C++.
+    if (isCompositeFile(file)) registerCompositeFile(setup.registry, file);
+    else refused(setup.plugins.tryLoad(file, setup.registry, "--plugin"));
+  }
 }
 
 }  // namespace voxflow

@@ -1,5 +1,11 @@
 #include "editor_actions.h"
 
+#include "voxflow/composite.h"
+#include "voxflow/composite_file.h"
+#include "voxflow/grouping.h"
+#include "voxflow/missing_processor.h"
+#include "voxflow/workspace.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,8 +27,8 @@ std::string listIds(const Network& net) {
 }  // namespace
 
 Processor& EditorActions::processor(const std::string& id) {
-  Processor* p = doc_.network().find(id);
-  if (!p) throw ActionError("no processor '" + id + "' (the network has: " + listIds(doc_.network()) + ")");
+  Processor* p = doc_.edited().find(id);
+  if (!p) throw ActionError("no processor '" + id + "' (the network has: " + listIds(doc_.edited()) + ")");
   return *p;
 }
 
@@ -57,13 +63,13 @@ Processor& EditorActions::addProcessor(const std::string& type, const std::strin
   }
   Processor* added = nullptr;
   try {
-    added = &doc_.network().add(std::move(proc), id);
+    added = &doc_.edited().add(std::move(proc), id);
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
   if (!position) {
     float maxY = -80.0f, x = 40.0f;
-    for (const auto& p : doc_.network().processors()) {
+    for (const auto& p : doc_.edited().processors()) {
       if (p.get() == added) continue;
       const glm::vec2 q = positionOf(*p);
       if (q.y > maxY) {
@@ -82,16 +88,16 @@ Processor& EditorActions::addProcessor(const std::string& type, const std::strin
 void EditorActions::removeProcessors(const std::vector<std::string>& ids) {
   for (const auto& id : ids) {
     processor(id);  // throws for an unknown id
-    doc_.network().remove(id);
+    doc_.edited().remove(id);
     log_.info("removed '" + id + "'");
   }
   if (!ids.empty()) doc_.markChanged();
 }
 
 void EditorActions::connect(Outport& from, Inport& to) {
-  if (auto why = doc_.network().whyNotConnectable(from, to)) throw ActionError(*why);
+  if (auto why = doc_.edited().whyNotConnectable(from, to)) throw ActionError(*why);
   try {
-    doc_.network().connect(from, to);
+    doc_.edited().connect(from, to);
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
@@ -100,24 +106,24 @@ void EditorActions::connect(Outport& from, Inport& to) {
 }
 
 void EditorActions::connect(const std::string& fromPath, const std::string& toPath) {
-  Outport* from = doc_.network().findOutport(fromPath);
-  Inport* to = doc_.network().findInport(toPath);
+  Outport* from = doc_.edited().findOutport(fromPath);
+  Inport* to = doc_.edited().findInport(toPath);
   if (!from) throw ActionError("no outport '" + fromPath + "'");
   if (!to) throw ActionError("no inport '" + toPath + "'");
   connect(*from, *to);
 }
 
 void EditorActions::disconnect(Outport& from, Inport& to) {
-  if (!doc_.network().isConnected(from, to))
+  if (!doc_.edited().isConnected(from, to))
     throw ActionError(from.path() + " is not connected to " + to.path());
-  doc_.network().disconnect(from, to);
+  doc_.edited().disconnect(from, to);
   doc_.markChanged();
   log_.info("disconnected " + from.path() + " -> " + to.path());
 }
 
 void EditorActions::disconnect(const std::string& fromPath, const std::string& toPath) {
-  Outport* from = doc_.network().findOutport(fromPath);
-  Inport* to = doc_.network().findInport(toPath);
+  Outport* from = doc_.edited().findOutport(fromPath);
+  Inport* to = doc_.edited().findInport(toPath);
   if (!from) throw ActionError("no outport '" + fromPath + "'");
   if (!to) throw ActionError("no inport '" + toPath + "'");
   disconnect(*from, *to);
@@ -127,7 +133,7 @@ void EditorActions::addLink(const std::string& fromPath, const std::string& toPa
   auto from = splitPath(fromPath), to = splitPath(toPath);
   if (!from || !to) throw ActionError("link ends must be of the form processor.property");
   try {
-    doc_.network().addLink({{from->first, from->second}, {to->first, to->second}, bidirectional});
+    doc_.edited().addLink({{from->first, from->second}, {to->first, to->second}, bidirectional});
   } catch (const NetworkError& e) {
     throw ActionError(e.what());
   }
@@ -136,22 +142,24 @@ void EditorActions::addLink(const std::string& fromPath, const std::string& toPa
 }
 
 void EditorActions::removeLink(const PropertyLink& link) {
-  const auto& links = doc_.network().links();
+  const auto& links = doc_.edited().links();
   if (std::find(links.begin(), links.end(), link) == links.end())
     throw ActionError("no link from " + link.from.toString() + " to " + link.to.toString());
-  doc_.network().removeLink(link);
+  doc_.edited().removeLink(link);
   doc_.markChanged();
   log_.info("unlinked " + link.from.toString() + " and " + link.to.toString());
 }
 
 void EditorActions::setProperty(const std::string& path, const std::string& text) {
   Property& prop = property(path);
+  if (prop.isDerived()) throw ActionError(path + " is derived (computed by its processor) and cannot be set");
   if (auto err = prop.setFromString(text)) throw ActionError(path + ": " + *err);
   doc_.markChanged();
 }
 
 void EditorActions::setPropertyJson(const std::string& path, const nlohmann::json& value) {
   Property& prop = property(path);
+  if (prop.isDerived()) throw ActionError(path + " is derived (computed by its processor) and cannot be set");
   if (auto err = prop.fromJson(value)) throw ActionError(path + ": " + *err);
   doc_.markChanged();
 }
@@ -170,6 +178,16 @@ void EditorActions::moveProcessor(const std::string& id, glm::vec2 position) {
 }
 
 void EditorActions::loadPlugin(const std::filesystem::path& file) {
+  if (isCompositeFile(file)) {
+    try {
+      registerCompositeFile(setup_.registry, file);
+    } catch (const std::runtime_error& e) {
+      throw ActionError(e.what());
+    }
+    log_.info("registered the composite type of " + file.string());
+    replacePlaceholders();
+    return;
+  }
   const auto before = setup_.registry.all().size();
   try {
     setup_.plugins.load(file, setup_.registry);
@@ -180,6 +198,80 @@ void EditorActions::loadPlugin(const std::filesystem::path& file) {
   const auto& plugin = setup_.plugins.plugins().back();
   log_.info("loaded plugin '" + plugin.name + "' from " + file.string() + ": " +
             std::to_string(setup_.registry.all().size() - before) + " processor type(s)");
+  replacePlaceholders();
+}
+
+void EditorActions::replacePlaceholders() {
+  const SerializeContext ctx{doc_.path().empty() ? std::filesystem::current_path() : doc_.path().parent_path()};
+  std::size_t missing = 0;
+  for (const auto& p : doc_.network().processors()) missing += dynamic_cast<const MissingProcessor*>(p.get()) != nullptr;
+  if (missing == 0) return;
+  for (const auto& problem : voxflow::replacePlaceholders(doc_.network(), setup_.registry, ctx))
+    log_.error(problem.toString());
+  std::size_t left = 0;
+  for (const auto& p : doc_.network().processors()) left += dynamic_cast<const MissingProcessor*>(p.get()) != nullptr;
+  if (left < missing) {
+    log_.info(std::to_string(missing - left) + " placeholder(s) became real processors");
+    doc_.markChanged();
+  }
+}
+
+std::string EditorActions::group(const std::vector<std::string>& ids, const std::string& compositeId) {
+  try {
+    Composite& c = groupIntoComposite(doc_.edited(), ids, compositeId);
+    doc_.markChanged();
+    log_.info("grouped " + std::to_string(ids.size()) + " processor(s) into " + c.id());
+    return c.id();
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+}
+
+std::vector<std::string> EditorActions::ungroup(const std::string& id) {
+  try {
+    auto ids = ungroupComposite(doc_.edited(), id);
+    doc_.markChanged();
+    return ids;
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+}
+
+void EditorActions::saveComposite(const std::string& id, const std::string& type, const std::filesystem::path& file) {
+  auto* c = dynamic_cast<Composite*>(&processor(id));
+  if (!c) throw ActionError(id + " is not a Composite (group processors first)");
+  if (setup_.registry.find(type)) throw ActionError("a processor type '" + type + "' exists already");
+  try {
+    saveCompositeFile(*c, {type, type, "made in the editor from " + id}, setup_.registry, file);
+    registerCompositeFile(setup_.registry, file);
+  } catch (const std::runtime_error& e) {
+    throw ActionError(e.what());
+  }
+  log_.info("saved composite type " + type + " to " + file.string());
+}
+
+void EditorActions::setTimeTarget(const std::string& path) {
+  // Time belongs to the workspace's network, wherever the editor is.
+  Network& net = doc_.network();
+  std::vector<PropertyPath> targets;
+  if (!path.empty()) {
+    Property* p = net.findProperty(path);
+    if (!p) throw ActionError("no property '" + path + "' in the workspace's network");
+    if (p->typeName() != "int") throw ActionError("'" + path + "' is not an int property, so it cannot drive time");
+    auto parts = splitPath(path);
+    targets.push_back({parts->first, parts->second});
+  }
+  net.setTimeTargets(std::move(targets));
+  doc_.markChanged();
+}
+
+void EditorActions::setTime(int step) {
+  try {
+    doc_.network().setTime(step);
+  } catch (const NetworkError& e) {
+    throw ActionError(e.what());
+  }
+  doc_.markChanged();
 }
 
 int EditorActions::loadPluginFolder(const std::filesystem::path& dir) {
