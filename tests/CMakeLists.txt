@@ -16,7 +16,7 @@ function(voxflow_add_test_dir dir label)
       VOXFLOW_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
       VOXFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       VOXFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    add_dependencies(${target} voxflow_example_plugin voxflow_bad_abi_plugin voxflow_no_entry_plugin)
+    add_dependencies(${target} ${VOXFLOW_TEST_PLUGINS})
     gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
@@ -50,3 +50,10 @@ endforeach()
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()
+
+# The plugin SDK end to end (tests/sdk/sdk_check.sh): install, scaffold and
+# build against the prefix, the out-of-tree example, the .deb. Label `sdk`.
+add_test(NAME sdk.install_scaffold_example_deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/sdk_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(sdk.install_scaffold_example_deb PROPERTIES LABELS sdk TIMEOUT 1500)

@@ -84,7 +84,9 @@ void registerCompositeFile(ProcessorRegistry& registry, const std::filesystem::p
   std::vector<Problem> problems;
   make(&problems);
   if (!problems.empty()) throw std::runtime_error(where + "the composite does not load:" + problemsText(problems));
-  registry.add(*info, [info, make] { return make(nullptr); });
+  // The registry keeps the first registration of a type; say so here.
+  if (!registry.add(*info, [info, make] { return make(nullptr); }))
+    throw std::runtime_error(where + registry.conflicts().back().message());
 }
 
 }  // namespace voxflow
