@@ -11,3 +11,12 @@ target_compile_definitions(voxflow_framework PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(voxflow_framework
   PUBLIC nlohmann_json::nlohmann_json glm::glm OpenGL::OpenGL OpenGL::EGL
   PRIVATE PNG::PNG ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+
+# Readers: DICOM through GDCM, NIfTI orientation maths through nifticlib.
+# Debian 12's NIfTI CMake config points at a missing file, so it is found by hand.
+find_package(GDCM REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+target_include_directories(voxflow_framework PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(voxflow_framework PRIVATE gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})

@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libglm-dev libpng-dev zlib1g-dev libnifti2-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
+  libgdcm-dev libgdcm-tools dcm2niix
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
 )

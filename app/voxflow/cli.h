@@ -38,5 +38,6 @@ int processorsCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);
 int infoCommand(const std::vector<std::string>& args);
+int formatsCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

@@ -1,5 +1,10 @@
-// voxflow info: what a volume file holds.
+// voxflow info: what a volume file or folder holds.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli.h"
 #include "voxflow/io/volume_file.h"
@@ -7,22 +12,76 @@
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow info FILE
+const char* kHelp = R"(usage: voxflow info FILE_OR_FOLDER [--series INDEX|UID] [--header-only] [--quiet]
 
-Prints JSON describing a volume file: file, format, dimensions, timesteps,
-spacing (mm), voxel_type, min, max. Reads NIfTI-1 (.nii, .nii.gz).
+Prints JSON describing a volume file, or the DICOM series in a folder:
+file, format, dimensions, timesteps, spacing (mm), world_extent (mm),
+voxel_type, stored_type, min, max, times (s), model_to_world (4x4 rows:
+Volume's unit cube to patient coordinates, LPS mm) and each format's own
+keys (DICOM: series [{index, uid, description, modality, number, size}],
+series_index, series_uid). `voxflow formats` lists what can be read.
+
+  --series S      the DICOM series to describe (index or UID; default: the first)
+  --header-only   read headers only: no min/max (no voxel data is read)
+  --quiet         no progress bar (it is only drawn when stderr is a terminal)
 )";
+
+// A one-line bar on a terminal, redrawn in place; nothing anywhere else.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+  ~ProgressBar() {
+    if (drawn_) std::fprintf(stderr, "\r\033[K");
+  }
+  void update(float f, std::string_view what) {
+    if (!enabled_) return;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(std::clamp(f, 0.0f, 1.0f) * kWidth);
+    std::fprintf(stderr, "\r\033[K[%s%s] %3d%% %.*s", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, ' ').c_str(), static_cast<int>(f * 100.0f),
+                 static_cast<int>(std::min<std::size_t>(what.size(), 60)), what.data());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+};
 
 }  // namespace
 
 int infoCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {});
-  if (options.help) {
+  bool quiet = false, headerOnly = false;
+  VolumeReadOptions options;
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--quiet" || args[i] == "-q") quiet = true;
+    else if (args[i] == "--header-only") headerOnly = true;
+    else if (args[i] == "--series") {
+      if (i + 1 >= args.size()) throw UsageError("option --series needs a value (an index or a series UID)");
+      options.series = args[++i];
+    } else if (args[i].rfind("--series=", 0) == 0) {
+      options.series = args[i].substr(9);
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  auto parsed = parseOptions(rest, {});
+  if (parsed.help) {
     std::cout << kHelp;
     return kOk;
   }
-  if (options.positional.size() != 1) throw UsageError("expects exactly one FILE");
-  std::cout << describeVolumeFile(options.positional.front()).dump(2) << "\n";
+  if (parsed.positional.size() != 1) throw UsageError("expects exactly one FILE or FOLDER");
+  nlohmann::json j;
+  {
+    ProgressBar bar(!quiet);
+    options.progress = [&](float f, std::string_view what) { bar.update(f, what); };
+    j = describeVolumeFile(parsed.positional.front(), options, !headerOnly);
+  }
+  // Bytes from a header (descriptions, file names) need not be UTF-8:
+  // replace what is not, so the output stays valid JSON.
+  std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return kOk;
 }
 

@@ -17,7 +17,9 @@ Commands:
                        check a workspace; list every problem and exit 1 if there are any
   processors [--plugin F]...
                        print every registered processor type as JSON
-  info FILE            print JSON describing a volume file (dimensions, timesteps, spacing, ...)
+  info FILE_OR_FOLDER [--series S] [--header-only] [--quiet]
+                       print JSON describing a volume file or DICOM folder (dimensions, spacing, ...)
+  formats              print JSON listing the volume formats that can be read
 
 Plugins are also loaded from the folders and files in VOXFLOW_PLUGIN_PATH (':'-separated).
 Run 'voxflow COMMAND --help' for a command's details.
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "validate") return validateCommand(args);
     if (command == "render") return renderCommand(args);
     if (command == "info") return infoCommand(args);
+    if (command == "formats") return formatsCommand(args);
     std::cerr << "voxflow: unknown command '" << command << "'\n\n" << kUsageText;
     return kUsage;
   } catch (const UsageError& e) {

@@ -10,7 +10,7 @@ namespace voxflow {
 
 const ProcessorInfo VolumeSource::processorInfo{
     "VolumeSource", "Volume Source", "Data Input",
-    "Reads a volume or time series (NIfTI .nii/.nii.gz, raw) or makes a phantom with known geometry "
+    "Reads a volume or time series (NIfTI, DICOM series, raw; see `voxflow formats`) or makes a phantom with known geometry "
     "(moving golf ball, beating heart, vessel tree)."};
 
 VolumeSource::VolumeSource() : Processor(processorInfo) {
@@ -18,7 +18,8 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
   addPort(volumeOut_);
   for (Property* p : std::initializer_list<Property*>{&source_, &phantom_, &phantomSize_, &file_, &rawDimensions_,
                                                       &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
-                                                      &rawHeaderOffset_, &rawTimesteps_, &timestep_})
+                                                      &rawHeaderOffset_, &rawTimesteps_, &timestep_, &dicomSeries_,
+                                                      &placement_})
     addProperty(*p);
 }
 
@@ -29,7 +30,9 @@ std::string VolumeSource::loadKey() const {
     key["size"] = phantomSize_.get();
   } else {
     key["file"] = file_.get().string();
+    key["placement"] = placement_.get();
   }
+  if (source_.is("file")) key["dicom_series"] = dicomSeries_.get();
   if (source_.is("raw")) {
     for (const Property* p : std::initializer_list<const Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_,
                                                                     &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_})
@@ -53,7 +56,11 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(EvaluationContext& ctx)
   report(0.0f, "reading " + path.filename().string());
   std::shared_ptr<const VolumeSequence> result;
   if (source_.is("file")) {
-    result = std::make_shared<VolumeSequence>(loadVolumeFile(path));
+    VolumeReadOptions options;
+    options.series = dicomSeries_.get();
+    options.progress = ctx.progress;
+    options.centred = placement_.is("centred");
+    result = std::make_shared<VolumeSequence>(loadVolumeFile(path, options));
   } else {
     RawVolumeDescription d;
     d.dims = rawDimensions_.get();

@@ -1,8 +1,9 @@
 #pragma once
-// VolumeSource: where volumes enter a network. Reads a file (NIfTI-1 .nii /
-// .nii.gz, 3D or 4D; a raw file described by its .json sidecar), a raw file
-// described by the raw_* properties, or makes one of the built-in phantoms
-// with known geometry (golf ball, heart, vessels).
+// VolumeSource: where volumes enter a network. Reads a file or folder
+// through the standard volume readers (`voxflow formats` lists them: NIfTI,
+// DICOM series, raw with a .json description, ...), a raw file described by
+// the raw_* properties, or makes one of the built-in phantoms with known
+// geometry (golf ball, heart, vessels).
 //
 // Outports:
 //   sequence (VolumeSequence)  every time step (a 3D file is one step)
@@ -11,7 +12,12 @@
 //   source        phantom | file | raw
 //   phantom       golfball | heart | vessels      (source = phantom)
 //   phantom_size  grid size of the phantom (n^3)
-//   file          the file to read                 (source = file or raw)
+//   file          the file or folder to read       (source = file or raw)
+//   dicom_series  which series of a DICOM folder: its index in `voxflow info`'s
+//                 list or its UID; empty for the only one (source = file)
+//   placement     centred: the file's orientation kept, its centre moved to
+//                 the world origin, where the default cameras look;
+//                 file: where the file puts it (patient coordinates, LPS mm)
 //   raw_dimensions, raw_voxel_type, raw_spacing, raw_big_endian,
 //   raw_header_offset, raw_timesteps               (source = raw)
 //   timestep      which step `volume` shows (clamped to the steps there are)
@@ -28,6 +34,7 @@
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
 #include "voxflow/processor.h"
+#include "voxflow/string_property.h"
 
 namespace voxflow {
 
@@ -54,7 +61,11 @@ class VolumeSource : public Processor {
                           {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"}},
                           "golfball"};
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
-  FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .json .raw .dat"};
+  FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .json .raw .dat"};
+  StringProperty dicomSeries_{"dicom_series", "DICOM series (index or UID)", ""};
+  OptionProperty placement_{"placement", "Placement",
+                            {{"centred", "Centred at the origin"}, {"file", "As in the file (patient mm)"}},
+                            "centred"};
   IVec3Property rawDimensions_{"raw_dimensions", "Raw dimensions", {1, 1, 1}, {1, 1, 1}, {4096, 4096, 4096}};
   OptionProperty rawVoxelType_{"raw_voxel_type", "Raw voxel type",
                                {{"uint8", "uint8"}, {"int16", "int16"}, {"uint16", "uint16"}, {"float32", "float32"}},

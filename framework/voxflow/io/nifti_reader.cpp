@@ -12,6 +12,11 @@
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/gzip_reader.h"
+#include "voxflow/io/input_file.h"
+#include "voxflow/io/model_to_world.h"
+#include "voxflow/io/size_limits.h"
+
+#include <nifti/nifti2_io.h>
 
 namespace voxflow {
 namespace {
@@ -21,7 +26,8 @@ namespace {
 constexpr std::size_t kHeaderSize = 348;
 constexpr std::size_t kOffDim = 40, kOffDatatype = 70, kOffPixdim = 76, kOffVoxOffset = 108,
                       kOffSclSlope = 112, kOffSclInter = 116, kOffXyztUnits = 123,
-                      kOffDescrip = 148, kOffMagic = 344;
+                      kOffDescrip = 148, kOffQformCode = 252, kOffSformCode = 254, kOffQuatern = 256,
+                      kOffSrow = 280, kOffMagic = 344;
 // deflate cannot compress better than about 1032:1; a .nii.gz whose header
 // claims more than that is lying, and saying so beats inflating it first.
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
@@ -206,6 +212,44 @@ ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char*
                         ? 352
                         : static_cast<std::uint64_t>(std::llround(voxOffset));
 
+  // Orientation: sform preferred (the standard's advice), then qform.
+  const short qformCode = f.get<short>(kOffQformCode);
+  const short sformCode = f.get<short>(kOffSformCode);
+  glm::dmat4 ras(1.0);
+  bool finite = true;
+  if (sformCode > 0) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) {
+        const double v = f.get<float>(kOffSrow + 16 * r + 4 * c);
+        finite = finite && std::isfinite(v);
+        ras[c][r] = v * spaceScale;  // file units -> mm
+      }
+    if (finite) info.orientation = "sform";
+  }
+  if (info.orientation == "none" && qformCode > 0) {
+    double q[6];
+    for (int i = 0; i < 6; ++i) q[i] = f.get<float>(kOffQuatern + 4 * i);
+    const double qfac = f.get<float>(kOffPixdim) < 0.0f ? -1.0 : 1.0;
+    finite = std::all_of(q, q + 6, [](double v) { return std::isfinite(v); });
+    if (finite) {
+      const nifti_dmat44 m = nifti_quatern_to_dmat44(q[0], q[1], q[2], q[3], q[4], q[5], info.spacing.x / spaceScale,
+                                                     info.spacing.y / spaceScale, info.spacing.z / spaceScale, qfac);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) ras[c][r] = m.m[r][c] * spaceScale;
+      info.orientation = "qform";
+    }
+  }
+  if (info.orientation != "none") {
+    // NIfTI's world is RAS (+x right, +y anterior); Voxflow's is DICOM's LPS.
+    const glm::dmat4 rasToLps(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
+                              glm::dvec4(0, 0, 0, 1));
+    info.indexToLps = rasToLps * ras;
+    if (std::fabs(glm::determinant(glm::dmat3(info.indexToLps))) < 1e-12) {
+      info.orientation = "none";  // a degenerate matrix places nothing
+      info.indexToLps = glm::dmat4(1.0);
+    }
+  }
+
   const char* descrip = reinterpret_cast<const char*>(h + kOffDescrip);
   std::string d(descrip, strnlen(descrip, 80));
   while (!d.empty() && (d.back() == ' ' || d.back() == '\n')) d.pop_back();
@@ -244,20 +288,9 @@ ParsedHeader openAndParse(const std::filesystem::path& path, io::GzipReader& in)
   return p;
 }
 
-// Reads up to `n` bytes, growing the buffer as data arrives, so that a lying
-// .nii.gz header cannot make us allocate gigabytes before the data runs out.
-std::vector<std::byte> readUpTo(io::GzipReader& in, std::size_t n) {
-  std::vector<std::byte> buf;
-  std::size_t got = 0;
-  while (got < n) {
-    const std::size_t target = std::min(n, std::max<std::size_t>(2 * got, std::size_t{64} << 20));
-    buf.resize(target);
-    const std::size_t r = in.read(buf.data() + got, target - got);
-    got += r;
-    if (got < target) break;
-  }
-  buf.resize(got);
-  return buf;
+// What readNifti() will allocate: every step in the output type.
+std::uint64_t outputBytes(const ParsedHeader& p) {
+  return p.voxelsPerStep * voxelSize(p.info.voxelType) * static_cast<std::uint64_t>(p.info.timesteps);
 }
 
 template <typename T>
@@ -267,58 +300,92 @@ T loadAs(const std::byte* p) {
   return v;
 }
 
-template <typename Src>
-void toFloat(const std::vector<std::byte>& src, std::vector<std::byte>& out, bool scaled, double slope,
-             double inter) {
-  const std::size_t n = src.size() / sizeof(Src);
-  out.resize(n * sizeof(float));
+template <typename Src, typename Dst>
+void convertRun(const std::byte* src, std::byte* dst, std::size_t n, bool scaled, double slope, double inter) {
   for (std::size_t i = 0; i < n; ++i) {
-    double v = static_cast<double>(loadAs<Src>(src.data() + i * sizeof(Src)));
+    double v = static_cast<double>(loadAs<Src>(src + i * sizeof(Src)));
     if (scaled) v = v * slope + inter;
-    const float f = static_cast<float>(v);
-    std::memcpy(out.data() + i * sizeof(float), &f, sizeof f);
+    const Dst d = static_cast<Dst>(v);
+    std::memcpy(dst + i * sizeof(Dst), &d, sizeof d);
   }
 }
 
-// Converts one step's stored bytes (already in machine order) to the output type.
-std::vector<std::byte> convert(const ParsedHeader& p, std::vector<std::byte> src) {
+// Converts `n` stored values (machine order) to the output type.
+void convertInto(const ParsedHeader& p, const std::byte* src, std::byte* dst, std::size_t n) {
   const NiftiHeaderInfo& h = p.info;
-  const bool native = !h.scaled && (p.datatype == 2 || p.datatype == 4 || p.datatype == 512 || p.datatype == 16);
-  if (native) return src;
-  std::vector<std::byte> out;
-  if (!h.scaled && p.datatype == 256) {  // int8 -> int16
-    out.resize(src.size() * 2);
-    for (std::size_t i = 0; i < src.size(); ++i) {
-      const std::int16_t v = static_cast<std::int8_t>(src[i]);
-      std::memcpy(out.data() + 2 * i, &v, 2);
-    }
-    return out;
-  }
   const double s = h.sclSlope, b = h.sclInter;
+  if (!h.scaled && p.datatype == 256) return convertRun<std::int8_t, std::int16_t>(src, dst, n, false, 0, 0);
   switch (p.datatype) {
-    case 2: toFloat<std::uint8_t>(src, out, h.scaled, s, b); break;
-    case 4: toFloat<std::int16_t>(src, out, h.scaled, s, b); break;
-    case 8: toFloat<std::int32_t>(src, out, h.scaled, s, b); break;
-    case 16: toFloat<float>(src, out, h.scaled, s, b); break;
-    case 64: toFloat<double>(src, out, h.scaled, s, b); break;
-    case 256: toFloat<std::int8_t>(src, out, h.scaled, s, b); break;
-    case 512: toFloat<std::uint16_t>(src, out, h.scaled, s, b); break;
-    case 768: toFloat<std::uint32_t>(src, out, h.scaled, s, b); break;
-    case 1024: toFloat<std::int64_t>(src, out, h.scaled, s, b); break;
-    case 1280: toFloat<std::uint64_t>(src, out, h.scaled, s, b); break;
-    default: throw std::logic_error("convert: datatype without conversion");
+    case 2: return convertRun<std::uint8_t, float>(src, dst, n, h.scaled, s, b);
+    case 4: return convertRun<std::int16_t, float>(src, dst, n, h.scaled, s, b);
+    case 8: return convertRun<std::int32_t, float>(src, dst, n, h.scaled, s, b);
+    case 16: return convertRun<float, float>(src, dst, n, h.scaled, s, b);
+    case 64: return convertRun<double, float>(src, dst, n, h.scaled, s, b);
+    case 256: return convertRun<std::int8_t, float>(src, dst, n, h.scaled, s, b);
+    case 512: return convertRun<std::uint16_t, float>(src, dst, n, h.scaled, s, b);
+    case 768: return convertRun<std::uint32_t, float>(src, dst, n, h.scaled, s, b);
+    case 1024: return convertRun<std::int64_t, float>(src, dst, n, h.scaled, s, b);
+    case 1280: return convertRun<std::uint64_t, float>(src, dst, n, h.scaled, s, b);
+    default: throw std::logic_error("convertInto: datatype without conversion");
   }
+}
+
+bool keptAsStored(const ParsedHeader& p) {
+  return !p.info.scaled && (p.datatype == 2 || p.datatype == 4 || p.datatype == 512 || p.datatype == 16);
+}
+
+// Reads one step into its output type, chunk by chunk. A plain file's size
+// was checked against the header, so its buffer is allocated at once; a
+// .nii.gz's grows as its data arrives, so a lying header cannot make us
+// allocate what the stream does not hold. Returns fewer bytes than a step
+// needs when the data ends early.
+std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p) {
+  const bool swap = io::needsSwap(p.info.bigEndian);
+  const std::size_t outSize = voxelSize(p.info.voxelType);
+  const std::size_t total = p.voxelsPerStep;
+  std::vector<std::byte> out;
+  if (!p.info.compressed) out.resize(total * outSize);
+  std::vector<std::byte> chunk;
+  constexpr std::size_t kChunkVoxels = std::size_t{1} << 20;
+  std::size_t done = 0;
+  while (done < total) {
+    std::size_t m = std::min(kChunkVoxels, total - done);
+    if (out.size() < (done + m) * outSize) {
+      out.resize(std::min(total * outSize, std::max(2 * out.size(), (done + m) * outSize)));
+      m = std::min(m, out.size() / outSize - done);
+    }
+    std::byte* dst = out.data() + done * outSize;
+    std::byte* src = dst;
+    if (!keptAsStored(p)) {
+      chunk.resize(m * p.storedSize);
+      src = chunk.data();
+    }
+    const std::size_t want = m * p.storedSize;
+    const std::size_t got = in.read(src, want);
+    const std::size_t whole = got / p.storedSize;
+    std::span<std::byte> read(src, whole * p.storedSize);
+    if (swap) io::swapBytesInPlace(read, p.storedSize);
+    if (!keptAsStored(p)) convertInto(p, src, dst, whole);
+    done += whole;
+    if (got < want) {
+      out.resize(done * outSize);
+      return out;
+    }
+  }
+  out.resize(done * outSize);
   return out;
 }
 
 }  // namespace
 
 NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path) {
+  io::requireRegularFile(path);
   io::GzipReader in(path);
   return openAndParse(path, in).info;
 }
 
-VolumeSequence readNifti(const std::filesystem::path& path) {
+VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOptions& options) {
+  io::requireRegularFile(path);
   io::GzipReader in(path);
   const ParsedHeader p = openAndParse(path, in);
   const NiftiHeaderInfo& h = p.info;
@@ -329,22 +396,73 @@ VolumeSequence readNifti(const std::filesystem::path& path) {
                    io::formatByteCount(in.position()) + ")");
   }
 
+  io::checkAllocation(path, outputBytes(p), claimText(p).substr(std::string("header says ").size()) + " as " +
+                                                std::string(voxelTypeName(h.voxelType)));
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
-  const bool swap = io::needsSwap(h.bigEndian);
+  const std::uint64_t stepBytes = p.voxelsPerStep * voxelSize(h.voxelType);
   for (int t = 0; t < h.timesteps; ++t) {
-    std::vector<std::byte> raw = readUpTo(in, p.bytesPerStep());
-    if (raw.size() < p.bytesPerStep()) {
+    std::vector<std::byte> voxels = readStep(in, p);
+    if (voxels.size() < stepBytes) {
       const std::uint64_t have = in.position() - h.dataOffset;
       fail(path, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels" +
                      (in.truncated() ? " (the gzip stream is cut off)" : ""));
     }
-    if (swap) io::swapBytesInPlace(raw, p.storedSize);
-    steps.push_back(std::make_shared<Volume>(h.dimensions, h.voxelType, convert(p, std::move(raw)),
-                                                   h.spacing));
+    auto volume = std::make_shared<Volume>(h.dimensions, h.voxelType, std::move(voxels), h.spacing);
+    if (h.orientation != "none") volume->setModelToWorld(glm::mat4(indexToModelToWorld(h.indexToLps, h.dimensions)));
+    steps.push_back(std::move(volume));
     times.push_back(t * h.timeStep);
+    options.report(static_cast<float>(t + 1) / static_cast<float>(h.timesteps), "reading " + path.filename().string());
   }
+  applyPlacement(steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
+}
+
+}  // namespace voxflow
+
+namespace voxflow {
+
+const VolumeReaderInfo& NiftiReader::info() const {
+  static const VolumeReaderInfo kInfo{
+      "nifti", {".nii", ".nii.gz"},
+      "NIfTI-1 single files, 3D or 4D (a time series), every common datatype, scl_slope/inter, sform/qform", false};
+  return kInfo;
+}
+
+bool NiftiReader::recognizes(std::span<const unsigned char> head) const {
+  // An uncompressed single file: sizeof_hdr 348 in either byte order and "n+1".
+  if (head.size() < kHeaderSize) return false;
+  const bool size = (head[0] == 0x5c && head[1] == 1 && head[2] == 0 && head[3] == 0) ||
+                    (head[0] == 0 && head[1] == 0 && head[2] == 1 && head[3] == 0x5c);
+  return size && std::memcmp(head.data() + kOffMagic, "n+1", 4) == 0;
+}
+
+nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const VolumeReadOptions&) const {
+  io::requireRegularFile(path);
+  const NiftiHeaderInfo h = readNiftiHeader(path);
+  nlohmann::json j;
+  j["format"] = "nifti-1";
+  j["compressed"] = h.compressed;
+  j["dimensions"] = {h.dimensions.x, h.dimensions.y, h.dimensions.z};
+  j["timesteps"] = h.timesteps;
+  j["spacing"] = {h.spacing.x, h.spacing.y, h.spacing.z};
+  j["voxel_type"] = voxelTypeName(h.voxelType);
+  j["stored_type"] = h.storedType;
+  if (h.scaled) j["scaling"] = {{"slope", h.sclSlope}, {"inter", h.sclInter}};
+  if (!h.description.empty()) j["description"] = h.description;
+  j["orientation"] = h.orientation;
+  if (h.orientation != "none") {
+    j["model_to_world"] = matrixJson(indexToModelToWorld(h.indexToLps, h.dimensions));
+    j["coordinates"] = "LPS";
+  }
+  nlohmann::json times = nlohmann::json::array();
+  for (int t = 0; t < h.timesteps; ++t) times.push_back(t * h.timeStep);
+  j["times"] = times;
+  return j;
+}
+
+VolumeSequence NiftiReader::read(const std::filesystem::path& path, const VolumeReadOptions& options) const {
+  return readNifti(path, options);
 }
 
 }  // namespace voxflow

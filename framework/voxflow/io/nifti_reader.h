@@ -25,8 +25,15 @@
 //    A TR of 100 or more in "seconds" (or no unit) is read as milliseconds:
 //    old FSL wrote milliseconds under the seconds code (example4d.nii.gz).
 //  - vox_offset below 348 (some old writers leave it 0) is taken as 352.
-//  - Orientation (qform/sform) is not applied: the volume keeps Volume's
-//    default placement, centred at the origin, axes along the voxel grid.
+//  - Orientation: the sform when sform_code > 0 (the standard prefers it),
+//    else the qform when qform_code > 0 (quaternion maths by nifticlib's
+//    nifti_quatern_to_dmat44), becomes each step's modelToWorld, converted
+//    from NIfTI's RAS to Voxflow's LPS patient coordinates (x and y negated).
+//    With neither, the volume keeps Volume's default placement.
+//  - Memory: what the header claims is checked against the allocation limit
+//    (size_limits.h) before anything is allocated; types that are converted
+//    are converted chunk by chunk, never held in both types at once; a
+//    .nii.gz's buffer grows only as its data arrives.
 //  - Not supported, each a clear error: NIfTI-2, .hdr/.img pairs, Analyze.
 #include <cstdint>
 #include <filesystem>
@@ -36,6 +43,7 @@
 
 #include "voxflow/data/volume_sequence.h"
 #include "voxflow/data/voxel_type.h"
+#include "voxflow/io/volume_reader.h"
 
 namespace voxflow {
 
@@ -54,6 +62,8 @@ struct NiftiHeaderInfo {
   bool compressed = false;      // gzip
   std::uint64_t dataOffset = 0; // vox_offset as used
   std::string description;      // descrip, trimmed
+  std::string orientation = "none";  // where indexToLps comes from: "sform", "qform" or "none"
+  glm::dmat4 indexToLps{1.0};        // voxel index (i, j, k) -> LPS mm
 };
 
 // Reads and checks the header only (cheap: no voxel data is read, though the
@@ -61,6 +71,15 @@ struct NiftiHeaderInfo {
 NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path);
 
 // Reads the whole file. A 3D file gives a one-step sequence at time 0.
-VolumeSequence readNifti(const std::filesystem::path& path);
+VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOptions& options = {});
+
+// The reader of volume_reader.h for .nii and .nii.gz.
+class NiftiReader final : public VolumeReader {
+ public:
+  const VolumeReaderInfo& info() const override;
+  bool recognizes(std::span<const unsigned char> head) const override;
+  nlohmann::json describe(const std::filesystem::path& path, const VolumeReadOptions& options) const override;
+  VolumeSequence read(const std::filesystem::path& path, const VolumeReadOptions& options) const override;
+};
 
 }  // namespace voxflow

@@ -1,6 +1,8 @@
 #include "voxflow/io/raw_description_json.h"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -33,10 +35,16 @@ RawVolumeDescription rawDescriptionFromJson(const nlohmann::json& j, const std::
     const auto& a = j[key];
     bool ok = a.is_array() && a.size() == 3;
     for (std::size_t i = 0; ok && i < 3; ++i) ok = integral ? a[i].is_number_integer() : a[i].is_number();
-    for (std::size_t i = 0; ok && i < 3; ++i) ok = a[i].get<double>() > 0.0;
+    for (std::size_t i = 0; ok && i < 3; ++i) ok = a[i].get<double>() > 0.0 && std::isfinite(a[i].get<double>());
+    // Integers that do not fit an int would wrap (4294967312 -> 16); floats
+    // beyond 1e30 make an infinite extent.
+    for (std::size_t i = 0; ok && i < 3; ++i)
+      ok = integral ? (a[i].is_number_unsigned() || a[i].get<long long>() > 0) &&
+                          a[i].get<double>() <= static_cast<double>(std::numeric_limits<int>::max())
+                    : a[i].get<double>() <= 1e30 && a[i].get<double>() >= 1e-30;
     if (!ok) {
       problems.push_back(std::string("\"") + key + "\" must be an array of 3 positive " +
-                         (integral ? "integers" : "numbers"));
+                         (integral ? "integers up to 2147483647" : "finite numbers") + ", not " + a.dump());
       return std::nullopt;
     }
     return glm::dvec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
@@ -56,8 +64,10 @@ RawVolumeDescription rawDescriptionFromJson(const nlohmann::json& j, const std::
     else problems.push_back("\"big_endian\" must be true or false");
   }
   if (j.contains("header_offset")) {
-    if (j["header_offset"].is_number_unsigned()) d.headerOffset = j["header_offset"].get<std::size_t>();
-    else problems.push_back("\"header_offset\" must be a non-negative integer");
+    if (j["header_offset"].is_number_unsigned() || (j["header_offset"].is_number_integer() && j["header_offset"].get<long long>() >= 0))
+      d.headerOffset = j["header_offset"].get<std::uint64_t>();
+    else
+      problems.push_back("\"header_offset\" must be a non-negative integer");
   }
   if (j.contains("timesteps")) {
     if (j["timesteps"].is_number_integer() && j["timesteps"].get<long long>() >= 1 &&

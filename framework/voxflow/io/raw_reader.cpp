@@ -9,27 +9,35 @@
 
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
+#include "voxflow/io/input_file.h"
+#include "voxflow/io/size_limits.h"
 
 namespace voxflow {
 
-VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeDescription& d) {
+VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeDescription& d,
+                             const VolumeReadOptions& options) {
   const std::string shape = std::to_string(d.dims.x) + "x" + std::to_string(d.dims.y) + "x" +
                             std::to_string(d.dims.z) +
                             (d.timesteps > 1 ? "x" + std::to_string(d.timesteps) : std::string());
   if (d.dims.x <= 0 || d.dims.y <= 0 || d.dims.z <= 0 || d.timesteps <= 0) {
     throw std::invalid_argument(path.string() + ": raw description " + shape + " must be positive");
   }
-  const std::uint64_t stepBytes = static_cast<std::uint64_t>(d.dims.x) * d.dims.y * d.dims.z *
-                                  voxelSize(d.voxelType);
-  const std::uint64_t needed = d.headerOffset + stepBytes * static_cast<std::uint64_t>(d.timesteps);
-
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::runtime_error(path.string() + (std::filesystem::exists(path, ec) ? ": not a regular file"
-                                                                                : ": file not found"));
+  // Checked arithmetic: a description is a claim, and 2^64 wraps silently.
+  const auto stepBytesChecked =
+      io::checkedProduct({static_cast<std::uint64_t>(d.dims.x), static_cast<std::uint64_t>(d.dims.y),
+                          static_cast<std::uint64_t>(d.dims.z), voxelSize(d.voxelType)});
+  const auto dataBytes =
+      stepBytesChecked ? io::checkedProduct({*stepBytesChecked, static_cast<std::uint64_t>(d.timesteps)}) : std::nullopt;
+  const auto neededChecked = dataBytes ? io::checkedSum(d.headerOffset, *dataBytes) : std::nullopt;
+  if (!neededChecked) {
+    throw std::runtime_error(path.string() + ": raw description " + shape + " " +
+                             std::string(voxelTypeName(d.voxelType)) + " from byte " + std::to_string(d.headerOffset) +
+                             " describes more than 2^64 bytes; no file holds that");
   }
-  const std::uint64_t fileSize = std::filesystem::file_size(path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot get its size: " + ec.message());
+  const std::uint64_t stepBytes = *stepBytesChecked;
+  const std::uint64_t needed = *neededChecked;
+
+  const std::uint64_t fileSize = io::requireRegularFile(path);
   if (fileSize < needed) {
     throw std::runtime_error(
         path.string() + ": description says " + shape + " " + std::string(voxelTypeName(d.voxelType)) +
@@ -38,6 +46,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
         io::formatByteCount(fileSize) + ")");
   }
 
+  io::checkAllocation(path, *dataBytes, "raw description " + shape + " " + std::string(voxelTypeName(d.voxelType)));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
   in.seekg(static_cast<std::streamoff>(d.headerOffset));
@@ -55,6 +64,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
     steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
     times.push_back(t);
   }
+  applyPlacement(steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

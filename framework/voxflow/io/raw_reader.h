@@ -10,6 +10,7 @@
 
 #include "voxflow/data/volume_sequence.h"
 #include "voxflow/data/voxel_type.h"
+#include "voxflow/io/volume_reader.h"
 
 namespace voxflow {
 
@@ -26,6 +27,7 @@ struct RawVolumeDescription {
 // data are ignored. Throws std::invalid_argument for an impossible
 // description and std::runtime_error (naming the file, what the description
 // asks for and what the file has) when the file cannot supply it.
-VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeDescription& description);
+VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeDescription& description,
+                             const VolumeReadOptions& options = {});
 
 }  // namespace voxflow

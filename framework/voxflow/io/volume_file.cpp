@@ -1,139 +1,89 @@
 #include "voxflow/io/volume_file.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
+#include <cmath>
 #include <limits>
-#include <optional>
-#include <stdexcept>
 
-#include "voxflow/io/nifti_reader.h"
-#include "voxflow/io/raw_description_json.h"
-#include "voxflow/io/raw_reader.h"
+#include "voxflow/io/model_to_world.h"
 
 namespace voxflow {
 namespace {
 
-enum class Format { Nifti, RawDescription, RawWithSidecar };
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::optional<Format> formatOf(const std::filesystem::path& path) {
-  const std::string name = lower(path.filename().string());
-  if (endsWith(name, ".nii") || endsWith(name, ".nii.gz")) return Format::Nifti;
-  if (endsWith(name, ".json")) return Format::RawDescription;
-  if (endsWith(name, ".raw") || endsWith(name, ".dat")) return Format::RawWithSidecar;
-  return std::nullopt;
-}
-
-std::filesystem::path sidecarOf(const std::filesystem::path& raw) {
-  return raw.parent_path() / (raw.filename().string() + ".json");
-}
-
-RawVolumeFile rawFileFor(const std::filesystem::path& path, Format format) {
-  if (format == Format::RawDescription) return readRawDescriptionFile(path);
-  const auto sidecar = sidecarOf(path);
-  std::error_code ec;
-  if (!std::filesystem::exists(sidecar, ec)) {
-    throw std::runtime_error(path.string() + ": a raw file needs a description next to it: write " +
-                             sidecar.filename().string() +
-                             " ({\"format\": \"voxflow-raw\", \"file\": \"" + path.filename().string() +
-                             "\", \"dimensions\": [x, y, z], \"voxel_type\": \"int16\", ...})");
-  }
-  RawVolumeFile file = readRawDescriptionFile(sidecar);
-  file.dataFile = path;  // opened by its own name: that is the data
-  return file;
-}
-
-Format checkedFormat(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path.string() + ": file not found");
-  const auto format = formatOf(path);
-  if (!format) {
-    const std::string ext = path.has_extension() ? "'" + path.extension().string() + "'" : "(none)";
-    throw std::runtime_error(path.string() + ": unknown volume file extension " + ext + "; supported: " +
-                             supportedVolumeFileExtensions());
-  }
-  return *format;
-}
-
 // Spacing is float; printing it as a double shows 0.9570311903953552. The
 // shortest decimal that reads back as the same float is what the file said.
-double tidy(float f) {
+double tidy(double d) {
+  const float f = static_cast<float>(d);
   char text[32];
   const auto end = std::to_chars(text, text + sizeof text, f).ptr;
-  double d = f;
-  std::from_chars(text, end, d);
-  return d;
+  double out = f;
+  std::from_chars(text, end, out);
+  return out;
+}
+
+nlohmann::json tidy3(const nlohmann::json& a) {
+  return {tidy(a[0].get<double>()), tidy(a[1].get<double>()), tidy(a[2].get<double>())};
 }
 
 }  // namespace
 
-std::string supportedVolumeFileExtensions() {
-  return ".nii, .nii.gz (NIfTI-1), .json (voxflow-raw description), .raw/.dat (with a FILE.json description)";
+std::string supportedVolumeFileExtensions() { return standardVolumeReaders().supportedText(); }
+
+VolumeSequence loadVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options) {
+  return loadVolumeFile(standardVolumeReaders(), path, options);
 }
 
-VolumeSequence loadVolumeFile(const std::filesystem::path& path) {
-  const Format format = checkedFormat(path);
-  if (format == Format::Nifti) return readNifti(path);
-  const RawVolumeFile raw = rawFileFor(path, format);
-  return readRawVolume(raw.dataFile, raw.description);
+VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
+                              const VolumeReadOptions& options) {
+  return readers.readerFor(path).read(path, options);
 }
 
-nlohmann::json describeVolumeFile(const std::filesystem::path& path) {
-  const Format format = checkedFormat(path);
-  nlohmann::json j;
-  j["file"] = path.string();
-  std::optional<VolumeSequence> seq;
-  if (format == Format::Nifti) {
-    const NiftiHeaderInfo header = readNiftiHeader(path);
-    seq.emplace(readNifti(path));
-    j["format"] = "nifti-1";
-    j["compressed"] = header.compressed;
-    j["stored_type"] = header.storedType;
-    if (header.scaled) j["scaling"] = {{"slope", header.sclSlope}, {"inter", header.sclInter}};
-    if (!header.description.empty()) j["description"] = header.description;
-  } else {
-    const RawVolumeFile raw = rawFileFor(path, format);
-    seq.emplace(readRawVolume(raw.dataFile, raw.description));
-    j["format"] = "raw";
-    j["compressed"] = false;
-    j["data_file"] = raw.dataFile.string();
-    j["stored_type"] = voxelTypeName(raw.description.voxelType);
-    j["big_endian"] = raw.description.bigEndian;
-    j["header_offset"] = raw.description.headerOffset;
+nlohmann::json describeVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options, bool withRange) {
+  return describeVolumeFile(standardVolumeReaders(), path, options, withRange);
+}
+
+nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
+                                  const VolumeReadOptions& options, bool withRange) {
+  const VolumeReader& reader = readers.readerFor(path);
+  nlohmann::json j{{"file", path.string()}};
+  const nlohmann::json header = reader.describe(path, options);
+  j.update(header);
+  j["spacing"] = tidy3(j["spacing"]);
+  const auto& d = j["dimensions"];
+  const auto& s = j["spacing"];
+  j["world_extent"] = {tidy(d[0].get<double>() * s[0].get<double>()), tidy(d[1].get<double>() * s[1].get<double>()),
+                       tidy(d[2].get<double>() * s[2].get<double>())};
+  if (!j.contains("model_to_world")) {
+    // Volume's default placement: scaled to the extent, centred at 0.
+    glm::dmat4 m(1.0);
+    for (int a = 0; a < 3; ++a) {
+      const double e = d[a].get<double>() * s[a].get<double>();
+      m[a][a] = e;
+      m[3][a] = -0.5 * e;
+    }
+    j["model_to_world"] = matrixJson(m);
   }
-  const Volume& first = *seq->step(0);
-  const glm::ivec3 d = first.dimensions();
-  const glm::vec3 s = first.spacing();
-  const glm::vec3 e = first.worldExtent();
-  j["dimensions"] = {d.x, d.y, d.z};
-  j["timesteps"] = seq->size();
-  j["spacing"] = {tidy(s.x), tidy(s.y), tidy(s.z)};
-  j["world_extent"] = {tidy(e.x), tidy(e.y), tidy(e.z)};
-  j["voxel_type"] = voxelTypeName(first.voxelType());
+  if (!withRange) return j;
+  VolumeReadOptions chosen = options;
+  if (j.contains("series_index") && chosen.series.empty()) chosen.series = std::to_string(j["series_index"].get<int>());
+  const VolumeSequence seq = reader.read(path, chosen);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  nlohmann::json times = nlohmann::json::array();
-  for (std::size_t i = 0; i < seq->size(); ++i) {
-    lo = std::min(lo, seq->step(i)->valueRange().x);
-    hi = std::max(hi, seq->step(i)->valueRange().y);
-    times.push_back(seq->time(i));
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    lo = std::min(lo, seq.step(i)->valueRange().x);
+    hi = std::max(hi, seq.step(i)->valueRange().y);
   }
-  if (first.voxelType() == VoxelType::Float32) {
+  if (seq.step(0)->voxelType() == VoxelType::Float32) {
     j["min"] = lo;
     j["max"] = hi;
   } else {
     j["min"] = static_cast<long long>(lo);
     j["max"] = static_cast<long long>(hi);
   }
-  j["times"] = times;
+  if (!j.contains("times")) {
+    nlohmann::json times = nlohmann::json::array();
+    for (std::size_t i = 0; i < seq.size(); ++i) times.push_back(seq.time(i));
+    j["times"] = times;
+  }
   return j;
 }
 

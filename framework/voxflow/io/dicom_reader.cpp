@@ -1,0 +1,395 @@
+#include "voxflow/io/dicom_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <gdcmImageReader.h>
+#include <gdcmScanner.h>
+#include <gdcmTrace.h>
+
+#include "voxflow/io/dicom_geometry.h"
+#include "voxflow/io/input_file.h"
+#include "voxflow/io/model_to_world.h"
+#include "voxflow/io/size_limits.h"
+
+namespace voxflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+const gdcm::Tag kSeriesUid(0x0020, 0x000e), kSeriesDescription(0x0008, 0x103e), kModality(0x0008, 0x0060),
+    kSeriesNumber(0x0020, 0x0011), kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037),
+    kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kPixelSpacing(0x0028, 0x0030),
+    kSamplesPerPixel(0x0028, 0x0002), kFrames(0x0028, 0x0008), kBitsAllocated(0x0028, 0x0100),
+    kBitsStored(0x0028, 0x0101), kPixelRepresentation(0x0028, 0x0103), kIntercept(0x0028, 0x1052),
+    kSlope(0x0028, 0x1053), kSliceThickness(0x0018, 0x0050);
+
+void silenceGdcm() {
+  // GDCM reports through global switches; they only ever go off here.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::ErrorOff();
+    gdcm::Trace::DebugOff();
+  });
+}
+
+std::string trimmed(const char* s) {
+  std::string t = s ? s : "";
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\0')) t.pop_back();
+  std::size_t b = 0;
+  while (b < t.size() && t[b] == ' ') ++b;
+  return t.substr(b);
+}
+
+std::vector<double> numbers(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, '\\')) {
+    try {
+      std::size_t used = 0;
+      const double d = std::stod(part, &used);
+      v.push_back(d);
+    } catch (const std::exception&) {
+      v.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  return v;
+}
+
+// One scan of a set of files: the tags every step below needs.
+class Scan {
+ public:
+  explicit Scan(const std::vector<fs::path>& files) {
+    silenceGdcm();
+    for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kSeriesNumber, kPosition, kOrientation,
+                               kRows, kColumns, kPixelSpacing, kSamplesPerPixel, kFrames, kBitsAllocated,
+                               kBitsStored, kPixelRepresentation, kIntercept, kSlope, kSliceThickness})
+      scanner_.AddTag(t);
+    for (const auto& f : files) names_.push_back(f.string());
+    scanner_.Scan(names_);
+  }
+  bool isDicom(const fs::path& f) const { return scanner_.IsKey(f.string().c_str()); }
+  std::string text(const fs::path& f, const gdcm::Tag& t) const {
+    const auto& m = scanner_.GetMapping(f.string().c_str());
+    const auto it = m.find(t);
+    return it == m.end() ? std::string() : trimmed(it->second);
+  }
+  double number(const fs::path& f, const gdcm::Tag& t, double fallback) const {
+    const auto v = numbers(text(f, t));
+    return v.size() == 1 && std::isfinite(v[0]) ? v[0] : fallback;
+  }
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  gdcm::Scanner scanner_;
+  std::vector<std::string> names_;
+};
+
+std::vector<fs::path> filesIn(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    std::error_code ec2;
+    if (e.is_regular_file(ec2)) files.push_back(e.path());  // FIFOs and devices are never opened
+  }
+  if (ec) throw std::runtime_error(folder.string() + ": cannot list the folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+struct Scanned {
+  std::vector<DicomSeries> series;
+  std::unique_ptr<Scan> scan;
+};
+
+Scanned scanSeries(const fs::path& path) {
+  const bool folder = io::isFolder(path);
+  if (!folder) io::requireRegularFile(path);
+  const fs::path dir = folder ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
+  const std::vector<fs::path> files = filesIn(dir);
+  Scanned out;
+  out.scan = std::make_unique<Scan>(files);
+  const Scan& scan = *out.scan;
+  std::string onlyUid;
+  if (!folder) {
+    if (!scan.isDicom(path)) throw std::runtime_error(path.string() + ": not a DICOM file GDCM can read");
+    onlyUid = scan.text(path, kSeriesUid);
+  }
+  std::map<std::string, DicomSeries> byUid;
+  for (const auto& f : files) {
+    if (!scan.isDicom(f)) continue;
+    const std::string uid = scan.text(f, kSeriesUid);
+    if (uid.empty() && scan.text(f, kRows).empty()) continue;  // DICOMDIR, reports: no image
+    if (!folder && uid != onlyUid) continue;
+    DicomSeries& s = byUid[uid];
+    if (s.files.empty()) {
+      s.uid = uid;
+      s.description = scan.text(f, kSeriesDescription);
+      s.modality = scan.text(f, kModality);
+      s.number = static_cast<int>(scan.number(f, kSeriesNumber, 0.0));
+      s.imageSize = {static_cast<int>(scan.number(f, kColumns, 0.0)), static_cast<int>(scan.number(f, kRows, 0.0))};
+    }
+    s.files.push_back(f);
+  }
+  if (byUid.empty()) {
+    throw std::runtime_error(path.string() + ": no DICOM image series in " +
+                             (folder ? "this folder" : "its folder") + " (" + std::to_string(files.size()) +
+                             " files looked at)");
+  }
+  for (auto& [uid, s] : byUid) out.series.push_back(std::move(s));
+  std::stable_sort(out.series.begin(), out.series.end(), [](const DicomSeries& a, const DicomSeries& b) {
+    return a.number != b.number ? a.number < b.number : a.uid < b.uid;
+  });
+  return out;
+}
+
+std::string seriesLine(std::size_t i, const DicomSeries& s) {
+  return std::to_string(i) + ": " + s.uid + " (" + (s.modality.empty() ? "?" : s.modality) +
+         (s.description.empty() ? "" : " \"" + s.description + "\"") + ", " + std::to_string(s.imageSize.x) + "x" +
+         std::to_string(s.imageSize.y) + "x" + std::to_string(s.files.size()) + ")";
+}
+
+std::size_t chooseSeries(const fs::path& path, const std::vector<DicomSeries>& series, const std::string& choice) {
+  std::string list;
+  for (std::size_t i = 0; i < series.size(); ++i) list += "\n  " + seriesLine(i, series[i]);
+  if (choice.empty()) {
+    if (series.size() == 1) return 0;
+    throw std::runtime_error(path.string() + ": holds " + std::to_string(series.size()) +
+                             " series; choose one by index or UID (VolumeSource 'dicom_series'):" + list);
+  }
+  if (std::all_of(choice.begin(), choice.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+      choice.size() < 9) {
+    const std::size_t i = std::stoul(choice);
+    if (i < series.size()) return i;
+    throw std::runtime_error(path.string() + ": series index " + choice + " is out of range; there are " +
+                             std::to_string(series.size()) + ":" + list);
+  }
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (series[i].uid == choice) return i;
+  throw std::runtime_error(path.string() + ": no series with UID " + choice + "; there are:" + list);
+}
+
+struct PixelInfo {
+  int bitsAllocated = 16, bitsStored = 16;
+  bool isSigned = false;
+  double slope = 1.0, intercept = 0.0;
+  bool sameRescale = true;  // every slice has the same slope and intercept
+  VoxelType output = VoxelType::Float32;
+  std::string storedType;
+};
+
+// What the series stores and what Voxflow keeps: integers stay integers when
+// the rescaled range of the stored bits fits a Volume type.
+PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& s) {
+  const fs::path& f = s.files.front();
+  PixelInfo p;
+  if (scan.number(f, kSamplesPerPixel, 1.0) != 1.0) {
+    throw std::runtime_error(where.string() + ": " + f.filename().string() +
+                             " has colour pixels (Samples per Pixel " + scan.text(f, kSamplesPerPixel) +
+                             "); only greyscale is read");
+  }
+  for (const auto& file : s.files) {
+    if (scan.number(file, kFrames, 1.0) > 1.0) {
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " is a multi-frame file (" +
+                               scan.text(file, kFrames) + " frames); multi-frame DICOM is not read yet");
+    }
+  }
+  p.bitsAllocated = static_cast<int>(scan.number(f, kBitsAllocated, 16.0));
+  p.bitsStored = static_cast<int>(scan.number(f, kBitsStored, p.bitsAllocated));
+  p.isSigned = scan.number(f, kPixelRepresentation, 0.0) == 1.0;
+  if (p.bitsAllocated != 8 && p.bitsAllocated != 16 && p.bitsAllocated != 32) {
+    throw std::runtime_error(where.string() + ": " + f.filename().string() + " has " +
+                             std::to_string(p.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
+  }
+  if (p.bitsStored < 1 || p.bitsStored > p.bitsAllocated) p.bitsStored = p.bitsAllocated;
+  p.storedType = std::string(p.isSigned ? "int" : "uint") + std::to_string(p.bitsAllocated);
+  p.slope = scan.number(f, kSlope, 1.0);
+  p.intercept = scan.number(f, kIntercept, 0.0);
+  if (!std::isfinite(p.slope) || p.slope == 0.0) p.slope = 1.0;
+  for (const auto& file : s.files) {
+    if (scan.number(file, kSlope, 1.0) != p.slope || scan.number(file, kIntercept, 0.0) != p.intercept)
+      p.sameRescale = false;
+  }
+  const double lo = p.isSigned ? -std::ldexp(1.0, p.bitsStored - 1) : 0.0;
+  const double hi = p.isSigned ? std::ldexp(1.0, p.bitsStored - 1) - 1.0 : std::ldexp(1.0, p.bitsStored) - 1.0;
+  const bool integral = p.sameRescale && p.slope == std::floor(p.slope) && p.intercept == std::floor(p.intercept);
+  const double a = lo * p.slope + p.intercept, b = hi * p.slope + p.intercept;
+  const double rlo = std::min(a, b), rhi = std::max(a, b);
+  p.output = VoxelType::Float32;
+  if (integral && p.bitsAllocated <= 16) {
+    if (rlo >= 0 && rhi <= 255) p.output = VoxelType::UInt8;
+    else if (rlo >= -32768 && rhi <= 32767) p.output = VoxelType::Int16;
+    else if (rlo >= 0 && rhi <= 65535) p.output = VoxelType::UInt16;
+  }
+  return p;
+}
+
+std::vector<DicomSlice> slicesOf(const Scan& scan, const DicomSeries& s) {
+  std::vector<DicomSlice> slices;
+  for (const auto& f : s.files) {
+    DicomSlice d;
+    d.name = f.filename().string();
+    const auto pos = numbers(scan.text(f, kPosition));
+    if (pos.size() == 3 && std::isfinite(pos[0]) && std::isfinite(pos[1]) && std::isfinite(pos[2])) {
+      d.position = {pos[0], pos[1], pos[2]};
+      d.hasPosition = true;
+    }
+    const auto o = numbers(scan.text(f, kOrientation));
+    if (o.size() == 6 && std::all_of(o.begin(), o.end(), [](double v) { return std::isfinite(v); })) {
+      d.rowDirection = {o[0], o[1], o[2]};
+      d.columnDirection = {o[3], o[4], o[5]};
+    }
+    const auto ps = numbers(scan.text(f, kPixelSpacing));
+    // Pixel Spacing is (between rows, between columns) = (y, x).
+    if (ps.size() == 2 && ps[0] > 0 && ps[1] > 0 && std::isfinite(ps[0]) && std::isfinite(ps[1]))
+      d.pixelSpacing = {ps[1], ps[0]};
+    d.columns = static_cast<int>(scan.number(f, kColumns, 0.0));
+    d.rows = static_cast<int>(scan.number(f, kRows, 0.0));
+    if (d.columns <= 0 || d.rows <= 0) throw std::runtime_error(f.string() + ": no image size (Rows/Columns)");
+    slices.push_back(d);
+  }
+  return slices;
+}
+
+template <typename T>
+T loadAs(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+double storedValue(const char* p, const PixelInfo& info) {
+  switch (info.bitsAllocated) {
+    case 8: return info.isSigned ? loadAs<std::int8_t>(p) : loadAs<std::uint8_t>(p);
+    case 16: return info.isSigned ? loadAs<std::int16_t>(p) : loadAs<std::uint16_t>(p);
+    default: return info.isSigned ? loadAs<std::int32_t>(p) : loadAs<std::uint32_t>(p);
+  }
+}
+
+template <typename Out>
+void storeAs(std::byte* p, double v) {
+  const Out o = static_cast<Out>(v);
+  std::memcpy(p, &o, sizeof o);
+}
+
+}  // namespace
+
+std::vector<DicomSeries> scanDicomSeries(const std::filesystem::path& path) { return scanSeries(path).series; }
+
+const VolumeReaderInfo& DicomReader::info() const {
+  static const VolumeReaderInfo kInfo{
+      "dicom", {".dcm", ".dicom", ".ima"},
+      "DICOM image series (GDCM): a folder or one file of a series; sorted by position, rescaled, "
+      "placed in patient coordinates",
+      true};
+  return kInfo;
+}
+
+bool DicomReader::recognizes(std::span<const unsigned char> head) const {
+  return head.size() >= 132 && std::memcmp(head.data() + 128, "DICM", 4) == 0;
+}
+
+nlohmann::json DicomReader::describe(const std::filesystem::path& path, const VolumeReadOptions& options) const {
+  const Scanned scanned = scanSeries(path);
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < scanned.series.size(); ++i) {
+    const DicomSeries& s = scanned.series[i];
+    list.push_back({{"index", i},
+                    {"uid", s.uid},
+                    {"description", s.description},
+                    {"modality", s.modality},
+                    {"number", s.number},
+                    {"size", {s.imageSize.x, s.imageSize.y, s.files.size()}}});
+  }
+  // The top-level geometry is the chosen series', or the first one's when
+  // several are there and none is chosen (`series_index` says which).
+  const std::size_t chosen =
+      options.series.empty() && scanned.series.size() > 1 ? 0 : chooseSeries(path, scanned.series, options.series);
+  const DicomSeries& s = scanned.series[chosen];
+  const PixelInfo p = pixelInfo(path, *scanned.scan, s);
+  const DicomGeometry g =
+      dicomGeometry(slicesOf(*scanned.scan, s), path.string(), scanned.scan->number(s.files.front(), kSliceThickness, 1.0));
+  nlohmann::json j;
+  j["format"] = "dicom";
+  j["series"] = list;
+  j["series_index"] = chosen;
+  j["series_uid"] = s.uid;
+  j["modality"] = s.modality;
+  j["dimensions"] = {g.dimensions.x, g.dimensions.y, g.dimensions.z};
+  j["timesteps"] = 1;
+  j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
+  j["voxel_type"] = voxelTypeName(p.output);
+  j["stored_type"] = p.storedType;
+  j["rescale"] = p.sameRescale ? nlohmann::json{{"slope", p.slope}, {"intercept", p.intercept}}
+                               : nlohmann::json("per slice");
+  j["model_to_world"] = matrixJson(g.modelToWorld);
+  j["coordinates"] = "LPS";
+  return j;
+}
+
+VolumeSequence DicomReader::read(const std::filesystem::path& path, const VolumeReadOptions& options) const {
+  const Scanned scanned = scanSeries(path);
+  const DicomSeries& s = scanned.series[chooseSeries(path, scanned.series, options.series)];
+  const Scan& scan = *scanned.scan;
+  const PixelInfo p = pixelInfo(path, scan, s);
+  const DicomGeometry g = dicomGeometry(slicesOf(scan, s), path.string(), scan.number(s.files.front(), kSliceThickness, 1.0));
+
+  const std::size_t outSize = voxelSize(p.output);
+  const auto sliceVoxels = io::checkedProduct({static_cast<std::uint64_t>(g.dimensions.x),
+                                               static_cast<std::uint64_t>(g.dimensions.y)});
+  const auto total = io::checkedProduct({*sliceVoxels, static_cast<std::uint64_t>(g.dimensions.z), outSize});
+  if (!total) throw std::runtime_error(path.string() + ": the series' size overflows");
+  io::checkAllocation(path, *total, "the series (" + std::to_string(g.dimensions.x) + "x" +
+                                        std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
+  std::vector<std::byte> voxels(*total);
+  const std::size_t storedSize = static_cast<std::size_t>(p.bitsAllocated / 8);
+  std::vector<char> slice;
+  for (std::size_t k = 0; k < g.order.size(); ++k) {
+    const fs::path& file = s.files[g.order[k]];
+    options.report(static_cast<float>(k) / static_cast<float>(g.order.size()), "reading " + file.filename().string());
+    gdcm::ImageReader reader;
+    reader.SetFileName(file.string().c_str());
+    if (!reader.Read()) throw std::runtime_error(file.string() + ": GDCM cannot read the image");
+    const gdcm::Image& image = reader.GetImage();
+    const gdcm::PixelFormat& pf = image.GetPixelFormat();
+    if (image.GetDimension(0) != static_cast<unsigned>(g.dimensions.x) ||
+        image.GetDimension(1) != static_cast<unsigned>(g.dimensions.y) || pf.GetBitsAllocated() != p.bitsAllocated ||
+        pf.GetSamplesPerPixel() != 1) {
+      throw std::runtime_error(file.string() + ": its pixel data does not match its header or the series");
+    }
+    const std::size_t want = *sliceVoxels * storedSize;
+    if (image.GetBufferLength() < want) {
+      throw std::runtime_error(file.string() + ": holds " + std::to_string(image.GetBufferLength()) +
+                               " bytes of pixels, its header says " + std::to_string(want));
+    }
+    slice.resize(image.GetBufferLength());
+    if (!image.GetBuffer(slice.data())) throw std::runtime_error(file.string() + ": cannot decode its pixel data");
+    const double slope = p.sameRescale ? p.slope : scan.number(file, kSlope, 1.0);
+    const double inter = p.sameRescale ? p.intercept : scan.number(file, kIntercept, 0.0);
+    std::byte* out = voxels.data() + k * *sliceVoxels * outSize;
+    for (std::size_t i = 0; i < *sliceVoxels; ++i) {
+      const double v = storedValue(slice.data() + i * storedSize, p) * slope + inter;
+      switch (p.output) {
+        case VoxelType::UInt8: storeAs<std::uint8_t>(out + i, v); break;
+        case VoxelType::Int16: storeAs<std::int16_t>(out + 2 * i, v); break;
+        case VoxelType::UInt16: storeAs<std::uint16_t>(out + 2 * i, v); break;
+        case VoxelType::Float32: storeAs<float>(out + 4 * i, v); break;
+      }
+    }
+  }
+  options.report(1.0f, "read " + std::to_string(g.order.size()) + " slices");
+  auto volume = std::make_shared<Volume>(g.dimensions, p.output, std::move(voxels), glm::vec3(g.spacing));
+  volume->setModelToWorld(glm::mat4(g.modelToWorld));
+  applyPlacement({volume}, options);
+  return VolumeSequence::withSharedDataRange({volume}, {0.0});
+}
+
+}  // namespace voxflow

@@ -1,0 +1,78 @@
+#include "voxflow/io/volume_reader_registry.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <stdexcept>
+
+#include "voxflow/io/input_file.h"
+
+namespace voxflow {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+void VolumeReaderRegistry::add(std::unique_ptr<VolumeReader> reader) { readers_.push_back(std::move(reader)); }
+
+const VolumeReader* VolumeReaderRegistry::readerForExtension(const std::filesystem::path& path) const {
+  const std::string name = lower(path.filename().string());
+  const VolumeReader* best = nullptr;
+  std::size_t bestLength = 0;
+  for (const auto& r : readers_) {
+    for (const auto& ext : r->info().extensions) {
+      if (ext.size() > bestLength && endsWith(name, ext)) {
+        best = r.get();
+        bestLength = ext.size();
+      }
+    }
+  }
+  return best;
+}
+
+const VolumeReader& VolumeReaderRegistry::readerFor(const std::filesystem::path& path) const {
+  if (io::isFolder(path)) {
+    for (const auto& r : readers_)
+      if (r->info().readsFolders) return *r;
+    throw std::runtime_error(path.string() + ": is a folder, and no reader scans folders");
+  }
+  io::requireRegularFile(path);
+  if (const VolumeReader* r = readerForExtension(path)) return *r;
+  unsigned char head[1024];
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::span<const unsigned char> got(head, static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  for (const auto& r : readers_)
+    if (r->recognizes(got)) return *r;
+  const std::string ext = path.has_extension() ? "'" + path.extension().string() + "'" : "(none)";
+  throw std::runtime_error(path.string() + ": unknown volume file (extension " + ext +
+                           ", and its content is no format Voxflow recognises); supported: " + supportedText());
+}
+
+std::string VolumeReaderRegistry::supportedText() const {
+  std::string text;
+  for (const auto& r : readers_) {
+    std::string exts;
+    for (const auto& e : r->info().extensions) exts += (exts.empty() ? "" : ", ") + e;
+    if (r->info().readsFolders) exts += (exts.empty() ? "" : ", ") + std::string("a folder");
+    text += (text.empty() ? "" : "; ") + exts + " (" + r->info().name + ")";
+  }
+  return text;
+}
+
+std::string VolumeReaderRegistry::extensionFilter() const {
+  std::string text;
+  for (const auto& r : readers_)
+    for (const auto& e : r->info().extensions) text += (text.empty() ? "" : " ") + e;
+  return text;
+}
+
+}  // namespace voxflow
