@@ -1,6 +1,8 @@
 // voxflow render: evaluate a workspace headlessly, one PNG per canvas.
 #include <iostream>
 
+#include <unistd.h>
+
 #include "canvas/canvas.h"
 #include "cli.h"
 #include "common/app_setup.h"
@@ -106,11 +108,16 @@ int renderCommand(const std::vector<std::string>& args) {
   EvaluationContext ctx;
   ctx.gl = context.get();
   ctx.volumeTextures = &textures;
-  ctx.progress = [](float fraction, std::string_view what) {
-    std::cerr << "  " << static_cast<int>(fraction * 100.0f + 0.5f) << "% " << what << "\n";
-  };
+  // Progress on a terminal only, redrawn in place; nothing in a pipe or a log.
+  const bool terminal = isatty(STDERR_FILENO);
+  if (terminal) {
+    ctx.progress = [](float fraction, std::string_view what) {
+      std::cerr << "\r\033[K  " << static_cast<int>(fraction * 100.0f + 0.5f) << "% " << what << std::flush;
+    };
+  }
   Evaluator evaluator(net);
   evaluator.evaluate(ctx);
+  if (terminal) std::cerr << "\r\033[K" << std::flush;
 
   const std::filesystem::path outDir = options.out.value_or(".");
   std::error_code ec;

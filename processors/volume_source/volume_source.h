@@ -61,7 +61,7 @@ class VolumeSource : public Processor {
                           {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"}},
                           "golfball"};
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
-  FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .json .raw .dat"};
+  FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .mhd .mha .dat .json .raw"};
   StringProperty dicomSeries_{"dicom_series", "DICOM series (index or UID)", ""};
   OptionProperty placement_{"placement", "Placement",
                             {{"centred", "Centred at the origin"}, {"file", "As in the file (patient mm)"}},

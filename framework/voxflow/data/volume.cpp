@@ -73,7 +73,13 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
       !std::isfinite(spacing.x) || !std::isfinite(spacing.y) || !std::isfinite(spacing.z)) {
     throw std::invalid_argument("Volume: spacing must be positive and finite");
   }
-  const std::size_t expected = voxelCount() * voxelSize(type);
+  std::size_t expected = 0;
+  if (__builtin_mul_overflow(voxelCount(), voxelSize(type), &expected) ||
+      static_cast<std::uint64_t>(dims.x) * static_cast<std::uint64_t>(dims.y) >
+          std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(dims.z)) {
+    throw std::invalid_argument("Volume: " + dimsText(dims) + " " + std::string(voxelTypeName(type)) +
+                                " is more than 2^64 bytes");
+  }
   if (voxels_.size() != expected) {
     throw std::invalid_argument("Volume: " + dimsText(dims) + " " + std::string(voxelTypeName(type)) +
                                 " needs " + std::to_string(expected) + " bytes, got " +

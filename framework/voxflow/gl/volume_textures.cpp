@@ -1,6 +1,7 @@
 #include "voxflow/gl/volume_textures.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace voxflow::gl {
 namespace {
@@ -55,6 +56,16 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
   releaseExpired();
   if (auto it = entries_.find(volume.get()); it != entries_.end()) return it->second.texture;
 
+  // Beyond the implementation's 3D texture size the upload would fail with
+  // a bare GL error: say which sizes disagree instead.
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  const glm::ivec3 d = volume->dimensions();
+  if (maxSize > 0 && (d.x > maxSize || d.y > maxSize || d.z > maxSize)) {
+    throw std::runtime_error("the volume is " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" +
+                             std::to_string(d.z) + " voxels, larger than this GL implementation's 3D texture limit of " +
+                             std::to_string(maxSize) + " per side");
+  }
   const VoxelType type = volume->voxelType();
   Texture texture = Texture::create3D(internalFormat(type), volume->dimensions());
   texture.upload(GL_RED, uploadType(type), volume->bytes());

@@ -51,7 +51,7 @@ nlohmann::json describeRaw(const RawVolumeFile& raw) {
 
 const VolumeReaderInfo& RawFileReader::info() const {
   static const VolumeReaderInfo kInfo{
-      "raw", {".json", ".raw", ".dat"},
+      "raw", {".json", ".raw"},
       "raw voxels (uint8, int16, uint16, float32; either byte order; header offset; time steps) described by "
       "a voxflow-raw JSON file, or a .raw with FILE.raw.json next to it",
       false};

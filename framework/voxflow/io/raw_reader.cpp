@@ -10,9 +10,48 @@
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/input_file.h"
+#include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 
 namespace voxflow {
+
+namespace {
+
+void placeSteps(const std::vector<std::shared_ptr<Volume>>& steps, const RawVolumeDescription& d,
+                const VolumeReadOptions& options) {
+  if (d.indexToWorld) {
+    const glm::mat4 m(indexToModelToWorld(*d.indexToWorld, d.dims));
+    for (const auto& v : steps) v->setModelToWorld(m);
+  }
+  applyPlacement(steps, options);
+}
+
+}  // namespace
+
+VolumeSequence rawVolumeFromBytes(const std::filesystem::path& path, const RawVolumeDescription& d,
+                                  std::vector<std::byte> bytes, const VolumeReadOptions& options) {
+  const std::size_t stepBytes = static_cast<std::size_t>(d.dims.x) * d.dims.y * d.dims.z * voxelSize(d.voxelType);
+  if (bytes.size() != stepBytes * static_cast<std::size_t>(d.timesteps)) {
+    throw std::runtime_error(path.string() + ": holds " + std::to_string(bytes.size()) + " bytes of voxels, " +
+                             std::to_string(stepBytes * d.timesteps) + " expected");
+  }
+  if (io::needsSwap(d.bigEndian)) io::swapBytesInPlace(bytes, voxelSize(d.voxelType));
+  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<double> times;
+  for (int t = 0; t < d.timesteps; ++t) {
+    std::vector<std::byte> voxels;
+    if (d.timesteps == 1) {
+      voxels = std::move(bytes);
+    } else {
+      voxels.assign(bytes.begin() + static_cast<std::ptrdiff_t>(t * stepBytes),
+                    bytes.begin() + static_cast<std::ptrdiff_t>((t + 1) * stepBytes));
+    }
+    steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
+    times.push_back(t < static_cast<int>(d.times.size()) ? d.times[t] : t);
+  }
+  placeSteps(steps, d, options);
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
+}
 
 VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeDescription& d,
                              const VolumeReadOptions& options) {
@@ -62,9 +101,9 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
     }
     if (swap) io::swapBytesInPlace(voxels, voxelSize(d.voxelType));
     steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
-    times.push_back(t);
+    times.push_back(t < static_cast<int>(d.times.size()) ? d.times[t] : t);
   }
-  applyPlacement(steps, options);
+  placeSteps(steps, d, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "voxflow/io/model_to_world.h"
+#include "voxflow/io/volume_series.h"
 
 namespace voxflow {
 namespace {
@@ -35,6 +36,9 @@ VolumeSequence loadVolumeFile(const std::filesystem::path& path, const VolumeRea
 
 VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                               const VolumeReadOptions& options) {
+  std::error_code ec;
+  if (isNumberedPattern(path) && !std::filesystem::exists(path, ec))
+    return loadVolumeSeries(readers, expandNumberedPattern(path), options);
   return readers.readerFor(path).read(path, options);
 }
 
@@ -44,10 +48,21 @@ nlohmann::json describeVolumeFile(const std::filesystem::path& path, const Volum
 
 nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                                   const VolumeReadOptions& options, bool withRange) {
-  const VolumeReader& reader = readers.readerFor(path);
+  std::error_code ec;
+  std::vector<std::filesystem::path> series;
+  if (isNumberedPattern(path) && !std::filesystem::exists(path, ec)) series = expandNumberedPattern(path);
+  const std::filesystem::path& first = series.empty() ? path : series.front();
+  const VolumeReader& reader = readers.readerFor(first);
   nlohmann::json j{{"file", path.string()}};
-  const nlohmann::json header = reader.describe(path, options);
+  const nlohmann::json header = reader.describe(first, options);
   j.update(header);
+  if (!series.empty()) {
+    nlohmann::json names = nlohmann::json::array();
+    for (const auto& f : series) names.push_back(f.string());
+    j["files"] = names;
+    j.erase("times");
+    j["timesteps"] = j["timesteps"].get<std::size_t>() * series.size();  // checked when the data is read
+  }
   j["spacing"] = tidy3(j["spacing"]);
   const auto& d = j["dimensions"];
   const auto& s = j["spacing"];
@@ -66,7 +81,7 @@ nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std
   if (!withRange) return j;
   VolumeReadOptions chosen = options;
   if (j.contains("series_index") && chosen.series.empty()) chosen.series = std::to_string(j["series_index"].get<int>());
-  const VolumeSequence seq = reader.read(path, chosen);
+  const VolumeSequence seq = series.empty() ? reader.read(path, chosen) : loadVolumeSeries(readers, series, chosen);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < seq.size(); ++i) {
     lo = std::min(lo, seq.step(i)->valueRange().x);
@@ -79,6 +94,7 @@ nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std
     j["min"] = static_cast<long long>(lo);
     j["max"] = static_cast<long long>(hi);
   }
+  j["timesteps"] = seq.size();
   if (!j.contains("times")) {
     nlohmann::json times = nlohmann::json::array();
     for (std::size_t i = 0; i < seq.size(); ++i) times.push_back(seq.time(i));
