@@ -1,7 +1,9 @@
 // NIfTI orientation: the sform when set (preferred, as the standard says),
 // else the qform, converted from NIfTI's RAS to Voxflow's LPS; neither keeps
 // Volume's default placement. Files written with nifti1.h's header struct.
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -94,6 +96,29 @@ TEST_F(NiftiOrientation, NeitherKeepsTheDefaultPlacement) {
   EXPECT_EQ(readNiftiHeader(dir_ / "none.nii").orientation, "none");
   const glm::dvec3 c(glm::dmat4(v->modelToWorld()) * glm::dvec4(0.5, 0.5, 0.5, 1.0));
   EXPECT_NEAR(glm::length(c), 0.0, 1e-6) << "centred at the origin";
+}
+
+// ch2.nii.gz (../shared/DATA.md) is in MNI space. Its header's sform is
+// srow_x = (1 0 0 -90), srow_y = (0 1 0 -125), srow_z = (0 0 1 -71) (RAS):
+// i runs toward the patient's right (-x in LPS), j anterior (-y), k superior,
+// and voxel (0,0,0) lies at RAS (-90, -125, -71) = LPS (90, 125, -71).
+TEST(NiftiOrientationRealData, Ch2IsPlacedInMniSpace) {
+  const char* env = std::getenv("VOXFLOW_DATA_DIR");
+  const std::filesystem::path file =
+      (env && *env ? std::filesystem::path(env) : std::filesystem::path(VOXFLOW_SOURCE_DIR) / "data-cache") / "mri/ch2.nii.gz";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "real data missing: " << file << " -- run scripts/fetch-data.sh";
+  const NiftiHeaderInfo h = readNiftiHeader(file);
+  EXPECT_EQ(h.orientation, "sform");
+  const auto v = readNifti(file).step(0);
+  EXPECT_EQ(v->dimensions(), glm::ivec3(181, 217, 181));
+  const glm::dvec3 centre(glm::dmat4(v->modelToWorld()) * glm::dvec4(0.5, 0.5, 0.5, 1.0));
+  EXPECT_LT(glm::length(centre), 40.0) << "MNI space is centred near the anterior commissure";
+  const glm::dmat4 m(v->modelToWorld());
+  EXPECT_NEAR(glm::length(glm::dvec3(m[0]) - glm::dvec3(-181, 0, 0)), 0.0, 1e-3);
+  EXPECT_NEAR(glm::length(glm::dvec3(m[1]) - glm::dvec3(0, -217, 0)), 0.0, 1e-3);
+  EXPECT_NEAR(glm::length(glm::dvec3(m[2]) - glm::dvec3(0, 0, 181)), 0.0, 1e-3);
+  const glm::dvec3 first(m * glm::dvec4(0.5 / 181, 0.5 / 217, 0.5 / 181, 1.0));
+  EXPECT_NEAR(glm::length(first - glm::dvec3(90, 125, -71)), 0.0, 1e-3);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "voxflow/io/gzip_reader.h"
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
+#include "voxflow/io/nifticlib_reader.h"
 #include "voxflow/io/size_limits.h"
 
 #include <nifti/nifti2_io.h>
@@ -422,10 +423,28 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
 
 namespace voxflow {
 
+namespace {
+
+// "nifti-2" or "nifti-1-pair", for files nifticlib reads.
+std::string nifti2OrPair(const std::filesystem::path& path) {
+  io::GzipReader in(path);
+  unsigned char head[4] = {};
+  in.read(head, 4);
+  std::int32_t size;
+  std::memcpy(&size, head, 4);
+  return size == 540 || static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(size))) == 540
+             ? "nifti-2"
+             : "nifti-1-pair";
+}
+
+}  // namespace
+
 const VolumeReaderInfo& NiftiReader::info() const {
   static const VolumeReaderInfo kInfo{
-      "nifti", {".nii", ".nii.gz"},
-      "NIfTI-1 single files, 3D or 4D (a time series), every common datatype, scl_slope/inter, sform/qform", false};
+      "nifti", {".nii", ".nii.gz", ".hdr", ".img", ".hdr.gz", ".img.gz"},
+      "NIfTI-1 and NIfTI-2 (.nii, .nii.gz, .hdr/.img pairs), 3D or 4D (a time series), every common datatype, "
+      "scl_slope/inter, sform/qform",
+      false};
   return kInfo;
 }
 
@@ -434,14 +453,18 @@ bool NiftiReader::recognizes(std::span<const unsigned char> head) const {
   if (head.size() < kHeaderSize) return false;
   const bool size = (head[0] == 0x5c && head[1] == 1 && head[2] == 0 && head[3] == 0) ||
                     (head[0] == 0 && head[1] == 0 && head[2] == 1 && head[3] == 0x5c);
-  return size && std::memcmp(head.data() + kOffMagic, "n+1", 4) == 0;
+  const bool size2 = (head[0] == 0x1c && head[1] == 2 && head[2] == 0 && head[3] == 0) ||
+                     (head[0] == 0 && head[1] == 0 && head[2] == 2 && head[3] == 0x1c);
+  return (size && std::memcmp(head.data() + kOffMagic, "n+1", 4) == 0) ||
+         (size2 && std::memcmp(head.data() + 4, "n+2", 3) == 0);
 }
 
 nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const VolumeReadOptions&) const {
   io::requireRegularFile(path);
-  const NiftiHeaderInfo h = readNiftiHeader(path);
+  const bool viaLib = needsNifticlib(path);
+  const NiftiHeaderInfo h = viaLib ? readNiftiHeaderWithNifticlib(path) : readNiftiHeader(path);
   nlohmann::json j;
-  j["format"] = "nifti-1";
+  j["format"] = viaLib ? nifti2OrPair(path) : "nifti-1";
   j["compressed"] = h.compressed;
   j["dimensions"] = {h.dimensions.x, h.dimensions.y, h.dimensions.z};
   j["timesteps"] = h.timesteps;
@@ -462,6 +485,8 @@ nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const Vo
 }
 
 VolumeSequence NiftiReader::read(const std::filesystem::path& path, const VolumeReadOptions& options) const {
+  io::requireRegularFile(path);
+  if (needsNifticlib(path)) return readNiftiWithNifticlib(path, options);
   return readNifti(path, options);
 }
 
