@@ -21,6 +21,7 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
                                                       &rawHeaderOffset_, &rawTimesteps_, &timestep_, &dicomSeries_,
                                                       &placement_})
     addProperty(*p);
+  timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
 }
 
 std::string VolumeSource::loadKey() const {
