@@ -163,7 +163,7 @@ TEST_F(FormatFiles, ContentDecidesWhenTheExtensionSaysNothing) {
   const auto mhd = write("header.txt", std::string(kMhd) + "ElementDataFile = d.raw\n");
   EXPECT_EQ(describeVolumeFile(mhd, {}, false)["format"], "metaimage");
   write("t0.raw", int16Bytes(ramp(24)));
-  const auto dat = write("voreen.hdr", "ObjectFileName: t0.raw\nResolution: 4 3 2\nFormat: SHORT\n");
+  const auto dat = write("voreen.header", "ObjectFileName: t0.raw\nResolution: 4 3 2\nFormat: SHORT\n");
   EXPECT_EQ(describeVolumeFile(dat, {}, false)["format"], "voreen-dat");
 }
 
