@@ -6,7 +6,7 @@
 # target runs for a few seconds on a copy of its seed corpus (fuzz/corpus/).
 find_package(GDCM REQUIRED)
 set(VOXFLOW_FUZZ_SECONDS 4 CACHE STRING "seconds each fuzz target runs under ctest")
-file(GLOB VOXFLOW_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/framework/voxflow/io/*.cpp)
+file(GLOB VOXFLOW_FUZZ_READER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/framework/voxflow/io/*.cpp)
 set(VOXFLOW_FUZZ_DATA_SOURCES
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_sequence.cpp
