@@ -36,3 +36,12 @@ target_link_libraries(voxflow_gl PUBLIC voxflow_core OpenGL::OpenGL OpenGL::EGL)
 add_library(voxflow_framework INTERFACE)
 add_library(voxflow::framework ALIAS voxflow_framework)
 target_link_libraries(voxflow_framework INTERFACE voxflow_core voxflow_gl)
+
+# Readers: DICOM through GDCM, NIfTI orientation maths through nifticlib.
+# Debian 12's NIfTI CMake config points at a missing file, so it is found by hand.
+find_package(GDCM REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+target_include_directories(voxflow_core PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(voxflow_core PRIVATE gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})

@@ -8,6 +8,8 @@ packages=(
   nlohmann-json3-dev libglm-dev libpng-dev zlib1g-dev libnifti2-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core libtinygltf-dev
+  libgdcm-dev libgdcm-tools dcm2niix
+  clang libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
   dpkg-dev binutils  # the SDK check: cpack -G DEB (dpkg-shlibdeps), readelf

@@ -41,5 +41,6 @@ int infoCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 int versionCommand(const std::vector<std::string>& args);
 int newProcessorCommand(const std::vector<std::string>& args);
+int formatsCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

@@ -17,12 +17,14 @@ Commands:
                        check a workspace; list every problem and exit 1 if there are any
   processors [--plugin F]...
                        print every registered processor type as JSON
-  info FILE            print JSON describing a volume file (dimensions, timesteps, spacing, ...)
   plugins [--plugin F]...
                        list the plugin search path and each plugin found: loaded or refused (why)
   new-processor NAME [--dir DIR] [--kind image|volume|render]
                        write a plugin project with one processor, its test and a README
   --version            print the version, plugin ABI, compiler ABI tag and GL renderer
+  info FILE_OR_FOLDER [--series S] [--header-only] [--quiet]
+                       print JSON describing a volume file or DICOM folder (dimensions, spacing, ...)
+  formats              print JSON listing the volume formats that can be read
 
 Plugins are loaded from <prefix>/lib/voxflow/plugins, $XDG_DATA_HOME/voxflow/plugins
 (default ~/.local/share/voxflow/plugins), the folders and files in VOXFLOW_PLUGIN_PATH
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "plugins") return pluginsCommand(args);
     if (command == "new-processor") return newProcessorCommand(args);
     if (command == "--version" || command == "version") return versionCommand(args);
+    if (command == "formats") return formatsCommand(args);
     std::cerr << "voxflow: unknown command '" << command << "'\n\n" << kUsageText;
     return kUsage;
   } catch (const UsageError& e) {
