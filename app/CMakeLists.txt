@@ -2,6 +2,11 @@
 add_library(voxflow_app_common STATIC common/app_setup.cpp)
 target_include_directories(voxflow_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxflow_app_common PUBLIC voxflow::processors)
+# --python FILE.py: embed Python where the module is built (python/).
+if(TARGET voxflow_python_embed)
+  target_link_libraries(voxflow_app_common PUBLIC voxflow_python_embed)
+  target_compile_definitions(voxflow_app_common PRIVATE VOXFLOW_WITH_PYTHON)
+endif()
 
 file(GLOB VOXFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/*.cpp)
 add_executable(voxflow ${VOXFLOW_CLI_SOURCES})

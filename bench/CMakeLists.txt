@@ -1,3 +1,7 @@
 # Benchmarks: built with the project, never run as tests (see docs/performance.md).
 add_executable(bench_raycaster raycaster_bench.cpp)
 target_link_libraries(bench_raycaster PRIVATE voxflow::processors voxflow::ports)
+
+# The C++ half of bench/python_render_bench.py (render into numpy vs the CLI path).
+add_executable(bench_render_path render_path_bench.cpp)
+target_link_libraries(bench_render_path PRIVATE voxflow::processors voxflow::ports)

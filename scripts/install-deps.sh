@@ -10,6 +10,8 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-nbconvert python3-nbclient python3-ipykernel
 )
 
 missing=()

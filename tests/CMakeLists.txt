@@ -46,6 +46,11 @@ foreach(script IN LISTS robustness_tests)
   set_tests_properties(robustness.${name} PROPERTIES LABELS robustness)
 endforeach()
 
+# Python tests, examples and notebook (tests/python), where the module is built.
+if(TARGET voxflow_python_module)
+  add_subdirectory(python)
+endif()
+
 # Editor tests: scripted sessions in a real window under Xvfb (tests/editor).
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)

@@ -1,6 +1,11 @@
 #include "common/app_setup.h"
 
+#include <stdexcept>
+
 #include "standard_processors.h"
+#ifdef VOXFLOW_WITH_PYTHON
+#include "embed/python_embedding.h"
+#endif
 
 namespace voxflow {
 
@@ -19,6 +24,27 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
     }
   }
   for (const auto& file : pluginFiles) setup.plugins.load(file, setup.registry);
+}
+
+bool pythonAvailable() {
+#ifdef VOXFLOW_WITH_PYTHON
+  return true;
+#else
+  return false;
+#endif
+}
+
+void loadPythonFiles(AppSetup& setup, const std::vector<std::filesystem::path>& files) {
+  if (files.empty()) return;
+#ifdef VOXFLOW_WITH_PYTHON
+  if (!setup.python) setup.python = std::make_shared<python::Embedding>();
+  auto& embedding = *static_cast<python::Embedding*>(setup.python.get());
+  for (const auto& f : files) embedding.runFile(f, setup.registry);
+#else
+  (void)setup;
+  throw std::runtime_error("--python " + files.front().string() +
+                           ": this program was built without Python (install python3-dev and pybind11-dev, rebuild)");
+#endif
 }
 
 }  // namespace voxflow

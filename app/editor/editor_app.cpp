@@ -49,6 +49,11 @@ EditorApp::EditorApp(const EditorOptions& options)
   log_.info("OpenGL: " + context_->description());
   setUpApplication(setup_, options.plugins);
   for (const auto& w : setup_.warnings) log_.warning(w);
+  try {
+    loadPythonFiles(setup_, options.python);
+  } catch (const std::exception& e) {
+    log_.error(e.what());  // the editor still opens; the workspace names the missing types
+  }
   log_.info(std::to_string(setup_.registry.all().size()) + " processor types registered");
 
   evaluation_.gl = context_.get();

@@ -4,7 +4,7 @@
 
 namespace voxflow::editor {
 
-const char* kEditorHelp = R"(usage: voxflow-editor [WORKSPACE] [--script FILE] [--plugin FILE]... [--size WxH]
+const char* kEditorHelp = R"(usage: voxflow-editor [WORKSPACE] [--script FILE] [--plugin FILE]... [--python FILE.py]... [--size WxH]
 
 The Voxflow graph editor: build networks of processors, edit their properties,
 interact with the canvases, and load and save workspaces (docs/editor.md).
@@ -15,6 +15,8 @@ interact with the canvases, and load and save workspaces (docs/editor.md).
                   message naming the failing line otherwise (for tests, under
                   xvfb-run -a). The format is described in docs/editor.md.
   --plugin FILE   load a plugin library (repeatable; VOXFLOW_PLUGIN_PATH too)
+  --python F.py   run a Python file that registers processors written in
+                  Python (repeatable; only in an editor built with Python)
   --size WxH      the window size (default 1600x1000)
 )";
 
@@ -29,6 +31,7 @@ EditorOptions parseEditorOptions(const std::vector<std::string>& args) {
     if (a == "-h" || a == "--help") o.help = true;
     else if (a == "--script") o.script = value();
     else if (a == "--plugin") o.plugins.emplace_back(value());
+    else if (a == "--python") o.python.emplace_back(value());
     else if (a == "--size") {
       const std::string& v = value();
       int w = 0, h = 0;

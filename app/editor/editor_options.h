@@ -15,6 +15,7 @@ struct EditorOptions {
   std::optional<std::filesystem::path> workspace;
   std::optional<std::filesystem::path> script;
   std::vector<std::filesystem::path> plugins;
+  std::vector<std::filesystem::path> python;  // --python FILE.py (repeatable)
   glm::ivec2 windowSize{1600, 1000};
   bool help = false;
 };

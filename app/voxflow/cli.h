@@ -27,6 +27,7 @@ struct Options {
   std::optional<std::filesystem::path> out;    // --out DIR
   std::optional<glm::ivec2> size;              // --size WxH
   std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
+  std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
   bool help = false;
 };
 

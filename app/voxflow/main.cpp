@@ -19,6 +19,8 @@ Commands:
                        print every registered processor type as JSON
   info FILE            print JSON describing a volume file (dimensions, timesteps, spacing, ...)
 
+--python F.py (render, validate, processors) runs a Python file that registers
+processors written in Python (voxflow built with Python only).
 Plugins are also loaded from the folders and files in VOXFLOW_PLUGIN_PATH (':'-separated).
 Run 'voxflow COMMAND --help' for a command's details.
 )";

@@ -7,7 +7,7 @@
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow processors [--plugin F]...
+const char* kHelp = R"(usage: voxflow processors [--plugin F]... [--python F.py]...
 
 Prints a JSON array with one object per registered processor type:
   type, category, display_name, description, origin (the plugin that provides it),
@@ -46,7 +46,7 @@ nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
 }  // namespace
 
 int processorsCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin"});
+  auto options = parseOptions(args, {"--plugin", "--python"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -54,6 +54,7 @@ int processorsCommand(const std::vector<std::string>& args) {
   if (!options.positional.empty()) throw UsageError("unexpected argument '" + options.positional.front() + "'");
   AppSetup setup;
   setUpApplication(setup, options.plugins);
+  loadPythonFiles(setup, options.python);
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
   auto list = nlohmann::ordered_json::array();
   for (const auto* entry : setup.registry.all()) list.push_back(describe(*entry));

@@ -13,7 +13,7 @@
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]...
+const char* kHelp = R"(usage: voxflow render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]... [--python F.py]...
 
 Evaluates the workspace with a headless OpenGL context (EGL; Mesa llvmpipe works
 without a GPU or display) and writes DIR/<canvas id>.png for every canvas,
@@ -24,6 +24,9 @@ printing each path. DIR defaults to the current folder and is created if needed.
                          JSON or plain text: --set raycaster.mode=mip
                          --set crosshair.position=0.57,0.08 (normalised, (0,0) top-left)
                          --set canvas.size=[800,600]
+  --python F.py          run a Python file first (repeatable): the processors it
+                         registers with voxflow.register can be in the workspace
+                         (only in a voxflow built with Python)
 )";
 
 std::string listIds(const Network& net) {
@@ -64,7 +67,7 @@ void explainFailure(const Evaluator& evaluator, const Canvas& canvas) {
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin", "--out", "--size", "--set"});
+  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -76,6 +79,7 @@ int renderCommand(const std::vector<std::string>& args) {
   std::unique_ptr<gl::Context> context;
   AppSetup setup;
   setUpApplication(setup, options.plugins);
+  loadPythonFiles(setup, options.python);
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
 
   auto loaded = loadWorkspace(file, setup.registry);

@@ -8,7 +8,7 @@
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow validate WORKSPACE [--plugin F]...
+const char* kHelp = R"(usage: voxflow validate WORKSPACE [--plugin F]... [--python F.py]...
 
 Loads the workspace and checks every processor type, property value, connection
 and link. Prints 'ok' and exits 0 when it loads cleanly; otherwise prints every
@@ -18,7 +18,7 @@ problem with where it is and exits 1.
 }  // namespace
 
 int validateCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin"});
+  auto options = parseOptions(args, {"--plugin", "--python"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -26,6 +26,7 @@ int validateCommand(const std::vector<std::string>& args) {
   if (options.positional.size() != 1) throw UsageError("expects exactly one WORKSPACE file");
   AppSetup setup;
   setUpApplication(setup, options.plugins);
+  loadPythonFiles(setup, options.python);
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
   const std::filesystem::path file = options.positional.front();
   auto loaded = loadWorkspace(file, setup.registry);

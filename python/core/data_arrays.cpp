@@ -1,0 +1,200 @@
+#include "core/data_arrays.h"
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace voxflow::python {
+namespace {
+
+// A base object for a view: keeps the shared data alive as long as the array.
+template <class T>
+py::capsule keepAlive(const std::shared_ptr<T>& data) {
+  return py::capsule(new std::shared_ptr<T>(data), [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
+}
+
+py::array readOnly(py::array a) {
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+std::string typeName(py::handle h) { return py::str(py::type::of(h).attr("__name__")); }
+std::string shapeText(const py::array& a) { return py::str(a.attr("shape")); }
+
+py::dtype dtypeOf(VoxelType t) {
+  switch (t) {
+    case VoxelType::UInt8: return py::dtype::of<std::uint8_t>();
+    case VoxelType::Int16: return py::dtype::of<std::int16_t>();
+    case VoxelType::UInt16: return py::dtype::of<std::uint16_t>();
+    case VoxelType::Float32: return py::dtype::of<float>();
+  }
+  return py::dtype::of<float>();
+}
+
+std::optional<VoxelType> voxelTypeOf(const py::dtype& dt) {
+  const char kind = dt.kind();
+  const auto size = dt.itemsize();
+  if (kind == 'u' && size == 1) return VoxelType::UInt8;
+  if (kind == 'i' && size == 2) return VoxelType::Int16;
+  if (kind == 'u' && size == 2) return VoxelType::UInt16;
+  if (kind == 'f' && size == 4) return VoxelType::Float32;
+  return std::nullopt;
+}
+
+py::array asArray(py::handle h, const char* what) {
+  if (!py::isinstance<py::array>(h))
+    throw py::type_error(std::string(what) + " must be a numpy array, got " + typeName(h));
+  return py::reinterpret_borrow<py::array>(h);
+}
+
+}  // namespace
+
+py::array colorBytes(const std::shared_ptr<const Image>& image) {
+  auto* bytes = new std::vector<unsigned char>(image->rgba8());
+  py::capsule owner(bytes, [](void* p) { delete static_cast<std::vector<unsigned char>*>(p); });
+  const py::ssize_t w = image->width(), h = image->height();
+  return readOnly(py::array(py::dtype::of<std::uint8_t>(), {h, w, py::ssize_t(4)}, {w * 4, py::ssize_t(4), py::ssize_t(1)},
+                            bytes->data(), owner));
+}
+
+py::array colorFloats(const std::shared_ptr<const Image>& image) {
+  const py::ssize_t w = image->width(), h = image->height(), f = sizeof(float);
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+  return readOnly(py::array(py::dtype::of<float>(), {h, w, py::ssize_t(4)}, {w * 4 * f, 4 * f, f},
+                            image->colors().data(), keepAlive(image)));
+}
+
+py::array depthArray(const std::shared_ptr<const Image>& image) {
+  const py::ssize_t w = image->width(), h = image->height(), f = sizeof(float);
+  return readOnly(py::array(py::dtype::of<float>(), {h, w}, {w * f, f}, image->depths().data(), keepAlive(image)));
+}
+
+std::shared_ptr<Image> imageFromArrays(py::handle colorObj, py::handle depthObj) {
+  py::array color = asArray(colorObj, "an image's colour");
+  const auto nd = color.ndim();
+  const py::ssize_t channels = nd == 3 ? color.shape(2) : 1;
+  if (!(nd == 2 || (nd == 3 && (channels == 3 || channels == 4))))
+    throw py::value_error("an image's colour must be H x W x 4 (RGBA), H x W x 3 (RGB) or H x W (grey), got shape " +
+                          shapeText(color));
+  const int h = static_cast<int>(color.shape(0)), w = static_cast<int>(color.shape(1));
+  auto image = std::make_shared<Image>(w, h);
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  auto& out = image->colors();
+  const char kind = color.dtype().kind();
+  if (kind == 'u' && color.dtype().itemsize() == 1) {
+    // 8-bit is straight alpha (as Image.color gives it, and PNG files hold).
+    auto c = py::array_t<std::uint8_t, py::array::c_style>::ensure(color);
+    const std::uint8_t* p = c.data();
+    for (std::size_t i = 0; i < n; ++i, p += channels) {
+      glm::vec4 v = channels == 1 ? glm::vec4(glm::vec3(p[0] / 255.0f), 1.0f)
+                                  : glm::vec4(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f,
+                                              channels == 4 ? p[3] / 255.0f : 1.0f);
+      out[i] = glm::vec4(glm::vec3(v) * v.a, v.a);
+    }
+  } else if (kind == 'f') {
+    // Float is premultiplied (as stored, and as Image.color_float gives it).
+    auto c = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(color);
+    const float* p = c.data();
+    for (std::size_t i = 0; i < n; ++i, p += channels)
+      out[i] = channels == 1 ? glm::vec4(glm::vec3(p[0]), 1.0f)
+                             : glm::vec4(p[0], p[1], p[2], channels == 4 ? p[3] : 1.0f);
+  } else {
+    throw py::type_error("an image's colour must be uint8 (straight alpha) or float (premultiplied), got dtype " +
+                         std::string(py::str(color.dtype())));
+  }
+  if (!depthObj.is_none()) {
+    py::array depth = asArray(depthObj, "an image's depth");
+    if (depth.ndim() != 2 || depth.shape(0) != h || depth.shape(1) != w)
+      throw py::value_error("an image's depth must be H x W like its colour (" + std::to_string(h) + ", " +
+                            std::to_string(w) + "), got shape " + shapeText(depth));
+    auto d = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depth);
+    std::memcpy(image->depths().data(), d.data(), n * sizeof(float));
+  }
+  return image;
+}
+
+py::array voxelArray(const std::shared_ptr<const Volume>& volume) {
+  const glm::ivec3 d = volume->dimensions();
+  const py::ssize_t s = static_cast<py::ssize_t>(voxelSize(volume->voxelType()));
+  return readOnly(py::array(dtypeOf(volume->voxelType()), {py::ssize_t(d.z), py::ssize_t(d.y), py::ssize_t(d.x)},
+                            {s * d.x * d.y, s * d.x, s}, volume->bytes().data(), keepAlive(volume)));
+}
+
+std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, glm::vec3 spacing,
+                                        const std::optional<glm::mat4>& modelToWorld) {
+  py::array array = asArray(arrayObj, "a volume");
+  if (array.ndim() != 3)
+    throw py::value_error("a volume must be a 3-D array (z, y, x), got shape " + shapeText(array));
+  auto type = voxelTypeOf(array.dtype());
+  if (!type)
+    throw py::type_error("dtype " + std::string(py::str(array.dtype())) +
+                         " is not a voxel type: use uint8, int16, uint16 or float32 (e.g. array.astype(numpy.float32))");
+  const glm::ivec3 dims(static_cast<int>(array.shape(2)), static_cast<int>(array.shape(1)),
+                        static_cast<int>(array.shape(0)));
+  if (dims.x == 0 || dims.y == 0 || dims.z == 0)
+    throw py::value_error("a volume must not be empty, got shape " + shapeText(array));
+  const std::size_t size = voxelSize(*type);
+  std::vector<std::byte> voxels(static_cast<std::size_t>(dims.x) * dims.y * dims.z * size);
+  // The one copy: numpy writes straight into the volume's storage, whatever
+  // the source's strides or byte order.
+  const py::ssize_t s = static_cast<py::ssize_t>(size);
+  py::array target(dtypeOf(*type), {array.shape(0), array.shape(1), array.shape(2)},
+                   {s * dims.x * dims.y, s * dims.x, s}, voxels.data(), py::str(""));
+  py::module_::import("numpy").attr("copyto")(target, array, py::arg("casting") = "equiv");
+  auto volume = std::make_shared<Volume>(dims, *type, std::move(voxels), spacing);
+  if (modelToWorld) volume->setModelToWorld(*modelToWorld);
+  return volume;
+}
+
+std::shared_ptr<const VolumeSequence> sequenceFrom(py::handle steps, glm::vec3 spacing,
+                                                   const std::optional<glm::mat4>& modelToWorld, py::handle times) {
+  std::vector<std::shared_ptr<Volume>> volumes;
+  for (auto step : steps) {
+    if (py::isinstance<PyVolume>(step)) {
+      // A Volume is immutable once made; the series needs its own steps to
+      // give them the shared range, so it copies them (arrays are cheaper).
+      const Volume& v = *step.cast<const PyVolume&>().volume;
+      std::vector<std::byte> copy(v.bytes().begin(), v.bytes().end());
+      auto c = std::make_shared<Volume>(v.dimensions(), v.voxelType(), std::move(copy), v.spacing());
+      c->setModelToWorld(v.modelToWorld());
+      volumes.push_back(std::move(c));
+    } else {
+      volumes.push_back(volumeFromArray(step, spacing, modelToWorld));
+    }
+  }
+  if (volumes.empty()) throw py::value_error("a volume sequence needs at least one step");
+  std::vector<double> t;
+  if (times.is_none()) {
+    for (std::size_t i = 0; i < volumes.size(); ++i) t.push_back(static_cast<double>(i));
+  } else {
+    for (auto x : times) t.push_back(x.cast<double>());
+  }
+  try {
+    return std::make_shared<VolumeSequence>(VolumeSequence::withSharedDataRange(std::move(volumes), std::move(t)));
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+py::array matrixArray(const glm::mat4& m) {
+  py::array_t<double> out({4, 4});
+  auto r = out.mutable_unchecked<2>();
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) r(row, col) = m[col][row];
+  return out;
+}
+
+glm::mat4 matrixFrom(py::handle h) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+  if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw py::value_error("model_to_world must be a 4 x 4 matrix");
+  glm::mat4 m(1.0f);
+  auto r = a.unchecked<2>();
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) m[col][row] = static_cast<float>(r(row, col));
+  return m;
+}
+
+}  // namespace voxflow::python

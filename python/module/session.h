@@ -1,0 +1,58 @@
+#pragma once
+// What one Python process shares between its networks: the processor types
+// (standard, plugins, VolumeInput, Python classes), the headless GL context
+// (made on the first render) and the volumes' GPU copies. The module holds
+// one, and every Network holds it too, so it outlives the last network and
+// their GL objects are freed while the context still exists.
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+
+#include "core/visibility.h"
+#include "voxflow/evaluation_context.h"
+#include "voxflow/gl/context.h"
+#include "voxflow/gl/volume_textures.h"
+#include "voxflow/plugin_loader.h"
+#include "voxflow/processor_registry.h"
+
+namespace voxflow::python {
+
+class VOXFLOW_PYTHON_LOCAL Session {
+ public:
+  Session();
+  ~Session();
+
+  ProcessorRegistry registry;
+  PluginLoader plugins;
+  // The Python classes registered so far, for programs that embed Python
+  // (--python FILE) and copy them into their own registry.
+  std::vector<pybind11::object> pythonClasses;
+
+  // Runs `work` with the GL context current on this thread (making it on
+  // first use) and everything else locked out. Call without the GIL.
+  template <class F>
+  void withContext(bool needGl, F&& work) {
+    std::lock_guard lock(mutex_);
+    EvaluationContext ctx;
+    if (needGl) ensureContext();
+    if (context_) context_->makeCurrent();
+    ctx.gl = context_.get();
+    ctx.volumeTextures = context_ ? textures_.get() : nullptr;
+    struct Done {
+      gl::Context* c;
+      ~Done() { if (c) c->doneCurrent(); }
+    } done{context_.get()};
+    work(ctx);
+  }
+
+ private:
+  void ensureContext();
+  std::mutex mutex_;
+  // Declared before the textures: they are freed first, with it current.
+  std::unique_ptr<gl::Context> context_;
+  std::unique_ptr<gl::VolumeTextures> textures_;
+};
+
+}  // namespace voxflow::python
