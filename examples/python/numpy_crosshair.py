@@ -15,10 +15,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def two_balls(n=96):
-    """A near ball (+z, left) and a far ball (-z, right) in an n^3 grid."""
+    """A near ball (+z, left) and a far ball (-z, right) in an n^3 grid, both
+    low in y (below the legend in the image)."""
     z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float32) / (n - 1)
-    near = np.exp(-(((x - 0.3) ** 2 + (y - 0.5) ** 2 + (z - 0.75) ** 2) / 0.01))
-    far = np.exp(-(((x - 0.7) ** 2 + (y - 0.5) ** 2 + (z - 0.25) ** 2) / 0.01))
+    near = np.exp(-(((x - 0.3) ** 2 + (y - 0.3) ** 2 + (z - 0.75) ** 2) / 0.01))
+    far = np.exp(-(((x - 0.7) ** 2 + (y - 0.3) ** 2 + (z - 0.25) ** 2) / 0.01))
     return (np.maximum(near, far) * 1000).astype(np.uint16)
 
 
@@ -32,16 +33,20 @@ def main():
     ws.remove("source")
     ws.add("VolumeInput", "source").set_volume(two_balls(), spacing=(1.5, 1.5, 1.5))
     ws.connect("source.volume", "raycaster.volume")
-    ws["crosshair"].position = (0.5, 0.5)  # the row through both balls' centres
+    row = 174  # through both balls (the near one is larger and a little lower)
+    ws["crosshair"].position = (0.5, row / 256)
     img = ws.render("canvas", size=(384, 256))
     out = pathlib.Path(args.out) / "crosshair.png"
     img.save(out)
-    # The balls are on the cross-hair row, at different depths: the near one
-    # (left) has the smaller depth.
-    row = img.depth[128]
-    hit = np.flatnonzero(row < 1.0)
-    assert hit.size > 0, "the rays missed the balls"
-    left, right = row[hit[0]:hit[0] + 5].min(), row[hit[-1] - 4:hit[-1] + 1].min()
+    # Both balls are on the cross-hair row, the near one in the left half of
+    # the image: where each half is brightest (a ray through a ball's centre)
+    # the ray caster's depth must be smaller on the left.
+    rendered = ws["raycaster"].output("image")
+    bright = rendered.color[row, :, :3].astype(int).sum(axis=1)
+    half = bright.size // 2
+    left = rendered.depth[row, np.argmax(bright[:half])]
+    right = rendered.depth[row, half + np.argmax(bright[half:])]
+    assert bright[:half].max() > 0 and bright[half:].max() > 0, "the rays missed the balls"
     assert left < right, f"the near ball should be nearer (depth {left:.3f} vs {right:.3f})"
     print(f"{out}: depth of the near ball {left:.3f}, of the far ball {right:.3f}")
 

@@ -53,7 +53,7 @@ void Embedding::runFile(const std::filesystem::path& file, ProcessorRegistry& re
     globals["__builtins__"] = py::module_::import("builtins");
     py::module_::import("sys").attr("path").attr("insert")(1, file.parent_path().string());
     py::object code = py::module_::import("builtins").attr("compile")(text.str(), file.string(), "exec");
-    py::exec(code, globals);
+    py::module_::import("builtins").attr("exec")(code, globals);
     py::object classes = py::module_::import("voxflow._voxflow").attr("_registered_classes")();
     for (auto cls : classes) {
       auto type = PythonProcessorType::fromClass(cls);

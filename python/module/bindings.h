@@ -13,7 +13,7 @@ namespace voxflow::python {
 
 // A network as Python holds it: with the session it evaluates in and the
 // file it came from (empty for one built in Python).
-struct PyNetwork {
+struct VOXFLOW_PYTHON_LOCAL PyNetwork {
   std::shared_ptr<Session> session;
   std::unique_ptr<Network> network;
   std::filesystem::path path;
@@ -23,7 +23,7 @@ struct PyNetwork {
 
 // One processor of a network, by id (looked up on each use, so a handle to
 // a removed processor says so instead of dangling).
-struct ProcessorHandle {
+struct VOXFLOW_PYTHON_LOCAL ProcessorHandle {
   std::shared_ptr<PyNetwork> net;
   std::string id;
   Processor& get() const;

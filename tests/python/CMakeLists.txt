@@ -5,6 +5,7 @@ set(env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   "VOXFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "VOXFLOW_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "PYDEVD_DISABLE_FILE_VALIDATION=1"
   # Jupyter starts the notebook's kernel as `python3` from PATH: make that the same interpreter.
   "PATH=${VOXFLOW_PYTHON_BIN_DIR}:$ENV{PATH}")
 

@@ -14,6 +14,7 @@ def pipeline(data, size=(64, 64), **kw):
     net.add("VolumeInput", "vin").set_volume(data, **kw)
     rc = net.add("RayCaster", "rc")
     rc.mode = "mip"
+    rc.camera = voxflow.Camera(eye=(0, 0, 400), center=(0, 0, 0), up=(0, 1, 0), fov=30)
     rc.transfer_function = [(0.0, (1, 1, 1, 0)), (1.0, (1, 1, 1, 1))]
     net.add("Canvas", "canvas").size = size
     net.connect("vin.volume", "rc.volume")
