@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "standard_processors.h"
+#include "voxflow/composite_file.h"
 #ifdef VOXFLOW_WITH_PYTHON
 #include "embed/python_embedding.h"
 #endif
@@ -23,7 +24,11 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
       }
     }
   }
-  for (const auto& file : pluginFiles) setup.plugins.load(file, setup.registry);
+  for (const auto& file : pluginFiles) {
+    // A composite file is a processor type made without C++.
+    if (isCompositeFile(file)) registerCompositeFile(setup.registry, file);
+    else setup.plugins.load(file, setup.registry);
+  }
 }
 
 bool pythonAvailable() {
