@@ -22,6 +22,7 @@
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"
 #include "voxflow/plugin_loader.h"
+#include "voxflow/processor_registry.h"
 #include "voxflow/workspace.h"
 
 using namespace voxflow;
