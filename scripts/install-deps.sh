@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth time
   dpkg-dev binutils  # the SDK check: cpack -G DEB (dpkg-shlibdeps), readelf
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-nbconvert python3-nbclient python3-ipykernel
 )
 
 missing=()

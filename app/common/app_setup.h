@@ -11,6 +11,7 @@
 // loaded is reported (warnings) and skipped: the session goes on without it.
 // Owned by main(); destroy networks first.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct AppSetup {
   PluginLoader plugins;
   // Refused plugins and type conflicts, one line each, naming the files.
   std::vector<std::string> warnings;
+  // The embedded interpreter once a --python file ran (type-erased so that
+  // builds without Python need no Python headers); the registry's Python
+  // processor types need it, so it goes last.
+  std::shared_ptr<void> python;
 };
 
 struct PluginSearchEntry {
@@ -39,6 +44,13 @@ std::filesystem::path installPrefix();
 std::vector<PluginSearchEntry> pluginSearchPath();
 
 // Never throws for a bad plugin; see warnings.
+// Whether this program can run --python files (built with Python).
+bool pythonAvailable();
+// Runs each file (--python FILE.py) and registers the processor classes it
+// registers. Throws std::runtime_error naming the file and the Python error,
+// or saying that this program was built without Python.
+void loadPythonFiles(AppSetup& setup, const std::vector<std::filesystem::path>& files);
+
 void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>& pluginFiles);
 
 }  // namespace voxflow

@@ -29,6 +29,8 @@ Commands:
 Plugins are loaded from <prefix>/lib/voxflow/plugins, $XDG_DATA_HOME/voxflow/plugins
 (default ~/.local/share/voxflow/plugins), the folders and files in VOXFLOW_PLUGIN_PATH
 (':'-separated) and --plugin, in that order; see 'voxflow plugins'.
+--python F.py (render, validate, processors) runs a Python file that registers
+processors written in Python (voxflow built with Python only).
 Run 'voxflow COMMAND --help' for a command's details.
 )";
 
