@@ -4,6 +4,7 @@ project(voxflow VERSION 0.1.0 LANGUAGES CXX)
 option(VOXFLOW_BUILD_TESTS "Build the unit and GL tests" ON)
 option(VOXFLOW_BUILD_EDITOR "Build the GLFW + Dear ImGui graph editor" ON)
 option(VOXFLOW_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOXFLOW_BUILD_GL_TESTS "Build the GL tests (tests/gl; off in the sanitizer build)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

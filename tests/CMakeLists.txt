@@ -24,7 +24,9 @@ endfunction()
 # Unit tests need no GL context; GL tests make a headless EGL context on
 # Mesa llvmpipe and are labelled `gl` so they can be run apart (ctest -L gl).
 voxflow_add_test_dir(unit unit)
-voxflow_add_test_dir(gl gl)
+if(VOXFLOW_BUILD_GL_TESTS)
+  voxflow_add_test_dir(gl gl)
+endif()
 
 # CLI tests: run the real binaries the way a user does.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

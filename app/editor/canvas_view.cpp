@@ -141,6 +141,8 @@ void CanvasView::draw(glm::vec2 placement, glm::vec2 maxSize,
         mouse(canvas->id(), MouseEvent::Action::Wheel, pos, MouseButton::None, mods, io.MouseWheel);
     } catch (const std::exception& e) {
       log_.error(e.what());
+    } catch (...) {  // events reach plugins' processors: foreign code
+      log_.error("canvas '" + canvas->id() + "': an event handler threw an exception that is not a std::exception");
     }
     ImGui::End();
   }

@@ -5,6 +5,9 @@
 #include <map>
 
 #include "snapshot.h"
+#include "voxflow/json_number.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow::editor {
 namespace {
@@ -13,26 +16,48 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// A position is two finite floats (json_number.h): "x": 1e300 is no position.
 bool hasPosition(const Processor& p) {
   const auto& e = p.editorData();
-  return e.is_object() && e.contains("x") && e.contains("y") && e["x"].is_number() && e["y"].is_number();
+  float v = 0.0f;
+  return e.is_object() && e.contains("x") && e.contains("y") && !numberFromJson<float>(e["x"], v) &&
+         !numberFromJson<float>(e["y"], v);
 }
 
 }  // namespace
 
 void placeUnplacedProcessors(Network& net) {
+  // Layer = longest path from a source, computed iteratively (a recursive
+  // walk overflowed the stack on a 50,000-processor chain): a processor is
+  // finished once all its predecessors are. The network refuses cycles; a
+  // processor left unfinished anyway gets layer 0.
   std::map<const Processor*, int> depth;
-  std::function<int(const Processor&)> depthOf = [&](const Processor& p) -> int {
-    if (auto it = depth.find(&p); it != depth.end()) return it->second;
-    depth[&p] = 0;  // guards against cycles (the network refuses them anyway)
-    int d = 0;
-    for (auto* pred : net.predecessors(p)) d = std::max(d, depthOf(*pred) + 1);
-    return depth[&p] = d;
-  };
+  {
+    std::map<const Processor*, std::size_t> waiting;
+    std::vector<const Processor*> ready;
+    for (const auto& p : net.processors()) {
+      std::size_t n = 0;  // incoming connections, one decrement each below
+      for (auto* in : p->inports()) n += in->connections().size();
+      waiting[p.get()] = n;
+      depth[p.get()] = 0;
+      if (n == 0) ready.push_back(p.get());
+    }
+    while (!ready.empty()) {
+      const Processor* p = ready.back();
+      ready.pop_back();
+      for (auto* out : p->outports())
+        for (auto* in : out->connections()) {
+          const Processor* q = in->owner();
+          depth[q] = std::max(depth[q], depth[p] + 1);
+          if (--waiting[q] == 0) ready.push_back(q);
+        }
+    }
+  }
+  auto depthOf = [&](const Processor& p) { return depth[&p]; };
   std::map<int, int> perLayer;
   float maxY = -1e9f;
   for (const auto& p : net.processors())
-    if (hasPosition(*p)) maxY = std::max(maxY, p->editorData()["y"].get<float>());
+    if (hasPosition(*p)) maxY = std::max(maxY, p->editorData()["y"].get<float>());  // finite: hasPosition
   const float top = maxY > -1e9f ? maxY + 120.0f : 40.0f;
   for (const auto& p : net.processors()) {
     if (hasPosition(*p)) continue;
@@ -74,9 +99,9 @@ void Document::reset() {
 }
 
 std::vector<Problem> Document::open(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    return {{file.string(), "cannot open the workspace file (does it exist?)"}};
+  // Not even a readable regular file: everything stays as it was.
+  if (auto why = whyNotRegularFile(file, kMaxTextFileBytes))
+    return {{file.string(), "cannot open the workspace file: " + *why}};
   auto loaded = loadWorkspace(file, registry_);
   path_ = std::filesystem::absolute(file).lexically_normal();
   adopt(std::move(loaded.network));
@@ -114,7 +139,7 @@ bool Document::commit() {
 }
 
 void Document::restoreState(const std::string& state) {
-  const auto problems = applySnapshot(*network_, nlohmann::json::parse(state), registry_, SerializeContext{});
+  const auto problems = applySnapshot(*network_, parseJson(state), registry_, SerializeContext{});
   for (const auto& p : problems) log_.warning("restoring: " + p);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "voxflow/json_number.h"
+
 namespace voxflow::editor {
 namespace {
 
@@ -42,8 +44,11 @@ Property& EditorActions::property(const std::string& path) {
 
 glm::vec2 EditorActions::positionOf(const Processor& p) {
   const auto& e = p.editorData();
-  if (e.is_object() && e.contains("x") && e.contains("y") && e["x"].is_number() && e["y"].is_number())
-    return {e["x"].get<float>(), e["y"].get<float>()};
+  // Finite floats only (json_number.h): "x": 1e300 would be infinity.
+  glm::vec2 at(0.0f);
+  if (e.is_object() && e.contains("x") && e.contains("y") && !numberFromJson<float>(e["x"], at.x) &&
+      !numberFromJson<float>(e["y"], at.y))
+    return at;
   return {0.0f, 0.0f};
 }
 

@@ -43,7 +43,7 @@ EditorApp::EditorApp(const EditorOptions& options)
       actions_(document_, setup_, log_),
       networkView_(document_, actions_, setup_.registry, selection_, log_),
       processorList_(setup_.registry, actions_, networkView_, selection_, log_),
-      propertyPanel_(document_, files_),
+      propertyPanel_(document_, files_, outputs_),
       canvases_(document_, log_),
       time_(document_, actions_, log_) {
   log_.info("OpenGL: " + context_->description());
@@ -53,6 +53,9 @@ EditorApp::EditorApp(const EditorOptions& options)
 
   evaluation_.gl = context_.get();
   evaluation_.volumeTextures = &volumeTextures_;
+  // Processors may write only files the user chose in a dialog (the property
+  // panel adds them): an opened workspace does not choose (output_policy.h).
+  evaluation_.outputs = &outputs_;
   evaluation_.progress = [this, last = 0.0](float fraction, std::string_view what) mutable {
     const double now = seconds();
     if (fraction >= 1.0f || now - last > 0.5) {
@@ -106,6 +109,8 @@ void EditorApp::tryAction(const std::function<void()>& action) {
     action();
   } catch (const std::exception& e) {
     log_.error(e.what());
+  } catch (...) {  // plugins are foreign code
+    log_.error("the action failed with an exception that is not a std::exception");
   }
 }
 
@@ -174,6 +179,8 @@ void EditorApp::evaluate() {
     }
   } catch (const std::exception& e) {
     log_.error(std::string("evaluation failed: ") + e.what());
+  } catch (...) {
+    log_.error("evaluation failed with an exception that is not a std::exception");
   }
   // Processors may leave their framebuffer, program and vertex array bound.
   // Unbind them: the UI renderer restores what it found bound, and a program
@@ -201,6 +208,10 @@ void EditorApp::exportCanvas(const std::string& canvasId, const std::filesystem:
   if (!canvas) throw ActionError("no canvas '" + canvasId + "'");
   const glm::ivec2 old = canvas->size();
   const glm::ivec2 wanted = size.value_or(old);
+  const int maxSide = context_->info().maxImageSide();
+  if (wanted.x < 1 || wanted.y < 1 || wanted.x > maxSide || wanted.y > maxSide)
+    throw ActionError("cannot export " + std::to_string(wanted.x) + "x" + std::to_string(wanted.y) +
+                      " pixels: this OpenGL renders 1 to " + std::to_string(maxSide) + " pixels per side");
   if (wanted != old) canvas->setSize(wanted);
   evaluate();
   auto image = canvas->image();
@@ -704,7 +715,8 @@ void EditorApp::drawModals() {
     ImGui::Text("Render canvas '%s' at a chosen size and save it as PNG.", exportCanvasId_.c_str());
     ImGui::SetNextItemWidth(200);
     ImGui::InputInt2("size (pixels)", &exportSize_.x);
-    exportSize_ = glm::clamp(exportSize_, glm::ivec2(1), glm::ivec2(8192));
+    // The GL's own limit (image_size_limit.h), the same one `voxflow render` applies.
+    exportSize_ = glm::clamp(exportSize_, glm::ivec2(1), glm::ivec2(context_->info().maxImageSide()));
     ImGui::SameLine();
     if (ImGui::SmallButton("x2")) exportSize_ *= 2;
     ImGui::SetNextItemWidth(460);

@@ -96,6 +96,7 @@ class EditorApp {
   void logStatusChanges();
 
   bool scripted_;
+  OutputPolicy outputs_;  // files chosen in dialogs: where processors may write
   // Declaration order is destruction order reversed: the context outlives
   // every GL object (textures, processors), the plugins every network.
   std::unique_ptr<GlfwContext> context_;

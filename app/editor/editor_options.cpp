@@ -1,6 +1,8 @@
 #include "editor_options.h"
 
-#include <cstdio>
+#include <charconv>
+
+#include "voxflow/image_size_limit.h"
 
 namespace voxflow::editor {
 
@@ -18,6 +20,26 @@ interact with the canvases, and load and save workspaces (docs/editor.md).
   --size WxH      the window size (default 1600x1000)
 )";
 
+glm::ivec2 parseWindowSize(const std::string& text) {
+  // The whole text must be WxH: from_chars stops at junk ("800x600junk") and
+  // refuses what overflows an int, where sscanf accepted both.
+  glm::ivec2 size(0);
+  const auto x = text.find_first_of("xX");
+  bool ok = x != std::string::npos;
+  if (ok) {
+    const char* end = text.data() + text.size();
+    auto a = std::from_chars(text.data(), text.data() + x, size.x);
+    auto b = std::from_chars(text.data() + x + 1, end, size.y);
+    ok = a.ec == std::errc() && a.ptr == text.data() + x && b.ec == std::errc() && b.ptr == end;
+  }
+  // The upper bound is what every OpenGL 4.5 implementation can draw into;
+  // a larger window used to end in an X error instead of a message.
+  if (!ok || size.x < 320 || size.y < 240 || size.x > kGuaranteedImageSide || size.y > kGuaranteedImageSide)
+    throw UsageError("--size expects WxH from 320x240 to " + std::to_string(kGuaranteedImageSide) + "x" +
+                     std::to_string(kGuaranteedImageSide) + ", got '" + text + "'");
+  return size;
+}
+
 EditorOptions parseEditorOptions(const std::vector<std::string>& args) {
   EditorOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -29,14 +51,7 @@ EditorOptions parseEditorOptions(const std::vector<std::string>& args) {
     if (a == "-h" || a == "--help") o.help = true;
     else if (a == "--script") o.script = value();
     else if (a == "--plugin") o.plugins.emplace_back(value());
-    else if (a == "--size") {
-      const std::string& v = value();
-      int w = 0, h = 0;
-      char x = 0;
-      if (std::sscanf(v.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 320 || h < 240)
-        throw UsageError("--size expects WxH of at least 320x240, got '" + v + "'");
-      o.windowSize = {w, h};
-    } else if (a.starts_with("-")) throw UsageError("unknown option '" + a + "'");
+    else if (a == "--size") o.windowSize = parseWindowSize(value()); else if (a.starts_with("-")) throw UsageError("unknown option '" + a + "'");
     else if (!o.workspace) o.workspace = a;
     else throw UsageError("expects at most one WORKSPACE, got '" + o.workspace->string() + "' and '" + a + "'");
   }

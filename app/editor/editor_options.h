@@ -26,6 +26,8 @@ class UsageError : public std::runtime_error {
 
 // Throws UsageError saying what is wrong.
 EditorOptions parseEditorOptions(const std::vector<std::string>& args);
+// "1600x1000" to a size; throws UsageError for anything else or out of bounds.
+glm::ivec2 parseWindowSize(const std::string& text);
 extern const char* kEditorHelp;
 
 }  // namespace voxflow::editor

@@ -1,9 +1,10 @@
 #include "editor_state.h"
 
-#include <signal.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "voxflow/atomic_file.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow::editor {
 namespace {
@@ -23,16 +26,31 @@ std::filesystem::path stateFolder() {
   return std::filesystem::temp_directory_path() / "voxflow-editor";
 }
 
+// Empty when it is missing, unreadable, not a regular file or too large
+// (regular_file.h): a FIFO planted in the state folder must not hang the editor.
 std::string readFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return readRegularFile(file, "editor state file");
+  } catch (const FileReadError&) {
+    return {};
+  }
 }
 
-bool processAlive(long pid) {
-  if (pid <= 0) return false;
-  return kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+std::filesystem::path withExtension(std::filesystem::path file, const char* extension) {
+  file.replace_extension(extension);
+  return file;
+}
+
+// Takes the lock of an autosave without waiting: the descriptor that holds
+// it, or -1 when its editor still runs (or the lock cannot be made).
+int tryLock(const std::filesystem::path& lockFile) {
+  const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd < 0) return -1;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
 }
 
 }  // namespace
@@ -40,7 +58,10 @@ bool processAlive(long pid) {
 EditorState::EditorState() : folder_(stateFolder()) {
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
-  const auto parsed = nlohmann::json::parse(readFile(folder_ / "recent.json"), nullptr, false);
+  id_ = std::to_string(::getpid()) + "-" +
+        std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  lock_ = tryLock(withExtension(ownAutosave(), ".lock"));
+  const auto parsed = parseJsonOrDiscarded(readFile(folder_ / "recent.json"));
   if (parsed.is_array())
     for (const auto& e : parsed)
       if (e.is_string()) recent_.emplace_back(e.get<std::string>());
@@ -64,9 +85,14 @@ void EditorState::addRecent(const std::filesystem::path& file) {
   saveRecent();
 }
 
-std::filesystem::path EditorState::ownAutosave() const {
-  return folder_ / ("autosave-" + std::to_string(getpid()) + ".json");
+EditorState::~EditorState() {
+  if (lock_ < 0) return;
+  std::error_code ec;
+  std::filesystem::remove(withExtension(ownAutosave(), ".lock"), ec);
+  ::close(lock_);
 }
+
+std::filesystem::path EditorState::ownAutosave() const { return folder_ / ("autosave-" + id_ + ".json"); }
 
 std::optional<std::string> EditorState::autosave(const std::string& text, const std::filesystem::path& origin) {
   try {
@@ -95,13 +121,16 @@ std::vector<EditorState::Orphan> EditorState::orphanedAutosaves() const {
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (!name.starts_with("autosave-") || it->path().extension() != ".json") continue;
-    const long pid = std::strtol(name.c_str() + 9, nullptr, 10);
-    if (pid == getpid() || processAlive(pid)) continue;
+    if (it->path() == ownAutosave()) continue;
+    const int fd = tryLock(withExtension(it->path(), ".lock"));
+    if (fd < 0) continue;  // its editor runs (or another editor claimed it)
     Orphan o;
     o.file = it->path();
-    auto originFile = it->path();
-    originFile.replace_extension(".origin");
-    o.origin = readFile(originFile);
+    o.claim = std::shared_ptr<const int>(new int(fd), [](const int* p) {
+      ::close(*p);
+      delete p;
+    });
+    o.origin = readFile(withExtension(it->path(), ".origin"));
     o.text = readFile(it->path());
     out.push_back(std::move(o));
   }
@@ -111,9 +140,9 @@ std::vector<EditorState::Orphan> EditorState::orphanedAutosaves() const {
 void EditorState::discard(const Orphan& orphan) {
   std::error_code ec;
   std::filesystem::remove(orphan.file, ec);
-  auto originFile = orphan.file;
-  originFile.replace_extension(".origin");
-  std::filesystem::remove(originFile, ec);
+  std::filesystem::remove(withExtension(orphan.file, ".origin"), ec);
+  // Removed while this editor still holds the lock, so no one else claims it.
+  std::filesystem::remove(withExtension(orphan.file, ".lock"), ec);
 }
 
 }  // namespace voxflow::editor

@@ -4,12 +4,19 @@
 // ~/.local/state/voxflow-editor):
 //
 //   recent.json           the recently opened workspaces, newest first
-//   autosave-<pid>.json   the unsaved network of a running editor, written
+//   autosave-<id>.json    the unsaved network of a running editor, written
 //                         every 30 s while it has unsaved changes and removed
-//                         when it exits normally. A file whose process is
-//                         gone is what a crash left: the next editor offers it.
-//   autosave-<pid>.origin the workspace file it was a change of (may be empty)
+//                         when it exits normally (<id>: pid and start time,
+//                         unique even when a pid is reused)
+//   autosave-<id>.origin  the workspace file it was a change of (may be empty)
+//   autosave-<id>.lock    locked (flock) by its editor for as long as it runs.
+//                         The kernel drops the lock when the process ends, however
+//                         it ends, so an autosave whose lock can be taken is what
+//                         a crash left: the next editor claims it (holds the lock)
+//                         and offers it. A pid test (kill(pid, 0)) was fooled
+//                         by any process that got the crashed editor's pid.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +26,9 @@ namespace voxflow::editor {
 class EditorState {
  public:
   EditorState();
+  ~EditorState();
+  EditorState(const EditorState&) = delete;
+  EditorState& operator=(const EditorState&) = delete;
   const std::filesystem::path& folder() const { return folder_; }
 
   const std::vector<std::filesystem::path>& recent() const { return recent_; }
@@ -30,11 +40,14 @@ class EditorState {
   void removeAutosave();
 
   struct Orphan {
-    std::filesystem::path file;    // the autosave-<pid>.json
+    std::filesystem::path file;    // the autosave-<id>.json
     std::filesystem::path origin;  // what it was a change of (may be empty)
     std::string text;
+    // Holds its lock while any copy lives, so that two editors started at
+    // once do not both offer it.
+    std::shared_ptr<const int> claim;
   };
-  // Autosaves left by editors that are no longer running.
+  // Autosaves left by editors that are no longer running (their lock is free).
   std::vector<Orphan> orphanedAutosaves() const;
   static void discard(const Orphan& orphan);
 
@@ -44,6 +57,8 @@ class EditorState {
 
   std::filesystem::path folder_;
   std::vector<std::filesystem::path> recent_;
+  std::string id_;   // <pid>-<start time>
+  int lock_ = -1;    // autosave-<id>.lock, locked while this editor runs
 };
 
 }  // namespace voxflow::editor

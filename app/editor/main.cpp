@@ -30,5 +30,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "voxflow-editor: " << e.what() << "\n";
     return 1;
+  } catch (...) {  // plugins are foreign code
+    std::cerr << "voxflow-editor: stopped by an exception that is not a std::exception\n";
+    return 1;
   }
 }

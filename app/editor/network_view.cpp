@@ -117,6 +117,8 @@ void NetworkView::tryAction(const std::function<void()>& action) {
     action();
   } catch (const std::exception& e) {
     log_.error(e.what());
+  } catch (...) {  // plugins are foreign code
+    log_.error("the action failed with an exception that is not a std::exception");
   }
 }
 

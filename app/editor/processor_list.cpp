@@ -52,6 +52,8 @@ void ProcessorList::draw() {
           selection_.set(actions_.addProcessor(r->info->type, {}, view_.suggestPosition()).id());
         } catch (const std::exception& e) {
           log_.error(e.what());
+        } catch (...) {  // a plugin's constructor is foreign code
+          log_.error("adding " + r->info->type + " failed with an exception that is not a std::exception");
         }
       }
       if (ImGui::BeginDragDropSource()) {

@@ -229,6 +229,7 @@ void PropertyPanel::visit(FilePathProperty& p) {
     const std::string path = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
     files_.open("Choose " + p.displayName(), FileDialog::Mode::Open, p.filter(), p.get(),
                 [this, path](const std::filesystem::path& file) {
+                  outputs_.allowFile(file);
                   auto parts = splitPath(path);
                   if (!parts) return;
                   if (Property* prop = doc_.network().findProperty(PropertyPath{parts->first, parts->second})) {

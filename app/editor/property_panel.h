@@ -18,13 +18,16 @@
 #include "file_dialog.h"
 #include "histogram.h"
 #include "transfer_function_editor.h"
+#include "voxflow/output_policy.h"
 #include "voxflow/property_visitor.h"
 
 namespace voxflow::editor {
 
 class PropertyPanel : public PropertyVisitor {
  public:
-  PropertyPanel(Document& document, FileDialog& files) : doc_(document), files_(files) {}
+  // A file chosen in a dialog joins `outputs`: the user gave that path.
+  PropertyPanel(Document& document, FileDialog& files, OutputPolicy& outputs)
+      : doc_(document), files_(files), outputs_(outputs) {}
 
   // Draws the properties of `processor` (null: a hint) into the current window.
   void draw(Processor* processor);
@@ -54,6 +57,7 @@ class PropertyPanel : public PropertyVisitor {
 
   Document& doc_;
   FileDialog& files_;
+  OutputPolicy& outputs_;
   TransferFunctionEditor tfEditor_;
   HistogramCache histogram_;
   std::map<std::string, std::string> textBuffers_;

@@ -11,6 +11,8 @@
 #include "canvas/canvas.h"
 #include "editor_app.h"
 #include "ui_targets.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow::editor {
 namespace {
@@ -116,11 +118,12 @@ void need(const std::vector<std::string>& w, std::size_t at, std::size_t min, st
 }  // namespace
 
 ScriptRunner ScriptRunner::fromFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read the script '" + file.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return ScriptRunner(file, parse(s.str()));
+  // A regular file of bounded size (regular_file.h), not a FIFO or /dev/zero.
+  try {
+    return ScriptRunner(file, parse(readRegularFile(file, "script")));
+  } catch (const FileReadError& e) {
+    throw std::runtime_error("cannot read the script '" + file.string() + "': " + e.reason());
+  }
 }
 
 std::vector<ScriptStep> ScriptRunner::parse(const std::string& text) {
@@ -353,7 +356,7 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
   } else if (cmd == "expect") {
     if (args < 2) throw StepError("usage: expect PROC.PROP JSON");
     std::string text = step.text.substr(step.text.find(arg(1)) + arg(1).size());
-    const auto expected = nlohmann::json::parse(text, nullptr, false);
+    const auto expected = parseJsonOrDiscarded(text);
     if (expected.is_discarded()) throw StepError("the expected value is not JSON: " + text);
     const auto actual = actions.property(arg(1)).toJson();
     if (actual != expected) throw StepError(arg(1) + " is " + actual.dump() + ", expected " + expected.dump());

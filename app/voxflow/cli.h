@@ -3,11 +3,16 @@
 // process exit code (0 ok, 1 the work failed, 2 usage error).
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+namespace voxflow {
+struct Problem;
+}
 
 namespace voxflow::cli {
 
@@ -33,6 +38,10 @@ struct Options {
 // Parses the arguments after the command name; `allowed` lists the options
 // the command takes ("--plugin", "--out", ...). Throws UsageError.
 Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed);
+
+// Prints a workspace's problems, one a line, indented; past the first 100
+// only how many more there are (a hostile workspace can have 50,000).
+void printProblems(std::ostream& out, const std::vector<Problem>& problems);
 
 int processorsCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);

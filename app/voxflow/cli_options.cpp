@@ -2,6 +2,7 @@
 #include <charconv>
 
 #include "cli.h"
+#include "voxflow/image_size_limit.h"
 
 namespace voxflow::cli {
 namespace {
@@ -12,9 +13,15 @@ glm::ivec2 parseSize(const std::string& text) {
   if (x != std::string::npos) {
     auto a = std::from_chars(text.data(), text.data() + x, size.x);
     auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), size.y);
-    if (a.ec == std::errc() && b.ec == std::errc() && a.ptr == text.data() + x &&
-        b.ptr == text.data() + text.size() && size.x > 0 && size.y > 0 && size.x <= 16384 && size.y <= 16384)
-      return size;
+    // from_chars refuses what overflows an int, so nothing wraps.
+    if (a.ec == std::errc() && b.ec == std::errc() && a.ptr == text.data() + x && b.ptr == text.data() + text.size()) {
+      if (size.x > 0 && size.y > 0 && size.x <= kMaxImageSide && size.y <= kMaxImageSide) return size;
+      throw UsageError("--size " + text + ": each side must be between 1 and " + std::to_string(kMaxImageSide) +
+                       " pixels (and within what the OpenGL implementation allows)");
+    }
+    if (a.ec == std::errc::result_out_of_range || b.ec == std::errc::result_out_of_range)
+      throw UsageError("--size " + text + ": each side must be between 1 and " + std::to_string(kMaxImageSide) +
+                       " pixels");
   }
   throw UsageError("--size expects WIDTHxHEIGHT in pixels (e.g. 800x600), got '" + text + "'");
 }

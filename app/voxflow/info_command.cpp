@@ -22,7 +22,7 @@ int infoCommand(const std::vector<std::string>& args) {
     return kOk;
   }
   if (options.positional.size() != 1) throw UsageError("expects exactly one FILE");
-  std::cout << describeVolumeFile(options.positional.front()).dump(2) << "\n";
+  std::cout << describeVolumeFile(options.positional.front()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return kOk;
 }
 

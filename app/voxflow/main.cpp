@@ -1,6 +1,7 @@
 // voxflow: the headless command line of the Voxflow framework.
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,15 @@ int main(int argc, char** argv) {
     std::cerr << "voxflow " << command << ": " << e.what() << "\n(run 'voxflow " << command
               << " --help' for usage)\n";
     return kUsage;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "voxflow " << command << ": error: out of memory\n";
+    return kFailed;
   } catch (const std::exception& e) {
     std::cerr << "voxflow " << command << ": error: " << e.what() << "\n";
+    return kFailed;
+  } catch (...) {
+    // Plugins are foreign code: whatever they throw ends here, not in abort().
+    std::cerr << "voxflow " << command << ": error: an unknown exception (not a std::exception) was thrown\n";
     return kFailed;
   }
 }

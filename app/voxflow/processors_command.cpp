@@ -15,6 +15,10 @@ Prints a JSON array with one object per registered processor type:
   plus range or options where they apply).
 )";
 
+// Bytes that are not UTF-8 (a plugin's Latin-1 description) become U+FFFD
+// instead of an exception halfway through the output.
+constexpr auto kReplaceBadUtf8 = nlohmann::json::error_handler_t::replace;
+
 nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
   auto proc = entry.create();
   nlohmann::ordered_json j;
@@ -39,7 +43,8 @@ nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
     j["outports"].push_back(p);
   }
   j["properties"] = nlohmann::ordered_json::array();
-  for (auto* prop : proc->properties()) j["properties"].push_back(nlohmann::ordered_json::parse(prop->describe().dump()));
+  for (auto* prop : proc->properties())
+    j["properties"].push_back(nlohmann::ordered_json::parse(prop->describe().dump(-1, ' ', false, kReplaceBadUtf8)));
   return j;
 }
 
@@ -57,7 +62,8 @@ int processorsCommand(const std::vector<std::string>& args) {
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
   auto list = nlohmann::ordered_json::array();
   for (const auto* entry : setup.registry.all()) list.push_back(describe(*entry));
-  std::cout << list.dump(2) << "\n";
+  // A plugin's strings may hold any bytes: the output stays valid JSON.
+  std::cout << list.dump(2, ' ', false, kReplaceBadUtf8) << "\n";
   return kOk;
 }
 

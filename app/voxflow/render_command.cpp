@@ -8,6 +8,7 @@
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/volume_textures.h"
+#include "voxflow/output_policy.h"
 #include "voxflow/workspace.h"
 
 namespace voxflow::cli {
@@ -81,7 +82,7 @@ int renderCommand(const std::vector<std::string>& args) {
   auto loaded = loadWorkspace(file, setup.registry);
   if (!loaded.ok()) {
     std::cerr << file.string() << " does not load:\n";
-    for (const auto& p : loaded.problems) std::cerr << "  " << p.toString() << "\n";
+    printProblems(std::cerr, loaded.problems);
     return kFailed;
   }
   Network& net = *loaded.network;
@@ -102,10 +103,25 @@ int renderCommand(const std::vector<std::string>& args) {
     std::cerr << "voxflow render: " << e.what() << "\n";
     return kFailed;
   }
+  // One size limit, the GL's: a canvas (from the workspace or --size) the GL
+  // cannot render is a usage error, never a silently smaller PNG.
+  const int maxSide = context->info().maxImageSide();
+  for (auto* c : canvases)
+    if (c->size().x > maxSide || c->size().y > maxSide) {
+      std::cerr << "voxflow render: canvas '" << c->id() << "' is " << c->size().x << "x" << c->size().y
+                << " pixels; this OpenGL (" << context->description() << ") renders at most " << maxSide
+                << " pixels per side\n";
+      return kUsage;
+    }
   gl::VolumeTextures textures;
   EvaluationContext ctx;
   ctx.gl = context.get();
   ctx.volumeTextures = &textures;
+  // Processors that write files may write only inside the output folder
+  // (output_policy.h): a workspace does not choose where files go.
+  OutputPolicy outputs;
+  outputs.allowFolder(options.out.value_or("."));
+  ctx.outputs = &outputs;
   ctx.progress = [](float fraction, std::string_view what) {
     std::cerr << "  " << static_cast<int>(fraction * 100.0f + 0.5f) << "% " << what << "\n";
   };
@@ -113,6 +129,8 @@ int renderCommand(const std::vector<std::string>& args) {
   evaluator.evaluate(ctx);
 
   const std::filesystem::path outDir = options.out.value_or(".");
+
+
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) {

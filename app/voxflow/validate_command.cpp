@@ -17,6 +17,12 @@ problem with where it is and exits 1.
 
 }  // namespace
 
+void printProblems(std::ostream& out, const std::vector<Problem>& problems) {
+  constexpr std::size_t kShown = 100;
+  for (std::size_t i = 0; i < problems.size() && i < kShown; ++i) out << "  " << problems[i].toString() << "\n";
+  if (problems.size() > kShown) out << "  ... and " << problems.size() - kShown << " more\n";
+}
+
 int validateCommand(const std::vector<std::string>& args) {
   auto options = parseOptions(args, {"--plugin"});
   if (options.help) {
@@ -32,7 +38,7 @@ int validateCommand(const std::vector<std::string>& args) {
   if (!loaded.ok()) {
     std::cerr << file.string() << ": " << loaded.problems.size()
               << (loaded.problems.size() == 1 ? " problem" : " problems") << ":\n";
-    for (const auto& p : loaded.problems) std::cerr << "  " << p.toString() << "\n";
+    printProblems(std::cerr, loaded.problems);
     return kFailed;
   }
   std::cout << "ok: " << file.string() << " (" << loaded.network->processors().size() << " processors, "

@@ -1,7 +1,11 @@
 #pragma once
 // Writing a file so that a failure never leaves half of it: the content goes
-// to a temporary file in the same directory, is flushed, and is renamed over
-// the target only when complete. The previous file survives any failure.
+// to a temporary file in the same directory, is flushed to the disk (fsync),
+// and is renamed over the target only when complete; then the folder is
+// flushed too, so the rename survives a power cut. The previous file
+// survives any failure. Saving through a symbolic link replaces the link's
+// target and keeps the link; the replaced file's mode (and owner and group,
+// as far as permitted) carry over to the new one.
 #include <filesystem>
 #include <functional>
 #include <ostream>

@@ -34,13 +34,33 @@ void to_json(nlohmann::json& j, const Camera& c) {
 }
 
 void from_json(const nlohmann::json& j, Camera& c) {
+  // Strict numbers (json_number.h): "fov": 1e39 is an error, not infinity.
+  // A message names the key: "eye": element 2: ...
+  auto fail = [&](const char* key, const std::string& what) {
+    throw nlohmann::json::type_error::create(302, std::string("\"") + key + "\": " + what, &j);
+  };
+  auto number = [&](const char* key, float fallback) {
+    if (!j.contains(key)) return fallback;
+    float v = 0.0f;
+    if (auto err = numberFromJson<float>(j[key], v)) fail(key, *err);
+    return v;
+  };
+  auto vector = [&](const char* key, glm::vec3 fallback) {
+    if (!j.contains(key)) return fallback;
+    const auto& a = j[key];
+    if (!a.is_array() || a.size() != 3) fail(key, "expected an array of 3 numbers, got " + jsonTypeName(a));
+    glm::vec3 v;
+    for (int i = 0; i < 3; ++i)
+      if (auto err = numberFromJson<float>(a[i], v[i])) fail(key, "element " + std::to_string(i) + ": " + *err);
+    return v;
+  };
   Camera d;
-  c.eye = j.value("eye", d.eye);
-  c.center = j.value("center", d.center);
-  c.up = j.value("up", d.up);
-  c.fovY = j.value("fov", d.fovY);
-  c.nearPlane = j.value("near", d.nearPlane);
-  c.farPlane = j.value("far", d.farPlane);
+  c.eye = vector("eye", d.eye);
+  c.center = vector("center", d.center);
+  c.up = vector("up", d.up);
+  c.fovY = number("fov", d.fovY);
+  c.nearPlane = number("near", d.nearPlane);
+  c.farPlane = number("far", d.farPlane);
 }
 
 }  // namespace voxflow

@@ -1,6 +1,7 @@
 #include "voxflow/camera_property.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -94,16 +95,46 @@ std::optional<std::string> CameraProperty::valueFromJson(const nlohmann::json& j
   try {
     out = j.get<Camera>();
   } catch (const nlohmann::json::exception& e) {
-    return std::string("malformed camera: ") + e.what();
+    // "[json.exception.type_error.302] \"eye\": ..." without the bracket.
+    std::string what = e.what();
+    if (auto pos = what.find("] "); what.starts_with("[json.exception") && pos != std::string::npos)
+      what = what.substr(pos + 2);
+    return "malformed camera: " + what;
   }
   return std::nullopt;
 }
 
+namespace {
+
+// Coordinates, near and far beyond this (a million metres, in millimetres)
+// are refused: the checks below square lengths in float, and 1e30 would
+// overflow to infinity and be misreported as a degenerate view.
+constexpr float kCameraLimit = 1e9f;
+
+std::optional<std::string> outOfReach(const char* name, glm::vec3 v) {
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(v[i]) <= kCameraLimit)) {  // NaN fails too
+      std::ostringstream s;
+      s << "camera " << name << " [" << v.x << ", " << v.y << ", " << v.z << "] is out of reach: coordinates must be "
+        << "finite and within +-" << kCameraLimit;
+      return s.str();
+    }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<std::string> CameraProperty::check(const Camera& c) const {
+  if (auto err = outOfReach("eye", c.eye)) return err;
+  if (auto err = outOfReach("center", c.center)) return err;
+  if (auto err = outOfReach("up", c.up)) return err;
   if (glm::length(c.eye - c.center) < 1e-6f) return "camera eye and center coincide";
-  if (glm::length(glm::cross(c.forward(), c.up)) < 1e-6f) return "camera up vector is parallel to the view direction";
+  if (glm::length(c.up) < 1e-6f) return "camera up vector is zero";
+  if (glm::length(glm::cross(c.forward(), glm::normalize(c.up))) < 1e-6f)
+    return "camera up vector is parallel to the view direction";
   if (!(c.fovY > 0.0f && c.fovY < 180.0f)) return "camera field of view must lie in (0, 180) degrees";
   if (!(c.nearPlane > 0.0f && c.farPlane > c.nearPlane)) return "camera needs 0 < near < far";
+  if (!(c.farPlane <= kCameraLimit)) return "camera far plane must be finite and at most 1e+09";
   return std::nullopt;
 }
 

@@ -1,7 +1,9 @@
 #include "voxflow/color_property.h"
 
+#include <cmath>
 #include <cstdlib>
 
+#include "voxflow/json_number.h"
 #include "voxflow/property_visitor.h"
 
 namespace voxflow {
@@ -37,15 +39,21 @@ std::optional<std::string> ColorProperty::valueFromJson(const nlohmann::json& j,
   out = glm::vec4(1.0f);
   for (std::size_t i = 0; i < j.size(); ++i) {
     if (!j[i].is_number()) return "expected numbers in the colour, got " + jsonTypeName(j[i]);
-    out[static_cast<int>(i)] = j[i].get<float>();
+    if (auto err = numberFromJson<float>(j[i], out[static_cast<int>(i)])) return "colour component: " + *err;
   }
   return std::nullopt;
 }
 
 std::optional<std::string> ColorProperty::check(const glm::vec4& v) const {
   for (int i = 0; i < 4; ++i)
-    if (v[i] < 0.0f || v[i] > 1.0f) return "colour components must lie in 0..1";
+    if (!(v[i] >= 0.0f && v[i] <= 1.0f)) return "colour components must lie in 0..1";  // NaN fails too
   return std::nullopt;
+}
+
+glm::vec4 ColorProperty::constrain(glm::vec4 v) const {
+  for (int i = 0; i < 4; ++i)
+    if (std::isnan(v[i])) v[i] = get()[i];
+  return glm::clamp(v, 0.0f, 1.0f);
 }
 
 void ColorProperty::accept(PropertyVisitor& v) { v.visit(*this); }

@@ -18,7 +18,8 @@ class ColorProperty : public ValueProperty<glm::vec4> {
   std::optional<std::string> valueFromJson(const nlohmann::json& j, const SerializeContext&,
                                            glm::vec4& out) const override;
   std::optional<std::string> check(const glm::vec4& v) const override;
-  glm::vec4 constrain(glm::vec4 v) const override { return glm::clamp(v, 0.0f, 1.0f); }
+  // Clamps into 0..1; a NaN component keeps the current one.
+  glm::vec4 constrain(glm::vec4 v) const override;
 };
 
 // "#ff8000" or "#ff800080" to a colour; nullopt when malformed.

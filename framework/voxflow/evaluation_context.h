@@ -8,6 +8,8 @@
 
 namespace voxflow {
 
+class OutputPolicy;
+
 namespace gl {
 class Context;
 class VolumeTextures;
@@ -18,6 +20,9 @@ struct EvaluationContext {
   gl::VolumeTextures* volumeTextures = nullptr;
   // Progress of long work (file loading): fraction in [0,1] and what is done.
   std::function<void(float, std::string_view)> progress;
+  // Where files may be written (output_policy.h): processors that write call
+  // checkedOutputPath(ctx, path). Null: no file may be written.
+  const OutputPolicy* outputs = nullptr;
 };
 
 }  // namespace voxflow

@@ -6,7 +6,10 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <span>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "voxflow/processor.h"
@@ -51,6 +54,14 @@ class Network {
   void connect(Outport& from, Inport& to);
   // By "processor.port" paths; throws NetworkError for unknown ends too.
   void connect(std::string_view fromPath, std::string_view toPath);
+  // Makes many connections as connect() would one after another, but checks
+  // for cycles once for all of them (O(V+E)) instead of once each, so that a
+  // workspace of 50,000 processors loads in any order. Returns, per request,
+  // why it was refused (nullopt: made); a request that would close a cycle
+  // given the ones before it is refused with connect()'s message. Unlike
+  // connect(), a single inport that is taken refuses instead of being
+  // replaced (taken counts before cycles are checked).
+  std::vector<std::optional<std::string>> connectAll(std::span<const Connection> requests);
   void disconnect(Outport& from, Inport& to);
   bool isConnected(const Outport& from, const Inport& to) const;
   // In processor order, then port order, then connection order.
@@ -77,7 +88,18 @@ class Network {
   // Follows the links of a property that just changed.
   void propagateLinks(Property& changed);
 
+  // whyNotConnectable without the cycle test.
+  std::optional<std::string> whyNotConnectableIgnoringCycles(const Outport& from, const Inport& to) const;
+  void attach(Outport& from, Inport& to);  // connect() after its checks
+
+  struct IdHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
   std::vector<std::unique_ptr<Processor>> processors_;
+  // id -> processor, so that find() is O(1): a workspace's connections are
+  // resolved by id, and a linear find made loading quadratic.
+  std::unordered_map<std::string, Processor*, IdHash, std::equal_to<>> byId_;
   std::vector<PropertyLink> links_;
   std::vector<const Property*> propagating_;  // guards against link cycles
 };

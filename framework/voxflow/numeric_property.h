@@ -3,12 +3,14 @@
 // vec2, vec3, vec4. The range drives validation (an out-of-range value in a
 // workspace is a problem), clamping of programmatic sets, and the slider.
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <type_traits>
 
 #include <glm/glm.hpp>
 
 #include "voxflow/json_glm.h"
+#include "voxflow/json_number.h"
 #include "voxflow/value_property.h"
 
 namespace voxflow {
@@ -63,20 +65,20 @@ class NumericProperty : public ValueProperty<T> {
 
  protected:
   nlohmann::json valueToJson(const T& v, const SerializeContext&) const override { return v; }
+  // Strict (json_number.h): 4294967312 for an int, 2.5 for an int or 1e39 for
+  // a float is refused, never wrapped, truncated or made infinite. Numbers are
+  // checked against the range here, before narrowing, so the message names
+  // the value as written.
   std::optional<std::string> valueFromJson(const nlohmann::json& j, const SerializeContext&, T& out) const override {
     if constexpr (std::is_arithmetic_v<T>) {
-      if (!j.is_number()) return "expected a number, got " + jsonTypeName(j);
-      if constexpr (std::is_integral_v<T>) {
-        if (!j.is_number_integer() && j.get<double>() != static_cast<double>(static_cast<T>(j.get<double>())))
-          return "expected an integer, got " + j.dump();
-      }
-      out = j.get<T>();
+      return numberFromJson<T>(j, out, min_, max_);
     } else {
+      using C = typename T::value_type;
       if (!j.is_array() || j.size() != static_cast<std::size_t>(Traits::components))
         return "expected an array of " + std::to_string(Traits::components) + " numbers, got " + jsonTypeName(j);
       for (int i = 0; i < Traits::components; ++i) {
-        if (!j[i].is_number()) return "expected numbers in the array, got " + jsonTypeName(j[i]);
-        out[i] = j[i].template get<typename T::value_type>();
+        if (auto err = numberFromJson<C>(j[i], out[i], min_[i], max_[i]))
+          return "element " + std::to_string(i) + " of " + jsonText(j) + ": " + *err;
       }
     }
     return std::nullopt;
@@ -84,15 +86,26 @@ class NumericProperty : public ValueProperty<T> {
   std::optional<std::string> check(const T& v) const override {
     for (int i = 0; i < Traits::components; ++i) {
       auto c = detail::component(v, i);
-      if (c < detail::component(min_, i) || c > detail::component(max_, i))
+      // Written so that NaN fails too (every comparison with NaN is false).
+      if (!(c >= detail::component(min_, i) && c <= detail::component(max_, i)))
         return detail::formatValue(v) + " is outside the range " + detail::formatValue(min_) + " to " +
                detail::formatValue(max_);
     }
     return std::nullopt;
   }
+  // Clamps into the range; a NaN component (a programmatic set) keeps the
+  // current value's component, so a property never holds NaN.
   T constrain(T v) const override {
-    if constexpr (std::is_arithmetic_v<T>) return std::clamp(v, min_, max_);
-    else return glm::clamp(v, min_, max_);
+    if constexpr (std::is_arithmetic_v<T>) {
+      if constexpr (std::is_floating_point_v<T>)
+        if (std::isnan(v)) return this->get();
+      return std::clamp(v, min_, max_);
+    } else {
+      if constexpr (std::is_floating_point_v<typename T::value_type>)
+        for (int i = 0; i < Traits::components; ++i)
+          if (std::isnan(v[i])) v[i] = this->get()[i];
+      return glm::clamp(v, min_, max_);
+    }
   }
 
  private:

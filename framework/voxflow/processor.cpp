@@ -94,6 +94,10 @@ void Processor::run(EvaluationContext& ctx) {
   } catch (const std::exception& e) {
     error_ = e.what();
     for (auto* o : outports_) o->clearData();
+  } catch (...) {
+    // A plugin's processor is foreign code and may throw anything.
+    error_ = "failed with an exception that is not a std::exception";
+    for (auto* o : outports_) o->clearData();
   }
   stats_.runCount++;
   stats_.lastRunTime =

@@ -1,5 +1,6 @@
 #include "voxflow/property.h"
 
+#include "voxflow/json_parse.h"
 #include "voxflow/processor.h"
 
 namespace voxflow {
@@ -20,10 +21,10 @@ std::optional<std::string> Property::setFromString(std::string_view text, const 
     if (error && !firstError) firstError = error;
     return !error;
   };
-  auto parsed = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  auto parsed = parseJsonOrDiscarded(text);  // depth-bounded (json_parse.h)
   if (!parsed.is_discarded() && attempt(parsed)) return std::nullopt;
   if (text.find(',') != std::string_view::npos) {
-    auto list = nlohmann::json::parse("[" + std::string(text) + "]", nullptr, false);
+    auto list = parseJsonOrDiscarded("[" + std::string(text) + "]");
     if (!list.is_discarded() && attempt(list)) return std::nullopt;
   }
   if (attempt(nlohmann::json(std::string(text)))) return std::nullopt;

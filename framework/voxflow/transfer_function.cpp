@@ -1,11 +1,20 @@
 #include "voxflow/transfer_function.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "voxflow/json_glm.h"
 
 namespace voxflow {
+
+namespace {
+
+// A NaN position or colour (from arithmetic gone wrong) is dropped: NaN
+// would break the sort order every lookup relies on.
+bool isNumber(const TransferKey& k) { return !std::isnan(k.position) && !glm::any(glm::isnan(k.color)); }
+
+}  // namespace
 
 TransferFunction::TransferFunction(std::vector<TransferKey> keys) : keys_(std::move(keys)) { sortKeys(); }
 
@@ -15,6 +24,7 @@ void TransferFunction::sortKeys() {
 }
 
 void TransferFunction::addKey(TransferKey key) {
+  if (!isNumber(key)) return;
   key.position = std::clamp(key.position, 0.0f, 1.0f);
   keys_.push_back(key);
   sortKeys();
@@ -25,13 +35,13 @@ void TransferFunction::removeKey(std::size_t index) {
 }
 
 void TransferFunction::moveKey(std::size_t index, float position) {
-  if (index >= keys_.size()) return;
+  if (index >= keys_.size() || std::isnan(position)) return;
   keys_[index].position = std::clamp(position, 0.0f, 1.0f);
   sortKeys();
 }
 
 void TransferFunction::setKeyColor(std::size_t index, glm::vec4 color) {
-  if (index < keys_.size()) keys_[index].color = glm::clamp(color, 0.0f, 1.0f);
+  if (index < keys_.size() && !glm::any(glm::isnan(color))) keys_[index].color = glm::clamp(color, 0.0f, 1.0f);
 }
 
 glm::vec4 TransferFunction::evaluate(float v) const {
@@ -95,14 +105,24 @@ void from_json(const nlohmann::json& j, TransferFunction& tf) {
     return;
   }
   if (!j.is_array()) throw std::invalid_argument("expected an array of {\"pos\", \"color\"} keys or a preset name");
+  // Every number strict (json_number.h) and in 0..1: a colour of 1e30 or a
+  // position of 1e39 is refused, not rendered as a blank image.
+  auto fail = [](std::size_t i, const std::string& what) {
+    throw std::invalid_argument("key " + std::to_string(i) + ": " + what);
+  };
   std::vector<TransferKey> keys;
-  for (const auto& k : j) {
-    TransferKey key{k.at("pos").get<float>(), glm::vec4(1.0f)};
-    glm::vec4 c = k.at("color").size() == 3 ? glm::vec4(k.at("color").get<glm::vec3>(), 1.0f)
-                                            : k.at("color").get<glm::vec4>();
-    if (key.position < 0.0f || key.position > 1.0f)
-      throw std::invalid_argument("key position " + std::to_string(key.position) + " is outside 0..1");
-    key.color = c;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const auto& k = j[i];
+    if (!k.is_object() || !k.contains("pos") || !k.contains("color"))
+      fail(i, "expected {\"pos\": number, \"color\": [r, g, b(, a)]}, got " + jsonTypeName(k));
+    TransferKey key{0.0f, glm::vec4(1.0f)};
+    if (auto err = numberFromJson<float>(k["pos"], key.position, 0.0f, 1.0f)) fail(i, "position " + *err);
+    const auto& c = k["color"];
+    if (!c.is_array() || (c.size() != 3 && c.size() != 4))
+      fail(i, "expected a colour [r, g, b] or [r, g, b, a], got " + jsonTypeName(c));
+    for (std::size_t n = 0; n < c.size(); ++n)
+      if (auto err = numberFromJson<float>(c[n], key.color[static_cast<int>(n)], 0.0f, 1.0f))
+        fail(i, "colour component " + std::to_string(n) + ": " + *err);
     keys.push_back(key);
   }
   tf = TransferFunction(std::move(keys));

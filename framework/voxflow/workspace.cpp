@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "voxflow/atomic_file.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 #include "voxflow/processor_registry.h"
 
 namespace voxflow {
@@ -62,13 +64,12 @@ void loadProcessors(const json& list, Network& net, const ProcessorRegistry& reg
       problems.add(pointer, "a processor must be an object with \"id\" and \"type\"");
       continue;
     }
-    const json id = entry.value("id", json());
-    const json type = entry.value("type", json());
-    if (!id.is_string() || !type.is_string()) {
+    const auto idIt = entry.find("id"), typeIt = entry.find("type");
+    if (idIt == entry.end() || typeIt == entry.end() || !idIt->is_string() || !typeIt->is_string()) {
       problems.add(pointer, "a processor needs a string \"id\" and a string \"type\"");
       continue;
     }
-    const std::string idText = id.get<std::string>(), typeText = type.get<std::string>();
+    const std::string idText = idIt->get<std::string>(), typeText = typeIt->get<std::string>();
     auto proc = registry.create(typeText);
     if (!proc) {
       std::string hint;
@@ -96,6 +97,10 @@ void loadConnections(const json& list, Network& net, Problems& problems) {
     problems.add("/connections", "must be an array of [\"processor.outport\", \"processor.inport\"] pairs");
     return;
   }
+  // Resolved here one by one, then made together (Network::connectAll), so
+  // that the cycle check is one pass however the list is ordered.
+  std::vector<Connection> requests;
+  std::vector<std::string> pointers;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto& c = list[i];
     const std::string pointer = "/connections/" + std::to_string(i);
@@ -122,17 +127,12 @@ void loadConnections(const json& list, Network& net, Problems& problems) {
     if (!out) problems.add(pointer + "/0", describeMissing(from, true));
     if (!in) problems.add(pointer + "/1", describeMissing(to, false));
     if (!out || !in) continue;
-    if (auto why = net.whyNotConnectable(*out, *in)) {
-      problems.add(pointer, *why);
-      continue;
-    }
-    if (!in->isMulti() && in->isConnected()) {
-      problems.add(pointer, "inport " + to + " takes one connection and already has " +
-                                in->connections().front()->path());
-      continue;
-    }
-    net.connect(*out, *in);
+    requests.push_back({out, in});
+    pointers.push_back(pointer);
   }
+  const auto refused = net.connectAll(requests);
+  for (std::size_t i = 0; i < refused.size(); ++i)
+    if (refused[i]) problems.add(pointers[i], *refused[i]);
 }
 
 void loadLinks(const json& list, Network& net, Problems& problems) {
@@ -153,8 +153,13 @@ void loadLinks(const json& list, Network& net, Problems& problems) {
       problems.add(pointer, "link ends must be of the form processor.property");
       continue;
     }
+    const auto both = l.find("both");
+    if (both != l.end() && !both->is_boolean()) {
+      problems.add(pointer + "/both", "\"both\" must be true or false, not " + jsonTypeName(*both));
+      continue;
+    }
     try {
-      net.addLink({{from->first, from->second}, {to->first, to->second}, l.value("both", false)});
+      net.addLink({{from->first, from->second}, {to->first, to->second}, both != l.end() && both->get<bool>()});
     } catch (const NetworkError& e) {
       problems.add(pointer, e.what());
     }
@@ -188,13 +193,20 @@ void migrateWorkspace(json& ws, const std::vector<WorkspaceMigration>& migration
                                         std::to_string(kWorkspaceVersion) + ")"});
     return;
   }
-  int version = ws["version"].get<int>();
-  if (version > kWorkspaceVersion) {
-    problems.push_back({"/version", "version " + std::to_string(version) +
+  // Read without a wrap: 4294967297 is a version from the future, not 1.
+  const json& v = ws["version"];
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(kWorkspaceVersion)
+                             : v.get<std::int64_t>() > kWorkspaceVersion) {
+    problems.push_back({"/version", "version " + v.dump() +
                                         " was written by a newer Voxflow; this one reads up to version " +
                                         std::to_string(kWorkspaceVersion)});
     return;
   }
+  if (v.get<std::int64_t>() < 0) {
+    problems.push_back({"/version", "version " + v.dump() + " is not a workspace version (negative)"});
+    return;
+  }
+  int version = static_cast<int>(v.get<std::int64_t>());
   while (version < kWorkspaceVersion) {
     auto it = std::find_if(migrations.begin(), migrations.end(),
                            [&](const WorkspaceMigration& m) { return m.fromVersion == version; });
@@ -214,26 +226,39 @@ LoadedWorkspace workspaceFromJson(const json& input, const ProcessorRegistry& re
     problems.add("", "a workspace must be a JSON object");
     return result;
   }
-  if (input.value("format", json()) != kWorkspaceFormat)
+  if (auto format = input.find("format"); format == input.end() || *format != kWorkspaceFormat)
     problems.add("/format", std::string("expected \"") + kWorkspaceFormat + "\"; is this a Voxflow workspace?");
-  json ws = input;
-  const auto before = result.problems.size();
-  migrateWorkspace(ws, workspaceMigrations(), result.problems);
-  if (result.problems.size() != before) return result;
-  for (const auto& [key, value] : ws.items()) {
+  // A current workspace is read in place; only an old one is copied to be
+  // migrated. (Copying is recursive: no whole-document copy we can avoid.)
+  const json* ws = &input;
+  json migrated;
+  if (auto v = input.find("version"); v == input.end() || !v->is_number_integer() || *v != kWorkspaceVersion) {
+    migrated = input;
+    const auto before = result.problems.size();
+    migrateWorkspace(migrated, workspaceMigrations(), result.problems);
+    if (result.problems.size() != before) return result;
+    ws = &migrated;
+  }
+  for (const auto& [key, value] : ws->items()) {
     if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links")
       problems.add("/" + key, "unknown section '" + key + "' (known: format, version, processors, connections, links)");
   }
-  loadProcessors(ws.value("processors", json::array()), *result.network, registry, ctx, problems);
-  loadConnections(ws.value("connections", json::array()), *result.network, problems);
-  loadLinks(ws.value("links", json::array()), *result.network, problems);
+  // A section by reference (json::value() would copy it), [] when absent.
+  auto section = [&](const char* key) -> const json& {
+    static const json kAbsent = json::array();  // immutable, not state
+    auto it = ws->find(key);
+    return it == ws->end() ? kAbsent : *it;
+  };
+  loadProcessors(section("processors"), *result.network, registry, ctx, problems);
+  loadConnections(section("connections"), *result.network, problems);
+  loadLinks(section("links"), *result.network, problems);
   return result;
 }
 
 LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry& registry, const SerializeContext& ctx) {
   json parsed;
   try {
-    parsed = json::parse(text);
+    parsed = parseJson(text);  // depth-bounded (json_parse.h)
   } catch (const json::parse_error& e) {
     LoadedWorkspace result{std::make_unique<Network>(), {}};
     std::string what = e.what();
@@ -246,16 +271,18 @@ LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry
 }
 
 LoadedWorkspace loadWorkspace(const std::filesystem::path& file, const ProcessorRegistry& registry) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  // Only a regular file of bounded size (regular_file.h): a FIFO or
+  // /dev/zero is refused with a message instead of blocking or filling memory.
+  std::string text;
+  try {
+    text = readRegularFile(file, "workspace file");
+  } catch (const FileReadError& e) {
     LoadedWorkspace result{std::make_unique<Network>(), {}};
-    result.problems.push_back({file.string(), "cannot open the workspace file (does it exist?)"});
+    result.problems.push_back({file.string(), "cannot open the workspace file: " + e.reason()});
     return result;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
   SerializeContext ctx{std::filesystem::absolute(file).parent_path()};
-  auto result = workspaceFromText(buffer.str(), registry, ctx);
+  auto result = workspaceFromText(text, registry, ctx);
   for (auto& p : result.problems) p.where = file.filename().string() + (p.where.empty() ? "" : ":" + p.where);
   return result;
 }

@@ -5,7 +5,9 @@
 // enter the network here and travel upstream.
 //
 // Inports:  image (Image)
-// Properties: size (ivec2, pixels)
+// Properties: size (ivec2, pixels; up to kMaxImageSide, and what the GL
+//             allows is checked where a context exists: image_size_limit.h)
+#include "voxflow/image_size_limit.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/processor.h"
@@ -29,7 +31,7 @@ class Canvas : public Processor {
 
  private:
   ImageInport imageIn_{"image", "The image to show"};
-  IVec2Property size_{"size", "Size", {512, 512}, {1, 1}, {8192, 8192}};
+  IVec2Property size_{"size", "Size", {512, 512}, {1, 1}, {kMaxImageSide, kMaxImageSide}};
 };
 
 }  // namespace voxflow

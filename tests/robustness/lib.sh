@@ -7,8 +7,16 @@ source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh"
 # refused CODE MAX_MB MAX_S DESCRIPTION -- COMMAND...: COMMAND must exit with
 # CODE (not a signal) within MAX_S seconds and peak at most MAX_MB of
 # resident memory; stdout/stderr land in $TMP/out and $TMP/err as for expect.
+# Under AddressSanitizer (build-asan) the program needs about three times
+# the memory (shadow, quarantine) and twice the time: the bounds scale so
+# that they still catch what they are for (gigabytes, hangs).
+if ldd "$VOXFLOW" 2>/dev/null | grep -q libasan; then
+  bound_scale_mb=4 bound_scale_s=3
+else
+  bound_scale_mb=1 bound_scale_s=1
+fi
 refused() {
-  local code="$1" max_mb="$2" max_s="$3" what="$4"
+  local code="$1" max_mb=$(($2 * bound_scale_mb)) max_s=$(($3 * bound_scale_s)) what="$4"
   shift 5
   timeout --signal=KILL "$max_s" /usr/bin/time -f '%M' -o "$TMP/peak_kb" "$@" >"$TMP/out" 2>"$TMP/err"
   local rc=$?

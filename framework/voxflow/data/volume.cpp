@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -72,6 +73,15 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
   if (!(spacing.x > 0.0f && spacing.y > 0.0f && spacing.z > 0.0f) ||
       !std::isfinite(spacing.x) || !std::isfinite(spacing.y) || !std::isfinite(spacing.z)) {
     throw std::invalid_argument("Volume: spacing must be positive and finite");
+  }
+  // The physical size must be finite and within what a camera can frame
+  // (camera_property.cpp bounds coordinates at 1e9 mm): a spacing of 3e38
+  // is finite, but its extent is not, and everything drawn from it is blank.
+  if (const glm::vec3 extent = glm::vec3(dims) * spacing; !(glm::all(glm::lessThanEqual(extent, glm::vec3(1e9f))))) {
+    std::ostringstream what;
+    what << "Volume: " << dimsText(dims) << " voxels of spacing " << spacing.x << " x " << spacing.y << " x "
+         << spacing.z << " mm make a volume too large to show (at most 1e9 mm per side)";
+    throw std::invalid_argument(what.str());
   }
   const std::size_t expected = voxelCount() * voxelSize(type);
   if (voxels_.size() != expected) {

@@ -1,5 +1,7 @@
 #include "voxflow/gl/context.h"
 
+#include <algorithm>
+
 #include "voxflow/gl/gl.h"
 
 namespace voxflow::gl {
@@ -29,6 +31,14 @@ void Context::queryInfo() {
   info_.glslVersion = glString(GL_SHADING_LANGUAGE_VERSION);
   info_.maxTextureSize = glInt(GL_MAX_TEXTURE_SIZE);
   info_.max3DTextureSize = glInt(GL_MAX_3D_TEXTURE_SIZE);
+  info_.maxRenderbufferSize = glInt(GL_MAX_RENDERBUFFER_SIZE);
+  GLint viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  info_.maxViewportSide = std::min(viewport[0], viewport[1]);
+}
+
+int ContextInfo::maxImageSide() const {
+  return std::min({maxTextureSize, maxRenderbufferSize, maxViewportSide});
 }
 
 }  // namespace voxflow::gl

@@ -20,6 +20,11 @@ struct ContextInfo {
   std::string glslVersion;  // GL_SHADING_LANGUAGE_VERSION
   int maxTextureSize = 0;   // GL_MAX_TEXTURE_SIZE: largest 2D texture side
   int max3DTextureSize = 0; // GL_MAX_3D_TEXTURE_SIZE: largest volume side
+  int maxRenderbufferSize = 0;  // GL_MAX_RENDERBUFFER_SIZE
+  int maxViewportSide = 0;      // the smaller of GL_MAX_VIEWPORT_DIMS
+  // The largest image side that can be rendered: the smallest of the three
+  // 2D limits above (image_size_limit.h).
+  int maxImageSide() const;
 };
 
 class Context {
