@@ -43,7 +43,6 @@ std::filesystem::path installPrefix();
 // Entries 1-3 of the search path above, in order.
 std::vector<PluginSearchEntry> pluginSearchPath();
 
-// Never throws for a bad plugin; see warnings.
 // Whether this program can run --python files (built with Python).
 bool pythonAvailable();
 // Runs each file (--python FILE.py) and registers the processor classes it
@@ -51,6 +50,7 @@ bool pythonAvailable();
 // or saying that this program was built without Python.
 void loadPythonFiles(AppSetup& setup, const std::vector<std::filesystem::path>& files);
 
+// Never throws for a bad plugin; see warnings.
 void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>& pluginFiles);
 
 }  // namespace voxflow

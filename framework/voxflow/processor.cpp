@@ -117,6 +117,10 @@ void Processor::run(EvaluationContext& ctx) {
   } catch (const std::exception& e) {
     error_ = e.what();
     for (auto* o : outports_) o->clearData();
+  } catch (...) {
+    // A plugin's processor is foreign code and may throw anything.
+    error_ = "failed with an exception that is not a std::exception";
+    for (auto* o : outports_) o->clearData();
   }
   // What it read is seen either way: a failure is not retried until
   // something changes. Property changes count as handled only when the work
