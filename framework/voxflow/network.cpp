@@ -106,6 +106,7 @@ std::vector<std::string> Network::replace(std::string_view id, std::unique_ptr<P
   std::unique_ptr<Processor> dropped = std::move(*it);
   *it = std::move(replacement);
   Processor& now = **it;
+  byId_[now.id_] = &now;
   std::vector<std::string> lost;
   for (auto& e : edges) {
     Outport* from = e.from ? e.from : now.outport(e.fromName);

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "voxflow/network.h"
+
 #include "core/data_arrays.h"
 #include "core/json_python.h"
 #include "voxflow/bool_property.h"
@@ -157,7 +159,10 @@ PythonProcessorType::~PythonProcessorType() {
 
 void PythonProcessorType::registerInto(const std::shared_ptr<PythonProcessorType>& type,
                                        ProcessorRegistry& registry) {
-  registry.add(type->info(), [type] { return std::make_unique<PythonProcessor>(type); });
+  // The first registration of a type wins (ProcessorRegistry::add): a second
+  // class of the same name is refused here, in Python, with the reason.
+  if (!registry.add(type->info(), [type] { return std::make_unique<PythonProcessor>(type); }))
+    throw NetworkError("a processor type '" + type->info().type + "' is already registered");
 }
 
 PythonProcessor::PythonProcessor(std::shared_ptr<const PythonProcessorType> type)
