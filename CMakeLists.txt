@@ -6,6 +6,7 @@ option(VOXFLOW_BUILD_EDITOR "Build the GLFW + Dear ImGui graph editor" ON)
 option(VOXFLOW_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(VOXFLOW_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; see scripts/run-fuzz.sh)" OFF)
 option(VOXFLOW_BUILD_GL_TESTS "Build the GL tests (tests/gl; off in the sanitizer build)" ON)
+option(VOXFLOW_BUILD_PYTHON "Build the Python module when Python and pybind11 are found (off in the sanitizer build)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,7 +51,9 @@ add_subdirectory(ports)
 add_subdirectory(processors)
 # The Python module (python/): only where Python and pybind11 are installed.
 # Found before app/ so the CLI and the editor can embed Python for --python.
-find_package(Python3 3.9 COMPONENTS Interpreter Development)
+if(VOXFLOW_BUILD_PYTHON)
+  find_package(Python3 3.9 COMPONENTS Interpreter Development)
+endif()
 if(Python3_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
