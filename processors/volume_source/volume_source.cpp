@@ -1,5 +1,7 @@
 #include "volume_source/volume_source.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "voxflow/io/raw_reader.h"
@@ -24,22 +26,16 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
   timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
 }
 
-std::string VolumeSource::loadKey() const {
-  nlohmann::json key{{"source", source_.get()}};
-  if (source_.is("phantom")) {
-    key["phantom"] = phantom_.get();
-    key["size"] = phantomSize_.get();
-  } else {
-    key["file"] = file_.get().string();
-    key["placement"] = placement_.get();
-  }
-  if (source_.is("file")) key["dicom_series"] = dicomSeries_.get();
-  if (source_.is("raw")) {
-    for (const Property* p : std::initializer_list<const Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_,
-                                                                    &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_})
-      key[p->id()] = p->toJson();
-  }
-  return key.dump();
+bool VolumeSource::sourceChanged() const {
+  // What is read depends on these; `timestep` only picks a step of it.
+  auto modified = [](std::initializer_list<const Property*> ps) {
+    return std::any_of(ps.begin(), ps.end(), [](const Property* p) { return p->isModified(); });
+  };
+  if (source_.isModified()) return true;
+  if (source_.is("phantom")) return modified({&phantom_, &phantomSize_});
+  if (modified({&file_, &placement_})) return true;
+  if (source_.is("file")) return modified({&dicomSeries_});
+  return modified({&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_});
 }
 
 std::shared_ptr<const VolumeSequence> VolumeSource::load(EvaluationContext& ctx) const {
@@ -77,12 +73,9 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(EvaluationContext& ctx)
 }
 
 void VolumeSource::process(EvaluationContext& ctx) {
-  const std::string key = loadKey();
-  if (key != loadedKey_ || !loaded_) {
+  if (!loaded_ || sourceChanged()) {
     loaded_.reset();
-    loadedKey_.clear();
     loaded_ = load(ctx);
-    loadedKey_ = key;
     ++loads_;
     sequenceOut_.setData(loaded_);
   } else if (!sequenceOut_.hasData()) {

@@ -53,7 +53,9 @@ class VolumeSource : public Processor {
   void process(EvaluationContext& ctx) override;
 
  private:
-  std::string loadKey() const;
+  // Whether a property that decides what is read changed since the last
+  // successful run (change tracking, Property::isModified).
+  bool sourceChanged() const;
   std::shared_ptr<const VolumeSequence> load(EvaluationContext& ctx) const;
 
   VolumeSequenceOutport sequenceOut_{"sequence", "Every time step"};
@@ -79,7 +81,6 @@ class VolumeSource : public Processor {
   IntProperty rawTimesteps_{"raw_timesteps", "Raw time steps", 1, 1, 4096};
   IntProperty timestep_{"timestep", "Time step", 0, 0, 4095};
 
-  std::string loadedKey_;
   std::shared_ptr<const VolumeSequence> loaded_;
   int loads_ = 0;
 };
