@@ -106,11 +106,11 @@ if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null; then
   expect 0 "read the package's Depends" -- dpkg-deb -f "$DEB" Depends
   contains "$TMP/out" "libpng" "Depends come from shlibdeps (libpng)"
   contains "$TMP/out" "libc6" "Depends come from shlibdeps (libc6)"
-  expect 0 "dpkg -x into a scratch root" -- dpkg -x "$DEB" "$TMP/root"
-  expect 0 "voxflow --version from the scratch root" -- "$TMP/root/usr/bin/voxflow" --version
+  expect 0 "dpkg -x into a scratch root" -- dpkg -x "$DEB" "$TMP/debroot"
+  expect 0 "voxflow --version from the scratch root" -- "$TMP/debroot/usr/bin/voxflow" --version
   contains "$TMP/out" "voxflow 0.2.0" "the packaged voxflow runs"
   expect 0 "render from the scratch root" -- \
-    "$TMP/root/usr/bin/voxflow" render "$SRC/workspaces/isosurface.json" --size 96x96 --out "$TMP/deb-out"
+    "$TMP/debroot/usr/bin/voxflow" render "$SRC/workspaces/isosurface.json" --size 96x96 --out "$TMP/deb-out"
   [ -s "$TMP/deb-out/canvas.png" ] && echo "ok: rendered from the package" || { echo "FAIL: no image"; failures=$((failures + 1)); }
   stage "deb"
 else
