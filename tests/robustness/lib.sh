@@ -8,15 +8,17 @@ source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh"
 # CODE (not a signal) within MAX_S seconds and peak at most MAX_MB of
 # resident memory; stdout/stderr land in $TMP/out and $TMP/err as for expect.
 # Under AddressSanitizer (build-asan) the program needs about three times
-# the memory (shadow, quarantine) and twice the time: the bounds scale so
-# that they still catch what they are for (gigabytes, hangs).
+# the memory (shadow, quarantine) plus some 110 MB resident for the runtime
+# itself (measured: `voxflow info` refusing a FIFO peaks at 110-115 MB), and
+# twice the time: the bounds scale so that they still catch what they are
+# for (gigabytes, hangs).
 if ldd "$VOXFLOW" 2>/dev/null | grep -q libasan; then
-  bound_scale_mb=4 bound_scale_s=3
+  bound_scale_mb=4 bound_base_mb=160 bound_scale_s=3
 else
-  bound_scale_mb=1 bound_scale_s=1
+  bound_scale_mb=1 bound_base_mb=0 bound_scale_s=1
 fi
 refused() {
-  local code="$1" max_mb=$(($2 * bound_scale_mb)) max_s=$(($3 * bound_scale_s)) what="$4"
+  local code="$1" max_mb=$(($2 * bound_scale_mb + bound_base_mb)) max_s=$(($3 * bound_scale_s)) what="$4"
   shift 5
   timeout --signal=KILL "$max_s" /usr/bin/time -f '%M' -o "$TMP/peak_kb" "$@" >"$TMP/out" 2>"$TMP/err"
   local rc=$?
