@@ -28,5 +28,7 @@ bash scripts/build-sanitized.sh
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:detect_leaks=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# Tells the robustness catalogue to scale its memory and time bounds.
+export VOXFLOW_SANITIZED=1
 # Labels: fuzz seeds join automatically once fuzz/ registers tests labelled `fuzz`.
 (cd build-asan && ctest --output-on-failure -j"$(nproc)" -L '^(unit|cli|robustness|fuzz)$' "$@")

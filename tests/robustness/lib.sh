@@ -12,7 +12,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh"
 # itself (measured: `voxflow info` refusing a FIFO peaks at 110-115 MB), and
 # twice the time: the bounds scale so that they still catch what they are
 # for (gigabytes, hangs).
-if ldd "$VOXFLOW" 2>/dev/null | grep -q libasan; then
+# (The ldd output is read whole: under pipefail, `ldd | grep -q` fails when
+# grep stops early and ldd dies of SIGPIPE, which once made CI take a
+# sanitized binary for a plain one.)
+ldd_output=$(ldd "$VOXFLOW" 2>/dev/null || true)
+if [ -n "${VOXFLOW_SANITIZED:-}" ] || [[ "$ldd_output" == *libasan* ]]; then
   bound_scale_mb=4 bound_base_mb=160 bound_scale_s=3
 else
   bound_scale_mb=1 bound_base_mb=0 bound_scale_s=1

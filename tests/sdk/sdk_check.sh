@@ -38,7 +38,7 @@ contains "$TMP/out" "voxflow 0.2.0" "prints the version"
 contains "$TMP/out" "plugin ABI " "prints the plugin ABI number"
 contains "$TMP/out" "compiler ABI tag " "prints the compiler ABI tag"
 contains "$TMP/out" "renderer " "prints the renderer line"
-if readelf -d "$P/bin/voxflow" | grep -q 'RUNPATH.*\$ORIGIN/\.\./lib'; then echo "ok: relative RUNPATH"
+if readelf -d "$P/bin/voxflow" | grep 'RUNPATH.*\$ORIGIN/\.\./lib' >/dev/null; then echo "ok: relative RUNPATH"
 else echo "FAIL: voxflow has no relative RUNPATH"; failures=$((failures + 1)); fi
 stage install
 
