@@ -4,9 +4,12 @@
 // measured in the same run. Not a test: run it by hand (docs/performance.md).
 //
 //   build/bin/bench_raycaster [--rounds N] [--size S] [--image PIXELS] [--only TEXT]
+//                             [--tsv FILE] [--images DIR]
 //
 // (defaults: 5 rounds, a 256^3 volume, a 512 x 512 image, every case; --only
-// keeps the RayCaster cases whose name contains TEXT).
+// keeps the RayCaster cases whose name contains TEXT; --tsv appends one line
+// "case<TAB>wall ms<TAB>cpu ms<TAB>samples" per row for scripts/bench.sh;
+// --images saves each RayCaster case's last image as DIR/raycaster-<slug>.png).
 //
 // Every case is run `rounds` times, interleaved (bare, RayCaster cases, bare,
 // ...), so that load from other processes hits all alike; the best (lowest)
@@ -28,7 +31,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cctype>
 #include <cstring>
+#include <fstream>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -43,6 +49,7 @@
 #include "voxflow/gl/shader_sources.h"
 #include "voxflow/gl/volume_textures.h"
 #include "voxflow/network.h"
+#include "voxflow/data/image.h"
 #include "voxflow/phantoms/phantom.h"
 #include "voxflow/processor.h"
 #include "voxflow/ports/volume_port.h"
@@ -141,6 +148,17 @@ void main() {
 }
 )";
 
+// "RayCaster DVR phong, every sample" -> "dvr-phong-every-sample".
+std::string slug(const std::string& name) {
+  std::string out;
+  for (char c : name.substr(name.rfind("RayCaster ", 0) == 0 ? 10 : 0)) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out;
+}
+
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   s.replace(s.find(from), from.size(), to);
   return s;
@@ -153,13 +171,18 @@ int main(int argc, char** argv) {
   int volumeSize = 256;
   int imageSide = 512;
   std::string only;  // case names containing this (all when empty)
+  std::string tsvPath, imageDir;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) volumeSize = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--image") && i + 1 < argc) imageSide = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--tsv") && i + 1 < argc) tsvPath = argv[++i];
+    else if (!std::strcmp(argv[i], "--images") && i + 1 < argc) imageDir = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--rounds N] [--size S] [--image PIXELS] [--only TEXT]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--rounds N] [--size S] [--image PIXELS] [--only TEXT] [--tsv FILE] [--images DIR]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -322,7 +345,10 @@ int main(int argc, char** argv) {
   const double bareWallNs = bareR8Best.wallMs * 1e6 / bareSamples;
   const double bareCpuNs = bareR8Best.cpuMs * 1e6 / bareSamples;
   const double rgbaWallNs = bareRgba8Best.wallMs * 1e6 / bareSamples;
+  std::ofstream tsv;
+  if (!tsvPath.empty()) tsv.open(tsvPath, std::ios::app);
   auto row = [&](const std::string& name, const Timing& t, double samples) {
+    if (tsv.is_open()) tsv << name << '\t' << t.wallMs << '\t' << t.cpuMs << '\t' << samples << '\n';
     const double wallNs = t.wallMs * 1e6 / samples, cpuNs = t.cpuMs * 1e6 / samples;
     std::printf("%-38s %8.1f ms %8.1f ms %7.1f M %8.1f M/s %7.2fx %7.2fx %7.2fx\n", name.c_str(), t.wallMs, t.cpuMs,
                 samples / 1e6, samples / t.wallMs / 1e3, wallNs / bareWallNs, cpuNs / bareCpuNs, wallNs / rgbaWallNs);
@@ -335,6 +361,19 @@ int main(int argc, char** argv) {
   for (const auto& c : cases) row(c.name, c.best, raySamples);
   std::printf("\nvs bare = wall time per sample / that of the bare R8 loop (the target: <= 1.2); (cpu) the same\n"
               "by process CPU time; vs RGBA8 = against the bare loop on the packed texture format.\n");
+
+  if (!imageDir.empty()) {
+    std::filesystem::create_directories(imageDir);
+    for (const auto& c : cases) {
+      set("mode", c.mode);
+      set("shading", c.shading);
+      set("transfer_function", c.tf);
+      warm();
+      const auto path = std::filesystem::path(imageDir) / ("raycaster-" + slug(c.name) + ".png");
+      writePng(*canvas->image(), path);
+      std::printf("image: %s\n", path.c_str());
+    }
+  }
 
   network.reset();  // GL objects go while the context is current
   textures.clear();
