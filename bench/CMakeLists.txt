@@ -7,3 +7,22 @@ target_link_libraries(bench_geometry PRIVATE voxflow::processors voxflow::ports)
 # The C++ half of bench/python_render_bench.py (render into numpy vs the CLI path).
 add_executable(bench_render_path render_path_bench.cpp)
 target_link_libraries(bench_render_path PRIVATE voxflow::processors voxflow::ports)
+
+# The VTK peer (bench/vtk_peer_bench.cpp): opt-in, so that the default build
+# and CI never look for VTK (scripts/bench.sh installs libvtk9-dev and turns
+# it on). Debian's VTK package config needs MPI found first.
+option(VOXFLOW_BUILD_VTK_PEER "Build bench_vtk_peer (needs VTK 9: libvtk9-dev)" OFF)
+if(VOXFLOW_BUILD_VTK_PEER)
+  find_package(MPI QUIET)
+  find_package(VTK 9 COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+               RenderingVolume RenderingVolumeOpenGL2)
+  if(VTK_FOUND)
+    add_executable(bench_vtk_peer vtk_peer_bench.cpp)
+    # voxflow::core only (phantom, transfer function, PNG): no voxflow GL in the VTK process.
+    target_link_libraries(bench_vtk_peer PRIVATE voxflow::core ${VTK_LIBRARIES})
+    # Registers the OpenGL2 overrides, so vtkGPUVolumeRayCastMapper::New() is the real mapper.
+    vtk_module_autoinit(TARGETS bench_vtk_peer MODULES ${VTK_LIBRARIES})
+  else()
+    message(WARNING "VOXFLOW_BUILD_VTK_PEER is on but VTK 9 was not found (apt-get install libvtk9-dev): no bench_vtk_peer")
+  endif()
+endif()
