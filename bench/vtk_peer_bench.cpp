@@ -14,7 +14,8 @@
 // --tsv appends "vtk <case><TAB>wall ms<TAB>cpu ms" per case (the format
 // scripts/bench.sh reads); --images saves each case's last picture as
 // DIR/vtk-<slug>.png, the slug of the matching RayCaster case (bench_raycaster
-// writes DIR/raycaster-<slug>.png), so the two can be put side by side.
+// writes DIR/raycaster-<slug>.png), so the two can be put side by side; where
+// the RayCaster's is already there, it prints how far apart the two are.
 //
 // What is matched, and what cannot be, is in docs/performance.md ("The VTK
 // peer"). In short: the volume's voxel centres, the view, the sample
@@ -157,6 +158,37 @@ Image readImage(vtkUnsignedCharArray& pixels, int width, int height) {
   return image;
 }
 
+// How far VTK's picture is from the RayCaster's of the same case (its PNG
+// from bench_raycaster --images, when there): mean and 99th percentile of
+// the absolute difference of premultiplied colour per channel, in 1/255,
+// and VTK's total brightness over the RayCaster's. Printed, not judged:
+// what differs by design is in docs/performance.md.
+void comparePictures(const Image& vtk, const std::filesystem::path& raycasterPng, const std::string& name) {
+  if (!std::filesystem::exists(raycasterPng)) return;
+  const Image ours = readPng(raycasterPng);
+  if (ours.size() != vtk.size()) {
+    std::printf("picture %s: %s is %dx%d, VTK's %dx%d: not compared\n", name.c_str(), raycasterPng.c_str(),
+                ours.width(), ours.height(), vtk.width(), vtk.height());
+    return;
+  }
+  std::vector<float> differences;
+  differences.reserve(ours.colors().size() * 3);
+  double sumVtk = 0.0, sumOurs = 0.0, sumDifference = 0.0;
+  for (std::size_t i = 0; i < ours.colors().size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const float a = vtk.colors()[i][k], b = ours.colors()[i][k];
+      differences.push_back(std::abs(a - b));
+      sumDifference += std::abs(a - b);
+      sumVtk += a;
+      sumOurs += b;
+    }
+  const std::size_t p99 = differences.size() * 99 / 100;
+  std::nth_element(differences.begin(), differences.begin() + static_cast<std::ptrdiff_t>(p99), differences.end());
+  std::printf("picture %s vs %s: mean |difference| %.2f/255, 99th percentile %.1f/255, brightness VTK/RayCaster %.3f\n",
+              name.c_str(), raycasterPng.filename().c_str(), 255.0 * sumDifference / differences.size(),
+              255.0 * differences[p99], sumOurs > 0.0 ? sumVtk / sumOurs : 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -287,19 +319,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  for (auto& c : cases) {  // warm-up: each variant's shader once (not timed)
-    configure(c);
-    frame();
-  }
-  for (int r = 0; r < rounds; ++r) {
-    for (auto& c : cases) {
-      configure(c);
-      frame();  // rebuilds the shader when the blend mode or shading changed (not timed below)
-      measure(c.best, frame);
-    }
-    std::fprintf(stderr, "round %d/%d done\n", r + 1, rounds);
-  }
-
+  // Each round, each case: one untimed frame after switching (VTK rebuilds
+  // the shader when the blend mode or shading changed, and the transfer
+  // function's tables), then the timed one. The last round's timed frames
+  // are the saved pictures.
   std::ofstream tsv;
   if (!tsvPath.empty()) {
     tsv.open(tsvPath, std::ios::app);
@@ -308,26 +331,40 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (!imageDir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(imageDir, error);
+    if (error) {
+      std::fprintf(stderr, "%s: cannot create %s: %s\n", argv[0], imageDir.c_str(), error.message().c_str());
+      return 1;
+    }
+  }
+  for (int r = 0; r < rounds; ++r) {
+    for (auto& c : cases) {
+      configure(c);
+      frame();
+      measure(c.best, frame);
+      if (r + 1 == rounds && !imageDir.empty()) {
+        const auto path = std::filesystem::path(imageDir) / ("vtk-" + c.slug + ".png");
+        try {
+          const Image picture = readImage(*pixels, imageSide, imageSide);
+          writePng(picture, path);
+          std::printf("image: %s\n", path.c_str());
+          comparePictures(picture, std::filesystem::path(imageDir) / ("raycaster-" + c.slug + ".png"), "vtk-" + c.slug);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+          return 1;
+        }
+      }
+    }
+    std::fprintf(stderr, "round %d/%d done\n", r + 1, rounds);
+  }
+
   std::printf("\n%-38s %11s %11s\n", "case (best of rounds)", "frame wall", "frame cpu");
   for (const auto& c : cases) {
     std::printf("%-38s %8.1f ms %8.1f ms\n", ("VTK " + c.name).c_str(), c.best.wallMs, c.best.cpuMs);
     if (tsv.is_open()) tsv << "vtk " << c.name << '\t' << c.best.wallMs << '\t' << c.best.cpuMs << '\n';
   }
 
-  if (!imageDir.empty()) {
-    try {
-      std::filesystem::create_directories(imageDir);
-      for (const auto& c : cases) {
-        configure(c);
-        frame();
-        const auto path = std::filesystem::path(imageDir) / ("vtk-" + c.slug + ".png");
-        writePng(readImage(*pixels, imageSide, imageSide), path);
-        std::printf("image: %s\n", path.c_str());
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-      return 1;
-    }
-  }
   return 0;
 }

@@ -52,7 +52,11 @@ done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "bench.sh: installing ${missing[*]} with apt-get (benchmark only; VTK is large, several hundred MB)"
   sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null ||
+      { echo "$0: not root and no sudo: install ${missing[*]} (apt-get) and run again" >&2; exit 1; }
+    sudo=(sudo)
+  fi
   if ! "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"; then
     "${sudo[@]}" apt-get update
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
@@ -100,8 +104,8 @@ for ((r = 1; r <= ROUNDS; ++r)); do
     >"$logs/vtk-$r.txt" 2>&1 ||
     { cat "$logs/vtk-$r.txt" >&2; echo "$0: bench_vtk_peer failed (log above)" >&2; exit 1; }
   if [ "$r" -eq 1 ]; then  # which GL each renderer got (both must be llvmpipe on the target machine)
-    grep -h '^GL:' "$logs/raycaster-1.txt" | sed 's/^/bench_raycaster /'
-    grep -h '^GL:\|^mapper:' "$logs/vtk-1.txt" | sed 's/^/bench_vtk_peer  /'
+    { grep -h '^GL:' "$logs/raycaster-1.txt" || true; } | sed 's/^/bench_raycaster /'
+    { grep -h '^GL:\|^mapper:' "$logs/vtk-1.txt" || true; } | sed 's/^/bench_vtk_peer  /'
   fi
   echo "round $r/$ROUNDS done, load average $(load)"
 done
@@ -165,6 +169,9 @@ awk -F'\t' '
     }
     if (!haveBare) print "\n(no bare-loop row in the TSV: no vs bare column)"
   }' "$tsv"
+echo
+echo "pictures, VTK's against the RayCaster's (last round; what differs by design: docs/performance.md):"
+grep -h '^picture ' "$logs/vtk-$ROUNDS.txt" || echo "  (none compared)"
 echo
 stamp "end"
 echo
