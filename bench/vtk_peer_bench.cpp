@@ -1,10 +1,11 @@
 // bench_vtk_peer: the peer of bench_raycaster. Renders the case that
 // bench_raycaster renders (heart phantom 256^3 uint8, 512 x 512, the same
 // camera, sample distance and transfer functions) with VTK's
-// vtkGPUVolumeRayCastMapper, and times it the same way: a warm-up frame per
-// case, then `--rounds` timed frames (Render and the read-back of the pixels,
-// which waits for the GPU), best of rounds, wall and process CPU time
-// (llvmpipe's threads included). Not a test and not built by default: only
+// vtkGPUVolumeRayCastMapper, and times it the same way: `--rounds` rounds,
+// each case in each round an untimed frame (after the switch of case) and a
+// timed one (Render and the read-back of the pixels, which waits for the
+// GPU), best of rounds, wall and process CPU time (llvmpipe's threads
+// included). Not a test and not built by default: only
 // with -DVOXFLOW_BUILD_VTK_PEER=ON and VTK installed (scripts/bench.sh does
 // both). Needs an X display for VTK's GLX window, e.g.
 //
@@ -38,6 +39,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -241,7 +243,7 @@ int main(int argc, char** argv) {
   // bench_raycaster's camera: along -z, fovY 5 degrees, the volume's front
   // face just fills the view.
   const float half = 0.5f * volume->worldExtent().x;
-  const double eyeZ = half + half / std::tan(2.5 * M_PI / 180.0);
+  const double eyeZ = half + half / std::tan(2.5 * std::numbers::pi / 180.0);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, eyeZ);
   camera->SetFocalPoint(0.0, 0.0, 0.0);

@@ -64,7 +64,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # --- 2. build --------------------------------------------------------------
-cmake -S . -B build -G Ninja -DVOXFLOW_BUILD_VTK_PEER=ON >/dev/null
+# The option stays in build/'s cache for scripts/build.sh, which is called
+# with the same build type and interpreter so that it does not reconfigure.
+python=()
+[ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-RelWithDebInfo}" "${python[@]}" \
+  -DVOXFLOW_BUILD_VTK_PEER=ON >/dev/null
 extra_targets=()
 for entry in "${EXTRA_BENCHES[@]}"; do
   read -r target _ <<<"$entry"
