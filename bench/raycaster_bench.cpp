@@ -88,6 +88,11 @@ class FixedVolume : public Processor {
   explicit FixedVolume(std::shared_ptr<const Volume> v) : Processor(processorInfo), volume_(std::move(v)) {
     addPort(out_);
   }
+  void setVolume(std::shared_ptr<const Volume> v) {
+    if (v == volume_) return;
+    volume_ = std::move(v);
+    invalidate();
+  }
 
  protected:
   void process(EvaluationContext&) override { out_.setData(volume_); }
@@ -202,8 +207,11 @@ int main(int argc, char** argv) {
   ctx.volumeTextures = &textures;
 
   // The RayCaster network: FixedVolume -> RayCaster -> Canvas.
+  // The sparse volume of the empty-space skipping cases: the vessels phantom
+  // (thin tubes in empty space), same size.
+  const auto vessels = makePhantom(Phantom::Vessels, volumeSize).step(0);
   auto network = std::make_unique<Network>();
-  network->add(std::make_unique<FixedVolume>(volume), "source");
+  auto* source = static_cast<FixedVolume*>(&network->add(std::make_unique<FixedVolume>(volume), "source"));
   auto* raycaster = static_cast<RayCaster*>(&network->add(std::make_unique<RayCaster>(), "raycaster"));
   auto* canvas = static_cast<Canvas*>(&network->add(std::make_unique<Canvas>(), "canvas"));
   network->connect("source.volume", "raycaster.volume");
@@ -211,11 +219,15 @@ int main(int argc, char** argv) {
   canvas->setSize(imageSize);
   // Along -z, a narrow field of view so that (nearly) every pixel's ray runs
   // front face to back face: the front face just fills the view.
-  Camera cam;
-  const float half = 0.5f * volume->worldExtent().x;
-  cam.fovY = 5.0f;
-  cam.eye = {0.0f, 0.0f, half + half / std::tan(glm::radians(cam.fovY * 0.5f))};
-  cam.farPlane = 20000.0f;
+  auto cameraFor = [](const Volume& v) {
+    Camera c;
+    const float half = 0.5f * v.worldExtent().x;
+    c.fovY = 5.0f;
+    c.eye = {0.0f, 0.0f, half + half / std::tan(glm::radians(c.fovY * 0.5f))};
+    c.farPlane = 20000.0f;
+    return c;
+  };
+  const Camera cam = cameraFor(*volume);
   auto set = [&](const char* prop, const nlohmann::json& value) {
     if (auto err = raycaster->property(prop)->fromJson(value)) {
       std::fprintf(stderr, "%s: %s\n", prop, err->c_str());
@@ -224,6 +236,7 @@ int main(int argc, char** argv) {
   };
   set("camera", cam);
   set("sampling_rate", rate);
+  set("skip_empty_space", false);
   Evaluator evaluator(*network);
   const auto warm = [&] {
     evaluator.evaluate(ctx);
@@ -262,6 +275,8 @@ int main(int argc, char** argv) {
     nlohmann::json tf;
     std::string shading = "phong";
     Timing best;
+    bool skip = true;
+    std::shared_ptr<const Volume> volume;
   };
   // A transfer function too faint for any ray to reach the termination
   // opacity: every sample is taken and composited.
@@ -269,19 +284,40 @@ int main(int argc, char** argv) {
       {{{"pos", 0.0}, {"color", {0.0, 0.0, 0.0, 0.0}}}, {{"pos", 0.1}, {"color", {0.8, 0.6, 0.5, 0.001}}},
        {{"pos", 1.0}, {"color", {1.0, 1.0, 1.0, 0.004}}}});
   std::vector<Case> cases;
-  auto addCase = [&](std::string name, std::string mode, nlohmann::json tf, std::string shading = "phong") {
-    cases.push_back(Case{std::move(name), std::move(mode), std::move(tf), std::move(shading), Timing{}});
+  auto addCase = [&](std::string name, std::string mode, nlohmann::json tf, std::string shading = "phong",
+                     bool skip = true, std::shared_ptr<const Volume> v = nullptr) {
+    cases.push_back(Case{std::move(name), std::move(mode), std::move(tf), std::move(shading), Timing{}, skip,
+                         v ? v : volume});
   };
-  addCase("RayCaster MIP", "mip", "phantom");
-  addCase("RayCaster DVR phong, every sample", "dvr", faint);
-  addCase("RayCaster DVR none, every sample", "dvr", faint, "none");
-  addCase("RayCaster DVR phong, preset phantom", "dvr", "phantom");
-  addCase("RayCaster ISO phong", "iso", "phantom");
+  // The per-sample cases: every sample is taken (the faint function, MIP,
+  // and ISO without a hit before the heart), so skipping would only
+  // measure the volume, not the sample; they run without it.
+  addCase("RayCaster MIP", "mip", "phantom", "phong", false);
+  addCase("RayCaster DVR phong, every sample", "dvr", faint, "phong", false);
+  addCase("RayCaster DVR none, every sample", "dvr", faint, "none", false);
+  addCase("RayCaster DVR phong, preset phantom", "dvr", "phantom", "phong", false);
+  addCase("RayCaster ISO phong", "iso", "phantom", "phong", false);
+  // Empty-space skipping: on the dense heart (the cost of looking) and the
+  // sparse vessels (the gain), each with and without.
+  addCase("heart DVR phong every sample, skipping", "dvr", faint, "phong", true);
+  addCase("heart DVR phong, skipping", "dvr", "phantom", "phong", true);
+  addCase("heart MIP, skipping", "mip", "phantom", "phong", true);
+  addCase("heart MIP, no skipping", "mip", "phantom", "phong", false);
+  addCase("vessels DVR phong, skipping", "dvr", "phantom", "phong", true, vessels);
+  addCase("vessels DVR phong, no skipping", "dvr", "phantom", "phong", false, vessels);
+  addCase("vessels MIP, skipping", "mip", "phantom", "phong", true, vessels);
+  addCase("vessels MIP, no skipping", "mip", "phantom", "phong", false, vessels);
   std::erase_if(cases, [&](const Case& c) { return c.name.find(only) == std::string::npos; });
-  for (auto& c : cases) {  // build each variant once (not timed)
+  auto select = [&](const Case& c) {
+    source->setVolume(c.volume);
+    set("camera", cameraFor(*c.volume));
     set("mode", c.mode);
     set("shading", c.shading);
     set("transfer_function", c.tf);
+    set("skip_empty_space", c.skip);
+  };
+  for (auto& c : cases) {  // build each variant once (not timed)
+    select(c);
     warm();
   }
 
@@ -329,9 +365,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r) {
     measure(bareR8Best, bareFrame(bareR8, r8));
     for (auto& c : cases) {
-      set("mode", c.mode);
-      set("shading", c.shading);
-      set("transfer_function", c.tf);
+      select(c);
       evaluator.evaluate(ctx);  // rebuilds the variant's program if the mode changed (not timed below)
       raycaster->invalidate();
       measure(c.best, [&] { evaluator.evaluate(ctx); });
@@ -358,16 +392,15 @@ int main(int argc, char** argv) {
   row("bare loop, R8 (the volume's texture)", bareR8Best, bareSamples);
   row("bare loop, RGBA8 (packed texture)", bareRgba8Best, bareSamples);
   row("bare loop, R8, 8 samples a trip", bareUnrolledBest, bareSamples);
-  for (const auto& c : cases) row(c.name, c.best, raySamples);
+  const double vesselSamples = countSamples(cameraFor(*vessels), *vessels, imageSize, rate);
+  for (const auto& c : cases) row(c.name, c.best, c.volume == volume ? raySamples : vesselSamples);
   std::printf("\nvs bare = wall time per sample / that of the bare R8 loop (the target: <= 1.2); (cpu) the same\n"
               "by process CPU time; vs RGBA8 = against the bare loop on the packed texture format.\n");
 
   if (!imageDir.empty()) {
     std::filesystem::create_directories(imageDir);
     for (const auto& c : cases) {
-      set("mode", c.mode);
-      set("shading", c.shading);
-      set("transfer_function", c.tf);
+      select(c);
       warm();
       const auto path = std::filesystem::path(imageDir) / ("raycaster-" + slug(c.name) + ".png");
       writePng(*canvas->image(), path);

@@ -58,6 +58,14 @@ EditorApp::EditorApp(const EditorOptions& options)
 
   evaluation_.gl = context_.get();
   evaluation_.volumeTextures = &volumeTextures_;
+  try {
+    volumeTextures_.setBudget(gl::VolumeTextures::configuredBudget());
+  } catch (const std::invalid_argument& e) {
+    log_.error(std::string(e.what()) + "; using " +
+               std::to_string(gl::VolumeTextures::defaultBudget() >> 20) + " MB");
+    volumeTextures_.setBudget(gl::VolumeTextures::defaultBudget());
+  }
+  log_.info("volume texture budget: " + std::to_string(volumeTextures_.budget() >> 20) + " MB");
   // Processors may write only files the user chose in a dialog (the property
   // panel adds them): an opened workspace does not choose (output_policy.h).
   evaluation_.outputs = &outputs_;

@@ -120,6 +120,12 @@ int renderCommand(const std::vector<std::string>& args) {
       return kUsage;
     }
   gl::VolumeTextures textures;
+  try {
+    textures.setBudget(gl::VolumeTextures::configuredBudget());
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "voxflow render: " << e.what() << "\n";
+    return kUsage;
+  }
   EvaluationContext ctx;
   ctx.gl = context.get();
   ctx.volumeTextures = &textures;

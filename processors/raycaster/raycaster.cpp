@@ -1,6 +1,7 @@
 #include "raycaster/raycaster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -10,6 +11,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "voxflow/data/empty_space.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/shader_file.h"
 #include "voxflow/gl/shader_sources.h"
@@ -62,10 +64,13 @@ RayCaster::RayCaster() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{
            &mode_, &transferFunction_, &samplingRate_, &isoValue_, &shading_, &camera_, &dvrDepthThreshold_,
            &earlyTermination_, &clipEnabled_, &clipPlane_, &planeHighlight_, &planeHighlightThickness_,
-           &planeHighlightColor_})
+           &planeHighlightColor_, &skipEmptySpace_})
     addProperty(*p);
   clipPlane_.setDescription("World normal (xyz) and offset (w, mm): samples with dot(normalize(n), p) < w are removed");
   planeHighlight_.setDescription("Draw visible samples within thickness/2 of the clip plane opaque in the highlight colour");
+  skipEmptySpace_.setDescription(
+      "Leap over bricks that cannot change the picture (transparent, below the iso value, below the ray's maximum); "
+      "the picture stays the same, only faster");
 }
 
 RayCaster::~RayCaster() = default;
@@ -105,6 +110,14 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   defines.push_back(shading_.is("tone") ? "SHADING_TONE" : shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG");
   programClips_ = clipEnabled_.get() || clipIn_.data() != nullptr;
   programGeometry_ = geometryIn_.data() != nullptr;
+  // Only shaded DVR needs the gradient, so only it reads the packed texture;
+  // every other variant samples the volume's own (cheaper) texture.
+  programPacked_ = mode_.is("dvr") && !shading_.is("none");
+  // A MIP highlight shows the first visible sample in the slab, whatever the
+  // maximum: no brick may be skipped for it.
+  programSkips_ = skipEmptySpace_.get() && !(mode_.is("mip") && planeHighlight_.get());
+  if (programPacked_) defines.push_back("PACKED");
+  if (programSkips_) defines.push_back("SKIP");
   if (programClips_) defines.push_back("CLIP");
   if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
   if (programGeometry_) defines.push_back("GEOMETRY");
@@ -116,6 +129,7 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   packProgram8_ = gl::Program();
   packProgram16_ = gl::Program();
   transferTexture_ = gl::Texture();  // the table's encoding depends on the mode
+  emptySpace_ = gl::Texture();       // and so does the empty-space map
 }
 
 const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
@@ -190,6 +204,8 @@ void RayCaster::updateTransferTexture(float samplingRate) {
       texels[4 * i + 3] = byte(std::sqrt(alpha));
     }
     transferTexture_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+    tableAlpha_.resize(kTransferTableSize);
+    for (int i = 0; i < kTransferTableSize; ++i) tableAlpha_[static_cast<std::size_t>(i)] = texels[4 * i + 3];
   } else {
     // MIP and ISO read it once per pixel: full precision, opacity as it is.
     std::vector<float> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
@@ -200,6 +216,45 @@ void RayCaster::updateTransferTexture(float samplingRate) {
     transferTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   }
   transferSamplingRate_ = samplingRate;
+  ++tableVersion_;
+}
+
+void RayCaster::updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
+  const bool mip = mode_.is("mip"), iso = mode_.is("iso");
+  // The map depends on the volume and on what is visible: the DVR table,
+  // the iso value, or (MIP) the volume alone.
+  if (emptySpace_ && emptySpaceVolume_.lock() == volume && (mip || iso || emptySpaceTable_ == tableVersion_) &&
+      (!iso || emptySpaceIso_ == isoValue_.get()))
+    return;
+  const BrickRanges& ranges = ctx.volumeTextures->brickRanges(volume);
+  const glm::vec2 toNormalized = normalizedMapping(*volume);
+  const glm::ivec3 bricks = ranges.bricks();
+  std::vector<std::uint8_t> texels(ranges.count() * 4);
+  if (mip) {
+    const std::array<float, 4> levels = mipLevels(ranges, toNormalized);
+    mipLevels_ = glm::vec4(levels[0], levels[1], levels[2], levels[3]);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const auto d = chebyshevDistances(bricks, bricksAbove(ranges, toNormalized, levels[k]));
+      for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i + k] = d[i];
+    }
+  } else {
+    const auto d = chebyshevDistances(bricks, iso ? bricksReaching(ranges, toNormalized, isoValue_.get())
+                                                  : bricksVisibleIn(ranges, toNormalized, tableAlpha_));
+    for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i] = texels[4 * i + 1] = texels[4 * i + 2] = texels[4 * i + 3] = d[i];
+  }
+  if (!emptySpace_ || emptySpace_.size() != bricks) {
+    emptySpace_ = gl::Texture::create3D(GL_RGBA8, bricks);
+    emptySpace_.setFilter(GL_NEAREST, GL_NEAREST);
+    emptySpace_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  emptySpace_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+  std::size_t skippable = 0;
+  for (std::size_t i = 0; i < ranges.count(); ++i) skippable += texels[4 * i] > 0 ? 1 : 0;
+  skippable_ = static_cast<float>(skippable) / static_cast<float>(std::max<std::size_t>(ranges.count(), 1));
+  emptySpaceVolume_ = volume;
+  emptySpaceTable_ = tableVersion_;
+  emptySpaceIso_ = isoValue_.get();
+  ++emptySpaceBuilds_;
 }
 
 // --- geometry input ------------------------------------------------------
@@ -244,11 +299,14 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (size.x <= 0 || size.y <= 0) size = geometry ? geometry->size() : kDefaultSize;
   if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y);
 
-  const gl::Texture& packed = packedTexture(ctx, volume);
+  // Textures of this volume only from here on: a call for another volume
+  // could evict them (VolumeTextures' budget).
+  const gl::Texture* packed = programPacked_ ? &packedTexture(ctx, volume) : nullptr;
   const bool rgba8 = isPackedAsRgba8(*volume);
   const gl::Texture& original = ctx.volumeTextures->get(volume);
   const float rate = samplingRate_.get();
   updateTransferTexture(rate);
+  if (programSkips_) updateEmptySpace(ctx, volume);
 
   const Camera camera = camera_.get();
   const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
@@ -263,16 +321,19 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (geometry) range = bindGeometry(*geometry, range);
   const float step = stepLength(modelToWorld, dims, rate);
 
-  // Packed alpha -> normalised value -> transfer table coordinate.
+  // Raw sample (packed alpha or the volume texture's value) -> normalised
+  // value -> transfer table coordinate. RGBA16 packing stores the
+  // normalised value itself; RGBA8 the voxel's byte, as the volume texture.
   const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
-  const glm::vec2 packedToValue = rgba8 ? glm::vec2(mapping.scale, mapping.offset) : glm::vec2(1.0f, 0.0f);
+  const glm::vec2 rawToValue =
+      packed && !rgba8 ? glm::vec2(1.0f, 0.0f) : glm::vec2(mapping.scale, mapping.offset);
   constexpr float tableScale = (kTransferTableSize - 1.0f) / kTransferTableSize;
   constexpr float tableOffset = 0.5f / kTransferTableSize;
-  const glm::vec2 packedToTf(packedToValue.x * tableScale, packedToValue.y * tableScale + tableOffset);
+  const glm::vec2 rawToTf(rawToValue.x * tableScale, rawToValue.y * tableScale + tableOffset);
   const float iso = isoValue_.get();
   float isoRaw = 0.0f;
-  if (packedToValue.x > 0.0f) isoRaw = (iso - packedToValue.y) / packedToValue.x;
-  else isoRaw = iso <= packedToValue.y ? -1.0f : 2.0f;  // constant volume: normalised value 0 everywhere
+  if (rawToValue.x > 0.0f) isoRaw = (iso - rawToValue.y) / rawToValue.x;
+  else isoRaw = iso <= rawToValue.y ? -3.4e38f : 3.4e38f;  // constant volume: normalised value 0 everywhere
 
   // The clip plane in model space, as a signed world distance.
   const glm::vec4 plane = sharedPlane ? sharedPlane->asVec4() : clipPlane_.get();
@@ -286,14 +347,24 @@ void RayCaster::process(EvaluationContext& ctx) {
   const glm::mat3 gradientToWorld = gradientToWorldMatrix(modelToWorld, dims);
 
   const gl::Program& p = program_;
-  packed.bind(0);
+  if (packed) {
+    packed->bind(0);
+    p.setSampler("packedVolume", 0);
+  }
   original.bind(1);
   transferTexture_.bind(2);
-  p.setSampler("packedVolume", 0);
   p.setSampler("volume", 1);
   p.setSampler("transferFunction", 2);
-  p.setUniform("packedToTf", packedToTf);
-  p.setUniform("packedToValue", packedToValue);
+  p.setUniform("rawToTf", rawToTf);
+  p.setUniform("rawToValue", rawToValue);
+  if (programSkips_) {
+    emptySpace_.bind(5);
+    p.setSampler("emptySpace", 5);
+    p.setUniform("brickCount", emptySpace_.size());
+    p.setUniform("brickSize", static_cast<float>(BrickRanges::kSize));
+    p.setUniform("voxelDims", glm::vec3(dims));
+    p.setUniform("mipLevels", mipLevels_);
+  }
   p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));
   p.setUniform("voxelModel", 1.0f / glm::vec3(dims));
   p.setUniform("gradientToWorld", gradientToWorld);

@@ -2,9 +2,12 @@
 // raycaster.h for what each mode computes). Drawn by a FullscreenPass.
 //
 // Defines: exactly one of MODE_DVR, MODE_MIP, MODE_ISO; one of SHADING_PHONG,
-// SHADING_TONE, SHADING_NONE; optionally CLIP and HIGHLIGHT. Variants are
-// defines rather than uniforms because llvmpipe executes both sides of every
-// branch, uniform or not: a feature that is off must cost nothing.
+// SHADING_TONE, SHADING_NONE; optionally PACKED (DVR with shading: samples
+// come from the packed value + gradient texture, else from the volume's own
+// texture), SKIP (empty-space skipping), CLIP, HIGHLIGHT and GEOMETRY.
+// Variants are defines rather than uniforms because llvmpipe executes both
+// sides of every branch, uniform or not: a feature that is off must cost
+// nothing.
 //
 // Outputs follow gl/render_target.h: premultiplied colour, and depth that is
 // linear in the distance from the eye, 0 at depthRange.x, 1 at depthRange.y,
@@ -15,15 +18,18 @@ in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outDepth;
 
+#if defined(PACKED)
 // The packed volume (pack_volume.glsl): rgb normal * confidence, a value.
 uniform sampler3D packedVolume;
-// a -> transfer function texture coordinate (value mapping and table layout in one).
-uniform vec2 packedToTf;
-// a -> normalised value.
-uniform vec2 packedToValue;
-// The volume's own texture and its mapping to normalised values (ISO refinement).
+#endif
+// The volume's own texture and its mapping to normalised values.
 uniform sampler3D volume;
 uniform vec2 volumeToValue;
+// A raw sample (packed a, or the volume texture's r) -> transfer function
+// texture coordinate (value mapping and table layout in one), and -> the
+// normalised value.
+uniform vec2 rawToTf;
+uniform vec2 rawToValue;
 uniform vec3 voxelModel;       // one voxel in model units (1 / dims)
 uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world gradient
 // rgb: colour; a: sqrt(opacity), for DVR already corrected for the step.
@@ -43,7 +49,7 @@ uniform vec2 depthRange;    // world distances of depth 0 and depth 1
 
 uniform float depthThreshold;    // DVR
 uniform float earlyTermination;  // DVR
-uniform float isoRaw;            // ISO: iso value in the packed texture's units
+uniform float isoRaw;            // ISO: iso value in raw sample units
 uniform float isoValue;          // ISO: normalised
 uniform vec3 isoColor;           // ISO: surface colour
 
@@ -66,6 +72,39 @@ uniform vec2 geometryDepthRange;  // its eye distances of depth 0 and 1
 // makes every later assignment in the loop a masked one and costs about a
 // third of the DVR loop.
 const int kUnroll = 8;
+
+#if defined(SKIP)
+// Empty-space skipping (data/empty_space.h): per brick of brickSize^3
+// voxels, the Chebyshev distance in bricks to the nearest brick that must be
+// sampled (x 255). DVR and ISO read r; MIP reads the channel of the highest
+// of mipLevels its maximum has reached.
+uniform sampler3D emptySpace;
+uniform ivec3 brickCount;
+uniform float brickSize;
+uniform vec3 voxelDims;  // the volume's dimensions: model -> voxel coordinates
+uniform vec4 mipLevels;  // normalised, ascending
+
+// Whole trips of kUnroll steps the ray may leap from model point p
+// (direction du voxels per step, invDu its reciprocal) given the brick
+// distance d, as steps: up to where it leaves the cube of bricks within d - 1
+// of p's brick, all of which are empty. Whole trips keep the loop's trips
+// where they are without skipping, so DVR's early termination (tested once
+// a trip) stops at the same sample and the picture does not change.
+int leapSteps(vec3 p, vec3 du, vec3 invDu, float d) {
+  vec3 u = p * voxelDims;
+  vec3 b = floor(u / brickSize);
+  vec3 lo = (b - (d - 1.0)) * brickSize;
+  vec3 hi = (b + d) * brickSize;
+  vec3 edge = (mix(lo, hi, greaterThan(du, vec3(0.0))) - u) * invDu;
+  float exitSteps = min(min(edge.x, edge.y), edge.z);
+  return d > 0.5 ? (int(max(exitSteps, 0.0)) / kUnroll) * kUnroll : 0;
+}
+vec4 brickDistances(vec3 p) {
+  ivec3 b = clamp(ivec3(floor(p * voxelDims / brickSize)), ivec3(0), brickCount - 1);
+  return texelFetch(emptySpace, b, 0) * 255.0;
+}
+#endif
+
 
 // A fixed pseudo-random number in [0,1) per pixel (PCG hash).
 float pixelJitter(uvec2 pixel) {
@@ -168,11 +207,29 @@ void main() {
 #endif
   float span = tExit - tEnter;
   int steps = span > 0.0 ? int(ceil(span / stepLength - phase)) : 0;
-  vec3 p = o + (tEnter + phase * stepLength) * d;
+  vec3 p0 = o + (tEnter + phase * stepLength) * d;
+  vec3 p = p0;
   vec3 dp = d * stepLength;
 #if defined(HIGHLIGHT)
-  float planeDistance = planeAt0 + (tEnter + phase * stepLength) * planeRate;
+  float plane0 = planeAt0 + (tEnter + phase * stepLength) * planeRate;
+  float planeDistance = plane0;
   float planeStep = planeRate * stepLength;
+#endif
+
+  // Each trip starts from the ray's start and its index, not from the
+  // positions summed so far: the samples are then the same, to the bit,
+  // with or without leaps.
+#if defined(HIGHLIGHT)
+#define TRIP_START(i) { p = p0 + float(i) * dp; planeDistance = plane0 + float(i) * planeStep; }
+#else
+#define TRIP_START(i) { p = p0 + float(i) * dp; }
+#endif
+#if defined(SKIP)
+  vec3 du = dp * voxelDims;
+  vec3 invDu = 1.0 / mix(du, vec3(1e-20), lessThan(abs(du), vec3(1e-20)));
+#define LEAP(n) { i += n; TRIP_START(i) }
+#else
+#define LEAP(n)
 #endif
 
   // Headlight from above-left of the eye.
@@ -183,11 +240,20 @@ void main() {
   vec4 acc = vec4(0.0);
   int depthIndex = -1;
   for (int i = 0; i < steps && acc.a < earlyTermination; i += kUnroll) {
+    TRIP_START(i)
+#if defined(SKIP)
+    LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
+#endif
     for (int k = 0; k < kUnroll; ++k) {
+#if defined(PACKED)
       vec4 s = texture(packedVolume, p);
-      vec4 c = texture(transferFunction, vec2(s.a * packedToTf.x + packedToTf.y, 0.5));
-      float alpha = i + k < steps ? c.a * c.a : 0.0;
+      vec4 c = texture(transferFunction, vec2(s.a * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = shadeSample(c.rgb, s.rgb * 2.0 - 1.0, L, H);
+#else
+      vec4 c = texture(transferFunction, vec2(texture(volume, p).r * rawToTf.x + rawToTf.y, 0.5));
+      vec3 rgb = c.rgb;
+#endif
+      float alpha = i + k < steps ? c.a * c.a : 0.0;
 #if defined(HIGHLIGHT)
       bool cut = abs(planeDistance) < highlightHalfThickness && alpha > 0.0;
       rgb = cut ? highlightColor : rgb;
@@ -204,19 +270,28 @@ void main() {
   outDepth = depthIndex >= 0 ? normalizedDepth(tEnter + (float(depthIndex) + phase) * stepLength) : 1.0;
 
 #elif defined(MODE_MIP)
-  float m = -1.0;
+  float m = -3.4e38;
   int maxIndex = -1;
 #if defined(HIGHLIGHT)
   int cutIndex = -1;
 #endif
   for (int i = 0; i < steps; i += kUnroll) {
+    TRIP_START(i)
+#if defined(SKIP)
+    {
+      // Once the ray has a maximum, the bricks that cannot exceed it go.
+      int reached = int(dot(vec4(greaterThanEqual(vec4(m * rawToValue.x + rawToValue.y), mipLevels)), vec4(1.0)));
+      float d = maxIndex < 0 || reached == 0 ? 0.0 : brickDistances(p)[reached - 1];
+      LEAP(leapSteps(p, du, invDu, d))
+    }
+#endif
     for (int k = 0; k < kUnroll; ++k) {
-      float a = texture(packedVolume, p).a;
+      float a = texture(volume, p).r;
       bool greater = a > m && i + k < steps;
       m = greater ? a : m;
       maxIndex = greater ? i + k : maxIndex;
 #if defined(HIGHLIGHT)
-      float visible = texture(transferFunction, vec2(a * packedToTf.x + packedToTf.y, 0.5)).a;
+      float visible = texture(transferFunction, vec2(a * rawToTf.x + rawToTf.y, 0.5)).a;
       bool cut = cutIndex < 0 && i + k < steps && abs(planeDistance) < highlightHalfThickness && visible > 0.0;
       cutIndex = cut ? i + k : cutIndex;
       planeDistance += planeStep;
@@ -224,7 +299,7 @@ void main() {
       p += dp;
     }
   }
-  vec4 c = maxIndex >= 0 ? texture(transferFunction, vec2(m * packedToTf.x + packedToTf.y, 0.5)) : vec4(0.0);
+  vec4 c = maxIndex >= 0 ? texture(transferFunction, vec2(m * rawToTf.x + rawToTf.y, 0.5)) : vec4(0.0);
   float alpha = c.a;
   outColor = vec4(c.rgb * alpha, alpha);
   outDepth = alpha > 0.0 ? normalizedDepth(tEnter + (float(maxIndex) + 0.5) * stepLength) : 1.0;
@@ -238,8 +313,12 @@ void main() {
 #elif defined(MODE_ISO)
   int hitIndex = -1;
   for (int i = 0; i < steps && hitIndex < 0; i += kUnroll) {
+    TRIP_START(i)
+#if defined(SKIP)
+    LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
+#endif
     for (int k = 0; k < kUnroll; ++k) {
-      float a = texture(packedVolume, p).a;
+      float a = texture(volume, p).r;
       bool hit = hitIndex < 0 && i + k < steps && a >= isoRaw;
       hitIndex = hit ? i + k : hitIndex;
       p += dp;

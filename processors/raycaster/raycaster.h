@@ -69,6 +69,9 @@
 //                        clipping. Rebuilds the shader.
 //   plane_highlight_thickness  float 0.01..100 mm, default 1.5.
 //   plane_highlight_color      color, default red (1,0,0,1).
+//   skip_empty_space     bool, default true: empty-space skipping (below).
+//                        Changes the speed, never the picture (tests hold
+//                        it to 1/255). Rebuilds the shader.
 //
 // Modes:
 //   DVR  front-to-back compositing of TF(value), opacity-corrected for the
@@ -120,6 +123,24 @@
 // (VolumeTextures::derived): one per live volume, shared by every RayCaster
 // that shows it, kept for all steps of a sequence (switching steps costs
 // nothing) and dropped when the volume dies.
+// Only shaded DVR (phong, tone) reads the packed texture; MIP, ISO and
+// unshaded DVR sample the volume's own texture (an R8 fetch is cheaper than
+// an RGBA8 one on llvmpipe, docs/performance.md), and the packing is done
+// only for a volume that a shaded DVR shows.
+//
+// Empty-space skipping: VolumeTextures keeps each volume's BrickRanges (the
+// value range of every 8^3 brick, data/brick_ranges.h); from them the
+// RayCaster derives a small map (data/empty_space.h), per brick the distance
+// to the nearest brick that must be sampled: DVR, bricks where the transfer
+// function has any opacity; ISO, bricks that reach iso_value; MIP, for four
+// levels of value, bricks above the level. Once per 8 samples a ray reads the
+// map and leaps, in whole steps (so the samples it does take are the same),
+// to where it leaves the cube of empty bricks around it; a MIP ray leaps
+// only over bricks that cannot exceed its current maximum. The map is
+// rebuilt (milliseconds: one pass over the bricks) when the volume, the
+// transfer function (DVR) or the iso value (ISO) changes. Not with a MIP
+// plane highlight (its first visible sample must be found wherever it is).
+//
 // The transfer function becomes a 4096-entry table read with GL_NEAREST:
 // RGBA8 with sqrt(opacity per step) for DVR (the cheapest fetch; the square
 // root keeps small opacities precise), RGBA32F for MIP and ISO (read once per
@@ -137,7 +158,9 @@
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
 // HIGHLIGHT, GEOMETRY), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
 // (the compute shader that packs the volume).
+#include <cstdint>
 #include <map>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -168,6 +191,10 @@ class RayCaster : public Processor {
   int packCount() const { return packs_; }
   // How many programs were built (a mode change builds one, a uniform change none).
   int programBuildCount() const { return programBuilds_; }
+  // Empty-space maps built (per volume, transfer function, iso value).
+  int emptySpaceBuildCount() const { return emptySpaceBuilds_; }
+  // The share of bricks the last map lets a ray skip (MIP: at its lowest level).
+  float skippableBrickFraction() const { return skippable_; }
 
   // The pieces of a ray's setup shared by the shader and the tests.
   // (near, far) distances from `camera`'s eye to the bounding sphere of
@@ -183,6 +210,7 @@ class RayCaster : public Processor {
  private:
   const gl::Texture& packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   void updateTransferTexture(float samplingRate);
+  void updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   glm::vec2 bindGeometry(const Image& geometry, glm::vec2 volumeRange);
   static void requireGl(const EvaluationContext& ctx);
 
@@ -215,6 +243,7 @@ class RayCaster : public Processor {
   FloatProperty planeHighlightThickness_{"plane_highlight_thickness", "Highlight thickness (mm)", 1.5f, 0.01f,
                                          100.0f};
   ColorProperty planeHighlightColor_{"plane_highlight_color", "Highlight colour", glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
+  BoolProperty skipEmptySpace_{"skip_empty_space", "Skip empty space", true, InvalidationLevel::InvalidResources};
 
   // GL state, made in initializeResources.
   std::unique_ptr<gl::FullscreenPass> pass_;
@@ -228,6 +257,20 @@ class RayCaster : public Processor {
   int programBuilds_ = 0;
   bool programClips_ = false;     // the program was built with CLIP
   bool programGeometry_ = false;  // ... with GEOMETRY
+  bool programPacked_ = false;    // ... with PACKED
+  bool programSkips_ = false;     // ... with SKIP
+  // The DVR table's opacity bytes (for the empty-space map) and a counter
+  // that changes whenever the table is rebuilt.
+  std::vector<std::uint8_t> tableAlpha_;
+  std::uint64_t tableVersion_ = 0;
+  // The empty-space map and what it was built for.
+  gl::Texture emptySpace_;
+  std::weak_ptr<const Volume> emptySpaceVolume_;
+  std::uint64_t emptySpaceTable_ = 0;
+  float emptySpaceIso_ = 0.0f;
+  glm::vec4 mipLevels_{0.0f};
+  int emptySpaceBuilds_ = 0;
+  float skippable_ = 0.0f;
   gl::Texture geometryColor_;
   gl::Texture geometryDepth_;
 };

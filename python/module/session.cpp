@@ -27,6 +27,7 @@ void Session::ensureContext() {
   if (context_) return;
   context_ = gl::createHeadlessContext();  // throws gl::Unavailable with the reasons
   textures_ = std::make_unique<gl::VolumeTextures>();
+  textures_->setBudget(gl::VolumeTextures::configuredBudget());  // throws for a malformed setting
   context_->doneCurrent();
 }
 

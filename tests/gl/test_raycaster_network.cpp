@@ -115,16 +115,26 @@ TEST_F(RayCasterGlTest, AnUnchangedNetworkRunsNothingAgainAndUploadsOnce) {
   EXPECT_EQ(textures_.uploadCount(), 1u);
   EXPECT_EQ(raycaster_->packCount(), 1);
 
-  // Another time step is another volume; going back to the first uploads nothing.
+  // Another time step is another volume; going back to the first uploads
+  // nothing. ISO samples the volume's own texture: nothing new is packed.
   set(source, "timestep", 3);
   evaluator_->evaluate(ctx_);
   EXPECT_EQ(textures_.uploadCount(), 2u);
-  EXPECT_EQ(raycaster_->packCount(), 2);
+  EXPECT_EQ(raycaster_->packCount(), 1);
   set(source, "timestep", 0);
   evaluator_->evaluate(ctx_);
   EXPECT_EQ(textures_.uploadCount(), 2u);
-  EXPECT_EQ(raycaster_->packCount(), 2);
+  EXPECT_EQ(raycaster_->packCount(), 1);
   EXPECT_EQ(source->loadCount(), 1);
+  // Shaded DVR on step 3 packs it (step 0's packed texture is still there).
+  set("mode", "dvr");
+  set(source, "timestep", 3);
+  evaluator_->evaluate(ctx_);
+  EXPECT_EQ(raycaster_->packCount(), 2);
+  set(source, "timestep", 0);
+  evaluator_->evaluate(ctx_);
+  EXPECT_EQ(raycaster_->packCount(), 2);
+  EXPECT_EQ(textures_.uploadCount(), 2u);
 }
 
 TEST_F(RayCasterGlTest, ABrokenShaderFileIsTheErrorStatusWithFileAndLine) {

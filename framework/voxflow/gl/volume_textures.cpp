@@ -1,5 +1,9 @@
 #include "voxflow/gl/volume_textures.h"
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -49,12 +53,75 @@ ValueMapping VolumeTextures::valueMapping(const Volume& volume) {
   return {static_cast<float>(k / width), static_cast<float>(-range.x / width)};
 }
 
+std::size_t VolumeTextures::bytesPerTexel(GLenum internalFormat) {
+  switch (internalFormat) {
+    case GL_R8: return 1;
+    case GL_R16: case GL_R16_SNORM: case GL_R16F: return 2;
+    case GL_R32F: case GL_RGBA8: return 4;
+    case GL_RGBA16: case GL_RGBA16F: return 8;
+    case GL_RGBA32F: return 16;
+    default: return 4;
+  }
+}
+
+std::size_t VolumeTextures::defaultBudget() {
+  constexpr std::size_t kFallback = std::size_t{2} << 30;
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  for (GLint i = 0; i < extensions; ++i) {
+    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (name == nullptr) continue;
+    GLint kb[4] = {0, 0, 0, 0};
+    if (!std::strcmp(name, "GL_NVX_gpu_memory_info")) {
+      glGetIntegerv(0x9048 /* GPU_MEMORY_INFO_TOTAL_AVAILABLE_MEMORY_NVX */, kb);
+    } else if (!std::strcmp(name, "GL_ATI_meminfo")) {
+      glGetIntegerv(0x87FC /* TEXTURE_FREE_MEMORY_ATI */, kb);
+    } else {
+      continue;
+    }
+    glGetError();  // a driver that lists the extension but refuses the query
+    if (kb[0] > 0) return static_cast<std::size_t>(kb[0]) * 1024 / 2;
+  }
+  return kFallback;
+}
+
+std::size_t VolumeTextures::configuredBudget() {
+  const char* text = std::getenv("VOXFLOW_TEXTURE_BUDGET_MB");
+  if (text == nullptr || *text == '\0') return defaultBudget();
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long mb = std::strtoull(text, &end, 10);
+  if (*end != '\0' || errno != 0 || mb == 0 || text[0] == '-' ||
+      mb > std::numeric_limits<std::size_t>::max() / (std::size_t{1} << 20))
+    throw std::invalid_argument(std::string("VOXFLOW_TEXTURE_BUDGET_MB is \"") + text +
+                                "\": it must be a positive number of megabytes, e.g. 512");
+  return static_cast<std::size_t>(mb) << 20;
+}
+
+void VolumeTextures::makeRoom(std::size_t incoming, const Volume* keep) {
+  while (residentBytes() + incoming > budget_) {
+    auto victim = entries_.end();
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+      if (it->first != keep && (victim == entries_.end() || it->second.lastUse < victim->second.lastUse)) victim = it;
+    if (victim == entries_.end()) return;  // only `keep` is left: it renders alone
+    entries_.erase(victim);
+    ++evictions_;
+  }
+}
+
+const BrickRanges& VolumeTextures::brickRanges(const std::shared_ptr<const Volume>& volume) {
+  get(volume);
+  Entry& e = entries_.at(volume.get());
+  if (!e.brickRanges) e.brickRanges = std::make_unique<BrickRanges>(*volume);
+  return *e.brickRanges;
+}
+
 const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) {
   if (!volume) throw std::invalid_argument("VolumeTextures::get: no volume");
   // Dropping the dead entries first also makes the address a safe key: a
   // live entry's address belongs to a live Volume, so to this one.
   releaseExpired();
-  if (auto it = entries_.find(volume.get()); it != entries_.end()) return it->second.texture;
+  if (auto it = entries_.find(volume.get()); it != entries_.end()) return touch(it->second).texture;
 
   // Beyond the implementation's 3D texture size the upload would fail with
   // a bare GL error: say which sizes disagree instead.
@@ -67,6 +134,7 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
                              std::to_string(maxSize) + " per side");
   }
   const VoxelType type = volume->voxelType();
+  makeRoom(volume->bytes().size(), volume.get());
   Texture texture = Texture::create3D(internalFormat(type), volume->dimensions());
   texture.upload(GL_RED, uploadType(type), volume->bytes());
   texture.setFilter(GL_LINEAR, GL_LINEAR);
@@ -76,7 +144,7 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
   e.volume = volume;
   e.texture = std::move(texture);
   e.bytes = volume->bytes().size();
-  return e.texture;
+  return touch(e).texture;
 }
 
 const Texture& VolumeTextures::derived(const std::shared_ptr<const Volume>& volume, const std::string& kind,
@@ -86,6 +154,10 @@ const Texture& VolumeTextures::derived(const std::shared_ptr<const Volume>& volu
   if (auto it = e.derived.find(kind); it != e.derived.end()) return it->second;
   Texture texture = make(source);
   ++derivations_;
+  const std::size_t bytes = texture.texelCount() * bytesPerTexel(texture.internalFormat());
+  // Made before making room: `source` is this entry's texture, which stays.
+  makeRoom(bytes, volume.get());
+  e.bytes += bytes;
   return e.derived.emplace(kind, std::move(texture)).first->second;
 }
 

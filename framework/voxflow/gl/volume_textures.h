@@ -1,7 +1,10 @@
 #pragma once
 // The GPU copies of volumes: each Volume is uploaded to a 3D texture once and
-// the texture kept while the Volume lives, so the renderers that show one
-// volume, and every frame of them, share one upload.
+// the texture kept while the Volume lives and fits the memory budget, so the
+// renderers that show one volume, and every frame of them, share one upload.
+// Next to each texture live what the renderers derive from it once per
+// volume: derived textures (the RayCaster's packed one) and the volume's
+// BrickRanges (empty-space skipping).
 //
 // Owned by whoever owns the GL context (EvaluationContext::volumeTextures
 // points to it), used on that context's thread only, and destroyed before
@@ -9,6 +12,17 @@
 // are keyed by the Volume's address and checked through a weak_ptr, and the
 // entries of volumes that no longer exist are dropped on every get() (or by
 // releaseExpired()).
+//
+// Memory budget: the textures held (a volume's own and its derived ones)
+// stay under budget() bytes. Uploading a volume that does not fit evicts the
+// least recently used volumes' entries first, so a 4D series larger than the
+// budget still plays: its steps upload one at a time as they are shown. The
+// volume being fetched is never evicted for itself, so a single volume
+// larger than the budget still renders (alone). The default budget is
+// defaultBudget(): half of the memory the GL implementation reports
+// (GL_NVX_gpu_memory_info or GL_ATI_meminfo) or, where it reports none
+// (Mesa's llvmpipe), 2 GiB; VOXFLOW_TEXTURE_BUDGET_MB overrides it for the
+// CLI, the editor and Python.
 //
 // Texture formats, chosen so the texture holds the voxels exactly, filters
 // linearly and needs no conversion on upload:
@@ -23,12 +37,14 @@
 // All textures filter linearly and clamp to the edge; texture coordinates
 // are the volume's model space ([0,1]^3, voxel centres at (i+0.5)/dims).
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <unordered_map>
 
+#include "voxflow/data/brick_ranges.h"
 #include "voxflow/data/volume.h"
 #include "voxflow/gl/gl.h"
 #include "voxflow/gl/texture.h"
@@ -53,8 +69,13 @@ class VolumeTextures {
   // std::invalid_argument for a null volume and gl::Error when the volume is
   // larger than GL_MAX_3D_TEXTURE_SIZE on a side or does not fit in memory.
   // The reference stays valid until the volume dies and a later get() or
-  // releaseExpired() drops it, or clear().
+  // releaseExpired() drops it, until a later call for another volume evicts
+  // it (the budget), or clear(): use it before asking for another volume.
   const Texture& get(const std::shared_ptr<const Volume>& volume);
+
+  // The volume's brick value ranges, computed on the first call and kept
+  // with its texture (uploads the texture if needed).
+  const BrickRanges& brickRanges(const std::shared_ptr<const Volume>& volume);
 
   // A texture computed from the volume's texture (the RayCaster's packed
   // value + gradient texture, say): made by `make` once per volume and
@@ -74,22 +95,51 @@ class VolumeTextures {
   std::size_t releaseExpired();
   void clear() { entries_.clear(); }
 
+  // The memory budget in bytes (see the header comment). Setting a smaller
+  // one evicts at the next upload, not at once.
+  void setBudget(std::size_t bytes) { budget_ = bytes; }
+  std::size_t budget() const { return budget_; }
+  // Half of what the current GL context reports, else 2 GiB; needs a current context.
+  static std::size_t defaultBudget();
+  // The budget to use: VOXFLOW_TEXTURE_BUDGET_MB if set (a positive integer),
+  // else defaultBudget(). Throws std::invalid_argument for a malformed value.
+  static std::size_t configuredBudget();
+  // Entries evicted to stay under the budget so far (for tests and statistics).
+  std::size_t evictionCount() const { return evictions_; }
+  // Whether `volume` has an entry (its texture is resident).
+  bool holds(const Volume& volume) const { return entries_.contains(&volume); }
+
   // Uploads done so far (for tests and statistics).
   std::size_t uploadCount() const { return uploads_; }
   std::size_t size() const { return entries_.size(); }
-  // GPU memory of the textures held, in bytes.
+  // GPU memory of the textures held (volumes' and derived), in bytes.
   std::size_t residentBytes() const;
+
+  static std::size_t bytesPerTexel(GLenum internalFormat);
 
  private:
   struct Entry {
     std::weak_ptr<const Volume> volume;
     Texture texture;
-    std::size_t bytes = 0;
+    std::size_t bytes = 0;  // of texture and every derived one
+    std::uint64_t lastUse = 0;
     std::map<std::string, Texture, std::less<>> derived;
+    std::unique_ptr<BrickRanges> brickRanges;
   };
+  // Evicts least recently used entries other than `keep` until `incoming`
+  // more bytes fit the budget (or nothing else is left).
+  void makeRoom(std::size_t incoming, const Volume* keep);
+  Entry& touch(Entry& e) {
+    e.lastUse = ++useClock_;
+    return e;
+  }
+
   std::unordered_map<const Volume*, Entry> entries_;
   std::size_t uploads_ = 0;
   std::size_t derivations_ = 0;
+  std::size_t evictions_ = 0;
+  std::size_t budget_ = std::size_t{2} << 30;
+  std::uint64_t useClock_ = 0;
 };
 
 }  // namespace voxflow::gl
