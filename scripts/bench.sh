@@ -19,6 +19,10 @@
 #    average again. Images of both renderers land in build/bench-images/
 #    (raycaster-<case>.png, vtk-<case>.png), logs in build/bench-logs/.
 #
+# Below the cases the table has rows of ratios with their targets: empty-space
+# skipping frame against frame (vessels against the bare loop, the heart
+# against itself without skipping), then the EXTRA_BENCHES' rows.
+#
 # TSV lines (build/bench-logs/bench.tsv):
 #   <case>\t<wall ms>\t<cpu ms>\t<samples>    bench_raycaster (bare loops and RayCaster cases)
 #   vtk <case>\t<wall ms>\t<cpu ms>           bench_vtk_peer
@@ -167,6 +171,19 @@ awk -F'\t' '
         vv = x(vw); vvc = x(vc); t2 = verdict(peerLimit[c], vw, vc)
       }
       printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", label, ms(wall[c]), ms(cpu[c]), vb, vbc, t1, vv, vvc, t2
+    }
+    # Empty-space skipping (issue 13, point 2): frame against frame, wall and CPU.
+    nr = 0
+    ratio[++nr] = "vessels DVR phong, skipping|" bare "|0.5|vessels DVR phong, skipping / bare R8 loop (frame)"
+    ratio[++nr] = "vessels MIP, skipping|" bare "|0.5|vessels MIP, skipping / bare R8 loop (frame)"
+    ratio[++nr] = "heart DVR phong every sample, skipping|RayCaster DVR phong, every sample|1.05|heart DVR phong every sample, skipping / without"
+    ratio[++nr] = "heart DVR phong, skipping|RayCaster DVR phong, preset phantom|1.05|heart DVR phong, skipping / without"
+    ratio[++nr] = "heart MIP, skipping|heart MIP, no skipping|1.05|heart MIP, skipping / without"
+    for (i = 1; i <= nr; ++i) {
+      split(ratio[i], r, "|")
+      if (!(r[1] in wall) || !(r[2] in wall)) continue
+      rw = wall[r[1]] / wall[r[2]]; rc = cpu[r[1]] / cpu[r[2]]
+      printf "| %s | %s | %s |  |  | %s |  |  |  |\n", r[4], x(rw), x(rc), verdict(r[3] + 0, rw, rc)
     }
     for (i = 1; i <= extras; ++i) {
       c = extraOrder[i]
