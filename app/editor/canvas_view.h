@@ -46,6 +46,13 @@ class CanvasView {
   // coordinates); nullopt when the canvas is not shown.
   std::optional<glm::vec2> screenPosition(const std::string& canvasId, glm::vec2 pixel) const;
 
+  // Whether a mouse button pressed in a canvas is still held (a drag there).
+  bool interacting() const {
+    for (const auto& [id, v] : views_)
+      if (v.captured[0] || v.captured[1] || v.captured[2]) return true;
+    return false;
+  }
+
   void setVisible(const std::string& canvasId, bool visible) { views_[canvasId].open = visible; }
   bool isVisible(const std::string& canvasId) { return views_[canvasId].open; }
   // GL objects die while the context is current: call before it goes.

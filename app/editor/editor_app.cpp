@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 #include "canvas/canvas.h"
@@ -189,6 +190,7 @@ void EditorApp::evaluate() {
     if (!report.ran.empty()) {
       lastEvaluationRan_ = report.ran.size();
       lastEvaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      coarseness_.afterEvaluation(lastEvaluationMs_);
     }
   } catch (const std::exception& e) {
     log_.error(std::string("evaluation failed: ") + e.what());
@@ -203,6 +205,47 @@ void EditorApp::evaluate() {
   glBindVertexArray(0);
   glActiveTexture(GL_TEXTURE0);
   logStatusChanges();
+}
+
+void EditorApp::applyCoarseness() {
+  for (const auto& p : document_.network().processors())
+    if (auto* canvas = dynamic_cast<Canvas*>(p.get())) canvas->setInteractionCoarseness(coarseness_.factor());
+}
+
+void EditorApp::startDragMeasurement(const std::string& canvasId) {
+  drag_ = DragMeasurement{};
+  drag_.canvas = canvasId;
+  drag_.active = true;
+}
+
+void EditorApp::recordDragFrame(double frameStart, bool dragging) {
+  if (!drag_.active) return;
+  auto* canvas = dynamic_cast<Canvas*>(document_.network().find(drag_.canvas));
+  const auto image = canvas ? canvas->image() : nullptr;
+  const glm::ivec2 size = image ? image->size() : glm::ivec2(0);
+  if (dragging) {
+    // A drag frame lasts from its start to the next frame's start (the
+    // UI's drawing and the buffer swap included).
+    if (drag_.frames == 0) drag_.start = frameStart;
+    ++drag_.frames;
+    if (drag_.coarsest == glm::ivec2(0) || size.x * size.y < drag_.coarsest.x * drag_.coarsest.y) drag_.coarsest = size;
+    drag_.maxFactor = std::max(drag_.maxFactor, coarseness_.factor());
+  } else if (drag_.frames > 0 && drag_.end == 0.0) {
+    drag_.end = frameStart;
+  }
+  if (!input_.pending() && !dragging) {
+    drag_.active = false;
+    drag_.done = true;
+    drag_.after = size;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "drag on '%s': %d frames in %.0f ms = %.1f frames/s; coarsest image %dx%d (coarseness %d); "
+                  "after the release %dx%d",
+                  drag_.canvas.c_str(), drag_.frames, (drag_.end - drag_.start) * 1e3, drag_.framesPerSecond(),
+                  drag_.coarsest.x, drag_.coarsest.y, drag_.maxFactor, drag_.after.x, drag_.after.y);
+    log_.info(line);
+    std::cout << line << std::endl;  // for scripts/bench.sh
+  }
 }
 
 void EditorApp::logStatusChanges() {
@@ -226,8 +269,11 @@ void EditorApp::exportCanvas(const std::string& canvasId, const std::filesystem:
     throw ActionError("cannot export " + std::to_string(wanted.x) + "x" + std::to_string(wanted.y) +
                       " pixels: this OpenGL renders 1 to " + std::to_string(maxSide) + " pixels per side");
   if (wanted != old) canvas->setSize(wanted);
+  const int factor = canvas->interactionCoarseness();
+  canvas->setInteractionCoarseness(1);  // an export is always full size
   evaluate();
   auto image = canvas->image();
+  canvas->setInteractionCoarseness(factor);
   if (wanted != old) canvas->setSize(old);  // the next frame renders at the old size again
   if (!image) {
     std::string why = "canvas '" + canvasId + "' has no image: " + canvas->status().toString();
@@ -315,7 +361,12 @@ void EditorApp::frame(double dt) {
       quit_ = true;
     }
   }
+  const double frameStart = seconds();
+  const bool dragging = canvases_.interacting();
+  coarseness_.beforeEvaluation(dragging);
+  applyCoarseness();
   evaluate();
+  recordDragFrame(frameStart, dragging);
   selection_.prune(document_.edited());
   drawLayout();
   if (const std::string id = networkView_.takeSaveCompositeRequest(); !id.empty())

@@ -21,6 +21,7 @@
 #include "editor_state.h"
 #include "file_dialog.h"
 #include "glfw_context.h"
+#include "interaction_coarseness.h"
 #include "log.h"
 #include "network_view.h"
 #include "processor_list.h"
@@ -74,6 +75,23 @@ class EditorApp {
   NetworkView& networkView() { return networkView_; }
   Log& log() { return log_; }
 
+  // What a measured canvas drag showed (the `measure-drag` script step):
+  // frames while the button was held, their wall time, the smallest image
+  // the canvas got and the largest coarseness used, and the image size once
+  // the mouse was released.
+  struct DragMeasurement {
+    std::string canvas;
+    bool active = false, done = false;
+    int frames = 0;
+    double start = 0.0, end = 0.0;
+    glm::ivec2 coarsest{0};
+    int maxFactor = 1;
+    glm::ivec2 after{0};
+    double framesPerSecond() const { return end > start ? frames / (end - start) : 0.0; }
+  };
+  void startDragMeasurement(const std::string& canvasId);
+  const DragMeasurement& dragMeasurement() const { return drag_; }
+
  private:
   enum class Pending { None, New, Open, OpenFile, Quit };
 
@@ -117,6 +135,10 @@ class EditorApp {
   gl::VolumeTextures volumeTextures_;
   EvaluationContext evaluation_;
   bool imguiReady_ = false;
+  InteractionCoarseness coarseness_;
+  DragMeasurement drag_;
+  void applyCoarseness();
+  void recordDragFrame(double frameStart, bool dragging);
 
   bool quit_ = false;
   int exitCode_ = 0;

@@ -30,7 +30,7 @@ const char* kSteps =
     "expect-clean, expect-no-errors, remember, expect-changed, remember-runs, expect-ran, expect-ran-within, "
     "group, ungroup, save-composite, enter, leave, autosave, crash, restore-autosave, fail, log, quit, "
     "ui-connect, ui-disconnect, ui-move, ui-select, ui-canvas-drag, ui-canvas-move, ui-click, ui-drag, ui-key, "
-    "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag";
+    "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag, measure-drag, expect-drag-coarsened, expect-drag-full-size";
 
 UiRect target(const std::string& name) {
   auto r = uiTargets().find(name);
@@ -161,7 +161,8 @@ ScriptRunner::State ScriptRunner::advance(EditorApp& app) {
     --waitFrames_;
     return state_;
   }
-  if (app.input().pending()) return state_;  // a ui-* step is still being played
+  // A ui-* step is still being played, or a measured drag not yet recorded.
+  if (app.input().pending() || app.dragMeasurement().active) return state_;
   app.document().commit();                   // what the played input changed is one undo step
   if (next_ >= steps_.size()) {
     state_ = State::Finished;
@@ -406,6 +407,36 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
     for (const auto& p : doc.network().processors())
       if (p->status().isError()) errors += "\n  " + p->id() + ": " + p->status().toString();
     if (!errors.empty()) throw StepError("processors failed:" + errors);
+  } else if (cmd == "measure-drag") {
+    // measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]: a canvas drag of
+    // STEPS moves (default 20), timed frame by frame (printed when done).
+    need(w, at, 5, 7, "measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]   (canvas pixels)");
+    const auto sa = app.canvases().screenPosition(arg(1), {toFloat(arg(2), "X0"), toFloat(arg(3), "Y0")});
+    const auto sb = app.canvases().screenPosition(arg(1), {toFloat(arg(4), "X1"), toFloat(arg(5), "Y1")});
+    if (!sa || !sb) throw StepError("canvas '" + arg(1) + "' is not shown");
+    const int steps = args >= 6 ? static_cast<int>(toFloat(arg(6), "STEPS")) : 20;
+    if (steps < 1 || steps > 10000) throw StepError("STEPS must be 1 to 10000");
+    app.startDragMeasurement(arg(1));
+    app.input().drag(*sa, *sb, args == 7 ? buttonIndex(arg(7)) : 0, false, false, steps);
+  } else if (cmd == "expect-drag-coarsened" || cmd == "expect-drag-full-size") {
+    // After measure-drag: the drag rendered coarser images (a slow
+    // evaluation) or only full-size ones (a cheap one); either way the
+    // canvas is back at full size after the release.
+    need(w, at, 0, 0, cmd.c_str());
+    const auto& m = app.dragMeasurement();
+    if (!m.done) throw StepError("no measure-drag has finished");
+    auto* canvas = dynamic_cast<Canvas*>(doc.network().find(m.canvas));
+    if (!canvas) throw StepError("no canvas '" + m.canvas + "'");
+    const glm::ivec2 full = canvas->size();
+    auto text = [](glm::ivec2 s) { return std::to_string(s.x) + "x" + std::to_string(s.y); };
+    if (m.frames == 0) throw StepError("the drag showed no frame with the button held");
+    if (cmd == "expect-drag-coarsened" && !(m.maxFactor > 1 && m.coarsest.x < full.x && m.coarsest.y < full.y))
+      throw StepError("the drag was not coarsened: smallest image " + text(m.coarsest) + ", canvas " + text(full));
+    if (cmd == "expect-drag-full-size" && (m.maxFactor != 1 || m.coarsest != full))
+      throw StepError("the drag was coarsened to " + text(m.coarsest) + " (coarseness " + std::to_string(m.maxFactor) +
+                      "), canvas " + text(full));
+    if (m.after != full)
+      throw StepError("after the release the canvas shows " + text(m.after) + ", not its size " + text(full));
   } else if (cmd == "remember-runs") {
     // Run counts now, for expect-ran / expect-ran-within after some steps.
     need(w, at, 0, 0, "remember-runs");

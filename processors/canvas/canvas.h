@@ -24,7 +24,13 @@ class Canvas : public Processor {
   glm::ivec2 size() const { return size_.get(); }
   void setSize(glm::ivec2 size) { size_.set(size); }
 
-  void updateRequestedSizes() override { imageIn_.setRequestedSize(size_.get()); }
+  // While the editor's mouse drags, images are asked `factor` times smaller
+  // on each side (interaction coarseness; never saved, 1 in `voxflow render`).
+  void setInteractionCoarseness(int factor) { coarseness_ = factor < 1 ? 1 : factor; }
+  int interactionCoarseness() const { return coarseness_; }
+  glm::ivec2 requestedSize() const { return (size_.get() + coarseness_ - 1) / coarseness_; }
+
+  void updateRequestedSizes() override { imageIn_.setRequestedSize(requestedSize()); }
 
  protected:
   void process(EvaluationContext& ctx) override;
@@ -32,6 +38,7 @@ class Canvas : public Processor {
  private:
   ImageInport imageIn_{"image", "The image to show"};
   IVec2Property size_{"size", "Size", {512, 512}, {1, 1}, {kMaxImageSide, kMaxImageSide}};
+  int coarseness_ = 1;
 };
 
 }  // namespace voxflow
