@@ -3,7 +3,7 @@ project(voxflow VERSION 0.2.0 LANGUAGES CXX)
 
 option(VOXFLOW_BUILD_TESTS "Build the unit and GL tests" ON)
 option(VOXFLOW_BUILD_EDITOR "Build the GLFW + Dear ImGui graph editor" ON)
-option(VOXFLOW_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOXFLOW_BUILD_BENCH "Build the benchmarks in bench/ (off: CI never needs them; scripts/bench.sh turns it on)" OFF)
 option(VOXFLOW_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; see scripts/run-fuzz.sh)" OFF)
 option(VOXFLOW_BUILD_GL_TESTS "Build the GL tests (tests/gl; off in the sanitizer build)" ON)
 option(VOXFLOW_BUILD_PYTHON "Build the Python module when Python and pybind11 are found (off in the sanitizer build)" ON)

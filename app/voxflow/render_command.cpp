@@ -138,23 +138,28 @@ int renderCommand(const std::vector<std::string>& args) {
   }
   // Processors that write files may write only inside the output folder
   // (output_policy.h): a workspace does not choose where files go.
-  OutputPolicy outputs;
-  outputs.allowFolder(options.out.value_or("."));
-  ctx.outputs = &outputs;
-  Evaluator evaluator(net);
-  evaluator.evaluate(ctx);
-  if (terminal) std::cerr << "\r\033[K" << std::flush;
-
+  // The folder exists before the evaluation: writers (MeshWriter) write there too.
   const std::filesystem::path outDir = options.out.value_or(".");
-
-
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) {
     std::cerr << "voxflow render: cannot create output folder '" << outDir.string() << "': " << ec.message() << "\n";
     return kFailed;
   }
+  OutputPolicy outputs;
+  outputs.allowFolder(outDir);
+  ctx.outputs = &outputs;
+  Evaluator evaluator(net);
+  evaluator.evaluate(ctx);
+  if (terminal) std::cerr << "\r\033[K" << std::flush;
+
   int result = kOk;
+  // A sink that is not a canvas (a writer) failing fails the render too.
+  for (const auto& p : net.processors())
+    if (p->isSink() && !dynamic_cast<Canvas*>(p.get()) && p->status().isError()) {
+      std::cerr << p->id() << " (" << p->info().type << "): " << p->status().toString() << "\n";
+      result = kFailed;
+    }
   for (auto* canvas : canvases) {
     auto image = canvas->image();
     if (!image) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "mesh_writer/gltf_writer.h"
+#include "voxflow/output_policy.h"
 
 namespace voxflow {
 
@@ -15,13 +16,15 @@ MeshWriter::MeshWriter() : Processor(processorInfo) {
   addProperty(file_);
 }
 
-void MeshWriter::process(EvaluationContext&) {
-  const std::filesystem::path& path = file_.get();
-  if (path.empty()) throw std::runtime_error("no file chosen: set 'file' (.glb or .gltf)");
-  const auto ext = path.extension();
+void MeshWriter::process(EvaluationContext& ctx) {
+  const std::filesystem::path& requested = file_.get();
+  if (requested.empty()) throw std::runtime_error("no file chosen: set 'file' (.glb or .gltf)");
+  const auto ext = requested.extension();
   if (ext != ".glb" && ext != ".gltf")
-    throw std::runtime_error(path.string() + ": the file name must end in .glb or .gltf");
-  writeGltf(*meshIn_.data(), path);
+    throw std::runtime_error(requested.string() + ": the file name must end in .glb or .gltf");
+  // Only where the user allowed writing (the CLI's --out folder, a file
+  // chosen in the editor): a workspace does not choose where files go.
+  writeGltf(*meshIn_.data(), checkedOutputPath(ctx, requested));
   ++writes_;
 }
 

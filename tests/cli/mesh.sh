@@ -7,14 +7,19 @@ cat >"$TMP/write.json" <<JSON
  "processors": [
    {"id": "source", "type": "VolumeSource", "properties": {"phantom": "golfball", "phantom_size": 32}},
    {"id": "iso", "type": "IsoSurfaceExtractor", "properties": {"iso_value": 0.5}},
-   {"id": "writer", "type": "MeshWriter", "properties": {"file": "$TMP/ball.glb"}},
+   {"id": "writer", "type": "MeshWriter", "properties": {"file": "ball.glb"}},
    {"id": "renderer", "type": "GeometryRenderer", "properties": {"camera": {"eye": [0, 0, 300], "center": [0, 0, 0]}}},
    {"id": "canvas", "type": "Canvas", "properties": {"size": [64, 64]}}],
  "connections": [["source.volume", "iso.volume"], ["iso.mesh", "writer.mesh"], ["iso.mesh", "renderer.mesh"],
                  ["renderer.image", "canvas.image"]]}
 JSON
-expect 0 "a workspace writes a .glb" -- "$VOXFLOW" render "$TMP/write.json" --out "$TMP/w"
+# (A relative file is taken next to the workspace, here the output folder.)
+expect 0 "a workspace writes a .glb" -- "$VOXFLOW" render "$TMP/write.json" --out "$TMP"
 [ -s "$TMP/ball.glb" ] && echo "ok: the .glb is there" || { echo "FAIL: no .glb written"; failures=$((failures + 1)); }
+sed "s|\"ball.glb\"|\"$TMP/elsewhere.glb\"|" "$TMP/write.json" >"$TMP/outside.json"
+expect 1 "a MeshWriter naming a file outside --out fails the render" -- "$VOXFLOW" render "$TMP/outside.json" --out "$TMP/w2"
+contains "$TMP/err" "elsewhere.glb" "names the refused file"
+[ ! -e "$TMP/elsewhere.glb" ] && echo "ok: nothing was written there" || { echo "FAIL: elsewhere.glb was written"; failures=$((failures + 1)); }
 
 show() {  # show FILE -> a workspace rendering the glTF FILE
   cat >"$TMP/show.json" <<JSON

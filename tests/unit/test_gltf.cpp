@@ -16,6 +16,7 @@
 #include "mesh_source/gltf_reader.h"
 #include "mesh_source/mesh_source.h"
 #include "mesh_writer/gltf_writer.h"
+#include "voxflow/output_policy.h"
 #include "mesh_writer/mesh_writer.h"
 #include "temp_dir_test.h"
 #include "voxflow/evaluator.h"
@@ -146,7 +147,10 @@ TEST_F(Gltf, ThroughTheProcessorsTheMeshIsTheSame) {
   net.connect("source.mesh", "writer.mesh");
   ASSERT_FALSE(source.property("file")->fromJson((dir_ / "a.gltf").string()).has_value());
   ASSERT_FALSE(writer.property("file")->fromJson((dir_ / "copy.glb").string()).has_value());
+  OutputPolicy outputs;
+  outputs.allowFolder(dir_);
   EvaluationContext ctx;
+  ctx.outputs = &outputs;
   Evaluator(net).evaluate(ctx);
   ASSERT_TRUE(writer.status().isReady()) << writer.status().toString();
   EXPECT_EQ(writer.writeCount(), 1);
@@ -266,6 +270,30 @@ TEST_F(Gltf, RequiredExtensionFails) {
 TEST_F(Gltf, NotGltfAtAllFails) {
   const auto path = write("junk.gltf", "this is not json");
   EXPECT_THROW(readGltf(path), std::runtime_error);
+}
+
+TEST_F(Gltf, MeshWriterWritesOnlyWhereTheUserAllowed) {
+  writeGltf(sampleMesh(), dir_ / "a.gltf");
+  std::filesystem::create_directories(dir_ / "out");
+  Network net;
+  auto& source = net.add(std::make_unique<MeshSource>(), "source");
+  auto& writer = static_cast<MeshWriter&>(net.add(std::make_unique<MeshWriter>(), "writer"));
+  net.connect("source.mesh", "writer.mesh");
+  ASSERT_FALSE(source.property("file")->fromJson((dir_ / "a.gltf").string()).has_value());
+  ASSERT_FALSE(writer.property("file")->fromJson((dir_ / "elsewhere.glb").string()).has_value());
+  OutputPolicy outputs;
+  outputs.allowFolder(dir_ / "out");
+  EvaluationContext ctx;
+  ctx.outputs = &outputs;
+  Evaluator(net).evaluate(ctx);
+  ASSERT_TRUE(writer.status().isError());
+  EXPECT_NE(writer.status().reason().find("elsewhere.glb"), std::string::npos) << writer.status().toString();
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "elsewhere.glb"));
+  // A relative name goes inside the allowed folder.
+  ASSERT_FALSE(writer.property("file")->fromJson("inside.glb").has_value());
+  Evaluator(net).evaluate(ctx);
+  ASSERT_TRUE(writer.status().isReady()) << writer.status().toString();
+  expectSameMesh(sampleMesh(), readGltf(dir_ / "out" / "inside.glb"));
 }
 
 TEST_F(Gltf, MeshSourceStatusCarriesTheReason) {
