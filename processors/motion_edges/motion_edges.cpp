@@ -33,7 +33,8 @@ P& typedProperty(const Network& net, const std::string& path) {
 
 // The processors every build keeps: their properties are MotionEdges' own.
 bool isPermanent(const std::string& id) {
-  return id == "select_0" || id == "render_0" || id == "slice_0" || id == "in-sequence" || id == "out-image";
+  return id == "select_0" || id == "render_0" || id == "slice_0" || id == "in-sequence" || id == "in-clip" ||
+         id == "in-geometry" || id == "out-image";
 }
 
 }  // namespace
@@ -52,6 +53,8 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
   net.connect("select_0.volume", "slice_0.volume");
   net.addLink({{"render_0", "transfer_function"}, {"slice_0", "transfer_function"}, false});
   exposeInport("sequence", {"select_0.sequence"}, "The time steps");
+  exposeInport("clip", {"render_0.clip"}, "A shared clipping plane for every step (optional)");
+  exposeInport("geometry", {"render_0.geometry"}, "Opaque geometry for the current step's rendering (optional)");
   exposeOutport("image", "render_0.image",
                 "The current step with the edges of the preceding and succeeding steps");
 
@@ -86,6 +89,7 @@ void MotionEdges::buildBranches() {
   const Processor& base = currentRenderer();
   offsets_ = offsetsInOrder(preceding_.get(), succeeding_.get());
   std::vector<std::string> selectors{"select_0.sequence"};
+  std::vector<std::string> clips{"render_0.clip"};
   std::string stackTop;
   for (int o : offsets_) {
     const std::string id = offsetId(o);
@@ -97,6 +101,7 @@ void MotionEdges::buildBranches() {
     selectors.push_back(select + ".sequence");
     if (slice) net.add(std::make_unique<SliceRenderer>(), render);
     else net.add(std::make_unique<RayCaster>(), render);
+    if (!slice) clips.push_back(render + ".clip");
     net.connect(select + ".volume", render + ".volume");
     for (const Property* p : base.properties()) net.addLink({{base.id(), p->id()}, {render, p->id()}, false});
     net.add(std::make_unique<EdgeDetect>(), edges);
@@ -111,6 +116,7 @@ void MotionEdges::buildBranches() {
     }
   }
   retargetInport("sequence", selectors);
+  retargetInport("clip", clips);
   if (stackTop.empty()) {
     resourceOutport("image", base.id() + ".image");
   } else {

@@ -29,7 +29,15 @@
 // steps. Its result is pixel for pixel that of the hand-wired network
 // (tests/gl/test_motion_edges.cpp checks this).
 //
-// Inport:  sequence (VolumeSequence)
+// Inports: sequence (VolumeSequence)
+//          clip (ClipPlane, optional)  a shared clipping plane (a
+//                          ClippingPlane) for every step's RayCaster: the
+//                          current rendering and the edges of the other
+//                          steps are cut by the same plane (Fig. 5)
+//          geometry (Image, optional)  opaque geometry in the same camera
+//                          (a GeometryRenderer's image) for the current
+//                          step's RayCaster only: it stops its rays and, in
+//                          mask mode, masks the edges where it is in front
 // Outport: image (Image)  at the requested size (the canvas's)
 // Properties:
 //   current, boundary          select_0's (TimeStepSelector); current offers
@@ -38,8 +46,8 @@
 //   renderer                   raycaster | slice
 //   mode, transfer_function, sampling_rate, iso_value, shading, camera,
 //   dvr_depth_threshold, early_termination, clip_enabled, clip_plane,
-//   plane_highlight, plane_highlight_thickness, plane_highlight_color
-//                              render_0's (RayCaster)
+//   plane_highlight, plane_highlight_thickness, plane_highlight_color,
+//   skip_empty_space           render_0's (RayCaster)
 //   axis, slice, position, interpolation, keep_aspect, region
 //                              slice_0's (SliceRenderer; it takes
 //                              transfer_function from render_0)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 
+#include "clipping_plane/clipping_plane.h"
 #include "motion_edges/motion_edges.h"
 #include "raycaster/raycaster.h"
 #include "unit/test_motion_helpers.h"
@@ -255,7 +256,8 @@ TEST(GolfBallMotionEdgesNode, GivesTheSamePixelsAsTheHandWiredNetworkAndReRunsOn
   // runs. Step t-3 clamps to step 0 before and after: the same volume, so
   // its renderer and edges do not re-run.)
   auto stays = [](const std::string& id) {
-    return id == "in-sequence" || id == "slice_0" || id == "render_m3" || id == "edges_m3";
+    return id == "in-sequence" || id == "in-clip" || id == "in-geometry" || id == "slice_0" || id == "render_m3" ||
+           id == "edges_m3";
   };
   for (auto& [id, n] : after) EXPECT_EQ(n, before[id] + (stays(id) ? 0 : 1)) << id;
   EXPECT_EQ(motion.buildCount(), 1);
@@ -286,4 +288,52 @@ TEST(GolfBallMotionEdgesRuns, MovingTheCurrentTimeReRunsTheSelectorsAndDownstrea
   ASSERT_EQ(report.ran.size(), 2u);
   EXPECT_EQ(report.ran[0]->id(), "legend");
   EXPECT_EQ(report.ran[1]->id(), "canvas");
+}
+
+TEST(GolfBallMotionEdgesNode, ASharedClipPlaneCutsTheCurrentStepAndTheEdgesOfEveryStep) {
+  // The plane x = 0 keeps x >= 0: the right half of the image (the camera
+  // looks along -z through the plane). Without it, the pattern covers both
+  // halves; with it, nothing is drawn left of the centre line but the half
+  // of an edge line (at most 3 pixels wide) drawn along the cut itself.
+  Rig rig(64, 128);
+  Network& net = *rig.net;
+  auto& motion = add<MotionEdges>(net, "motion");
+  auto& canvas2 = add<Canvas>(net, "canvas2");
+  canvas2.setSize({128, 128});
+  net.connect("source.sequence", "motion.sequence");
+  net.connect("motion.image", "canvas2.image");
+  set(net, "motion.current", rig.pattern.current);
+  set(net, "motion.mode", "iso");
+  set(net, "motion.transfer_function", kGolfTf);
+  set(net, "motion.camera", golfCamera());
+  auto leftAndRight = [&] {
+    rig.evaluator->evaluate(rig.ctx);
+    EXPECT_TRUE(canvas2.image()) << motion.status().toString();
+    std::pair<int, int> counts{0, 0};
+    const Image& image = *canvas2.image();
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        if (image.color(x, y).a > 0.0f) (x < image.width() / 2 - 3 ? counts.first : counts.second) += 1;
+    return counts;
+  };
+  const auto [leftBefore, rightBefore] = leftAndRight();
+  ASSERT_GT(leftBefore, 200) << "the pattern must reach the left half, or the test proves nothing";
+  ASSERT_GT(rightBefore, 200);
+
+  add<ClippingPlane>(net, "plane");
+  set(net, "plane.point", nlohmann::json::array({0, 0, 0}));
+  set(net, "plane.normal", nlohmann::json::array({1, 0, 0}));
+  net.connect("plane.plane", "motion.clip");
+  const auto [left, right] = leftAndRight();
+  EXPECT_EQ(left, 0) << "every step's renderer is clipped";
+  EXPECT_GT(right, 200);
+  // Edges of the other steps are there on the kept side (not only the current rendering).
+  int edgePixels = 0;
+  const Image& image = *canvas2.image();
+  const Network& inner = *motion.internalNetwork();
+  const Image& current = *static_cast<const ImageOutport*>(inner.find("render_0")->outport("image"))->data();
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      edgePixels += image.color(x, y).a > 0.0f && current.color(x, y).a == 0.0f;
+  EXPECT_GT(edgePixels, 50);
 }
