@@ -135,6 +135,7 @@ double countSamples(const Camera& cam, const Volume& volume, glm::ivec2 size, fl
 const char* kBareShader = R"(
 in vec2 texCoord;
 uniform sampler3D volume;
+uniform sampler2D table;
 uniform int steps;
 layout(location = 0) out vec4 color;
 layout(location = 1) out float depth;
@@ -144,7 +145,14 @@ void main() {
   float m = 0.0;
   for (int i = 0; i < steps; i += UNROLL) {
     for (int k = 0; k < UNROLL; ++k) {
+#if defined(TABLE)
+      // Plus one lookup in a 4096-entry RGBA8 table read nearest, as the
+      // RayCaster's transfer function: the floor of post-classified DVR.
+      float v = texture(volume, p).CHANNEL;
+      m = max(m, v + texture(table, vec2(v * 0.99975 + 0.000122, 0.5)).a);
+#else
       m = max(m, texture(volume, p).CHANNEL);
+#endif
       p += d;
     }
   }
@@ -165,7 +173,7 @@ std::string slug(const std::string& name) {
 }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
   return s;
 }
 
@@ -324,17 +332,29 @@ int main(int argc, char** argv) {
   // The bare loops, on the volume's own R8 texture and on the RayCaster's packed RGBA8 one.
   gl::RenderTarget target(imageSize.x, imageSize.y);
   gl::FullscreenPass pass;
-  auto bareProgram = [&](const std::string& channel, int unroll = 1) {
+  auto bareProgram = [&](const std::string& channel, int unroll = 1, bool table = false) {
     const auto sources = gl::ShaderSources::fromStrings({{"bare.frag", replaced(kBareShader, "CHANNEL", channel)}});
-    gl::Program p = gl::buildProgram(sources, gl::kFullscreenVertexShader, "bare.frag",
-                                     {"UNROLL " + std::to_string(unroll)});
+    std::vector<std::string> defines{"UNROLL " + std::to_string(unroll)};
+    if (table) defines.push_back("TABLE");
+    gl::Program p = gl::buildProgram(sources, gl::kFullscreenVertexShader, "bare.frag", defines);
     p.setSampler("volume", 0);
+    p.setSampler("table", 1);
     p.setUniform("steps", bareSteps);
     return p;
   };
   gl::Program bareR8 = bareProgram("r");
   gl::Program bareRgba8 = bareProgram("a");
   gl::Program bareR8Unrolled = bareProgram("r", 8);
+  gl::Program bareR8Table = bareProgram("r", 8, true);
+  gl::Program bareRgba8Table = bareProgram("a", 8, true);
+  gl::Texture table = gl::Texture::create2D(GL_RGBA8, {4096, 1});
+  table.setFilter(GL_NEAREST, GL_NEAREST);
+  table.setWrap(GL_CLAMP_TO_EDGE);
+  {
+    std::vector<std::uint8_t> texels(4096 * 4);
+    for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<std::uint8_t>(i * 7);
+    table.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+  }
   const gl::Texture& r8 = textures.get(volume);
   // The packed texture: make a second, identical one here (the RayCaster's is private).
   gl::Texture rgba8 = gl::Texture::create3D(GL_RGBA8, volume->dimensions());
@@ -350,6 +370,7 @@ int main(int argc, char** argv) {
   auto bareFrame = [&](const gl::Program& p, const gl::Texture& t) {
     return [&] {
       t.bind(0);
+      table.bind(1);
       target.clear();
       target.bind();
       pass.draw(p);
@@ -357,10 +378,12 @@ int main(int argc, char** argv) {
       (void)image;
     };
   };
-  Timing bareR8Best, bareRgba8Best, bareUnrolledBest;
+  Timing bareR8Best, bareRgba8Best, bareUnrolledBest, bareR8TableBest, bareRgba8TableBest;
   bareFrame(bareR8, r8)();  // warm-up
   bareFrame(bareRgba8, rgba8)();
   bareFrame(bareR8Unrolled, r8)();
+  bareFrame(bareR8Table, r8)();
+  bareFrame(bareRgba8Table, rgba8)();
 
   for (int r = 0; r < rounds; ++r) {
     measure(bareR8Best, bareFrame(bareR8, r8));
@@ -372,6 +395,8 @@ int main(int argc, char** argv) {
     }
     measure(bareRgba8Best, bareFrame(bareRgba8, rgba8));
     measure(bareUnrolledBest, bareFrame(bareR8Unrolled, r8));
+    measure(bareR8TableBest, bareFrame(bareR8Table, r8));
+    measure(bareRgba8TableBest, bareFrame(bareRgba8Table, rgba8));
     std::fprintf(stderr, "round %d/%d done\n", r + 1, rounds);
   }
 
@@ -392,6 +417,8 @@ int main(int argc, char** argv) {
   row("bare loop, R8 (the volume's texture)", bareR8Best, bareSamples);
   row("bare loop, RGBA8 (packed texture)", bareRgba8Best, bareSamples);
   row("bare loop, R8, 8 samples a trip", bareUnrolledBest, bareSamples);
+  row("bare loop, R8 + table fetch", bareR8TableBest, bareSamples);
+  row("bare loop, RGBA8 + table fetch", bareRgba8TableBest, bareSamples);
   const double vesselSamples = countSamples(cameraFor(*vessels), *vessels, imageSize, rate);
   for (const auto& c : cases) row(c.name, c.best, c.volume == volume ? raySamples : vesselSamples);
   std::printf("\nvs bare = wall time per sample / that of the bare R8 loop (the target: <= 1.2); (cpu) the same\n"
