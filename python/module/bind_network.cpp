@@ -10,7 +10,12 @@
 #include "core/python_processor.h"
 #include "core/volume_input.h"
 #include "module/bindings.h"
+#include "voxflow/composite.h"
+#include "voxflow/composite_processor.h"
 #include "voxflow/evaluator.h"
+#include "voxflow/grouping.h"
+#include "voxflow/missing_processor.h"
+#include "voxflow/numeric_property.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
@@ -178,6 +183,17 @@ h["mode"]); a refused value raises PropertyError with the property's message.)")
         return py::none();
       }, "The Python object of a processor written in Python, else None")
       .def("describe", &describeHandle, "Every property's id, type, default, range or options")
+      .def_property_readonly("inner", [](const ProcessorHandle& h) -> std::optional<std::vector<std::string>> {
+        const auto* c = dynamic_cast<const CompositeProcessor*>(&h.get());
+        if (!c) return std::nullopt;
+        std::vector<std::string> ids;
+        for (const auto& p : c->inner().processors()) ids.push_back(p->id() + " (" + p->info().type + ")");
+        return ids;
+      }, "A composite's inner processors as 'id (Type)' (MotionEdges, SplitView, a group); None for others")
+      .def_property_readonly("missing", [](const ProcessorHandle& h) -> std::optional<std::string> {
+        if (const auto* m = dynamic_cast<const MissingProcessor*>(&h.get())) return m->status().reason();
+        return std::nullopt;
+      }, "For a placeholder of a type no loaded plugin provides: why (the type and plugin); else None")
       .def("reset", [](const ProcessorHandle& h, const std::string& name) { propertyOf(h, name, false).resetToDefault(); },
            py::arg("property"), "Sets a property back to its default")
       .def("output", [](const ProcessorHandle& h, const std::string& port) {
@@ -251,6 +267,49 @@ changes raise NetworkError with the network's message.)")
         Processor& p = n->network->add(std::move(proc), id);
         return ProcessorHandle{n, p.id()};
       }, py::arg("type"), py::arg("id") = "", "Adds a processor of a registered type; an empty id picks one")
+      .def_property(
+          "time",
+          [](const PyNetwork& n) -> std::optional<int> {
+            for (Property* p : n.network->timeProperties())
+              if (auto* i = dynamic_cast<IntProperty*>(p)) return i->get();
+            return std::nullopt;
+          },
+          [](PyNetwork& n, int step) {
+            n.session->withContext(false, [&](EvaluationContext&) { n.network->setTime(step); });
+          },
+          "The network's time step: what the editor's slider moves (every time target is set); None when "
+          "nothing drives time")
+      .def_property(
+          "time_targets",
+          [](const PyNetwork& n) {
+            std::vector<std::string> out;
+            for (Property* p : n.network->timeProperties())
+              out.push_back((p->owner() ? p->owner()->id() : std::string("?")) + "." + p->id());
+            return out;
+          },
+          [](PyNetwork& n, const std::vector<std::string>& paths) {
+            std::vector<PropertyPath> targets;
+            for (const auto& path : paths) {
+              const auto dot = path.rfind('.');
+              Property* p = dot == std::string::npos ? nullptr : n.network->findProperty(path);
+              if (!dynamic_cast<IntProperty*>(p))
+                raise(errors().network, "time target '" + path + "' is not an int property (PROCESSOR.PROPERTY)");
+              targets.push_back({path.substr(0, dot), path.substr(dot + 1)});
+            }
+            n.network->setTimeTargets(std::move(targets));
+          },
+          "The int properties the time drives, as 'proc.prop' (saved with the workspace when set)")
+      .def("group", [](std::shared_ptr<PyNetwork> n, const std::vector<std::string>& ids, const std::string& id) {
+        Composite* made = nullptr;
+        n->session->withContext(false, [&](EvaluationContext&) { made = &groupIntoComposite(*n->network, ids, id); });
+        return ProcessorHandle{n, made->id()};
+      }, py::arg("ids"), py::arg("id") = "",
+         "Groups processors into one Composite (as the editor's Group): same picture, one node; returns it")
+      .def("ungroup", [](PyNetwork& n, const std::string& id) {
+        std::vector<std::string> ids;
+        n.session->withContext(false, [&](EvaluationContext&) { ids = ungroupComposite(*n.network, id); });
+        return ids;
+      }, py::arg("id"), "Puts a composite's inside back into the network; returns the processors' new ids")
       .def("remove", [](PyNetwork& n, const std::string& id) {
         if (!n.network->find(id)) raise(errors().network, "no processor '" + id + "' (the network has: " + idList(*n.network) + ")");
         n.session->withContext(false, [&](EvaluationContext&) { n.network->remove(id); });
