@@ -1,5 +1,6 @@
 #include "voxflow/evaluator.h"
 
+#include <algorithm>
 #include <unordered_set>
 
 #include "voxflow/network.h"
@@ -9,17 +10,38 @@ namespace voxflow {
 std::vector<Processor*> Evaluator::order() const {
   // Depth-first post-order from each sink upstream: a processor is appended
   // after everything it reads from. The network refuses cycles, so a plain
-  // visited set suffices.
+  // visited set suffices. An explicit stack, not recursion: a chain of
+  // 50,000 processors must not exhaust the thread's stack.
   std::vector<Processor*> order;
   std::unordered_set<const Processor*> visited;
-  auto visit = [&](auto&& self, Processor* p) -> void {
-    if (!visited.insert(p).second) return;
-    for (auto* in : p->inports())
-      for (auto* out : in->connections()) self(self, out->owner());
-    order.push_back(p);
+  struct Frame {
+    Processor* processor;
+    std::vector<Processor*> upstream;  // producers still to visit
   };
-  for (auto& p : network_.processors())
-    if (p->isSink()) visit(visit, p.get());
+  std::vector<Frame> stack;
+  auto push = [&](Processor* p) {
+    if (!visited.insert(p).second) return;
+    Frame f{p, {}};
+    for (auto* in : p->inports())
+      for (auto* out : in->connections()) f.upstream.push_back(out->owner());
+    std::reverse(f.upstream.begin(), f.upstream.end());  // visited in port order, as before
+    stack.push_back(std::move(f));
+  };
+  for (auto& sink : network_.processors()) {
+    if (!sink->isSink()) continue;
+    push(sink.get());
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      if (top.upstream.empty()) {
+        order.push_back(top.processor);
+        stack.pop_back();
+      } else {
+        Processor* next = top.upstream.back();
+        top.upstream.pop_back();
+        push(next);  // may reallocate the stack: `top` is not used after this
+      }
+    }
+  }
   return order;
 }
 

@@ -2,7 +2,7 @@
 # given as a workspace is refused at once (only regular files are read), a
 # huge workspace file is refused before it is read, and a 50,000-processor
 # chain loads in seconds whatever the order of its connections (the cycle
-# check is one O(V+E) pass, not a search per connection).
+# check is one O(V+E) pass, not a search per connection) and renders.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 mkfifo "$TMP/fifo.json"
@@ -45,6 +45,10 @@ for order in forward backward shuffled; do
   refused 0 1500 60 "validate a 50,000-processor chain, connections listed $order" -- "$VOXFLOW" validate "$TMP/$order.json"
   contains "$TMP/out" "(50002 processors, 50001 connections, 0 links)" "all of it is built"
 done
+# And it renders: the evaluation order is found without recursion (no stack
+# to exhaust), and nothing re-walks the chain per processor.
+refused 0 1500 60 "render a 50,000-processor chain (4 x 4 pixels)" -- "$VOXFLOW" render "$TMP/shuffled.json" --out "$TMP/chain" --size 4x4
+contains "$TMP/out" "canvas.png" "the canvas is written"
 refused 1 1500 60 "validate a 50,000-processor chain with a connection that closes a cycle" -- "$VOXFLOW" validate "$TMP/cycle.json"
 contains "$TMP/err" "cycle.json:/connections/50001: cannot connect e49999.image (Image) to bg.image (Image): it would close a cycle" "names the connection"
 finish
