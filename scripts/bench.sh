@@ -8,8 +8,9 @@
 # 1. Installs what is missing with apt-get (libvtk9-dev, xvfb, xauth and
 #    Mesa's GLX driver; as root or through sudo) and says so. VTK is a
 #    benchmark dependency only: scripts/install-deps.sh does not install it.
-# 2. Configures build/ with -DVOXFLOW_BUILD_VTK_PEER=ON (off by default) and
-#    builds bench_raycaster, bench_vtk_peer and the EXTRA_BENCHES.
+# 2. Configures build/ with -DVOXFLOW_BUILD_BENCH=ON -DVOXFLOW_BUILD_VTK_PEER=ON
+#    (both off by default) and builds bench_raycaster, bench_vtk_peer and the
+#    EXTRA_BENCHES.
 # 3. Prints the date and load average (warns when it is above 0.5: the
 #    figures of docs/performance.md must come from an idle machine), runs
 #    ROUNDS rounds, each one `bench_raycaster --rounds 1` and one
@@ -68,12 +69,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # --- 2. build --------------------------------------------------------------
-# The option stays in build/'s cache for scripts/build.sh, which is called
+# The options stay in build/'s cache for scripts/build.sh, which is called
 # with the same build type and interpreter so that it does not reconfigure.
 python=()
 [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-RelWithDebInfo}" "${python[@]}" \
-  -DVOXFLOW_BUILD_VTK_PEER=ON >/dev/null
+  -DVOXFLOW_BUILD_BENCH=ON -DVOXFLOW_BUILD_VTK_PEER=ON >/dev/null
 extra_targets=()
 for entry in "${EXTRA_BENCHES[@]}"; do
   read -r target _ <<<"$entry"
