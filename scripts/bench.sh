@@ -32,10 +32,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Other benchmarks to run after the rounds, each printing its own table. An
-# entry is a ninja target (also the binary's name in build/bin) and its
-# arguments; @TSV@ in the arguments becomes the TSV's path (also given as
-# $BENCH_TSV), where `extra` lines join the table.
+# entry is a ninja target (also the binary's name in build/bin, built here)
+# or a script's path (with a /, run with bash from the repository root), and
+# its arguments; @TSV@ in the arguments becomes the TSV's path (also given
+# as $BENCH_TSV), where `extra` lines join the table. EXTRA_TARGETS: more
+# ninja targets to build (what the scripts need), e.g.
+#   EXTRA_BENCHES=("bench_cheap_paths --tsv @TSV@" "bench/editor_drag.sh --tsv @TSV@")
+#   EXTRA_TARGETS=(voxflow-editor)
 EXTRA_BENCHES=(
+)
+EXTRA_TARGETS=(
 )
 
 ROUNDS="${ROUNDS:-5}"
@@ -75,10 +81,10 @@ python=()
 [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-RelWithDebInfo}" "${python[@]}" \
   -DVOXFLOW_BUILD_BENCH=ON -DVOXFLOW_BUILD_VTK_PEER=ON >/dev/null
-extra_targets=()
+extra_targets=("${EXTRA_TARGETS[@]}")
 for entry in "${EXTRA_BENCHES[@]}"; do
   read -r target _ <<<"$entry"
-  extra_targets+=("$target")
+  [[ "$target" == */* ]] || extra_targets+=("$target")
 done
 bash scripts/build.sh bench_raycaster bench_vtk_peer "${extra_targets[@]}"
 [ -x build/bin/bench_vtk_peer ] || { echo "$0: build/bin/bench_vtk_peer was not built (is VTK 9 found?)" >&2; exit 1; }
@@ -125,7 +131,9 @@ for entry in "${EXTRA_BENCHES[@]}"; do
   echo
   echo "== $target"
   # shellcheck disable=SC2086  # the arguments are words on purpose
-  build/bin/$target ${args//@TSV@/$tsv}
+  if [[ "$target" == */* ]]; then bash "$target" ${args//@TSV@/$tsv}
+  else "build/bin/$target" ${args//@TSV@/$tsv}
+  fi
 done
 
 # --- the table -------------------------------------------------------------
