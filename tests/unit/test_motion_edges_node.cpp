@@ -86,9 +86,9 @@ TEST(MotionEdgesNode, RebuildsOnlyForStructureAndReportsInternalFailures) {
   ev.evaluate(ctx);
   ASSERT_TRUE(canvas.image()) << motion.status().toString();
   EXPECT_EQ(motion.buildCount(), 1);
-  // in-sequence, 7 selectors, render_0 and slice_0 plus 6 offset renderers,
-  // 6 edge detectors, 5 stacks, compose, out-image.
-  EXPECT_EQ(motion.internalNetwork()->processors().size(), 1u + 7 + 8 + 6 + 5 + 1 + 1);
+  // in-sequence, in-clip, in-geometry, 7 selectors, render_0 and slice_0
+  // plus 6 offset renderers, 6 edge detectors, 5 stacks, compose, out-image.
+  EXPECT_EQ(motion.internalNetwork()->processors().size(), 3u + 7 + 8 + 6 + 5 + 1 + 1);
   set(net, "motion.thickness", 5.0f);
   set(net, "motion.compose", "blend");
   ev.evaluate(ctx);
