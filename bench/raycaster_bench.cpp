@@ -146,12 +146,16 @@ void main() {
   for (int i = 0; i < steps; i += UNROLL) {
     for (int k = 0; k < UNROLL; ++k) {
 #if defined(TABLE)
-      // Plus one lookup in a 4096-entry RGBA8 table read nearest, as the
+      // Plus one lookup in a 4096-entry table read nearest, as the
       // RayCaster's transfer function: the floor of post-classified DVR.
       float v = texture(volume, p).CHANNEL;
       m = max(m, v + texture(table, vec2(v * 0.99975 + 0.000122, 0.5)).a);
 #else
       m = max(m, texture(volume, p).CHANNEL);
+#endif
+#if defined(BREAK)
+      // An exit test per sample that never fires (the loop shape kUnroll avoids).
+      if (m > 2.0) break;
 #endif
       p += d;
     }
@@ -332,10 +336,11 @@ int main(int argc, char** argv) {
   // The bare loops, on the volume's own R8 texture and on the RayCaster's packed RGBA8 one.
   gl::RenderTarget target(imageSize.x, imageSize.y);
   gl::FullscreenPass pass;
-  auto bareProgram = [&](const std::string& channel, int unroll = 1, bool table = false) {
+  auto bareProgram = [&](const std::string& channel, int unroll = 1, bool table = false, bool withBreak = false) {
     const auto sources = gl::ShaderSources::fromStrings({{"bare.frag", replaced(kBareShader, "CHANNEL", channel)}});
     std::vector<std::string> defines{"UNROLL " + std::to_string(unroll)};
     if (table) defines.push_back("TABLE");
+    if (withBreak) defines.push_back("BREAK");
     gl::Program p = gl::buildProgram(sources, gl::kFullscreenVertexShader, "bare.frag", defines);
     p.setSampler("volume", 0);
     p.setSampler("table", 1);
@@ -347,6 +352,7 @@ int main(int argc, char** argv) {
   gl::Program bareR8Unrolled = bareProgram("r", 8);
   gl::Program bareR8Table = bareProgram("r", 8, true);
   gl::Program bareRgba8Table = bareProgram("a", 8, true);
+  gl::Program bareR8Break = bareProgram("r", 1, false, true);
   gl::Texture table = gl::Texture::create2D(GL_RGBA8, {4096, 1});
   table.setFilter(GL_NEAREST, GL_NEAREST);
   table.setWrap(GL_CLAMP_TO_EDGE);
@@ -354,6 +360,15 @@ int main(int argc, char** argv) {
     std::vector<std::uint8_t> texels(4096 * 4);
     for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<std::uint8_t>(i * 7);
     table.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+  }
+  // The same table as RGBA32F (the format MIP and ISO read once per pixel).
+  gl::Texture table32 = gl::Texture::create2D(GL_RGBA32F, {4096, 1});
+  table32.setFilter(GL_NEAREST, GL_NEAREST);
+  table32.setWrap(GL_CLAMP_TO_EDGE);
+  {
+    std::vector<float> texels(4096 * 4);
+    for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<float>(i % 251) / 251.0f;
+    table32.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   }
   const gl::Texture& r8 = textures.get(volume);
   // The packed texture: make a second, identical one here (the RayCaster's is private).
@@ -367,10 +382,10 @@ int main(int argc, char** argv) {
     }
     rgba8.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
   }
-  auto bareFrame = [&](const gl::Program& p, const gl::Texture& t) {
-    return [&] {
+  auto bareFrame = [&](const gl::Program& p, const gl::Texture& t, const gl::Texture* tf = nullptr) {
+    return [&, tf] {
       t.bind(0);
-      table.bind(1);
+      (tf ? *tf : table).bind(1);
       target.clear();
       target.bind();
       pass.draw(p);
@@ -378,7 +393,8 @@ int main(int argc, char** argv) {
       (void)image;
     };
   };
-  Timing bareR8Best, bareRgba8Best, bareUnrolledBest, bareR8TableBest, bareRgba8TableBest;
+  Timing bareR8Best, bareRgba8Best, bareUnrolledBest, bareR8TableBest, bareRgba8TableBest, bareR8Table32Best,
+      bareBreakBest;
   bareFrame(bareR8, r8)();  // warm-up
   bareFrame(bareRgba8, rgba8)();
   bareFrame(bareR8Unrolled, r8)();
@@ -397,6 +413,8 @@ int main(int argc, char** argv) {
     measure(bareUnrolledBest, bareFrame(bareR8Unrolled, r8));
     measure(bareR8TableBest, bareFrame(bareR8Table, r8));
     measure(bareRgba8TableBest, bareFrame(bareRgba8Table, rgba8));
+    measure(bareR8Table32Best, bareFrame(bareR8Table, r8, &table32));
+    measure(bareBreakBest, bareFrame(bareR8Break, r8));
     std::fprintf(stderr, "round %d/%d done\n", r + 1, rounds);
   }
 
@@ -419,6 +437,8 @@ int main(int argc, char** argv) {
   row("bare loop, R8, 8 samples a trip", bareUnrolledBest, bareSamples);
   row("bare loop, R8 + table fetch", bareR8TableBest, bareSamples);
   row("bare loop, RGBA8 + table fetch", bareRgba8TableBest, bareSamples);
+  row("bare loop, R8 + RGBA32F table fetch", bareR8Table32Best, bareSamples);
+  row("bare loop, R8, break test per sample", bareBreakBest, bareSamples);
   const double vesselSamples = countSamples(cameraFor(*vessels), *vessels, imageSize, rate);
   for (const auto& c : cases) row(c.name, c.best, c.volume == volume ? raySamples : vesselSamples);
   std::printf("\nvs bare = wall time per sample / that of the bare R8 loop (the target: <= 1.2); (cpu) the same\n"
