@@ -81,4 +81,32 @@ contains "$TMP/err" "data.raw: is a FIFO" "the message names the data file"
 # An invalid limit is an error, not silently the default.
 VOXFLOW_MAX_ALLOCATION=lots refused 1 60 10 "a VOXFLOW_MAX_ALLOCATION that is not a size" -- "$VOXFLOW" info "$TMP/f64.nii"
 contains "$TMP/err" "VOXFLOW_MAX_ALLOCATION='lots' is not a size" "the message says which setting"
+# DICOM: GDCM allocates what an element's length claims before reading it,
+# so lengths are checked against the file first (io/dicom_prescan.h). The
+# fuzzer's finding (a mutated element, then GDCM read near 1 GB), and an
+# element whose length claims 2 GB of a 1 kB file.
+refused 1 100 10 "info on the fuzzer's DICOM element-length finding" -- \
+  "$VOXFLOW" info "$SRC/fuzz/findings/dicom-gdcm-element-length-oom.dcm"
+contains "$TMP/err" "byte 524 is no DICOM data element" "names where the file is damaged"
+python3 - "$SRC/fuzz/corpus/dicom/mr8x8.dcm" "$TMP/lying.dcm" <<'PY'
+import struct, sys
+d = bytearray(open(sys.argv[1], 'rb').read())
+pos = 132
+while pos + 8 <= len(d):
+    group, element = struct.unpack_from('<HH', d, pos)
+    vr = bytes(d[pos + 4:pos + 6])
+    if vr in (b'OB', b'OW', b'OF', b'SQ', b'UT', b'UN'):
+        n, header = struct.unpack_from('<I', d, pos + 8)[0], 12
+    else:
+        n, header = struct.unpack_from('<H', d, pos + 6)[0], 8
+    if group == 0x0028 and element == 0x0010:  # Rows: make it a long-length VR claiming 2 GB
+        d[pos + 4:pos + 6] = b'UN'
+        d[pos + 6:pos + 8] = b'\0\0'
+        d[pos + 8:pos + 8] = struct.pack('<I', 0x7FFFFFF0)
+        break
+    pos += header + n
+open(sys.argv[2], 'wb').write(d)
+PY
+refused 1 100 10 "info on a DICOM element claiming 2 GB" -- "$VOXFLOW" info "$TMP/lying.dcm"
+contains "$TMP/err" "claims 2147483632 bytes, but only" "names the element, its claim and what is left"
 finish

@@ -14,6 +14,7 @@
 #include <gdcmTrace.h>
 
 #include "voxflow/io/dicom_geometry.h"
+#include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
@@ -114,7 +115,18 @@ Scanned scanSeries(const fs::path& path) {
   const bool folder = io::isFolder(path);
   if (!folder) io::requireRegularFile(path);
   const fs::path dir = folder ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
-  const std::vector<fs::path> files = filesIn(dir);
+  // Files whose element lengths do not add up never reach GDCM (which would
+  // allocate what they claim): the one named is an error, others in a folder
+  // are left out like any file that is not DICOM.
+  std::vector<fs::path> files;
+  for (const auto& f : filesIn(dir)) {
+    if (auto problem = io::dicomElementProblem(f)) {
+      std::error_code ec;
+      if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problem);
+      continue;
+    }
+    files.push_back(f);
+  }
   Scanned out;
   out.scan = std::make_unique<Scan>(files);
   const Scan& scan = *out.scan;
