@@ -40,8 +40,14 @@ cd "$(dirname "$0")/.."
 #   EXTRA_BENCHES=("bench_cheap_paths --tsv @TSV@" "bench/editor_drag.sh --tsv @TSV@")
 #   EXTRA_TARGETS=(voxflow-editor)
 EXTRA_BENCHES=(
+  "bench_cheap_paths --tsv @TSV@"
+  "bench/editor_drag.sh build/bin --tsv @TSV@"
+  "bench/python_render.sh --tsv @TSV@"
+  "bench_geometry --rounds 3"
+  "bench/reader_load.sh"
 )
 EXTRA_TARGETS=(
+  voxflow voxflow-editor bench_render_path voxflow_python_module
 )
 
 ROUNDS="${ROUNDS:-5}"
