@@ -36,16 +36,13 @@
 #include "voxflow/ports/mesh_port.h"
 #include "voxflow/ports/volume_port.h"
 
+#include "bench_timing.h"
+
 using namespace voxflow;
 
 namespace {
 
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
+using bench::cpuSeconds;
 
 struct Timing {
   double wall = 1e30, cpu = 1e30;

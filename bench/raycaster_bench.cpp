@@ -54,31 +54,14 @@
 #include "voxflow/processor.h"
 #include "voxflow/ports/volume_port.h"
 
+#include "bench_timing.h"
+
 using namespace voxflow;
 
 namespace {
 
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-struct Timing {
-  double wallMs = 1e30;
-  double cpuMs = 1e30;
-};
-
-// Measures `frame` once and keeps the best.
-void measure(Timing& best, const std::function<void()>& frame) {
-  const double c0 = cpuSeconds();
-  const auto t0 = std::chrono::steady_clock::now();
-  frame();
-  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = (cpuSeconds() - c0) * 1e3;
-  if (wall < best.wallMs) best = {wall, cpu};
-}
+using bench::measure;
+using bench::Timing;
 
 // The volume handed to the RayCaster by a processor of our own, so the bench
 // controls exactly which Volume (and texture) is used.
