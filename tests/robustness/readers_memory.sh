@@ -86,7 +86,7 @@ contains "$TMP/err" "VOXFLOW_MAX_ALLOCATION='lots' is not a size" "the message s
 # fuzzer's finding (a mutated element, then GDCM read near 1 GB), and an
 # element whose length claims 2 GB of a 1 kB file.
 refused 1 100 10 "info on the fuzzer's DICOM element-length finding" -- \
-  "$VOXFLOW" info "$SRC/fuzz/findings/dicom-gdcm-element-length-oom.dcm"
+  "$VOXFLOW" info "$SRC/fuzz/corpus/dicom/regression-element-length.dcm"
 contains "$TMP/err" "byte 524 is no DICOM data element" "names where the file is damaged"
 python3 - "$SRC/fuzz/corpus/dicom/mr8x8.dcm" "$TMP/lying.dcm" <<'PY'
 import struct, sys

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -11,10 +10,25 @@
 namespace voxflow::io {
 namespace {
 
+// The value representations of PS3.5 6.2 that GDCM 3.0 knows (not the 64-bit
+// OV, SV, UV of 2019: it asserts on them). GDCM reads an element whose VR is
+// none of these as implicit VR (a 4-byte length from the VR's bytes on),
+// which is how a damaged file makes it allocate gigabytes: such a file is
+// refused.
+bool isValueRepresentation(char a, char b) {
+  static constexpr std::array<std::string_view, 31> kAll = {
+      "AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO", "LT", "OB", "OD", "OF", "OL",
+      "OW", "PN", "SH", "SL", "SQ", "SS", "ST", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT"};
+  const char vr[2] = {a, b};
+  for (auto v : kAll)
+    if (v == std::string_view(vr, 2)) return true;
+  return false;
+}
+
 // VRs whose length field is 4 bytes after 2 reserved ones (PS3.5 7.1.2).
 bool hasLongLength(char a, char b) {
-  static constexpr std::array<std::string_view, 13> kLong = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ",
-                                                            "SV", "UC", "UN", "UR", "UT", "UV"};
+  static constexpr std::array<std::string_view, 10> kLong = {"OB", "OD", "OF", "OL", "OW",
+                                                            "SQ", "UC", "UN", "UR", "UT"};
   const char vr[2] = {a, b};
   for (auto v : kLong)
     if (v == std::string_view(vr, 2)) return true;
@@ -44,6 +58,17 @@ class Walker {
     in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
     return static_cast<bool>(in_);
   }
+  // Whether every byte from `at` to the end is zero.
+  bool zerosFrom(std::uint64_t at) {
+    char chunk[65536];
+    while (at < size_) {
+      const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(sizeof chunk, size_ - at));
+      if (!read(at, chunk, n)) return false;
+      if (!std::all_of(chunk, chunk + n, [](char c) { return c == 0; })) return false;
+      at += n;
+    }
+    return true;
+  }
   std::uint32_t u16(const unsigned char* p, bool big) const {
     return big ? (p[0] << 8u) | p[1] : p[0] | (p[1] << 8u);
   }
@@ -64,16 +89,30 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
   if (!w.ok()) return file.string() + ": cannot open the file";
   std::uint64_t pos = 0;
   char magic[4];
-  if (w.read(128, magic, 4) && std::string_view(magic, 4) == "DICM") pos = 132;
+  if (w.read(128, magic, 4) && std::string_view(magic, 4) == "DICM") {
+    pos = 132;
+  } else {
+    // No preamble (an old or stripped file): the data set starts at once,
+    // with the meta group or the identifying group 0008.
+    unsigned char first[2];
+    if (!w.read(0, first, 2)) return file.string() + ": too short for a DICOM file";
+    const unsigned group = first[0] | (first[1] << 8u);
+    if (group != 0x0002 && group != 0x0008)
+      return file.string() + ": no DICOM preamble and no DICOM data element at its start";
+  }
 
   bool explicitVr = true, big = false, meta = true;
   std::string transferSyntax;
   while (pos + 8 <= w.size()) {
     unsigned char h[12];
     if (!w.read(pos, h, 8)) break;
-    // Zero bytes after the last element: padding some writers leave (GDCM
-    // stops there too).
-    if (std::all_of(h, h + 8, [](unsigned char c) { return c == 0; })) return std::nullopt;
+    // Zero bytes after the last element: padding some writers leave. Only
+    // if nothing but zeros follows: GDCM reads on past zeros inside a file.
+    if (std::all_of(h, h + 8, [](unsigned char c) { return c == 0; })) {
+      if (w.zerosFrom(pos)) return std::nullopt;
+      return file.string() + ": byte " + std::to_string(pos) +
+             " starts zero bytes inside the data set, with more data after them; the file is damaged";
+    }
     // The meta group is always explicit little endian; the data set as its
     // transfer syntax says, from its first element on.
     const bool metaNow = meta && (h[0] | (h[1] << 8u)) == 0x0002;
@@ -90,7 +129,7 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
     std::uint64_t header = 8, length = 0;
     if (ex) {
       const char v0 = static_cast<char>(h[4]), v1 = static_cast<char>(h[5]);
-      if (!std::isupper(static_cast<unsigned char>(v0)) || !std::isupper(static_cast<unsigned char>(v1)))
+      if (!isValueRepresentation(v0, v1))
         return file.string() + ": byte " + std::to_string(pos) + " is no DICOM data element (tag " + tag +
                " without a value representation); the file is damaged";
       if (hasLongLength(v0, v1)) {
@@ -103,7 +142,14 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
     } else {
       length = w.u32(h + 4, b);
     }
-    if (length == 0xFFFFFFFFu) return std::nullopt;  // undefined length: GDCM reads it item by item
+    if (length == 0xFFFFFFFFu) {
+      // The meta group has none (GDCM asserts on one); elsewhere GDCM reads
+      // it item by item.
+      if (metaNow)
+        return file.string() + ": element " + tag + " of the file meta information has an undefined length; the " +
+               "file is damaged";
+      return std::nullopt;
+    }
     const std::uint64_t left = w.size() - pos - header;
     if (length > left)
       return file.string() + ": element " + tag + " at byte " + std::to_string(pos) + " claims " +
@@ -118,6 +164,11 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
     }
     pos += header + length;
   }
+  // Fewer bytes than an element header after the last element: GDCM asserts
+  // (aborts) on reading them, so they are refused unless they are padding.
+  if (pos < w.size() && !w.zerosFrom(pos))
+    return file.string() + ": the file ends inside a data element (its last " + std::to_string(w.size() - pos) +
+           " bytes); the file is truncated or damaged";
   return std::nullopt;
 }
 
