@@ -89,32 +89,23 @@ std::vector<std::uint8_t> chebyshevDistances(glm::ivec3 bricks, std::span<const 
   const std::size_t count = static_cast<std::size_t>(bricks.x) * bricks.y * bricks.z;
   std::vector<int> d(count);
   for (std::size_t i = 0; i < count; ++i) d[i] = mustSample[i] ? 0 : kFar;
-  auto at = [&](int x, int y, int z) -> int& {
-    return d[static_cast<std::size_t>((z * bricks.y + y) * bricks.x + x)];
-  };
-  // The L-infinity distance transform is separable: one pass per axis.
+  // The L-infinity distance transform is separable: one pass along each
+  // axis, over every line of bricks along it.
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(bricks.x),
+                                 static_cast<std::size_t>(bricks.x) * static_cast<std::size_t>(bricks.y)};
   std::vector<int> line, scratch;
-  for (int z = 0; z < bricks.z; ++z)
-    for (int y = 0; y < bricks.y; ++y) {
-      line.resize(static_cast<std::size_t>(bricks.x));
-      for (int x = 0; x < bricks.x; ++x) line[static_cast<std::size_t>(x)] = at(x, y, z);
-      linePass(line, scratch);
-      for (int x = 0; x < bricks.x; ++x) at(x, y, z) = line[static_cast<std::size_t>(x)];
-    }
-  for (int z = 0; z < bricks.z; ++z)
-    for (int x = 0; x < bricks.x; ++x) {
-      line.resize(static_cast<std::size_t>(bricks.y));
-      for (int y = 0; y < bricks.y; ++y) line[static_cast<std::size_t>(y)] = at(x, y, z);
-      linePass(line, scratch);
-      for (int y = 0; y < bricks.y; ++y) at(x, y, z) = line[static_cast<std::size_t>(y)];
-    }
-  for (int y = 0; y < bricks.y; ++y)
-    for (int x = 0; x < bricks.x; ++x) {
-      line.resize(static_cast<std::size_t>(bricks.z));
-      for (int z = 0; z < bricks.z; ++z) line[static_cast<std::size_t>(z)] = at(x, y, z);
-      linePass(line, scratch);
-      for (int z = 0; z < bricks.z; ++z) at(x, y, z) = line[static_cast<std::size_t>(z)];
-    }
+  for (int axis = 0; axis < 3; ++axis) {
+    const int n = bricks[axis], u = bricks[(axis + 1) % 3], v = bricks[(axis + 2) % 3];
+    const std::size_t su = stride[(axis + 1) % 3], sv = stride[(axis + 2) % 3], s = stride[axis];
+    line.resize(static_cast<std::size_t>(n));
+    for (int b = 0; b < v; ++b)
+      for (int a = 0; a < u; ++a) {
+        const std::size_t base = static_cast<std::size_t>(a) * su + static_cast<std::size_t>(b) * sv;
+        for (int k = 0; k < n; ++k) line[static_cast<std::size_t>(k)] = d[base + static_cast<std::size_t>(k) * s];
+        linePass(line, scratch);
+        for (int k = 0; k < n; ++k) d[base + static_cast<std::size_t>(k) * s] = line[static_cast<std::size_t>(k)];
+      }
+  }
   std::vector<std::uint8_t> out(count);
   for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
   return out;
