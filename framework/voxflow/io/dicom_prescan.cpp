@@ -25,6 +25,21 @@ bool isValueRepresentation(char a, char b) {
   return false;
 }
 
+// The file meta elements (PS3.10 7.1) and their VRs: GDCM asserts on meta
+// information it does not expect, so nothing else is let through.
+const char* metaValueRepresentation(unsigned element) {
+  switch (element) {
+    case 0x0000: return "UL";
+    case 0x0001: return "OB";
+    case 0x0002: case 0x0003: case 0x0010: case 0x0012: case 0x0100: return "UI";
+    case 0x0013: return "SH";
+    case 0x0016: case 0x0017: case 0x0018: return "AE";
+    case 0x0026: case 0x0027: case 0x0028: return "UR";
+    case 0x0102: return "OB";
+    default: return nullptr;
+  }
+}
+
 // VRs whose length field is 4 bytes after 2 reserved ones (PS3.5 7.1.2).
 bool hasLongLength(char a, char b) {
   static constexpr std::array<std::string_view, 10> kLong = {"OB", "OD", "OF", "OL", "OW",
@@ -132,6 +147,14 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
       if (!isValueRepresentation(v0, v1))
         return file.string() + ": byte " + std::to_string(pos) + " is no DICOM data element (tag " + tag +
                " without a value representation); the file is damaged";
+      if (metaNow) {
+        const char* expected = metaValueRepresentation(element);
+        if (!expected)
+          return file.string() + ": element " + tag + " is no file meta element; the file is damaged";
+        if (expected[0] != v0 || expected[1] != v1)
+          return file.string() + ": file meta element " + tag + " has the value representation " +
+                 std::string{v0, v1} + ", not " + expected + "; the file is damaged";
+      }
       if (hasLongLength(v0, v1)) {
         if (!w.read(pos, h, 12)) return file.string() + ": the file ends inside element " + tag;
         header = 12;
@@ -164,6 +187,8 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
     }
     pos += header + length;
   }
+  if (meta && pos > 132)
+    return file.string() + ": nothing follows the file meta information (no data set); the file is truncated";
   // Fewer bytes than an element header after the last element: GDCM asserts
   // (aborts) on reading them, so they are refused unless they are padding.
   if (pos < w.size() && !w.zerosFrom(pos))
