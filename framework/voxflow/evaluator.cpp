@@ -1,7 +1,7 @@
 #include "voxflow/evaluator.h"
 
-#include <algorithm>
 #include <unordered_set>
+#include <utility>
 
 #include "voxflow/network.h"
 
@@ -11,34 +11,28 @@ std::vector<Processor*> Evaluator::order() const {
   // Depth-first post-order from each sink upstream: a processor is appended
   // after everything it reads from. The network refuses cycles, so a plain
   // visited set suffices. An explicit stack, not recursion: a chain of
-  // 50,000 processors must not exhaust the thread's stack.
+  // 50,000 processors must not exhaust the thread's stack. An entry
+  // {p, true} appends p once the producers pushed above it are done.
   std::vector<Processor*> order;
   std::unordered_set<const Processor*> visited;
-  struct Frame {
-    Processor* processor;
-    std::vector<Processor*> upstream;  // producers still to visit
-  };
-  std::vector<Frame> stack;
-  auto push = [&](Processor* p) {
-    if (!visited.insert(p).second) return;
-    Frame f{p, {}};
-    for (auto* in : p->inports())
-      for (auto* out : in->connections()) f.upstream.push_back(out->owner());
-    std::reverse(f.upstream.begin(), f.upstream.end());  // visited in port order, as before
-    stack.push_back(std::move(f));
-  };
+  std::vector<std::pair<Processor*, bool>> stack;
   for (auto& sink : network_.processors()) {
     if (!sink->isSink()) continue;
-    push(sink.get());
+    stack.emplace_back(sink.get(), false);
     while (!stack.empty()) {
-      Frame& top = stack.back();
-      if (top.upstream.empty()) {
-        order.push_back(top.processor);
-        stack.pop_back();
-      } else {
-        Processor* next = top.upstream.back();
-        top.upstream.pop_back();
-        push(next);  // may reallocate the stack: `top` is not used after this
+      const auto [p, producersDone] = stack.back();
+      stack.pop_back();
+      if (producersDone) {
+        order.push_back(p);
+        continue;
+      }
+      if (!visited.insert(p).second) continue;
+      stack.emplace_back(p, true);
+      // Reversed, so that producers are visited in port order.
+      const auto& inports = p->inports();
+      for (auto in = inports.rbegin(); in != inports.rend(); ++in) {
+        const auto& producers = (*in)->connections();
+        for (auto out = producers.rbegin(); out != producers.rend(); ++out) stack.emplace_back((*out)->owner(), false);
       }
     }
   }
