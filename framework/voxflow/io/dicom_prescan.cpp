@@ -11,18 +11,27 @@ namespace voxflow::io {
 namespace {
 
 // The value representations of PS3.5 6.2 that GDCM 3.0 knows (not the 64-bit
-// OV, SV, UV of 2019: it asserts on them). GDCM reads an element whose VR is
-// none of these as implicit VR (a 4-byte length from the VR's bytes on),
-// which is how a damaged file makes it allocate gigabytes: such a file is
-// refused.
-bool isValueRepresentation(char a, char b) {
-  static constexpr std::array<std::string_view, 31> kAll = {
-      "AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO", "LT", "OB", "OD", "OF", "OL",
-      "OW", "PN", "SH", "SL", "SQ", "SS", "ST", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT"};
+// OV, SV, UV of 2019: it asserts on them), and whether the length field is 4
+// bytes after 2 reserved ones (PS3.5 7.1.2) rather than 2. GDCM reads an
+// element whose VR is none of these as implicit VR (a 4-byte length from the
+// VR's bytes on), which is how a damaged file makes it allocate gigabytes:
+// such a file is refused.
+struct KnownVr {
+  std::string_view name;
+  bool longLength;
+};
+constexpr std::array<KnownVr, 31> kVrs = {{
+    {"AE", false}, {"AS", false}, {"AT", false}, {"CS", false}, {"DA", false}, {"DS", false}, {"DT", false},
+    {"FD", false}, {"FL", false}, {"IS", false}, {"LO", false}, {"LT", false}, {"OB", true},  {"OD", true},
+    {"OF", true},  {"OL", true},  {"OW", true},  {"PN", false}, {"SH", false}, {"SL", false}, {"SQ", true},
+    {"SS", false}, {"ST", false}, {"TM", false}, {"UC", true},  {"UI", false}, {"UL", false}, {"UN", true},
+    {"UR", true},  {"US", false}, {"UT", true}}};
+
+const KnownVr* knownVr(char a, char b) {
   const char vr[2] = {a, b};
-  for (auto v : kAll)
-    if (v == std::string_view(vr, 2)) return true;
-  return false;
+  for (const auto& v : kVrs)
+    if (v.name == std::string_view(vr, 2)) return &v;
+  return nullptr;
 }
 
 // The file meta elements (PS3.10 7.1) and their VRs: GDCM asserts on meta
@@ -38,16 +47,6 @@ const char* metaValueRepresentation(unsigned element) {
     case 0x0102: return "OB";
     default: return nullptr;
   }
-}
-
-// VRs whose length field is 4 bytes after 2 reserved ones (PS3.5 7.1.2).
-bool hasLongLength(char a, char b) {
-  static constexpr std::array<std::string_view, 10> kLong = {"OB", "OD", "OF", "OL", "OW",
-                                                            "SQ", "UC", "UN", "UR", "UT"};
-  const char vr[2] = {a, b};
-  for (auto v : kLong)
-    if (v == std::string_view(vr, 2)) return true;
-  return false;
 }
 
 std::string hex4(unsigned v) {
@@ -144,7 +143,8 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
     std::uint64_t header = 8, length = 0;
     if (ex) {
       const char v0 = static_cast<char>(h[4]), v1 = static_cast<char>(h[5]);
-      if (!isValueRepresentation(v0, v1))
+      const KnownVr* vr = knownVr(v0, v1);
+      if (!vr)
         return file.string() + ": byte " + std::to_string(pos) + " is no DICOM data element (tag " + tag +
                " without a value representation); the file is damaged";
       if (metaNow) {
@@ -155,7 +155,7 @@ std::optional<std::string> dicomElementProblem(const std::filesystem::path& file
           return file.string() + ": file meta element " + tag + " has the value representation " +
                  std::string{v0, v1} + ", not " + expected + "; the file is damaged";
       }
-      if (hasLongLength(v0, v1)) {
+      if (vr->longLength) {
         if (!w.read(pos, h, 12)) return file.string() + ": the file ends inside element " + tag;
         header = 12;
         length = w.u32(h + 8, b);
