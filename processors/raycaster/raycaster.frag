@@ -228,8 +228,6 @@ void main() {
   vec3 du = dp * voxelDims;
   vec3 invDu = 1.0 / mix(du, vec3(1e-20), lessThan(abs(du), vec3(1e-20)));
 #define LEAP(n) { i += n; TRIP_START(i) }
-#else
-#define LEAP(n)
 #endif
 
   // Headlight from above-left of the eye.
