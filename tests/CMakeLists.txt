@@ -64,3 +64,8 @@ add_test(NAME sdk.install_scaffold_example_deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/sdk_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk.install_scaffold_example_deb PROPERTIES LABELS sdk TIMEOUT 1500)
+
+# The multi-frame DICOM test writes its files with GDCM's writer.
+find_package(GDCM REQUIRED)
+target_include_directories(unit_test_dicom_multiframe PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(unit_test_dicom_multiframe PRIVATE gdcmMSFF)

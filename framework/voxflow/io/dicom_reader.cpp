@@ -17,6 +17,8 @@
 #include <gdcmTrace.h>
 
 #include "voxflow/io/dicom_geometry.h"
+#include "voxflow/io/dicom_multiframe.h"
+#include "voxflow/io/dicom_pixels.h"
 #include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
@@ -180,6 +182,7 @@ Scanned scanSeries(const fs::path& path) {
       s.imageSize = {static_cast<int>(scan.number(f, kColumns, 0.0)), static_cast<int>(scan.number(f, kRows, 0.0))};
     }
     s.files.push_back(f);
+    s.frames += static_cast<std::size_t>(std::clamp(scan.number(f, kFrames, 1.0), 1.0, 1e7));
   }
   if (byUid.empty()) {
     throw std::runtime_error(path.string() + ": no DICOM image series in " +
@@ -196,7 +199,8 @@ Scanned scanSeries(const fs::path& path) {
 std::string seriesLine(std::size_t i, const DicomSeries& s) {
   return std::to_string(i) + ": " + s.uid + " (" + (s.modality.empty() ? "?" : s.modality) +
          (s.description.empty() ? "" : " \"" + s.description + "\"") + ", " + std::to_string(s.imageSize.x) + "x" +
-         std::to_string(s.imageSize.y) + "x" + std::to_string(s.files.size()) + ")";
+         std::to_string(s.imageSize.y) + "x" + std::to_string(s.files.size()) +
+         (s.frames > s.files.size() ? ", " + std::to_string(s.frames) + " frames" : "") + ")";
 }
 
 std::size_t chooseSeries(const fs::path& path, const std::vector<DicomSeries>& series, const std::string& choice) {
@@ -220,16 +224,13 @@ std::size_t chooseSeries(const fs::path& path, const std::vector<DicomSeries>& s
 }
 
 struct PixelInfo {
-  int bitsAllocated = 16, bitsStored = 16;
-  bool isSigned = false;
-  double slope = 1.0, intercept = 0.0;
-  bool sameRescale = true;  // every slice has the same slope and intercept
+  DicomPixelFormat format;
+  std::vector<DicomRescale> rescales;  // one per file, in s.files' order
+  bool sameRescale = true;             // every slice has the same slope and intercept
   VoxelType output = VoxelType::Float32;
-  std::string storedType;
 };
 
-// What the series stores and what Voxflow keeps: integers stay integers when
-// the rescaled range of the stored bits fits a Volume type.
+// What the series stores and what Voxflow keeps (dicom_pixels.h).
 PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& s) {
   const fs::path& f = s.files.front();
   PixelInfo p;
@@ -238,40 +239,44 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
                              " has colour pixels (Samples per Pixel " + scan.text(f, kSamplesPerPixel) +
                              "); only greyscale is read");
   }
-  for (const auto& file : s.files) {
-    if (scan.number(file, kFrames, 1.0) > 1.0) {
-      throw std::runtime_error(where.string() + ": " + file.filename().string() + " is a multi-frame file (" +
-                               scan.text(file, kFrames) + " frames); multi-frame DICOM is not read yet");
-    }
-  }
-  p.bitsAllocated = static_cast<int>(scan.number(f, kBitsAllocated, 16.0));
-  p.bitsStored = static_cast<int>(scan.number(f, kBitsStored, p.bitsAllocated));
-  p.isSigned = scan.number(f, kPixelRepresentation, 0.0) == 1.0;
-  if (p.bitsAllocated != 8 && p.bitsAllocated != 16 && p.bitsAllocated != 32) {
+  DicomPixelFormat& format = p.format;
+  format.bitsAllocated = static_cast<int>(scan.number(f, kBitsAllocated, 16.0));
+  format.bitsStored = static_cast<int>(scan.number(f, kBitsStored, format.bitsAllocated));
+  format.isSigned = scan.number(f, kPixelRepresentation, 0.0) == 1.0;
+  if (format.bitsAllocated != 8 && format.bitsAllocated != 16 && format.bitsAllocated != 32) {
     throw std::runtime_error(where.string() + ": " + f.filename().string() + " has " +
-                             std::to_string(p.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
+                             std::to_string(format.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
   }
-  if (p.bitsStored < 1 || p.bitsStored > p.bitsAllocated) p.bitsStored = p.bitsAllocated;
-  p.storedType = std::string(p.isSigned ? "int" : "uint") + std::to_string(p.bitsAllocated);
-  p.slope = scan.number(f, kSlope, 1.0);
-  p.intercept = scan.number(f, kIntercept, 0.0);
-  if (!std::isfinite(p.slope) || p.slope == 0.0) p.slope = 1.0;
+  if (format.bitsStored < 1 || format.bitsStored > format.bitsAllocated) format.bitsStored = format.bitsAllocated;
   for (const auto& file : s.files) {
-    if (scan.number(file, kSlope, 1.0) != p.slope || scan.number(file, kIntercept, 0.0) != p.intercept)
-      p.sameRescale = false;
+    DicomRescale r{scan.number(file, kSlope, 1.0), scan.number(file, kIntercept, 0.0)};
+    if (!std::isfinite(r.slope) || r.slope == 0.0) r.slope = 1.0;
+    p.rescales.push_back(r);
+    p.sameRescale = p.sameRescale && r == p.rescales.front();
   }
-  const double lo = p.isSigned ? -std::ldexp(1.0, p.bitsStored - 1) : 0.0;
-  const double hi = p.isSigned ? std::ldexp(1.0, p.bitsStored - 1) - 1.0 : std::ldexp(1.0, p.bitsStored) - 1.0;
-  const bool integral = p.sameRescale && p.slope == std::floor(p.slope) && p.intercept == std::floor(p.intercept);
-  const double a = lo * p.slope + p.intercept, b = hi * p.slope + p.intercept;
-  const double rlo = std::min(a, b), rhi = std::max(a, b);
-  p.output = VoxelType::Float32;
-  if (integral && p.bitsAllocated <= 16) {
-    if (rlo >= 0 && rhi <= 255) p.output = VoxelType::UInt8;
-    else if (rlo >= -32768 && rhi <= 32767) p.output = VoxelType::Int16;
-    else if (rlo >= 0 && rhi <= 65535) p.output = VoxelType::UInt16;
-  }
+  p.output = dicomVoxelType(format, p.rescales);
   return p;
+}
+
+// The one multi-frame file series `s` is, where it is one: the file named
+// (a multi-frame file of the series), or the series' only file. A series
+// of several files with multi-frame ones among them is refused: which file
+// is meant is for the user to say.
+std::optional<fs::path> multiFrameFile(const fs::path& path, const Scan& scan, const DicomSeries& s) {
+  std::vector<fs::path> multi;
+  for (const auto& f : s.files)
+    if (scan.number(f, kFrames, 1.0) > 1.0) multi.push_back(f);
+  if (multi.empty()) return std::nullopt;
+  if (!io::isFolder(path)) {
+    std::error_code ec;
+    for (const auto& m : multi)
+      if (fs::equivalent(m, path, ec)) return m;
+  }
+  if (s.files.size() == 1) return s.files.front();
+  std::string names;
+  for (const auto& m : multi) names += (names.empty() ? "" : ", ") + m.filename().string();
+  throw std::runtime_error(path.string() + ": series " + s.uid + " has " + std::to_string(s.files.size()) +
+                           " files, multi-frame among them (" + names + "); name the multi-frame file to read");
 }
 
 std::vector<DicomSlice> slicesOf(const Scan& scan, const DicomSeries& s) {
@@ -301,27 +306,6 @@ std::vector<DicomSlice> slicesOf(const Scan& scan, const DicomSeries& s) {
   return slices;
 }
 
-template <typename T>
-T loadAs(const char* p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-double storedValue(const char* p, const PixelInfo& info) {
-  switch (info.bitsAllocated) {
-    case 8: return info.isSigned ? loadAs<std::int8_t>(p) : loadAs<std::uint8_t>(p);
-    case 16: return info.isSigned ? loadAs<std::int16_t>(p) : loadAs<std::uint16_t>(p);
-    default: return info.isSigned ? loadAs<std::int32_t>(p) : loadAs<std::uint32_t>(p);
-  }
-}
-
-template <typename Out>
-void storeAs(std::byte* p, double v) {
-  const Out o = static_cast<Out>(v);
-  std::memcpy(p, &o, sizeof o);
-}
-
 }  // namespace
 
 std::vector<DicomSeries> scanDicomSeries(const std::filesystem::path& path) { return scanSeries(path).series; }
@@ -330,7 +314,7 @@ const VolumeReaderInfo& DicomReader::info() const {
   static const VolumeReaderInfo kInfo{
       "dicom", {".dcm", ".dicom", ".ima"},
       "DICOM image series (GDCM): a folder or one file of a series; sorted by position, rescaled, "
-      "placed in patient coordinates",
+      "placed in patient coordinates; multi-frame files (enhanced CT/MR, cine) as volumes or time series",
       true};
   return kInfo;
 }
@@ -349,28 +333,35 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
                     {"description", s.description},
                     {"modality", s.modality},
                     {"number", s.number},
-                    {"size", {s.imageSize.x, s.imageSize.y, s.files.size()}}});
+                    {"size", {s.imageSize.x, s.imageSize.y, s.files.size()}},
+                    {"frames", s.frames}});
   }
   // The top-level geometry is the chosen series', or the first one's when
   // several are there and none is chosen (`series_index` says which).
   const std::size_t chosen =
       options.series.empty() && scanned.series.size() > 1 ? 0 : chooseSeries(path, scanned.series, options.series);
   const DicomSeries& s = scanned.series[chosen];
-  const PixelInfo p = pixelInfo(path, *scanned.scan, s);
-  const DicomGeometry g =
-      dicomGeometry(slicesOf(*scanned.scan, s), path.string(), scanned.scan->number(s.files.front(), kSliceThickness, 1.0));
   nlohmann::json j;
   j["format"] = "dicom";
   j["series"] = list;
   j["series_index"] = chosen;
   j["series_uid"] = s.uid;
   j["modality"] = s.modality;
+  if (const auto multi = multiFrameFile(path, *scanned.scan, s)) {
+    j.update(describeMultiFrame(scanMultiFrame(*multi)));
+    j["multiframe_file"] = multi->string();
+    return j;
+  }
+  const PixelInfo p = pixelInfo(path, *scanned.scan, s);
+  const DicomGeometry g =
+      dicomGeometry(slicesOf(*scanned.scan, s), path.string(), scanned.scan->number(s.files.front(), kSliceThickness, 1.0));
+  j["frames"] = s.files.size();
   j["dimensions"] = {g.dimensions.x, g.dimensions.y, g.dimensions.z};
   j["timesteps"] = 1;
   j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
   j["voxel_type"] = voxelTypeName(p.output);
-  j["stored_type"] = p.storedType;
-  j["rescale"] = p.sameRescale ? nlohmann::json{{"slope", p.slope}, {"intercept", p.intercept}}
+  j["stored_type"] = p.format.storedName();
+  j["rescale"] = p.sameRescale ? nlohmann::json{{"slope", p.rescales.front().slope}, {"intercept", p.rescales.front().intercept}}
                                : nlohmann::json("per slice");
   j["model_to_world"] = matrixJson(g.modelToWorld);
   j["coordinates"] = "LPS";
@@ -381,6 +372,7 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   const Scanned scanned = scanSeries(path);
   const DicomSeries& s = scanned.series[chooseSeries(path, scanned.series, options.series)];
   const Scan& scan = *scanned.scan;
+  if (const auto multi = multiFrameFile(path, scan, s)) return readMultiFrame(scanMultiFrame(*multi), options);
   const PixelInfo p = pixelInfo(path, scan, s);
   const DicomGeometry g = dicomGeometry(slicesOf(scan, s), path.string(), scan.number(s.files.front(), kSliceThickness, 1.0));
 
@@ -392,7 +384,7 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   io::checkAllocation(path, *total, "the series (" + std::to_string(g.dimensions.x) + "x" +
                                         std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
   std::vector<std::byte> voxels(*total);
-  const std::size_t storedSize = static_cast<std::size_t>(p.bitsAllocated / 8);
+  const std::size_t storedSize = static_cast<std::size_t>(p.format.bitsAllocated / 8);
   std::vector<char> slice;
   for (std::size_t k = 0; k < g.order.size(); ++k) {
     const fs::path& file = s.files[g.order[k]];
@@ -404,7 +396,7 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
     const gdcm::Image& image = reader.GetImage();
     const gdcm::PixelFormat& pf = image.GetPixelFormat();
     if (image.GetDimension(0) != static_cast<unsigned>(g.dimensions.x) ||
-        image.GetDimension(1) != static_cast<unsigned>(g.dimensions.y) || pf.GetBitsAllocated() != p.bitsAllocated ||
+        image.GetDimension(1) != static_cast<unsigned>(g.dimensions.y) || pf.GetBitsAllocated() != p.format.bitsAllocated ||
         pf.GetSamplesPerPixel() != 1) {
       throw std::runtime_error(file.string() + ": its pixel data does not match its header or the series");
     }
@@ -415,18 +407,8 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
     }
     slice.resize(image.GetBufferLength());
     if (!image.GetBuffer(slice.data())) throw std::runtime_error(file.string() + ": cannot decode its pixel data");
-    const double slope = p.sameRescale ? p.slope : scan.number(file, kSlope, 1.0);
-    const double inter = p.sameRescale ? p.intercept : scan.number(file, kIntercept, 0.0);
-    std::byte* out = voxels.data() + k * *sliceVoxels * outSize;
-    for (std::size_t i = 0; i < *sliceVoxels; ++i) {
-      const double v = storedValue(slice.data() + i * storedSize, p) * slope + inter;
-      switch (p.output) {
-        case VoxelType::UInt8: storeAs<std::uint8_t>(out + i, v); break;
-        case VoxelType::Int16: storeAs<std::int16_t>(out + 2 * i, v); break;
-        case VoxelType::UInt16: storeAs<std::uint16_t>(out + 2 * i, v); break;
-        case VoxelType::Float32: storeAs<float>(out + 4 * i, v); break;
-      }
-    }
+    rescalePixels(slice.data(), *sliceVoxels, p.format, p.rescales[g.order[k]], p.output,
+                  voxels.data() + k * *sliceVoxels * outSize);
   }
   options.report(1.0f, "read " + std::to_string(g.order.size()) + " slices");
   auto volume = std::make_shared<Volume>(g.dimensions, p.output, std::move(voxels), glm::vec3(g.spacing));
