@@ -1,5 +1,6 @@
 #include "voxflow/io/dicom_multiframe.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -10,10 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <gdcmImageReader.h>
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 
+#include "voxflow/io/dicom_decode.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 
@@ -24,7 +25,8 @@ namespace fs = std::filesystem;
 using Tag = gdcm::Tag;
 
 const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kSamples(0x0028, 0x0002),
-    kBitsAllocated(0x0028, 0x0100), kBitsStored(0x0028, 0x0101), kPixelRepresentation(0x0028, 0x0103),
+    kBitsAllocated(0x0028, 0x0100), kBitsStored(0x0028, 0x0101),
+    kPixelRepresentation(0x0028, 0x0103),
     kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kPixelSpacing(0x0028, 0x0030),
     kSliceThickness(0x0018, 0x0050), kIntercept(0x0028, 0x1052), kSlope(0x0028, 0x1053),
     kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065),
@@ -258,12 +260,6 @@ void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image,
   h.layout = cineFromFrames(image, h.frames, times, file.string(), thickness, source);
 }
 
-std::string readAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 }  // namespace
 
 DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
@@ -272,7 +268,7 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   gdcm::Reader reader;
   reader.SetStream(in);
-  if (!in || !reader.ReadUpToTag(kPixelData))
+  if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))
     throw std::runtime_error(file.string() + ": GDCM cannot read its header");
   if (reader.GetFile().GetHeader().GetDataSetTransferSyntax() == gdcm::TransferSyntax::ExplicitVRBigEndian)
     throw std::runtime_error(file.string() + ": a multi-frame file in big endian; not read");
@@ -350,27 +346,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
                       "the " + std::to_string(h.frames) + " frames of " + std::to_string(h.columns) + "x" +
                           std::to_string(h.rows) + " pixels as stored, decoded and read");
   options.report(0.0f, "decoding " + name);
-  std::vector<char> pixels;
-  {
-    auto bytes = std::make_unique<std::istringstream>(readAll(h.file));
-    gdcm::ImageReader reader;
-    reader.SetStream(*bytes);
-    if (!reader.Read()) throw std::runtime_error(h.file.string() + ": GDCM cannot read the image");
-    bytes.reset();  // GDCM keeps what it read; the file's bytes are no longer needed
-    const gdcm::Image& image = reader.GetImage();
-    const gdcm::PixelFormat& pf = image.GetPixelFormat();
-    if (image.GetDimension(0) != static_cast<unsigned>(h.columns) || image.GetDimension(1) != static_cast<unsigned>(h.rows) ||
-        pf.GetBitsAllocated() != h.format.bitsAllocated || pf.GetSamplesPerPixel() != 1) {
-      throw std::runtime_error(h.file.string() + ": its pixel data does not match its header");
-    }
-    if (image.GetBufferLength() < *stored) {
-      throw std::runtime_error(h.file.string() + ": holds " + std::to_string(image.GetBufferLength()) +
-                               " bytes of pixels, its header says " + std::to_string(*stored) + " (" +
-                               std::to_string(h.frames) + " frames)");
-    }
-    pixels.resize(image.GetBufferLength());
-    if (!image.GetBuffer(pixels.data())) throw std::runtime_error(h.file.string() + ": cannot decode its pixel data");
-  }
+  const std::vector<char> pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames);
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   std::size_t done = 0;

@@ -16,8 +16,8 @@
 //    for all frames) is a 2D+t series, each frame one step of depth 1; step
 //    times from Frame Time Vector (0018,1065) or Frame Time (0018,1063).
 //  - The header is read up to the pixel data (describe reads no pixels);
-//    the pixels through gdcm::ImageReader, converted frame by frame with a
-//    progress report per frame.
+//    the pixels decoded by GDCM alone (dicom_decode.h), converted frame by
+//    frame with a progress report per frame.
 //  - Refused: colour, big endian data sets, a per-frame sequence whose item
 //    count is not the Number of Frames.
 #include <filesystem>

@@ -1,0 +1,83 @@
+#include "voxflow/io/dicom_decode.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gdcmImage.h>
+#include <gdcmReader.h>
+
+#include "voxflow/io/size_limits.h"
+
+namespace voxflow {
+namespace {
+
+const gdcm::Tag kPixelData(0x7fe0, 0x0010), kBitsAllocated(0x0028, 0x0100), kHighBit(0x0028, 0x0102);
+
+// A US element's value, read from its bytes (not gdcm::Attribute, which
+// asserts on an unexpected VR); `fallback` when absent or not 2 bytes.
+unsigned shortValue(const gdcm::DataSet& ds, const gdcm::Tag& t, unsigned fallback) {
+  if (!ds.FindDataElement(t)) return fallback;
+  const gdcm::ByteValue* bv = ds.GetDataElement(t).GetByteValue();
+  if (!bv || bv->GetLength() != 2 || !bv->GetPointer()) return fallback;
+  std::uint16_t v;
+  std::memcpy(&v, bv->GetPointer(), 2);
+  return v;
+}
+
+}  // namespace
+
+std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
+                                    int rows, std::size_t frames) {
+  const auto want = io::checkedProduct({static_cast<std::uint64_t>(columns), static_cast<std::uint64_t>(rows), frames,
+                                        static_cast<std::uint64_t>(format.bitsAllocated / 8)});
+  if (!want) throw std::runtime_error(file.string() + ": the pixels' size overflows");
+  std::unique_ptr<std::istringstream> bytes;
+  {
+    // From memory: GDCM seeks before most reads (see dicom_reader.cpp).
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
+    bytes = std::make_unique<std::istringstream>(
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  }
+  gdcm::Reader reader;
+  reader.SetStream(*bytes);
+  if (!reader.Read()) throw std::runtime_error(file.string() + ": GDCM cannot read the file");
+  bytes.reset();  // GDCM keeps what it read
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  if (!ds.FindDataElement(kPixelData) || ds.GetDataElement(kPixelData).IsEmpty())
+    throw std::runtime_error(file.string() + ": has no pixel data");
+  if (shortValue(ds, kBitsAllocated, 0) != static_cast<unsigned>(format.bitsAllocated))
+    throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
+  gdcm::Image image;
+  image.SetNumberOfDimensions(frames > 1 ? 3 : 2);
+  image.SetDimension(0, static_cast<unsigned>(columns));
+  image.SetDimension(1, static_cast<unsigned>(rows));
+  if (frames > 1) image.SetDimension(2, static_cast<unsigned>(frames));
+  const unsigned highBit = std::min<unsigned>(shortValue(ds, kHighBit, format.bitsStored - 1), format.bitsAllocated - 1);
+  image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(format.bitsAllocated),
+                                         static_cast<unsigned short>(format.bitsStored),
+                                         static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
+  image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
+  image.SetDataElement(ds.GetDataElement(kPixelData));
+  // Native pixel data shorter than the header says is refused before GDCM
+  // copies it (it would read past the value).
+  const gdcm::ByteValue* native = ds.GetDataElement(kPixelData).GetByteValue();
+  const std::uint64_t have = native ? static_cast<std::uint64_t>(native->GetLength()) : image.GetBufferLength();
+  if (have < *want || image.GetBufferLength() < *want) {
+    throw std::runtime_error(file.string() + ": holds " + std::to_string(have) + " bytes of pixels, its header says " +
+                             std::to_string(*want) + (frames > 1 ? " (" + std::to_string(frames) + " frames)" : ""));
+  }
+  io::checkAllocation(file, image.GetBufferLength(), "the decoded pixels");
+  std::vector<char> pixels(image.GetBufferLength());
+  if (!image.GetBuffer(pixels.data())) throw std::runtime_error(file.string() + ": cannot decode its pixel data");
+  return pixels;
+}
+
+}  // namespace voxflow
