@@ -48,6 +48,9 @@ TEST(DicomPrescan, EveryRegressionSeedIsRefusedForItsOwnReason) {
       // Passes the pre-scan: Number of Frames 1 with functional groups for 6
       // frames; gdcm::ImageReader asserted on it as a single slice.
       {"regression-enhanced-one-frame.dcm", ""},
+      // Passes the pre-scan: a High Bit not below Bits Stored made GDCM's
+      // decoder assert.
+      {"regression-high-bit.dcm", ""},
   };
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(kSeeds)) {

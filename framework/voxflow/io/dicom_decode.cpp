@@ -17,7 +17,7 @@
 namespace voxflow {
 namespace {
 
-const gdcm::Tag kPixelData(0x7fe0, 0x0010), kBitsAllocated(0x0028, 0x0100), kHighBit(0x0028, 0x0102);
+const gdcm::Tag kPixelData(0x7fe0, 0x0010), kBitsAllocated(0x0028, 0x0100);
 
 // A US element's value, read from its bytes (not gdcm::Attribute, which
 // asserts on an unexpected VR); `fallback` when absent or not 2 bytes.
@@ -59,7 +59,9 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   image.SetDimension(0, static_cast<unsigned>(columns));
   image.SetDimension(1, static_cast<unsigned>(rows));
   if (frames > 1) image.SetDimension(2, static_cast<unsigned>(frames));
-  const unsigned highBit = std::min<unsigned>(shortValue(ds, kHighBit, format.bitsStored - 1), format.bitsAllocated - 1);
+  // High Bit as nearly every image has it: GDCM asserts when it is not below
+  // Bits Stored (fuzz/corpus/dicom/regression-high-bit.dcm).
+  const unsigned highBit = static_cast<unsigned>(format.bitsStored - 1);
   image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(format.bitsAllocated),
                                          static_cast<unsigned short>(format.bitsStored),
                                          static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));

@@ -6,11 +6,18 @@
 // what it claims, and never handed to GDCM.
 //
 // The walk reads only element headers (tag, VR, length) and seeks over the
-// values: the file meta group (explicit VR little endian), then the data
-// set in the encoding its transfer syntax names (implicit or explicit VR,
-// little or big endian). It stops at the first element of undefined length
-// (a sequence, encapsulated pixel data: GDCM reads those item by item), at a
-// deflated data set and at zero padding after the last element.
+// values: the file meta group (explicit VR little endian; after a "DICM"
+// prefix it must be there, with its Transfer Syntax UID, or GDCM guesses the
+// encoding from the data set's first bytes), then the data set in the
+// encoding its transfer syntax names (implicit or explicit VR, little or big
+// endian), into sequences and their items (defined or undefined length,
+// up to 16 levels deep) and the fragments of encapsulated pixel data.
+// Explicit VRs of the groups GDCM's image code reads through gdcm::Attribute
+// (0018, 0020, 0028, 0054) must be compatible with GDCM's dictionary (it
+// asserts otherwise), and only SQ, UN and pixel data may have an undefined
+// length. The walk stops trusting its view at an explicit UN of undefined
+// length (implicit VR inside: GDCM's to read), at a deflated data set and at
+// zero padding after the last element.
 #include <filesystem>
 #include <optional>
 #include <string>
