@@ -88,6 +88,7 @@ EditorApp::EditorApp(const EditorOptions& options)
   ImGui_ImplOpenGL3_Init("#version 450 core");
   imguiReady_ = true;
   glfwSwapInterval(scripted_ ? 0 : 1);
+  if (!scripted_) frameBudgetMs_ = kFrameBudgetMs;
 
   if (options.script) script_ = ScriptRunner::fromFile(*options.script);
   if (options.workspace) {
@@ -181,22 +182,32 @@ static void drainGlErrors(Log& log, const char* where) {
   }
 }
 
-void EditorApp::evaluate() {
+void EditorApp::evaluate(std::optional<double> budgetMs) {
   drainGlErrors(log_, "before evaluating");
   const auto start = std::chrono::steady_clock::now();
+  evaluation_.deadline.reset();
+  if (budgetMs)
+    evaluation_.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double, std::milli>(*budgetMs));
   try {
     Evaluator evaluator(document_.network());
     const auto report = evaluator.evaluate(evaluation_);
+    evaluationComplete_ = report.complete;
     if (!report.ran.empty()) {
       lastEvaluationRan_ = report.ran.size();
       lastEvaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      coarseness_.afterEvaluation(lastEvaluationMs_);
+      // What the whole evaluation would have cost: the time taken over the
+      // share of the unfinished work done (a banded render's rows).
+      double share = 1.0;
+      for (Processor* p : report.unfinished) share = std::min(share, static_cast<double>(p->status().fraction()));
+      coarseness_.afterEvaluation(lastEvaluationMs_ / std::max(share, 0.05));
     }
   } catch (const std::exception& e) {
     log_.error(std::string("evaluation failed: ") + e.what());
   } catch (...) {
     log_.error("evaluation failed with an exception that is not a std::exception");
   }
+  evaluation_.deadline.reset();
   // Processors may leave their framebuffer, program and vertex array bound.
   // Unbind them: the UI renderer restores what it found bound, and a program
   // deleted meanwhile (its processor removed) would then be an error.
@@ -223,9 +234,12 @@ void EditorApp::recordDragFrame(double frameStart, bool dragging) {
   auto* canvas = dynamic_cast<Canvas*>(document_.network().find(drag_.canvas));
   const auto image = canvas ? canvas->image() : nullptr;
   const glm::ivec2 size = image ? image->size() : glm::ivec2(0);
+  // A frame lasts from its start to the next frame's start (the UI's
+  // drawing and the buffer swap included).
+  if (drag_.lastFrameStart > 0.0)
+    drag_.longestFrameMs = std::max(drag_.longestFrameMs, (frameStart - drag_.lastFrameStart) * 1e3);
+  drag_.lastFrameStart = frameStart;
   if (dragging) {
-    // A drag frame lasts from its start to the next frame's start (the
-    // UI's drawing and the buffer swap included).
     if (drag_.frames == 0) drag_.start = frameStart;
     ++drag_.frames;
     if (drag_.coarsest == glm::ivec2(0) || size.x * size.y < drag_.coarsest.x * drag_.coarsest.y) drag_.coarsest = size;
@@ -233,16 +247,18 @@ void EditorApp::recordDragFrame(double frameStart, bool dragging) {
   } else if (drag_.frames > 0 && drag_.end == 0.0) {
     drag_.end = frameStart;
   }
-  if (!input_.pending() && !dragging) {
+  if (!dragging && drag_.frames > 0 && !evaluationComplete_) ++drag_.refineFrames;
+  if (!input_.pending() && !dragging && evaluationComplete_) {
     drag_.active = false;
     drag_.done = true;
     drag_.after = size;
     char line[256];
     std::snprintf(line, sizeof line,
                   "drag on '%s': %d frames in %.0f ms = %.1f frames/s; coarsest image %dx%d (coarseness %d); "
-                  "after the release %dx%d",
+                  "after the release %dx%d, finished %d frame(s) later; longest frame %.0f ms",
                   drag_.canvas.c_str(), drag_.frames, (drag_.end - drag_.start) * 1e3, drag_.framesPerSecond(),
-                  drag_.coarsest.x, drag_.coarsest.y, drag_.maxFactor, drag_.after.x, drag_.after.y);
+                  drag_.coarsest.x, drag_.coarsest.y, drag_.maxFactor, drag_.after.x, drag_.after.y,
+                  drag_.refineFrames + 1, drag_.longestFrameMs);
     log_.info(line);
     std::cout << line << std::endl;  // for scripts/bench.sh
   }
@@ -328,7 +344,7 @@ int EditorApp::run() {
     // Sleep while nothing happens; stay live while something is running.
     bool busy = scripted_ || time_.isPlaying() || document_.hasPendingChange() || screenshotFile_;
     for (const auto& p : document_.network().processors())
-      if (!p->isValid() && p->status().isReady()) busy = true;
+      if ((!p->isValid() && p->status().isReady()) || p->hasUnfinishedWork()) busy = true;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.5);
     if (glfwWindowShouldClose(context_->window())) {
@@ -365,7 +381,7 @@ void EditorApp::frame(double dt) {
   const bool dragging = canvases_.interacting();
   coarseness_.beforeEvaluation(dragging);
   applyCoarseness();
-  evaluate();
+  evaluate(frameBudgetMs_);
   recordDragFrame(frameStart, dragging);
   selection_.prune(document_.edited());
   drawLayout();

@@ -57,8 +57,19 @@ class EditorApp {
                     std::optional<glm::ivec2> size = std::nullopt);
   // Captures the whole window `framesFromNow` frames later (0: this frame).
   void requestScreenshot(const std::filesystem::path& file, int framesFromNow = 0);
-  // Runs what is invalid now.
-  void evaluate();
+  // Runs what is invalid now, to the end (scripts, exports).
+  void evaluate() { evaluate(std::nullopt); }
+  // The time one frame's evaluation may take before it hands back to the
+  // window (EvaluationContext::deadline): a ray caster then renders in
+  // bands and a file is read on a thread, across frames. nullopt: each
+  // frame evaluates to the end. Interactive default kFrameBudgetMs; scripts
+  // start without one (their steps expect finished work) and set it with
+  // the `frame-budget` step.
+  static constexpr double kFrameBudgetMs = 50.0;
+  void setFrameBudget(std::optional<double> ms) { frameBudgetMs_ = ms; }
+  std::optional<double> frameBudget() const { return frameBudgetMs_; }
+  // Whether the last evaluation finished everything (nothing waits for a later frame).
+  bool evaluationComplete() const { return evaluationComplete_; }
   // Writes the autosave file now (also done every 30 s while there are unsaved changes).
   void autosaveNow();
   // Autosaves left by editors that did not exit normally (crashed).
@@ -79,11 +90,14 @@ class EditorApp {
   // frames while the button was held, their wall time, the smallest image
   // the canvas got and the largest coarseness used, and the image size once
   // the mouse was released.
+  // Done once the picture after the release is finished (it may take
+  // several frames under a frame budget): `refineFrames` of them, and the
+  // longest frame of the whole measurement (drag and refinement).
   struct DragMeasurement {
     std::string canvas;
     bool active = false, done = false;
-    int frames = 0;
-    double start = 0.0, end = 0.0;
+    int frames = 0, refineFrames = 0;
+    double start = 0.0, end = 0.0, lastFrameStart = 0.0, longestFrameMs = 0.0;
     glm::ivec2 coarsest{0};
     int maxFactor = 1;
     glm::ivec2 after{0};
@@ -96,6 +110,7 @@ class EditorApp {
   enum class Pending { None, New, Open, OpenFile, Quit };
 
   void frame(double dt);
+  void evaluate(std::optional<double> budgetMs);
   void drawLayout();
   void drawMenuBar();
   void drawLog();
@@ -161,6 +176,8 @@ class EditorApp {
   std::map<std::string, std::string> lastStatus_;
   std::size_t lastLogSize_ = 0;
   double lastEvaluationMs_ = 0.0;
+  std::optional<double> frameBudgetMs_;
+  bool evaluationComplete_ = true;
   std::size_t lastEvaluationRan_ = 0;
 };
 

@@ -327,6 +327,14 @@ void NetworkView::drawNode(ImDrawList* dl, Processor& p, bool hovered) const {
   ImU32 statusColor = IM_COL32(110, 210, 110, 255);
   if (status.kind() == ProcessorStatus::Kind::NotReady) statusColor = IM_COL32(235, 190, 80, 255);
   if (status.isError()) statusColor = IM_COL32(240, 90, 80, 255);
+  if (status.isWorking()) {
+    // A progress bar along the node's foot (work split across frames).
+    statusColor = IM_COL32(110, 170, 250, 255);
+    const float h = 4.0f * zoom_;
+    const glm::vec2 a(min.x + pad, max.y - pad * 0.5f - h), b(max.x - pad, max.y - pad * 0.5f);
+    dl->AddRectFilled(iv(a), iv(b), IM_COL32(30, 34, 42, 255));
+    dl->AddRectFilled(iv(a), iv(glm::vec2(a.x + (b.x - a.x) * status.fraction(), b.y)), statusColor);
+  }
   const glm::vec2 dot = min + glm::vec2(pad + 3.0f * zoom_, titleH + 4.0f * zoom_ + line + fs * 0.5f);
   dl->AddCircleFilled(iv(dot), 3.5f * zoom_, statusColor);
   const std::string text = status.toString();

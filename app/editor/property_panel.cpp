@@ -156,9 +156,17 @@ void PropertyPanel::draw(Processor* p) {
   ImGui::TextDisabled("%s", p->info().description.c_str());
   const ImVec4 color = status.isError()                                      ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
                        : status.kind() == ProcessorStatus::Kind::NotReady ? ImVec4(0.95f, 0.75f, 0.3f, 1.0f)
+                       : status.isWorking()                               ? ImVec4(0.45f, 0.7f, 1.0f, 1.0f)
                                                                           : ImVec4(0.45f, 0.85f, 0.45f, 1.0f);
   ImGui::TextColored(color, "%s", status.toString().c_str());
   ImGui::PopTextWrapPos();
+  if (status.isWorking()) {
+    // Work split across frames (a file read, a banded render): how far, and a way out.
+    ImGui::ProgressBar(status.fraction(), ImVec2(-80.0f, 0.0f));
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) p->cancel();
+    uiTargets().recordLastItem("cancel:" + p->id());
+  }
   ImGui::TextDisabled("runs: %llu, last %.1f ms", static_cast<unsigned long long>(p->stats().runCount),
                       p->stats().lastRunTime.count() / 1000.0);
   ImGui::Separator();

@@ -30,7 +30,8 @@ const char* kSteps =
     "expect-clean, expect-no-errors, remember, expect-changed, remember-runs, expect-ran, expect-ran-within, "
     "group, ungroup, save-composite, enter, leave, autosave, crash, restore-autosave, fail, log, quit, "
     "ui-connect, ui-disconnect, ui-move, ui-select, ui-canvas-drag, ui-canvas-move, ui-click, ui-drag, ui-key, "
-    "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag, measure-drag, expect-drag-coarsened, expect-drag-full-size";
+    "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag, measure-drag, expect-drag-coarsened, expect-drag-full-size, "
+    "frame-budget, wait-finished, cancel";
 
 UiRect target(const std::string& name) {
   auto r = uiTargets().find(name);
@@ -160,6 +161,18 @@ ScriptRunner::State ScriptRunner::advance(EditorApp& app) {
   if (waitFrames_ > 0) {
     --waitFrames_;
     return state_;
+  }
+  // wait-finished: frames pass until the evaluation is complete.
+  if (waitFinished_ > 0) {
+    if (!app.evaluationComplete()) {
+      if (--waitFinished_ == 0) {
+        failure_ = name_.filename().string() + ": wait-finished: the work is still unfinished";
+        state_ = State::Failed;
+        exitCode_ = 1;
+      }
+      return state_;
+    }
+    waitFinished_ = 0;
   }
   // A ui-* step is still being played, or a measured drag not yet recorded.
   if (app.input().pending() || app.dragMeasurement().active) return state_;
@@ -353,6 +366,28 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
   } else if (cmd == "evaluate") {
     need(w, at, 0, 0, "evaluate");
     app.evaluate();
+  } else if (cmd == "frame-budget") {
+    // frame-budget MS | none: each frame's evaluation hands back after MS
+    // (work goes on in bands and threads over the next frames), or none.
+    need(w, at, 1, 1, "frame-budget MS|none");
+    if (arg(1) == "none") {
+      app.setFrameBudget(std::nullopt);
+    } else {
+      const float ms = toFloat(arg(1), "MS");
+      if (!(ms > 0.0f && ms <= 10000.0f)) throw StepError("MS must be more than 0 and at most 10000");
+      app.setFrameBudget(ms);
+    }
+  } else if (cmd == "wait-finished") {
+    // wait-finished [FRAMES]: frames pass until nothing waits for a later
+    // frame (at most FRAMES, default 2000; then the script fails).
+    need(w, at, 0, 1, "wait-finished [FRAMES]");
+    waitFinished_ = args == 1 ? toInt(arg(1), "FRAMES") : 2000;
+    if (waitFinished_ < 1) throw StepError("FRAMES must be at least 1");
+  } else if (cmd == "cancel") {
+    // cancel PROC: what the node's Cancel button does; fails when PROC has
+    // no unfinished work.
+    need(w, at, 1, 1, "cancel PROC");
+    if (!actions.processor(arg(1)).cancel()) throw StepError(arg(1) + " has no unfinished work to cancel");
   } else if (cmd == "plugin") {
     need(w, at, 1, 1, "plugin FILE");
     actions.loadPlugin(arg(1));
@@ -364,10 +399,14 @@ void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
     const auto actual = actions.property(arg(1)).toJson();
     if (actual != expected) throw StepError(arg(1) + " is " + actual.dump() + ", expected " + expected.dump());
   } else if (cmd == "expect-status") {
-    need(w, at, 2, 1000, "expect-status PROC ready|not-ready|error [TEXT...]");
-    app.evaluate();
+    need(w, at, 2, 1000, "expect-status PROC ready|not-ready|error|working [TEXT...]");
+    // Under a frame budget the frames evaluate: the status is what they left.
+    if (!app.frameBudget()) app.evaluate();
     const auto status = actions.processor(arg(1)).status();
-    const std::string kind = status.isReady() ? "ready" : status.isError() ? "error" : "not-ready";
+    const std::string kind = status.isReady()     ? "ready"
+                             : status.isError()   ? "error"
+                             : status.isWorking() ? "working"
+                                                  : "not-ready";
     if (kind != arg(2)) throw StepError(arg(1) + " is " + status.toString() + ", expected " + arg(2));
     for (std::size_t i = 3; i <= args; ++i)
       if (status.reason().find(arg(i)) == std::string::npos)

@@ -60,6 +60,7 @@ class ScriptRunner {
   std::vector<ScriptStep> steps_;
   std::size_t next_ = 0;
   int waitFrames_ = 0;
+  int waitFinished_ = 0;  // wait-finished: frames left
   State state_ = State::Running;
   std::string failure_;
   int exitCode_ = 0;

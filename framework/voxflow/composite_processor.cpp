@@ -151,7 +151,13 @@ void CompositeProcessor::process(EvaluationContext& ctx) {
     }
     relay->out.setAnyData(static_cast<GenericInport*>(e.outer)->anyData());
   }
-  evaluator_->evaluate(ctx);
+  const auto report = evaluator_->evaluate(ctx);
+  if (!report.complete) {
+    // The outer outports keep their old data until the inside is done.
+    const auto s = report.unfinished.empty() ? ProcessorStatus::working(0.0f, "") : report.unfinished.front()->status();
+    continueLater(s.fraction(), report.unfinished.empty() ? "waiting" : report.unfinished.front()->id() + ": " + s.reason());
+    return;
+  }
   std::string why;
   for (const auto& e : exposedOutports_) {
     const auto& sink = static_cast<CompositeOutput*>(inner_->find(outputId(e.outer->name())))->in;
@@ -163,6 +169,10 @@ void CompositeProcessor::process(EvaluationContext& ctx) {
     }
   }
   if (!why.empty()) throw std::runtime_error(info().type + ": its inside made no result (" + why + ")");
+}
+
+void CompositeProcessor::dropUnfinishedWork() {
+  for (const auto& p : inner_->processors()) p->cancel();
 }
 
 }  // namespace voxflow

@@ -77,6 +77,9 @@ class CompositeProcessor : public Processor {
   // Feeds the inports' data inside, evaluates the inside, publishes the
   // outputs; an inner failure becomes this processor's error, naming it.
   void process(EvaluationContext& ctx) override;
+  // Inner work split across evaluations makes the composite's unfinished
+  // too; cancelling it cancels the inner processors' work.
+  void dropUnfinishedWork() override;
 
  private:
   std::unique_ptr<Network> inner_;

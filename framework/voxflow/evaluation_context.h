@@ -2,8 +2,10 @@
 // What a processor may use while it runs. Owned by the application (CLI,
 // editor, test), never global. GL members are null where no GL context
 // exists; a processor that needs one reports that as its error.
+#include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string_view>
 
 namespace voxflow {
@@ -23,6 +25,14 @@ struct EvaluationContext {
   // Where files may be written (output_policy.h): processors that write call
   // checkedOutputPath(ctx, path). Null: no file may be written.
   const OutputPolicy* outputs = nullptr;
+  // When set, the evaluation hands control back by about this time (the
+  // editor's frame budget): a processor whose work can be split (a
+  // RayCaster renders bands of rows, a VolumeSource reads on a thread) does
+  // what fits, says so with Processor::continueLater(), and goes on in the
+  // next evaluation; processors downstream of it wait. Unset (CLI, tests,
+  // exports, Python): everything runs to the end in one evaluation.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  bool pastDeadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
 };
 
 }  // namespace voxflow

@@ -61,11 +61,31 @@ EvaluationReport Evaluator::evaluate(EvaluationContext& ctx) {
   const auto processors = order();
   propagateSizes(processors);
   for (Processor* p : processors) p->updateDerived();
+  // Processors that wait for the next evaluation: unfinished work, not
+  // started (deadline), or downstream of either.
+  std::unordered_set<const Processor*> waiting;
+  auto upstreamWaits = [&](const Processor* p) {
+    for (auto* in : p->inports())
+      for (auto* out : in->connections())
+        if (waiting.count(out->owner())) return true;
+    return false;
+  };
   for (Processor* p : processors) {
+    const bool mustWait = !waiting.empty() && upstreamWaits(p);
+    if (mustWait || (p->needsRun() && !report.ran.empty() && ctx.pastDeadline())) {
+      waiting.insert(p);
+      report.complete = false;
+      continue;
+    }
     if (!p->needsRun()) continue;
     const auto before = p->stats().runCount;
     p->run(ctx);
     if (p->stats().runCount != before) report.ran.push_back(p);
+    if (p->hasUnfinishedWork()) {
+      waiting.insert(p);
+      report.unfinished.push_back(p);
+      report.complete = false;
+    }
   }
   return report;
 }

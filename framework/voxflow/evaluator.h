@@ -17,6 +17,14 @@
 //               keep their cached data.
 // Each run is counted and timed on the processor (Processor::stats), so
 // tests and the editor can see exactly what ran.
+//
+// With a deadline (EvaluationContext::deadline, the editor's frame budget)
+// an evaluation may end unfinished: a processor that split its work
+// (Processor::continueLater) and everything downstream of it wait for the
+// next evaluation, so a consumer never mixes a new input with an old one;
+// once the deadline has passed no further processor starts (at least one
+// runs per evaluation, so work always advances). Without a deadline every
+// evaluation is complete.
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +37,10 @@ class Processor;
 
 struct EvaluationReport {
   std::vector<Processor*> ran;  // in the order they ran
+  // Everything the sinks need is up to date. False: some processors wait
+  // for the next evaluation (`unfinished` has those with work under way).
+  bool complete = true;
+  std::vector<Processor*> unfinished;
 };
 
 class Evaluator {

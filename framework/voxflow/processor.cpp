@@ -53,6 +53,7 @@ void Processor::exposeProperty(Property& p) {
 
 void Processor::invalidate(InvalidationLevel level) {
   if (level > level_) level_ = level;
+  changedSinceRun_ = true;
   if (network_ && network_->owner()) network_->owner()->invalidate(InvalidationLevel::InvalidOutput);
 }
 
@@ -97,14 +98,38 @@ std::optional<std::string> Processor::notReadyReason() const {
 
 ProcessorStatus Processor::status() const {
   if (error_) return ProcessorStatus::error(*error_);
+  if (unfinished_) return ProcessorStatus::working(unfinished_->fraction, unfinished_->what);
   if (auto reason = notReadyReason()) return ProcessorStatus::notReady(*reason);
   return ProcessorStatus::ready();
 }
 
+void Processor::continueLater(float fraction, std::string what) {
+  unfinished_ = Unfinished{fraction < 0.0f ? 0.0f : fraction > 1.0f ? 1.0f : fraction, std::move(what)};
+}
+
+bool Processor::cancel() {
+  if (!unfinished_) return false;
+  dropUnfinishedWork();
+  unfinished_.reset();
+  continuing_ = false;
+  error_ = "cancelled before it finished; change one of its properties to run it again";
+  level_ = InvalidationLevel::Valid;  // not retried until something changes
+  return true;
+}
+
 void Processor::run(EvaluationContext& ctx) {
   error_.reset();
+  // Going on with unfinished work only if nothing changed since it began.
+  const bool hadUnfinished = unfinished_.has_value();
+  continuing_ = hadUnfinished && !changedSinceRun_;
+  for (auto* in : inports_)
+    if (in->hasChanged()) continuing_ = false;
+  unfinished_.reset();
   if (notReadyReason()) {
+    changedSinceRun_ = false;
     for (auto* o : outports_) o->clearData();
+    if (hadUnfinished) dropUnfinishedWork();
+    continuing_ = false;
     // Stays invalid: it runs as soon as its inputs arrive.
     return;
   }
@@ -124,17 +149,25 @@ void Processor::run(EvaluationContext& ctx) {
   }
   // What it read is seen either way: a failure is not retried until
   // something changes. Property changes count as handled only when the work
-  // they asked for was done, so the next run (after a fix) redoes it.
+  // they asked for was done or begun (continueLater: the processor keeps
+  // what it began), so the next run after a failure (and a fix) redoes it.
   for (auto* in : inports_) in->markSeen();
+  // After process(): what it set on itself while working is no outside change.
+  changedSinceRun_ = false;
+  if (!done) {  // failed: what was begun is gone
+    dropUnfinishedWork();
+    unfinished_.reset();
+  }
   if (done)
     for (auto* p : properties_)
       if (p->owner_ == this) p->modified_ = false;  // a composite's exposed ones are its inner processors' to clear
   stats_.runCount++;
   stats_.lastRunTime =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
-  // A failed processor is also "valid": it is not retried until something
+  // Unfinished: runs again in the next evaluation (its resources are built).
+  // A failed processor is "valid" too: it is not retried until something
   // it depends on changes, so a broken file is not re-read every frame.
-  level_ = InvalidationLevel::Valid;
+  level_ = unfinished_ ? InvalidationLevel::InvalidOutput : InvalidationLevel::Valid;
 }
 
 void Processor::updateRequestedSizes() {

@@ -18,6 +18,14 @@
 // The evaluator calls run(), which checks readiness, rebuilds resources when
 // they are invalid, calls process(), times it, and turns an exception into
 // the processor's error status (never a crash).
+//
+// Long work may be split across evaluations when the context has a deadline
+// (the editor's frame budget, EvaluationContext::deadline): process() does
+// part of it, calls continueLater(fraction, what) and returns; the outports
+// keep what they held, the processor stays invalid and shows "working", and
+// the next evaluation runs it again. There, continuesUnfinishedWork() says
+// whether nothing it depends on changed meanwhile (go on) or something did
+// (start over: a newer change supersedes running work). cancel() drops it.
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -80,6 +88,13 @@ class Processor {
   // Called by the evaluator for an invalid processor.
   void run(EvaluationContext& ctx);
 
+  // Work begun and not finished (continueLater): the next evaluation goes on.
+  bool hasUnfinishedWork() const { return unfinished_.has_value(); }
+  // Drops unfinished work (the editor's cancel button): the processor keeps
+  // its old outputs and shows "cancelled" as its error until something it
+  // depends on changes. Returns false when there was no unfinished work.
+  bool cancel();
+
   // Delivers an event here, then (unless handled) upstream; see event.h.
   void propagateEvent(Event& event);
 
@@ -116,6 +131,17 @@ class Processor {
   void removeProperty(Property& property);
 
   virtual void process(EvaluationContext& ctx) = 0;
+  // From process(): this run did `fraction` of the work (in [0,1]) and
+  // `what` is being done; run again in the next evaluation. Only when the
+  // context has a deadline: without one, process() finishes its work.
+  void continueLater(float fraction, std::string what);
+  // In process(): whether this run goes on with the work the last run left
+  // unfinished, nothing having changed since (no property, no inport's
+  // data, no requested size). False on a first run and after a change.
+  bool continuesUnfinishedWork() const { return continuing_; }
+  // Frees what unfinished work holds (a thread, a half-rendered target);
+  // called by cancel(). Default: nothing.
+  virtual void dropUnfinishedWork() {}
   // Rebuild shaders and buffers; runs before process() when the processor is
   // InvalidResources (a property that changes a #define, the first run).
   virtual void initializeResources(EvaluationContext&) {}
@@ -143,6 +169,13 @@ class Processor {
   std::vector<Property*> properties_;
   InvalidationLevel level_ = InvalidationLevel::InvalidResources;
   std::optional<std::string> error_;
+  struct Unfinished {
+    float fraction;
+    std::string what;
+  };
+  std::optional<Unfinished> unfinished_;
+  bool continuing_ = false;
+  bool changedSinceRun_ = true;  // invalidate() since the last run began
   RunStats stats_;
   nlohmann::json editorData_ = nlohmann::json::object();
 };

@@ -1,5 +1,7 @@
 #include "voxflow/processor_status.h"
 
+#include <string>
+
 namespace voxflow {
 
 std::string ProcessorStatus::toString() const {
@@ -7,6 +9,9 @@ std::string ProcessorStatus::toString() const {
     case Kind::Ready: return "ready";
     case Kind::NotReady: return "not ready: " + reason_;
     case Kind::Error: return "error: " + reason_;
+    case Kind::Working:
+      return "working: " + std::to_string(static_cast<int>(fraction_ * 100.0f)) + "%" +
+             (reason_.empty() ? "" : " " + reason_);
   }
   return {};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -286,6 +287,43 @@ glm::vec2 RayCaster::bindGeometry(const Image& geometry, glm::vec2 volumeRange) 
           std::max(volumeRange.y, geometry.worldDepth(farthest) * 1.0001f + 1e-3f)};
 }
 
+bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kMinRows = 8;
+  if (!continuesUnfinishedWork()) {  // a new picture (or a change): from the bottom row again
+    rowsDone_ = 0;
+    lastBandRows_ = 0;
+    target_->clear(glm::vec4(0.0f), 1.0f);
+  }
+  target_->bind();
+  glEnable(GL_SCISSOR_TEST);
+  do {
+    // As many rows as the time left allows at the cost per pixel measured
+    // last, but at most twice the last band: rows differ in cost (empty
+    // rows above the volume are cheap), so the estimate must not run away.
+    int rows = std::max(kMinRows, size.y / 8);
+    if (nsPerPixel_ > 0.0) {
+      const double leftNs = std::chrono::duration<double, std::nano>(*ctx.deadline - Clock::now()).count();
+      rows = static_cast<int>(std::clamp(leftNs / (nsPerPixel_ * size.x), double(kMinRows), double(size.y)));
+      if (lastBandRows_ > 0) rows = std::min(rows, 2 * lastBandRows_);
+    }
+    rows = std::min(rows, size.y - rowsDone_);
+    const auto start = Clock::now();
+    glScissor(0, rowsDone_, size.x, rows);
+    pass_->draw(program_);
+    glFinish();  // the band's real cost, not the time to queue it
+    nsPerPixel_ = std::chrono::duration<double, std::nano>(Clock::now() - start).count() /
+                  (static_cast<double>(rows) * size.x);
+    rowsDone_ += rows;
+    lastBandRows_ = rows;
+  } while (rowsDone_ < size.y && !ctx.pastDeadline());
+  glDisable(GL_SCISSOR_TEST);
+  if (rowsDone_ == size.y) return true;
+  continueLater(static_cast<float>(rowsDone_) / static_cast<float>(size.y),
+                "rendering, " + std::to_string(rowsDone_) + " of " + std::to_string(size.y) + " rows");
+  return false;
+}
+
 void RayCaster::process(EvaluationContext& ctx) {
   requireGl(ctx);
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
@@ -398,9 +436,14 @@ void RayCaster::process(EvaluationContext& ctx) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
-  target_->clear(glm::vec4(0.0f), 1.0f);
-  target_->bind();
-  pass_->draw(p);
+  if (!ctx.deadline) {
+    target_->clear(glm::vec4(0.0f), 1.0f);
+    target_->bind();
+    pass_->draw(p);
+  } else if (!renderBands(ctx, size)) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return;  // goes on in the next evaluation; the outport keeps the last image
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   auto image = std::make_shared<Image>(target_->readImage());
   image->setDepthRange(range);

@@ -154,6 +154,13 @@
 // (InvalidResources); every other property only re-renders (InvalidOutput).
 // Performance and how to measure it: docs/performance.md, bench/.
 //
+// Under a deadline (EvaluationContext::deadline: the editor's frame budget)
+// the picture is rendered in bands of rows, bottom up, as many per
+// evaluation as the time left allows at the cost per pixel the last band
+// measured; the outport keeps the previous picture until the last band is
+// done, and a change in between starts the picture over. Each pixel's ray
+// is the same either way, so the picture equals the one-draw render.
+//
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
 // HIGHLIGHT, GEOMETRY), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
@@ -213,6 +220,10 @@ class RayCaster : public Processor {
   void updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   glm::vec2 bindGeometry(const Image& geometry, glm::vec2 volumeRange);
   static void requireGl(const EvaluationContext& ctx);
+  // With a deadline (the editor's frame budget): renders bands of rows into
+  // target_ until the picture is done (true) or the deadline has passed
+  // (false, continueLater: the next run goes on where this one stopped).
+  bool renderBands(const EvaluationContext& ctx, glm::ivec2 size);
 
   VolumeInport volumeIn_{"volume", "The volume to render"};
   // Geometry and shared plane (see the header comment); their pieces of the
@@ -244,6 +255,12 @@ class RayCaster : public Processor {
                                          100.0f};
   ColorProperty planeHighlightColor_{"plane_highlight_color", "Highlight colour", glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
   BoolProperty skipEmptySpace_{"skip_empty_space", "Skip empty space", true, InvalidationLevel::InvalidResources};
+
+  // Banded rendering under a deadline: rows done of the current picture,
+  // the last band's rows and its measured cost per pixel.
+  int rowsDone_ = 0;
+  int lastBandRows_ = 0;
+  double nsPerPixel_ = 0.0;
 
   // GL state, made in initializeResources.
   std::unique_ptr<gl::FullscreenPass> pass_;

@@ -1,7 +1,7 @@
 #include "volume_source/volume_source.h"
 
 #include <algorithm>
-
+#include <mutex>
 #include <stdexcept>
 
 #include "voxflow/io/raw_reader.h"
@@ -26,61 +26,120 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
   timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
 }
 
-bool VolumeSource::sourceChanged() const {
-  // What is read depends on these; `timestep` only picks a step of it.
-  auto modified = [](std::initializer_list<const Property*> ps) {
-    return std::any_of(ps.begin(), ps.end(), [](const Property* p) { return p->isModified(); });
-  };
-  if (source_.isModified()) return true;
-  if (source_.is("phantom")) return modified({&phantom_, &phantomSize_});
-  if (modified({&file_, &placement_})) return true;
-  if (source_.is("file")) return modified({&dicomSeries_});
-  return modified({&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_});
-}
+struct VolumeSource::Request {
+  std::string source, phantom;
+  int phantomSize = 0;
+  std::filesystem::path file;
+  VolumeReadOptions options;  // series, placement (progress set by the reader's caller)
+  RawVolumeDescription raw;
+};
 
-std::shared_ptr<const VolumeSequence> VolumeSource::load(EvaluationContext& ctx) const {
-  auto report = [&](float f, const std::string& what) {
-    if (ctx.progress) ctx.progress(f, what);
+struct VolumeSource::Loading {
+  Loading(std::string k, Request r)
+      : key(std::move(k)),
+        what(r.source == "phantom" ? "making the " + r.phantom + " phantom" : "reading " + r.file.filename().string()),
+        task([r = std::move(r), what = what](BackgroundProgress& progress) {
+          // One read at a time (see the header): a lock for the reading threads.
+          static std::mutex oneRead;
+          std::lock_guard lock(oneRead);
+          progress.report(0.0f, what);
+          return load(r, progress.callback());
+        }) {}
+  std::string key, what;
+  BackgroundTask<std::shared_ptr<const VolumeSequence>> task;
+};
+
+VolumeSource::~VolumeSource() = default;
+
+void VolumeSource::dropUnfinishedWork() { loading_.reset(); }
+
+std::string VolumeSource::sourceKey() const {
+  // What is read depends on these; `timestep` only picks a step of it.
+  std::string key = source_.get();
+  auto add = [&](std::initializer_list<const Property*> ps) {
+    for (const Property* p : ps) key += "|" + p->toJson().dump();
   };
   if (source_.is("phantom")) {
-    auto which = phantomFromName(phantom_.get());
-    if (!which) throw std::runtime_error("unknown phantom '" + phantom_.get() + "'");
-    return std::make_shared<VolumeSequence>(makePhantom(*which, phantomSize_.get()));
+    add({&phantom_, &phantomSize_});
+    return key;
   }
-  const auto& path = file_.get();
-  if (path.empty())
+  key += "|" + file_.get().string();
+  add({&placement_});
+  if (source_.is("file")) add({&dicomSeries_});
+  else add({&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_});
+  return key;
+}
+
+VolumeSource::Request VolumeSource::request() const {
+  Request r;
+  r.source = source_.get();
+  r.phantom = phantom_.get();
+  r.phantomSize = phantomSize_.get();
+  if (source_.is("phantom")) return r;
+  r.file = file_.get();
+  r.options.series = dicomSeries_.get();
+  r.options.centred = placement_.is("centred");
+  r.raw.dims = rawDimensions_.get();
+  r.raw.voxelType = *voxelTypeFromName(rawVoxelType_.get());
+  r.raw.spacing = rawSpacing_.get();
+  r.raw.bigEndian = rawBigEndian_.get();
+  r.raw.headerOffset = static_cast<std::size_t>(rawHeaderOffset_.get());
+  r.raw.timesteps = rawTimesteps_.get();
+  return r;
+}
+
+std::shared_ptr<const VolumeSequence> VolumeSource::load(const Request& r,
+                                                         const std::function<void(float, std::string_view)>& progress) {
+  if (r.source == "phantom") {
+    auto which = phantomFromName(r.phantom);
+    if (!which) throw std::runtime_error("unknown phantom '" + r.phantom + "'");
+    return std::make_shared<VolumeSequence>(makePhantom(*which, r.phantomSize));
+  }
+  if (r.file.empty())
     throw std::runtime_error("no file chosen: set 'file' (supported: " + supportedVolumeFileExtensions() + ")");
-  report(0.0f, "reading " + path.filename().string());
+  auto report = [&](float f, const std::string& what) {
+    if (progress) progress(f, what);
+  };
+  report(0.0f, "reading " + r.file.filename().string());
   std::shared_ptr<const VolumeSequence> result;
-  if (source_.is("file")) {
-    VolumeReadOptions options;
-    options.series = dicomSeries_.get();
-    options.progress = ctx.progress;
-    options.centred = placement_.is("centred");
-    result = std::make_shared<VolumeSequence>(loadVolumeFile(path, options));
+  if (r.source == "file") {
+    VolumeReadOptions options = r.options;
+    options.progress = progress;
+    result = std::make_shared<VolumeSequence>(loadVolumeFile(r.file, options));
   } else {
-    RawVolumeDescription d;
-    d.dims = rawDimensions_.get();
-    d.voxelType = *voxelTypeFromName(rawVoxelType_.get());
-    d.spacing = rawSpacing_.get();
-    d.bigEndian = rawBigEndian_.get();
-    d.headerOffset = static_cast<std::size_t>(rawHeaderOffset_.get());
-    d.timesteps = rawTimesteps_.get();
-    result = std::make_shared<VolumeSequence>(readRawVolume(path, d));
+    result = std::make_shared<VolumeSequence>(readRawVolume(r.file, r.raw));
   }
-  report(1.0f, "read " + path.filename().string());
+  report(1.0f, "read " + r.file.filename().string());
   return result;
 }
 
 void VolumeSource::process(EvaluationContext& ctx) {
-  if (!loaded_ || sourceChanged()) {
-    loaded_.reset();
-    loaded_ = load(ctx);
+  const std::string key = sourceKey();
+  if (loading_ && loading_->key != key) loading_.reset();  // superseded: cancelled, its thread gone
+  if (loading_) {
+    if (!loading_->task.done()) {
+      const std::string what = loading_->task.what();
+      continueLater(loading_->task.fraction(), what.empty() ? loading_->what : what);
+      return;
+    }
+    const auto done = std::move(loading_);
+    loaded_ = done->task.take();  // the reader's error is this run's
+    loadedKey_ = key;
     ++loads_;
-    sequenceOut_.setData(loaded_);
-  } else if (!sequenceOut_.hasData()) {
-    sequenceOut_.setData(loaded_);
+  } else if (!loaded_ || key != loadedKey_) {
+    if (ctx.deadline) {
+      // Read on a thread; the outports keep the previous volume meanwhile.
+      loading_ = std::make_unique<Loading>(key, request());
+      continueLater(0.0f, loading_->what);
+      return;
+    }
+    loaded_.reset();
+    loadedKey_.clear();
+    loaded_ = load(request(), ctx.progress);
+    loadedKey_ = key;
+    ++loads_;
   }
+  sequenceOut_.setData(loaded_);
   const auto last = static_cast<int>(loaded_->size()) - 1;
   volumeOut_.setData(loaded_->step(static_cast<std::size_t>(std::clamp(timestep_.get(), 0, last))));
 }

@@ -28,8 +28,18 @@
 // A file is read once per change of what to read; choosing another time
 // step re-runs the source but reads nothing. A missing, unreadable or lying
 // file is the error status, with the reader's reason.
+//
+// Under a deadline (the editor: EvaluationContext::deadline) the read runs
+// on a thread of its own (background_task.h): each evaluation polls it, the
+// status is "working" with the reader's progress (the node's progress bar),
+// the outports keep the previous volume until the new one is read, a change
+// of what to read cancels the read under way and starts the new one, and
+// cancel() (the node's button) stops it. One read runs at a time: the
+// reader libraries (GDCM, nifticlib) keep process-wide state.
+#include <memory>
 #include <string>
 
+#include "voxflow/background_task.h"
 #include "voxflow/bool_property.h"
 #include "voxflow/file_path_property.h"
 #include "voxflow/numeric_property.h"
@@ -45,18 +55,24 @@ class VolumeSource : public Processor {
  public:
   static const ProcessorInfo processorInfo;
   VolumeSource();
+  ~VolumeSource() override;  // cancels a read under way and waits for its thread
 
   // How many reads or phantom generations happened (for tests of laziness).
   int loadCount() const { return loads_; }
 
  protected:
   void process(EvaluationContext& ctx) override;
+  void dropUnfinishedWork() override;
 
  private:
-  // Whether a property that decides what is read changed since the last
-  // successful run (change tracking, Property::isModified).
-  bool sourceChanged() const;
-  std::shared_ptr<const VolumeSequence> load(EvaluationContext& ctx) const;
+  struct Request;  // what to read: the properties' values, for the reading thread
+  struct Loading;  // a read under way on its own thread
+  Request request() const;
+  // The values of the properties that decide what is read: equal keys, the
+  // same volume (a time step is chosen from it, not read).
+  std::string sourceKey() const;
+  static std::shared_ptr<const VolumeSequence> load(const Request& request,
+                                                    const std::function<void(float, std::string_view)>& progress);
 
   VolumeSequenceOutport sequenceOut_{"sequence", "Every time step"};
   VolumeOutport volumeOut_{"volume", "The chosen time step"};
@@ -82,6 +98,8 @@ class VolumeSource : public Processor {
   IntProperty timestep_{"timestep", "Time step", 0, 0, 4095};
 
   std::shared_ptr<const VolumeSequence> loaded_;
+  std::string loadedKey_;
+  std::unique_ptr<Loading> loading_;
   int loads_ = 0;
 };
 
