@@ -12,11 +12,6 @@ CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo 
   -DVOXFLOW_BUILD_TESTS=OFF -DVOXFLOW_BUILD_EDITOR=OFF -DVOXFLOW_BUILD_BENCH=OFF \
   -DVOXFLOW_FUZZ_SECONDS="${VOXFLOW_FUZZ_SECONDS:-4}" >/dev/null
 ninja -C build-fuzz fuzz_nifti fuzz_niftigz fuzz_dicom fuzz_metaimage fuzz_voreen fuzz_raw
-# fuzz.dicom is left out of the default run: GDCM (Debian builds it with
-# assertions) still aborts on some malformed meta information the pre-scan
-# does not catch yet (fuzz/findings/README.md). VOXFLOW_FUZZ_ALL=1 runs it too.
-if [ -n "${VOXFLOW_FUZZ_ALL:-}" ]; then
-  cd build-fuzz && ctest -L fuzz --output-on-failure
-else
-  cd build-fuzz && ctest -L fuzz -E 'fuzz\.dicom' --output-on-failure
-fi
+# fuzz.dicom runs with the others since its findings are fixed and 10 minutes
+# of fuzzing after the last fix found nothing new (fuzz/findings/README.md).
+cd build-fuzz && ctest -L fuzz --output-on-failure
