@@ -12,6 +12,8 @@
 
 #include <gdcmDataSet.h>
 #include <gdcmFile.h>
+#include <gdcmImage.h>
+#include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmWriter.h>
 #include <glm/glm.hpp>
@@ -87,6 +89,7 @@ struct TestMultiFrame {
   std::optional<double> frameTimeMs;               // classic: Frame Time
   std::vector<double> frameTimeVectorMs;           // classic: Frame Time Vector
   std::vector<TestFrame> frames;
+  bool rle = false;  // the pixel data RLE Lossless compressed (encapsulated), not native
 };
 
 // Writes `m` to `path` (explicit VR little endian); false if GDCM fails.
@@ -187,8 +190,29 @@ inline bool writeMultiFrame(const TestMultiFrame& m, const std::filesystem::path
   gdcm::DataElement pixelData(gdcm::Tag(0x7FE0, 0x0010));
   pixelData.SetVR(gdcm::VR::OW);
   pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), static_cast<std::uint32_t>(pixels.size() * 2));
-  d.Replace(pixelData);
-  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  if (m.rle) {
+    // GDCM's own codec compresses the frames; the encapsulated pixel data
+    // replaces the native one.
+    // (The filter keeps a reference-counted pointer to its input: a heap image.)
+    gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
+    image->SetNumberOfDimensions(3);
+    image->SetDimension(0, static_cast<unsigned>(m.columns));
+    image->SetDimension(1, static_cast<unsigned>(m.rows));
+    image->SetDimension(2, static_cast<unsigned>(m.frames.size()));
+    image->SetPixelFormat(gdcm::PixelFormat(1, 16, 12, 11, 1));
+    image->SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    image->SetDataElement(pixelData);
+    gdcm::ImageChangeTransferSyntax change;
+    change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+    change.SetInput(*image);
+    if (!change.Change()) return false;
+    d.Replace(change.GetOutput().GetDataElement());
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+  } else {
+    d.Replace(pixelData);
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  }
   w.SetFileName(path.string().c_str());
   return w.Write();
 }

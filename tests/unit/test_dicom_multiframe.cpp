@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -105,6 +107,38 @@ TEST_F(DicomMultiFrameFile, EnhancedTemporalPositionsBecomeATimeSeriesOfSortedSt
           EXPECT_NEAR(glm::length(centre(v, i, j, k) - expected), 0.0, 1e-4) << i << "," << j << "," << k;
         }
   }
+}
+
+TEST_F(DicomMultiFrameFile, CompressedPixelDataDecodesToTheSameVoxels) {
+  // The native file is read frame by frame from the file, the RLE one
+  // decoded by GDCM: both must give every voxel.
+  TestMultiFrame m = stackSeries(3, 2);
+  const VolumeSequence native = loadVolumeFile(save(m, "native.dcm"));
+  m.rle = true;
+  const fs::path p = save(m, "rle.dcm");
+  std::ifstream in(p, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NE(bytes.find("1.2.840.10008.1.2.5"), std::string::npos) << "RLE Lossless transfer syntax";
+  const VolumeSequence rle = loadVolumeFile(p);
+  ASSERT_EQ(rle.size(), 2u);
+  for (int t = 0; t < 2; ++t) {
+    ASSERT_EQ(rle.step(t)->dimensions(), glm::ivec3(4, 3, 3));
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_EQ(voxel(*rle.step(t), i, j, k), 2.0 * stored(i, j, k, t) - 1.0) << i << "," << j << "," << k;
+          EXPECT_EQ(voxel(*rle.step(t), i, j, k), voxel(*native.step(t), i, j, k));
+        }
+  }
+}
+
+TEST_F(DicomMultiFrameFile, BitsAboveBitsStoredAreIgnoredAndTheSignComesFromTheHighBit) {
+  TestMultiFrame m = stackSeries(2, 1);
+  for (auto& f : m.frames)
+    for (auto& p : f.pixels) p = static_cast<std::int16_t>((static_cast<std::uint16_t>(p) & 0x0FFFu) | 0xA000u);
+  const VolumeSequence seq = loadVolumeFile(save(m));
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(voxel(*seq.step(0), i, 1, k), 2.0 * stored(i, 1, k, 0) - 1.0);
 }
 
 TEST_F(DicomMultiFrameFile, ADimensionIndexOnTheTriggerDelayIsTheTimeAxis) {

@@ -15,6 +15,7 @@
 #include <gdcmSequenceOfItems.h>
 
 #include "voxflow/io/dicom_decode.h"
+#include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 
@@ -270,11 +271,14 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   reader.SetStream(in);
   if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))
     throw std::runtime_error(file.string() + ": GDCM cannot read its header");
-  if (reader.GetFile().GetHeader().GetDataSetTransferSyntax() == gdcm::TransferSyntax::ExplicitVRBigEndian)
+  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+  if (ts == gdcm::TransferSyntax::ExplicitVRBigEndian)
     throw std::runtime_error(file.string() + ": a multi-frame file in big endian; not read");
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   DicomMultiFrame h;
   h.file = file;
+  h.nativeLittleEndian =
+      ts == gdcm::TransferSyntax::ImplicitVRLittleEndian || ts == gdcm::TransferSyntax::ExplicitVRLittleEndian;
   const double frames = numberOf(ds, kFrames, gdcm::VR::IS).value_or(1.0);
   if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
     throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
@@ -340,13 +344,26 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
   const auto stored = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, storedSize}) : std::nullopt;
   const auto out = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, outSize}) : std::nullopt;
   if (!stored || !out) throw std::runtime_error(h.file.string() + ": the frames' size overflows");
-  // GDCM holds the pixel data as read and decodes it into `pixels`; then
-  // the steps are made from that.
-  io::checkAllocation(h.file, 2 * *stored + *out,
+  // Native pixels are read from the file a frame at a time, where the
+  // pre-scan saw them (it walked the file before, so this is where GDCM
+  // would read them too); compressed ones GDCM decodes as a whole, and holds
+  // them as read meanwhile.
+  std::optional<io::DicomPixelDataSpan> span;
+  if (h.nativeLittleEndian) io::dicomElementProblem(h.file, &span);
+  const std::size_t frameBytes = *frameVoxels * storedSize;
+  const bool direct = span && span->length >= *stored;
+  io::checkAllocation(h.file, direct ? *out + frameBytes : 2 * *stored + *out,
                       "the " + std::to_string(h.frames) + " frames of " + std::to_string(h.columns) + "x" +
-                          std::to_string(h.rows) + " pixels as stored, decoded and read");
-  options.report(0.0f, "decoding " + name);
-  const std::vector<char> pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames);
+                          std::to_string(h.rows) + " pixels" + (direct ? "" : " as stored, decoded and read"));
+  std::vector<char> pixels;
+  std::ifstream in;
+  if (direct) {
+    in.open(h.file, std::ios::binary);
+    pixels.resize(frameBytes);
+  } else {
+    options.report(0.0f, "decoding " + name);
+    pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames);
+  }
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   std::size_t done = 0;
@@ -356,8 +373,13 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
     for (std::size_t k = 0; k < step.frames.size(); ++k, ++done) {
       const std::size_t f = step.frames[k];
       options.report(static_cast<float>(done) / static_cast<float>(h.frames), "reading " + name + " " + frameName(f));
-      rescalePixels(pixels.data() + f * *frameVoxels * storedSize, *frameVoxels, h.format, h.rescales[f], h.output,
-                    voxels.data() + k * *frameVoxels * outSize);
+      const char* frame = pixels.data() + (direct ? 0 : f * frameBytes);
+      if (direct) {
+        in.seekg(static_cast<std::streamoff>(span->offset + f * frameBytes));
+        in.read(pixels.data(), static_cast<std::streamsize>(frameBytes));
+        if (!in) throw std::runtime_error(h.file.string() + ": cannot read " + frameName(f) + " of its pixel data");
+      }
+      rescalePixels(frame, *frameVoxels, h.format, h.rescales[f], h.output, voxels.data() + k * *frameVoxels * outSize);
     }
     auto volume = std::make_shared<Volume>(dims, h.output, std::move(voxels), glm::vec3(step.geometry.spacing));
     volume->setModelToWorld(glm::mat4(step.geometry.modelToWorld));

@@ -15,12 +15,21 @@ T loadAs(const char* p) {
   return v;
 }
 
+// The stored value: the low Bits Stored bits, sign-extended from the highest
+// of them for signed pixels (bits above may hold overlays or garbage; GDCM's
+// decoder clears them the same way, so its output passes through unchanged).
 double storedValue(const char* p, const DicomPixelFormat& f) {
+  std::uint32_t raw = 0;
   switch (f.bitsAllocated) {
-    case 8: return f.isSigned ? loadAs<std::int8_t>(p) : loadAs<std::uint8_t>(p);
-    case 16: return f.isSigned ? loadAs<std::int16_t>(p) : loadAs<std::uint16_t>(p);
-    default: return f.isSigned ? loadAs<std::int32_t>(p) : loadAs<std::uint32_t>(p);
+    case 8: raw = loadAs<std::uint8_t>(p); break;
+    case 16: raw = loadAs<std::uint16_t>(p); break;
+    default: raw = loadAs<std::uint32_t>(p); break;
   }
+  const int bits = std::clamp(f.bitsStored, 1, f.bitsAllocated);
+  if (bits < 32) raw &= (std::uint32_t{1} << bits) - 1u;
+  if (!f.isSigned) return static_cast<double>(raw);
+  const std::uint32_t sign = std::uint32_t{1} << (bits - 1);
+  return raw & sign ? static_cast<double>(raw) - std::ldexp(1.0, bits) : static_cast<double>(raw);
 }
 
 template <typename Out>

@@ -136,6 +136,7 @@ class Prescan {
   explicit Prescan(const std::filesystem::path& file) : file_(file), w_(file) {}
 
   std::optional<std::string> run();
+  const std::optional<DicomPixelDataSpan>& pixelData() const { return pixelData_; }
 
  private:
   std::optional<std::string> fail(const std::string& what) const { return file_.string() + ": " + what; }
@@ -154,6 +155,7 @@ class Prescan {
   Walker w_;
   bool explicitVr_ = true, big_ = false;
   bool stopped_ = false;  // at a value the walk cannot follow (see value()): the rest is GDCM's
+  std::optional<DicomPixelDataSpan> pixelData_;
 };
 
 std::optional<std::string> Prescan::header(std::uint64_t pos, Header& h) {
@@ -221,6 +223,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                 " bytes, but only " + std::to_string(left) + " are left in the file (a damaged or truncated file)");
   pos = start;
   if (h.sequence) return items(pos, h, depth, false);
+  if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010) pixelData_ = DicomPixelDataSpan{start, h.length};
   pos = start + h.length;
   return std::nullopt;
 }
@@ -387,6 +390,12 @@ std::optional<std::string> Prescan::run() {
 
 }  // namespace
 
-std::optional<std::string> dicomElementProblem(const std::filesystem::path& file) { return Prescan(file).run(); }
+std::optional<std::string> dicomElementProblem(const std::filesystem::path& file,
+                                               std::optional<DicomPixelDataSpan>* pixelData) {
+  Prescan scan(file);
+  auto problem = scan.run();
+  if (pixelData) *pixelData = problem ? std::nullopt : scan.pixelData();
+  return problem;
+}
 
 }  // namespace voxflow::io

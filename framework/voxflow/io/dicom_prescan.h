@@ -18,14 +18,22 @@
 // length. The walk stops trusting its view at an explicit UN of undefined
 // length (implicit VR inside: GDCM's to read), at a deflated data set and at
 // zero padding after the last element.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 namespace voxflow::io {
 
+// Where the walk found native (defined-length) Pixel Data at the top level.
+struct DicomPixelDataSpan {
+  std::uint64_t offset = 0, length = 0;  // the value's bytes in the file
+};
+
 // Why `file` must not be read as DICOM (a length beyond the end of the file,
 // bytes that are no data element), or nullopt when its elements add up.
-std::optional<std::string> dicomElementProblem(const std::filesystem::path& file);
+// `pixelData`, when given, is set where the walk passed native Pixel Data.
+std::optional<std::string> dicomElementProblem(const std::filesystem::path& file,
+                                               std::optional<DicomPixelDataSpan>* pixelData = nullptr);
 
 }  // namespace voxflow::io
