@@ -11,6 +11,10 @@ target_link_libraries(bench_render_path PRIVATE voxflow::processors voxflow::por
 add_executable(bench_cheap_paths cheap_paths_bench.cpp)
 target_link_libraries(bench_cheap_paths PRIVATE voxflow::processors voxflow::ports)
 
+# The readers against a plain read of the same bytes, in one process.
+add_executable(bench_reader_load reader_load_bench.cpp)
+target_link_libraries(bench_reader_load PRIVATE voxflow::core)
+
 # The VTK peer (bench/vtk_peer_bench.cpp): opt-in, so that the default build
 # and CI never look for VTK (scripts/bench.sh installs libvtk9-dev and turns
 # it on). Debian's VTK package config needs MPI found first.

@@ -16,6 +16,7 @@
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/nifticlib_reader.h"
 #include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
 
 #include <nifti/nifti2_io.h>
 
@@ -338,21 +339,23 @@ bool keptAsStored(const ParsedHeader& p) {
 // Reads one step into its output type, chunk by chunk. A plain file's size
 // was checked against the header, so its buffer is allocated at once; a
 // .nii.gz's grows as its data arrives, so a lying header cannot make us
-// allocate what the stream does not hold. Returns fewer bytes than a step
-// needs when the data ends early.
-std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p) {
+// allocate what the stream does not hold, unless the step is at most
+// `believable` bytes: then it is allocated at once (growing by doubling
+// peaked near 2x the decoded data). Returns fewer bytes than a step needs
+// when the data ends early.
+std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p, std::uint64_t believable) {
   const bool swap = io::needsSwap(p.info.bigEndian);
   const std::size_t outSize = voxelSize(p.info.voxelType);
   const std::size_t total = p.voxelsPerStep;
   std::vector<std::byte> out;
-  if (!p.info.compressed) out.resize(total * outSize);
+  if (!p.info.compressed || total * outSize <= believable) io::resizeVoxelBuffer(out, total * outSize);
   std::vector<std::byte> chunk;
   constexpr std::size_t kChunkVoxels = std::size_t{1} << 20;
   std::size_t done = 0;
   while (done < total) {
     std::size_t m = std::min(kChunkVoxels, total - done);
     if (out.size() < (done + m) * outSize) {
-      out.resize(std::min(total * outSize, std::max(2 * out.size(), (done + m) * outSize)));
+      io::resizeVoxelBuffer(out, std::min(total * outSize, std::max(2 * out.size(), (done + m) * outSize)));
       m = std::min(m, out.size() / outSize - done);
     }
     std::byte* dst = out.data() + done * outSize;
@@ -402,8 +405,11 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const std::uint64_t stepBytes = p.voxelsPerStep * voxelSize(h.voxelType);
+  // A step of compressed data up to 16x the file's size is believed (medical
+  // volumes deflate 2x to 10x); a larger claim must be proved by the stream.
+  const std::uint64_t believable = 16 * std::filesystem::file_size(path);
   for (int t = 0; t < h.timesteps; ++t) {
-    std::vector<std::byte> voxels = readStep(in, p);
+    std::vector<std::byte> voxels = readStep(in, p, believable);
     if (voxels.size() < stepBytes) {
       const std::uint64_t have = in.position() - h.dataOffset;
       fail(path, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels" +

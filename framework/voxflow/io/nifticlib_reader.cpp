@@ -11,6 +11,7 @@
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
 
 namespace voxflow {
 namespace {
@@ -177,7 +178,7 @@ VolumeSequence readNiftiWithNifticlib(const std::filesystem::path& path, const V
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   for (int t = 0; t < h.timesteps; ++t) {
-    std::vector<std::byte> out(perStep * voxelSize(h.voxelType));
+    std::vector<std::byte> out = io::voxelBuffer(perStep * voxelSize(h.voxelType));
     const std::byte* s = src + static_cast<std::size_t>(t) * perStep * image->nbyper;
     for (std::size_t i = 0; i < perStep; ++i) {
       double v = valueAt(image->datatype, s + i * image->nbyper);

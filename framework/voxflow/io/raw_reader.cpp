@@ -12,6 +12,7 @@
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
 
 namespace voxflow {
 
@@ -93,7 +94,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
   std::vector<double> times;
   const bool swap = io::needsSwap(d.bigEndian);
   for (int t = 0; t < d.timesteps; ++t) {
-    std::vector<std::byte> voxels(stepBytes);
+    std::vector<std::byte> voxels = io::voxelBuffer(stepBytes);
     in.read(reinterpret_cast<char*>(voxels.data()), static_cast<std::streamsize>(stepBytes));
     if (!in) {
       throw std::runtime_error(path.string() + ": read error in step " + std::to_string(t) +
