@@ -495,7 +495,7 @@ void EditorApp::drawLayout() {
   ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y + middleH));
   ImGui::SetNextWindowSize(ImVec2(size.x, kBottomHeight));
   if (ImGui::Begin("Time and log", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
-    time_.draw(ImGui::GetIO().DeltaTime);
+    time_.draw(ImGui::GetIO().DeltaTime, evaluationComplete_);
     ImGui::SameLine();
     ImGui::TextDisabled("| last evaluation: %zu ran, %.0f ms", lastEvaluationRan_, lastEvaluationMs_);
     ImGui::Separator();

@@ -77,7 +77,7 @@ void TimeControl::setTime(int step) {
   actions_.setTime(std::clamp(step, lo, hi));
 }
 
-void TimeControl::draw(double dt) {
+void TimeControl::draw(double dt, bool shown) {
   const auto paths = targets();
   const auto props = doc_.network().timeProperties();
   auto* prop = props.empty() ? nullptr : dynamic_cast<IntProperty*>(props.front());
@@ -127,8 +127,8 @@ void TimeControl::draw(double dt) {
     return;
   }
   if (playing_) {
-    accumulator_ += dt * speed_;
-    if (accumulator_ >= 1.0) {
+    if (shown) accumulator_ += dt * speed_;
+    if (shown && accumulator_ >= 1.0) {
       accumulator_ = std::min(accumulator_ - 1.0, 1.0);  // at most one step per frame: every step is shown
       int next = prop->get() + 1;
       if (next > hi) {

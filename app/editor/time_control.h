@@ -21,8 +21,11 @@ class TimeControl {
  public:
   TimeControl(Document& document, EditorActions& actions, Log& log) : doc_(document), actions_(actions), log_(log) {}
 
-  // Draws the bar into the current window and advances playback by `dt` seconds.
-  void draw(double dt);
+  // Draws the bar into the current window and advances playback by `dt`
+  // seconds. While `shown` is false (the last step's picture is still being
+  // rendered over several frames, under the frame budget) playback holds:
+  // every step is shown, none is superseded before its picture is done.
+  void draw(double dt, bool shown = true);
   bool isPlaying() const { return playing_; }
   void setPlaying(bool playing) { playing_ = playing; }
   // Steps per second while playing (at most one step per frame).

@@ -56,4 +56,33 @@ if session 0 "a read on a thread shows progress and is cancelled by the node's b
   check "the CLI renders the saved workspace" "$VOXFLOW" render "$TMP/after.json" --out "$TMP/cli2"
   check "the picture after the new read equals the CLI's" "$COMPARE" "$TMP/after.png" "$TMP/cli2/canvas.png" --max-diff 0
 fi
+# Playback holds while a step's picture is still being rendered: at 1000
+# steps/s, four frames advance the time by one step per finished picture,
+# not by four (a 256 x 256 ray cast of the heart, 8 samples per voxel and no
+# skipping, takes many 5 ms frames).
+cat >"$TMP/play.txt" <<SCRIPT
+add VolumeSource source 40 40
+set source.phantom heart
+set source.phantom_size 48
+add RayCaster raycaster 40 160
+set raycaster.skip_empty_space false
+set raycaster.sampling_rate 8
+add Canvas canvas 40 280
+set canvas.size [256,256]
+connect source.volume raycaster.volume
+connect raycaster.image canvas.image
+expect-status canvas ready
+frame-budget 5
+time 0
+speed 1000
+play
+frames 4
+pause
+fail expect source.timestep 4
+fail expect source.timestep 3
+fail expect source.timestep 2
+wait-finished
+expect-status raycaster ready
+SCRIPT
+session 0 "playback under a frame budget waits for each step's picture" "$TMP/play.txt"
 finish
