@@ -18,6 +18,7 @@
 #include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
 
 namespace voxflow {
 namespace {
@@ -369,7 +370,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
   std::size_t done = 0;
   const std::size_t stepVoxels = *frameVoxels * static_cast<std::size_t>(dims.z);
   for (const DicomFrameStep& step : h.layout.steps) {
-    std::vector<std::byte> voxels(stepVoxels * outSize);
+    std::vector<std::byte> voxels = io::voxelBuffer(stepVoxels * outSize);
     for (std::size_t k = 0; k < step.frames.size(); ++k, ++done) {
       const std::size_t f = step.frames[k];
       options.report(static_cast<float>(done) / static_cast<float>(h.frames), "reading " + name + " " + frameName(f));

@@ -24,6 +24,7 @@
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
 
 namespace voxflow {
 namespace {
@@ -394,7 +395,7 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   if (!total) throw std::runtime_error(path.string() + ": the series' size overflows");
   io::checkAllocation(path, *total, "the series (" + std::to_string(g.dimensions.x) + "x" +
                                         std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
-  std::vector<std::byte> voxels(*total);
+  std::vector<std::byte> voxels = io::voxelBuffer(*total);
   for (std::size_t k = 0; k < g.order.size(); ++k) {
     const fs::path& file = s.files[g.order[k]];
     options.report(static_cast<float>(k) / static_cast<float>(g.order.size()), "reading " + file.filename().string());
