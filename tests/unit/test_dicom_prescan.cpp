@@ -51,6 +51,9 @@ TEST(DicomPrescan, EveryRegressionSeedIsRefusedForItsOwnReason) {
       // Passes the pre-scan: a High Bit not below Bits Stored made GDCM's
       // decoder assert.
       {"regression-high-bit.dcm", ""},
+      // Passes the pre-scan: an RLE fragment header claiming 65538 segments
+      // made GDCM's RLE decoder read past the fragment (SEGV).
+      {"regression-rle-segments.dcm", ""},
   };
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(kSeeds)) {

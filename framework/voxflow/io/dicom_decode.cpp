@@ -11,6 +11,7 @@
 
 #include <gdcmImage.h>
 #include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
 
 #include "voxflow/io/size_limits.h"
 
@@ -28,6 +29,37 @@ unsigned shortValue(const gdcm::DataSet& ds, const gdcm::Tag& t, unsigned fallba
   std::uint16_t v;
   std::memcpy(&v, bv->GetPointer(), 2);
   return v;
+}
+
+// RLE Lossless (PS3.5 G): one fragment per frame, each a 64-byte header (the
+// number of segments, one per byte of a pixel, and their 15 offsets) and the
+// segments. GDCM's RLE decoder trusts that header and reads past its input
+// when it lies (fuzz/corpus/dicom/regression-rle-segments.dcm: 65538
+// segments), so it is checked here first.
+void checkRle(const std::filesystem::path& file, const gdcm::DataElement& pixelData, const DicomPixelFormat& format,
+              std::size_t frames) {
+  const gdcm::SequenceOfFragments* fragments = pixelData.GetSequenceOfFragments();
+  if (!fragments) throw std::runtime_error(file.string() + ": RLE pixel data that is not encapsulated");
+  if (fragments->GetNumberOfFragments() != frames) {
+    throw std::runtime_error(file.string() + ": RLE pixel data in " + std::to_string(fragments->GetNumberOfFragments()) +
+                             " fragments for " + std::to_string(frames) + " frames");
+  }
+  const std::uint32_t segments = static_cast<std::uint32_t>(format.bitsAllocated / 8);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const gdcm::ByteValue* bv = fragments->GetFragment(static_cast<unsigned>(f)).GetByteValue();
+    const std::string where = file.string() + ": RLE fragment " + std::to_string(f + 1);
+    if (!bv || !bv->GetPointer() || bv->GetLength() < 64) throw std::runtime_error(where + " has no 64-byte header");
+    std::uint32_t header[16];
+    std::memcpy(header, bv->GetPointer(), sizeof header);
+    if (header[0] != segments)
+      throw std::runtime_error(where + " has " + std::to_string(header[0]) + " segments, not " + std::to_string(segments));
+    std::uint32_t previous = 63;
+    for (std::uint32_t k = 1; k <= segments; ++k) {
+      if (header[k] <= previous || header[k] >= bv->GetLength() || (k == 1 && header[k] != 64))
+        throw std::runtime_error(where + ": segment " + std::to_string(k) + " starts outside the fragment");
+      previous = header[k];
+    }
+  }
 }
 
 }  // namespace
@@ -66,7 +98,9 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
                                          static_cast<unsigned short>(format.bitsStored),
                                          static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
   image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-  image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
+  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+  if (ts == gdcm::TransferSyntax::RLELossless) checkRle(file, ds.GetDataElement(kPixelData), format, frames);
+  image.SetTransferSyntax(ts);
   image.SetDataElement(ds.GetDataElement(kPixelData));
   // Native pixel data shorter than the header says is refused before GDCM
   // copies it (it would read past the value).
