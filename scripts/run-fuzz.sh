@@ -12,6 +12,6 @@ CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo 
   -DVOXFLOW_BUILD_TESTS=OFF -DVOXFLOW_BUILD_EDITOR=OFF -DVOXFLOW_BUILD_BENCH=OFF \
   -DVOXFLOW_FUZZ_SECONDS="${VOXFLOW_FUZZ_SECONDS:-4}" >/dev/null
 ninja -C build-fuzz fuzz_nifti fuzz_niftigz fuzz_dicom fuzz_metaimage fuzz_voreen fuzz_raw
-# fuzz.dicom runs with the others since its findings are fixed and 10 minutes
-# of fuzzing after the last fix found nothing new (fuzz/findings/README.md).
+# fuzz.dicom runs with the others: its findings are fixed, and the minutes of
+# fuzzing after the last fix found nothing new (fuzz/findings/README.md).
 cd build-fuzz && ctest -L fuzz --output-on-failure
