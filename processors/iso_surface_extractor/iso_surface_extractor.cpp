@@ -57,7 +57,50 @@ std::string IsoSurfaceExtractor::extractionKey() const {
   return key.dump();
 }
 
-void IsoSurfaceExtractor::process(EvaluationContext&) {
+IsoSurfaceExtractor::Settings IsoSurfaceExtractor::settings() const {
+  return {mode_.is("iso"), isoValue_.get(), label_.get(), labelTolerance_.get(), smoothing_.get()};
+}
+
+std::shared_ptr<const MeshPart> IsoSurfaceExtractor::extract(const Volume& volume, const Settings& s,
+                                                             BackgroundProgress* progress) {
+  const glm::ivec3 dims = volume.dimensions();
+  // The grid first (a tenth of the work), then the surface; on a thread the
+  // progress is reported per slice, and a cancel ends the work there.
+  auto report = [&](float f, const char* what) {
+    if (progress) progress->report(f, what);
+  };
+  ScalarGrid grid;
+  grid.dims = dims;
+  grid.values.resize(volume.voxelCount());
+  float level = 0.5f;
+  std::size_t i = 0;
+  for (int z = 0; z < dims.z; ++z) {
+    report(0.1f * static_cast<float>(z) / static_cast<float>(dims.z), "sampling the volume");
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x)
+        grid.values[i++] = s.iso ? volume.normalizedAt(x, y, z)
+                                 : (std::abs(volume.valueAt(x, y, z) - s.label) <= s.tolerance ? 1.0f : 0.0f);
+  }
+  if (s.iso) level = s.isoValue;
+  else
+    for (int pass = 0; pass < s.smoothing; ++pass) boxFilter(grid);
+  // Voxel centre i lies at model (i + 0.5) / dims.
+  const glm::mat4 indexToModel =
+      glm::scale(glm::translate(glm::mat4(1.0f), 0.5f / glm::vec3(dims)), 1.0f / glm::vec3(dims));
+  int slice = 0;
+  auto cancelled = [&] {
+    report(0.1f + 0.9f * static_cast<float>(slice++) / static_cast<float>(dims.z), "extracting the surface");
+    return false;  // a cancel throws from report()
+  };
+  return std::make_shared<const MeshPart>(extractSurfaceNets(grid, level, volume.modelToWorld() * indexToModel,
+                                                             progress ? std::function<bool()>(cancelled) : nullptr));
+}
+
+void IsoSurfaceExtractor::dropUnfinishedWork() { extracting_.reset(); }
+
+IsoSurfaceExtractor::~IsoSurfaceExtractor() = default;
+
+void IsoSurfaceExtractor::process(EvaluationContext& ctx) {
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   const glm::ivec3 dims = volume->dimensions();
@@ -65,30 +108,30 @@ void IsoSurfaceExtractor::process(EvaluationContext&) {
     throw std::runtime_error("the volume must be at least 2 voxels in each direction to have a surface");
 
   const std::string key = extractionKey();
-  if (!surface_ || key != extractedKey_ || extractedVolume_.lock() != volume) {
-    surface_.reset();
-    ScalarGrid grid;
-    grid.dims = dims;
-    grid.values.resize(volume->voxelCount());
-    float level = 0.5f;
-    std::size_t i = 0;
-    if (mode_.is("iso")) {
-      level = isoValue_.get();
-      for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-          for (int x = 0; x < dims.x; ++x) grid.values[i++] = volume->normalizedAt(x, y, z);
-    } else {
-      const double label = label_.get(), tolerance = labelTolerance_.get();
-      for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-          for (int x = 0; x < dims.x; ++x)
-            grid.values[i++] = std::abs(volume->valueAt(x, y, z) - label) <= tolerance ? 1.0f : 0.0f;
-      for (int pass = 0; pass < smoothing_.get(); ++pass) boxFilter(grid);
+  // A surface being extracted on a thread (under a deadline) that is no
+  // longer what is asked is cancelled.
+  if (extracting_ && (extracting_->key != key || extracting_->volume.lock() != volume)) extracting_.reset();
+  if (extracting_) {
+    if (!extracting_->task.done()) {
+      continueLater(extracting_->task.fraction(), extracting_->task.what());
+      return;
     }
-    // Voxel centre i lies at model (i + 0.5) / dims.
-    const glm::mat4 indexToModel =
-        glm::scale(glm::translate(glm::mat4(1.0f), 0.5f / glm::vec3(dims)), 1.0f / glm::vec3(dims));
-    surface_ = std::make_shared<const MeshPart>(extractSurfaceNets(grid, level, volume->modelToWorld() * indexToModel));
+    const auto done = std::move(extracting_);
+    surface_ = done->task.take();
+    extractedKey_ = key;
+    extractedVolume_ = volume;
+    ++extractions_;
+  } else if (!surface_ || key != extractedKey_ || extractedVolume_.lock() != volume) {
+    if (ctx.deadline) {
+      // Aggregate-initialised in place: a task is neither copied nor moved.
+      extracting_.reset(new Extraction{key, volume,
+                                       BackgroundTask<std::shared_ptr<const MeshPart>>(
+                                           [volume, s = settings()](BackgroundProgress& p) { return extract(*volume, s, &p); })});
+      continueLater(0.0f, "sampling the volume");
+      return;
+    }
+    surface_.reset();
+    surface_ = extract(*volume, settings(), nullptr);
     extractedKey_ = key;
     extractedVolume_ = volume;
     ++extractions_;

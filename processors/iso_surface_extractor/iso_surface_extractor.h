@@ -30,8 +30,15 @@
 // Algorithm: naive surface nets (surface_nets.h), CPU. Every property except
 // color and name re-extracts; those two only recolour. The volume must be
 // at least 2 voxels in each direction.
+//
+// Under a deadline (the editor's frame budget) the extraction runs on a
+// thread (background_task.h: it reads only the immutable volume and a copy
+// of the settings): the status is "working" with its progress, the outport
+// keeps the previous mesh until the new one is done, and a change of the
+// volume or the settings cancels the extraction under way.
 #include <memory>
 
+#include "voxflow/background_task.h"
 #include "voxflow/color_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"
@@ -46,14 +53,31 @@ class IsoSurfaceExtractor : public Processor {
  public:
   static const ProcessorInfo processorInfo;
   IsoSurfaceExtractor();
+  ~IsoSurfaceExtractor() override;  // cancels an extraction under way and waits for its thread
 
   int extractionCount() const { return extractions_; }
 
  protected:
   void process(EvaluationContext& ctx) override;
+  void dropUnfinishedWork() override;
 
  private:
+  struct Settings {
+    bool iso;
+    float isoValue, label, tolerance;
+    int smoothing;
+  };
+  Settings settings() const;
+  // The surface of `volume`; with `progress` (on a thread) reports per slice
+  // and stops with BackgroundProgress::Cancelled when cancelled.
+  static std::shared_ptr<const MeshPart> extract(const Volume& volume, const Settings& s,
+                                                 BackgroundProgress* progress);
   std::string extractionKey() const;
+  struct Extraction {
+    std::string key;
+    std::weak_ptr<const Volume> volume;
+    BackgroundTask<std::shared_ptr<const MeshPart>> task;
+  };
 
   VolumeInport volumeIn_{"volume", "The volume to extract the surface from"};
   MeshOutport meshOut_{"mesh", "The surface, in world coordinates"};
@@ -68,6 +92,7 @@ class IsoSurfaceExtractor : public Processor {
   std::string extractedKey_;
   std::weak_ptr<const Volume> extractedVolume_;
   std::shared_ptr<const MeshPart> surface_;
+  std::unique_ptr<Extraction> extracting_;
   int extractions_ = 0;
 };
 

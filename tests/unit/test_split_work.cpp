@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "test_processors.h"
+#include "iso_surface_extractor/iso_surface_extractor.h"
 #include "volume_source/volume_source.h"
 #include "voxflow/composite.h"
 #include "voxflow/evaluator.h"
@@ -285,4 +286,63 @@ TEST(SplitWork, AFailedReadOnTheThreadIsTheProcessorsError) {
   EXPECT_TRUE(s.source.status().isError());
   EXPECT_NE(s.source.status().reason().find("volume.nii"), std::string::npos) << s.source.status().toString();
   EXPECT_FALSE(s.volume().hasData());
+}
+
+// ---------------------------------------------------------------- IsoSurfaceExtractor
+
+namespace {
+
+struct Extraction {
+  Network net;
+  VolumeSource& source = static_cast<VolumeSource&>(net.add(std::make_unique<VolumeSource>(), "source"));
+  IsoSurfaceExtractor& iso = static_cast<IsoSurfaceExtractor&>(net.add(std::make_unique<IsoSurfaceExtractor>(), "iso"));
+  Extraction() {
+    source.property("phantom")->fromJson("heart");
+    source.property("phantom_size")->fromJson(64);
+    net.connect("source.volume", "iso.volume");
+    EvaluationContext full;
+    source.run(full);
+  }
+  std::shared_ptr<const Mesh> mesh() { return std::static_pointer_cast<const Mesh>(iso.outport("mesh")->anyData()); }
+};
+
+}  // namespace
+
+TEST(SplitWork, AnIsoSurfaceIsExtractedOnAThreadUnderADeadlineWithTheSameMesh) {
+  Extraction a, b;
+  EvaluationContext full;
+  a.iso.run(full);
+  ASSERT_TRUE(a.mesh());
+  EvaluationContext ctx = pastDeadline();
+  b.iso.run(ctx);
+  EXPECT_TRUE(b.iso.status().isWorking()) << b.iso.status().toString();
+  EXPECT_FALSE(b.mesh());
+  runUntilDone(b.iso, ctx);
+  ASSERT_TRUE(b.iso.status().isReady()) << b.iso.status().toString();
+  ASSERT_TRUE(b.mesh());
+  const auto& pa = a.mesh()->parts().at(0);
+  const auto& pb = b.mesh()->parts().at(0);
+  EXPECT_GT(pa.triangleCount(), 1000u);
+  EXPECT_EQ(pa.positions, pb.positions);
+  EXPECT_EQ(pa.indices, pb.indices);
+  EXPECT_EQ(b.iso.extractionCount(), 1);
+}
+
+TEST(SplitWork, ANewIsoValueWhileExtractingSupersedesTheExtraction) {
+  Extraction a, b;
+  a.iso.property("iso_value")->fromJson(0.3);
+  EvaluationContext full;
+  a.iso.run(full);
+  EvaluationContext ctx = pastDeadline();
+  b.iso.run(ctx);  // begins at 0.5
+  b.iso.property("iso_value")->fromJson(0.3);
+  runUntilDone(b.iso, ctx);
+  ASSERT_TRUE(b.mesh());
+  EXPECT_EQ(b.mesh()->parts().at(0).indices, a.mesh()->parts().at(0).indices);
+  EXPECT_EQ(b.iso.extractionCount(), 1);
+  b.iso.property("iso_value")->fromJson(0.6);
+  b.iso.run(ctx);
+  EXPECT_TRUE(b.iso.cancel());  // stops the thread at its next slice
+  EXPECT_TRUE(b.iso.status().isError());
+  EXPECT_EQ(b.mesh()->parts().at(0).indices, a.mesh()->parts().at(0).indices);  // the previous mesh stays
 }
