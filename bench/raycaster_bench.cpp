@@ -295,6 +295,7 @@ int main(int argc, char** argv) {
   // Empty-space skipping: on the dense heart (the cost of looking) and the
   // sparse vessels (the gain), each with and without.
   addCase("heart DVR phong every sample, skipping", "dvr", faint, "phong", true);
+  addCase("heart DVR none every sample, skipping", "dvr", faint, "none", true);
   addCase("heart DVR phong, skipping", "dvr", "phantom", "phong", true);
   addCase("heart MIP, skipping", "mip", "phantom", "phong", true);
   addCase("heart MIP, no skipping", "mip", "phantom", "phong", false);

@@ -168,6 +168,13 @@ awk -F'\t' '
     peerLimit["RayCaster DVR none, every sample"] = 0.4
     peer["RayCaster DVR phong, every sample"] = "vtk DVR shaded, every sample"
     peerLimit["RayCaster DVR phong, every sample"] = 0.4
+    # The same pictures as the RayCaster renders them by default (empty-space
+    # skipping on; VTK 9.1 renders every sample either way).
+    peer["heart MIP, skipping"] = "vtk MIP"; peerLimit["heart MIP, skipping"] = 0.6
+    peer["heart DVR none every sample, skipping"] = "vtk DVR unshaded, every sample"
+    peerLimit["heart DVR none every sample, skipping"] = 0.4
+    peer["heart DVR phong every sample, skipping"] = "vtk DVR shaded, every sample"
+    peerLimit["heart DVR phong every sample, skipping"] = 0.4
     print "| case | wall | cpu | vs bare (wall) | vs bare (cpu) | target | vs VTK (wall) | vs VTK (cpu) | target |"
     print "|---|---:|---:|---:|---:|---|---:|---:|---|"
     haveBare = (bare in wall) && samples[bare] > 0
