@@ -77,6 +77,11 @@ class BackgroundTask {
   BackgroundTask& operator=(const BackgroundTask&) = delete;
 
   bool done() const { return done_.load(); }
+  // Blocks until the work is done (an evaluation without a deadline: an
+  // export, the CLI, that finds a task under way).
+  void wait() {
+    if (thread_.joinable()) thread_.join();
+  }
   float fraction() const { return progress_.fraction(); }
   std::string what() const { return progress_.what(); }
   void cancel() { progress_.cancel(); }

@@ -112,6 +112,7 @@ void IsoSurfaceExtractor::process(EvaluationContext& ctx) {
   // longer what is asked is cancelled.
   if (extracting_ && (extracting_->key != key || extracting_->volume.lock() != volume)) extracting_.reset();
   if (extracting_) {
+    if (!ctx.deadline) extracting_->task.wait();  // no deadline: this evaluation finishes it
     if (!extracting_->task.done()) {
       continueLater(extracting_->task.fraction(), extracting_->task.what());
       return;

@@ -117,6 +117,7 @@ void VolumeSource::process(EvaluationContext& ctx) {
   const std::string key = sourceKey();
   if (loading_ && loading_->key != key) loading_.reset();  // superseded: cancelled, its thread gone
   if (loading_) {
+    if (!ctx.deadline) loading_->task.wait();  // no deadline: this evaluation finishes it
     if (!loading_->task.done()) {
       const std::string what = loading_->task.what();
       continueLater(loading_->task.fraction(), what.empty() ? loading_->what : what);

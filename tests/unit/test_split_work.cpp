@@ -346,3 +346,18 @@ TEST(SplitWork, ANewIsoValueWhileExtractingSupersedesTheExtraction) {
   EXPECT_TRUE(b.iso.status().isError());
   EXPECT_EQ(b.mesh()->parts().at(0).indices, a.mesh()->parts().at(0).indices);  // the previous mesh stays
 }
+
+TEST(SplitWork, AnEvaluationWithoutADeadlineFinishesAReadUnderWay) {
+  // An export in the editor evaluates without a deadline while a read may be
+  // under way on its thread: it waits for it instead of leaving it unfinished.
+  Source s;
+  EvaluationContext ctx = pastDeadline();
+  s.source.run(ctx);
+  ASSERT_TRUE(s.source.hasUnfinishedWork());
+  EvaluationContext full;
+  s.source.run(full);
+  EXPECT_FALSE(s.source.hasUnfinishedWork());
+  ASSERT_TRUE(s.source.status().isReady()) << s.source.status().toString();
+  EXPECT_EQ(std::static_pointer_cast<const Volume>(s.volume().anyData())->dimensions(), glm::ivec3(48));
+  EXPECT_EQ(s.source.loadCount(), 1);
+}
