@@ -45,6 +45,7 @@ EXTRA_BENCHES=(
   "bench/python_render.sh --tsv @TSV@"
   "bench_geometry --rounds 3"
   "bench/reader_load.sh"
+  "bench_reader_load --rounds 5"
 )
 EXTRA_TARGETS=(
   voxflow voxflow-editor bench_render_path voxflow_python_module
