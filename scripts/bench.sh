@@ -45,6 +45,7 @@ EXTRA_BENCHES=(
   "bench/python_render.sh --tsv @TSV@"
   "bench_geometry --rounds 3"
   "bench/reader_load.sh"
+  "bench_reader_load --rounds 5"
 )
 EXTRA_TARGETS=(
   voxflow voxflow-editor bench_render_path voxflow_python_module
@@ -168,6 +169,13 @@ awk -F'\t' '
     peerLimit["RayCaster DVR none, every sample"] = 0.4
     peer["RayCaster DVR phong, every sample"] = "vtk DVR shaded, every sample"
     peerLimit["RayCaster DVR phong, every sample"] = 0.4
+    # The same pictures as the RayCaster renders them by default (empty-space
+    # skipping on; VTK 9.1 renders every sample either way).
+    peer["heart MIP, skipping"] = "vtk MIP"; peerLimit["heart MIP, skipping"] = 0.6
+    peer["heart DVR none every sample, skipping"] = "vtk DVR unshaded, every sample"
+    peerLimit["heart DVR none every sample, skipping"] = 0.4
+    peer["heart DVR phong every sample, skipping"] = "vtk DVR shaded, every sample"
+    peerLimit["heart DVR phong every sample, skipping"] = 0.4
     print "| case | wall | cpu | vs bare (wall) | vs bare (cpu) | target | vs VTK (wall) | vs VTK (cpu) | target |"
     print "|---|---:|---:|---:|---:|---|---:|---:|---|"
     haveBare = (bare in wall) && samples[bare] > 0
