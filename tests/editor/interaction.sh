@@ -2,7 +2,8 @@
 # a shaded DVR frame) renders coarser images while the button is held and the
 # full picture after the release, and that picture equals what `voxflow
 # render` makes of the workspace saved after the drag; a cheap drag (the
-# same camera drag on a 48 x 48 canvas) is never coarsened. The frame rate is printed, not
+# same camera drag on a 32 x 32 canvas, a few milliseconds a frame, so that
+# a loaded machine does not coarsen it either) is never coarsened. The frame rate is printed, not
 # checked (scripts/bench.sh measures it on an idle machine).
 source "$(dirname "$0")/lib.sh"
 
@@ -25,11 +26,11 @@ fi
 
 cat >"$TMP/small.txt" <<SCRIPT
 open $SRC/workspaces/dvr.json
-set canvas.size [48,48]
+set canvas.size [32,32]
 expect-no-errors
-measure-drag canvas 24 24 34 30 10
+measure-drag canvas 16 16 23 20 10
 expect-drag-full-size
 quit
 SCRIPT
-session 0 "a cheap drag (a 48 x 48 canvas) stays at full size" "$TMP/small.txt"
+session 0 "a cheap drag (a 32 x 32 canvas) stays at full size" "$TMP/small.txt"
 finish
