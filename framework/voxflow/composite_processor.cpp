@@ -153,9 +153,15 @@ void CompositeProcessor::process(EvaluationContext& ctx) {
   }
   const auto report = evaluator_->evaluate(ctx);
   if (!report.complete) {
-    // The outer outports keep their old data until the inside is done.
-    const auto s = report.unfinished.empty() ? ProcessorStatus::working(0.0f, "") : report.unfinished.front()->status();
-    continueLater(s.fraction(), report.unfinished.empty() ? "waiting" : report.unfinished.front()->id() + ": " + s.reason());
+    // The outer outports keep their old data until the inside is done; the
+    // status is that of the first inner work under way.
+    if (report.unfinished.empty()) {
+      continueLater(0.0f, "waiting for the next frame");
+    } else {
+      const Processor* p = report.unfinished.front();
+      const auto s = p->status();
+      continueLater(s.fraction(), p->id() + ": " + s.reason());
+    }
     return;
   }
   std::string why;

@@ -111,7 +111,6 @@ bool Processor::cancel() {
   if (!unfinished_) return false;
   dropUnfinishedWork();
   unfinished_.reset();
-  continuing_ = false;
   error_ = "cancelled before it finished; change one of its properties to run it again";
   level_ = InvalidationLevel::Valid;  // not retried until something changes
   return true;
@@ -129,7 +128,6 @@ void Processor::run(EvaluationContext& ctx) {
     changedSinceRun_ = false;
     for (auto* o : outports_) o->clearData();
     if (hadUnfinished) dropUnfinishedWork();
-    continuing_ = false;
     // Stays invalid: it runs as soon as its inputs arrive.
     return;
   }
@@ -154,13 +152,13 @@ void Processor::run(EvaluationContext& ctx) {
   for (auto* in : inports_) in->markSeen();
   // After process(): what it set on itself while working is no outside change.
   changedSinceRun_ = false;
-  if (!done) {  // failed: what was begun is gone
+  if (done) {
+    for (auto* p : properties_)
+      if (p->owner_ == this) p->modified_ = false;  // a composite's exposed ones are its inner processors' to clear
+  } else {  // failed: what was begun is gone
     dropUnfinishedWork();
     unfinished_.reset();
   }
-  if (done)
-    for (auto* p : properties_)
-      if (p->owner_ == this) p->modified_ = false;  // a composite's exposed ones are its inner processors' to clear
   stats_.runCount++;
   stats_.lastRunTime =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);

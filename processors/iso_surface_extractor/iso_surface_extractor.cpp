@@ -108,31 +108,31 @@ void IsoSurfaceExtractor::process(EvaluationContext& ctx) {
     throw std::runtime_error("the volume must be at least 2 voxels in each direction to have a surface");
 
   const std::string key = extractionKey();
-  // A surface being extracted on a thread (under a deadline) that is no
-  // longer what is asked is cancelled.
+  // A surface being extracted on a thread that is no longer what is asked is cancelled.
   if (extracting_ && (extracting_->key != key || extracting_->volume.lock() != volume)) extracting_.reset();
-  if (extracting_) {
-    if (!ctx.deadline) extracting_->task.wait();  // no deadline: this evaluation finishes it
-    if (!extracting_->task.done()) {
-      continueLater(extracting_->task.fraction(), extracting_->task.what());
-      return;
-    }
-    const auto done = std::move(extracting_);
-    surface_ = done->task.take();
-    extractedKey_ = key;
-    extractedVolume_ = volume;
-    ++extractions_;
-  } else if (!surface_ || key != extractedKey_ || extractedVolume_.lock() != volume) {
-    if (ctx.deadline) {
-      // Aggregate-initialised in place: a task is neither copied nor moved.
+  std::shared_ptr<const MeshPart> fresh;
+  if (!extracting_ && (!surface_ || key != extractedKey_ || extractedVolume_.lock() != volume)) {
+    // Under a deadline on a thread (the outport keeps the previous mesh
+    // meanwhile), else here. The Extraction is aggregate-initialised in
+    // place: a task is neither copied nor moved.
+    if (ctx.deadline)
       extracting_.reset(new Extraction{key, volume,
                                        BackgroundTask<std::shared_ptr<const MeshPart>>(
                                            [volume, s = settings()](BackgroundProgress& p) { return extract(*volume, s, &p); })});
-      continueLater(0.0f, "sampling the volume");
+    else fresh = extract(*volume, settings(), nullptr);
+  }
+  if (extracting_) {
+    if (!ctx.deadline) extracting_->task.wait();  // no deadline: this evaluation finishes it
+    if (!extracting_->task.done()) {
+      const std::string what = extracting_->task.what();
+      continueLater(extracting_->task.fraction(), what.empty() ? "sampling the volume" : what);
       return;
     }
-    surface_.reset();
-    surface_ = extract(*volume, settings(), nullptr);
+    const auto done = std::move(extracting_);
+    fresh = done->task.take();
+  }
+  if (fresh) {
+    surface_ = std::move(fresh);
     extractedKey_ = key;
     extractedVolume_ = volume;
     ++extractions_;

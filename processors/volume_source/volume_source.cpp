@@ -116,6 +116,13 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(const Request& r,
 void VolumeSource::process(EvaluationContext& ctx) {
   const std::string key = sourceKey();
   if (loading_ && loading_->key != key) loading_.reset();  // superseded: cancelled, its thread gone
+  std::shared_ptr<const VolumeSequence> fresh;
+  if (!loading_ && (!loaded_ || key != loadedKey_)) {
+    // Under a deadline on a thread (the outports keep the previous volume
+    // meanwhile), else here.
+    if (ctx.deadline) loading_ = std::make_unique<Loading>(key, request());
+    else fresh = load(request(), ctx.progress);
+  }
   if (loading_) {
     if (!ctx.deadline) loading_->task.wait();  // no deadline: this evaluation finishes it
     if (!loading_->task.done()) {
@@ -124,19 +131,10 @@ void VolumeSource::process(EvaluationContext& ctx) {
       return;
     }
     const auto done = std::move(loading_);
-    loaded_ = done->task.take();  // the reader's error is this run's
-    loadedKey_ = key;
-    ++loads_;
-  } else if (!loaded_ || key != loadedKey_) {
-    if (ctx.deadline) {
-      // Read on a thread; the outports keep the previous volume meanwhile.
-      loading_ = std::make_unique<Loading>(key, request());
-      continueLater(0.0f, loading_->what);
-      return;
-    }
-    loaded_.reset();
-    loadedKey_.clear();
-    loaded_ = load(request(), ctx.progress);
+    fresh = done->task.take();  // the reader's error is this run's
+  }
+  if (fresh) {
+    loaded_ = std::move(fresh);
     loadedKey_ = key;
     ++loads_;
   }
