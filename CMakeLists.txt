@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(voxflow VERSION 0.2.0 LANGUAGES CXX)
+project(voxflow VERSION 0.3.0 LANGUAGES CXX)
 
 option(VOXFLOW_BUILD_TESTS "Build the unit and GL tests" ON)
 option(VOXFLOW_BUILD_EDITOR "Build the GLFW + Dear ImGui graph editor" ON)

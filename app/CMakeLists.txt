@@ -12,8 +12,14 @@ endif()
 file(GLOB VOXFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/*.cpp)
 add_executable(voxflow ${VOXFLOW_CLI_SOURCES})
 target_link_libraries(voxflow PRIVATE voxflow_app_common)
-set_source_files_properties(voxflow/version_command.cpp voxflow/new_processor_command.cpp PROPERTIES
+set_source_files_properties(voxflow/version_command.cpp voxflow/scaffold.cpp PROPERTIES
                             COMPILE_DEFINITIONS VOXFLOW_VERSION="${PROJECT_VERSION}")
+# The templates of `new-processor` and `new-reader` are files, embedded the
+# way shaders are (scaffold.h).
+file(GLOB_RECURSE VOXFLOW_SCAFFOLD_TEMPLATES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/templates
+     ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/templates/*.tpl)
+voxflow_embed_shaders(TARGET voxflow FUNCTION scaffoldTemplates BASE ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/templates
+                      FILES ${VOXFLOW_SCAFFOLD_TEMPLATES})
 
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)

@@ -26,16 +26,16 @@
 #include <memory>
 #include <string>
 
-#include "canvas/canvas.h"
-#include "standard_processors.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/evaluator.h"
+#include "base/canvas/canvas.h"
+#include "standard_modules.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/plugin_loader.h"
+#include "voxflow/plugin/plugin_loader.h"
 #include "voxflow/ports/volume_port.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/workspace.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 
@@ -110,9 +110,10 @@ int main(int argc, char** argv) {
   }
   auto context = gl::createHeadlessContext();
   std::printf("GL: %s\n", context->description().c_str());
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader plugins;
-  plugins.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(plugins, registryModules);
   gl::VolumeTextures textures;
   EvaluationContext ctx{context.get(), &textures, {}};
 

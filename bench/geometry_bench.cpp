@@ -24,15 +24,15 @@
 #include <memory>
 #include <string>
 
-#include "canvas/canvas.h"
-#include "geometry_renderer/geometry_renderer.h"
-#include "iso_surface_extractor/iso_surface_extractor.h"
-#include "raycaster/raycaster.h"
-#include "voxflow/evaluator.h"
+#include "base/canvas/canvas.h"
+#include "geometry/geometry_renderer/geometry_renderer.h"
+#include "geometry/iso_surface_extractor/iso_surface_extractor.h"
+#include "volume/raycaster/raycaster.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/network.h"
-#include "voxflow/phantoms/phantom.h"
+#include "voxflow/graph/network.h"
+#include "phantoms/phantom.h"
 #include "voxflow/ports/mesh_port.h"
 #include "voxflow/ports/volume_port.h"
 

@@ -40,18 +40,18 @@
 #include <string>
 #include <vector>
 
-#include "canvas/canvas.h"
-#include "raycaster/raycaster.h"
-#include "voxflow/evaluator.h"
+#include "base/canvas/canvas.h"
+#include "volume/raycaster/raycaster.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/fullscreen_pass.h"
 #include "voxflow/gl/render_target.h"
 #include "voxflow/gl/shader_sources.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/network.h"
+#include "voxflow/graph/network.h"
 #include "voxflow/data/image.h"
-#include "voxflow/phantoms/phantom.h"
-#include "voxflow/processor.h"
+#include "phantoms/phantom.h"
+#include "voxflow/graph/processor.h"
 #include "voxflow/ports/volume_port.h"
 
 #include "bench_timing.h"

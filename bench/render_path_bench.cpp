@@ -15,15 +15,15 @@
 #include <filesystem>
 #include <string>
 
-#include "canvas/canvas.h"
-#include "standard_processors.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/evaluator.h"
+#include "base/canvas/canvas.h"
+#include "standard_modules.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/workspace.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 
@@ -38,9 +38,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--size")) size = std::atoi(argv[i + 1]);
   }
   auto context = gl::createHeadlessContext();
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader plugins;
-  plugins.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(plugins, registryModules);
   auto loaded = loadWorkspace(argv[1], registry);
   if (!loaded.ok()) {
     std::fprintf(stderr, "%s does not load\n", argv[1]);

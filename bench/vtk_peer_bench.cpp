@@ -60,8 +60,8 @@
 
 #include "voxflow/data/image.h"
 #include "voxflow/data/volume.h"
-#include "voxflow/phantoms/phantom.h"
-#include "voxflow/transfer_function.h"
+#include "phantoms/phantom.h"
+#include "voxflow/properties/transfer_function.h"
 
 #include "bench_timing.h"
 

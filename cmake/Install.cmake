@@ -14,7 +14,7 @@ include(CMakePackageConfigHelpers)
 
 set(VOXFLOW_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/voxflow/plugins)
 set(VOXFLOW_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/voxflow)
-file(STRINGS ${PROJECT_SOURCE_DIR}/framework/voxflow/plugin.h abi_line REGEX "kPluginAbiVersion = [0-9]+")
+file(STRINGS ${PROJECT_SOURCE_DIR}/framework/voxflow/plugin/module.h abi_line REGEX "kPluginAbiVersion = [0-9]+")
 string(REGEX REPLACE ".*= ([0-9]+).*" "\\1" VOXFLOW_PLUGIN_ABI_VERSION "${abi_line}")
 
 install(TARGETS voxflow_core voxflow_gl voxflow_processors EXPORT voxflowTargets

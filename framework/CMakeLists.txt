@@ -1,11 +1,14 @@
 # The framework is two shared libraries, so that plugins and the executables
 # share one copy of each and a plugin that only computes links no GL:
 #
-#   voxflow_core (voxflow::core)  graph, evaluator, properties, workspace I/O,
-#       registry, plugin loading, data types and their ports, readers,
-#       phantoms, CPU drawing and the shared image helpers. No GL headers and
-#       no GL libraries, not even transitively (tests/unit/test_core_links.cpp
-#       checks the link line of libvoxflow-core.so).
+#   voxflow_core (voxflow::core)  the engine: graph/, properties/, composite/,
+#       workspace/, plugin/ (modules, registries, the loader), io/ (bounded
+#       file reading, the volume reader interface), data/ (Volume, Image,
+#       Mesh, ... that every module's ports carry) and image/ helpers. It
+#       links no GL, EGL, GDCM, nifticlib or tinygltf, not even transitively
+#       (tests/unit/test_core_links.cpp checks with ldd and the includes):
+#       readers, phantoms and text drawing live in the modules under
+#       processors/ that use them.
 #   voxflow_gl (voxflow::gl)  framework/voxflow/gl/: contexts, RAII GL
 #       objects, shaders, volume textures. Links voxflow::core and OpenGL/EGL.
 file(GLOB_RECURSE VOXFLOW_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxflow/*.cpp)
@@ -24,6 +27,9 @@ target_include_directories(voxflow_core PUBLIC
 target_link_libraries(voxflow_core
   PUBLIC nlohmann_json::nlohmann_json glm::glm
   PRIVATE PNG::PNG ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+# The SDK version a plugin must be rebuilt against (the loader's message).
+target_compile_definitions(voxflow_core PRIVATE
+  VOXFLOW_SDK_VERSION="${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 
 add_library(voxflow_gl SHARED ${VOXFLOW_GL_SOURCES})
 add_library(voxflow::gl ALIAS voxflow_gl)
@@ -37,11 +43,3 @@ add_library(voxflow_framework INTERFACE)
 add_library(voxflow::framework ALIAS voxflow_framework)
 target_link_libraries(voxflow_framework INTERFACE voxflow_core voxflow_gl)
 
-# Readers: DICOM through GDCM, NIfTI orientation maths through nifticlib.
-# Debian 12's NIfTI CMake config points at a missing file, so it is found by hand.
-find_package(GDCM REQUIRED)
-find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
-find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
-find_library(ZNZ_LIBRARY znz REQUIRED)
-target_include_directories(voxflow_core PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
-target_link_libraries(voxflow_core PRIVATE gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})

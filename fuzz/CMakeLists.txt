@@ -6,13 +6,17 @@
 # target runs for a few seconds on a copy of its seed corpus (fuzz/corpus/).
 find_package(GDCM REQUIRED)
 set(VOXFLOW_FUZZ_SECONDS 4 CACHE STRING "seconds each fuzz target runs under ctest")
+# The engine's bounded file reading and the medical_io module's readers.
 file(GLOB VOXFLOW_FUZZ_READER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/framework/voxflow/io/*.cpp)
+file(GLOB_RECURSE VOXFLOW_FUZZ_MODULE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/processors/medical_io/*.cpp)
+list(FILTER VOXFLOW_FUZZ_MODULE_SOURCES EXCLUDE REGEX "/tests/|/module\\.cpp$")
+list(APPEND VOXFLOW_FUZZ_READER_SOURCES ${VOXFLOW_FUZZ_MODULE_SOURCES})
 set(VOXFLOW_FUZZ_DATA_SOURCES
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_sequence.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/voxel_type.cpp)
 add_library(voxflow_fuzz_readers STATIC ${VOXFLOW_FUZZ_READER_SOURCES} ${VOXFLOW_FUZZ_DATA_SOURCES})
-target_include_directories(voxflow_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/framework)
+target_include_directories(voxflow_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/framework ${PROJECT_SOURCE_DIR}/processors)
 target_include_directories(voxflow_fuzz_readers PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_compile_options(voxflow_fuzz_readers PUBLIC -fsanitize=fuzzer-no-link,address,undefined)
 target_link_libraries(voxflow_fuzz_readers PUBLIC nlohmann_json::nlohmann_json glm::glm ZLIB::ZLIB gdcmMSFF

@@ -1,11 +1,11 @@
-// libFuzzer target for the glTF reader (processors/mesh_source/gltf_reader.h):
+// libFuzzer target for the glTF reader (processors/geometry/mesh_source/gltf_reader.h):
 // any bytes, as .gltf JSON or .glb, must give a Mesh or a std::runtime_error,
 // never a crash, a hang or unbounded memory. External buffers are refused
 // (no base folder), so the input alone decides what happens.
 //
 // Build and run by hand (clang, from the repository root):
 //   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined \
-//     -Iframework -Iprocessors fuzz/fuzz_gltf.cpp processors/mesh_source/gltf_reader.cpp \
+//     -Iframework -Iprocessors fuzz/fuzz_gltf.cpp processors/geometry/mesh_source/gltf_reader.cpp \
 //     framework/voxflow/data/mesh.cpp -ltinygltf -o build/fuzz_gltf
 //   build/fuzz_gltf -max_total_time=60 -max_len=65536 fuzz/corpus_gltf
 // The seed corpus (fuzz/corpus_gltf) holds small valid .gltf and .glb files.
@@ -14,7 +14,7 @@
 #include <span>
 #include <stdexcept>
 
-#include "mesh_source/gltf_reader.h"
+#include "geometry/mesh_source/gltf_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -6,10 +6,11 @@
 #include <exception>
 
 #include "fuzz_input_file.h"
+#include "medical_io/medical_readers.h"
 #include "voxflow/io/volume_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const voxflow::VolumeReaderRegistry readers = voxflow::standardVolumeReaders();
+  static const voxflow::VolumeReaderRegistry readers = voxflow::medicalVolumeReaders();
   const auto path = voxflow::fuzz::writeInput(data, size, "input" VOXFLOW_FUZZ_EXTENSION);
   try {
     voxflow::describeVolumeFile(readers, path, {}, false);

@@ -2,30 +2,40 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(plugins)
 
-# One executable per test file, so a feature's tests build and run on their
-# own (`ninja unit_test_evaluator && build/bin/unit_test_evaluator`).
-function(voxflow_add_test_dir dir label)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  foreach(src IN LISTS sources)
-    get_filename_component(name ${src} NAME_WE)
-    set(target ${label}_${name})
-    add_executable(${target} ${src})
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${target} PRIVATE voxflow::processors voxflow::ports GTest::gmock GTest::gtest_main)
-    target_compile_definitions(${target} PRIVATE
-      VOXFLOW_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
-      VOXFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      VOXFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    add_dependencies(${target} ${VOXFLOW_TEST_PLUGINS})
-    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
-  endforeach()
+# A few test executables rather than one per file: the engine's tests
+# (tests/unit, tests/gl) and each module's (processors/<module>/tests/unit
+# and tests/gl) are one executable each, and ctest still lists every case
+# (`ctest -R Evaluator`, `ctest -L unit`). Build one with e.g.
+# `ninja perception_unit_tests && build/bin/perception_unit_tests`.
+function(voxflow_add_tests target label dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE voxflow::processors voxflow::ports GTest::gmock GTest::gtest_main)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp>)
+  target_compile_definitions(${target} PRIVATE
+    VOXFLOW_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+    VOXFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VOXFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(${target} ${VOXFLOW_TEST_PLUGINS})
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # Unit tests need no GL context; GL tests make a headless EGL context on
 # Mesa llvmpipe and are labelled `gl` so they can be run apart (ctest -L gl).
-voxflow_add_test_dir(unit unit)
+set(VOXFLOW_MODULES base phantoms volume perception geometry medical_io)
+voxflow_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+foreach(module IN LISTS VOXFLOW_MODULES)
+  voxflow_add_tests(${module}_unit_tests unit ${PROJECT_SOURCE_DIR}/processors/${module}/tests/unit)
+endforeach()
 if(VOXFLOW_BUILD_GL_TESTS)
-  voxflow_add_test_dir(gl gl)
+  voxflow_add_tests(gl_tests gl ${CMAKE_CURRENT_SOURCE_DIR}/gl)
+  foreach(module IN LISTS VOXFLOW_MODULES)
+    voxflow_add_tests(${module}_gl_tests gl ${PROJECT_SOURCE_DIR}/processors/${module}/tests/gl)
+  endforeach()
 endif()
 
 # CLI tests: run the real binaries the way a user does.
@@ -65,7 +75,8 @@ add_test(NAME sdk.install_scaffold_example_deb
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk.install_scaffold_example_deb PROPERTIES LABELS sdk TIMEOUT 1500)
 
-# The multi-frame DICOM test writes its files with GDCM's writer.
+# The medical_io tests write DICOM files with GDCM's writer and call the
+# readers' own headers, which name GDCM and nifticlib types.
 find_package(GDCM REQUIRED)
-target_include_directories(unit_test_dicom_multiframe PRIVATE ${GDCM_INCLUDE_DIRS})
-target_link_libraries(unit_test_dicom_multiframe PRIVATE gdcmMSFF)
+target_include_directories(medical_io_unit_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(medical_io_unit_tests PRIVATE gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})

@@ -5,16 +5,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "voxflow/bool_property.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/data_port.h"
-#include "voxflow/event.h"
-#include "voxflow/numeric_property.h"
-#include "voxflow/option_property.h"
-#include "voxflow/processor.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/string_property.h"
-#include "voxflow/file_path_property.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/graph/data_port.h"
+#include "voxflow/graph/event.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/option_property.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/properties/string_property.h"
+#include "voxflow/properties/file_path_property.h"
 
 namespace voxflow::test {
 

@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "standard_processors.h"
-#include "voxflow/composite_file.h"
+#include "standard_modules.h"
+#include "voxflow/composite/composite_file.h"
 #ifdef VOXFLOW_WITH_PYTHON
 #include "embed/python_embedding.h"
 #endif
@@ -37,7 +37,7 @@ std::vector<PluginSearchEntry> pluginSearchPath() {
 }
 
 void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>& pluginFiles) {
-  setup.plugins.registerEntry(standardProcessorsEntry(), setup.registry);
+  registerStandardModules(setup.plugins, setup.modules);
   auto refused = [&](const PluginRecord& r) {
     if (r.state == PluginRecord::State::Refused) setup.warnings.push_back(r.reason + " (from " + r.foundIn + ")");
     for (const auto& c : r.conflicts) setup.warnings.push_back(c);
@@ -46,16 +46,16 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
     std::error_code ec;
     if (std::filesystem::is_directory(entry.path, ec)) {
       const auto before = setup.plugins.records().size();
-      setup.plugins.loadDirectory(entry.path, setup.registry, entry.foundIn);
+      setup.plugins.loadDirectory(entry.path, setup.modules, entry.foundIn);
       for (auto i = before; i < setup.plugins.records().size(); ++i) refused(setup.plugins.records()[i]);
     } else if (entry.required || std::filesystem::exists(entry.path, ec)) {
-      refused(setup.plugins.tryLoad(entry.path, setup.registry, entry.foundIn));
+      refused(setup.plugins.tryLoad(entry.path, setup.modules, entry.foundIn));
     }
   }
   for (const auto& file : pluginFiles) {
     // A composite file is a processor type made without C++.
     if (isCompositeFile(file)) registerCompositeFile(setup.registry, file);
-    else refused(setup.plugins.tryLoad(file, setup.registry, "--plugin"));
+    else refused(setup.plugins.tryLoad(file, setup.modules, "--plugin"));
   }
 }
 

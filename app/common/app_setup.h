@@ -1,6 +1,6 @@
 #pragma once
-// The set of processor types an application session knows: the standard
-// processors, then the plugins found on the plugin search path, in this
+// What an application session knows: the standard modules
+// (standard_modules.h), then the plugins found on the plugin search path, in this
 // order (the first registration of a type wins):
 //   1. <prefix>/lib/voxflow/plugins       next to the installed program ("install")
 //   2. $XDG_DATA_HOME/voxflow/plugins     default ~/.local/share/voxflow/plugins ("user")
@@ -15,13 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/processor_registry.h"
 
 namespace voxflow {
 
 struct AppSetup {
-  ProcessorRegistry registry;
+  // What the modules brought (processors, readers, widgets, migrations).
+  ModuleRegistry modules;
+  // Its processor types, the part most of the application uses.
+  ProcessorRegistry& registry = modules.processors();
   PluginLoader plugins;
   // Refused plugins and type conflicts, one line each, naming the files.
   std::vector<std::string> warnings;

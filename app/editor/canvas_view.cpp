@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "imgui_glm.h"
 
 namespace voxflow::editor {

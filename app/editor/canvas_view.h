@@ -18,7 +18,7 @@
 #include "document.h"
 #include "log.h"
 #include "voxflow/data/image.h"
-#include "voxflow/event.h"
+#include "voxflow/graph/event.h"
 #include "voxflow/gl/texture.h"
 
 namespace voxflow {

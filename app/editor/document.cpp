@@ -1,15 +1,15 @@
 #include "document.h"
 
-#include "voxflow/composite.h"
+#include "voxflow/composite/composite.h"
 
 #include <chrono>
 #include <functional>
 #include <map>
 
 #include "snapshot.h"
-#include "voxflow/json_number.h"
-#include "voxflow/json_parse.h"
-#include "voxflow/regular_file.h"
+#include "voxflow/properties/json_number.h"
+#include "voxflow/io/json_parse.h"
+#include "voxflow/io/regular_file.h"
 
 namespace voxflow::editor {
 namespace {

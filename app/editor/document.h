@@ -15,10 +15,10 @@
 
 #include "log.h"
 #include "undo_stack.h"
-#include "voxflow/network.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/serialize_context.h"
-#include "voxflow/workspace.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/workspace/serialize_context.h"
+#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::editor {
 

@@ -1,15 +1,15 @@
 #include "editor_actions.h"
 
-#include "voxflow/composite.h"
-#include "voxflow/composite_file.h"
-#include "voxflow/grouping.h"
-#include "voxflow/missing_processor.h"
-#include "voxflow/workspace.h"
+#include "voxflow/composite/composite.h"
+#include "voxflow/composite/composite_file.h"
+#include "voxflow/composite/grouping.h"
+#include "voxflow/workspace/missing_processor.h"
+#include "voxflow/workspace/workspace.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "voxflow/json_number.h"
+#include "voxflow/properties/json_number.h"
 
 namespace voxflow::editor {
 namespace {
@@ -195,12 +195,12 @@ void EditorActions::loadPlugin(const std::filesystem::path& file) {
   }
   const auto before = setup_.registry.all().size();
   try {
-    setup_.plugins.load(file, setup_.registry);
+    setup_.plugins.load(file, setup_.modules);
   } catch (const PluginError& e) {
     throw ActionError(e.what());
   }
   for (const auto& conflict : setup_.plugins.records().back().conflicts) log_.warning(conflict);
-  const auto& plugin = setup_.plugins.plugins().back();
+  const auto& plugin = setup_.modules.modules().back();
   log_.info("loaded plugin '" + plugin.name + "' from " + file.string() + ": " +
             std::to_string(setup_.registry.all().size() - before) + " processor type(s)");
   replacePlaceholders();
@@ -280,9 +280,9 @@ void EditorActions::setTime(int step) {
 }
 
 int EditorActions::loadPluginFolder(const std::filesystem::path& dir) {
-  const auto before = setup_.plugins.plugins().size();
-  for (const auto& err : setup_.plugins.loadDirectory(dir, setup_.registry)) log_.error(err);
-  const int added = static_cast<int>(setup_.plugins.plugins().size() - before);
+  const auto before = setup_.modules.modules().size();
+  for (const auto& err : setup_.plugins.loadDirectory(dir, setup_.modules)) log_.error(err);
+  const int added = static_cast<int>(setup_.modules.modules().size() - before);
   log_.info("loaded " + std::to_string(added) + " plugin(s) from " + dir.string());
   return added;
 }

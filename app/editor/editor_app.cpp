@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "voxflow/data/image.h"
-#include "voxflow/evaluator.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/gl.h"
 #include "ui_targets.h"
@@ -643,12 +643,12 @@ void EditorApp::drawMenuBar() {
         else tryAction([&] { actions_.loadPlugin(entry); });
       }
     ImGui::Separator();
-    ImGui::TextDisabled("loaded");
-    for (const auto& p : setup_.plugins.plugins()) {
+    ImGui::TextDisabled("modules");
+    for (const auto& p : setup_.modules.modules()) {
       int count = 0;
       for (auto* r : setup_.registry.all()) count += r->origin == p.name;
-      ImGui::Text("%s: %d processor(s)%s%s", p.name.c_str(), count, p.file.empty() ? "" : " from ",
-                  p.file.string().c_str());
+      ImGui::Text("%s %d: %d processor(s)%s%s", p.name.c_str(), p.version, count,
+                  p.file.empty() ? " (built in)" : " from ", p.file.string().c_str());
     }
     ImGui::EndMenu();
   }

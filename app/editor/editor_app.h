@@ -30,7 +30,7 @@
 #include "selection.h"
 #include "synthetic_input.h"
 #include "time_control.h"
-#include "voxflow/evaluation_context.h"
+#include "voxflow/graph/evaluation_context.h"
 #include "voxflow/gl/volume_textures.h"
 
 namespace voxflow::editor {

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "voxflow/atomic_file.h"
-#include "voxflow/json_parse.h"
-#include "voxflow/regular_file.h"
+#include "voxflow/io/atomic_file.h"
+#include "voxflow/io/json_parse.h"
+#include "voxflow/io/regular_file.h"
 
 namespace voxflow::editor {
 namespace {

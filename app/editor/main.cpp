@@ -3,7 +3,7 @@
 
 #include "editor_app.h"
 #include "voxflow/gl/errors.h"
-#include "voxflow/plugin_loader.h"
+#include "voxflow/plugin/plugin_loader.h"
 
 int main(int argc, char** argv) {
   using namespace voxflow::editor;

@@ -1,6 +1,6 @@
 #include "network_view.h"
 
-#include "voxflow/composite.h"
+#include "voxflow/composite/composite.h"
 
 #include <imgui.h>
 #include <imgui_internal.h>

@@ -8,16 +8,16 @@
 
 #include "ui_targets.h"
 
-#include "voxflow/bool_property.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/color_property.h"
-#include "voxflow/file_path_property.h"
-#include "voxflow/numeric_property.h"
-#include "voxflow/option_property.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/properties/color_property.h"
+#include "voxflow/properties/file_path_property.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/option_property.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
-#include "voxflow/string_property.h"
-#include "voxflow/transfer_function_property.h"
+#include "voxflow/properties/string_property.h"
+#include "voxflow/properties/transfer_function_property.h"
 
 namespace voxflow::editor {
 namespace {

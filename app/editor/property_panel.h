@@ -18,8 +18,8 @@
 #include "file_dialog.h"
 #include "histogram.h"
 #include "transfer_function_editor.h"
-#include "voxflow/output_policy.h"
-#include "voxflow/property_visitor.h"
+#include "voxflow/workspace/output_policy.h"
+#include "voxflow/properties/property_visitor.h"
 
 namespace voxflow::editor {
 

@@ -9,11 +9,11 @@
 #include <set>
 #include <sstream>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "editor_app.h"
 #include "ui_targets.h"
-#include "voxflow/json_parse.h"
-#include "voxflow/regular_file.h"
+#include "voxflow/io/json_parse.h"
+#include "voxflow/io/regular_file.h"
 
 namespace voxflow::editor {
 namespace {

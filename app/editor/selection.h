@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "voxflow/network.h"
+#include "voxflow/graph/network.h"
 
 namespace voxflow::editor {
 

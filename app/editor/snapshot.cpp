@@ -4,9 +4,9 @@
 #include <map>
 #include <set>
 
-#include "voxflow/composite.h"
-#include "voxflow/missing_processor.h"
-#include "voxflow/workspace.h"
+#include "voxflow/composite/composite.h"
+#include "voxflow/workspace/missing_processor.h"
+#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::editor {
 namespace {

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "voxflow/network.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/serialize_context.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/workspace/serialize_context.h"
 
 namespace voxflow::editor {
 

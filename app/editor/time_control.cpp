@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "voxflow/numeric_property.h"
+#include "voxflow/properties/numeric_property.h"
 #include "voxflow/ports/volume_sequence_port.h"
 
 namespace voxflow::editor {

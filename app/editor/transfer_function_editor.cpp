@@ -9,7 +9,7 @@
 
 #include "imgui_glm.h"
 #include "ui_targets.h"
-#include "voxflow/processor.h"
+#include "voxflow/graph/processor.h"
 
 namespace voxflow::editor {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "voxflow/transfer_function_property.h"
+#include "voxflow/properties/transfer_function_property.h"
 
 namespace voxflow::editor {
 

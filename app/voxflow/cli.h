@@ -51,6 +51,7 @@ int infoCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 int versionCommand(const std::vector<std::string>& args);
 int newProcessorCommand(const std::vector<std::string>& args);
+int newReaderCommand(const std::vector<std::string>& args);
 int formatsCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

@@ -2,7 +2,7 @@
 #include <charconv>
 
 #include "cli.h"
-#include "voxflow/image_size_limit.h"
+#include "voxflow/data/image_size_limit.h"
 
 namespace voxflow::cli {
 namespace {

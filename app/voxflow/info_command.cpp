@@ -7,12 +7,13 @@
 #include <string>
 
 #include "cli.h"
+#include "common/app_setup.h"
 #include "voxflow/io/volume_file.h"
 
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow info FILE_OR_FOLDER [--series INDEX|UID] [--header-only] [--quiet]
+const char* kHelp = R"(usage: voxflow info FILE_OR_FOLDER [--series INDEX|UID] [--header-only] [--quiet] [--plugin F]...
 
 Prints JSON describing a volume file, or the DICOM series in a folder:
 file, format, dimensions, timesteps, spacing (mm), world_extent (mm),
@@ -67,17 +68,21 @@ int infoCommand(const std::vector<std::string>& args) {
       rest.push_back(args[i]);
     }
   }
-  auto parsed = parseOptions(rest, {});
+  auto parsed = parseOptions(rest, {"--plugin"});
   if (parsed.help) {
     std::cout << kHelp;
     return kOk;
   }
   if (parsed.positional.size() != 1) throw UsageError("expects exactly one FILE or FOLDER");
+  // The readers come from the modules, so a plugin's format is described too.
+  AppSetup setup;
+  setUpApplication(setup, parsed.plugins);
+  for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
   nlohmann::json j;
   {
     ProgressBar bar(!quiet);
     options.progress = [&](float f, std::string_view what) { bar.update(f, what); };
-    j = describeVolumeFile(parsed.positional.front(), options, !headerOnly);
+    j = describeVolumeFile(setup.modules.volumeReaders(), parsed.positional.front(), options, !headerOnly);
   }
   // Bytes from a header (descriptions, file names) need not be UTF-8:
   // replace what is not, so the output stays valid JSON.

@@ -22,10 +22,13 @@ Commands:
                        list the plugin search path and each plugin found: loaded or refused (why)
   new-processor NAME [--dir DIR] [--kind image|volume|render]
                        write a plugin project with one processor, its test and a README
+  new-reader NAME --extension EXT [--dir DIR]
+                       write a module project with one volume reader, its test and a README
   --version            print the version, plugin ABI, compiler ABI tag and GL renderer
-  info FILE_OR_FOLDER [--series S] [--header-only] [--quiet]
+  info FILE_OR_FOLDER [--series S] [--header-only] [--quiet] [--plugin F]...
                        print JSON describing a volume file or DICOM folder (dimensions, spacing, ...)
-  formats              print JSON listing the volume formats that can be read
+  formats [--plugin F]...
+                       print JSON listing the volume formats that can be read, with their modules
 
 Plugins are loaded from <prefix>/lib/voxflow/plugins, $XDG_DATA_HOME/voxflow/plugins
 (default ~/.local/share/voxflow/plugins), the folders and files in VOXFLOW_PLUGIN_PATH
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     if (command == "info") return infoCommand(args);
     if (command == "plugins") return pluginsCommand(args);
     if (command == "new-processor") return newProcessorCommand(args);
+    if (command == "new-reader") return newReaderCommand(args);
     if (command == "--version" || command == "version") return versionCommand(args);
     if (command == "formats") return formatsCommand(args);
     std::cerr << "voxflow: unknown command '" << command << "'\n\n" << kUsageText;

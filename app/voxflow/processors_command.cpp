@@ -10,7 +10,7 @@ namespace {
 const char* kHelp = R"(usage: voxflow processors [--plugin F]... [--python F.py]...
 
 Prints a JSON array with one object per registered processor type:
-  type, category, display_name, description, origin (the plugin that provides it), file (its library; absent for built-in types),
+  type, category, display_name, description, module and origin (the module that provides it; origin is its old name), file (its library; absent for built-in types),
   inports and outports (name, data type, optional/multi), and properties (id, type, default,
   plus range or options where they apply).
 )";
@@ -26,6 +26,7 @@ nlohmann::ordered_json describe(const RegisteredProcessor& entry) {
   j["category"] = entry.info->category;
   j["display_name"] = entry.info->displayName;
   j["description"] = entry.info->description;
+  j["module"] = entry.origin;
   j["origin"] = entry.origin;
   if (!entry.file.empty()) j["file"] = entry.file.string();
   j["sink"] = entry.info->isSink;

@@ -3,15 +3,15 @@
 
 #include <unistd.h>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "cli.h"
 #include "common/app_setup.h"
-#include "voxflow/evaluator.h"
+#include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/output_policy.h"
-#include "voxflow/workspace.h"
+#include "voxflow/workspace/output_policy.h"
+#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::cli {
 namespace {

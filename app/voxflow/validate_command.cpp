@@ -3,7 +3,7 @@
 
 #include "cli.h"
 #include "common/app_setup.h"
-#include "voxflow/workspace.h"
+#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include "voxflow/gl/context.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
-#include "voxflow/plugin.h"
+#include "voxflow/plugin/module.h"
 
 #ifndef VOXFLOW_VERSION
 #define VOXFLOW_VERSION "unknown"

@@ -9,7 +9,7 @@ project(voxflow_depth_darkening LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(voxflow 0.2 REQUIRED)
+find_package(voxflow 0.3 REQUIRED)
 
 # CPU only: links voxflow::core, no GL.
 voxflow_add_plugin(voxflow_depth_darkening SOURCES src/depth_darkening.cpp src/plugin.cpp)

@@ -6,9 +6,9 @@
 // Inports:  image (Image)
 // Outports: image (Image)
 // Properties: amount (float 0..1: 0 leaves the image, 1 inverts fully)
-#include "voxflow/numeric_property.h"
+#include "voxflow/properties/numeric_property.h"
 #include "voxflow/ports/image_port.h"
-#include "voxflow/processor.h"
+#include "voxflow/graph/processor.h"
 
 namespace example {
 

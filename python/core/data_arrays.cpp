@@ -1,3 +1,4 @@
+#include "voxflow/image/premultiply.h"
 #include "core/data_arrays.h"
 
 #include <cstring>
@@ -91,7 +92,7 @@ std::shared_ptr<Image> imageFromArrays(py::handle colorObj, py::handle depthObj)
       glm::vec4 v = channels == 1 ? glm::vec4(glm::vec3(p[0] / 255.0f), 1.0f)
                                   : glm::vec4(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f,
                                               channels == 4 ? p[3] / 255.0f : 1.0f);
-      out[i] = glm::vec4(glm::vec3(v) * v.a, v.a);
+      out[i] = premultiply(v);
     }
   } else if (kind == 'f') {
     // Float is premultiplied (as stored, and as Image.color_float gives it).

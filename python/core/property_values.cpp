@@ -1,7 +1,7 @@
 #include "core/property_values.h"
 
 #include "core/json_python.h"
-#include "voxflow/processor.h"
+#include "voxflow/graph/processor.h"
 
 namespace py = pybind11;
 

@@ -7,7 +7,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "voxflow/property.h"
+#include "voxflow/properties/property.h"
 
 namespace voxflow::python {
 

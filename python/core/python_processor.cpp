@@ -2,20 +2,20 @@
 
 #include <set>
 
-#include "voxflow/network.h"
+#include "voxflow/graph/network.h"
 
 #include "core/data_arrays.h"
 #include "core/json_python.h"
-#include "voxflow/bool_property.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/color_property.h"
-#include "voxflow/numeric_property.h"
-#include "voxflow/option_property.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/properties/color_property.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/option_property.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
-#include "voxflow/string_property.h"
-#include "voxflow/transfer_function_property.h"
+#include "voxflow/properties/string_property.h"
+#include "voxflow/properties/transfer_function_property.h"
 
 namespace py = pybind11;
 

@@ -31,8 +31,8 @@
 #include <pybind11/pybind11.h>
 
 #include "core/visibility.h"
-#include "voxflow/processor.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/plugin/processor_registry.h"
 
 namespace voxflow::python {
 

@@ -13,10 +13,10 @@
 // ports share the volumes Python made).
 #include <memory>
 
-#include "voxflow/numeric_property.h"
+#include "voxflow/properties/numeric_property.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
-#include "voxflow/processor.h"
+#include "voxflow/graph/processor.h"
 
 namespace voxflow::python {
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "voxflow/processor_registry.h"
+#include "voxflow/plugin/processor_registry.h"
 
 namespace voxflow::python {
 

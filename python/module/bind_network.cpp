@@ -3,24 +3,24 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "core/data_arrays.h"
 #include "core/json_python.h"
 #include "core/property_values.h"
 #include "core/python_processor.h"
 #include "core/volume_input.h"
 #include "module/bindings.h"
-#include "voxflow/composite.h"
-#include "voxflow/composite_processor.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/grouping.h"
-#include "voxflow/missing_processor.h"
-#include "voxflow/numeric_property.h"
+#include "voxflow/composite/composite.h"
+#include "voxflow/composite/composite_processor.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/composite/grouping.h"
+#include "voxflow/workspace/missing_processor.h"
+#include "voxflow/properties/numeric_property.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
-#include "voxflow/workspace.h"
+#include "voxflow/workspace/workspace.h"
 
 namespace py = pybind11;
 

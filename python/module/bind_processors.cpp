@@ -54,7 +54,7 @@ void bindProcessors(py::module_& m, const std::shared_ptr<Session>& session) {
   m.def("load_plugin", [session](const std::filesystem::path& path) {
     try {
       session->registry.setOrigin("plugin");
-      session->plugins.load(path, session->registry);
+      session->plugins.load(path, session->modules);
     } catch (const std::exception& e) {
       raise(errors().voxflow, e.what());
     }

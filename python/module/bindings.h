@@ -7,7 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include "module/session.h"
-#include "voxflow/network.h"
+#include "voxflow/graph/network.h"
 
 namespace voxflow::python {
 

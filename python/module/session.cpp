@@ -1,13 +1,13 @@
 #include "module/session.h"
 
 #include "core/volume_input.h"
-#include "standard_processors.h"
+#include "standard_modules.h"
 #include "voxflow/gl/egl_context.h"
 
 namespace voxflow::python {
 
 Session::Session() {
-  plugins.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(plugins, modules);
   registry.setOrigin("python");
   registry.add<VolumeInput>();
 }

@@ -11,11 +11,12 @@
 #include <pybind11/pybind11.h>
 
 #include "core/visibility.h"
-#include "voxflow/evaluation_context.h"
+#include "voxflow/graph/evaluation_context.h"
 #include "voxflow/gl/context.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/module_registry.h"
+#include "voxflow/plugin/processor_registry.h"
 
 namespace voxflow::python {
 
@@ -24,7 +25,8 @@ class VOXFLOW_PYTHON_LOCAL Session {
   Session();
   ~Session();
 
-  ProcessorRegistry registry;
+  ModuleRegistry modules;
+  ProcessorRegistry& registry = modules.processors();
   PluginLoader plugins;
   // The Python classes registered so far, for programs that embed Python
   // (--python FILE) and copy them into their own registry.

@@ -16,8 +16,9 @@ check_refused() {  # FILE REASON DESCRIPTION
 }
 check_refused /nonexistent/libmissing.so "does not exist" "a missing plugin file"
 check_refused "$TMP/libtext.so" "cannot load plugin" "a file that is not a shared library"
-check_refused "$LIB/libvoxflow-no-entry-plugin.so" "exports no 'voxflow_plugin_entry'" "a library without the entry point"
+check_refused "$LIB/libvoxflow-no-entry-plugin.so" "exports no 'voxflow_module_entry'" "a library without the entry point"
 check_refused "$LIB/libvoxflow-bad-abi-plugin.so" "plugin ABI version" "a wrong plugin ABI"
+check_refused "$LIB/libvoxflow-previous-abi-plugin.so" "built for plugin ABI version 1 (Voxflow 0.2" "a plugin of the previous ABI"
 check_refused "$LIB/libvoxflow-bad-compiler-plugin.so" "C++ ABI" "a wrong compiler ABI tag"
 check_refused "$LIB/libvoxflow-throwing-plugin.so" "failed on purpose" "a registration that throws"
 check_refused "$LIB/libvoxflow-throwing-non-std-plugin.so" "not a std::exception" "a registration that throws an int"

@@ -21,7 +21,7 @@ session 0 "the editor goes on past bad plugins" "$TMP/plugins.txt" \
   --plugin "$LIB/libvoxflow-bad-abi-plugin.so" --plugin "$LIB/libvoxflow-throwing-plugin.so" --plugin "$PLUGIN"
 contains "$TMP/log" "/nonexistent/libmissing.so' does not exist" "logs the missing file"
 contains "$TMP/log" "$TMP/libtext.so" "logs the file that is not a library"
-contains "$TMP/log" "exports no 'voxflow_plugin_entry'" "logs the library without an entry point"
+contains "$TMP/log" "exports no 'voxflow_module_entry'" "logs the library without an entry point"
 contains "$TMP/log" "plugin ABI version" "logs the wrong ABI"
 contains "$TMP/log" "failed on purpose" "logs the throwing registration"
 contains "$TMP/log" "not a std::exception" "logs the registration that threw an int"

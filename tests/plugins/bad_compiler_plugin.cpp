@@ -3,14 +3,14 @@
 // register function is called.
 #include <cstdlib>
 
-#include "voxflow/plugin.h"
+#include "voxflow/plugin/module.h"
 
 namespace {
-void registerNothing(voxflow::ProcessorRegistry&) { std::abort(); }  // must never be called
+void registerNothing(voxflow::ModuleRegistry&) { std::abort(); }  // must never be called
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const voxflow::PluginEntry* voxflow_plugin_entry() {
-  static const voxflow::PluginEntry entry{voxflow::kPluginAbiVersion, voxflow::kCxxAbiTag + 7, "bad-compiler",
-                                          "built by another compiler", &registerNothing};
+extern "C" __attribute__((visibility("default"))) const voxflow::ModuleEntry* voxflow_module_entry() {
+  static const voxflow::ModuleEntry entry{voxflow::kPluginAbiVersion, voxflow::kCxxAbiTag + 7, "bad-compiler",
+                                          "built by another compiler", 1, nullptr, &registerNothing};
   return &entry;
 }

@@ -2,10 +2,10 @@
 // (ImageInvert) and one of its own (ConflictProbe): loaded after the example
 // plugin, its ImageInvert loses (first wins, a conflict naming both files)
 // and ConflictProbe is still registered.
-#include "voxflow/plugin.h"
+#include "voxflow/plugin/module.h"
 #include "voxflow/ports/image_port.h"
-#include "voxflow/processor.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/plugin/module_registry.h"
 
 namespace {
 
@@ -29,11 +29,11 @@ const voxflow::ProcessorInfo kClashing{"ImageInvert", "Image Invert (other)", "T
 const voxflow::ProcessorInfo kProbe{"ConflictProbe", "Conflict Probe", "Test",
                                     "Registered after the clash, to show the plugin's other types survive it."};
 
-void registerProcessors(voxflow::ProcessorRegistry& registry) {
-  registry.add(kClashing, [] { return std::make_unique<PassImage>(kClashing); });
-  registry.add(kProbe, [] { return std::make_unique<PassImage>(kProbe); });
+void registerProcessors(voxflow::ModuleRegistry& registry) {
+  registry.processors().add(kClashing, [] { return std::make_unique<PassImage>(kClashing); });
+  registry.processors().add(kProbe, [] { return std::make_unique<PassImage>(kProbe); });
 }
 
 }  // namespace
 
-VOXFLOW_PLUGIN("conflicting", "registers a type the example plugin has too", &registerProcessors)
+VOXFLOW_MODULE("conflicting", 1, "registers a type the example plugin has too", &registerProcessors)

@@ -4,10 +4,10 @@
 // drop the type it registered and go on.
 #include <stdexcept>
 
-#include "voxflow/plugin.h"
+#include "voxflow/plugin/module.h"
 #include "voxflow/ports/image_port.h"
-#include "voxflow/processor.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/plugin/module_registry.h"
 
 namespace {
 
@@ -29,8 +29,8 @@ class HalfRegistered : public voxflow::Processor {
   voxflow::ImageInport in_{"image"};
 };
 
-void registerThenThrow(voxflow::ProcessorRegistry& registry) {
-  registry.add<HalfRegistered>();
+void registerThenThrow(voxflow::ModuleRegistry& registry) {
+  registry.addProcessor<HalfRegistered>();
 #ifdef VOXFLOW_THROW_NON_STD
   throw 42;
 #else
@@ -41,7 +41,7 @@ void registerThenThrow(voxflow::ProcessorRegistry& registry) {
 }  // namespace
 
 #ifdef VOXFLOW_THROW_NON_STD
-VOXFLOW_PLUGIN("throwing-non-std", "registration throws an int", &registerThenThrow)
+VOXFLOW_MODULE("throwing-non-std", 1, "registration throws an int", &registerThenThrow)
 #else
-VOXFLOW_PLUGIN("throwing", "registration throws a std::runtime_error", &registerThenThrow)
+VOXFLOW_MODULE("throwing", 1, "registration throws a std::runtime_error", &registerThenThrow)
 #endif

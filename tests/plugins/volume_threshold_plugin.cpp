@@ -14,12 +14,12 @@
 #include <memory>
 #include <vector>
 
-#include "voxflow/bool_property.h"
-#include "voxflow/numeric_property.h"
-#include "voxflow/plugin.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/plugin/module.h"
 #include "voxflow/ports/volume_port.h"
-#include "voxflow/processor.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/plugin/module_registry.h"
 
 namespace {
 
@@ -60,8 +60,8 @@ class VolumeThreshold : public voxflow::Processor {
   voxflow::BoolProperty invert_{"invert", "Invert", false};
 };
 
-void registerProcessors(voxflow::ProcessorRegistry& registry) { registry.add<VolumeThreshold>(); }
+void registerProcessors(voxflow::ModuleRegistry& registry) { registry.addProcessor<VolumeThreshold>(); }
 
 }  // namespace
 
-VOXFLOW_PLUGIN("volume-threshold", "a GL-free test plugin: thresholds volumes", &registerProcessors)
+VOXFLOW_MODULE("volume-threshold", 1, "a GL-free test plugin: thresholds volumes", &registerProcessors)

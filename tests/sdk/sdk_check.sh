@@ -29,12 +29,12 @@ P="$TMP/prefix"
 V="$P/bin/voxflow"
 for f in bin/voxflow lib/cmake/voxflow/voxflowConfig.cmake lib/cmake/voxflow/voxflowConfigVersion.cmake \
          lib/cmake/voxflow/VoxflowPlugin.cmake lib/cmake/voxflow/EmbedShadersScript.cmake \
-         include/voxflow/processor.h include/voxflow/ports/image_port.h include/voxflow/processors/standard_processors.h \
-         share/voxflow/shaders/raycaster/raycaster.frag; do
+         include/voxflow/graph/processor.h include/voxflow/plugin/module.h include/voxflow/ports/image_port.h \
+         include/voxflow/processors/standard_modules.h share/voxflow/shaders/volume/raycaster/raycaster.frag; do
   if [ -e "$P/$f" ]; then echo "ok: installed $f"; else echo "FAIL: $f not installed"; failures=$((failures + 1)); fi
 done
 expect 0 "voxflow --version from the moved prefix" -- "$V" --version
-contains "$TMP/out" "voxflow 0.2.0" "prints the version"
+contains "$TMP/out" "voxflow 0.3.0" "prints the version"
 contains "$TMP/out" "plugin ABI " "prints the plugin ABI number"
 contains "$TMP/out" "compiler ABI tag " "prints the compiler ABI tag"
 contains "$TMP/out" "renderer " "prints the renderer line"
@@ -58,6 +58,18 @@ for kind in volume image render; do
   contains "$TMP/out" "\"$name\"" "$name is listed"
   stage "scaffold $kind"
 done
+# --- scaffold a reader module, build it against the prefix, run its test
+RD="$TMP/scaffold-reader"
+expect 0 "new-reader" -- "$V" new-reader SdkProbeReader --extension .sdkvol --dir "$RD"
+expect 0 "configure the reader scaffold against the prefix" -- \
+  cmake -S "$RD" -B "$RD/build" "${GEN[@]}" -DCMAKE_PREFIX_PATH="$P" -DCMAKE_BUILD_TYPE=Release
+expect 0 "build the reader scaffold" -- cmake --build "$RD/build" -j2
+expect 0 "the reader scaffold's test passes" -- ctest --test-dir "$RD/build" --output-on-failure
+expect 0 "voxflow formats --plugin lists the scaffolded reader" -- "$V" formats --plugin "$RD/build/libsdk_probe_reader.so"
+contains "$TMP/out" '".sdkvol"' "its extension is listed"
+contains "$TMP/out" '"module": "sdk_probe_reader"' "under its module"
+expect 2 "new-reader without --extension" -- "$V" new-reader NoExt --dir "$TMP/noext"
+stage "scaffold reader"
 expect 1 "new-processor into a folder that is not empty" -- "$V" new-processor Again --dir "$TMP/scaffold-volume"
 expect 2 "new-processor with a bad name" -- "$V" new-processor "not-a-class" --dir "$TMP/bad"
 
@@ -98,17 +110,41 @@ expect 1 "the example's workspace without its plugin" -- "$V" render "$WS" --out
 contains "$TMP/err" "DepthDarkening" "names the missing type"
 stage "example"
 
+# --- a module from outside the tree: a reader of a made-up format and a
+# migration of its processor (examples/voxtext_module)
+VX="$TMP/voxtext"
+expect 0 "configure examples/voxtext_module against the prefix" -- \
+  cmake -S "$SRC/examples/voxtext_module" -B "$VX" "${GEN[@]}" -DCMAKE_PREFIX_PATH="$P" -DCMAKE_BUILD_TYPE=Release
+expect 0 "build the voxtext module" -- cmake --build "$VX" -j2
+expect 0 "the voxtext module's test passes (reader, VolumeSource, migration)" -- ctest --test-dir "$VX" --output-on-failure
+VXSO="$VX/libvoxflow_voxtext.so"
+expect 0 "voxflow formats --plugin lists the made-up format" -- "$V" formats --plugin "$VXSO"
+contains "$TMP/out" '"name": "voxtext"' "the voxtext reader is listed"
+contains "$TMP/out" '"module": "voxtext"' "with its module"
+contains "$TMP/out" '"module": "medical_io"' "beside the standard readers and theirs"
+expect 0 "voxflow info reads the made-up format through the module" -- \
+  "$V" info "$SRC/examples/voxtext_module/scan.vxt" --plugin "$VXSO" --quiet
+contains "$TMP/out" '"format": "voxtext"' "info names the format"
+contains "$TMP/out" '"max": 11' "info reads the values"
+expect 0 "voxflow plugins lists the module with its version" -- "$V" plugins --plugin "$VXSO"
+contains "$TMP/out" "voxtext  2  (" "the module and its version"
+expect 0 "render the version-1 workspace: VolumeSource reads .vxt, the old 'gain' is migrated" -- \
+  "$V" render "$SRC/examples/voxtext_module/scaled-v1.json" --plugin "$VXSO" --out "$TMP/vx-out"
+[ -s "$TMP/vx-out/canvas.png" ] && echo "ok: rendered" || { echo "FAIL: no image"; failures=$((failures + 1)); }
+expect 0 "validate the version-1 workspace" -- "$V" validate "$SRC/examples/voxtext_module/scaled-v1.json" --plugin "$VXSO"
+stage "module"
+
 # --- the Debian package
 if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null; then
   expect 0 "cpack builds the .deb" -- cpack -G DEB --config "$BUILD/CPackConfig.cmake" -B "$TMP/deb"
-  DEB="$TMP/deb/voxflow_0.2.0_amd64.deb"
+  DEB="$TMP/deb/voxflow_0.3.0_amd64.deb"
   if [ -f "$DEB" ]; then echo "ok: $(basename "$DEB") built"; else echo "FAIL: no $DEB"; ls "$TMP/deb"; failures=$((failures + 1)); fi
   expect 0 "read the package's Depends" -- dpkg-deb -f "$DEB" Depends
   contains "$TMP/out" "libpng" "Depends come from shlibdeps (libpng)"
   contains "$TMP/out" "libc6" "Depends come from shlibdeps (libc6)"
   expect 0 "dpkg -x into a scratch root" -- dpkg -x "$DEB" "$TMP/debroot"
   expect 0 "voxflow --version from the scratch root" -- "$TMP/debroot/usr/bin/voxflow" --version
-  contains "$TMP/out" "voxflow 0.2.0" "the packaged voxflow runs"
+  contains "$TMP/out" "voxflow 0.3.0" "the packaged voxflow runs"
   expect 0 "render from the scratch root" -- \
     "$TMP/debroot/usr/bin/voxflow" render "$SRC/workspaces/isosurface.json" --size 96x96 --out "$TMP/deb-out"
   [ -s "$TMP/deb-out/canvas.png" ] && echo "ok: rendered from the package" || { echo "FAIL: no image"; failures=$((failures + 1)); }

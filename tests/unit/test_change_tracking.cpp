@@ -4,13 +4,13 @@
 // object re-runs nobody.
 #include <gtest/gtest.h>
 
-#include "canvas/canvas.h"
+#include "base/canvas/canvas.h"
 #include "test_processors.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
-#include "volume_source/volume_source.h"
+#include "volume/volume_source/volume_source.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

@@ -9,11 +9,11 @@
 #include <fstream>
 
 #include "test_processors.h"
-#include "voxflow/composite.h"
-#include "voxflow/composite_file.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/grouping.h"
-#include "voxflow/workspace.h"
+#include "voxflow/composite/composite.h"
+#include "voxflow/composite/composite_file.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/composite/grouping.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

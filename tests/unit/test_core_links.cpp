@@ -1,6 +1,9 @@
-// The core library has no GL, not even transitively: its shared objects
-// (and the test plugin built against it alone) need no GL library at run
-// time, and no core source includes a GL header. The check reads what the
+// The core library (the engine: the library that defines Network) links no
+// domain library, not even transitively: no GL or EGL, no GDCM, nifticlib
+// or tinygltf. Its shared objects (and the test plugin built against it
+// alone) need none of them at run time, and no engine source includes
+// their headers, nor a module's (readers, phantoms and text drawing live in
+// processors/<module>/). The check reads what the
 // dynamic loader would load (ldd, which follows the needed entries of the
 // needed libraries), so a GL dependency that sneaks in through a third
 // library is caught as well.
@@ -41,7 +44,46 @@ void expectNoGl(const std::filesystem::path& lib) {
   EXPECT_FALSE(std::regex_search(deps, m, kGlLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
 }
 
+// The domain libraries the standard modules use: GDCM (libgdcm*), nifticlib
+// (libnifti*, libznz) and tinygltf.
+const std::regex kDomainLibrary(R"((^|\s|/)lib(gdcm\w*|nifti\w*|znz|tinygltf)\.so)");
+
 }  // namespace
+
+TEST(CoreLinks, TheEngineLinksNoDomainLibrary) {
+  const auto lib = kLibDir / "libvoxflow-core.so";
+  const std::string deps = run("ldd '" + lib.string() + "' 2>&1");
+  ASSERT_NE(deps.find("libc.so"), std::string::npos) << deps;
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(deps, m, kDomainLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
+  EXPECT_FALSE(std::regex_search(deps, m, kGlLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
+}
+
+TEST(CoreLinks, TheModulesLibraryDoesLinkThem) {
+  // The check can see a domain library where there is one.
+  const std::string deps = run("ldd '" + (kLibDir / "libvoxflow-processors.so").string() + "' 2>&1");
+  EXPECT_NE(deps.find("libgdcmMSFF"), std::string::npos) << deps;
+  EXPECT_NE(deps.find("libnifti2"), std::string::npos) << deps;
+  EXPECT_NE(deps.find("libtinygltf"), std::string::npos) << deps;
+}
+
+TEST(CoreLinks, NoEngineSourceIncludesADomainOrModuleHeader) {
+  const std::regex domainInclude(
+      R"(#\s*include\s*[<"](gdcm\w*\.h|nifti\w*\.h|znzlib\.h|tiny_gltf\.h|(base|volume|perception|geometry|medical_io|phantoms)/))");
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(kSourceDir / "framework" / "voxflow")) {
+    const auto& p = e.path();
+    if (p.extension() != ".h" && p.extension() != ".cpp") continue;
+    std::ifstream in(p);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(s, m, domainInclude)) << p << " includes " << m.str();
+    ++files;
+  }
+  EXPECT_GT(files, 100);
+}
 
 TEST(CoreLinks, TheCoreLibraryNeedsNoGl) { expectNoGl(kLibDir / "libvoxflow-core.so"); }
 

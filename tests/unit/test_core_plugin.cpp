@@ -6,13 +6,13 @@
 
 #include <memory>
 
-#include "standard_processors.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
-#include "voxflow/phantoms/golf_ball.h"
-#include "voxflow/plugin_loader.h"
+#include "standard_modules.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
+#include "phantoms/golf_ball.h"
+#include "voxflow/plugin/plugin_loader.h"
 #include "voxflow/ports/volume_port.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/plugin/processor_registry.h"
 
 using namespace voxflow;
 
@@ -39,15 +39,16 @@ std::size_t countOnes(const Volume& v) {
 constexpr int kSize = 48;
 
 struct ThresholdNetwork {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
   Network net;
   Processor* source = nullptr;
   Processor* threshold = nullptr;
   VolumeSink* sink = nullptr;
   ThresholdNetwork() {
-    loader.registerEntry(standardProcessorsEntry(), registry);
-    loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-volume-threshold-plugin.so", registry);
+    registerStandardModules(loader, registryModules);
+    loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-volume-threshold-plugin.so", registryModules);
     source = &net.add(registry.create("VolumeSource"), "source");
     threshold = &net.add(registry.create("VolumeThreshold"), "threshold");
     auto s = std::make_unique<VolumeSink>();

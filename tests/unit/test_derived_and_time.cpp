@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "time_step_selector/time_step_selector.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/workspace.h"
-#include "volume_source/volume_source.h"
+#include "volume/time_step_selector/time_step_selector.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/workspace/workspace.h"
+#include "volume/volume_source/volume_source.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

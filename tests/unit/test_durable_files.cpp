@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "temp_dir_test.h"
-#include "voxflow/atomic_file.h"
-#include "voxflow/evaluation_context.h"
-#include "voxflow/output_policy.h"
-#include "voxflow/regular_file.h"
+#include "voxflow/io/atomic_file.h"
+#include "voxflow/graph/evaluation_context.h"
+#include "voxflow/workspace/output_policy.h"
+#include "voxflow/io/regular_file.h"
 
 using namespace voxflow;
 

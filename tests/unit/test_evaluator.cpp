@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
-#include "voxflow/plugin_loader.h"
-#include "canvas/canvas.h"
-#include "standard_processors.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "base/canvas/canvas.h"
+#include "standard_modules.h"
 
 using namespace voxflow;
 using namespace voxflow::test;
@@ -163,9 +163,10 @@ TEST(Evaluator, MultiInportSeesAllItsConnections) {
 }
 
 TEST(Evaluator, RenderSizesTravelFromTheCanvasUpstreamAndAChangeReRunsTheProducer) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(loader, registryModules);
   Network net;
   auto& background = net.add(registry.create("Background"), "background");
   auto& canvas = net.add(registry.create("Canvas"), "canvas");

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "voxflow/json_parse.h"
-#include "voxflow/workspace.h"
+#include "voxflow/io/json_parse.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 using json = nlohmann::json;

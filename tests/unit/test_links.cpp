@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

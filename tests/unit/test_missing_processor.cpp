@@ -4,13 +4,13 @@
 // for byte, and loading the plugin later turns it into the real processor.
 #include <gtest/gtest.h>
 
-#include "canvas/canvas.h"
-#include "standard_processors.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/missing_processor.h"
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
-#include "voxflow/workspace.h"
+#include "base/canvas/canvas.h"
+#include "standard_modules.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/workspace/missing_processor.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/processor_registry.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 
@@ -19,10 +19,11 @@ namespace {
 // A workspace as Voxflow saves it, with the example plugin's ImageInvert
 // between the renderer and the canvas, and a link into it.
 std::string savedWithThePlugin() {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.registerEntry(standardProcessorsEntry(), registry);
-  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registry);
+  registerStandardModules(loader, registryModules);
+  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registryModules);
   const char* text = R"({
     "format": "voxflow-workspace", "version": 2,
     "processors": [
@@ -46,9 +47,10 @@ TEST(MissingProcessor, IsKeptAsAPlaceholderAndSavedBackByteForByte) {
   const std::string original = savedWithThePlugin();
   ASSERT_NE(original.find("\"plugin\": \"example\""), std::string::npos) << original;
 
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(loader, registryModules);
   auto w = workspaceFromText(original, registry);
   ASSERT_EQ(w.problems.size(), 1u);
   EXPECT_NE(w.problems[0].what.find("unknown processor type 'ImageInvert'"), std::string::npos);
@@ -70,7 +72,7 @@ TEST(MissingProcessor, IsKeptAsAPlaceholderAndSavedBackByteForByte) {
   EXPECT_FALSE(w.network->find("canvas")->status().isReady());
 
   // The plugin, loaded later: the real processor takes its place.
-  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registry);
+  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registryModules);
   const auto problems = replacePlaceholders(*w.network, registry);
   EXPECT_TRUE(problems.empty()) << problems.front().toString();
   Processor* real = w.network->find("invert");

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "voxflow/network.h"
+#include "voxflow/graph/network.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

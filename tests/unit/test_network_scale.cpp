@@ -8,8 +8,8 @@
 #include <random>
 
 #include "test_processors.h"
-#include "voxflow/network.h"
-#include "voxflow/workspace.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

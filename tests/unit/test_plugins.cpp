@@ -2,10 +2,10 @@
 
 #include <fstream>
 
-#include "standard_processors.h"
-#include "voxflow/network.h"
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
+#include "standard_modules.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/processor_registry.h"
 
 using namespace voxflow;
 
@@ -22,11 +22,12 @@ std::string errorOf(const std::function<void()>& f) {
 }  // namespace
 
 TEST(Plugins, TheExamplePluginLoadsAtRunTimeAndItsProcessorWorks) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.registerEntry(standardProcessorsEntry(), registry);
+  registerStandardModules(loader, registryModules);
   ASSERT_EQ(registry.find("ImageInvert"), nullptr);
-  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registry);
+  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registryModules);
   const auto* entry = registry.find("ImageInvert");
   ASSERT_NE(entry, nullptr);
   EXPECT_EQ(entry->origin, "example");
@@ -40,59 +41,127 @@ TEST(Plugins, TheExamplePluginLoadsAtRunTimeAndItsProcessorWorks) {
   auto& inv = net.add(std::move(proc), "invert");
   auto& canvas = net.add(registry.create("Canvas"), "canvas");
   EXPECT_NO_THROW(net.connect(*inv.outport("image"), *canvas.inport("image")));
-  ASSERT_EQ(loader.plugins().size(), 2u);
-  EXPECT_EQ(loader.plugins()[1].name, "example");
+  // Six standard modules, then the plugin's.
+  ASSERT_EQ(registryModules.modules().size(), 7u);
+  EXPECT_EQ(registryModules.modules().back().name, "example");
+  EXPECT_EQ(registryModules.modules().back().file.filename(), "libvoxflow-example-plugin.so");
 }
 
 TEST(Plugins, AnAbiMismatchIsRefusedWithBothVersions) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-bad-abi-plugin.so", registry); });
+  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-bad-abi-plugin.so", registryModules); });
   EXPECT_NE(message.find("ABI version " + std::to_string(kPluginAbiVersion + 41)), std::string::npos) << message;
   EXPECT_NE(message.find("version " + std::to_string(kPluginAbiVersion)), std::string::npos) << message;
   EXPECT_NE(message.find("rebuild"), std::string::npos) << message;
   EXPECT_TRUE(registry.all().empty());
 }
 
-TEST(Plugins, ALibraryWithoutTheEntrySymbolIsRefused) {
-  ProcessorRegistry registry;
+TEST(Plugins, APluginBuiltForThePreviousAbiIsRefusedWithHowToRebuild) {
+  ModuleRegistry registryModules;
   PluginLoader loader;
-  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-no-entry-plugin.so", registry); });
-  EXPECT_NE(message.find("voxflow_plugin_entry"), std::string::npos) << message;
+  const auto& record = loader.tryLoad(kPluginDir / "libvoxflow-previous-abi-plugin.so", registryModules, "test");
+  EXPECT_EQ(record.state, PluginRecord::State::Refused);
+  const std::string& message = record.reason;
+  EXPECT_NE(message.find("libvoxflow-previous-abi-plugin.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("built for plugin ABI version 1 (Voxflow 0.2"), std::string::npos) << message;
+  EXPECT_NE(message.find("this Voxflow has plugin ABI version " + std::to_string(kPluginAbiVersion)),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("VOXFLOW_MODULE"), std::string::npos) << message;
+  EXPECT_NE(message.find("find_package(voxflow 0.3)"), std::string::npos) << message;
+  EXPECT_TRUE(registryModules.modules().empty());  // and its register function never ran (it aborts)
+}
+
+TEST(Plugins, AModuleNeedingAMissingModuleIsRefused) {
+  ModuleRegistry modules;
+  PluginLoader loader;
+  // The volume module needs base and phantoms.
+  const std::string message = errorOf([&] { loader.registerModule(volumeModule(), modules); });
+  EXPECT_NE(message.find("module 'volume' needs module 'base'"), std::string::npos) << message;
+  EXPECT_TRUE(modules.modules().empty());
+  EXPECT_TRUE(modules.processors().all().empty());
+}
+
+TEST(Plugins, AStandardModuleListsWhatItAddsUnderItsName) {
+  ModuleRegistry modules;
+  PluginLoader loader;
+  registerStandardModules(loader, modules);
+  std::vector<std::string> names;
+  for (const auto& m : modules.modules()) names.push_back(m.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"base", "phantoms", "volume", "perception", "geometry", "medical_io"}));
+  EXPECT_EQ(modules.processors().find("RayCaster")->origin, "volume");
+  EXPECT_EQ(modules.processors().find("MotionEdges")->origin, "perception");
+  EXPECT_EQ(modules.processors().find("MeshSource")->origin, "geometry");
+  EXPECT_TRUE(modules.processors().find("Canvas")->builtIn);
+  ASSERT_FALSE(modules.volumeReaders().readers().empty());
+  for (const auto& r : modules.volumeReaders().readers())
+    EXPECT_EQ(modules.volumeReaders().moduleOf(*r), "medical_io") << r->info().name;
+  ASSERT_NE(modules.portKinds().find("Volume"), nullptr);
+  EXPECT_EQ(modules.portKinds().find("Volume")->module, "base");
+  EXPECT_EQ(modules.portKinds().find("Mesh")->module, "geometry");
+}
+
+TEST(Plugins, APortKindNamedAlikeForAnotherTypeIsRefusedNamingBothModules) {
+  PortKindRegistry kinds;
+  kinds.add({"Volume", "N7voxflow6VolumeE", 96, "", "base"});
+  kinds.add({"Volume", "N7voxflow6VolumeE", 96, "", "base"});  // the same type again: fine
+  try {
+    kinds.add({"Volume", "N5other6VolumeE", 16, "", "other"});
+    ADD_FAILURE() << "a clash was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("module 'other'"), std::string::npos) << message;
+    EXPECT_NE(message.find("module 'base'"), std::string::npos) << message;
+  }
+  EXPECT_EQ(kinds.all().size(), 1u);
+}
+
+TEST(Plugins, ALibraryWithoutTheEntrySymbolIsRefused) {
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
+  PluginLoader loader;
+  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-no-entry-plugin.so", registryModules); });
+  EXPECT_NE(message.find("voxflow_module_entry"), std::string::npos) << message;
   EXPECT_NE(message.find("not a Voxflow plugin"), std::string::npos) << message;
 }
 
 TEST(Plugins, MissingAndNonLibraryFilesAreRefused) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  EXPECT_NE(errorOf([&] { loader.load("/nonexistent/libfoo.so", registry); }).find("does not exist"),
+  EXPECT_NE(errorOf([&] { loader.load("/nonexistent/libfoo.so", registryModules); }).find("does not exist"),
             std::string::npos);
   auto text = std::filesystem::temp_directory_path() / "voxflow-not-a-library.so";
   { std::ofstream(text) << "hello"; }
-  EXPECT_NE(errorOf([&] { loader.load(text, registry); }).find("cannot load plugin"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loader.load(text, registryModules); }).find("cannot load plugin"), std::string::npos);
   std::filesystem::remove(text);
 }
 
 TEST(Plugins, LoadingTheSamePluginTwiceIsRefused) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registry);
-  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-example-plugin.so", registry); });
+  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registryModules);
+  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-example-plugin.so", registryModules); });
   EXPECT_NE(message.find("already loaded"), std::string::npos) << message;
 }
 
 TEST(Plugins, APluginFolderLoadsEveryLibraryAndReportsTheBadOnes) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  auto errors = loader.loadDirectory(kPluginDir, registry);
+  auto errors = loader.loadDirectory(kPluginDir, registryModules);
   EXPECT_NE(registry.find("ImageInvert"), nullptr);
   EXPECT_GE(errors.size(), 2u);  // the bad-ABI and no-entry fixtures
 }
 
 TEST(Plugins, AWrongCompilerTagIsRefusedWithBothTags) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-bad-compiler-plugin.so", registry); });
+  auto message = errorOf([&] { loader.load(kPluginDir / "libvoxflow-bad-compiler-plugin.so", registryModules); });
   EXPECT_NE(message.find("C++ ABI " + std::to_string(kCxxAbiTag + 7)), std::string::npos) << message;
   EXPECT_NE(message.find(std::to_string(kCxxAbiTag)), std::string::npos) << message;
   EXPECT_NE(message.find("libvoxflow-bad-compiler-plugin.so"), std::string::npos) << message;
@@ -111,27 +180,29 @@ TEST(Plugins, ARegistrationThatThrowsIsRefusedAndLeavesNothingBehind) {
   for (const Case& c : {Case{"libvoxflow-throwing-plugin.so", "HalfRegistered", "failed on purpose"},
                         Case{"libvoxflow-throwing-non-std-plugin.so", "HalfRegisteredNonStd", "not a std::exception"}}) {
     SCOPED_TRACE(c.file);
-    ProcessorRegistry registry;
+    ModuleRegistry registryModules;
+    ProcessorRegistry& registry = registryModules.processors();
     PluginLoader loader;
-    const auto& record = loader.tryLoad(kPluginDir / c.file, registry, "test");
+    const auto& record = loader.tryLoad(kPluginDir / c.file, registryModules, "test");
     EXPECT_EQ(record.state, PluginRecord::State::Refused);
     EXPECT_NE(record.reason.find(c.file), std::string::npos) << record.reason;
     EXPECT_NE(record.reason.find("failed to register"), std::string::npos) << record.reason;
     EXPECT_NE(record.reason.find(c.reason), std::string::npos) << record.reason;
     EXPECT_EQ(registry.find(c.type), nullptr);
-    EXPECT_TRUE(loader.plugins().empty());
+    EXPECT_TRUE(registryModules.modules().empty());
     // The loader is still usable.
-    EXPECT_EQ(loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registry, "test").state,
+    EXPECT_EQ(loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registryModules, "test").state,
               PluginRecord::State::Loaded);
     EXPECT_NE(registry.find("ImageInvert"), nullptr);
   }
 }
 
 TEST(Plugins, ATypeConflictKeepsTheFirstAndNamesBothFiles) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registry);
-  const auto& record = loader.tryLoad(kPluginDir / "libvoxflow-conflicting-plugin.so", registry, "test");
+  loader.load(kPluginDir / "libvoxflow-example-plugin.so", registryModules);
+  const auto& record = loader.tryLoad(kPluginDir / "libvoxflow-conflicting-plugin.so", registryModules, "test");
   // The plugin loads; only its clashing type is refused.
   EXPECT_EQ(record.state, PluginRecord::State::Loaded) << record.reason;
   ASSERT_EQ(record.conflicts.size(), 1u);
@@ -148,11 +219,12 @@ TEST(Plugins, ATypeConflictKeepsTheFirstAndNamesBothFiles) {
 }
 
 TEST(Plugins, EveryFileIsRecordedWithItsOutcome) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registry, "a");
-  loader.tryLoad(kPluginDir / "libvoxflow-bad-abi-plugin.so", registry, "b");
-  loader.tryLoad("/nonexistent/libnothing.so", registry, "c");
+  loader.tryLoad(kPluginDir / "libvoxflow-example-plugin.so", registryModules, "a");
+  loader.tryLoad(kPluginDir / "libvoxflow-bad-abi-plugin.so", registryModules, "b");
+  loader.tryLoad("/nonexistent/libnothing.so", registryModules, "c");
   ASSERT_EQ(loader.records().size(), 3u);
   EXPECT_EQ(loader.records()[0].state, PluginRecord::State::Loaded);
   EXPECT_EQ(loader.records()[0].name, "example");

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
-#include "voxflow/color_property.h"
-#include "voxflow/network.h"
-#include "voxflow/transfer_function_property.h"
+#include "voxflow/properties/color_property.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/properties/transfer_function_property.h"
 
 using namespace voxflow;
 

@@ -1,29 +1,30 @@
 #include <gtest/gtest.h>
 
-#include "standard_processors.h"
-#include "voxflow/plugin_loader.h"
-#include "voxflow/processor_registry.h"
+#include "standard_modules.h"
+#include "voxflow/plugin/plugin_loader.h"
+#include "voxflow/plugin/processor_registry.h"
 
 using namespace voxflow;
 
 TEST(Registry, IsAnOrdinaryObjectAndRefusesDuplicates) {
-  ProcessorRegistry a, b;
+  ModuleRegistry a, b;
   PluginLoader la, lb;
-  la.registerEntry(standardProcessorsEntry(), a);
-  EXPECT_FALSE(a.all().empty());
-  EXPECT_TRUE(b.all().empty());  // no hidden global
-  EXPECT_THROW(la.registerEntry(standardProcessorsEntry(), a), PluginError);
-  EXPECT_EQ(a.create("NoSuchType"), nullptr);
+  registerStandardModules(la, a);
+  EXPECT_FALSE(a.processors().all().empty());
+  EXPECT_TRUE(b.processors().all().empty());  // no hidden global
+  EXPECT_THROW(la.registerModule(baseModule(), a), PluginError);
+  EXPECT_EQ(a.processors().create("NoSuchType"), nullptr);
 }
 
 // Every registered processor (standard and the example plugin's) can be
 // created, reset every property to its default through JSON, describe
 // itself, and be destroyed.
 TEST(Registry, EveryProcessorCreatesSetsDefaultsAndDestroys) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   PluginLoader loader;
-  loader.registerEntry(standardProcessorsEntry(), registry);
-  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registry);
+  registerStandardModules(loader, registryModules);
+  loader.load(std::filesystem::path(VOXFLOW_PLUGIN_DIR) / "libvoxflow-example-plugin.so", registryModules);
   ASSERT_GE(registry.all().size(), 2u);
   for (const auto* entry : registry.all()) {
     SCOPED_TRACE(entry->info->type);
@@ -47,7 +48,8 @@ TEST(Registry, EveryProcessorCreatesSetsDefaultsAndDestroys) {
 }
 
 TEST(Registry, AFactoryThatThrowsANonStdExceptionIsReportedWithTheType) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   static const ProcessorInfo info{"Thrower", "Thrower", "Test", "Its factory throws an int."};
   registry.setOrigin("foreign", "/plugins/libforeign.so");
   registry.add(info, []() -> std::unique_ptr<Processor> { throw 7; });
@@ -63,7 +65,8 @@ TEST(Registry, AFactoryThatThrowsANonStdExceptionIsReportedWithTheType) {
 }
 
 TEST(Registry, ASecondRegistrationOfATypeIsRecordedAndTheFirstKept) {
-  ProcessorRegistry registry;
+  ModuleRegistry registryModules;
+  ProcessorRegistry& registry = registryModules.processors();
   static const ProcessorInfo a{"Twice", "Twice", "Test", "first"};
   static const ProcessorInfo b{"Twice", "Twice", "Test", "second"};
   registry.setOrigin("one", "/p/libone.so");

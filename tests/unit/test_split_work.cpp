@@ -7,12 +7,12 @@
 #include <thread>
 
 #include "test_processors.h"
-#include "iso_surface_extractor/iso_surface_extractor.h"
-#include "volume_source/volume_source.h"
-#include "voxflow/composite.h"
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
-#include "voxflow/phantoms/phantom.h"
+#include "geometry/iso_surface_extractor/iso_surface_extractor.h"
+#include "volume/volume_source/volume_source.h"
+#include "voxflow/composite/composite.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
+#include "phantoms/phantom.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

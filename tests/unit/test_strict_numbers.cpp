@@ -7,12 +7,12 @@
 #include <limits>
 
 #include "test_processors.h"
-#include "voxflow/camera_property.h"
-#include "voxflow/color_property.h"
-#include "voxflow/json_number.h"
-#include "voxflow/numeric_property.h"
-#include "voxflow/transfer_function_property.h"
-#include "voxflow/workspace.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/properties/color_property.h"
+#include "voxflow/properties/json_number.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/transfer_function_property.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 using json = nlohmann::json;

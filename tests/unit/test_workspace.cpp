@@ -3,8 +3,8 @@
 #include <fstream>
 
 #include "test_processors.h"
-#include "voxflow/missing_processor.h"
-#include "voxflow/workspace.h"
+#include "voxflow/workspace/missing_processor.h"
+#include "voxflow/workspace/workspace.h"
 
 using namespace voxflow;
 using namespace voxflow::test;

@@ -23,10 +23,10 @@
 // Re-runs when the input or a property changes. CPU only (no GL).
 #include <vector>
 
-#include "voxflow/bool_property.h"
-#include "voxflow/numeric_property.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/numeric_property.h"
 #include "voxflow/ports/image_port.h"
-#include "voxflow/processor.h"
+#include "voxflow/graph/processor.h"
 
 namespace depth_darkening {
 

@@ -5,11 +5,11 @@
 // front, and what is further than the blur reaches, does not change.
 #include <gtest/gtest.h>
 
-#include "voxflow/evaluator.h"
-#include "voxflow/network.h"
-#include "voxflow/plugin_loader.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
+#include "voxflow/plugin/plugin_loader.h"
 #include "voxflow/ports/image_port.h"
-#include "voxflow/processor_registry.h"
+#include "voxflow/plugin/processor_registry.h"
 
 using namespace voxflow;
 
@@ -45,13 +45,14 @@ class ImageSink : public Processor {
 };
 
 struct Fixture {
-  ProcessorRegistry registry;
+  ModuleRegistry modules;
+  ProcessorRegistry& registry = modules.processors();
   PluginLoader loader;
   Network net;
   ImageSink* sink = nullptr;
   Processor* darkening = nullptr;
   Fixture() {
-    loader.load(PLUGIN_FILE, registry);
+    loader.load(PLUGIN_FILE, modules);
     net.add(std::make_unique<SquareSource>(), "source");
     darkening = &net.add(registry.create("DepthDarkening"), "darkening");
     auto s = std::make_unique<ImageSink>();

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "voxflow/transfer_function.h"
+#include "voxflow/properties/transfer_function.h"
 
 namespace voxflow {
 

@@ -9,7 +9,7 @@
 
 #include <png.h>
 
-#include "voxflow/atomic_file.h"
+#include "voxflow/io/atomic_file.h"
 #include "voxflow/image/premultiply.h"
 
 namespace voxflow {

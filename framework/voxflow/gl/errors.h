@@ -19,7 +19,7 @@ class Unavailable : public std::runtime_error {
 
 // A shader failed to compile or a program to link, or a shader file or
 // #include was not found. The message names the shader file and line in the
-// form "raycaster/raycaster.frag:42:5: error: ..." (column when the driver
+// form "volume/raycaster/raycaster.frag:42:5: error: ..." (column when the driver
 // gives one), so that an editor or terminal can jump to it.
 class ShaderError : public std::runtime_error {
  public:

@@ -28,26 +28,18 @@ nlohmann::json tidy3(const nlohmann::json& a) {
 
 }  // namespace
 
-std::string supportedVolumeFileExtensions() { return standardVolumeReaders().supportedText(); }
-
-VolumeSequence loadVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options) {
-  return loadVolumeFile(standardVolumeReaders(), path, options);
-}
-
 VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                               const VolumeReadOptions& options) {
+  std::lock_guard lock(readers.readMutex());
   std::error_code ec;
   if (isNumberedPattern(path) && !std::filesystem::exists(path, ec))
     return loadVolumeSeries(readers, expandNumberedPattern(path), options);
   return readers.readerFor(path).read(path, options);
 }
 
-nlohmann::json describeVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options, bool withRange) {
-  return describeVolumeFile(standardVolumeReaders(), path, options, withRange);
-}
-
 nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                                   const VolumeReadOptions& options, bool withRange) {
+  std::lock_guard lock(readers.readMutex());
   std::error_code ec;
   std::vector<std::filesystem::path> series;
   if (isNumberedPattern(path) && !std::filesystem::exists(path, ec)) series = expandNumberedPattern(path);

@@ -1,6 +1,6 @@
 #pragma once
 // Opening a volume file or folder by name, through a VolumeReaderRegistry
-// (volume_reader_registry.h; the standard readers unless one is given).
+// (volume_reader_registry.h: the application's, which its modules filled).
 // This backs the VolumeSource processor and the CLI's `voxflow info`.
 // Every failure is a std::runtime_error that names the file.
 #include <filesystem>
@@ -14,7 +14,6 @@
 
 namespace voxflow {
 
-VolumeSequence loadVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options = {});
 VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                               const VolumeReadOptions& options = {});
 
@@ -30,12 +29,7 @@ VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::fi
 // integers for integer voxel types. Without `withRange` only headers are
 // read and min/max are left out. model_to_world is the file's placement
 // (LPS patient mm), or Volume's default (centred at the origin).
-nlohmann::json describeVolumeFile(const std::filesystem::path& path, const VolumeReadOptions& options = {},
-                                  bool withRange = true);
 nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
                                   const VolumeReadOptions& options = {}, bool withRange = true);
-
-// The supported extensions for messages and file dialogs: ".nii, .nii.gz, ...".
-std::string supportedVolumeFileExtensions();
 
 }  // namespace voxflow

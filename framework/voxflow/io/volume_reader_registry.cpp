@@ -21,7 +21,25 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-void VolumeReaderRegistry::add(std::unique_ptr<VolumeReader> reader) { readers_.push_back(std::move(reader)); }
+void VolumeReaderRegistry::add(std::unique_ptr<VolumeReader> reader, std::string module) {
+  readers_.push_back(std::move(reader));
+  modules_.push_back(std::move(module));
+}
+
+const std::string& VolumeReaderRegistry::moduleOf(const VolumeReader& reader) const {
+  static const std::string kNone;  // immutable, not state
+  for (std::size_t i = 0; i < readers_.size(); ++i)
+    if (readers_[i].get() == &reader) return modules_[i];
+  return kNone;
+}
+
+void VolumeReaderRegistry::removeOrigin(std::string_view module) {
+  for (std::size_t i = readers_.size(); i-- > 0;)
+    if (modules_[i] == module) {
+      readers_.erase(readers_.begin() + static_cast<std::ptrdiff_t>(i));
+      modules_.erase(modules_.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+}
 
 const VolumeReader* VolumeReaderRegistry::readerForExtension(const std::filesystem::path& path) const {
   const std::string name = lower(path.filename().string());

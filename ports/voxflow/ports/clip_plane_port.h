@@ -2,7 +2,7 @@
 // Ports carrying a clipping plane (data/clip_plane.h) from a ClippingPlane
 // to the renderers that cut by it.
 #include "voxflow/data/clip_plane.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

@@ -2,7 +2,7 @@
 // Ports carrying what a DepthCrosshair measured under its lines
 // (CrosshairDepths, voxflow/data/crosshair_depths.h) to overlays that print it.
 #include "voxflow/data/crosshair_depths.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

@@ -2,7 +2,7 @@
 // Ports carrying a rendered image (colour + depth). Events from a canvas
 // travel upstream through image inports.
 #include "voxflow/data/image.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Ports carrying a triangle mesh in world coordinates (data/mesh.h).
 #include "voxflow/data/mesh.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

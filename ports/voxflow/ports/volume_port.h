@@ -1,7 +1,7 @@
 #pragma once
 // Ports carrying one Volume.
 #include "voxflow/data/volume.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

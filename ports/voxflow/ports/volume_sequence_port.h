@@ -1,7 +1,7 @@
 #pragma once
 // Ports carrying the time steps of a time-varying volume.
 #include "voxflow/data/volume_sequence.h"
-#include "voxflow/data_port.h"
+#include "voxflow/graph/data_port.h"
 
 namespace voxflow {
 

@@ -1,0 +1,34 @@
+#pragma once
+// A path to a file (a file picker in the editor). Stored in workspaces
+// relative to the workspace file so a workspace and its data can move
+// together; held as an absolute path once loaded.
+#include <filesystem>
+
+#include "voxflow/properties/value_property.h"
+
+namespace voxflow {
+
+class FilePathProperty : public ValueProperty<std::filesystem::path> {
+ public:
+  // `filter`: the extensions offered in the editor's picker, e.g. ".nii .nii.gz .raw".
+  FilePathProperty(std::string id, std::string displayName, std::filesystem::path defaultValue = {},
+                   std::string filter = {}, InvalidationLevel level = InvalidationLevel::InvalidOutput)
+      : ValueProperty(std::move(id), std::move(displayName), std::move(defaultValue), level),
+        filter_(std::move(filter)) {}
+  const std::string& filter() const { return filter_; }
+  // The offered extensions can depend on what the application knows (the
+  // volume readers its modules added): set by the owner's constructor.
+  void setFilter(std::string filter) { filter_ = std::move(filter); }
+  std::string_view typeName() const override { return "path"; }
+  void accept(PropertyVisitor& v) override;
+
+ protected:
+  nlohmann::json valueToJson(const std::filesystem::path& v, const SerializeContext& ctx) const override;
+  std::optional<std::string> valueFromJson(const nlohmann::json& j, const SerializeContext& ctx,
+                                           std::filesystem::path& out) const override;
+
+ private:
+  std::string filter_;
+};
+
+}  // namespace voxflow

@@ -1,0 +1,119 @@
+#include "medical_io/dicom/dicom_decode.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gdcmImage.h>
+#include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
+
+#include "voxflow/io/size_limits.h"
+
+namespace voxflow {
+namespace {
+
+const gdcm::Tag kPixelData(0x7fe0, 0x0010), kBitsAllocated(0x0028, 0x0100);
+
+// A US element's value, read from its bytes (not gdcm::Attribute, which
+// asserts on an unexpected VR); `fallback` when absent or not 2 bytes.
+unsigned shortValue(const gdcm::DataSet& ds, const gdcm::Tag& t, unsigned fallback) {
+  if (!ds.FindDataElement(t)) return fallback;
+  const gdcm::ByteValue* bv = ds.GetDataElement(t).GetByteValue();
+  if (!bv || bv->GetLength() != 2 || !bv->GetPointer()) return fallback;
+  std::uint16_t v;
+  std::memcpy(&v, bv->GetPointer(), 2);
+  return v;
+}
+
+// RLE Lossless (PS3.5 G): one fragment per frame, each a 64-byte header (the
+// number of segments, one per byte of a pixel, and their 15 offsets) and the
+// segments. GDCM's RLE decoder trusts that header and reads past its input
+// when it lies (fuzz/corpus/dicom/regression-rle-segments.dcm: 65538
+// segments), so it is checked here first.
+void checkRle(const std::filesystem::path& file, const gdcm::DataElement& pixelData, const DicomPixelFormat& format,
+              std::size_t frames) {
+  const gdcm::SequenceOfFragments* fragments = pixelData.GetSequenceOfFragments();
+  if (!fragments) throw std::runtime_error(file.string() + ": RLE pixel data that is not encapsulated");
+  if (fragments->GetNumberOfFragments() != frames) {
+    throw std::runtime_error(file.string() + ": RLE pixel data in " + std::to_string(fragments->GetNumberOfFragments()) +
+                             " fragments for " + std::to_string(frames) + " frames");
+  }
+  const std::uint32_t segments = static_cast<std::uint32_t>(format.bitsAllocated / 8);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const gdcm::ByteValue* bv = fragments->GetFragment(static_cast<unsigned>(f)).GetByteValue();
+    const std::string where = file.string() + ": RLE fragment " + std::to_string(f + 1);
+    if (!bv || !bv->GetPointer() || bv->GetLength() < 64) throw std::runtime_error(where + " has no 64-byte header");
+    std::uint32_t header[16];
+    std::memcpy(header, bv->GetPointer(), sizeof header);
+    if (header[0] != segments)
+      throw std::runtime_error(where + " has " + std::to_string(header[0]) + " segments, not " + std::to_string(segments));
+    std::uint32_t previous = 63;
+    for (std::uint32_t k = 1; k <= segments; ++k) {
+      if (header[k] <= previous || header[k] >= bv->GetLength() || (k == 1 && header[k] != 64))
+        throw std::runtime_error(where + ": segment " + std::to_string(k) + " starts outside the fragment");
+      previous = header[k];
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
+                                    int rows, std::size_t frames) {
+  const auto want = io::checkedProduct({static_cast<std::uint64_t>(columns), static_cast<std::uint64_t>(rows), frames,
+                                        static_cast<std::uint64_t>(format.bitsAllocated / 8)});
+  if (!want) throw std::runtime_error(file.string() + ": the pixels' size overflows");
+  std::unique_ptr<std::istringstream> bytes;
+  {
+    // From memory: GDCM seeks before most reads (see dicom_reader.cpp).
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
+    bytes = std::make_unique<std::istringstream>(
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  }
+  gdcm::Reader reader;
+  reader.SetStream(*bytes);
+  if (!reader.Read()) throw std::runtime_error(file.string() + ": GDCM cannot read the file");
+  bytes.reset();  // GDCM keeps what it read
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  if (!ds.FindDataElement(kPixelData) || ds.GetDataElement(kPixelData).IsEmpty())
+    throw std::runtime_error(file.string() + ": has no pixel data");
+  if (shortValue(ds, kBitsAllocated, 0) != static_cast<unsigned>(format.bitsAllocated))
+    throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
+  gdcm::Image image;
+  image.SetNumberOfDimensions(frames > 1 ? 3 : 2);
+  image.SetDimension(0, static_cast<unsigned>(columns));
+  image.SetDimension(1, static_cast<unsigned>(rows));
+  if (frames > 1) image.SetDimension(2, static_cast<unsigned>(frames));
+  // High Bit as nearly every image has it: GDCM asserts when it is not below
+  // Bits Stored (fuzz/corpus/dicom/regression-high-bit.dcm).
+  const unsigned highBit = static_cast<unsigned>(format.bitsStored - 1);
+  image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(format.bitsAllocated),
+                                         static_cast<unsigned short>(format.bitsStored),
+                                         static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
+  image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+  if (ts == gdcm::TransferSyntax::RLELossless) checkRle(file, ds.GetDataElement(kPixelData), format, frames);
+  image.SetTransferSyntax(ts);
+  image.SetDataElement(ds.GetDataElement(kPixelData));
+  // Native pixel data shorter than the header says is refused before GDCM
+  // copies it (it would read past the value).
+  const gdcm::ByteValue* native = ds.GetDataElement(kPixelData).GetByteValue();
+  const std::uint64_t have = native ? static_cast<std::uint64_t>(native->GetLength()) : image.GetBufferLength();
+  if (have < *want || image.GetBufferLength() < *want) {
+    throw std::runtime_error(file.string() + ": holds " + std::to_string(have) + " bytes of pixels, its header says " +
+                             std::to_string(*want) + (frames > 1 ? " (" + std::to_string(frames) + " frames)" : ""));
+  }
+  io::checkAllocation(file, image.GetBufferLength(), "the decoded pixels");
+  std::vector<char> pixels(image.GetBufferLength());
+  if (!image.GetBuffer(pixels.data())) throw std::runtime_error(file.string() + ": cannot decode its pixel data");
+  return pixels;
+}
+
+}  // namespace voxflow

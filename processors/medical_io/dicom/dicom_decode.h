@@ -1,0 +1,25 @@
+#pragma once
+// The pixel data of one DICOM file, decoded by GDCM as its transfer syntax
+// says (native or compressed) into stored values, frame after frame.
+//
+// The image is described to GDCM from the header values Voxflow read
+// (size, frames, pixel format), not by gdcm::ImageReader: that one also
+// works out the geometry itself (spacing, origin, the functional groups of
+// enhanced files) and asserts, aborting the process, on attributes it does
+// not expect (fuzz/corpus/dicom/regression-enhanced-geometry.dcm), and the
+// geometry is Voxflow's own anyway (dicom_geometry.h, dicom_frames.h).
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "medical_io/dicom/dicom_pixels.h"
+
+namespace voxflow {
+
+// `frames` frames of `columns` x `rows` pixels of `format`; throws naming the
+// file when its pixel data is missing, of another format or shorter than
+// that. The file's bytes are released before decoding.
+std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
+                                    int rows, std::size_t frames);
+
+}  // namespace voxflow

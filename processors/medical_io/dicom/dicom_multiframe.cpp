@@ -1,0 +1,395 @@
+#include "medical_io/dicom/dicom_multiframe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include <gdcmReader.h>
+#include <gdcmSequenceOfItems.h>
+
+#include "medical_io/dicom/dicom_decode.h"
+#include "medical_io/dicom/dicom_prescan.h"
+#include "voxflow/io/model_to_world.h"
+#include "voxflow/io/size_limits.h"
+#include "voxflow/io/voxel_buffer.h"
+
+namespace voxflow {
+namespace {
+
+namespace fs = std::filesystem;
+using Tag = gdcm::Tag;
+
+const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kSamples(0x0028, 0x0002),
+    kBitsAllocated(0x0028, 0x0100), kBitsStored(0x0028, 0x0101),
+    kPixelRepresentation(0x0028, 0x0103),
+    kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kPixelSpacing(0x0028, 0x0030),
+    kSliceThickness(0x0018, 0x0050), kIntercept(0x0028, 0x1052), kSlope(0x0028, 0x1053),
+    kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065),
+    // Functional groups (PS3.3 C.7.6.16).
+    kPerFrame(0x5200, 0x9230), kShared(0x5200, 0x9229), kPlanePosition(0x0020, 0x9113),
+    kPlaneOrientation(0x0020, 0x9116), kPixelMeasures(0x0028, 0x9110), kValueTransformation(0x0028, 0x9145),
+    kFrameContent(0x0020, 0x9111), kTemporalPositionIndex(0x0020, 0x9128), kDimensionIndexValues(0x0020, 0x9157),
+    kDimensionIndex(0x0020, 0x9222), kDimensionIndexPointer(0x0020, 0x9165), kCardiacSync(0x0018, 0x9118),
+    kTriggerDelay(0x0020, 0x9153), kTemporalPosition(0x0020, 0x9310), kTimeOffset(0x0020, 0x930D),
+    kPixelData(0x7fe0, 0x0010);
+
+// Dimensions whose index is a time step: what a Dimension Index Pointer
+// names in cardiac and dynamic enhanced files.
+bool isTemporalAttribute(std::uint32_t tag) {
+  switch (tag) {
+    case 0x00209128u:  // Temporal Position Index
+    case 0x00209153u:  // Nominal Cardiac Trigger Delay Time
+    case 0x0020930Du:  // Temporal Position Time Offset
+    case 0x00209241u:  // Nominal Percentage of Cardiac Phase
+    case 0x00181060u:  // Trigger Time
+      return true;
+    default: return false;
+  }
+}
+
+std::vector<double> textNumbers(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, '\\')) {
+    try {
+      v.push_back(std::stod(part));
+    } catch (const std::exception&) {
+      v.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  return v;
+}
+
+template <typename T>
+std::vector<double> binaryNumbers(const char* p, std::size_t n) {
+  std::vector<double> v;
+  for (std::size_t i = 0; i + sizeof(T) <= n; i += sizeof(T)) {
+    T x;
+    std::memcpy(&x, p + i, sizeof x);
+    v.push_back(static_cast<double>(x));
+  }
+  return v;
+}
+
+// An element's numbers, decoded by its VR (the dictionary's, `expected`,
+// where an implicit VR file gives none). Not through gdcm::Attribute: it
+// asserts on a VR it does not expect, and these elements sit in sequences.
+// Little endian only (big endian files are refused before).
+std::vector<double> numbersOf(const gdcm::DataSet& ds, const Tag& t, gdcm::VR::VRType expected) {
+  if (!ds.FindDataElement(t)) return {};
+  const gdcm::DataElement& de = ds.GetDataElement(t);
+  const gdcm::ByteValue* bv = de.GetByteValue();
+  if (!bv || bv->GetLength() == 0 || !bv->GetPointer()) return {};
+  gdcm::VR::VRType vr = de.GetVR();
+  if (vr == gdcm::VR::INVALID || vr == gdcm::VR::UN) vr = expected;
+  const char* p = bv->GetPointer();
+  const std::size_t n = bv->GetLength();
+  switch (vr) {
+    case gdcm::VR::FD: return binaryNumbers<double>(p, n);
+    case gdcm::VR::FL: return binaryNumbers<float>(p, n);
+    case gdcm::VR::US: return binaryNumbers<std::uint16_t>(p, n);
+    case gdcm::VR::SS: return binaryNumbers<std::int16_t>(p, n);
+    case gdcm::VR::UL: return binaryNumbers<std::uint32_t>(p, n);
+    case gdcm::VR::SL: return binaryNumbers<std::int32_t>(p, n);
+    case gdcm::VR::AT: {  // (group, element) pairs as group << 16 | element
+      std::vector<double> v;
+      for (std::size_t i = 0; i + 4 <= n; i += 4) {
+        std::uint16_t g, e;
+        std::memcpy(&g, p + i, 2);
+        std::memcpy(&e, p + i + 2, 2);
+        v.push_back(static_cast<double>((std::uint32_t{g} << 16) | e));
+      }
+      return v;
+    }
+    case gdcm::VR::DS:
+    case gdcm::VR::IS: return textNumbers(std::string(p, n));
+    default: return {};
+  }
+}
+
+std::optional<double> numberOf(const gdcm::DataSet& ds, const Tag& t, gdcm::VR::VRType expected) {
+  const auto v = numbersOf(ds, t, expected);
+  if (v.size() == 1 && std::isfinite(v[0])) return v[0];
+  return std::nullopt;
+}
+
+// A sequence's items; holds the sequence alive while they are used.
+struct Items {
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq;
+  std::size_t size() const { return sq ? sq->GetNumberOfItems() : 0; }
+  const gdcm::DataSet& item(std::size_t i) const { return sq->GetItem(i + 1).GetNestedDataSet(); }
+};
+
+Items itemsOf(const gdcm::DataSet& ds, const Tag& t) {
+  if (!ds.FindDataElement(t)) return {};
+  const gdcm::DataElement& de = ds.GetDataElement(t);
+  if (de.IsEmpty()) return {};
+  const gdcm::VR::VRType vr = de.GetVR();
+  if (vr != gdcm::VR::SQ && vr != gdcm::VR::INVALID && vr != gdcm::VR::UN) return {};
+  return Items{de.GetValueAsSQ()};
+}
+
+// A functional group macro of one frame: its own, else the shared one.
+Items macro(const gdcm::DataSet& frame, const gdcm::DataSet* shared, const Tag& t) {
+  Items own = itemsOf(frame, t);
+  if (own.size() > 0 || !shared) return own;
+  return itemsOf(*shared, t);
+}
+
+void setPosition(DicomSlice& s, const std::vector<double>& p) {
+  if (p.size() == 3 && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
+    s.position = {p[0], p[1], p[2]};
+    s.hasPosition = true;
+  }
+}
+
+void setOrientation(DicomSlice& s, const std::vector<double>& o) {
+  if (o.size() == 6 && std::all_of(o.begin(), o.end(), [](double v) { return std::isfinite(v); })) {
+    s.rowDirection = {o[0], o[1], o[2]};
+    s.columnDirection = {o[3], o[4], o[5]};
+  }
+}
+
+void setPixelSpacing(DicomSlice& s, const std::vector<double>& ps) {
+  // Pixel Spacing is (between rows, between columns) = (y, x).
+  if (ps.size() == 2 && ps[0] > 0 && ps[1] > 0 && std::isfinite(ps[0]) && std::isfinite(ps[1]))
+    s.pixelSpacing = {ps[1], ps[0]};
+}
+
+DicomRescale rescaleOf(const gdcm::DataSet& ds, DicomRescale fallback) {
+  DicomRescale r = fallback;
+  if (auto s = numberOf(ds, kSlope, gdcm::VR::DS); s && *s != 0.0) r.slope = *s;
+  if (auto i = numberOf(ds, kIntercept, gdcm::VR::DS)) r.intercept = *i;
+  return r;
+}
+
+std::string frameName(std::size_t i) { return "frame " + std::to_string(i + 1); }
+
+// Frames of an enhanced (functional groups) file.
+void enhancedFrames(const fs::path& file, const gdcm::DataSet& ds, const DicomSlice& image, DicomRescale topRescale,
+                    DicomMultiFrame& h) {
+  const Items perFrame = itemsOf(ds, kPerFrame);
+  if (perFrame.size() != h.frames) {
+    throw std::runtime_error(file.string() + ": Number of Frames is " + std::to_string(h.frames) +
+                             " but its Per-frame Functional Groups Sequence has " + std::to_string(perFrame.size()) +
+                             " items");
+  }
+  const Items shared = itemsOf(ds, kShared);
+  const gdcm::DataSet* sharedItem = shared.size() > 0 ? &shared.item(0) : nullptr;
+  // Which Dimension Index Value, if any, counts time steps.
+  std::optional<std::size_t> temporalDimension;
+  const Items dimensions = itemsOf(ds, kDimensionIndex);
+  for (std::size_t d = 0; d < dimensions.size() && !temporalDimension; ++d) {
+    const auto pointer = numbersOf(dimensions.item(d), kDimensionIndexPointer, gdcm::VR::AT);
+    if (pointer.size() == 1 && isTemporalAttribute(static_cast<std::uint32_t>(pointer[0]))) temporalDimension = d;
+  }
+  std::vector<DicomFrame> frames;
+  double thickness = 0.0;
+  bool cardiac = true, offsets = true;
+  std::vector<std::optional<double>> delays, timeOffsets;
+  for (std::size_t i = 0; i < h.frames; ++i) {
+    const gdcm::DataSet& pf = perFrame.item(i);
+    DicomFrame f;
+    f.slice = image;
+    f.slice.name = frameName(i);
+    if (const Items pos = macro(pf, sharedItem, kPlanePosition); pos.size() > 0)
+      setPosition(f.slice, numbersOf(pos.item(0), kPosition, gdcm::VR::DS));
+    if (const Items o = macro(pf, sharedItem, kPlaneOrientation); o.size() > 0)
+      setOrientation(f.slice, numbersOf(o.item(0), kOrientation, gdcm::VR::DS));
+    if (const Items m = macro(pf, sharedItem, kPixelMeasures); m.size() > 0) {
+      setPixelSpacing(f.slice, numbersOf(m.item(0), kPixelSpacing, gdcm::VR::DS));
+      if (auto t = numberOf(m.item(0), kSliceThickness, gdcm::VR::DS); t && i == 0) thickness = *t;
+    }
+    DicomRescale r = topRescale;
+    if (const Items v = macro(pf, sharedItem, kValueTransformation); v.size() > 0) r = rescaleOf(v.item(0), r);
+    h.rescales.push_back(r);
+    if (const Items c = itemsOf(pf, kFrameContent); c.size() > 0) {
+      const auto values = numbersOf(c.item(0), kDimensionIndexValues, gdcm::VR::UL);
+      if (temporalDimension && *temporalDimension < values.size()) f.temporalIndex = values[*temporalDimension];
+      else if (auto t = numberOf(c.item(0), kTemporalPositionIndex, gdcm::VR::UL)) f.temporalIndex = *t;
+    }
+    std::optional<double> delay, offset;
+    if (const Items c = macro(pf, sharedItem, kCardiacSync); c.size() > 0)
+      delay = numberOf(c.item(0), kTriggerDelay, gdcm::VR::FD);
+    if (const Items t = macro(pf, sharedItem, kTemporalPosition); t.size() > 0)
+      offset = numberOf(t.item(0), kTimeOffset, gdcm::VR::FD);
+    cardiac = cardiac && delay;
+    offsets = offsets && offset;
+    delays.push_back(delay);
+    timeOffsets.push_back(offset);
+    frames.push_back(f);
+  }
+  std::string source = "none: 1 s steps";
+  for (std::size_t i = 0; i < h.frames; ++i) {
+    if (cardiac) frames[i].time = *delays[i] * 1e-3;  // ms
+    else if (offsets) frames[i].time = *timeOffsets[i];  // s
+  }
+  if (cardiac) source = "Nominal Cardiac Trigger Delay Time (0020,9153)";
+  else if (offsets) source = "Temporal Position Time Offset (0020,930D)";
+  h.layout = volumesFromFrames(frames, file.string(), thickness > 0.0 ? thickness : 1.0, source);
+}
+
+// Frames of a classic multi-frame file: one image, times per frame.
+void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image, DicomRescale rescale,
+                DicomMultiFrame& h) {
+  h.rescales.assign(h.frames, rescale);
+  std::vector<double> times;
+  std::string source = "none: 1 s steps";
+  const auto vector = numbersOf(ds, kFrameTimeVector, gdcm::VR::DS);
+  const auto frameTime = numberOf(ds, kFrameTime, gdcm::VR::DS);
+  if (vector.size() == h.frames) {
+    // Increments between frames in ms, the first one 0 (PS3.3 C.7.6.5.1.2).
+    double t = 0.0;
+    for (std::size_t i = 0; i < h.frames; ++i) {
+      if (i > 0) t += vector[i] * 1e-3;
+      times.push_back(t);
+    }
+    source = "Frame Time Vector (0018,1065)";
+  } else if (frameTime && *frameTime > 0.0) {
+    for (std::size_t i = 0; i < h.frames; ++i) times.push_back(static_cast<double>(i) * *frameTime * 1e-3);
+    source = "Frame Time (0018,1063)";
+  }
+  image.name = frameName(0);
+  const double thickness = numberOf(ds, kSliceThickness, gdcm::VR::DS).value_or(1.0);
+  h.layout = cineFromFrames(image, h.frames, times, file.string(), thickness, source);
+}
+
+}  // namespace
+
+DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
+  // From the file, not memory: only the header is read, and a multi-frame
+  // file's header is a few thousand elements.
+  std::ifstream in(file, std::ios::binary);
+  gdcm::Reader reader;
+  reader.SetStream(in);
+  if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))
+    throw std::runtime_error(file.string() + ": GDCM cannot read its header");
+  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+  if (ts == gdcm::TransferSyntax::ExplicitVRBigEndian)
+    throw std::runtime_error(file.string() + ": a multi-frame file in big endian; not read");
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  DicomMultiFrame h;
+  h.file = file;
+  h.nativeLittleEndian =
+      ts == gdcm::TransferSyntax::ImplicitVRLittleEndian || ts == gdcm::TransferSyntax::ExplicitVRLittleEndian;
+  const double frames = numberOf(ds, kFrames, gdcm::VR::IS).value_or(1.0);
+  if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
+    throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
+  h.frames = static_cast<std::size_t>(frames);
+  if (numberOf(ds, kSamples, gdcm::VR::US).value_or(1.0) != 1.0)
+    throw std::runtime_error(file.string() + ": has colour pixels (Samples per Pixel is not 1); only greyscale is read");
+  h.columns = static_cast<int>(numberOf(ds, kColumns, gdcm::VR::US).value_or(0.0));
+  h.rows = static_cast<int>(numberOf(ds, kRows, gdcm::VR::US).value_or(0.0));
+  if (h.columns <= 0 || h.rows <= 0) throw std::runtime_error(file.string() + ": no image size (Rows/Columns)");
+  h.format.bitsAllocated = static_cast<int>(numberOf(ds, kBitsAllocated, gdcm::VR::US).value_or(16.0));
+  h.format.bitsStored = static_cast<int>(numberOf(ds, kBitsStored, gdcm::VR::US).value_or(h.format.bitsAllocated));
+  h.format.isSigned = numberOf(ds, kPixelRepresentation, gdcm::VR::US).value_or(0.0) == 1.0;
+  if (h.format.bitsAllocated != 8 && h.format.bitsAllocated != 16 && h.format.bitsAllocated != 32) {
+    throw std::runtime_error(file.string() + ": has " + std::to_string(h.format.bitsAllocated) +
+                             "-bit pixels; 8, 16 and 32 are read");
+  }
+  if (h.format.bitsStored < 1 || h.format.bitsStored > h.format.bitsAllocated)
+    h.format.bitsStored = h.format.bitsAllocated;
+
+  DicomSlice image;
+  image.columns = h.columns;
+  image.rows = h.rows;
+  setPosition(image, numbersOf(ds, kPosition, gdcm::VR::DS));
+  setOrientation(image, numbersOf(ds, kOrientation, gdcm::VR::DS));
+  setPixelSpacing(image, numbersOf(ds, kPixelSpacing, gdcm::VR::DS));
+  const DicomRescale topRescale = rescaleOf(ds, DicomRescale{});
+  h.enhanced = ds.FindDataElement(kPerFrame);
+  if (h.enhanced) enhancedFrames(file, ds, image, topRescale, h);
+  else cineFrames(file, ds, image, topRescale, h);
+  h.output = dicomVoxelType(h.format, h.rescales);
+  return h;
+}
+
+nlohmann::json describeMultiFrame(const DicomMultiFrame& h) {
+  const DicomGeometry& g = h.layout.steps.front().geometry;
+  nlohmann::json j;
+  j["multiframe"] = h.enhanced ? "enhanced" : "classic";
+  j["frames"] = h.frames;
+  j["dimensions"] = {g.dimensions.x, g.dimensions.y, g.dimensions.z};
+  j["timesteps"] = h.layout.steps.size();
+  nlohmann::json times = nlohmann::json::array();
+  for (const auto& s : h.layout.steps) times.push_back(s.time);
+  j["times"] = times;
+  j["time_source"] = h.layout.timeSource;
+  j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
+  j["voxel_type"] = voxelTypeName(h.output);
+  j["stored_type"] = h.format.storedName();
+  const bool same = std::all_of(h.rescales.begin(), h.rescales.end(),
+                                [&](const DicomRescale& r) { return r == h.rescales.front(); });
+  j["rescale"] = same ? nlohmann::json{{"slope", h.rescales.front().slope}, {"intercept", h.rescales.front().intercept}}
+                      : nlohmann::json("per frame");
+  j["model_to_world"] = matrixJson(g.modelToWorld);
+  j["coordinates"] = "LPS";
+  return j;
+}
+
+VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions& options) {
+  const std::string name = h.file.filename().string();
+  const glm::ivec3 dims = h.layout.steps.front().geometry.dimensions;
+  const std::size_t outSize = voxelSize(h.output);
+  const std::size_t storedSize = static_cast<std::size_t>(h.format.bitsAllocated / 8);
+  const auto frameVoxels = io::checkedProduct({static_cast<std::uint64_t>(h.columns), static_cast<std::uint64_t>(h.rows)});
+  const auto stored = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, storedSize}) : std::nullopt;
+  const auto out = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, outSize}) : std::nullopt;
+  if (!stored || !out) throw std::runtime_error(h.file.string() + ": the frames' size overflows");
+  // Native pixels are read from the file a frame at a time, where the
+  // pre-scan saw them (it walked the file before, so this is where GDCM
+  // would read them too); compressed ones GDCM decodes as a whole, and holds
+  // them as read meanwhile.
+  std::optional<io::DicomPixelDataSpan> span;
+  if (h.nativeLittleEndian) io::dicomElementProblem(h.file, &span);
+  const std::size_t frameBytes = *frameVoxels * storedSize;
+  const bool direct = span && span->length >= *stored;
+  io::checkAllocation(h.file, direct ? *out + frameBytes : 2 * *stored + *out,
+                      "the " + std::to_string(h.frames) + " frames of " + std::to_string(h.columns) + "x" +
+                          std::to_string(h.rows) + " pixels" + (direct ? "" : " as stored, decoded and read"));
+  std::vector<char> pixels;
+  std::ifstream in;
+  if (direct) {
+    in.open(h.file, std::ios::binary);
+    pixels.resize(frameBytes);
+  } else {
+    options.report(0.0f, "decoding " + name);
+    pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames);
+  }
+  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<double> times;
+  std::size_t done = 0;
+  const std::size_t stepVoxels = *frameVoxels * static_cast<std::size_t>(dims.z);
+  for (const DicomFrameStep& step : h.layout.steps) {
+    std::vector<std::byte> voxels = io::voxelBuffer(stepVoxels * outSize);
+    for (std::size_t k = 0; k < step.frames.size(); ++k, ++done) {
+      const std::size_t f = step.frames[k];
+      options.report(static_cast<float>(done) / static_cast<float>(h.frames), "reading " + name + " " + frameName(f));
+      const char* frame = pixels.data() + (direct ? 0 : f * frameBytes);
+      if (direct) {
+        in.seekg(static_cast<std::streamoff>(span->offset + f * frameBytes));
+        in.read(pixels.data(), static_cast<std::streamsize>(frameBytes));
+        if (!in) throw std::runtime_error(h.file.string() + ": cannot read " + frameName(f) + " of its pixel data");
+      }
+      rescalePixels(frame, *frameVoxels, h.format, h.rescales[f], h.output, voxels.data() + k * *frameVoxels * outSize);
+    }
+    auto volume = std::make_shared<Volume>(dims, h.output, std::move(voxels), glm::vec3(step.geometry.spacing));
+    volume->setModelToWorld(glm::mat4(step.geometry.modelToWorld));
+    steps.push_back(std::move(volume));
+    times.push_back(step.time);
+  }
+  options.report(1.0f, "read " + std::to_string(h.frames) + " frames");
+  applyPlacement(steps, options);
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
+}
+
+}  // namespace voxflow

@@ -1,0 +1,173 @@
+#include "perception/edge_detect/edge_detect.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "voxflow/image/image_rules.h"
+
+namespace voxflow {
+
+namespace {
+
+float channelValue(const Image& img, int x, int y, EdgeSettings::Channel ch) {
+  x = std::clamp(x, 0, img.width() - 1);
+  y = std::clamp(y, 0, img.height() - 1);
+  switch (ch) {
+    case EdgeSettings::Channel::Luminance: return image_rules::brightness(img.color(x, y));
+    case EdgeSettings::Channel::Alpha: return img.color(x, y).a;
+    // Nearness, so the gradient points to the nearer side like it points to
+    // the brighter side of a colour edge.
+    case EdgeSettings::Channel::Depth: return 1.0f - img.depth(x, y);
+  }
+  return 0.0f;
+}
+
+// Smoothing weights across the derivative direction, and the normaliser
+// that makes a unit step read 0.5.
+struct Kernel3 {
+  float side, centre, norm;
+};
+Kernel3 kernelOf(EdgeSettings::Kernel k) {
+  switch (k) {
+    case EdgeSettings::Kernel::Sobel: return {1.0f, 2.0f, 8.0f};
+    case EdgeSettings::Kernel::Scharr: return {3.0f, 10.0f, 32.0f};
+    case EdgeSettings::Kernel::Prewitt: return {1.0f, 1.0f, 6.0f};
+  }
+  return {1.0f, 2.0f, 8.0f};
+}
+
+struct Gradients {
+  std::vector<float> gx, gy, mag;
+};
+
+Gradients gradients(const Image& img, const EdgeSettings& s) {
+  const int w = img.width(), h = img.height();
+  Gradients g;
+  g.gx.assign(static_cast<std::size_t>(w) * h, 0.0f);
+  g.gy = g.gx;
+  g.mag = g.gx;
+  if (w == 0 || h == 0) return g;
+  // The channel once, with a one-pixel clamped border.
+  const int pw = w + 2;
+  std::vector<float> v(static_cast<std::size_t>(pw) * (h + 2));
+  for (int y = -1; y <= h; ++y)
+    for (int x = -1; x <= w; ++x) v[static_cast<std::size_t>(y + 1) * pw + (x + 1)] = channelValue(img, x, y, s.channel);
+  auto at = [&](int x, int y) { return v[static_cast<std::size_t>(y + 1) * pw + (x + 1)]; };
+  const Kernel3 k = kernelOf(s.kernel);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float gx = (k.side * (at(x + 1, y - 1) - at(x - 1, y - 1)) + k.centre * (at(x + 1, y) - at(x - 1, y)) +
+                        k.side * (at(x + 1, y + 1) - at(x - 1, y + 1))) / k.norm;
+      const float gy = (k.side * (at(x - 1, y + 1) - at(x - 1, y - 1)) + k.centre * (at(x, y + 1) - at(x, y - 1)) +
+                        k.side * (at(x + 1, y + 1) - at(x + 1, y - 1))) / k.norm;
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      g.gx[i] = gx;
+      g.gy[i] = gy;
+      g.mag[i] = std::sqrt(gx * gx + gy * gy);
+    }
+  return g;
+}
+
+}  // namespace
+
+std::vector<float> gradientMagnitude(const Image& image, const EdgeSettings& settings) {
+  return gradients(image, settings).mag;
+}
+
+Image detectEdges(const Image& img, const EdgeSettings& s) {
+  const int w = img.width(), h = img.height();
+  Image out(w, h);
+  out.setDepthRange(img.depthRange());
+  if (w == 0 || h == 0) return out;
+  const Gradients g = gradients(img, s);
+  auto mag = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return 0.0f;
+    return g.mag[static_cast<std::size_t>(y) * w + x];
+  };
+  // Edge pixels: above the threshold, and (thin) a maximum along the
+  // gradient. The gradient points to larger values, so a step keeps the
+  // pixel on its brighter (alpha: inside; depth: nearer) side.
+  std::vector<glm::ivec2> edges;
+  const float threshold = std::max(s.threshold, 1e-6f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const float m = g.mag[i];
+      if (m < threshold) continue;
+      if (s.thin) {
+        // The gradient direction rounded to one of the 8 neighbours.
+        const float angle = std::atan2(g.gy[i], g.gx[i]);
+        const int octant = static_cast<int>(std::lround(angle / (3.14159265f / 4.0f)));
+        static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+        static const int dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+        const int o = ((octant % 8) + 8) % 8;
+        const float ahead = mag(x + dx[o], y + dy[o]);
+        const float behind = mag(x - dx[o], y - dy[o]);
+        // A maximum along the gradient; on a plateau (a symmetric step
+        // reads equal on both of its pixels) the last pixel before it falls.
+        if (!(m >= behind && m > ahead)) continue;
+      }
+      edges.push_back({x, y});
+    }
+  // The depth an edge carries: the nearest around it.
+  auto nearDepth = [&](int x, int y) {
+    float d = 1.0f;
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i) {
+        const int xx = std::clamp(x + i, 0, w - 1), yy = std::clamp(y + j, 0, h - 1);
+        d = std::min(d, img.depth(xx, yy));
+      }
+    return d;
+  };
+  // Dilate: coverage by distance to the nearest edge pixel.
+  const float half = 0.5f * std::max(s.thickness, 1.0f);
+  const int reach = static_cast<int>(std::ceil(half + 0.5f));
+  std::vector<float> coverage(static_cast<std::size_t>(w) * h, 0.0f);
+  for (const auto& e : edges) {
+    const float d0 = nearDepth(e.x, e.y);
+    for (int j = -reach; j <= reach; ++j)
+      for (int i = -reach; i <= reach; ++i) {
+        const int x = e.x + i, y = e.y + j;
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const float c = std::clamp(half + 0.5f - std::sqrt(float(i * i + j * j)), 0.0f, 1.0f);
+        if (c <= 0.0f) continue;
+        const std::size_t k = static_cast<std::size_t>(y) * w + x;
+        coverage[k] = std::max(coverage[k], c);
+        out.depths()[k] = std::min(out.depths()[k], d0);
+      }
+  }
+  const glm::vec4 color = premultiply(s.color);
+  for (std::size_t k = 0; k < coverage.size(); ++k) out.colors()[k] = color * coverage[k];
+  return out;
+}
+
+const ProcessorInfo EdgeDetect::processorInfo{
+    "EdgeDetect", "Edge Detect", "Image Operation",
+    "Finds the edges of a rendered image (Sobel, Scharr or Prewitt on luminance, alpha or depth) above a gradient "
+    "threshold and draws them in a colour and thickness over a transparent background."};
+
+EdgeDetect::EdgeDetect() : Processor(processorInfo) {
+  addPort(in_);
+  addPort(out_);
+  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_})
+    addProperty(*p);
+  threshold_.setDescription("Only edges whose normalised gradient length is at least this show (a unit step reads 0.5).");
+  thickness_.setDescription("Width of the drawn edge in pixels (a dilation of the detected edge).");
+}
+
+void EdgeDetect::process(EvaluationContext&) {
+  EdgeSettings s;
+  s.kernel = kernel_.is("scharr") ? EdgeSettings::Kernel::Scharr
+             : kernel_.is("prewitt") ? EdgeSettings::Kernel::Prewitt
+                                     : EdgeSettings::Kernel::Sobel;
+  s.channel = channel_.is("luminance") ? EdgeSettings::Channel::Luminance
+              : channel_.is("depth")   ? EdgeSettings::Channel::Depth
+                                       : EdgeSettings::Channel::Alpha;
+  s.threshold = threshold_.get();
+  s.color = color_.get();
+  s.thickness = thickness_.get();
+  s.thin = thin_.get();
+  out_.setData(std::make_shared<const Image>(detectEdges(*in_.data(), s)));
+}
+
+}  // namespace voxflow

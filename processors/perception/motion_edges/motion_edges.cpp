@@ -1,0 +1,183 @@
+#include "perception/motion_edges/motion_edges.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "base/compositor/compositor.h"
+#include "perception/edge_detect/edge_detect.h"
+#include "volume/raycaster/raycaster.h"
+#include "volume/slice_renderer/slice_renderer.h"
+#include "volume/time_step_selector/time_step_selector.h"
+
+namespace voxflow {
+namespace {
+
+std::string offsetId(int o) { return o < 0 ? "m" + std::to_string(-o) : o == 0 ? "0" : "p" + std::to_string(o); }
+
+// The offsets in composition order: farthest first, so nearer steps end on top.
+std::vector<int> offsetsInOrder(int n, int m) {
+  std::vector<int> out;
+  for (int k = std::max(n, m); k >= 1; --k) {
+    if (k <= n) out.push_back(-k);
+    if (k <= m) out.push_back(k);
+  }
+  return out;
+}
+
+template <class P>
+P& typedProperty(const Network& net, const std::string& path) {
+  auto* p = dynamic_cast<P*>(net.findProperty(path));
+  if (!p) throw std::logic_error("MotionEdges: inner property '" + path + "' is missing or of another type");
+  return *p;
+}
+
+// The processors every build keeps: their properties are MotionEdges' own.
+bool isPermanent(const std::string& id) {
+  return id == "select_0" || id == "render_0" || id == "slice_0" || id == "in-sequence" || id == "in-clip" ||
+         id == "in-geometry" || id == "out-image";
+}
+
+}  // namespace
+
+const ProcessorInfo MotionEdges::processorInfo{
+    "MotionEdges", "Motion Edges", "Time",
+    "The paper's motion edges in one node: renders the current step and the edges of N preceding (cold colours, "
+    "older thinner) and M succeeding (warm colours) steps, composed by masking or blending (Fig. 1 left)."};
+
+MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
+  Network& net = inner();
+  net.add(std::make_unique<TimeStepSelector>(), "select_0");
+  net.add(std::make_unique<RayCaster>(), "render_0");
+  net.add(std::make_unique<SliceRenderer>(), "slice_0");
+  net.connect("select_0.volume", "render_0.volume");
+  net.connect("select_0.volume", "slice_0.volume");
+  net.addLink({{"render_0", "transfer_function"}, {"slice_0", "transfer_function"}, false});
+  exposeInport("sequence", {"select_0.sequence"}, "The time steps");
+  exposeInport("clip", {"render_0.clip"}, "A shared clipping plane for every step (optional)");
+  exposeInport("geometry", {"render_0.geometry"}, "Opaque geometry for the current step's rendering (optional)");
+  exposeOutport("image", "render_0.image",
+                "The current step with the edges of the preceding and succeeding steps");
+
+  exposeInnerProperty("select_0.current");
+  exposeInnerProperty("select_0.boundary");
+  for (Property* p : std::initializer_list<Property*>{&preceding_, &succeeding_, &renderer_}) addProperty(*p);
+  for (Property* p : net.find("render_0")->properties()) exposeInnerProperty("render_0." + p->id());
+  for (Property* p : net.find("slice_0")->properties())
+    if (p->id() != "transfer_function") exposeInnerProperty("slice_0." + p->id());
+  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &coldRamp_, &warmRamp_,
+                                                      &thickness_, &falloff_, &falloffSucceeding_, &compose_,
+                                                      &coverage_, &background_, &tolerance_})
+    addProperty(*p);
+  coldRamp_.setDescription("Colours of the preceding steps' edges: position 0 = t-1, 1 = t-N");
+  warmRamp_.setDescription("Colours of the succeeding steps' edges: position 0 = t+1, 1 = t+M");
+}
+
+MotionEdges::~MotionEdges() = default;
+
+Processor& MotionEdges::currentRenderer() const {
+  return *inner().find(renderer_.is("slice") ? "slice_0" : "render_0");
+}
+
+void MotionEdges::buildBranches() {
+  Network& net = inner();
+  std::vector<std::string> old;
+  for (const auto& p : net.processors())
+    if (!isPermanent(p->id())) old.push_back(p->id());
+  for (const auto& id : old) net.remove(id);
+
+  const bool slice = renderer_.is("slice");
+  const Processor& base = currentRenderer();
+  offsets_ = offsetsInOrder(preceding_.get(), succeeding_.get());
+  std::vector<std::string> selectors{"select_0.sequence"};
+  std::vector<std::string> clips{"render_0.clip"};
+  std::string stackTop;
+  for (int o : offsets_) {
+    const std::string id = offsetId(o);
+    const std::string select = "select_" + id, render = "render_" + id, edges = "edges_" + id;
+    net.add(std::make_unique<TimeStepSelector>(), select);
+    typedProperty<IntProperty>(net, select + ".offset").set(o);
+    net.addLink({{"select_0", "current"}, {select, "current"}, false});
+    net.addLink({{"select_0", "boundary"}, {select, "boundary"}, false});
+    selectors.push_back(select + ".sequence");
+    if (slice) net.add(std::make_unique<SliceRenderer>(), render);
+    else net.add(std::make_unique<RayCaster>(), render);
+    if (!slice) clips.push_back(render + ".clip");
+    net.connect(select + ".volume", render + ".volume");
+    for (const Property* p : base.properties()) net.addLink({{base.id(), p->id()}, {render, p->id()}, false});
+    net.add(std::make_unique<EdgeDetect>(), edges);
+    net.connect(render + ".image", edges + ".image");
+    if (stackTop.empty()) {
+      stackTop = edges;
+    } else {
+      net.add(std::make_unique<Compositor>(), "stack_" + id);
+      net.connect(edges + ".image", "stack_" + id + ".a");
+      net.connect(stackTop + ".image", "stack_" + id + ".b");
+      stackTop = "stack_" + id;
+    }
+  }
+  retargetInport("sequence", selectors);
+  retargetInport("clip", clips);
+  if (stackTop.empty()) {
+    resourceOutport("image", base.id() + ".image");
+  } else {
+    net.add(std::make_unique<Compositor>(), "compose");
+    resourceOutport("image", "compose.image");
+  }
+  ++builds_;
+  applyEdgeLook();
+  applyComposition();
+}
+
+void MotionEdges::applyEdgeLook() {
+  const Network& net = inner();
+  const int n = preceding_.get(), m = succeeding_.get();
+  for (int o : offsets_) {
+    const std::string e = "edges_" + offsetId(o) + ".";
+    for (const Property* p : std::initializer_list<const Property*>{&kernel_, &channel_, &threshold_})
+      net.findProperty(e + p->id())->copyValueFrom(*p);
+    typedProperty<ColorProperty>(net, e + "color")
+        .set(motion::offsetColor(o, n, m, coldRamp_.get(), warmRamp_.get()));
+    typedProperty<FloatProperty>(net, e + "thickness")
+        .set(motion::offsetThickness(o, thickness_.get(), falloff_.get(), falloffSucceeding_.get()));
+  }
+}
+
+void MotionEdges::applyComposition() {
+  Network& net = inner();
+  Processor* compose = net.find("compose");
+  if (!compose) return;
+  // mask: the current rendering masks the edges; blend: edges over it.
+  const bool mask = compose_.is("mask");
+  std::string stack;
+  for (int o : offsets_) stack = (stack.empty() ? "edges_" : "stack_") + offsetId(o);
+  Outport* current = currentRenderer().outport("image");
+  Outport* edges = net.findOutport(stack + ".image");
+  Inport* a = compose->inport("a");
+  Inport* b = compose->inport("b");
+  Outport* wantA = mask ? current : edges;
+  Outport* wantB = mask ? edges : current;
+  if (!net.isConnected(*wantA, *a)) net.connect(*wantA, *a);
+  if (!net.isConnected(*wantB, *b)) net.connect(*wantB, *b);
+  typedProperty<OptionProperty>(net, "compose.mode").set(mask ? "mask" : "blend");
+  for (const Property* p : std::initializer_list<const Property*>{&coverage_, &background_, &tolerance_})
+    net.findProperty("compose." + p->id())->copyValueFrom(*p);
+}
+
+void MotionEdges::process(EvaluationContext& ctx) {
+  // Change tracking decides what to redo: the structure, the edge look, the
+  // composition; renderer and time properties are the inner ones already.
+  auto modified = [](std::initializer_list<const Property*> ps) {
+    return std::any_of(ps.begin(), ps.end(), [](const Property* p) { return p->isModified(); });
+  };
+  if (builds_ == 0 || modified({&preceding_, &succeeding_, &renderer_})) {
+    buildBranches();
+  } else {
+    if (modified({&kernel_, &channel_, &threshold_, &coldRamp_, &warmRamp_, &thickness_, &falloff_,
+                  &falloffSucceeding_}))
+      applyEdgeLook();
+    if (modified({&compose_, &coverage_, &background_, &tolerance_})) applyComposition();
+  }
+  CompositeProcessor::process(ctx);
+}
+
+}  // namespace voxflow

@@ -1,0 +1,117 @@
+#include "perception/motion_legend/motion_legend.h"
+
+#include <algorithm>
+
+#include "voxflow/image/image_rules.h"
+#include "perception/draw/draw.h"
+#include "perception/draw/text.h"
+
+namespace voxflow {
+
+namespace {
+
+struct Entry {
+  enum class Swatch { Line, Box, Outline } swatch;
+  glm::vec4 color;  // straight
+  float thickness;
+  std::string label;
+};
+
+}  // namespace
+
+const ProcessorInfo MotionLegend::processorInfo{
+    "MotionLegend", "Motion Legend", "Annotation",
+    "Draws the key of a motion image over it: which colour (and thickness) marks which time offset "
+    "(t\xE2\x88\x92" "3 \xE2\x80\xA6 t+3), and the current-only / succeeding-only colours."};
+
+MotionLegend::MotionLegend() : Processor(processorInfo) {
+  addPort(in_);
+  addPort(out_);
+  for (Property* p : std::initializer_list<Property*>{
+           &enabled_, &content_, &position_, &scale_, &title_, &current_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
+           &thickness_, &falloff_, &falloffSucceeding_, &currentColor_, &succeedingColor_, &intersection_,
+           &textColor_, &panelColor_})
+    addProperty(*p);
+}
+
+void MotionLegend::process(EvaluationContext&) {
+  const auto input = in_.data();
+  if (!enabled_.get()) {
+    panel_ = glm::ivec4(0);
+    out_.setData(input);  // passed through, not copied
+    return;
+  }
+  auto image = std::make_shared<Image>(*input);
+
+  std::vector<Entry> entries;
+  if (!content_.is("difference")) {
+    const int n = preceding_.get(), m = succeeding_.get();
+    for (int offset = -n; offset <= m; ++offset) {
+      if (offset == 0) {
+        entries.push_back({Entry::Swatch::Box, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f), 0.0f, "t (rendered)"});
+        continue;
+      }
+      entries.push_back({Entry::Swatch::Line,
+                         motion::offsetColor(offset, n, m, coldRamp_.get(), warmRamp_.get()),
+                         motion::offsetThickness(offset, thickness_.get(), falloff_.get(), falloffSucceeding_.get()),
+                         motion::offsetLabel(offset)});
+    }
+  }
+  if (!content_.is("edges")) {
+    const bool showsCurrent = intersection_.is("current");
+    entries.push_back({Entry::Swatch::Box, currentColor_.get(), 0.0f, "current only (t)"});
+    entries.push_back({Entry::Swatch::Box, succeedingColor_.get(), 0.0f, "succeeding only (t+1)"});
+    entries.push_back({Entry::Swatch::Outline, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f), 0.0f,
+                       showsCurrent ? "both (image of t)" : "both (image of t+1)"});
+  }
+
+  const int s = scale_.get();
+  const int pad = 6 * s, gap = 6 * s, swatchWidth = 22 * s;
+  const int lineHeight = textSize("Ag", s).y;
+  float maxThickness = 0.0f;
+  for (const auto& e : entries) maxThickness = std::max(maxThickness, e.thickness);
+  const int rowHeight = std::max(lineHeight, static_cast<int>(std::ceil(maxThickness)) + 2) + 2 * s;
+  int labelWidth = 0;
+  for (const auto& e : entries) labelWidth = std::max(labelWidth, textSize(e.label, s).x);
+  std::string title = title_.get();
+  for (auto at = title.find("{t}"); at != std::string::npos; at = title.find("{t}", at))
+    title.replace(at, 3, std::to_string(current_.get()));
+  const glm::ivec2 titleSize = title.empty() ? glm::ivec2(0) : textSize(title, s);
+  const int width = std::max(pad + swatchWidth + gap + labelWidth + pad, pad + titleSize.x + pad);
+  const int height = pad + (titleSize.y > 0 ? titleSize.y + 2 * s : 0) + static_cast<int>(entries.size()) * rowHeight + pad - 2 * s;
+
+  const int margin = 8 * s;
+  glm::ivec2 at(margin, margin);
+  if (position_.is("top_right") || position_.is("bottom_right")) at.x = image->width() - width - margin;
+  if (position_.is("bottom_left") || position_.is("bottom_right")) at.y = image->height() - height - margin;
+  panel_ = {at.x, at.y, width, height};
+
+  fillRect(*image, at, {width, height}, premultiply(panelColor_.get()));
+  const glm::vec4 text = premultiply(textColor_.get());
+  int y = at.y + pad;
+  if (titleSize.y > 0) {
+    drawText(*image, {at.x + pad, y}, title, text, s);
+    y += titleSize.y + 2 * s;
+  }
+  for (const auto& e : entries) {
+    const int cy = y + rowHeight / 2 - s;  // the row's centre line
+    const glm::vec4 c = premultiply(e.color);
+    const int sx = at.x + pad;
+    switch (e.swatch) {
+      case Entry::Swatch::Line:
+        drawLine(*image, {float(sx), cy + 0.5f}, {float(sx + swatchWidth), cy + 0.5f}, c, e.thickness);
+        break;
+      case Entry::Swatch::Box:
+        fillRect(*image, {sx, cy - lineHeight / 3}, {swatchWidth, 2 * (lineHeight / 3) + 1}, c);
+        break;
+      case Entry::Swatch::Outline:
+        strokeRect(*image, {sx, cy - lineHeight / 3}, {swatchWidth, 2 * (lineHeight / 3) + 1}, c, s);
+        break;
+    }
+    drawText(*image, {sx + swatchWidth + gap, cy - lineHeight / 2}, e.label, text, s);
+    y += rowHeight;
+  }
+  out_.setData(std::move(image));
+}
+
+}  // namespace voxflow

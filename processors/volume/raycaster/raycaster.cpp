@@ -1,0 +1,453 @@
+#include "volume/raycaster/raycaster.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "voxflow/data/empty_space.h"
+#include "voxflow/gl/errors.h"
+#include "voxflow/gl/shader_file.h"
+#include "voxflow/gl/shader_sources.h"
+#include "voxflow/gl/volume_textures.h"
+
+namespace voxflow::generated {
+std::span<const voxflow::gl::ShaderFile> standardProcessorShaders();
+}
+
+namespace voxflow {
+namespace {
+
+// Entries of the transfer function table, read with GL_NEAREST (one texel
+// per lookup, the cheapest fetch on llvmpipe): 4096 entries put each value
+// within 1/8190 of its entry.
+constexpr int kTransferTableSize = 4096;
+constexpr glm::ivec2 kDefaultSize{512, 512};
+// Gradient magnitude (normalised value per smallest voxel side) at which the
+// shading is fully on; flatter regions fade to unshaded.
+constexpr float kGradientReferencePerVoxel = 0.02f;
+
+gl::ShaderSources shaderSources() { return gl::ShaderSources(generated::standardProcessorShaders()); }
+
+glm::mat3 linearPart(const glm::mat4& m) { return glm::mat3(m); }
+
+// Central differences in voxel steps (f(i+1) - f(i-1) per axis) to the world
+// gradient: the model gradient is dims * the index gradient, and a gradient
+// transforms by the inverse transpose of model-to-world.
+glm::mat3 gradientToWorldMatrix(const glm::mat4& modelToWorld, glm::ivec3 dims) {
+  glm::mat3 scale(0.0f);
+  for (int i = 0; i < 3; ++i) scale[i][i] = 0.5f * static_cast<float>(dims[i]);
+  return glm::inverseTranspose(linearPart(modelToWorld)) * scale;
+}
+
+}  // namespace
+
+// uint8 volumes pack into RGBA8; the 16-bit and float ones keep 16 bits.
+static bool isPackedAsRgba8(const Volume& volume) { return volume.voxelType() == VoxelType::UInt8; }
+
+const ProcessorInfo RayCaster::processorInfo{
+    "RayCaster", "Ray Caster", "Rendering",
+    "Renders a volume by GPU ray casting: direct volume rendering, maximum intensity projection or a shaded "
+    "isosurface, with colour and depth (first hit, opacity threshold or depth of the maximum)."};
+
+RayCaster::RayCaster() : Processor(processorInfo) {
+  addPort(volumeIn_);
+  addPort(geometryIn_);
+  addPort(clipIn_);
+  addPort(imageOut_);
+  for (Property* p : std::initializer_list<Property*>{
+           &mode_, &transferFunction_, &samplingRate_, &isoValue_, &shading_, &camera_, &dvrDepthThreshold_,
+           &earlyTermination_, &clipEnabled_, &clipPlane_, &planeHighlight_, &planeHighlightThickness_,
+           &planeHighlightColor_, &skipEmptySpace_})
+    addProperty(*p);
+  clipPlane_.setDescription("World normal (xyz) and offset (w, mm): samples with dot(normalize(n), p) < w are removed");
+  planeHighlight_.setDescription("Draw visible samples within thickness/2 of the clip plane opaque in the highlight colour");
+  skipEmptySpace_.setDescription(
+      "Leap over bricks that cannot change the picture (transparent, below the iso value, below the ray's maximum); "
+      "the picture stays the same, only faster");
+}
+
+RayCaster::~RayCaster() = default;
+
+void RayCaster::requireGl(const EvaluationContext& ctx) {
+  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
+    throw std::runtime_error(
+        "RayCaster needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`, "
+        "which makes a headless EGL one)");
+}
+
+glm::vec2 RayCaster::depthRange(const Camera& camera, const glm::mat4& modelToWorld) {
+  const glm::vec3 centre = glm::vec3(modelToWorld * glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  const glm::mat3 a = linearPart(modelToWorld);
+  float radius = 0.0f;
+  for (const glm::vec3 diagonal : {glm::vec3(1, 1, 1), glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)})
+    radius = std::max(radius, 0.5f * glm::length(a * diagonal));
+  const float distance = glm::length(camera.eye - centre);
+  const float nearDistance = std::max(distance - radius, camera.nearPlane);
+  float farDistance = distance + radius;
+  if (!(farDistance > nearDistance)) farDistance = nearDistance + std::max(2.0f * radius, 1.0f);
+  return {nearDistance, farDistance};
+}
+
+float RayCaster::stepLength(const glm::mat4& modelToWorld, glm::ivec3 dims, float samplingRate) {
+  const glm::mat3 a = linearPart(modelToWorld);
+  float voxel = std::numeric_limits<float>::max();
+  for (int i = 0; i < 3; ++i) voxel = std::min(voxel, glm::length(a[i]) / static_cast<float>(std::max(dims[i], 1)));
+  return voxel / std::max(samplingRate, 1e-3f);
+}
+
+void RayCaster::initializeResources(EvaluationContext& ctx) {
+  requireGl(ctx);
+  if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
+  std::vector<std::string> defines;
+  defines.push_back(mode_.is("mip") ? "MODE_MIP" : mode_.is("iso") ? "MODE_ISO" : "MODE_DVR");
+  defines.push_back(shading_.is("tone") ? "SHADING_TONE" : shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG");
+  programClips_ = clipEnabled_.get() || clipIn_.data() != nullptr;
+  programGeometry_ = geometryIn_.data() != nullptr;
+  // Only shaded DVR needs the gradient, so only it reads the packed texture;
+  // every other variant samples the volume's own (cheaper) texture.
+  programPacked_ = mode_.is("dvr") && !shading_.is("none");
+  // A MIP highlight shows the first visible sample in the slab, whatever the
+  // maximum: no brick may be skipped for it.
+  programSkips_ = skipEmptySpace_.get() && !(mode_.is("mip") && planeHighlight_.get());
+  if (programPacked_) defines.push_back("PACKED");
+  if (programSkips_) defines.push_back("SKIP");
+  if (programClips_) defines.push_back("CLIP");
+  if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
+  if (programGeometry_) defines.push_back("GEOMETRY");
+  program_ = gl::Program();  // a failed build leaves no stale program behind
+  program_ = gl::buildProgram(shaderSources(), gl::kFullscreenVertexShader, "volume/raycaster/raycaster.frag", defines);
+  ++programBuilds_;
+  // The packing programs are rebuilt too, so that an edited shader file in
+  // VOXFLOW_SHADER_DIR is picked up by the next volume.
+  packProgram8_ = gl::Program();
+  packProgram16_ = gl::Program();
+  transferTexture_ = gl::Texture();  // the table's encoding depends on the mode
+  emptySpace_ = gl::Texture();       // and so does the empty-space map
+}
+
+const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
+  // Shared through the volume texture cache: every RayCaster on this volume
+  // (a split view's two, a motion composite's seven) uses one copy.
+  return ctx.volumeTextures->derived(volume, "volume/raycaster/packed", [&](const gl::Texture& source) {
+    gl::discardPendingErrors();  // the check below blames only the packing
+    const bool rgba8 = isPackedAsRgba8(*volume);
+    gl::Program& program = rgba8 ? packProgram8_ : packProgram16_;
+    if (!program)
+      program = gl::buildComputeProgram(shaderSources(), "volume/raycaster/pack_volume.glsl",
+                                        {rgba8 ? "PACK_RGBA8" : "PACK_RGBA16"});
+    const glm::ivec3 dims = volume->dimensions();
+    const GLenum format = rgba8 ? GL_RGBA8 : GL_RGBA16;
+    gl::Texture packed = gl::Texture::create3D(format, dims);
+    packed.setFilter(GL_LINEAR, GL_LINEAR);
+    packed.setWrap(GL_CLAMP_TO_EDGE);
+
+    const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
+    const glm::mat4 m = volume->modelToWorld();
+    const glm::mat3 gradientToWorld = gradientToWorldMatrix(m, dims);
+    const float voxel = stepLength(m, dims, 1.0f);
+    source.bind(0);
+    program.setSampler("volume", 0);
+    program.setUniform("valueScale", mapping.scale);
+    program.setUniform("valueOffset", mapping.offset);
+    program.setUniform("dims", dims);
+    program.setUniform("gradientToWorld", gradientToWorld);
+    program.setUniform("gradientReference", kGradientReferencePerVoxel / voxel);
+    program.setUniform("packedImage", 0);
+    glBindImageTexture(0, packed.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
+    program.use();
+    constexpr int kSlicesPerGroup = 16;  // kChunk in pack_volume.glsl
+    glDispatchCompute(static_cast<GLuint>((dims.x + 7) / 8), static_cast<GLuint>((dims.y + 7) / 8),
+                      static_cast<GLuint>((dims.z + kSlicesPerGroup - 1) / kSlicesPerGroup));
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
+    gl::throwOnError("RayCaster: deriving the packed volume texture");
+    ++packs_;
+    return packed;
+  });
+}
+
+void RayCaster::updateTransferTexture(float samplingRate) {
+  const bool dvr = mode_.is("dvr");
+  // The table depends on the function, the mode (its encoding) and, for
+  // DVR, the sampling rate (the opacity per step).
+  if (transferTexture_ && !transferFunction_.isModified() && (!dvr || samplingRate == transferSamplingRate_)) return;
+  const auto& tf = transferFunction_.get();
+  auto entry = [&](int i) {
+    return glm::clamp(tf.evaluate(static_cast<float>(i) / (kTransferTableSize - 1)), 0.0f, 1.0f);
+  };
+  const GLenum format = dvr ? GL_RGBA8 : GL_RGBA32F;
+  if (!transferTexture_ || transferTexture_.internalFormat() != format) {
+    transferTexture_ = gl::Texture::create2D(format, {kTransferTableSize, 1});
+    transferTexture_.setFilter(GL_NEAREST, GL_NEAREST);
+    transferTexture_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  if (dvr) {
+    // Read once per sample: 8 bits a channel, the cheapest fetch. The
+    // opacity per step is 1 - (1 - a)^(step / voxel), step / voxel = 1 / rate,
+    // stored as its square root so that the small per-step opacities keep
+    // their precision in 8 bits (the shader squares it).
+    std::vector<std::uint8_t> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
+    auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    for (int i = 0; i < kTransferTableSize; ++i) {
+      const glm::vec4 c = entry(i);
+      const float alpha = c.a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - c.a, 1.0f / samplingRate);
+      texels[4 * i + 0] = byte(c.r);
+      texels[4 * i + 1] = byte(c.g);
+      texels[4 * i + 2] = byte(c.b);
+      texels[4 * i + 3] = byte(std::sqrt(alpha));
+    }
+    transferTexture_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+    tableAlpha_.resize(kTransferTableSize);
+    for (int i = 0; i < kTransferTableSize; ++i) tableAlpha_[static_cast<std::size_t>(i)] = texels[4 * i + 3];
+  } else {
+    // MIP and ISO read it once per pixel: full precision, opacity as it is.
+    std::vector<float> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
+    for (int i = 0; i < kTransferTableSize; ++i) {
+      const glm::vec4 c = entry(i);
+      for (int k = 0; k < 4; ++k) texels[4 * i + k] = c[k];
+    }
+    transferTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
+  }
+  transferSamplingRate_ = samplingRate;
+  ++tableVersion_;
+}
+
+void RayCaster::updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume) {
+  const bool mip = mode_.is("mip"), iso = mode_.is("iso");
+  // The map depends on the volume and on what is visible: the DVR table,
+  // the iso value, or (MIP) the volume alone.
+  if (emptySpace_ && emptySpaceVolume_.lock() == volume && (mip || iso || emptySpaceTable_ == tableVersion_) &&
+      (!iso || emptySpaceIso_ == isoValue_.get()))
+    return;
+  const BrickRanges& ranges = ctx.volumeTextures->brickRanges(volume);
+  const glm::vec2 toNormalized = normalizedMapping(*volume);
+  const glm::ivec3 bricks = ranges.bricks();
+  std::vector<std::uint8_t> texels(ranges.count() * 4);
+  if (mip) {
+    const std::array<float, 4> levels = mipLevels(ranges, toNormalized);
+    mipLevels_ = glm::vec4(levels[0], levels[1], levels[2], levels[3]);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const auto d = chebyshevDistances(bricks, bricksAbove(ranges, toNormalized, levels[k]));
+      for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i + k] = d[i];
+    }
+  } else {
+    const auto d = chebyshevDistances(bricks, iso ? bricksReaching(ranges, toNormalized, isoValue_.get())
+                                                  : bricksVisibleIn(ranges, toNormalized, tableAlpha_));
+    for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i] = texels[4 * i + 1] = texels[4 * i + 2] = texels[4 * i + 3] = d[i];
+  }
+  if (!emptySpace_ || emptySpace_.size() != bricks) {
+    emptySpace_ = gl::Texture::create3D(GL_RGBA8, bricks);
+    emptySpace_.setFilter(GL_NEAREST, GL_NEAREST);
+    emptySpace_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  emptySpace_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
+  std::size_t skippable = 0;
+  for (std::size_t i = 0; i < ranges.count(); ++i) skippable += texels[4 * i] > 0 ? 1 : 0;
+  skippable_ = static_cast<float>(skippable) / static_cast<float>(std::max<std::size_t>(ranges.count(), 1));
+  emptySpaceVolume_ = volume;
+  emptySpaceTable_ = tableVersion_;
+  emptySpaceIso_ = isoValue_.get();
+  ++emptySpaceBuilds_;
+}
+
+// --- geometry input ------------------------------------------------------
+// The geometry image goes to two textures, rows as they are (row 0 = top;
+// the shader turns texCoord over). Returns the output's depth range: the
+// volume's and the geometry's together, so both depths fit.
+glm::vec2 RayCaster::bindGeometry(const Image& geometry, glm::vec2 volumeRange) {
+  const glm::ivec2 size = geometry.size();
+  if (!geometryColor_ || glm::ivec2(geometryColor_.size()) != size) {
+    geometryColor_ = gl::Texture::create2D(GL_RGBA32F, size);
+    geometryColor_.setFilter(GL_NEAREST, GL_NEAREST);
+    geometryColor_.setWrap(GL_CLAMP_TO_EDGE);
+    geometryDepth_ = gl::Texture::create2D(GL_R32F, size);
+    geometryDepth_.setFilter(GL_NEAREST, GL_NEAREST);
+    geometryDepth_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  geometryColor_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(geometry.colors()));
+  geometryDepth_.upload(GL_RED, GL_FLOAT, std::span<const float>(geometry.depths()));
+  bool any = false;
+  float nearest = 1.0f, farthest = 0.0f;
+  for (float d : geometry.depths())
+    if (d < 1.0f) {
+      any = true;
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
+    }
+  if (!any) return volumeRange;
+  return {std::min(volumeRange.x, geometry.worldDepth(nearest)),
+          std::max(volumeRange.y, geometry.worldDepth(farthest) * 1.0001f + 1e-3f)};
+}
+
+bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kMinRows = 8;
+  if (!continuesUnfinishedWork()) {  // a new picture (or a change): from the bottom row again
+    rowsDone_ = 0;
+    lastBandRows_ = 0;
+    target_->clear(glm::vec4(0.0f), 1.0f);
+  }
+  target_->bind();
+  glEnable(GL_SCISSOR_TEST);
+  do {
+    // As many rows as the time left allows at the cost per pixel measured
+    // last, but at most twice the last band: rows differ in cost (empty
+    // rows above the volume are cheap), so the estimate must not run away.
+    int rows = std::max(kMinRows, size.y / 8);
+    if (nsPerPixel_ > 0.0) {
+      const double leftNs = std::chrono::duration<double, std::nano>(*ctx.deadline - Clock::now()).count();
+      rows = static_cast<int>(std::clamp(leftNs / (nsPerPixel_ * size.x), double(kMinRows), double(size.y)));
+      if (lastBandRows_ > 0) rows = std::min(rows, 2 * lastBandRows_);
+    }
+    rows = std::min(rows, size.y - rowsDone_);
+    const auto start = Clock::now();
+    glScissor(0, rowsDone_, size.x, rows);
+    pass_->draw(program_);
+    glFinish();  // the band's real cost, not the time to queue it
+    nsPerPixel_ = std::chrono::duration<double, std::nano>(Clock::now() - start).count() /
+                  (static_cast<double>(rows) * size.x);
+    rowsDone_ += rows;
+    lastBandRows_ = rows;
+  } while (rowsDone_ < size.y && !ctx.pastDeadline());
+  glDisable(GL_SCISSOR_TEST);
+  if (rowsDone_ == size.y) return true;
+  continueLater(static_cast<float>(rowsDone_) / static_cast<float>(size.y),
+                "rendering, " + std::to_string(rowsDone_) + " of " + std::to_string(size.y) + " rows");
+  return false;
+}
+
+void RayCaster::process(EvaluationContext& ctx) {
+  requireGl(ctx);
+  const std::shared_ptr<const Volume> volume = volumeIn_.data();
+  if (!volume) throw std::runtime_error("no volume");
+  // A shared plane or geometry that came or went changes the shader variant.
+  const std::shared_ptr<const ClipPlane> sharedPlane = clipIn_.data();
+  const std::shared_ptr<const Image> geometry = geometryIn_.data();
+  if ((clipEnabled_.get() || sharedPlane) != programClips_ || (geometry != nullptr) != programGeometry_)
+    initializeResources(ctx);
+  glm::ivec2 size = imageOut_.requestedSize();
+  if (size.x <= 0 || size.y <= 0) size = geometry ? geometry->size() : kDefaultSize;
+  if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y);
+
+  // Textures of this volume only from here on: a call for another volume
+  // could evict them (VolumeTextures' budget).
+  const gl::Texture* packed = programPacked_ ? &packedTexture(ctx, volume) : nullptr;
+  const bool rgba8 = isPackedAsRgba8(*volume);
+  const gl::Texture& original = ctx.volumeTextures->get(volume);
+  const float rate = samplingRate_.get();
+  updateTransferTexture(rate);
+  if (programSkips_) updateEmptySpace(ctx, volume);
+
+  const Camera camera = camera_.get();
+  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
+  const float tanHalf = std::tan(glm::radians(camera.fovY) * 0.5f);
+  const glm::vec3 forward = camera.forward();
+  const glm::vec3 right = camera.right();
+  const glm::vec3 up = glm::cross(right, forward);
+  const glm::mat4 modelToWorld = volume->modelToWorld();
+  const glm::mat4 worldToModel = glm::inverse(modelToWorld);
+  const glm::ivec3 dims = volume->dimensions();
+  glm::vec2 range = depthRange(camera, modelToWorld);
+  if (geometry) range = bindGeometry(*geometry, range);
+  const float step = stepLength(modelToWorld, dims, rate);
+
+  // Raw sample (packed alpha or the volume texture's value) -> normalised
+  // value -> transfer table coordinate. RGBA16 packing stores the
+  // normalised value itself; RGBA8 the voxel's byte, as the volume texture.
+  const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
+  const glm::vec2 rawToValue =
+      packed && !rgba8 ? glm::vec2(1.0f, 0.0f) : glm::vec2(mapping.scale, mapping.offset);
+  constexpr float tableScale = (kTransferTableSize - 1.0f) / kTransferTableSize;
+  constexpr float tableOffset = 0.5f / kTransferTableSize;
+  const glm::vec2 rawToTf(rawToValue.x * tableScale, rawToValue.y * tableScale + tableOffset);
+  const float iso = isoValue_.get();
+  float isoRaw = 0.0f;
+  if (rawToValue.x > 0.0f) isoRaw = (iso - rawToValue.y) / rawToValue.x;
+  else isoRaw = iso <= rawToValue.y ? -3.4e38f : 3.4e38f;  // constant volume: normalised value 0 everywhere
+
+  // The clip plane in model space, as a signed world distance.
+  const glm::vec4 plane = sharedPlane ? sharedPlane->asVec4() : clipPlane_.get();
+  glm::vec3 normal = glm::vec3(plane);
+  float offset = plane.w;
+  if (glm::length(normal) < 1e-12f) normal = glm::vec3(1.0f, 0.0f, 0.0f);
+  const float normalLength = glm::length(normal);
+  normal /= normalLength;
+  const glm::vec3 translation = glm::vec3(modelToWorld[3]);
+  const glm::vec4 planeModel(glm::transpose(linearPart(modelToWorld)) * normal, offset - glm::dot(normal, translation));
+  const glm::mat3 gradientToWorld = gradientToWorldMatrix(modelToWorld, dims);
+
+  const gl::Program& p = program_;
+  if (packed) {
+    packed->bind(0);
+    p.setSampler("packedVolume", 0);
+  }
+  original.bind(1);
+  transferTexture_.bind(2);
+  p.setSampler("volume", 1);
+  p.setSampler("transferFunction", 2);
+  p.setUniform("rawToTf", rawToTf);
+  p.setUniform("rawToValue", rawToValue);
+  if (programSkips_) {
+    emptySpace_.bind(5);
+    p.setSampler("emptySpace", 5);
+    p.setUniform("brickCount", emptySpace_.size());
+    p.setUniform("brickSize", static_cast<float>(BrickRanges::kSize));
+    p.setUniform("voxelDims", glm::vec3(dims));
+    p.setUniform("mipLevels", mipLevels_);
+  }
+  p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));
+  p.setUniform("voxelModel", 1.0f / glm::vec3(dims));
+  p.setUniform("gradientToWorld", gradientToWorld);
+  p.setUniform("eye", camera.eye);
+  p.setUniform("camForward", forward);
+  p.setUniform("camRight", right);
+  p.setUniform("camUp", up);
+  p.setUniform("tanHalfFov", glm::vec2(tanHalf * aspect, tanHalf));
+  p.setUniform("nearFarPlane", glm::vec2(camera.nearPlane, camera.farPlane));
+  p.setUniform("worldToModel", worldToModel);
+  p.setUniform("stepLength", step);
+  p.setUniform("depthRange", range);
+  p.setUniform("depthThreshold", dvrDepthThreshold_.get());
+  p.setUniform("earlyTermination", earlyTermination_.get());
+  p.setUniform("isoRaw", isoRaw);
+  p.setUniform("isoValue", iso);
+  p.setUniform("isoColor", glm::vec3(transferFunction_.get().evaluate(iso)));
+  p.setUniform("clipPlaneModel", planeModel);
+  p.setUniform("clipNormalWorld", normal);
+  p.setUniform("highlightHalfThickness", 0.5f * planeHighlightThickness_.get());
+  p.setUniform("highlightColor", glm::vec3(planeHighlightColor_.get()));
+  if (geometry) {
+    geometryColor_.bind(3);
+    geometryDepth_.bind(4);
+    p.setSampler("geometryColor", 3);
+    p.setSampler("geometryDepth", 4);
+    p.setUniform("geometryDepthRange", geometry->depthRange());
+  }
+
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  if (!ctx.deadline) {
+    target_->clear(glm::vec4(0.0f), 1.0f);
+    target_->bind();
+    pass_->draw(p);
+  } else if (!renderBands(ctx, size)) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return;  // goes on in the next evaluation; the outport keeps the last image
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  auto image = std::make_shared<Image>(target_->readImage());
+  image->setDepthRange(range);
+  imageOut_.setData(std::move(image));
+}
+
+}  // namespace voxflow

@@ -1,0 +1,35 @@
+#include "volume/time_step_selector/time_step_selector.h"
+
+#include <algorithm>
+
+namespace voxflow {
+
+const ProcessorInfo TimeStepSelector::processorInfo{
+    "TimeStepSelector", "Time Step Selector", "Time",
+    "Picks the time step current + offset of a sequence (clamped or wrapped at the ends); link `current` "
+    "across selectors to move them together."};
+
+TimeStepSelector::TimeStepSelector() : Processor(processorInfo) {
+  addPort(in_);
+  addPort(out_);
+  addProperty(current_);
+  addProperty(offset_);
+  addProperty(boundary_);
+  current_.setDescription("Link this across selectors so one current time moves them all.");
+  current_.setTimeOffer(Property::TimeOffer::Yes);  // the network's time, unless the workspace names another
+}
+
+int TimeStepSelector::resolveStep(int current, int offset, int count, bool wrap) {
+  if (count <= 0) return -1;
+  const int t = current + offset;
+  if (wrap) return ((t % count) + count) % count;
+  return std::clamp(t, 0, count - 1);
+}
+
+void TimeStepSelector::process(EvaluationContext&) {
+  const auto sequence = in_.data();
+  selected_ = resolveStep(current_.get(), offset_.get(), static_cast<int>(sequence->size()), boundary_.is("wrap"));
+  out_.setData(sequence->step(static_cast<std::size_t>(selected_)));
+}
+
+}  // namespace voxflow

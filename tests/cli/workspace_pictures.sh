@@ -1,0 +1,38 @@
+# Every workspace in workspaces/ renders the pictures it rendered before the
+# processors became modules (issue 19): workspace_pictures/<workspace>/ holds
+# what commit a43d58c (the last before the change) rendered at 128x128 on
+# Mesa llvmpipe (make_workspace_pictures.sh). Identical on the machine that
+# made them; compare_pictures.py allows 1 of 255 per channel so that another
+# CPU's llvmpipe code generation cannot fail the check, and prints how many
+# pixels differ at all. A workspace whose real data is not fetched is
+# skipped, and says so.
+source "$(dirname "$0")/lib.sh"
+REF="$SRC/tests/cli/workspace_pictures"
+export XDG_DATA_HOME="$TMP/xdg"
+unset VOXFLOW_PLUGIN_PATH
+checked=0
+for ws in "$SRC"/workspaces/*.json; do
+  name=$(basename "$ws" .json)
+  if [ ! -d "$REF/$name" ]; then
+    echo "FAIL: $name has no reference pictures (run tests/cli/make_workspace_pictures.sh with the previous commit's voxflow)"
+    failures=$((failures + 1))
+    continue
+  fi
+  if grep -q 'data-cache' "$ws" && [ ! -d "$SRC/data-cache" ]; then
+    echo "skip: $name needs data-cache/ (scripts/fetch-data.sh)"
+    continue
+  fi
+  expect 0 "render $name" -- "$VOXFLOW" render "$ws" --size 128x128 --out "$TMP/$name"
+  for ref in "$REF/$name"/*.png; do
+    got="$TMP/$name/$(basename "$ref")"
+    if python3 "$SRC/tests/cli/compare_pictures.py" "$ref" "$got"; then
+      echo "ok: $name/$(basename "$ref") as before"
+    else
+      echo "FAIL: $name/$(basename "$ref") differs from before"
+      failures=$((failures + 1))
+    fi
+    checked=$((checked + 1))
+  done
+done
+echo "compared $checked pictures"
+finish
