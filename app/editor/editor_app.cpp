@@ -44,7 +44,7 @@ EditorApp::EditorApp(const EditorOptions& options)
       actions_(document_, setup_, log_),
       networkView_(document_, actions_, setup_.registry, selection_, log_),
       processorList_(setup_.registry, actions_, networkView_, selection_, log_),
-      propertyPanel_(document_, files_, outputs_),
+      propertyPanel_(document_, files_, outputs_, setup_.modules.propertyWidgets()),
       canvases_(document_, log_),
       time_(document_, actions_, log_) {
   log_.info("OpenGL: " + context_->description());

@@ -303,6 +303,11 @@ void PropertyPanel::visit(TransferFunctionProperty& p) {
 
 void PropertyPanel::visitOther(Property& p) {
   label(p);
+  // A module's widget for its own property type, else the value as JSON text.
+  if (const auto* entry = widgets_.find(p.typeName())) {
+    if (entry->widget(p, {ImGui::GetCurrentContext(), ImGui::GetContentRegionAvail().x})) changed();
+    return;
+  }
   std::string text;
   if (textField(p.toJson().dump(), text)) {
     if (auto err = p.setFromString(text)) ImGui::SetTooltip("%s", err->c_str());

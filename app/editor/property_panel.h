@@ -19,6 +19,7 @@
 #include "histogram.h"
 #include "transfer_function_editor.h"
 #include "voxflow/workspace/output_policy.h"
+#include "voxflow/plugin/property_widget_registry.h"
 #include "voxflow/properties/property_visitor.h"
 
 namespace voxflow::editor {
@@ -26,8 +27,9 @@ namespace voxflow::editor {
 class PropertyPanel : public PropertyVisitor {
  public:
   // A file chosen in a dialog joins `outputs`: the user gave that path.
-  PropertyPanel(Document& document, FileDialog& files, OutputPolicy& outputs)
-      : doc_(document), files_(files), outputs_(outputs) {}
+  // `widgets`: the modules' widgets for property types the panel does not know.
+  PropertyPanel(Document& document, FileDialog& files, OutputPolicy& outputs, const PropertyWidgetRegistry& widgets)
+      : doc_(document), files_(files), outputs_(outputs), widgets_(widgets) {}
 
   // Draws the properties of `processor` (null: a hint) into the current window.
   void draw(Processor* processor);
@@ -58,6 +60,7 @@ class PropertyPanel : public PropertyVisitor {
   Document& doc_;
   FileDialog& files_;
   OutputPolicy& outputs_;
+  const PropertyWidgetRegistry& widgets_;
   TransferFunctionEditor tfEditor_;
   HistogramCache histogram_;
   std::map<std::string, std::string> textBuffers_;
