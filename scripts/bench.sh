@@ -46,9 +46,10 @@ EXTRA_BENCHES=(
   "bench_geometry --rounds 3"
   "bench/reader_load.sh"
   "bench_reader_load --rounds 5"
+  "bench/reader_peers.sh --tsv @TSV@"
 )
 EXTRA_TARGETS=(
-  voxflow voxflow-editor bench_render_path voxflow_python_module
+  voxflow voxflow-editor bench_render_path voxflow_python_module bench_dicom_peer
 )
 
 ROUNDS="${ROUNDS:-5}"

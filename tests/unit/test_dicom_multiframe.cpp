@@ -15,8 +15,13 @@
 #include <gtest/gtest.h>
 
 #include "dicom_multiframe_writer.h"
+#include "dicom_slice_writer.h"
 #include "temp_dir_test.h"
+#include "voxflow/io/dicom_decode.h"
 #include "voxflow/io/dicom_frames.h"
+#include "voxflow/io/dicom_native.h"
+#include "voxflow/io/dicom_pixels.h"
+#include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/volume_file.h"
 
 namespace voxflow {
@@ -281,6 +286,142 @@ TEST_F(DicomMultiFrameFile, ACancelledReadThrowsOutOfTheReader) {
   };
   EXPECT_THROW(loadVolumeFile(p, options), std::runtime_error);
   EXPECT_EQ(calls, 3);
+}
+
+// Native pixel data is copied from the file where the pre-scan found it
+// (dicom_native.h); GDCM decodes the rest (dicom_decode.h). The two must
+// give the same volume, bit for bit, in every uncompressed syntax and pixel
+// format, big endian included, for slice series and multi-frame files:
+// each slice of the loaded volume is compared with GDCM's decoding of its
+// file (rescaled the same way) and with the values written.
+struct NativeCase {
+  int allocated, stored;
+  bool isSigned, words;
+  double slope, intercept;
+};
+
+// Pixel words with every bit pattern class: the extremes of the stored
+// range, and bits above Bits Stored set (they must be masked off).
+std::vector<std::uint32_t> wordsFor(const NativeCase& c, std::size_t n, std::uint32_t seed) {
+  std::vector<std::uint32_t> w(n);
+  const std::uint64_t cellMask = c.allocated == 32 ? 0xFFFFFFFFull : (1ull << c.allocated) - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    seed = seed * 1664525u + 1013904223u;
+    w[i] = static_cast<std::uint32_t>((seed ^ (seed >> 13)) & cellMask);
+  }
+  const std::uint64_t storedMask = c.stored == 32 ? 0xFFFFFFFFull : (1ull << c.stored) - 1;
+  w[0] = static_cast<std::uint32_t>(storedMask);                        // all stored bits: the most negative +1 or the top
+  w[1] = static_cast<std::uint32_t>(cellMask & ~(storedMask >> 1));     // the sign bit and the garbage above it
+  w[2] = 0;
+  return w;
+}
+
+// What a word means: the stored bits, sign-extended, rescaled.
+double truth(const NativeCase& c, std::uint32_t word) {
+  const std::uint64_t mask = c.stored == 32 ? 0xFFFFFFFFull : (1ull << c.stored) - 1;
+  std::int64_t v = static_cast<std::int64_t>(word & mask);
+  if (c.isSigned && (v >> (c.stored - 1)) & 1) v -= static_cast<std::int64_t>(1ull << c.stored);
+  return static_cast<double>(v) * c.slope + c.intercept;
+}
+
+TEST_F(DicomMultiFrameFile, NativePixelsCopiedFromTheFileAreGdcmsDecodingBitForBit) {
+  const std::vector<std::pair<std::string, gdcm::TransferSyntax::TSType>> syntaxes = {
+      {"implicit-le", gdcm::TransferSyntax::ImplicitVRLittleEndian},
+      {"explicit-le", gdcm::TransferSyntax::ExplicitVRLittleEndian},
+      {"explicit-be", gdcm::TransferSyntax::ExplicitVRBigEndian},
+      {"deflated", gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian}};
+  const std::vector<NativeCase> cases = {
+      {8, 8, false, false, 1.0, 0.0},  {8, 7, true, false, 1.0, 0.0},  {8, 8, false, true, 1.0, 0.0},
+      {16, 16, true, false, 1.0, 0.0}, {16, 12, false, false, 1.0, -1024.0}, {16, 12, true, false, 1.0, 0.0},
+      {16, 16, false, false, 1.0, 0.0}, {16, 10, true, false, 0.5, 3.0}, {32, 32, false, false, 1.0, 0.0},
+      {32, 20, true, false, 1.0, 0.0}, {32, 32, true, false, 2.0, -7.0}};
+  constexpr int kColumns = 5, kRows = 3, kSlices = 3;  // odd sizes: 8-bit OW words straddle rows
+  int folder = 0;
+  for (const auto& [syntaxName, syntax] : syntaxes) {
+    for (const NativeCase& c : cases) {
+      const std::string what = syntaxName + " " + std::to_string(c.allocated) + "/" + std::to_string(c.stored) +
+                               (c.isSigned ? " signed" : " unsigned") + (c.words ? " OW" : "");
+      SCOPED_TRACE(what);
+      const DicomPixelFormat format{c.allocated, c.stored, c.isSigned};
+      // A series of slices (written in reverse: the reader sorts them), and
+      // one multi-frame file of the same frames.
+      const fs::path series = dir_ / ("series" + std::to_string(folder++));
+      fs::create_directories(series);
+      std::vector<std::vector<std::uint32_t>> slices;
+      test::TestImage multi;
+      multi.frames = kSlices;
+      for (int k = kSlices - 1; k >= 0; --k) {
+        test::TestImage m;
+        m.columns = kColumns;
+        m.rows = kRows;
+        m.bitsAllocated = c.allocated;
+        m.bitsStored = c.stored;
+        m.isSigned = c.isSigned;
+        m.wordsFor8Bit = c.words;
+        m.slope = c.slope;
+        m.intercept = c.intercept;
+        m.syntax = syntax;
+        m.position = {0.0, 0.0, 2.0 * k};
+        m.words = wordsFor(c, kColumns * kRows, static_cast<std::uint32_t>(97 * k + folder));
+        ASSERT_TRUE(test::writeImage(m, series / ("s" + std::to_string(k) + ".dcm"), k + 1));
+        multi = m;
+      }
+      for (int k = 0; k < kSlices; ++k)
+        slices.push_back(wordsFor(c, kColumns * kRows, static_cast<std::uint32_t>(97 * k + folder)));
+      multi.frames = kSlices;
+      multi.seriesUid += ".7";
+      multi.words.clear();
+      for (const auto& s : slices) multi.words.insert(multi.words.end(), s.begin(), s.end());
+      const fs::path multiFile = dir_ / ("multi" + std::to_string(folder) + ".dcm");
+      ASSERT_TRUE(test::writeImage(multi, multiFile));
+
+      const VolumeSequence read = loadVolumeFile(series);
+      ASSERT_EQ(read.size(), 1u);
+      const Volume& v = *read.step(0);
+      ASSERT_EQ(v.dimensions(), glm::ivec3(kColumns, kRows, kSlices));
+      const VolumeSequence cine = loadVolumeFile(multiFile);
+      ASSERT_EQ(cine.size(), static_cast<std::size_t>(kSlices));
+      const std::size_t sliceBytes = static_cast<std::size_t>(kColumns * kRows) * voxelSize(v.voxelType());
+      for (int k = 0; k < kSlices; ++k) {
+        const fs::path file = series / ("s" + std::to_string(k) + ".dcm");
+        // The copy from the file is what is tested: every native file takes
+        // it but a big endian one of 8-bit words in frames of an odd size
+        // (words straddle frames), which GDCM decodes.
+        std::optional<io::DicomPixelDataSpan> span;
+        ASSERT_FALSE(io::dicomElementProblem(file, &span));
+        const bool oddWords = syntax == gdcm::TransferSyntax::ExplicitVRBigEndian && c.words;
+        const bool native = syntax != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian && !oddWords;
+        EXPECT_EQ(span && nativeFramesReadable(*span, format, kColumns * kRows * c.allocated / 8), native);
+        const std::vector<char> decoded = decodeDicomPixels(file, format, kColumns, kRows, 1);
+        std::vector<std::byte> expected(sliceBytes);
+        rescalePixels(decoded.data(), kColumns * kRows, format, {c.slope, c.intercept}, v.voxelType(), expected.data());
+        const std::byte* got = v.bytes().data() + k * sliceBytes;
+        EXPECT_TRUE(std::equal(expected.begin(), expected.end(), got)) << "slice " << k << " differs from GDCM's";
+        ASSERT_EQ(cine.step(k)->voxelType(), v.voxelType());
+        const std::byte* frame = cine.step(k)->bytes().data();
+        EXPECT_TRUE(std::equal(expected.begin(), expected.end(), frame)) << "frame " << k << " differs from GDCM's";
+        for (int j = 0; j < kRows; ++j)
+          for (int i = 0; i < kColumns; ++i) {
+            const double want = truth(c, slices[k][j * kColumns + i]);
+            const double tolerance = v.voxelType() == VoxelType::Float32 ? std::abs(want) * 1e-7 : 0.0;
+            ASSERT_NEAR(voxel(v, i, j, k), want, tolerance) << "voxel " << i << "," << j << "," << k;
+          }
+      }
+    }
+  }
+}
+
+TEST_F(DicomMultiFrameFile, NativePixelDataShorterThanTheHeaderSaysIsRefusedNamingTheFile) {
+  // 4 x 3 pixels of 16 bits written, 4 x 4 claimed: the copy from the file
+  // refuses it as GDCM's decoding did.
+  test::TestImage m;
+  m.words.assign(4 * 3, 7);
+  m.rows = 4;
+  const fs::path claimed = dir_ / "claims.dcm";
+  ASSERT_TRUE(test::writeImage(m, claimed));
+  const std::string e = errorOf(claimed);
+  EXPECT_NE(e.find("claims.dcm"), std::string::npos) << e;
+  EXPECT_NE(e.find("holds 24 bytes of pixels, its header says 32"), std::string::npos) << e;
 }
 
 // The layout rules on frames alone.

@@ -13,6 +13,7 @@
 #include <gdcmReader.h>
 #include <gdcmSequenceOfFragments.h>
 
+#include "voxflow/io/dicom_gdcm.h"
 #include "voxflow/io/size_limits.h"
 
 namespace voxflow {
@@ -69,6 +70,7 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   const auto want = io::checkedProduct({static_cast<std::uint64_t>(columns), static_cast<std::uint64_t>(rows), frames,
                                         static_cast<std::uint64_t>(format.bitsAllocated / 8)});
   if (!want) throw std::runtime_error(file.string() + ": the pixels' size overflows");
+  io::prepareGdcm();
   std::unique_ptr<std::istringstream> bytes;
   {
     // From memory: GDCM seeks before most reads (see dicom_reader.cpp).
@@ -92,10 +94,15 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   image.SetDimension(1, static_cast<unsigned>(rows));
   if (frames > 1) image.SetDimension(2, static_cast<unsigned>(frames));
   // High Bit as nearly every image has it: GDCM asserts when it is not below
-  // Bits Stored (fuzz/corpus/dicom/regression-high-bit.dcm).
-  const unsigned highBit = static_cast<unsigned>(format.bitsStored - 1);
+  // Bits Stored (fuzz/corpus/dicom/regression-high-bit.dcm). GDCM clears
+  // the bits above Bits Stored of 16-bit pixels only, and asserts (aborts)
+  // on 8- and 32-bit ones with fewer bits stored than allocated: those are
+  // given to it as whole cells, the rescale masks and sign-extends them
+  // (dicom_pixels.h) as it does any decoded pixels.
+  const int bitsStored = format.bitsAllocated == 16 ? format.bitsStored : format.bitsAllocated;
+  const unsigned highBit = static_cast<unsigned>(bitsStored - 1);
   image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(format.bitsAllocated),
-                                         static_cast<unsigned short>(format.bitsStored),
+                                         static_cast<unsigned short>(bitsStored),
                                          static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
   image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
   const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();

@@ -15,6 +15,8 @@
 #include <gdcmSequenceOfItems.h>
 
 #include "voxflow/io/dicom_decode.h"
+#include "voxflow/io/dicom_gdcm.h"
+#include "voxflow/io/dicom_native.h"
 #include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
@@ -82,7 +84,8 @@ std::vector<double> binaryNumbers(const char* p, std::size_t n) {
 // An element's numbers, decoded by its VR (the dictionary's, `expected`,
 // where an implicit VR file gives none). Not through gdcm::Attribute: it
 // asserts on a VR it does not expect, and these elements sit in sequences.
-// Little endian only (big endian files are refused before).
+// GDCM holds the binary values of a big endian file in the machine's
+// order once read, so these are the same for both.
 std::vector<double> numbersOf(const gdcm::DataSet& ds, const Tag& t, gdcm::VR::VRType expected) {
   if (!ds.FindDataElement(t)) return {};
   const gdcm::DataElement& de = ds.GetDataElement(t);
@@ -265,6 +268,7 @@ void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image,
 }  // namespace
 
 DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
+  io::prepareGdcm();
   // From the file, not memory: only the header is read, and a multi-frame
   // file's header is a few thousand elements.
   std::ifstream in(file, std::ios::binary);
@@ -273,13 +277,11 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))
     throw std::runtime_error(file.string() + ": GDCM cannot read its header");
   const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
-  if (ts == gdcm::TransferSyntax::ExplicitVRBigEndian)
-    throw std::runtime_error(file.string() + ": a multi-frame file in big endian; not read");
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   DicomMultiFrame h;
   h.file = file;
-  h.nativeLittleEndian =
-      ts == gdcm::TransferSyntax::ImplicitVRLittleEndian || ts == gdcm::TransferSyntax::ExplicitVRLittleEndian;
+  h.native = ts == gdcm::TransferSyntax::ImplicitVRLittleEndian ||
+             ts == gdcm::TransferSyntax::ExplicitVRLittleEndian || ts == gdcm::TransferSyntax::ExplicitVRBigEndian;
   const double frames = numberOf(ds, kFrames, gdcm::VR::IS).value_or(1.0);
   if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
     throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
@@ -347,19 +349,20 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
   if (!stored || !out) throw std::runtime_error(h.file.string() + ": the frames' size overflows");
   // Native pixels are read from the file a frame at a time, where the
   // pre-scan saw them (it walked the file before, so this is where GDCM
-  // would read them too); compressed ones GDCM decodes as a whole, and holds
-  // them as read meanwhile.
+  // would read them too; dicom_native.h); compressed ones GDCM decodes as a
+  // whole, and holds them as read meanwhile.
   std::optional<io::DicomPixelDataSpan> span;
-  if (h.nativeLittleEndian) io::dicomElementProblem(h.file, &span);
+  if (h.native) io::dicomElementProblem(h.file, &span);
   const std::size_t frameBytes = *frameVoxels * storedSize;
-  const bool direct = span && span->length >= *stored;
+  std::optional<DicomNativePixels> native;
+  if (span && nativeFramesReadable(*span, h.format, frameBytes))
+    native.emplace(h.file, *span, h.format, h.columns, h.rows, h.frames);  // refuses a short value
+  const bool direct = native.has_value();
   io::checkAllocation(h.file, direct ? *out + frameBytes : 2 * *stored + *out,
                       "the " + std::to_string(h.frames) + " frames of " + std::to_string(h.columns) + "x" +
                           std::to_string(h.rows) + " pixels" + (direct ? "" : " as stored, decoded and read"));
   std::vector<char> pixels;
-  std::ifstream in;
   if (direct) {
-    in.open(h.file, std::ios::binary);
     pixels.resize(frameBytes);
   } else {
     options.report(0.0f, "decoding " + name);
@@ -375,11 +378,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
       const std::size_t f = step.frames[k];
       options.report(static_cast<float>(done) / static_cast<float>(h.frames), "reading " + name + " " + frameName(f));
       const char* frame = pixels.data() + (direct ? 0 : f * frameBytes);
-      if (direct) {
-        in.seekg(static_cast<std::streamoff>(span->offset + f * frameBytes));
-        in.read(pixels.data(), static_cast<std::streamsize>(frameBytes));
-        if (!in) throw std::runtime_error(h.file.string() + ": cannot read " + frameName(f) + " of its pixel data");
-      }
+      if (direct) native->readFrame(f, pixels.data());
       rescalePixels(frame, *frameVoxels, h.format, h.rescales[f], h.output, voxels.data() + k * *frameVoxels * outSize);
     }
     auto volume = std::make_shared<Volume>(dims, h.output, std::move(voxels), glm::vec3(step.geometry.spacing));

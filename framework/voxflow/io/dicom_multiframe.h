@@ -16,12 +16,13 @@
 //    for all frames) is a 2D+t series, each frame one step of depth 1; step
 //    times from Frame Time Vector (0018,1065) or Frame Time (0018,1063).
 //  - The header is read up to the pixel data (describe reads no pixels);
-//    native (uncompressed little endian) pixels read frame by frame straight
-//    from the file (peak memory: the volumes and one frame), compressed ones
-//    decoded by GDCM alone (dicom_decode.h); converted frame by frame with a
-//    progress report per frame.
-//  - Refused: colour, big endian data sets, a per-frame sequence whose item
-//    count is not the Number of Frames.
+//    native (uncompressed, little or big endian) pixels read frame by frame
+//    straight from the file where the pre-scan found them (dicom_native.h;
+//    peak memory: the volumes and one frame), compressed ones decoded by
+//    GDCM alone (dicom_decode.h); converted frame by frame with a progress
+//    report per frame.
+//  - Refused: colour, a per-frame sequence whose item count is not the
+//    Number of Frames.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ namespace voxflow {
 struct DicomMultiFrame {
   std::filesystem::path file;
   bool enhanced = false;  // frames described by functional groups; else classic (cine)
-  bool nativeLittleEndian = false;  // pixel data as stored, little endian: read frame by frame from the file
+  bool native = false;  // pixel data as stored (not compressed, not deflated): read frame by frame from the file
   std::size_t frames = 0;
   int columns = 0, rows = 0;
   DicomPixelFormat format;

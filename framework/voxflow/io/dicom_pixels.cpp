@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace voxflow {
 namespace {
@@ -15,27 +16,58 @@ T loadAs(const char* p) {
   return v;
 }
 
-// The stored value: the low Bits Stored bits, sign-extended from the highest
-// of them for signed pixels (bits above may hold overlays or garbage; GDCM's
-// decoder clears them the same way, so its output passes through unchanged).
-double storedValue(const char* p, const DicomPixelFormat& f) {
-  std::uint32_t raw = 0;
-  switch (f.bitsAllocated) {
-    case 8: raw = loadAs<std::uint8_t>(p); break;
-    case 16: raw = loadAs<std::uint16_t>(p); break;
-    default: raw = loadAs<std::uint32_t>(p); break;
-  }
-  const int bits = std::clamp(f.bitsStored, 1, f.bitsAllocated);
-  if (bits < 32) raw &= (std::uint32_t{1} << bits) - 1u;
-  if (!f.isSigned) return static_cast<double>(raw);
-  const std::uint32_t sign = std::uint32_t{1} << (bits - 1);
-  return raw & sign ? static_cast<double>(raw) - std::ldexp(1.0, bits) : static_cast<double>(raw);
-}
-
 template <typename Out>
 void storeAs(std::byte* p, double v) {
   const Out o = static_cast<Out>(v);
   std::memcpy(p, &o, sizeof o);
+}
+
+// The stored value: the low Bits Stored bits (`mask`), sign-extended from
+// the highest of them (`sign`) for signed pixels (bits above may hold
+// overlays or garbage; GDCM's decoder clears them the same way, so its
+// output passes through unchanged).
+template <typename In>
+std::int64_t storedInteger(const char* p, std::uint32_t mask, std::uint32_t sign, bool isSigned) {
+  const std::uint32_t raw = static_cast<std::uint32_t>(loadAs<In>(p)) & mask;
+  if (isSigned && (raw & sign)) return static_cast<std::int64_t>(raw) - 2 * static_cast<std::int64_t>(sign);
+  return raw;
+}
+
+// The loop for one stored and one output type. Integer outputs under an
+// integral intercept and slope 1 (the usual case: CT, MR) add integers; the
+// output type was chosen so the sums fit, and static_cast of the double the
+// general path computes gives the very same values. Anything else goes
+// through doubles.
+template <typename In, typename Out>
+void rescaleAs(const char* stored, std::size_t count, const DicomPixelFormat& f, DicomRescale r, std::byte* out) {
+  const int bits = std::clamp(f.bitsStored, 1, f.bitsAllocated);
+  const std::uint32_t mask = bits < 32 ? (std::uint32_t{1} << bits) - 1u : ~std::uint32_t{0};
+  const std::uint32_t sign = std::uint32_t{1} << (bits - 1);
+  constexpr bool integerOut = !std::is_floating_point_v<Out>;
+  if (integerOut && r.slope == 1.0 && r.intercept == std::floor(r.intercept) && std::abs(r.intercept) < 1e9) {
+    const auto intercept = static_cast<std::int64_t>(r.intercept);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Out o = static_cast<Out>(storedInteger<In>(stored + i * sizeof(In), mask, sign, f.isSigned) + intercept);
+      std::memcpy(out + i * sizeof(Out), &o, sizeof o);
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v =
+        static_cast<double>(storedInteger<In>(stored + i * sizeof(In), mask, sign, f.isSigned)) * r.slope + r.intercept;
+    storeAs<Out>(out + i * sizeof(Out), v);
+  }
+}
+
+template <typename In>
+void rescaleFrom(const char* stored, std::size_t count, const DicomPixelFormat& f, DicomRescale r, VoxelType type,
+                 std::byte* out) {
+  switch (type) {
+    case VoxelType::UInt8: rescaleAs<In, std::uint8_t>(stored, count, f, r, out); break;
+    case VoxelType::Int16: rescaleAs<In, std::int16_t>(stored, count, f, r, out); break;
+    case VoxelType::UInt16: rescaleAs<In, std::uint16_t>(stored, count, f, r, out); break;
+    case VoxelType::Float32: rescaleAs<In, float>(stored, count, f, r, out); break;
+  }
 }
 
 }  // namespace
@@ -61,15 +93,10 @@ VoxelType dicomVoxelType(const DicomPixelFormat& f, const std::vector<DicomResca
 
 void rescalePixels(const char* stored, std::size_t count, const DicomPixelFormat& f, DicomRescale r, VoxelType type,
                    std::byte* out) {
-  const std::size_t in = static_cast<std::size_t>(f.bitsAllocated / 8);
-  for (std::size_t i = 0; i < count; ++i) {
-    const double v = storedValue(stored + i * in, f) * r.slope + r.intercept;
-    switch (type) {
-      case VoxelType::UInt8: storeAs<std::uint8_t>(out + i, v); break;
-      case VoxelType::Int16: storeAs<std::int16_t>(out + 2 * i, v); break;
-      case VoxelType::UInt16: storeAs<std::uint16_t>(out + 2 * i, v); break;
-      case VoxelType::Float32: storeAs<float>(out + 4 * i, v); break;
-    }
+  switch (f.bitsAllocated) {
+    case 8: rescaleFrom<std::uint8_t>(stored, count, f, r, type, out); break;
+    case 16: rescaleFrom<std::uint16_t>(stored, count, f, r, type, out); break;
+    default: rescaleFrom<std::uint32_t>(stored, count, f, r, type, out); break;
   }
 }
 

@@ -27,7 +27,10 @@ struct DicomRescale {
 VoxelType dicomVoxelType(const DicomPixelFormat& format, const std::vector<DicomRescale>& rescales);
 
 // `count` stored values at `stored` (bitsAllocated/8 bytes each, in the
-// machine's byte order as GDCM decodes them), rescaled into `out` as `type`.
+// machine's byte order), rescaled into `out` as `type`. `out` may be
+// `stored` itself when the type is as wide as the stored values (the
+// series reader copies native pixels into the volume and rescales them
+// there).
 void rescalePixels(const char* stored, std::size_t count, const DicomPixelFormat& format, DicomRescale rescale,
                    VoxelType type, std::byte* out);
 

@@ -11,6 +11,8 @@
 #include <gdcmGlobal.h>
 #include <gdcmVR.h>
 
+#include "voxflow/io/dicom_gdcm.h"
+
 namespace voxflow::io {
 namespace {
 
@@ -223,7 +225,8 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                 " bytes, but only " + std::to_string(left) + " are left in the file (a damaged or truncated file)");
   pos = start;
   if (h.sequence) return items(pos, h, depth, false);
-  if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010) pixelData_ = DicomPixelDataSpan{start, h.length};
+  if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010)
+    pixelData_ = DicomPixelDataSpan{start, h.length, big_, !explicitVr_ || h.vr == "OW"};
   pos = start + h.length;
   return std::nullopt;
 }
@@ -392,6 +395,7 @@ std::optional<std::string> Prescan::run() {
 
 std::optional<std::string> dicomElementProblem(const std::filesystem::path& file,
                                                std::optional<DicomPixelDataSpan>* pixelData) {
+  prepareGdcm();  // the walk looks VRs up in GDCM's dictionary
   Prescan scan(file);
   auto problem = scan.run();
   if (pixelData) *pixelData = problem ? std::nullopt : scan.pixelData();

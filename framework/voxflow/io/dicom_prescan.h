@@ -25,9 +25,14 @@
 
 namespace voxflow::io {
 
-// Where the walk found native (defined-length) Pixel Data at the top level.
+// Where the walk found native (defined-length) Pixel Data at the top level,
+// and how its bytes are laid out there: what the reader needs to copy the
+// pixels straight from the file (dicom_native.h). Deflated data sets and
+// files the walk stopped in have none (GDCM reads those).
 struct DicomPixelDataSpan {
   std::uint64_t offset = 0, length = 0;  // the value's bytes in the file
+  bool bigEndian = false;                // Explicit VR Big Endian
+  bool words = false;                    // VR OW (16-bit words); implicit VR counts as OW
 };
 
 // Why `file` must not be read as DICOM (a length beyond the end of the file,

@@ -7,22 +7,23 @@
 #include <iterator>
 #include <limits>
 #include <map>
-#include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
-#include <gdcmTrace.h>
 
-#include "voxflow/io/dicom_decode.h"
+#include "voxflow/io/dicom_gdcm.h"
+#include "voxflow/io/dicom_native.h"
 #include "voxflow/io/dicom_geometry.h"
 #include "voxflow/io/dicom_multiframe.h"
 #include "voxflow/io/dicom_pixels.h"
 #include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
+#include "voxflow/io/parallel_items.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
 
@@ -37,16 +38,6 @@ const gdcm::Tag kSeriesUid(0x0020, 0x000e), kSeriesDescription(0x0008, 0x103e), 
     kSamplesPerPixel(0x0028, 0x0002), kFrames(0x0028, 0x0008), kBitsAllocated(0x0028, 0x0100),
     kBitsStored(0x0028, 0x0101), kPixelRepresentation(0x0028, 0x0103), kIntercept(0x0028, 0x1052),
     kSlope(0x0028, 0x1053), kSliceThickness(0x0018, 0x0050), kPerFrameGroups(0x5200, 0x9230);
-
-void silenceGdcm() {
-  // GDCM reports through global switches; they only ever go off here.
-  static std::once_flag once;
-  std::call_once(once, [] {
-    gdcm::Trace::WarningOff();
-    gdcm::Trace::ErrorOff();
-    gdcm::Trace::DebugOff();
-  });
-}
 
 std::string trimmed(const char* s) {
   std::string t = s ? s : "";
@@ -96,23 +87,41 @@ std::unique_ptr<std::istream> scanStream(const fs::path& file) {
 class Scan {
  public:
   explicit Scan(const std::vector<fs::path>& files) {
-    silenceGdcm();
-    const gdcm::Tag pixelData(0x7fe0, 0x0010);
-    for (const auto& f : files) {
-      names_.push_back(f.string());
-      const std::unique_ptr<std::istream> stream = scanStream(f);
-      gdcm::Reader reader;
-      reader.SetStream(*stream);
-      if (!reader.ReadUpToTag(pixelData, {pixelData})) continue;
-      gdcm::StringFilter strings;
-      strings.SetFile(reader.GetFile());
-      const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-      auto& values = values_[f.string()];
-      if (ds.FindDataElement(kPerFrameGroups)) functionalGroups_.insert(f.string());
-      for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kSeriesNumber, kPosition, kOrientation,
-                                 kRows, kColumns, kPixelSpacing, kSamplesPerPixel, kFrames, kBitsAllocated,
-                                 kBitsStored, kPixelRepresentation, kIntercept, kSlope, kSliceThickness})
-        if (ds.FindDataElement(t)) values[t] = strings.ToString(t);
+    io::prepareGdcm();
+    // Each file's header on its own thread (parallel_items.h), into its own
+    // slot; merged in file order after.
+    struct Header {
+      bool read = false, functionalGroups = false;
+      std::map<gdcm::Tag, std::string> values;
+    };
+    std::vector<Header> headers(files.size());
+    io::forEachItem(
+        files.size(),
+        [&](std::size_t i) {
+          const gdcm::Tag pixelData(0x7fe0, 0x0010);
+          const std::unique_ptr<std::istream> stream = scanStream(files[i]);
+          gdcm::Reader reader;
+          reader.SetStream(*stream);
+          if (!reader.ReadUpToTag(pixelData, {pixelData})) return;
+          gdcm::StringFilter strings;
+          strings.SetFile(reader.GetFile());
+          const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+          Header& h = headers[i];
+          h.read = true;
+          h.functionalGroups = ds.FindDataElement(kPerFrameGroups);
+          for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kSeriesNumber, kPosition,
+                                     kOrientation, kRows, kColumns, kPixelSpacing, kSamplesPerPixel, kFrames,
+                                     kBitsAllocated, kBitsStored, kPixelRepresentation, kIntercept, kSlope,
+                                     kSliceThickness})
+            if (ds.FindDataElement(t)) h.values[t] = strings.ToString(t);
+        },
+        [](std::size_t) {});
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string name = files[i].string();
+      names_.push_back(name);
+      if (!headers[i].read) continue;
+      if (headers[i].functionalGroups) functionalGroups_.insert(name);
+      values_[name] = std::move(headers[i].values);
     }
   }
   bool isDicom(const fs::path& f) const { return values_.contains(f.string()); }
@@ -153,6 +162,14 @@ std::vector<fs::path> filesIn(const fs::path& folder) {
 struct Scanned {
   std::vector<DicomSeries> series;
   std::unique_ptr<Scan> scan;
+  // Where each file's native pixel data is (dicom_native.h), as the
+  // pre-scan found it: the read copies from there.
+  std::map<std::string, io::DicomPixelDataSpan> pixelData;
+  std::optional<io::DicomPixelDataSpan> pixelDataOf(const fs::path& f) const {
+    const auto it = pixelData.find(f.string());
+    if (it == pixelData.end()) return std::nullopt;
+    return it->second;
+  }
 };
 
 Scanned scanSeries(const fs::path& path) {
@@ -162,16 +179,24 @@ Scanned scanSeries(const fs::path& path) {
   // Files whose element lengths do not add up never reach GDCM (which would
   // allocate what they claim): the one named is an error, others in a folder
   // are left out like any file that is not DICOM.
+  Scanned out;
   std::vector<fs::path> files;
-  for (const auto& f : filesIn(dir)) {
-    if (auto problem = io::dicomElementProblem(f)) {
+  const std::vector<fs::path> all = filesIn(dir);
+  std::vector<std::optional<std::string>> problems(all.size());
+  std::vector<std::optional<io::DicomPixelDataSpan>> spans(all.size());
+  io::forEachItem(
+      all.size(), [&](std::size_t i) { problems[i] = io::dicomElementProblem(all[i], &spans[i]); },
+      [](std::size_t) {});
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const fs::path& f = all[i];
+    if (problems[i]) {
       std::error_code ec;
-      if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problem);
+      if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problems[i]);
       continue;
     }
+    if (spans[i]) out.pixelData[f.string()] = *spans[i];
     files.push_back(f);
   }
-  Scanned out;
   out.scan = std::make_unique<Scan>(files);
   const Scan& scan = *out.scan;
   std::string onlyUid;
@@ -396,15 +421,35 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   io::checkAllocation(path, *total, "the series (" + std::to_string(g.dimensions.x) + "x" +
                                         std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
   std::vector<std::byte> voxels = io::voxelBuffer(*total);
-  for (std::size_t k = 0; k < g.order.size(); ++k) {
-    const fs::path& file = s.files[g.order[k]];
-    options.report(static_cast<float>(k) / static_cast<float>(g.order.size()), "reading " + file.filename().string());
-    if (scan.number(file, kSamplesPerPixel, 1.0) != 1.0)
-      throw std::runtime_error(file.string() + ": has colour pixels; the series' first slice has not");
-    const std::vector<char> slice = decodeDicomPixels(file, p.format, g.dimensions.x, g.dimensions.y, 1);
-    rescalePixels(slice.data(), *sliceVoxels, p.format, p.rescales[g.order[k]], p.output,
-                  voxels.data() + k * *sliceVoxels * outSize);
-  }
+  // Slices on several threads (parallel_items.h: the error of the first bad
+  // slice in order, as a loop would throw it; progress from this thread).
+  // Each writes its own part of `voxels`, so the volume is the same
+  // whatever the threads do.
+  const std::size_t bitsAllocated = static_cast<std::size_t>(p.format.bitsAllocated);
+  io::forEachItem(
+      g.order.size(),
+      [&](std::size_t k) {
+        const fs::path& file = s.files[g.order[k]];
+        if (scan.number(file, kSamplesPerPixel, 1.0) != 1.0)
+          throw std::runtime_error(file.string() + ": has colour pixels; the series' first slice has not");
+        if (scan.number(file, kBitsAllocated, 0.0) != static_cast<double>(bitsAllocated))
+          throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
+        // Native pixels as wide as the voxels are copied into their place and
+        // rescaled there; others go through a slice of stored values.
+        std::byte* const dest = voxels.data() + k * *sliceVoxels * outSize;
+        const auto span = scanned.pixelDataOf(file);
+        std::vector<char> slice;
+        const bool inPlace = outSize * 8 == bitsAllocated &&
+                             copyNativePixels(file, span, p.format, g.dimensions.x, g.dimensions.y, 1,
+                                              reinterpret_cast<char*>(dest));
+        if (!inPlace) storedDicomPixels(file, span, p.format, g.dimensions.x, g.dimensions.y, 1, slice);
+        rescalePixels(inPlace ? reinterpret_cast<const char*>(dest) : slice.data(), *sliceVoxels, p.format,
+                      p.rescales[g.order[k]], p.output, dest);
+      },
+      [&](std::size_t done) {
+        options.report(static_cast<float>(done) / static_cast<float>(g.order.size()),
+                       "reading " + std::to_string(done) + " of " + std::to_string(g.order.size()) + " slices");
+      });
   options.report(1.0f, "read " + std::to_string(g.order.size()) + " slices");
   auto volume = std::make_shared<Volume>(g.dimensions, p.output, std::move(voxels), glm::vec3(g.spacing));
   volume->setModelToWorld(glm::mat4(g.modelToWorld));
