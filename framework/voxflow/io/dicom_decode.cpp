@@ -74,10 +74,13 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   std::unique_ptr<std::istringstream> bytes;
   {
     // From memory: GDCM seeks before most reads (see dicom_reader.cpp).
-    std::ifstream in(file, std::ios::binary);
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
-    bytes = std::make_unique<std::istringstream>(
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    std::string all(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+    in.seekg(0);
+    in.read(all.data(), static_cast<std::streamsize>(all.size()));  // one read, not a byte at a time
+    all.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    bytes = std::make_unique<std::istringstream>(std::move(all));
   }
   gdcm::Reader reader;
   reader.SetStream(*bytes);

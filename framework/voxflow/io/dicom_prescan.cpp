@@ -4,8 +4,10 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string_view>
+#include <vector>
 
 #include <gdcmDicts.h>
 #include <gdcmGlobal.h>
@@ -92,12 +94,30 @@ class Walker {
   bool ok() const { return static_cast<bool>(in_); }
   std::uint64_t size() const { return size_; }
 
+  // Element headers come one after another, so they are read through a
+  // window of the file (one seek and read per kWindow bytes, not per
+  // header); a read past the window (after a skipped value) moves it.
   bool read(std::uint64_t at, void* out, std::size_t n) {
     if (at > size_ || n > size_ - at) return false;
-    in_.clear();
-    in_.seekg(static_cast<std::streamoff>(at));
-    in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
-    return static_cast<bool>(in_);
+    if (n > kWindow) {
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(at));
+      in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
+      return static_cast<bool>(in_);
+    }
+    if (at < windowStart_ || at + n > windowStart_ + window_.size()) {
+      window_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(kWindow, size_ - at)));
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(at));
+      in_.read(window_.data(), static_cast<std::streamsize>(window_.size()));
+      windowStart_ = at;
+      if (!in_) {
+        window_.clear();
+        return false;
+      }
+    }
+    std::memcpy(out, window_.data() + (at - windowStart_), n);
+    return true;
   }
   // Whether every byte from `at` to the end is zero.
   bool zerosFrom(std::uint64_t at) {
@@ -119,8 +139,11 @@ class Walker {
   }
 
  private:
+  static constexpr std::size_t kWindow = 16384;
   std::ifstream in_;
   std::uint64_t size_ = 0;
+  std::vector<char> window_;
+  std::uint64_t windowStart_ = 0;
 };
 
 // One element's header as the walk read it.
