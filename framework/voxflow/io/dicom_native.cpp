@@ -42,7 +42,7 @@ std::size_t swapUnit(const io::DicomPixelDataSpan& span, const DicomPixelFormat&
 
 bool nativeFramesReadable(const io::DicomPixelDataSpan& span, const DicomPixelFormat& format, std::size_t frameBytes) {
   const std::size_t unit = swapUnit(span, format);
-  return unit != 0 && frameBytes % unit == 0;
+  return !span.encapsulated && unit != 0 && frameBytes % unit == 0;
 }
 
 DicomNativePixels::DicomNativePixels(const std::filesystem::path& file, const io::DicomPixelDataSpan& span,
@@ -81,8 +81,10 @@ void DicomNativePixels::readFrame(std::size_t f, char* out) { readFrames(f, 1, o
 bool copyNativePixels(const std::filesystem::path& file, const std::optional<io::DicomPixelDataSpan>& span,
                       const DicomPixelFormat& format, int columns, int rows, std::size_t frames, char* out) {
   if (!span) return false;
-  DicomNativePixels native(file, *span, format, columns, rows, frames);
-  if (!nativeFramesReadable(*span, format, native.frameBytes() * frames)) return false;
+  const std::uint64_t bytes = static_cast<std::uint64_t>(columns) * static_cast<std::uint64_t>(rows) * frames *
+                              static_cast<std::uint64_t>(format.bitsAllocated / 8);
+  if (!nativeFramesReadable(*span, format, static_cast<std::size_t>(bytes))) return false;
+  DicomNativePixels native(file, *span, format, columns, rows, frames);  // refuses a short value, an overflow
   native.readFrames(0, frames, out);
   return true;
 }
@@ -90,11 +92,15 @@ bool copyNativePixels(const std::filesystem::path& file, const std::optional<io:
 void storedDicomPixels(const std::filesystem::path& file, const std::optional<io::DicomPixelDataSpan>& span,
                        const DicomPixelFormat& format, int columns, int rows, std::size_t frames,
                        std::vector<char>& out) {
-  if (span) {
-    const std::size_t bytes = static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows) * frames *
-                              static_cast<std::size_t>(format.bitsAllocated / 8);
-    out.resize(bytes);  // sizes the constructor below checks against the value's length first
-    if (copyNativePixels(file, span, format, columns, rows, frames, out.data())) return;
+  if (span && !span->encapsulated) {
+    const std::uint64_t bytes = static_cast<std::uint64_t>(columns) * static_cast<std::uint64_t>(rows) * frames *
+                                static_cast<std::uint64_t>(format.bitsAllocated / 8);
+    // Not more than the value holds: a header that claims more is refused
+    // by the copy, not allocated first.
+    if (bytes <= span->length) {
+      out.resize(static_cast<std::size_t>(bytes));
+      if (copyNativePixels(file, span, format, columns, rows, frames, out.data())) return;
+    }
   }
   out = decodeDicomPixels(file, format, columns, rows, frames);
 }

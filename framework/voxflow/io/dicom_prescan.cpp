@@ -240,6 +240,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                   " (only sequences, UN and encapsulated pixel data have one); the file is damaged");
     }
     pos = start;
+    if (depth == 0 && pixelData) pixelData_ = DicomPixelDataSpan{start, 0, true, big_, false};
     return items(pos, h, depth, !h.sequence);
   }
   const std::uint64_t left = w_.size() - start;
@@ -249,7 +250,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
   pos = start;
   if (h.sequence) return items(pos, h, depth, false);
   if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010)
-    pixelData_ = DicomPixelDataSpan{start, h.length, big_, !explicitVr_ || h.vr == "OW"};
+    pixelData_ = DicomPixelDataSpan{start, h.length, false, big_, !explicitVr_ || h.vr == "OW"};
   pos = start + h.length;
   return std::nullopt;
 }

@@ -25,19 +25,21 @@
 
 namespace voxflow::io {
 
-// Where the walk found native (defined-length) Pixel Data at the top level,
-// and how its bytes are laid out there: what the reader needs to copy the
-// pixels straight from the file (dicom_native.h). Deflated data sets and
-// files the walk stopped in have none (GDCM reads those).
+// Where the walk found the top-level Pixel Data, and how its bytes are laid
+// out there: what the reader needs to copy native pixels straight from the
+// file (dicom_native.h), and where the header ends (GDCM's header scan
+// reads no further). Deflated data sets and files the walk stopped in have
+// none (GDCM reads those).
 struct DicomPixelDataSpan {
-  std::uint64_t offset = 0, length = 0;  // the value's bytes in the file
+  std::uint64_t offset = 0, length = 0;  // the value's bytes in the file (length 0 when encapsulated)
+  bool encapsulated = false;             // fragments of compressed data (undefined length): GDCM's to decode
   bool bigEndian = false;                // Explicit VR Big Endian
   bool words = false;                    // VR OW (16-bit words); implicit VR counts as OW
 };
 
 // Why `file` must not be read as DICOM (a length beyond the end of the file,
 // bytes that are no data element), or nullopt when its elements add up.
-// `pixelData`, when given, is set where the walk passed native Pixel Data.
+// `pixelData`, when given, is set where the walk passed Pixel Data.
 std::optional<std::string> dicomElementProblem(const std::filesystem::path& file,
                                                std::optional<DicomPixelDataSpan>* pixelData = nullptr);
 
