@@ -1,6 +1,8 @@
 #pragma once
 // The pixel data of one DICOM file, decoded by GDCM as its transfer syntax
-// says (native or compressed) into stored values, frame after frame.
+// says into stored values, frame after frame: compressed (encapsulated)
+// pixel data and deflated data sets; native pixel data the pre-scan found
+// is copied from the file without GDCM (dicom_native.h), which chooses.
 //
 // The image is described to GDCM from the header values Voxflow read
 // (size, frames, pixel format), not by gdcm::ImageReader: that one also
