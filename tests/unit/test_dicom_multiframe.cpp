@@ -411,6 +411,54 @@ TEST_F(DicomMultiFrameFile, NativePixelsCopiedFromTheFileAreGdcmsDecodingBitForB
   }
 }
 
+// Compressed slices: GDCM is handed the fragments the pre-scan found, not
+// the file; the volume must be what GDCM's decoding of the whole file gives.
+TEST_F(DicomMultiFrameFile, CompressedSlicesAreDecodedFromTheirFragmentsAlone) {
+  for (const NativeCase& c : {NativeCase{16, 12, true, false, 1.0, -1024.0}, NativeCase{8, 8, false, false, 1.0, 0.0},
+                              NativeCase{32, 32, false, false, 1.0, 0.0}}) {
+    SCOPED_TRACE(std::to_string(c.allocated) + "/" + std::to_string(c.stored));
+    const fs::path series = dir_ / ("rle" + std::to_string(c.allocated));
+    fs::create_directories(series);
+    const DicomPixelFormat format{c.allocated, c.stored, c.isSigned};
+    std::vector<std::vector<std::uint32_t>> words;
+    for (int k = 0; k < 3; ++k) {
+      test::TestImage m;
+      m.columns = 6;
+      m.rows = 4;
+      m.bitsAllocated = c.allocated;
+      m.bitsStored = c.stored;
+      m.isSigned = c.isSigned;
+      m.intercept = c.intercept;
+      m.syntax = gdcm::TransferSyntax::RLELossless;
+      m.position = {0.0, 0.0, 1.5 * k};
+      m.words = wordsFor(c, 24, static_cast<std::uint32_t>(31 * k + c.allocated));
+      words.push_back(m.words);
+      ASSERT_TRUE(test::writeImage(m, series / ("s" + std::to_string(k) + ".dcm"), k + 1));
+    }
+    const VolumeSequence read = loadVolumeFile(series);
+    const Volume& v = *read.step(0);
+    ASSERT_EQ(v.dimensions(), glm::ivec3(6, 4, 3));
+    const std::size_t sliceBytes = 24 * voxelSize(v.voxelType());
+    for (int k = 0; k < 3; ++k) {
+      const fs::path file = series / ("s" + std::to_string(k) + ".dcm");
+      std::optional<io::DicomPixelDataSpan> span;
+      ASSERT_FALSE(io::dicomElementProblem(file, &span));
+      ASSERT_TRUE(span && span->encapsulated);
+      EXPECT_EQ(span->transferSyntax, "1.2.840.10008.1.2.5");
+      const std::vector<char> whole = decodeDicomPixels(file, format, 6, 4, 1);          // GDCM reads the file
+      const std::vector<char> fragments = decodeDicomPixels(file, format, 6, 4, 1, span);  // the fragments alone
+      EXPECT_EQ(whole, fragments);
+      std::vector<std::byte> expected(sliceBytes);
+      rescalePixels(whole.data(), 24, format, {c.slope, c.intercept}, v.voxelType(), expected.data());
+      EXPECT_TRUE(std::equal(expected.begin(), expected.end(), v.bytes().data() + k * sliceBytes)) << "slice " << k;
+      for (int i = 0; i < 24; ++i) {
+        const double want = truth(c, words[k][i]);  // float32 voxels for 32-bit pixels: to float's precision
+        ASSERT_NEAR(voxel(v, i % 6, i / 6, k), want, std::abs(want) * 1e-7) << "voxel " << i << " of slice " << k;
+      }
+    }
+  }
+}
+
 TEST_F(DicomMultiFrameFile, NativePixelDataShorterThanTheHeaderSaysIsRefusedNamingTheFile) {
   // 4 x 3 pixels of 16 bits written, 4 x 4 claimed: the copy from the file
   // refuses it as GDCM's decoding did.

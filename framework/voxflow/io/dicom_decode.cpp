@@ -9,9 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+// GCC 12 takes a copy of an empty value in GDCM's fragment reader
+// (gdcm::Fragment::ReadBacktrack, inlined here) for a null argument
+// (-Wnonnull): GDCM's code, not a null of this file's.
+#pragma GCC diagnostic ignored "-Wnonnull"
 #include <gdcmImage.h>
 #include <gdcmReader.h>
 #include <gdcmSequenceOfFragments.h>
+#include <gdcmSwapper.h>
 
 #include "voxflow/io/dicom_gdcm.h"
 #include "voxflow/io/size_limits.h"
@@ -63,34 +68,66 @@ void checkRle(const std::filesystem::path& file, const gdcm::DataElement& pixelD
   }
 }
 
+// The bytes of `file` from `offset` on, as a stream for GDCM (from memory:
+// GDCM seeks before most reads, see dicom_reader.cpp), read at once.
+std::unique_ptr<std::istringstream> bytesFrom(const std::filesystem::path& file, std::uint64_t offset) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
+  const std::uint64_t size = static_cast<std::uint64_t>(std::max<std::streamoff>(in.tellg(), 0));
+  std::string all(static_cast<std::size_t>(size > offset ? size - offset : 0), '\0');
+  in.seekg(static_cast<std::streamoff>(offset));
+  in.read(all.data(), static_cast<std::streamsize>(all.size()));
+  all.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return std::make_unique<std::istringstream>(std::move(all));
+}
+
+// The encapsulated Pixel Data whose value starts at `span.offset`, read by
+// GDCM's own fragment reader from those bytes alone (the pre-scan walked
+// the items before, so their lengths add up).
+gdcm::DataElement fragmentsAt(const std::filesystem::path& file, const io::DicomPixelDataSpan& span) {
+  const std::unique_ptr<std::istringstream> bytes = bytesFrom(file, span.offset);
+  gdcm::SmartPointer<gdcm::SequenceOfFragments> fragments = new gdcm::SequenceOfFragments;
+  try {
+    fragments->Read<gdcm::SwapperNoOp>(*bytes);  // encapsulated data is always little endian
+  } catch (...) {  // GDCM throws what it likes, strings included
+    throw std::runtime_error(file.string() + ": GDCM cannot read the fragments of its pixel data");
+  }
+  gdcm::DataElement pixelData(kPixelData);
+  pixelData.SetVR(gdcm::VR::OB);
+  pixelData.SetValue(*fragments);
+  return pixelData;
+}
+
 }  // namespace
 
 std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
-                                    int rows, std::size_t frames) {
+                                    int rows, std::size_t frames, const std::optional<io::DicomPixelDataSpan>& span) {
   const auto want = io::checkedProduct({static_cast<std::uint64_t>(columns), static_cast<std::uint64_t>(rows), frames,
                                         static_cast<std::uint64_t>(format.bitsAllocated / 8)});
   if (!want) throw std::runtime_error(file.string() + ": the pixels' size overflows");
   io::prepareGdcm();
-  std::unique_ptr<std::istringstream> bytes;
-  {
-    // From memory: GDCM seeks before most reads (see dicom_reader.cpp).
-    std::ifstream in(file, std::ios::binary | std::ios::ate);
-    if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
-    std::string all(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
-    in.seekg(0);
-    in.read(all.data(), static_cast<std::streamsize>(all.size()));  // one read, not a byte at a time
-    all.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-    bytes = std::make_unique<std::istringstream>(std::move(all));
+  gdcm::DataElement pixelData;
+  gdcm::TransferSyntax ts;
+  const gdcm::TransferSyntax spanTs(span ? gdcm::TransferSyntax::GetTSType(span->transferSyntax.c_str())
+                                         : gdcm::TransferSyntax::TS_END);
+  if (span && span->encapsulated && spanTs.IsValid() && spanTs.IsEncapsulated()) {
+    pixelData = fragmentsAt(file, *span);
+    ts = spanTs;
+  } else {
+    gdcm::Reader reader;
+    {
+      const std::unique_ptr<std::istringstream> bytes = bytesFrom(file, 0);
+      reader.SetStream(*bytes);
+      if (!reader.Read()) throw std::runtime_error(file.string() + ": GDCM cannot read the file");
+    }  // GDCM keeps what it read
+    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    if (!ds.FindDataElement(kPixelData) || ds.GetDataElement(kPixelData).IsEmpty())
+      throw std::runtime_error(file.string() + ": has no pixel data");
+    if (shortValue(ds, kBitsAllocated, 0) != static_cast<unsigned>(format.bitsAllocated))
+      throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
+    pixelData = ds.GetDataElement(kPixelData);
+    ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
   }
-  gdcm::Reader reader;
-  reader.SetStream(*bytes);
-  if (!reader.Read()) throw std::runtime_error(file.string() + ": GDCM cannot read the file");
-  bytes.reset();  // GDCM keeps what it read
-  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-  if (!ds.FindDataElement(kPixelData) || ds.GetDataElement(kPixelData).IsEmpty())
-    throw std::runtime_error(file.string() + ": has no pixel data");
-  if (shortValue(ds, kBitsAllocated, 0) != static_cast<unsigned>(format.bitsAllocated))
-    throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
   gdcm::Image image;
   image.SetNumberOfDimensions(frames > 1 ? 3 : 2);
   image.SetDimension(0, static_cast<unsigned>(columns));
@@ -108,13 +145,12 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
                                          static_cast<unsigned short>(bitsStored),
                                          static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
   image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
-  if (ts == gdcm::TransferSyntax::RLELossless) checkRle(file, ds.GetDataElement(kPixelData), format, frames);
+  if (ts == gdcm::TransferSyntax::RLELossless) checkRle(file, pixelData, format, frames);
   image.SetTransferSyntax(ts);
-  image.SetDataElement(ds.GetDataElement(kPixelData));
+  image.SetDataElement(pixelData);
   // Native pixel data shorter than the header says is refused before GDCM
   // copies it (it would read past the value).
-  const gdcm::ByteValue* native = ds.GetDataElement(kPixelData).GetByteValue();
+  const gdcm::ByteValue* native = pixelData.GetByteValue();
   const std::uint64_t have = native ? static_cast<std::uint64_t>(native->GetLength()) : image.GetBufferLength();
   if (have < *want || image.GetBufferLength() < *want) {
     throw std::runtime_error(file.string() + ": holds " + std::to_string(have) + " bytes of pixels, its header says " +

@@ -12,16 +12,24 @@
 // geometry is Voxflow's own anyway (dicom_geometry.h, dicom_frames.h).
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "voxflow/io/dicom_pixels.h"
+#include "voxflow/io/dicom_prescan.h"
 
 namespace voxflow {
 
 // `frames` frames of `columns` x `rows` pixels of `format`; throws naming the
 // file when its pixel data is missing, of another format or shorter than
 // that. The file's bytes are released before decoding.
+//
+// Where the pre-scan found encapsulated pixel data (`span`, with the file's
+// transfer syntax), GDCM is handed that element's fragments alone, read
+// from there, not the whole data set (whose header the reader scanned
+// already, Bits Allocated included); else it reads the whole file.
 std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
-                                    int rows, std::size_t frames);
+                                    int rows, std::size_t frames,
+                                    const std::optional<io::DicomPixelDataSpan>& span = std::nullopt);
 
 }  // namespace voxflow

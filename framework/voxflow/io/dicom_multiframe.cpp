@@ -276,12 +276,9 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   reader.SetStream(in);
   if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))
     throw std::runtime_error(file.string() + ": GDCM cannot read its header");
-  const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   DicomMultiFrame h;
   h.file = file;
-  h.native = ts == gdcm::TransferSyntax::ImplicitVRLittleEndian ||
-             ts == gdcm::TransferSyntax::ExplicitVRLittleEndian || ts == gdcm::TransferSyntax::ExplicitVRBigEndian;
   const double frames = numberOf(ds, kFrames, gdcm::VR::IS).value_or(1.0);
   if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
     throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
@@ -352,7 +349,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
   // would read them too; dicom_native.h); compressed ones GDCM decodes as a
   // whole, and holds them as read meanwhile.
   std::optional<io::DicomPixelDataSpan> span;
-  if (h.native) io::dicomElementProblem(h.file, &span);
+  io::dicomElementProblem(h.file, &span);
   const std::size_t frameBytes = *frameVoxels * storedSize;
   std::optional<DicomNativePixels> native;
   if (span && nativeFramesReadable(*span, h.format, frameBytes))
@@ -366,7 +363,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
     pixels.resize(frameBytes);
   } else {
     options.report(0.0f, "decoding " + name);
-    pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames);
+    pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames, span);
   }
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;

@@ -38,7 +38,6 @@ namespace voxflow {
 struct DicomMultiFrame {
   std::filesystem::path file;
   bool enhanced = false;  // frames described by functional groups; else classic (cine)
-  bool native = false;  // pixel data as stored (not compressed, not deflated): read frame by frame from the file
   std::size_t frames = 0;
   int columns = 0, rows = 0;
   DicomPixelFormat format;

@@ -102,7 +102,7 @@ void storedDicomPixels(const std::filesystem::path& file, const std::optional<io
       if (copyNativePixels(file, span, format, columns, rows, frames, out.data())) return;
     }
   }
-  out = decodeDicomPixels(file, format, columns, rows, frames);
+  out = decodeDicomPixels(file, format, columns, rows, frames, span);
 }
 
 }  // namespace voxflow

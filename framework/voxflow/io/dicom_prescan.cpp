@@ -179,6 +179,7 @@ class Prescan {
   std::filesystem::path file_;
   Walker w_;
   bool explicitVr_ = true, big_ = false;
+  std::string transferSyntax_;
   bool stopped_ = false;  // at a value the walk cannot follow (see value()): the rest is GDCM's
   std::optional<DicomPixelDataSpan> pixelData_;
 };
@@ -240,7 +241,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                   " (only sequences, UN and encapsulated pixel data have one); the file is damaged");
     }
     pos = start;
-    if (depth == 0 && pixelData) pixelData_ = DicomPixelDataSpan{start, 0, true, big_, false};
+    if (depth == 0 && pixelData) pixelData_ = DicomPixelDataSpan{start, 0, true, big_, false, transferSyntax_};
     return items(pos, h, depth, !h.sequence);
   }
   const std::uint64_t left = w_.size() - start;
@@ -250,7 +251,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
   pos = start;
   if (h.sequence) return items(pos, h, depth, false);
   if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010)
-    pixelData_ = DicomPixelDataSpan{start, h.length, false, big_, !explicitVr_ || h.vr == "OW"};
+    pixelData_ = DicomPixelDataSpan{start, h.length, false, big_, !explicitVr_ || h.vr == "OW", transferSyntax_};
   pos = start + h.length;
   return std::nullopt;
 }
@@ -384,6 +385,7 @@ std::optional<std::string> Prescan::run() {
     return fail("the file meta information has no Transfer Syntax UID (0002,0010); the file is damaged");
   if (metaSeen && pos + 8 > w_.size())
     return fail("nothing follows the file meta information (no data set); the file is truncated");
+  transferSyntax_ = transferSyntax;
   if (transferSyntax == "1.2.840.10008.1.2") explicitVr_ = false;
   else if (transferSyntax == "1.2.840.10008.1.2.2") big_ = true;
   else if (transferSyntax == "1.2.840.10008.1.2.1.99") return std::nullopt;  // deflated: GDCM inflates it

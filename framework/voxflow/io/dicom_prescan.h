@@ -35,6 +35,7 @@ struct DicomPixelDataSpan {
   bool encapsulated = false;             // fragments of compressed data (undefined length): GDCM's to decode
   bool bigEndian = false;                // Explicit VR Big Endian
   bool words = false;                    // VR OW (16-bit words); implicit VR counts as OW
+  std::string transferSyntax;            // the file meta information's UID, empty when there is none
 };
 
 // Why `file` must not be read as DICOM (a length beyond the end of the file,
