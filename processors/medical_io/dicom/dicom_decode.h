@@ -1,6 +1,8 @@
 #pragma once
 // The pixel data of one DICOM file, decoded by GDCM as its transfer syntax
-// says (native or compressed) into stored values, frame after frame.
+// says into stored values, frame after frame: compressed (encapsulated)
+// pixel data and deflated data sets; native pixel data the pre-scan found
+// is copied from the file without GDCM (dicom_native.h), which chooses.
 //
 // The image is described to GDCM from the header values Voxflow read
 // (size, frames, pixel format), not by gdcm::ImageReader: that one also
@@ -10,16 +12,24 @@
 // geometry is Voxflow's own anyway (dicom_geometry.h, dicom_frames.h).
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "medical_io/dicom/dicom_pixels.h"
+#include "medical_io/dicom/dicom_prescan.h"
 
 namespace voxflow {
 
 // `frames` frames of `columns` x `rows` pixels of `format`; throws naming the
 // file when its pixel data is missing, of another format or shorter than
 // that. The file's bytes are released before decoding.
+//
+// Where the pre-scan found encapsulated pixel data (`span`, with the file's
+// transfer syntax), GDCM is handed that element's fragments alone, read
+// from there, not the whole data set (whose header the reader scanned
+// already, Bits Allocated included); else it reads the whole file.
 std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
-                                    int rows, std::size_t frames);
+                                    int rows, std::size_t frames,
+                                    const std::optional<io::DicomPixelDataSpan>& span = std::nullopt);
 
 }  // namespace voxflow

@@ -4,12 +4,16 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string_view>
+#include <vector>
 
 #include <gdcmDicts.h>
 #include <gdcmGlobal.h>
 #include <gdcmVR.h>
+
+#include "medical_io/dicom/dicom_gdcm.h"
 
 namespace voxflow::io {
 namespace {
@@ -90,12 +94,30 @@ class Walker {
   bool ok() const { return static_cast<bool>(in_); }
   std::uint64_t size() const { return size_; }
 
+  // Element headers come one after another, so they are read through a
+  // window of the file (one seek and read per kWindow bytes, not per
+  // header); a read past the window (after a skipped value) moves it.
   bool read(std::uint64_t at, void* out, std::size_t n) {
     if (at > size_ || n > size_ - at) return false;
-    in_.clear();
-    in_.seekg(static_cast<std::streamoff>(at));
-    in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
-    return static_cast<bool>(in_);
+    if (n > kWindow) {
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(at));
+      in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
+      return static_cast<bool>(in_);
+    }
+    if (at < windowStart_ || at + n > windowStart_ + window_.size()) {
+      window_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(kWindow, size_ - at)));
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(at));
+      in_.read(window_.data(), static_cast<std::streamsize>(window_.size()));
+      windowStart_ = at;
+      if (!in_) {
+        window_.clear();
+        return false;
+      }
+    }
+    std::memcpy(out, window_.data() + (at - windowStart_), n);
+    return true;
   }
   // Whether every byte from `at` to the end is zero.
   bool zerosFrom(std::uint64_t at) {
@@ -117,8 +139,11 @@ class Walker {
   }
 
  private:
+  static constexpr std::size_t kWindow = 16384;
   std::ifstream in_;
   std::uint64_t size_ = 0;
+  std::vector<char> window_;
+  std::uint64_t windowStart_ = 0;
 };
 
 // One element's header as the walk read it.
@@ -154,6 +179,7 @@ class Prescan {
   std::filesystem::path file_;
   Walker w_;
   bool explicitVr_ = true, big_ = false;
+  std::string transferSyntax_;
   bool stopped_ = false;  // at a value the walk cannot follow (see value()): the rest is GDCM's
   std::optional<DicomPixelDataSpan> pixelData_;
 };
@@ -215,6 +241,7 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                   " (only sequences, UN and encapsulated pixel data have one); the file is damaged");
     }
     pos = start;
+    if (depth == 0 && pixelData) pixelData_ = DicomPixelDataSpan{start, 0, true, big_, false, transferSyntax_};
     return items(pos, h, depth, !h.sequence);
   }
   const std::uint64_t left = w_.size() - start;
@@ -223,7 +250,8 @@ std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, i
                 " bytes, but only " + std::to_string(left) + " are left in the file (a damaged or truncated file)");
   pos = start;
   if (h.sequence) return items(pos, h, depth, false);
-  if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010) pixelData_ = DicomPixelDataSpan{start, h.length};
+  if (depth == 0 && h.group == 0x7FE0 && h.element == 0x0010)
+    pixelData_ = DicomPixelDataSpan{start, h.length, false, big_, !explicitVr_ || h.vr == "OW", transferSyntax_};
   pos = start + h.length;
   return std::nullopt;
 }
@@ -357,6 +385,7 @@ std::optional<std::string> Prescan::run() {
     return fail("the file meta information has no Transfer Syntax UID (0002,0010); the file is damaged");
   if (metaSeen && pos + 8 > w_.size())
     return fail("nothing follows the file meta information (no data set); the file is truncated");
+  transferSyntax_ = transferSyntax;
   if (transferSyntax == "1.2.840.10008.1.2") explicitVr_ = false;
   else if (transferSyntax == "1.2.840.10008.1.2.2") big_ = true;
   else if (transferSyntax == "1.2.840.10008.1.2.1.99") return std::nullopt;  // deflated: GDCM inflates it
@@ -392,6 +421,7 @@ std::optional<std::string> Prescan::run() {
 
 std::optional<std::string> dicomElementProblem(const std::filesystem::path& file,
                                                std::optional<DicomPixelDataSpan>* pixelData) {
+  prepareGdcm();  // the walk looks VRs up in GDCM's dictionary
   Prescan scan(file);
   auto problem = scan.run();
   if (pixelData) *pixelData = problem ? std::nullopt : scan.pixelData();
