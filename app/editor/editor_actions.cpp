@@ -1,6 +1,7 @@
 #include "editor_actions.h"
 
 #include "voxflow/composite.h"
+#include "voxflow/composite_processor.h"
 #include "voxflow/composite_file.h"
 #include "voxflow/grouping.h"
 #include "voxflow/missing_processor.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "voxflow/json_number.h"
 
@@ -90,9 +92,42 @@ Processor& EditorActions::addProcessor(const std::string& type, const std::strin
   return *added;
 }
 
+namespace {
+
+// Why `id` may not be removed from inside the composite whose inside `net`
+// is: its relays and the inner ports and properties it exposes are what the
+// composite's own ports and properties are bound to, and removing one left
+// them pointing at nothing.
+std::optional<std::string> whyNotRemovableInside(const Network& net, const std::string& id) {
+  const auto* composite = dynamic_cast<const CompositeProcessor*>(net.owner());
+  if (!composite) return std::nullopt;
+  const auto refuse = [&](const std::string& what) {
+    return "cannot remove '" + id + "' from inside '" + composite->id() + "': " + what +
+           "; leave the composite and ungroup it to change what it exposes";
+  };
+  const auto ownerOf = [](const std::string& path) { return path.substr(0, path.find('.')); };
+  const Processor* p = net.find(id);
+  if (p && (p->info().type == "CompositeInput" || p->info().type == "CompositeOutput"))
+    return refuse("it relays one of the composite's ports");
+  for (const auto& in : composite->exposedInports())
+    for (const auto& target : in.targets)
+      if (ownerOf(target) == id) return refuse(target + " is fed by the composite's inport '" + in.outer->name() + "'");
+  for (const auto& out : composite->exposedOutports())
+    if (ownerOf(out.source) == id) return refuse(out.source + " is the composite's outport '" + out.outer->name() + "'");
+  for (const auto& path : composite->exposedPropertyPaths())
+    if (ownerOf(path) == id) return refuse(path + " is one of the composite's properties");
+  return std::nullopt;
+}
+
+}  // namespace
+
 void EditorActions::removeProcessors(const std::vector<std::string>& ids) {
   for (const auto& id : ids) {
     processor(id);  // throws for an unknown id
+    if (auto why = whyNotRemovableInside(doc_.edited(), id)) throw ActionError(*why);
+  }
+  for (const auto& id : ids) {
+    if (!doc_.edited().find(id)) continue;  // listed twice
     doc_.edited().remove(id);
     log_.info("removed '" + id + "'");
   }

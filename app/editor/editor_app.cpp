@@ -453,12 +453,18 @@ void EditorApp::autosaveNow() {
 }
 
 void EditorApp::restoreAutosave(const EditorState::Orphan& o) {
-  auto problems = document_.restore(o.text, o.origin);
+  // Read (and checked) first: a damaged autosave leaves the document as it
+  // is, unbound from the user's file, and stays on disk (editor_state.h).
+  const std::string text = EditorState::readOrphan(o);
+  auto problems = document_.restore(text, o.origin);
   selection_.clear();
   for (const auto& p : problems) log_.error("restoring: " + p.toString());
   log_.info("restored unsaved work of " + (o.origin.empty() ? std::string("an untitled workspace") : o.origin.string()) +
             " from " + o.file.string());
-  EditorState::discard(o);
+  // What did not load is still only in the autosave: it goes once it is all in.
+  if (problems.empty()) EditorState::discard(o);
+  else log_.warning("the autosave " + o.file.string() + " is kept: " + std::to_string(problems.size()) +
+                    " problem(s) while restoring it");
 }
 
 // ---------------------------------------------------------------- layout
@@ -770,7 +776,11 @@ void EditorApp::drawModals() {
                         o.file.filename().string().c_str());
       ImGui::SameLine();
       if (ImGui::SmallButton("Restore")) {
-        restoreAutosave(o);
+        try {
+          restoreAutosave(o);
+        } catch (const std::exception& e) {
+          log_.error(e.what());
+        }
         orphans_.clear();
         ImGui::CloseCurrentPopup();
       }

@@ -14,6 +14,7 @@
 #include "voxflow/atomic_file.h"
 #include "voxflow/json_parse.h"
 #include "voxflow/regular_file.h"
+#include "voxflow/workspace.h"
 
 namespace voxflow::editor {
 namespace {
@@ -131,10 +132,27 @@ std::vector<EditorState::Orphan> EditorState::orphanedAutosaves() const {
       delete p;
     });
     o.origin = readFile(withExtension(it->path(), ".origin"));
-    o.text = readFile(it->path());
     out.push_back(std::move(o));
   }
   return out;
+}
+
+std::string EditorState::readOrphan(const Orphan& orphan) {
+  std::string text;
+  try {
+    text = readRegularFile(orphan.file, "autosave");
+  } catch (const FileReadError& e) {
+    throw std::runtime_error(std::string(e.what()) + "; nothing was restored");
+  }
+  const auto parsed = parseJsonOrDiscarded(text);
+  std::string why;
+  if (parsed.is_discarded()) why = "it is not valid JSON";
+  else if (!parsed.is_object() || !parsed.contains("format") || parsed["format"] != kWorkspaceFormat)
+    why = std::string("it is not a Voxflow workspace (no \"format\": \"") + kWorkspaceFormat + "\")";
+  if (!why.empty())
+    throw std::runtime_error(orphan.file.string() + ": the autosave is damaged: " + why +
+                             "; nothing was restored, and the file is kept");
+  return text;
 }
 
 void EditorState::discard(const Orphan& orphan) {

@@ -42,7 +42,8 @@ class EditorState {
   struct Orphan {
     std::filesystem::path file;    // the autosave-<id>.json
     std::filesystem::path origin;  // what it was a change of (may be empty)
-    std::string text;
+    // The text is read only when it is restored (readOrphan): listing a
+    // folder of large autosaves must not hold them all in memory at once.
     // Holds its lock while any copy lives, so that two editors started at
     // once do not both offer it.
     std::shared_ptr<const int> claim;
@@ -50,6 +51,11 @@ class EditorState {
   // Autosaves left by editors that are no longer running (their lock is free).
   std::vector<Orphan> orphanedAutosaves() const;
   static void discard(const Orphan& orphan);
+  // The autosave's workspace text. Throws std::runtime_error naming the
+  // file when it cannot be read or is not a Voxflow workspace (a crash
+  // while writing, a damaged disk): such an autosave is never restored as an
+  // empty network, and never deleted, since it may be all that is left.
+  static std::string readOrphan(const Orphan& orphan);
 
  private:
   void saveRecent() const;

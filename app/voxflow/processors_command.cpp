@@ -63,7 +63,15 @@ int processorsCommand(const std::vector<std::string>& args) {
   loadPythonFiles(setup, options.python);
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
   auto list = nlohmann::ordered_json::array();
-  for (const auto* entry : setup.registry.all()) list.push_back(describe(*entry));
+  for (const auto* entry : setup.registry.all()) {
+    // A type whose factory fails is listed with why, and the rest still are.
+    try {
+      list.push_back(describe(*entry));
+    } catch (const std::exception& e) {
+      std::cerr << "warning: " << e.what() << "\n";
+      list.push_back({{"type", entry->info->type}, {"origin", entry->origin}, {"error", e.what()}});
+    }
+  }
   // A plugin's strings may hold any bytes: the output stays valid JSON.
   std::cout << list.dump(2, ' ', false, kReplaceBadUtf8) << "\n";
   return kOk;

@@ -24,6 +24,11 @@ struct Edge {
 Composite& groupIntoComposite(Network& net, const std::vector<std::string>& ids, const std::string& compositeId) {
   if (ids.empty()) throw NetworkError("nothing to group: select processors first");
   std::set<std::string> members(ids.begin(), ids.end());
+  // Each once: a second removal of the same id below would find nothing.
+  if (members.size() != ids.size())
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      if (std::count(ids.begin(), ids.end(), ids[i]) > 1)
+        throw NetworkError("cannot group: '" + ids[i] + "' is listed more than once");
   for (const auto& id : ids)
     if (!net.find(id)) throw NetworkError("cannot group: no processor '" + id + "'");
   std::vector<Edge> internal, incoming, outgoing;

@@ -1,14 +1,63 @@
 #include "voxflow/plugin_loader.h"
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <sstream>
 
 #include "voxflow/processor_registry.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
+namespace {
+
+// Why `file` cannot be a plugin for this program, checked before dlopen
+// sees it: dlopen opens a FIFO named x.so and waits for a writer forever,
+// and for a library of another machine it says only "No such file or
+// directory". The descriptor checked is this one; dlopen opens the path
+// again, which leaves a window only for someone who can already replace
+// files in the plugin folder.
+std::optional<std::string> whyNotPlugin(const std::filesystem::path& file) {
+  try {
+    InputFile in(file, "plugin");
+    unsigned char head[EI_NIDENT + 4] = {};
+    in.stream().read(reinterpret_cast<char*>(head), sizeof head);
+    if (in.stream().gcount() < static_cast<std::streamsize>(sizeof head) || std::memcmp(head, ELFMAG, SELFMAG) != 0)
+      return "'" + file.string() + "' is not a shared library (no ELF header)";
+    const int wantClass = sizeof(void*) == 8 ? ELFCLASS64 : ELFCLASS32;
+    if (head[EI_CLASS] != wantClass)
+      return "'" + file.string() + "' is a " + (head[EI_CLASS] == ELFCLASS64 ? "64" : "32") +
+             "-bit library; this Voxflow is " + std::to_string(8 * sizeof(void*)) + "-bit";
+    const int wantData = std::endian::native == std::endian::little ? ELFDATA2LSB : ELFDATA2MSB;
+    if (head[EI_DATA] != wantData) return "'" + file.string() + "' is a library of the other byte order";
+    std::uint16_t machine = 0;
+    std::memcpy(&machine, head + EI_NIDENT + 2, 2);  // e_machine, after e_type
+#if defined(__x86_64__)
+    constexpr std::uint16_t kMachine = EM_X86_64;
+    constexpr const char* kMachineName = "x86-64";
+#elif defined(__aarch64__)
+    constexpr std::uint16_t kMachine = EM_AARCH64;
+    constexpr const char* kMachineName = "AArch64";
+#else
+    constexpr std::uint16_t kMachine = 0;
+    constexpr const char* kMachineName = "";
+#endif
+    if (kMachine != 0 && machine != kMachine)
+      return "'" + file.string() + "' was built for another processor (ELF machine " + std::to_string(machine) +
+             "); this Voxflow runs on " + kMachineName;
+  } catch (const FileReadError& e) {
+    return "cannot load plugin '" + file.string() + "': " + e.reason();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 PluginLoader::~PluginLoader() {
   // Deliberately no dlclose: static ProcessorInfo objects of a plugin are
@@ -76,6 +125,7 @@ const PluginRecord& PluginLoader::tryLoad(const std::filesystem::path& file, Pro
     if (!std::filesystem::exists(file, ec)) throw PluginError("plugin '" + file.string() + "' does not exist");
     const auto absolute = std::filesystem::absolute(file);
     record.file = absolute;
+    if (auto why = whyNotPlugin(absolute)) throw PluginError(*why);
     void* handle = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) throw PluginError("cannot load plugin '" + file.string() + "': " + ::dlerror());
     ::dlerror();

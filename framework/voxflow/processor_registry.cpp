@@ -20,7 +20,17 @@ bool ProcessorRegistry::add(const ProcessorInfo& info, ProcessorFactory factory)
     conflicts_.push_back({info.type, existing->origin, existing->file.string(), origin_, file_.string()});
     return false;
   }
-  entries_.emplace(info.type, RegisteredProcessor{&info, std::move(factory), origin_, file_});
+  // Every caller of a factory (create(), `voxflow processors`, the editor's
+  // list) gets a processor or an exception: a plugin's factory that returns
+  // null is named here instead of being dereferenced somewhere else.
+  ProcessorFactory checked = [factory = std::move(factory), type = info.type, origin = origin_, file = file_] {
+    auto made = factory();
+    if (!made)
+      throw std::runtime_error("the factory of processor type '" + type + "' from " +
+                               describeOrigin(origin, file.string()) + " made no processor (it returned null)");
+    return made;
+  };
+  entries_.emplace(info.type, RegisteredProcessor{&info, std::move(checked), origin_, file_});
   return true;
 }
 

@@ -82,7 +82,15 @@ void loadProcessors(const json& list, const ojson* ordered, Network& net, const 
       continue;
     }
     const std::string idText = idIt->get<std::string>(), typeText = typeIt->get<std::string>();
-    auto proc = registry.create(typeText);
+    // A factory is a plugin's or a composite file's code: what it throws
+    // is a problem of this processor, and the rest still loads.
+    std::unique_ptr<Processor> proc;
+    try {
+      proc = registry.create(typeText);
+    } catch (const std::exception& e) {
+      problems.add(at(pointer + "/type", processorContext(idText)), "cannot make a '" + typeText + "': " + e.what());
+      continue;
+    }
     if (!proc) {
       std::string hint;
       if (entry.contains("plugin") && entry["plugin"].is_string())

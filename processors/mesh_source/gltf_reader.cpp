@@ -1,18 +1,23 @@
 #include "mesh_source/gltf_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
+
+#include "voxflow/io/size_limits.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -22,6 +27,18 @@ namespace fs = std::filesystem;
 // The node hierarchy is walked recursively; a file may claim any depth or
 // even a cycle, which this bounds.
 constexpr int kMaxNodeDepth = 256;
+// A node may be the child of many: a 1 kB file whose 40 nodes each hold the
+// next one twice is a tree of 2^40 instances. One budget for the whole file
+// counts every instance and every vertex made, whatever path reaches it.
+constexpr std::uint64_t kMaxNodeInstances = std::uint64_t(1) << 20;
+// glTF buffers are at most 4 GiB (the .glb length field); text is bounded
+// far below that, as every text from outside is.
+constexpr std::uint64_t kMaxGltfFileBytes = std::uint64_t(1) << 32;
+
+struct Budget {
+  std::uint64_t instances = 0;
+  std::uint64_t bytes = 0;  // of the mesh being made
+};
 
 struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -62,12 +79,13 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     if (err) *err += "refusing to read '" + path + "': external files must lie in the glTF file's folder\n";
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (err) *err += "cannot open '" + path + "'\n";
+  try {
+    const std::string bytes = readRegularFile(path, "glTF buffer", kMaxGltfFileBytes);
+    out->assign(bytes.begin(), bytes.end());
+  } catch (const FileReadError& e) {
+    if (err) *err += std::string(e.what()) + "\n";
     return false;
   }
-  out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return true;
 }
 
@@ -129,16 +147,24 @@ AccessorView accessorView(const tinygltf::Model& model, int index, int component
   const std::size_t element = size * static_cast<std::size_t>(components);
   const std::size_t stride = view.byteStride > 0 ? view.byteStride : element;
   if (stride < element) throw Failure("buffer view " + std::to_string(a.bufferView) + ": stride smaller than an element");
-  // 64-bit sums of at most 2^32-sized terms from the file: no overflow.
-  const std::uint64_t viewEnd = static_cast<std::uint64_t>(view.byteOffset) + view.byteLength;
+  // Offsets, lengths and counts are the file's 64-bit claims: every sum and
+  // product is checked, or a byteOffset near 2^64 wraps past the test below
+  // and points far before the buffer.
+  const auto viewEndChecked = io::checkedSum(view.byteOffset, view.byteLength);
+  if (!viewEndChecked)
+    throw Failure("buffer view " + std::to_string(a.bufferView) + ": byteOffset " + std::to_string(view.byteOffset) +
+                  " + byteLength " + std::to_string(view.byteLength) + " overflows");
+  const std::uint64_t viewEnd = *viewEndChecked;
   if (viewEnd > buffer.data.size())
     throw Failure("buffer view " + std::to_string(a.bufferView) + " ends at byte " + std::to_string(viewEnd) +
                   ", past the end of buffer " + std::to_string(view.buffer) + " (" +
                   std::to_string(buffer.data.size()) + " bytes" +
                   (buffer.data.empty() ? ": absent or empty)" : ")"));
   if (a.count > 0) {
-    const std::uint64_t last = static_cast<std::uint64_t>(a.byteOffset) +
-                               static_cast<std::uint64_t>(stride) * (a.count - 1) + element;
+    const auto span = io::checkedProduct({static_cast<std::uint64_t>(stride), a.count - 1});
+    const auto lastChecked = span ? io::checkedSum(*span, static_cast<std::uint64_t>(a.byteOffset) + element)
+                                  : std::nullopt;
+    const std::uint64_t last = lastChecked && a.byteOffset <= view.byteLength ? *lastChecked : ~std::uint64_t{0};
     if (last > view.byteLength)
       throw Failure(name + " (" + std::to_string(a.count) + " elements) reaches byte " + std::to_string(last) +
                     " of buffer view " + std::to_string(a.bufferView) + ", which has " +
@@ -250,11 +276,14 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
   out.parts().push_back(std::move(part));
 }
 
-void addNode(const tinygltf::Model& model, int index, const glm::mat4& parent, int depth, Mesh& out) {
+void addNode(const tinygltf::Model& model, int index, const glm::mat4& parent, int depth, Mesh& out, Budget& budget) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size())
     throw Failure("node " + std::to_string(index) + " out of range (" + std::to_string(model.nodes.size()) + " nodes)");
   if (depth > kMaxNodeDepth)
     throw Failure("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " (a cycle?)");
+  if (++budget.instances > kMaxNodeInstances)
+    throw Failure("the scene places more than " + std::to_string(kMaxNodeInstances) +
+                  " node instances (nodes shared by many parents multiply)");
   const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
   const glm::mat4 transform = parent * nodeMatrix(node);
   if (node.mesh >= 0) {
@@ -266,9 +295,14 @@ void addNode(const tinygltf::Model& model, int index, const glm::mat4& parent, i
       std::string name = mesh.name.empty() ? "mesh " + std::to_string(node.mesh) : mesh.name;
       if (mesh.primitives.size() > 1) name += " primitive " + std::to_string(p);
       addPrimitive(model, mesh.primitives[p], transform, name, out);
+      const MeshPart& made = out.parts().back();
+      budget.bytes += made.positions.size() * 2 * sizeof(glm::vec3) + made.indices.size() * sizeof(std::uint32_t);
+      if (budget.bytes > io::allocationLimit())
+        throw Failure("the scene's instances make more than the allocation limit of " +
+                      std::to_string(io::allocationLimit() >> 20) + " MiB of triangles");
     }
   }
-  for (int child : node.children) addNode(model, child, transform, depth + 1, out);
+  for (int child : node.children) addNode(model, child, transform, depth + 1, out, budget);
 }
 
 Mesh toMesh(const tinygltf::Model& model) {
@@ -291,7 +325,8 @@ Mesh toMesh(const tinygltf::Model& model) {
     for (std::size_t i = 0; i < child.size(); ++i)
       if (!child[i]) roots.push_back(static_cast<int>(i));
   }
-  for (int root : roots) addNode(model, root, glm::mat4(1.0f), 0, mesh);
+  Budget budget;
+  for (int root : roots) addNode(model, root, glm::mat4(1.0f), 0, mesh, budget);
   if (mesh.triangleCount() == 0) throw Failure("the scene holds no triangles");
   return mesh;
 }
@@ -314,6 +349,17 @@ Mesh readGltfFromMemory(std::span<const std::uint8_t> bytes, const std::string& 
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  // tinygltf parses JSON with no bound on nesting (json_parse.h says why
+  // that matters): the text, or a .glb's JSON chunk, is checked first.
+  std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (binary) {
+    std::uint32_t chunkLength = 0;
+    if (bytes.size() >= 20) std::memcpy(&chunkLength, bytes.data() + 12, 4);
+    json = json.substr(std::min<std::size_t>(20, json.size()), chunkLength);
+  }
+  if (findExcessNesting(json, kMaxJsonDepth) != std::string_view::npos)
+    throw std::runtime_error(name + ": not a valid glTF file: its JSON nests deeper than " +
+                             std::to_string(kMaxJsonDepth) + " levels");
   bool ok = false;
   try {
     const auto length = static_cast<unsigned int>(bytes.size());
@@ -337,12 +383,9 @@ Mesh readGltfFromMemory(std::span<const std::uint8_t> bytes, const std::string& 
 }
 
 Mesh readGltf(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw std::runtime_error("file not found: " + path.string());
-  if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A regular file of at most 4 GiB, checked before a byte is read.
+  const std::string text = readRegularFile(path, "glTF file", kMaxGltfFileBytes);
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
   if (bytes.empty()) throw std::runtime_error(path.string() + ": the file is empty");
   fs::path base = path.parent_path();
   if (base.empty()) base = ".";

@@ -1,8 +1,12 @@
 #include "core/data_arrays.h"
 
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "voxflow/io/size_limits.h"
 
 namespace py = pybind11;
 
@@ -131,12 +135,23 @@ std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, glm::vec3 spacing,
   if (!type)
     throw py::type_error("dtype " + std::string(py::str(array.dtype())) +
                          " is not a voxel type: use uint8, int16, uint16 or float32 (e.g. array.astype(numpy.float32))");
+  // Each extent must fit Volume's int before it is cast (a broadcast array
+  // of shape (1, 1, 2^31) used to wrap to a negative size), and the bytes
+  // are a checked product before anything is allocated.
+  for (int a = 0; a < 3; ++a)
+    if (array.shape(a) > std::numeric_limits<std::int32_t>::max())
+      throw py::value_error("a volume's extents must be at most 2^31 - 1 voxels, got shape " + shapeText(array));
   const glm::ivec3 dims(static_cast<int>(array.shape(2)), static_cast<int>(array.shape(1)),
                         static_cast<int>(array.shape(0)));
   if (dims.x == 0 || dims.y == 0 || dims.z == 0)
     throw py::value_error("a volume must not be empty, got shape " + shapeText(array));
   const std::size_t size = voxelSize(*type);
-  std::vector<std::byte> voxels(static_cast<std::size_t>(dims.x) * dims.y * dims.z * size);
+  std::size_t bytes = 0;
+  if (__builtin_mul_overflow(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y),
+                             static_cast<std::size_t>(dims.z) * size, &bytes))
+    throw py::value_error("a volume of shape " + shapeText(array) + " needs more than 2^64 bytes");
+  io::checkAllocation("numpy array", bytes, "a volume of shape " + shapeText(array));
+  std::vector<std::byte> voxels(bytes);
   // The one copy: numpy writes straight into the volume's storage, whatever
   // the source's strides or byte order.
   const py::ssize_t s = static_cast<py::ssize_t>(size);

@@ -106,6 +106,12 @@ PyImage render(PyNetwork& n, const std::string& canvasId, std::optional<std::pai
     raise(errors().render, "no canvas '" + canvasId + "' (the network's canvases: " +
                                (canvases.empty() ? "none" : canvases) + ")");
   }
+  // Waited for without the GIL, so the render that holds it can finish.
+  std::unique_lock<std::mutex> lock(n.renderMutex, std::defer_lock);
+  {
+    py::gil_scoped_release release;
+    lock.lock();
+  }
   if (size) {
     if (size->first < 1 || size->second < 1 || size->first > 8192 || size->second > 8192)
       throw py::value_error("size must be (width, height) in 1..8192, got (" + std::to_string(size->first) + ", " +

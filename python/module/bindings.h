@@ -2,6 +2,7 @@
 // The pieces of the module, one per concept; module.cpp calls them in order.
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <pybind11/pybind11.h>
@@ -17,6 +18,10 @@ struct VOXFLOW_PYTHON_LOCAL PyNetwork {
   std::shared_ptr<Session> session;
   std::unique_ptr<Network> network;
   std::filesystem::path path;
+  // One render at a time: render(size=...) sets the canvas's size, evaluates
+  // (without the GIL) and takes the image; two threads interleaving those
+  // steps got each other's sizes.
+  std::mutex renderMutex;
   PyNetwork(std::shared_ptr<Session> s) : session(std::move(s)), network(std::make_unique<Network>()) {}
   ~PyNetwork();
 };

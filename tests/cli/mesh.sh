@@ -36,7 +36,7 @@ expect 0 "the written .glb renders" -- "$VOXFLOW" render "$TMP/show.json" --out 
 
 show "$TMP/absent.gltf"
 expect 1 "a missing glTF fails the render" -- "$VOXFLOW" render "$TMP/show.json" --out "$TMP/x1"
-contains "$TMP/err" "file not found" "says the file is missing"
+contains "$TMP/err" "no such file" "says the file is missing"
 head -c 300 "$TMP/ball.glb" >"$TMP/cut.glb"
 show "$TMP/cut.glb"
 expect 1 "a truncated .glb fails the render" -- "$VOXFLOW" render "$TMP/show.json" --out "$TMP/x2"

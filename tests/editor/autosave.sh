@@ -48,4 +48,19 @@ for f in "$VOXFLOW_EDITOR_STATE_DIR"/autosave-*.json; do
   [[ "$pid" =~ ^[0-9]+$ ]] && kill "$pid" 2>/dev/null
 done
 wait "$runner" 2>/dev/null
+
+# A damaged autosave (a crash while it was written, a bad disk) of the
+# user's workspace is not "restored" as an empty network bound to that file,
+# and it is not deleted: it may be all that is left of the work.
+printf '{"format": "voxflow-workspace", "version": 1, "processors": [{"id": "canvas", "type": "Canvas"}]}\n' \
+  >"$TMP/mine.json"
+cp "$TMP/mine.json" "$TMP/mine.before"
+printf '{"format": "voxflow-workspace", "version": 1, "processors": [{"id": "a", "ty' \
+  >"$VOXFLOW_EDITOR_STATE_DIR/autosave-2-1.json"
+printf '%s' "$TMP/mine.json" >"$VOXFLOW_EDITOR_STATE_DIR/autosave-2-1.origin"
+printf 'fail restore-autosave\nexpect-processors 0\nfail save\nquit\n' >"$TMP/damaged.txt"
+session 0 "a damaged autosave is not restored" "$TMP/damaged.txt"
+check "the log says it is damaged and kept" grep -q "the autosave is damaged: it is not valid JSON; nothing was restored, and the file is kept" "$TMP/log"
+check "the damaged autosave is still there" test -s "$VOXFLOW_EDITOR_STATE_DIR/autosave-2-1.json"
+check "the user's workspace is untouched" cmp -s "$TMP/mine.json" "$TMP/mine.before"
 finish

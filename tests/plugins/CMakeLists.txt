@@ -15,10 +15,11 @@ voxflow_test_plugin(voxflow_throwing_non_std_plugin throwing_plugin.cpp)
 target_compile_definitions(voxflow_throwing_non_std_plugin PRIVATE VOXFLOW_THROW_NON_STD)
 voxflow_test_plugin(voxflow_conflicting_plugin conflicting_plugin.cpp)
 voxflow_test_plugin(voxflow_volume_threshold_plugin volume_threshold_plugin.cpp)
+voxflow_test_plugin(voxflow_null_factory_plugin null_factory_plugin.cpp)
 # No entry point, and linked to nothing of Voxflow.
 add_library(voxflow_no_entry_plugin MODULE no_entry_plugin.cpp)
 set_target_properties(voxflow_no_entry_plugin PROPERTIES OUTPUT_NAME voxflow-no-entry-plugin PREFIX lib)
 
 set(VOXFLOW_TEST_PLUGINS voxflow_example_plugin voxflow_bad_abi_plugin voxflow_bad_compiler_plugin
     voxflow_throwing_plugin voxflow_throwing_non_std_plugin voxflow_conflicting_plugin
-    voxflow_volume_threshold_plugin voxflow_no_entry_plugin PARENT_SCOPE)
+    voxflow_volume_threshold_plugin voxflow_null_factory_plugin voxflow_no_entry_plugin PARENT_SCOPE)

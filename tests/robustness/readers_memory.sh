@@ -68,7 +68,7 @@ fi
 # FIFOs are never opened as volumes (they would block forever).
 mkfifo "$TMP/pipe.nii.gz" "$TMP/pipe.json"
 refused 1 60 10 "a FIFO named like a NIfTI file" -- "$VOXFLOW" info "$TMP/pipe.nii.gz"
-contains "$TMP/err" "pipe.nii.gz: is a FIFO (named pipe), not a regular file" "the message says what it is"
+contains "$TMP/err" "pipe.nii.gz: cannot open the volume file: not a regular file (a FIFO)" "the message says what it is"
 refused 1 60 10 "a FIFO as a raw description" -- "$VOXFLOW" info "$TMP/pipe.json"
 contains "$TMP/err" "not a regular file" "the message says what it is"
 mkfifo "$TMP/data.raw"

@@ -194,7 +194,7 @@ TEST_F(Gltf, MissingFileNamesIt) {
     readGltf(dir_ / "nope.glb");
     FAIL() << "no error";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("file not found"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("nope.glb"), std::string::npos) << e.what();
   }
 }
@@ -306,7 +306,7 @@ TEST_F(Gltf, MeshSourceStatusCarriesTheReason) {
   EvaluationContext ctx;
   Evaluator(net).evaluate(ctx);
   ASSERT_TRUE(source.status().isError());
-  EXPECT_NE(source.status().reason().find("file not found"), std::string::npos) << source.status().toString();
+  EXPECT_NE(source.status().reason().find("no such file"), std::string::npos) << source.status().toString();
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out.glb"));
 }
 

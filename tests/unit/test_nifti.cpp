@@ -441,7 +441,7 @@ TEST_F(NiftiFiles, BrokenHeadersAreClearErrors) {
   beyond.voxOffset = 100000;
   EXPECT_NE(errorOf(write("beyond.nii", niftiBytes(beyond, "").substr(0, 348))).find("holds only"), std::string::npos);
 
-  EXPECT_NE(errorOf(dir_ / "missing.nii").find("not found"), std::string::npos);
+  EXPECT_NE(errorOf(dir_ / "missing.nii").find("no such file"), std::string::npos);
 }
 
 // Real deflate (not only stored blocks), when the system's gzip is there.

@@ -122,7 +122,7 @@ TEST_F(RawFiles, ImpossibleDescriptionsAndMissingFiles) {
     readRawVolume(dir_ / "missing.raw", d);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
   }
   EXPECT_THROW(readRawVolume(dir_, d), std::runtime_error) << "a folder is not a raw file";
 }

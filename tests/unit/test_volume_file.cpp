@@ -89,8 +89,8 @@ TEST_F(VolumeFiles, UnknownExtensionListsTheSupportedOnes) {
 }
 
 TEST_F(VolumeFiles, MissingFilesAndMissingDescriptions) {
-  EXPECT_NE(errorOf(dir_ / "nothing.nii.gz").find("file not found"), std::string::npos);
-  EXPECT_NE(errorOf(dir_ / "nothing.vtk").find("file not found"), std::string::npos)
+  EXPECT_NE(errorOf(dir_ / "nothing.nii.gz").find("no such file"), std::string::npos);
+  EXPECT_NE(errorOf(dir_ / "nothing.vtk").find("no such file"), std::string::npos)
       << "a missing file is reported as missing, whatever its extension";
   std::ofstream(dir_ / "lonely.raw") << "xxxx";
   const std::string m = errorOf(dir_ / "lonely.raw");

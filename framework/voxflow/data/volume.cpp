@@ -11,6 +11,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "voxflow/data/volume_checks.h"
+
 namespace voxflow {
 namespace {
 
@@ -105,6 +107,16 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
   // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
   const glm::vec3 extent = worldExtent();
   modelToWorld_ = glm::translate(glm::mat4(1.0f), -0.5f * extent) * glm::scale(glm::mat4(1.0f), extent);
+}
+
+void Volume::setModelToWorld(const glm::mat4& m) {
+  if (auto why = whyNotPlacement(m)) throw std::invalid_argument("Volume: " + *why);
+  modelToWorld_ = m;
+}
+
+void Volume::setDataRange(glm::dvec2 range) {
+  if (auto why = whyNotDataRange(range)) throw std::invalid_argument("Volume: " + *why);
+  dataRange_ = range;
 }
 
 std::size_t Volume::voxelCount() const {

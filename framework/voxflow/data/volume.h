@@ -37,7 +37,9 @@ class Volume {
   // VolumeSequence::withSharedDataRange), so one transfer function means the
   // same tissue at every step and differences between steps are real.
   glm::dvec2 dataRange() const { return dataRange_; }
-  void setDataRange(glm::dvec2 range) { dataRange_ = range; }
+  // Throws std::invalid_argument for a range that is not finite or runs
+  // backwards (volume_checks.h).
+  void setDataRange(glm::dvec2 range);
   double valueAt(int x, int y, int z) const;
   // valueAt mapped to [0,1] by dataRange(): what a transfer function sees.
   float normalizedAt(int x, int y, int z) const;
@@ -46,7 +48,9 @@ class Volume {
   // centres at (i+0.5)/dims). modelToWorld scales it to the physical size
   // (dims*spacing) and places it: by default centred at the origin.
   glm::mat4 modelToWorld() const { return modelToWorld_; }
-  void setModelToWorld(const glm::mat4& m) { modelToWorld_ = m; }
+  // Throws std::invalid_argument for a matrix that places nothing that can
+  // be shown (volume_checks.h): every producer passes this one check.
+  void setModelToWorld(const glm::mat4& m);
   glm::vec3 worldExtent() const { return glm::vec3(dims_) * spacing_; }
 
  private:

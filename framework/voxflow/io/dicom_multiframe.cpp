@@ -31,7 +31,7 @@ const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x001
     kPixelRepresentation(0x0028, 0x0103),
     kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kPixelSpacing(0x0028, 0x0030),
     kSliceThickness(0x0018, 0x0050), kIntercept(0x0028, 0x1052), kSlope(0x0028, 0x1053),
-    kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065),
+    kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065), kGridFrameOffsets(0x3004, 0x000C),
     // Functional groups (PS3.3 C.7.6.16).
     kPerFrame(0x5200, 0x9230), kShared(0x5200, 0x9229), kPlanePosition(0x0020, 0x9113),
     kPlaneOrientation(0x0020, 0x9116), kPixelMeasures(0x0028, 0x9110), kValueTransformation(0x0028, 0x9145),
@@ -237,9 +237,41 @@ void enhancedFrames(const fs::path& file, const gdcm::DataSet& ds, const DicomSl
   h.layout = volumesFromFrames(frames, file.string(), thickness > 0.0 ? thickness : 1.0, source);
 }
 
+// Frames of an RT Dose grid: one image position, and each frame's distance
+// along the slice normal in Grid Frame Offset Vector (PS3.3 C.8.8.3.2). The
+// offsets are relative to the first frame when the first is 0, else
+// coordinates along the normal whose first is the image's own: either way,
+// frame i lies (offset i - offset 0) from the position. The frames are one
+// 3D grid, placed and checked as slices are (dicom_geometry.h), not time.
+void doseGridFrames(const fs::path& file, const std::vector<double>& offsets, const DicomSlice& image,
+                    DicomRescale rescale, DicomMultiFrame& h) {
+  h.rescales.assign(h.frames, rescale);
+  if (!image.hasPosition)
+    throw std::runtime_error(file.string() + ": an RT Dose grid (Grid Frame Offset Vector) needs an Image Position");
+  const glm::dvec3 n = glm::normalize(glm::cross(image.rowDirection, image.columnDirection));
+  std::vector<DicomFrame> frames;
+  for (std::size_t i = 0; i < h.frames; ++i) {
+    if (!std::isfinite(offsets[i]))
+      throw std::runtime_error(file.string() + ": Grid Frame Offset Vector holds a value that is not a number");
+    DicomFrame f;
+    f.slice = image;
+    f.slice.name = frameName(i);
+    f.slice.position = image.position + (offsets[i] - offsets[0]) * n;
+    frames.push_back(f);
+  }
+  h.layout = volumesFromFrames(frames, file.string(), 1.0, "none: one dose grid");
+}
+
 // Frames of a classic multi-frame file: one image, times per frame.
 void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image, DicomRescale rescale,
                 DicomMultiFrame& h) {
+  if (ds.FindDataElement(kGridFrameOffsets)) {
+    const auto offsets = numbersOf(ds, kGridFrameOffsets, gdcm::VR::DS);
+    if (offsets.size() != h.frames)
+      throw std::runtime_error(file.string() + ": Number of Frames is " + std::to_string(h.frames) +
+                               " but Grid Frame Offset Vector has " + std::to_string(offsets.size()) + " values");
+    if (h.frames > 1) return doseGridFrames(file, offsets, image, rescale, h);
+  }
   h.rescales.assign(h.frames, rescale);
   std::vector<double> times;
   std::string source = "none: 1 s steps";

@@ -12,9 +12,12 @@
 //    temporal attribute), and the Cardiac Synchronization Sequence's Nominal
 //    Cardiac Trigger Delay Time or the Temporal Position Sequence's time
 //    offset make a time series: dicom_frames.h says how.
-//  - A classic multi-frame file (cine: ultrasound, XA, MR cine; one position
-//    for all frames) is a 2D+t series, each frame one step of depth 1; step
-//    times from Frame Time Vector (0018,1065) or Frame Time (0018,1063).
+//  - An RT Dose file with a Grid Frame Offset Vector (3004,000C) is one 3D
+//    grid: frame i lies that offset along the slice normal from the Image
+//    Position (relative to the first offset), stacked and checked as slices.
+//  - Another classic multi-frame file (cine: ultrasound, XA, MR cine; one
+//    position for all frames) is a 2D+t series, each frame one step of depth
+//    1; step times from Frame Time Vector (0018,1065) or Frame Time (0018,1063).
 //  - The header is read up to the pixel data (describe reads no pixels);
 //    native (uncompressed little endian) pixels read frame by frame straight
 //    from the file (peak memory: the volumes and one frame), compressed ones

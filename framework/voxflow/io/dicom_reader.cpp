@@ -22,6 +22,7 @@
 #include "voxflow/io/dicom_pixels.h"
 #include "voxflow/io/dicom_prescan.h"
 #include "voxflow/io/input_file.h"
+#include "voxflow/regular_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
@@ -86,9 +87,13 @@ std::unique_ptr<std::istream> scanStream(const fs::path& file) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
   if (!ec && size > kScanInMemoryLimit) return std::make_unique<std::ifstream>(file, std::ios::binary);
-  std::ifstream in(file, std::ios::binary);
-  return std::make_unique<std::istringstream>(
-      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  // Read as every input is (regular_file.h); a file that is no longer a
+  // regular file, or grew past the limit, scans as empty (not DICOM).
+  try {
+    return std::make_unique<std::istringstream>(readRegularFile(file, "DICOM file", kScanInMemoryLimit));
+  } catch (const FileReadError&) {
+    return std::make_unique<std::istringstream>(std::string());
+  }
 }
 
 // One scan of a set of files: the tags every step below needs, read up to
@@ -150,6 +155,18 @@ std::vector<fs::path> filesIn(const fs::path& folder) {
   return files;
 }
 
+// Whether `file` carries DICOM Part 10's "DICM" at byte 128.
+bool hasDicomPreamble(const fs::path& file) {
+  try {
+    InputFile in(file, "DICOM file");
+    char head[132] = {};
+    in.stream().read(head, sizeof head);
+    return in.stream().gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 struct Scanned {
   std::vector<DicomSeries> series;
   std::unique_ptr<Scan> scan;
@@ -162,11 +179,17 @@ Scanned scanSeries(const fs::path& path) {
   // Files whose element lengths do not add up never reach GDCM (which would
   // allocate what they claim): the one named is an error, others in a folder
   // are left out like any file that is not DICOM.
+  // A damaged file that says it is DICOM (the "DICM" preamble) may be a
+  // slice of the series: leaving it out would read a stack that silently
+  // lacks it (19 slices of 20), so it is an error too.
   std::vector<fs::path> files;
   for (const auto& f : filesIn(dir)) {
     if (auto problem = io::dicomElementProblem(f)) {
       std::error_code ec;
       if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problem);
+      if (hasDicomPreamble(f))
+        throw std::runtime_error(path.string() + ": a damaged DICOM file lies among the slices, and the series "
+                                 "would be read without it: " + *problem);
       continue;
     }
     files.push_back(f);
@@ -260,9 +283,49 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
                              std::to_string(format.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
   }
   if (format.bitsStored < 1 || format.bitsStored > format.bitsAllocated) format.bitsStored = format.bitsAllocated;
+  // Every attribute that decides a slice's values is checked on every slice,
+  // not taken from the first: a slice stored unsigned among signed ones (its
+  // 40000 read as -25536) or with other Bits Stored (30000 masked to 1328)
+  // would be silently different otherwise.
+  const auto same = [&](const fs::path& file, const gdcm::Tag& tag, const char* name, double expected,
+                        double otherwise) {
+    const double v = scan.number(file, tag, otherwise);
+    if (v != expected)
+      throw std::runtime_error(where.string() + ": slices differ in " + name + ": " + f.filename().string() + " has " +
+                               std::to_string(static_cast<long long>(expected)) + ", " + file.filename().string() +
+                               " has " + (std::isfinite(v) ? std::to_string(static_cast<long long>(v)) : "none"));
+  };
+  const double firstStored = scan.number(f, kBitsStored, format.bitsAllocated);
+  for (const auto& file : s.files) {
+    same(file, kSamplesPerPixel, "Samples per Pixel", 1.0, 1.0);
+    same(file, kBitsAllocated, "Bits Allocated", format.bitsAllocated, 16.0);
+    same(file, kBitsStored, "Bits Stored", firstStored, format.bitsAllocated);
+    same(file, kPixelRepresentation, "Pixel Representation", format.isSigned ? 1.0 : 0.0, 0.0);
+    const double frames = scan.number(file, kFrames, 1.0);
+    if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Number of Frames '" +
+                               scan.text(file, kFrames) + "'; it must be a whole number of at least 1");
+  }
+  // Rescale Slope and Intercept decide every value: one that is not a finite
+  // number is an error (a slope of 0, which some writers leave, means none),
+  // and so is one that turns the stored range into values past float32.
+  const double storedMax = std::ldexp(1.0, format.bitsStored);
   for (const auto& file : s.files) {
     DicomRescale r{scan.number(file, kSlope, 1.0), scan.number(file, kIntercept, 0.0)};
-    if (!std::isfinite(r.slope) || r.slope == 0.0) r.slope = 1.0;
+    const auto finiteOrAbsent = [&](const gdcm::Tag& t) {
+      const auto v = numbers(scan.text(file, t));
+      return scan.text(file, t).empty() || (v.size() == 1 && std::isfinite(v[0]));
+    };
+    if (!finiteOrAbsent(kSlope) || !finiteOrAbsent(kIntercept))
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Rescale Slope '" +
+                               scan.text(file, kSlope) + "' and Intercept '" + scan.text(file, kIntercept) +
+                               "'; both must be finite numbers");
+    if (r.slope == 0.0) r.slope = 1.0;
+    if (std::fabs(r.slope) * storedMax + std::fabs(r.intercept) > 3.0e38)
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Rescale Slope " +
+                               std::to_string(r.slope) + " and Intercept " + std::to_string(r.intercept) +
+                               ": its " + std::to_string(format.bitsStored) +
+                               "-bit values would pass what float32 holds");
     p.rescales.push_back(r);
     p.sameRescale = p.sameRescale && r == p.rescales.front();
   }

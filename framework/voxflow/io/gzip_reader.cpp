@@ -1,65 +1,102 @@
 #include "voxflow/io/gzip_reader.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
+#include <istream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <zlib.h>
 
-namespace voxflow::io {
-namespace {
-gzFile gz(void* f) { return static_cast<gzFile>(f); }
-}  // namespace
+#include "voxflow/regular_file.h"
 
-GzipReader::GzipReader(const std::filesystem::path& path) : path_(path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path.string() + ": file not found");
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::runtime_error(path.string() + ": not a regular file");
-  }
-  file_ = gzopen(path.c_str(), "rb");
-  if (!file_) {
-    throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
-  }
-  gzbuffer(gz(file_), 256 * 1024);  // fewer, larger reads: ~2x faster inflate here
+namespace voxflow::io {
+
+struct GzipReader::Inflater {
+  z_stream z{};
+  // 256 kB reads: fewer, larger reads inflated about 2x faster here.
+  std::vector<unsigned char> input = std::vector<unsigned char>(256 * 1024);
+  ~Inflater() { inflateEnd(&z); }
+};
+
+GzipReader::GzipReader(const std::filesystem::path& path, Format format, std::uint64_t offset)
+    : path_(path), file_(std::make_unique<InputFile>(path, "volume file")) {
+  if (offset > file_->size())
+    throw std::runtime_error(path.string() + ": the data should start at byte " + std::to_string(offset) +
+                             ", past the end of the file (" + std::to_string(file_->size()) + " bytes)");
+  std::istream& in = file_->stream();
+  in.seekg(static_cast<std::streamoff>(offset));
+  unsigned char magic[2] = {};
+  in.read(reinterpret_cast<char*>(magic), 2);
+  const std::streamsize got = in.gcount();
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  gzip_ = got == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+  compressed_ = format == Format::ZlibOrGzip || gzip_;
+  if (!compressed_) return;
+  z_ = std::make_unique<Inflater>();
+  // 15 + 32: a zlib or a gzip header, whichever the data has.
+  if (inflateInit2(&z_->z, 15 + 32) != Z_OK) throw std::runtime_error(path.string() + ": zlib cannot start");
 }
 
-GzipReader::~GzipReader() {
-  if (file_) gzclose_r(gz(file_));
+GzipReader::~GzipReader() = default;
+
+std::uint64_t GzipReader::fileSize() const { return file_->size(); }
+
+bool GzipReader::fill() {
+  std::istream& in = file_->stream();
+  z_stream& z = z_->z;
+  // What is left moves to the front (a gzip member's end can leave a byte).
+  if (z.avail_in > 0) std::memmove(z_->input.data(), z.next_in, z.avail_in);
+  in.read(reinterpret_cast<char*>(z_->input.data() + z.avail_in),
+          static_cast<std::streamsize>(z_->input.size() - z.avail_in));
+  const auto got = static_cast<uInt>(in.gcount());
+  z.next_in = z_->input.data();
+  z.avail_in += got;
+  return got > 0;
 }
 
 std::size_t GzipReader::read(void* dst, std::size_t n) {
   auto* out = static_cast<unsigned char*>(dst);
+  if (!compressed_) {
+    std::istream& in = file_->stream();
+    in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(n));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    position_ += got;
+    return got;
+  }
+  z_stream& z = z_->z;
   std::size_t done = 0;
-  while (done < n && !truncated_) {
-    // gzread takes an unsigned int; stay well below its limit.
-    const unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(n - done, 1u << 30));
-    const int got = gzread(gz(file_), out + done, chunk);
-    if (got > 0) {
-      done += static_cast<std::size_t>(got);
-      position_ += static_cast<std::uint64_t>(got);
-      continue;
-    }
-    int code = Z_OK;
-    const char* message = gzerror(gz(file_), &code);
-    if (code == Z_BUF_ERROR) {
-      // zlib's "unexpected end of file": the compressed stream was cut off.
-      truncated_ = true;
+  while (done < n && !ended_ && !truncated_) {
+    if (z.avail_in == 0 && !fill()) {
+      truncated_ = true;  // the file ends inside the stream
       break;
     }
-    if (got < 0 || (code != Z_OK && code != Z_STREAM_END)) {
-      std::string why = code == Z_ERRNO ? std::strerror(errno) : (message ? message : "unknown error");
-      // zlib prefixes its message with the path we name already.
-      const std::string prefix = path_.string() + ": ";
-      if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
-      throw std::runtime_error(path_.string() + ": " +
-                               (code == Z_DATA_ERROR ? "corrupt compressed data: " : "read error: ") +
-                               why + " (after " + std::to_string(position_) + " bytes)");
+    z.next_out = out + done;
+    z.avail_out = static_cast<uInt>(std::min<std::size_t>(n - done, 1u << 30));
+    const uInt before = z.avail_out;
+    const int status = inflate(&z, Z_NO_FLUSH);
+    const std::size_t produced = before - z.avail_out;
+    done += produced;
+    position_ += produced;
+    if (status == Z_STREAM_END) {
+      // gzip files may hold several members one after the other (cat a.gz
+      // b.gz); anything else after the end is not data.
+      if (z.avail_in < 2) fill();
+      if (gzip_ && z.avail_in >= 2 && z.next_in[0] == 0x1f && z.next_in[1] == 0x8b) {
+        inflateReset(&z);
+        continue;
+      }
+      ended_ = true;
+    } else if (status == Z_BUF_ERROR && produced == 0 && z.avail_in > 0) {
+      throw std::runtime_error(path_.string() + ": corrupt compressed data: inflate made no progress (after " +
+                               std::to_string(position_) + " bytes)");
+    } else if (status != Z_OK && status != Z_BUF_ERROR) {
+      throw std::runtime_error(path_.string() + ": corrupt compressed data: " +
+                               (z.msg ? z.msg : "zlib error " + std::to_string(status)) + " (after " +
+                               std::to_string(position_) + " bytes)");
     }
-    break;  // got == 0: end of file
   }
   return done;
 }
@@ -75,7 +112,5 @@ std::size_t GzipReader::skip(std::size_t n) {
   }
   return done;
 }
-
-bool GzipReader::compressed() const { return gzdirect(gz(file_)) == 0; }
 
 }  // namespace voxflow::io

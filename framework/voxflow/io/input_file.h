@@ -6,9 +6,10 @@
 
 namespace voxflow::io {
 
-// Throws std::runtime_error naming the file: "file not found", "is a FIFO
-// (named pipe), not a regular file", "is a character device, ...".
-// Returns the file's size.
+// Throws FileReadError (regular_file.h, a std::runtime_error) naming the
+// file: "x.nii: cannot open the volume file: not a regular file (a FIFO)".
+// Returns the file's size. Only for files that a library opens itself
+// (nifticlib, DCMTK); what Voxflow reads itself is opened with InputFile.
 std::uint64_t requireRegularFile(const std::filesystem::path& path);
 
 // Whether `path` is a folder (following links); false for anything missing.

@@ -7,11 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "voxflow/io/header_lines.h"
 #include "voxflow/io/input_file.h"
+#include "voxflow/io/referenced_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/raw_file_reader.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/zlib_inflate.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -49,17 +52,17 @@ bool isTrue(const std::string& v) { return lowerCase(v) == "true" || v == "1"; }
 }  // namespace
 
 MetaImageHeader readMetaImageHeader(const std::filesystem::path& path) {
-  const std::uint64_t fileSize = io::requireRegularFile(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  InputFile file(path, "MetaImage header");
+  std::istream& in = file.stream();
   const auto fail = [&](const std::string& what) { throw std::runtime_error(path.string() + ": " + what); };
   std::map<std::string, std::string> fields;  // lower-case key -> value
   std::string line;
   std::uint64_t headerBytes = 0;
+  std::size_t lineNumber = 0;
   bool ended = false;
   // The header is text up to and including the ElementDataFile line; 64 kB
   // of lines without it is not a MetaImage header.
-  while (headerBytes < 65536 && std::getline(in, line)) {
+  while (headerBytes < 65536 && io::readHeaderLine(in, line, path, lineNumber)) {
     headerBytes += line.size() + 1;
     const auto eq = line.find('=');
     if (eq == std::string::npos) {
@@ -125,6 +128,10 @@ MetaImageHeader readMetaImageHeader(const std::filesystem::path& path) {
     const auto o = origin.empty() ? std::vector<double>{0, 0, 0} : numbersOf(origin);
     const auto r = rotation.empty() ? std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1} : numbersOf(rotation);
     if (o.size() < 3 || r.size() < 9) fail("Offset needs 3 numbers and TransformMatrix 9");
+    for (double v : o)
+      if (!(std::fabs(v) <= 1e9)) fail("Offset '" + origin + "' must be finite numbers within 1e9 mm");
+    for (double v : r)
+      if (!std::isfinite(v)) fail("TransformMatrix '" + rotation + "' must be finite numbers");
     glm::dmat4 m(1.0);
     for (int a = 0; a < 3; ++a) {
       for (int c = 0; c < 3; ++c) m[a][c] = r[3 * a + c] * d.spacing[a];
@@ -140,10 +147,14 @@ MetaImageHeader readMetaImageHeader(const std::filesystem::path& path) {
   } else if (lowerCase(dataFile) == "list" || dataFile.find('%') != std::string::npos || dataFile.find(' ') != std::string::npos) {
     fail("ElementDataFile '" + dataFile + "' (a list of slice files) is not read; write one data file");
   } else {
-    h.dataFile = path.parent_path() / dataFile;
+    h.dataFile = io::referencedFile(path, dataFile, "ElementDataFile");
     d.headerOffset = 0;
   }
   const auto headerSize = numbersOf(get("headersize"));
+  if (!get("headersize").empty() &&
+      (headerSize.size() != 1 || headerSize[0] != std::floor(headerSize[0]) || headerSize[0] < -1.0 ||
+       headerSize[0] > 9.0e15))
+    fail("HeaderSize '" + get("headersize") + "' must be -1 or a whole number of bytes up to 9e15");
   if (!headerSize.empty() && headerSize[0] > 0) d.headerOffset += static_cast<std::uint64_t>(headerSize[0]);
   if (!headerSize.empty() && headerSize[0] == -1 && !h.compressed) {
     // -1: the voxels are the last bytes of the data file.
@@ -154,7 +165,6 @@ MetaImageHeader readMetaImageHeader(const std::filesystem::path& path) {
     if (!need || *need > dataSize) fail("HeaderSize -1 but " + h.dataFile.filename().string() + " is smaller than the voxels");
     d.headerOffset = dataSize - *need;
   }
-  (void)fileSize;
   return h;
 }
 

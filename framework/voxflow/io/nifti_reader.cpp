@@ -5,6 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <optional>
+#include <type_traits>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,9 +16,7 @@
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/gzip_reader.h"
-#include "voxflow/io/input_file.h"
 #include "voxflow/io/model_to_world.h"
-#include "voxflow/io/nifticlib_reader.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
 
@@ -23,13 +25,10 @@
 namespace voxflow {
 namespace {
 
-// NIfTI-1 header layout (nifti1.h), by byte offset: parsed by hand so that
-// the byte order can be decided before any field is trusted.
-constexpr std::size_t kHeaderSize = 348;
-constexpr std::size_t kOffDim = 40, kOffDatatype = 70, kOffPixdim = 76, kOffVoxOffset = 108,
-                      kOffSclSlope = 112, kOffSclInter = 116, kOffXyztUnits = 123,
-                      kOffDescrip = 148, kOffQformCode = 252, kOffSformCode = 254, kOffQuatern = 256,
-                      kOffSrow = 280, kOffMagic = 344;
+// Both header versions, by byte offset (nifti1.h, nifti2.h): parsed by hand
+// so that the byte order is decided before any field is trusted. NIfTI-2 has
+// the same fields in wider types and another order.
+constexpr std::size_t kHeader1 = 348, kHeader2 = 540;
 // deflate cannot compress better than about 1032:1; a .nii.gz whose header
 // claims more than that is lying, and saying so beats inflating it first.
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
@@ -51,6 +50,9 @@ constexpr std::array<StoredType, 17> kStoredTypes{{
 
 struct ParsedHeader {
   NiftiHeaderInfo info;
+  int version = 1;        // NIfTI-1 or NIfTI-2
+  bool pair = false;      // .hdr/.img: the voxels are in another file
+  std::size_t headerSize = kHeader1;
   short datatype = 0;
   std::size_t storedSize = 0;
   std::uint64_t voxelsPerStep = 0;
@@ -80,6 +82,56 @@ class HeaderFields {
   bool swap_;
 };
 
+// The fields that decide what is read, whichever version held them.
+struct Fields {
+  std::array<std::int64_t, 8> dim{};
+  short datatype = 0;
+  std::array<double, 8> pixdim{};
+  double voxOffset = 0;
+  double slope = 0, inter = 0;
+  int units = 0;
+  int qformCode = 0, sformCode = 0;
+  std::array<double, 6> quatern{};  // b, c, d, qoffset x, y, z
+  double srow[3][4] = {};
+  std::string descrip;
+};
+
+Fields fieldsOf1(const HeaderFields& f, const unsigned char* h) {
+  Fields x;
+  for (int i = 0; i < 8; ++i) x.dim[i] = f.get<short>(40 + 2 * i);
+  x.datatype = f.get<short>(70);
+  for (int i = 0; i < 8; ++i) x.pixdim[i] = f.get<float>(76 + 4 * i);
+  x.voxOffset = f.get<float>(108);
+  x.slope = f.get<float>(112);
+  x.inter = f.get<float>(116);
+  x.units = h[123];
+  x.descrip.assign(reinterpret_cast<const char*>(h + 148), strnlen(reinterpret_cast<const char*>(h + 148), 80));
+  x.qformCode = f.get<short>(252);
+  x.sformCode = f.get<short>(254);
+  for (int i = 0; i < 6; ++i) x.quatern[i] = f.get<float>(256 + 4 * i);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) x.srow[r][c] = f.get<float>(280 + 16 * r + 4 * c);
+  return x;
+}
+
+Fields fieldsOf2(const HeaderFields& f, const unsigned char* h) {
+  Fields x;
+  x.datatype = f.get<short>(12);
+  for (int i = 0; i < 8; ++i) x.dim[i] = f.get<std::int64_t>(16 + 8 * i);
+  for (int i = 0; i < 8; ++i) x.pixdim[i] = f.get<double>(104 + 8 * i);
+  x.voxOffset = static_cast<double>(f.get<std::int64_t>(168));
+  x.slope = f.get<double>(176);
+  x.inter = f.get<double>(184);
+  x.descrip.assign(reinterpret_cast<const char*>(h + 240), strnlen(reinterpret_cast<const char*>(h + 240), 80));
+  x.qformCode = f.get<std::int32_t>(344);
+  x.sformCode = f.get<std::int32_t>(348);
+  for (int i = 0; i < 6; ++i) x.quatern[i] = f.get<double>(352 + 8 * i);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) x.srow[r][c] = f.get<double>(400 + 32 * r + 8 * c);
+  x.units = f.get<std::int32_t>(500);
+  return x;
+}
+
 std::string shapeText(const NiftiHeaderInfo& h) {
   std::string s = std::to_string(h.dimensions.x) + "x" + std::to_string(h.dimensions.y) + "x" +
                   std::to_string(h.dimensions.z);
@@ -93,78 +145,60 @@ std::string claimText(const ParsedHeader& p) {
          std::to_string(p.info.dataOffset) + ")";
 }
 
-ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char* h) {
-  std::int32_t sizeofHdr;
-  std::memcpy(&sizeofHdr, h, 4);
-  const auto swapped32 = [](std::int32_t v) {
-    auto u = static_cast<std::uint32_t>(v);
-    return static_cast<std::int32_t>((u >> 24) | ((u >> 8) & 0xff00u) | ((u << 8) & 0xff0000u) | (u << 24));
-  };
-  bool swap = false;
-  if (sizeofHdr == 348) {
-    swap = false;
-  } else if (swapped32(sizeofHdr) == 348) {
-    swap = true;
-  } else if (sizeofHdr == 540 || swapped32(sizeofHdr) == 540) {
-    fail(path, "is a NIfTI-2 file; only NIfTI-1 is supported");
-  } else {
-    fail(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeofHdr) + ", must be 348)");
-  }
-  const char* magic = reinterpret_cast<const char*>(h + kOffMagic);
-  if (std::memcmp(magic, "ni1", 4) == 0) {
-    fail(path, "is the header of a NIfTI-1 .hdr/.img pair; only single .nii/.nii.gz files are supported");
-  }
-  if (std::memcmp(magic, "n+1", 3) != 0) {
-    fail(path, "has no NIfTI-1 magic \"n+1\" at byte 344 (an Analyze 7.5 file?); not supported");
-  }
+std::int32_t swapped32(std::int32_t v) {
+  return static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(v)));
+}
 
-  const HeaderFields f(h, swap);
-  ParsedHeader p;
+// The header's version and byte order from sizeof_hdr: 348 or 540 either way.
+std::optional<std::pair<int, bool>> versionOf(const unsigned char* h) {
+  std::int32_t size;
+  std::memcpy(&size, h, 4);
+  if (size == 348) return std::pair{1, false};
+  if (swapped32(size) == 348) return std::pair{1, true};
+  if (size == 540) return std::pair{2, false};
+  if (swapped32(size) == 540) return std::pair{2, true};
+  return std::nullopt;
+}
+
+// Every rule of nifti_reader.h, once, for both versions and both layouts.
+ParsedHeader interpret(const std::filesystem::path& path, const Fields& x, ParsedHeader p) {
   NiftiHeaderInfo& info = p.info;
-  info.bigEndian = (std::endian::native == std::endian::little) == swap;
+  if (x.dim[0] < 1 || x.dim[0] > 7)
+    fail(path, "header has dim[0] = " + std::to_string(x.dim[0]) + ", must be 1..7 (corrupt header)");
+  std::array<std::int64_t, 8> n{1, 1, 1, 1, 1, 1, 1, 1};
+  for (int i = 1; i <= x.dim[0]; ++i) {
+    if (x.dim[i] < 1 || x.dim[i] > std::numeric_limits<std::int32_t>::max())
+      fail(path, "header has dim[" + std::to_string(i) + "] = " + std::to_string(x.dim[i]) +
+                     (x.dim[i] < 1 ? ", must be at least 1 (corrupt header)" : ", more than 2^31 - 1"));
+    n[i] = x.dim[i];
+  }
+  for (int i = 5; i <= 7; ++i)
+    if (n[i] != 1)
+      fail(path, "has " + std::to_string(x.dim[0]) + " dimensions (dim[" + std::to_string(i) + "] = " +
+                     std::to_string(n[i]) + "); only 3D and 4D are supported");
+  info.dimensions = {static_cast<int>(n[1]), static_cast<int>(n[2]), static_cast<int>(n[3])};
+  info.timesteps = static_cast<int>(n[4]);
+  p.voxelsPerStep = static_cast<std::uint64_t>(n[1]) * static_cast<std::uint64_t>(n[2]) * static_cast<std::uint64_t>(n[3]);
 
-  std::array<short, 8> dim{};
-  for (int i = 0; i < 8; ++i) dim[i] = f.get<short>(kOffDim + 2 * i);
-  if (dim[0] < 1 || dim[0] > 7) {
-    fail(path, "header has dim[0] = " + std::to_string(dim[0]) + ", must be 1..7 (corrupt header)");
-  }
-  std::array<int, 8> n{1, 1, 1, 1, 1, 1, 1, 1};
-  for (int i = 1; i <= dim[0]; ++i) {
-    if (dim[i] < 1) {
-      fail(path, "header has dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) +
-                     ", must be at least 1 (corrupt header)");
-    }
-    n[i] = dim[i];
-  }
-  for (int i = 5; i <= 7; ++i) {
-    if (n[i] != 1) {
-      fail(path, "has " + std::to_string(dim[0]) + " dimensions (dim[" + std::to_string(i) +
-                     "] = " + std::to_string(n[i]) + "); only 3D and 4D are supported");
-    }
-  }
-  info.dimensions = {n[1], n[2], n[3]};
-  info.timesteps = n[4];
-  p.voxelsPerStep = static_cast<std::uint64_t>(n[1]) * n[2] * n[3];
-
-  p.datatype = f.get<short>(kOffDatatype);
+  p.datatype = x.datatype;
   const auto type = std::find_if(kStoredTypes.begin(), kStoredTypes.end(),
                                  [&](const StoredType& t) { return t.code == p.datatype; });
-  if (type == kStoredTypes.end()) {
-    fail(path, "header has unknown datatype code " + std::to_string(p.datatype));
-  }
-  if (type->size == 0) {
+  if (type == kStoredTypes.end()) fail(path, "header has unknown datatype code " + std::to_string(p.datatype));
+  if (type->size == 0)
     fail(path, std::string("has datatype ") + type->name +
                    "; supported are uint8, int8, int16, uint16, int32, uint32, int64, uint64, float32, float64");
-  }
   info.storedType = type->name;
   p.storedSize = type->size;
 
-  const float slope = f.get<float>(kOffSclSlope);
-  const float inter = f.get<float>(kOffSclInter);
-  info.sclSlope = slope;
-  info.sclInter = inter;
-  info.scaled = std::isfinite(slope) && std::isfinite(inter) && slope != 0.0f &&
-                (slope != 1.0f || inter != 0.0f);
+  // Scaling: a slope of 0 or not finite means none (the standard); a valid
+  // slope with an intercept that is not a number is a broken header, not a
+  // reason to drop the slope silently (nibabel refuses it too).
+  info.sclSlope = x.slope;
+  info.sclInter = x.inter;
+  const bool slopeValid = std::isfinite(x.slope) && x.slope != 0.0;
+  if (slopeValid && !std::isfinite(x.inter))
+    fail(path, "has a valid scl_slope " + std::to_string(x.slope) + " but scl_inter is not a finite number");
+  info.scaled = slopeValid && (x.slope != 1.0 || x.inter != 0.0);
   if (info.scaled) {
     info.voxelType = VoxelType::Float32;
   } else {
@@ -177,27 +211,26 @@ ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char*
     }
   }
 
-  const unsigned char units = h[kOffXyztUnits];
-  float spaceScale = 1.0f;  // to mm
-  switch (units & 0x07) {
-    case 1: spaceScale = 1000.0f; break;  // metre
-    case 3: spaceScale = 0.001f; break;   // micron
-    default: break;                       // mm or unknown
+  double spaceScale = 1.0;  // to mm
+  switch (x.units & 0x07) {
+    case 1: spaceScale = 1000.0; break;  // metre
+    case 3: spaceScale = 0.001; break;   // micron
+    default: break;                      // mm or unknown
   }
   for (int i = 0; i < 3; ++i) {
-    const float s = std::fabs(f.get<float>(kOffPixdim + 4 * (i + 1))) * spaceScale;
+    const float s = static_cast<float>(std::fabs(x.pixdim[i + 1]) * spaceScale);
     info.spacing[i] = (std::isfinite(s) && s > 0.0f) ? s : 1.0f;
   }
   double timeScale = 0.0;  // to seconds; 0: not a time unit
-  switch (units & 0x38) {
+  switch (x.units & 0x38) {
     case 0: timeScale = 1.0; break;  // unknown: seconds, the common case
     case 8: timeScale = 1.0; break;
     case 16: timeScale = 1e-3; break;
     case 24: timeScale = 1e-6; break;
     default: break;  // Hz, ppm, rad/s: the 4th axis is not time
   }
-  double tr = static_cast<double>(f.get<float>(kOffPixdim + 16)) * timeScale;
-  if ((units & 0x38) <= 8 && tr >= 100.0) {
+  double tr = static_cast<double>(static_cast<float>(x.pixdim[4])) * timeScale;
+  if ((x.units & 0x38) <= 8 && tr >= 100.0) {
     // "Seconds" (or no unit) with a TR of minutes: old FSL wrote the TR in
     // milliseconds under the seconds code (nibabel's example4d.nii.gz says
     // 2000 "s"). No MR series steps that slowly, so read it as milliseconds.
@@ -206,88 +239,163 @@ ParsedHeader parseHeader(const std::filesystem::path& path, const unsigned char*
   }
   info.timeStep = (std::isfinite(tr) && tr > 0.0) ? tr : 1.0;
 
-  const float voxOffset = f.get<float>(kOffVoxOffset);
-  if (!std::isfinite(voxOffset) || voxOffset > 1e12f) {
-    fail(path, "header has an impossible vox_offset " + std::to_string(voxOffset));
-  }
-  info.dataOffset = voxOffset < static_cast<float>(kHeaderSize)
-                        ? 352
-                        : static_cast<std::uint64_t>(std::llround(voxOffset));
+  // vox_offset: where the voxels start in the data file. Below the header
+  // in a single file (old writers leave 0) it is taken as right after it;
+  // negative or absurd, the header is broken (not zeros from nowhere).
+  if (!std::isfinite(x.voxOffset) || x.voxOffset < 0.0 || x.voxOffset > 1e12)
+    fail(path, "header has an impossible vox_offset " + std::to_string(x.voxOffset));
+  if (p.pair) info.dataOffset = static_cast<std::uint64_t>(std::llround(x.voxOffset));
+  else if (x.voxOffset < static_cast<double>(p.headerSize)) info.dataOffset = p.headerSize + 4;
+  else info.dataOffset = static_cast<std::uint64_t>(std::llround(x.voxOffset));
 
-  // Orientation: sform preferred (the standard's advice), then qform.
-  const short qformCode = f.get<short>(kOffQformCode);
-  const short sformCode = f.get<short>(kOffSformCode);
-  glm::dmat4 ras(1.0);
-  bool finite = true;
-  if (sformCode > 0) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) {
-        const double v = f.get<float>(kOffSrow + 16 * r + 4 * c);
-        finite = finite && std::isfinite(v);
-        ras[c][r] = v * spaceScale;  // file units -> mm
-      }
-    if (finite) info.orientation = "sform";
-  }
-  if (info.orientation == "none" && qformCode > 0) {
-    double q[6];
-    for (int i = 0; i < 6; ++i) q[i] = f.get<float>(kOffQuatern + 4 * i);
-    const double qfac = f.get<float>(kOffPixdim) < 0.0f ? -1.0 : 1.0;
-    finite = std::all_of(q, q + 6, [](double v) { return std::isfinite(v); });
-    if (finite) {
-      const nifti_dmat44 m = nifti_quatern_to_dmat44(q[0], q[1], q[2], q[3], q[4], q[5], info.spacing.x / spaceScale,
-                                                     info.spacing.y / spaceScale, info.spacing.z / spaceScale, qfac);
+  // Orientation: the sform when its code says so (the standard's advice),
+  // else the qform; either only when it is finite and places the grid (an
+  // all-zero sform does not hide a valid qform).
+  const glm::dmat4 rasToLps(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
+                            glm::dvec4(0, 0, 0, 1));
+  const auto accept = [&](const glm::dmat4& ras, const char* name) {
+    for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) ras[c][r] = m.m[r][c] * spaceScale;
-      info.orientation = "qform";
-    }
+        if (!std::isfinite(ras[c][r])) return false;
+    const glm::dmat4 lps = rasToLps * ras;
+    if (!(std::fabs(glm::determinant(glm::dmat3(lps))) > 1e-12)) return false;  // places nothing
+    info.indexToLps = lps;
+    info.orientation = name;
+    return true;
+  };
+  bool placed = false;
+  if (x.sformCode > 0) {
+    glm::dmat4 ras(1.0);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) ras[c][r] = x.srow[r][c] * spaceScale;  // file units -> mm
+    placed = accept(ras, "sform");
   }
-  if (info.orientation != "none") {
-    // NIfTI's world is RAS (+x right, +y anterior); Voxflow's is DICOM's LPS.
-    const glm::dmat4 rasToLps(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
-                              glm::dvec4(0, 0, 0, 1));
-    info.indexToLps = rasToLps * ras;
-    if (std::fabs(glm::determinant(glm::dmat3(info.indexToLps))) < 1e-12) {
-      info.orientation = "none";  // a degenerate matrix places nothing
-      info.indexToLps = glm::dmat4(1.0);
-    }
+  if (!placed && x.qformCode > 0 && std::all_of(x.quatern.begin(), x.quatern.end(), [](double v) { return std::isfinite(v); })) {
+    const double qfac = x.pixdim[0] < 0.0 ? -1.0 : 1.0;
+    const nifti_dmat44 m = nifti_quatern_to_dmat44(x.quatern[0], x.quatern[1], x.quatern[2], x.quatern[3], x.quatern[4],
+                                                   x.quatern[5], info.spacing.x / spaceScale, info.spacing.y / spaceScale,
+                                                   info.spacing.z / spaceScale, qfac);
+    glm::dmat4 ras(1.0);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) ras[c][r] = m.m[r][c] * spaceScale;
+    accept(ras, "qform");
   }
 
-  const char* descrip = reinterpret_cast<const char*>(h + kOffDescrip);
-  std::string d(descrip, strnlen(descrip, 80));
+  std::string d = x.descrip;
   while (!d.empty() && (d.back() == ' ' || d.back() == '\n')) d.pop_back();
   info.description = d;
   return p;
 }
 
-// Opens the file, reads and parses the header, and does every size check
-// that is possible before the voxels are read.
-ParsedHeader openAndParse(const std::filesystem::path& path, io::GzipReader& in) {
-  unsigned char header[kHeaderSize];
-  const std::size_t got = in.read(header, kHeaderSize);
-  if (got < kHeaderSize) {
-    fail(path, "holds only " + std::to_string(got) + " bytes" + (in.compressed() ? " (uncompressed)" : "") +
-                   ", too few for a NIfTI-1 header (348 bytes)");
-  }
-  ParsedHeader p = parseHeader(path, header);
-  p.info.compressed = in.compressed();
+// The header (and, for a pair, which file holds the voxels) of `path`.
+struct Layout {
+  std::filesystem::path header, data;
+  bool pair = false;
+};
 
+std::string lowerName(const std::filesystem::path& p) {
+  std::string s = p.filename().string();
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+// `stem` + the first of `endings` that exists (else the first).
+std::filesystem::path partner(const std::filesystem::path& file, std::size_t cut, std::initializer_list<const char*> endings) {
+  const std::string name = file.filename().string();
+  const std::string stem = name.substr(0, name.size() - cut);
   std::error_code ec;
-  const std::uint64_t fileSize = std::filesystem::file_size(path, ec);
-  if (ec) fail(path, "cannot get its size: " + ec.message());
-  const std::uint64_t needed = p.info.dataOffset + p.totalBytes();
-  if (!p.info.compressed && fileSize < needed) {
+  for (const char* e : endings)
+    if (std::filesystem::exists(file.parent_path() / (stem + e), ec)) return file.parent_path() / (stem + e);
+  return file.parent_path() / (stem + *endings.begin());
+}
+
+Layout layoutOf(const std::filesystem::path& path) {
+  const std::string name = lowerName(path);
+  if (endsWith(name, ".img")) return {partner(path, 4, {".hdr", ".HDR"}), path, true};
+  if (endsWith(name, ".img.gz")) return {partner(path, 7, {".hdr.gz", ".hdr"}), path, true};
+  if (endsWith(name, ".hdr")) return {path, partner(path, 4, {".img", ".IMG", ".img.gz"}), true};
+  if (endsWith(name, ".hdr.gz")) return {path, partner(path, 7, {".img.gz", ".img"}), true};
+  return {path, path, false};
+}
+
+ParsedHeader parseHeader(const std::filesystem::path& path, io::GzipReader& in, bool pair) {
+  unsigned char h[kHeader2] = {};
+  const std::size_t got = in.read(h, 4);
+  const auto version = got == 4 ? versionOf(h) : std::nullopt;
+  if (got == 4 && !version) {
+    std::int32_t size;
+    std::memcpy(&size, h, 4);
+    fail(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(size) + ", must be 348; or 540 for NIfTI-2)");
+  }
+  const std::size_t headerSize = version && version->first == 2 ? kHeader2 : kHeader1;
+  const std::size_t rest = got == 4 ? in.read(h + 4, headerSize - 4) : 0;
+  if (got + rest < headerSize)
+    fail(path, "holds only " + std::to_string(got + rest) + " bytes" + (in.compressed() ? " (uncompressed)" : "") +
+                   ", too few for a NIfTI-" + std::to_string(headerSize == kHeader2 ? 2 : 1) + " header (" +
+                   std::to_string(headerSize) + " bytes)");
+  ParsedHeader p;
+  p.version = version->first;
+  p.headerSize = headerSize;
+  p.pair = pair;
+  const bool swap = version->second;
+  p.info.bigEndian = (std::endian::native == std::endian::little) == swap;
+  const HeaderFields f(h, swap);
+  // The magic: "n+1"/"n+2" a single file, "ni1"/"ni2" a pair's header.
+  const char* magic = reinterpret_cast<const char*>(h + (p.version == 1 ? 344 : 4));
+  const char digit = p.version == 1 ? '1' : '2';
+  const std::string single = std::string("n+") + digit, header = std::string("ni") + digit;
+  if (std::memcmp(magic, single.c_str(), 3) != 0 && std::memcmp(magic, header.c_str(), 3) != 0)
+    fail(path, "has no NIfTI-" + std::string(1, digit) + " magic \"" + single + "\" at byte " +
+                   std::to_string(p.version == 1 ? 344 : 4) +
+                   (p.version == 1 ? " (an Analyze 7.5 file?); not supported" : "; not a NIfTI-2 file"));
+  if (!pair && std::memcmp(magic, header.c_str(), 3) == 0)
+    fail(path, "is the header of a .hdr/.img pair (magic \"" + header + "\"); name it .hdr so that its .img is found");
+  return interpret(path, p.version == 1 ? fieldsOf1(f, h) : fieldsOf2(f, h), std::move(p));
+}
+
+// A file opened and its header parsed: the voxels' reader stands at the
+// header's end (a single file) or at the start of the .img (a pair).
+struct Opened {
+  Layout layout;
+  ParsedHeader p;
+  std::unique_ptr<io::GzipReader> header;
+  std::unique_ptr<io::GzipReader> pairData;
+  io::GzipReader& data() { return pairData ? *pairData : *header; }
+};
+
+// Opens the file(s), reads and parses the header, and does every size check
+// that is possible before the voxels are read.
+Opened openAndParse(const std::filesystem::path& path) {
+  Opened o;
+  o.layout = layoutOf(path);
+  o.header = std::make_unique<io::GzipReader>(o.layout.header);
+  o.p = parseHeader(o.layout.header, *o.header, o.layout.pair);
+  if (o.layout.pair) o.pairData = std::make_unique<io::GzipReader>(o.layout.data);
+  ParsedHeader& p = o.p;
+  io::GzipReader& in = o.data();
+  p.info.compressed = in.compressed();
+  const auto& where = o.layout.header;
+  const std::string holder = o.layout.pair ? o.layout.data.filename().string() : std::string("the file");
+
+  const std::uint64_t fileSize = in.fileSize();
+  const auto total = io::checkedProduct({p.voxelsPerStep, p.storedSize, static_cast<std::uint64_t>(p.info.timesteps)});
+  const auto needed = total ? io::checkedSum(p.info.dataOffset, *total) : std::nullopt;
+  if (!needed) fail(where, "header says " + shapeText(p.info) + " " + p.info.storedType + ": more than 2^64 bytes");
+  if (!p.info.compressed && fileSize < *needed) {
     const std::uint64_t have = fileSize > p.info.dataOffset ? fileSize - p.info.dataOffset : 0;
-    fail(path, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels");
+    fail(where, claimText(p) + " but " + holder + " holds only " + io::formatByteCount(have) + " of voxels");
   }
-  if (p.info.compressed && needed > fileSize * kMaxDeflateRatio + 65536) {
-    fail(path, claimText(p) + " but a gzip file of " + io::formatByteCount(fileSize) +
-                   " cannot hold that much (lying header)");
-  }
+  if (p.info.compressed && *needed > fileSize * kMaxDeflateRatio + 65536)
+    fail(where, claimText(p) + " but a gzip file of " + io::formatByteCount(fileSize) +
+                    " cannot hold that much (lying header)");
   if (p.voxelsPerStep > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()) ||
-      p.totalBytes() > std::numeric_limits<std::size_t>::max() / 2) {
-    fail(path, claimText(p) + ": too large to load");
-  }
-  return p;
+      p.totalBytes() > std::numeric_limits<std::size_t>::max() / 2)
+    fail(where, claimText(p) + ": too large to load");
+  return o;
 }
 
 // What readNifti() will allocate: every step in the output type.
@@ -302,12 +410,20 @@ T loadAs(const std::byte* p) {
   return v;
 }
 
+// A finite stored value that becomes no finite float32 (scl_slope 1e38, a
+// float64 of 1e300): refused, not turned into inf.
+struct ValueOverflow {
+  double stored, result;
+};
+
 template <typename Src, typename Dst>
 void convertRun(const std::byte* src, std::byte* dst, std::size_t n, bool scaled, double slope, double inter) {
   for (std::size_t i = 0; i < n; ++i) {
-    double v = static_cast<double>(loadAs<Src>(src + i * sizeof(Src)));
-    if (scaled) v = v * slope + inter;
+    const double stored = static_cast<double>(loadAs<Src>(src + i * sizeof(Src)));
+    const double v = scaled ? stored * slope + inter : stored;
     const Dst d = static_cast<Dst>(v);
+    if constexpr (std::is_floating_point_v<Dst>)
+      if (!std::isfinite(d) && std::isfinite(stored)) throw ValueOverflow{stored, v};
     std::memcpy(dst + i * sizeof(Dst), &d, sizeof d);
   }
 }
@@ -382,38 +498,43 @@ std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p, std::
 
 }  // namespace
 
-NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path) {
-  io::requireRegularFile(path);
-  io::GzipReader in(path);
-  return openAndParse(path, in).info;
-}
+NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path) { return openAndParse(path).p.info; }
 
 VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOptions& options) {
-  io::requireRegularFile(path);
-  io::GzipReader in(path);
-  const ParsedHeader p = openAndParse(path, in);
+  Opened o = openAndParse(path);
+  const ParsedHeader& p = o.p;
   const NiftiHeaderInfo& h = p.info;
+  const auto& where = o.layout.header;
+  io::GzipReader& in = o.data();
 
-  const std::uint64_t gap = h.dataOffset - kHeaderSize;  // extensions, skipped
-  if (in.skip(gap) < gap) {
-    fail(path, "vox_offset " + std::to_string(h.dataOffset) + " lies beyond the end of the data (" +
-                   io::formatByteCount(in.position()) + ")");
-  }
+  // A single file: extensions between the header and the voxels, skipped.
+  const std::uint64_t gap = o.layout.pair ? h.dataOffset : h.dataOffset - p.headerSize;
+  if (in.skip(gap) < gap)
+    fail(where, "vox_offset " + std::to_string(h.dataOffset) + " lies beyond the end of the data (" +
+                    io::formatByteCount(in.position()) + ")");
 
-  io::checkAllocation(path, outputBytes(p), claimText(p).substr(std::string("header says ").size()) + " as " +
-                                                std::string(voxelTypeName(h.voxelType)));
+  io::checkAllocation(where, outputBytes(p), claimText(p).substr(std::string("header says ").size()) + " as " +
+                                                 std::string(voxelTypeName(h.voxelType)));
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const std::uint64_t stepBytes = p.voxelsPerStep * voxelSize(h.voxelType);
   // A step of compressed data up to 16x the file's size is believed (medical
   // volumes deflate 2x to 10x); a larger claim must be proved by the stream.
-  const std::uint64_t believable = 16 * std::filesystem::file_size(path);
+  const std::uint64_t believable = 16 * in.fileSize();
   for (int t = 0; t < h.timesteps; ++t) {
-    std::vector<std::byte> voxels = readStep(in, p, believable);
+    std::vector<std::byte> voxels;
+    try {
+      voxels = readStep(in, p, believable);
+    } catch (const ValueOverflow& e) {
+      fail(where, "the stored value " + std::to_string(e.stored) + (h.scaled ? " scaled by scl_slope " +
+                                                                        std::to_string(h.sclSlope) + " and scl_inter " +
+                                                                        std::to_string(h.sclInter) : std::string()) +
+                      " is " + std::to_string(e.result) + ", beyond what float32 holds");
+    }
     if (voxels.size() < stepBytes) {
       const std::uint64_t have = in.position() - h.dataOffset;
-      fail(path, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels" +
-                     (in.truncated() ? " (the gzip stream is cut off)" : ""));
+      fail(where, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels" +
+                      (in.truncated() ? " (the gzip stream is cut off)" : ""));
     }
     auto volume = std::make_shared<Volume>(h.dimensions, h.voxelType, std::move(voxels), h.spacing);
     if (h.orientation != "none") volume->setModelToWorld(glm::mat4(indexToModelToWorld(h.indexToLps, h.dimensions)));
@@ -425,26 +546,6 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
-}  // namespace voxflow
-
-namespace voxflow {
-
-namespace {
-
-// "nifti-2" or "nifti-1-pair", for files nifticlib reads.
-std::string nifti2OrPair(const std::filesystem::path& path) {
-  io::GzipReader in(path);
-  unsigned char head[4] = {};
-  in.read(head, 4);
-  std::int32_t size;
-  std::memcpy(&size, head, 4);
-  return size == 540 || static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(size))) == 540
-             ? "nifti-2"
-             : "nifti-1-pair";
-}
-
-}  // namespace
-
 const VolumeReaderInfo& NiftiReader::info() const {
   static const VolumeReaderInfo kInfo{
       "nifti", {".nii", ".nii.gz", ".hdr", ".img", ".hdr.gz", ".img.gz"},
@@ -455,22 +556,20 @@ const VolumeReaderInfo& NiftiReader::info() const {
 }
 
 bool NiftiReader::recognizes(std::span<const unsigned char> head) const {
-  // An uncompressed single file: sizeof_hdr 348 in either byte order and "n+1".
-  if (head.size() < kHeaderSize) return false;
-  const bool size = (head[0] == 0x5c && head[1] == 1 && head[2] == 0 && head[3] == 0) ||
-                    (head[0] == 0 && head[1] == 0 && head[2] == 1 && head[3] == 0x5c);
-  const bool size2 = (head[0] == 0x1c && head[1] == 2 && head[2] == 0 && head[3] == 0) ||
-                     (head[0] == 0 && head[1] == 0 && head[2] == 2 && head[3] == 0x1c);
-  return (size && std::memcmp(head.data() + kOffMagic, "n+1", 4) == 0) ||
-         (size2 && std::memcmp(head.data() + 4, "n+2", 3) == 0);
+  // An uncompressed single file: sizeof_hdr 348 in either byte order and
+  // "n+1" at 344, or 540 and "n+2" at 4.
+  if (head.size() < kHeader1) return false;
+  const auto version = versionOf(head.data());
+  if (!version) return false;
+  return version->first == 1 ? std::memcmp(head.data() + 344, "n+1", 4) == 0
+                             : std::memcmp(head.data() + 4, "n+2", 3) == 0;
 }
 
 nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const VolumeReadOptions&) const {
-  io::requireRegularFile(path);
-  const bool viaLib = needsNifticlib(path);
-  const NiftiHeaderInfo h = viaLib ? readNiftiHeaderWithNifticlib(path) : readNiftiHeader(path);
+  const Opened o = openAndParse(path);
+  const NiftiHeaderInfo& h = o.p.info;
   nlohmann::json j;
-  j["format"] = viaLib ? nifti2OrPair(path) : "nifti-1";
+  j["format"] = "nifti-" + std::to_string(o.p.version) + (o.layout.pair ? "-pair" : "");
   j["compressed"] = h.compressed;
   j["dimensions"] = {h.dimensions.x, h.dimensions.y, h.dimensions.z};
   j["timesteps"] = h.timesteps;
@@ -491,8 +590,6 @@ nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const Vo
 }
 
 VolumeSequence NiftiReader::read(const std::filesystem::path& path, const VolumeReadOptions& options) const {
-  io::requireRegularFile(path);
-  if (needsNifticlib(path)) return readNiftiWithNifticlib(path, options);
   return readNifti(path, options);
 }
 

@@ -1,11 +1,14 @@
 #include "voxflow/io/raw_description_json.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
+
+#include "voxflow/io/referenced_file.h"
+#include "voxflow/json_parse.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -94,10 +97,10 @@ nlohmann::json rawDescriptionToJson(const RawVolumeDescription& d, const std::st
 
 RawVolumeFile readRawDescriptionFile(const std::filesystem::path& jsonPath) {
   const std::string where = jsonPath.string();
-  std::ifstream in(jsonPath);
-  if (!in) throw std::runtime_error(where + ": cannot open");
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw std::runtime_error(where + ": not valid JSON");
+  // Bounded like every text from outside (regular_file.h, json_parse.h).
+  nlohmann::json j = parseJsonOrDiscarded(readRegularFile(jsonPath, "raw description", std::size_t(1) << 20));
+  if (j.is_discarded()) throw std::runtime_error(where + ": not valid JSON (or nested deeper than " +
+                                                 std::to_string(kMaxJsonDepth) + " levels)");
   RawVolumeFile file;
   std::vector<std::string> problems;
   try {
@@ -106,7 +109,11 @@ RawVolumeFile readRawDescriptionFile(const std::filesystem::path& jsonPath) {
     problems.push_back(e.what());
   }
   if (j.is_object() && j.contains("file") && j["file"].is_string() && !j["file"].get<std::string>().empty()) {
-    file.dataFile = jsonPath.parent_path() / j["file"].get<std::string>();
+    try {
+      file.dataFile = io::referencedFile(jsonPath, j["file"].get<std::string>(), "\"file\"");
+    } catch (const std::runtime_error& e) {
+      problems.push_back(e.what());
+    }
   } else {
     problems.push_back(where + ": \"file\" (the raw data file, relative to this one) is missing");
   }

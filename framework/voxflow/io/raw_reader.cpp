@@ -10,6 +10,7 @@
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/input_file.h"
+#include "voxflow/regular_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
@@ -77,7 +78,9 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
   const std::uint64_t stepBytes = *stepBytesChecked;
   const std::uint64_t needed = *neededChecked;
 
-  const std::uint64_t fileSize = io::requireRegularFile(path);
+  // The descriptor that was checked is the one read (regular_file.h).
+  InputFile file(path, "raw data file");
+  const std::uint64_t fileSize = file.size();
   if (fileSize < needed) {
     throw std::runtime_error(
         path.string() + ": description says " + shape + " " + std::string(voxelTypeName(d.voxelType)) +
@@ -87,8 +90,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
   }
 
   io::checkAllocation(path, *dataBytes, "raw description " + shape + " " + std::string(voxelTypeName(d.voxelType)));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+  std::istream& in = file.stream();
   in.seekg(static_cast<std::streamoff>(d.headerOffset));
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;

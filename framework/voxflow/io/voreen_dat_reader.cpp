@@ -2,13 +2,15 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
-#include "voxflow/io/input_file.h"
+#include "voxflow/io/header_lines.h"
 #include "voxflow/io/raw_file_reader.h"
+#include "voxflow/io/referenced_file.h"
+#include "voxflow/io/size_limits.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -33,17 +35,17 @@ bool hasSidecar(const std::filesystem::path& path) {
 }  // namespace
 
 VoreenDatHeader readVoreenDatHeader(const std::filesystem::path& path) {
-  io::requireRegularFile(path);
   const auto fail = [&](const std::string& what) { throw std::runtime_error(path.string() + ": " + what); };
-  std::ifstream in(path);
-  if (!in) fail("cannot open");
+  // A .dat is only its header: read whole, bounded (10,000 lines of 64 kB at most).
+  InputFile file(path, "Voreen .dat header", std::uint64_t(16) << 20);
+  std::istream& in = file.stream();
   VoreenDatHeader h;
   RawVolumeDescription& d = h.description;
   bool haveResolution = false;
   std::string line;
-  int lines = 0;
-  while (std::getline(in, line)) {
-    if (++lines > 10000) fail("more than 10000 header lines: not a Voreen .dat file");
+  std::size_t lines = 0;
+  while (io::readHeaderLine(in, line, path, lines)) {
+    if (lines > 10000) fail("more than 10000 header lines: not a Voreen .dat file");
     if (trim(line).empty()) continue;
     const auto colon = line.find(':');
     if (colon == std::string::npos) fail("line " + std::to_string(lines) + " is not \"Key: value\" (not a Voreen .dat file?)");
@@ -52,7 +54,7 @@ VoreenDatHeader readVoreenDatHeader(const std::filesystem::path& path) {
     std::istringstream v(value);
     if (key == "ObjectFileName") {
       if (value.empty()) fail("ObjectFileName is empty");
-      h.dataFiles.push_back(path.parent_path() / value);
+      h.dataFiles.push_back(io::referencedFile(path, value, "ObjectFileName"));
     } else if (key == "TimeStep") {
       double t = 0;
       if (!(v >> t) || !std::isfinite(t)) fail("TimeStep '" + value + "' is not a number");
@@ -127,6 +129,14 @@ VolumeSequence VoreenDatReader::read(const std::filesystem::path& path, const Vo
     return readRawVolume(raw.dataFile, raw.description, options);
   }
   const VoreenDatHeader h = readVoreenDatHeader(path);
+  // One budget for the whole load, not one per step: 400 ObjectFileName
+  // lines naming one small raw file each pass a per-step check.
+  const auto total = io::checkedProduct({static_cast<std::uint64_t>(h.description.dims.x),
+                                         static_cast<std::uint64_t>(h.description.dims.y),
+                                         static_cast<std::uint64_t>(h.description.dims.z),
+                                         voxelSize(h.description.voxelType), h.dataFiles.size()});
+  if (!total) throw std::runtime_error(path.string() + ": its time steps describe more than 2^64 bytes");
+  io::checkAllocation(path, *total, std::to_string(h.dataFiles.size()) + " time steps");
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   RawVolumeDescription one = h.description;

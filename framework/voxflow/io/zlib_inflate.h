@@ -1,7 +1,8 @@
 #pragma once
 // Inflating a zlib or gzip stream (a MetaImage .zraw, a .mha's compressed
-// data) into exactly the number of bytes its header claims: decompression
-// stops there, however much more the stream would give, and the output
+// data; through GzipReader, the one zlib wrapper) into exactly the number of
+// bytes its header claims: decompression stops there, however much more the
+// stream would give, and the output
 // grows only as data arrives, so a lying header allocates nothing it does
 // not get.
 #include <cstdint>
