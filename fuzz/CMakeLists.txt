@@ -7,7 +7,12 @@
 find_package(GDCM REQUIRED)
 set(VOXFLOW_FUZZ_SECONDS 4 CACHE STRING "seconds each fuzz target runs under ctest")
 file(GLOB VOXFLOW_FUZZ_READER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/framework/voxflow/io/*.cpp)
+# What the readers use from outside io/: the one way files are opened and
+# JSON is parsed, and the volume's checks.
 set(VOXFLOW_FUZZ_DATA_SOURCES
+    ${PROJECT_SOURCE_DIR}/framework/voxflow/regular_file.cpp
+    ${PROJECT_SOURCE_DIR}/framework/voxflow/json_parse.cpp
+    ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_checks.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_sequence.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/voxel_type.cpp)

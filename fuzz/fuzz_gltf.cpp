@@ -6,7 +6,8 @@
 // Build and run by hand (clang, from the repository root):
 //   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined \
 //     -Iframework -Iprocessors fuzz/fuzz_gltf.cpp processors/mesh_source/gltf_reader.cpp \
-//     framework/voxflow/data/mesh.cpp -ltinygltf -o build/fuzz_gltf
+//     framework/voxflow/data/mesh.cpp framework/voxflow/regular_file.cpp framework/voxflow/json_parse.cpp \
+//     framework/voxflow/io/size_limits.cpp framework/voxflow/io/byte_count.cpp -ltinygltf -o build/fuzz_gltf
 //   build/fuzz_gltf -max_total_time=60 -max_len=65536 fuzz/corpus_gltf
 // The seed corpus (fuzz/corpus_gltf) holds small valid .gltf and .glb files.
 #include <cstddef>

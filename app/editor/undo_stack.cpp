@@ -3,6 +3,7 @@
 namespace voxflow::editor {
 
 void UndoStack::reset(std::string state) {
+  bytes_ = state.size();
   states_.assign(1, std::move(state));
   ids_.assign(1, nextId_++);
   index_ = 0;
@@ -10,13 +11,16 @@ void UndoStack::reset(std::string state) {
 
 bool UndoStack::push(std::string state) {
   if (!states_.empty() && states_[index_] == state) return false;
-  if (!states_.empty()) {
-    states_.resize(index_ + 1);
-    ids_.resize(index_ + 1);
+  while (states_.size() > index_ + 1) {  // what could be redone
+    bytes_ -= states_.back().size();
+    states_.pop_back();
+    ids_.pop_back();
   }
+  bytes_ += state.size();
   states_.push_back(std::move(state));
   ids_.push_back(nextId_++);
-  if (states_.size() > capacity_) {
+  while (states_.size() > 1 && (states_.size() > capacity_ || bytes_ > maxBytes_)) {
+    bytes_ -= states_.front().size();
     states_.erase(states_.begin());
     ids_.erase(ids_.begin());
   }

@@ -11,7 +11,11 @@ namespace voxflow::editor {
 
 class UndoStack {
  public:
-  explicit UndoStack(std::size_t capacity = 200) : capacity_(capacity) {}
+  // At most `capacity` states and `maxBytes` of them together (the oldest go
+  // first; the current one always stays): a count alone let 200 snapshots
+  // of a 50 MB workspace hold 10 GB.
+  explicit UndoStack(std::size_t capacity = 200, std::size_t maxBytes = std::size_t(512) << 20)
+      : capacity_(capacity), maxBytes_(maxBytes) {}
 
   // Forgets everything; `state` is the only, current state.
   void reset(std::string state);
@@ -29,6 +33,7 @@ class UndoStack {
   // states (the document compares it with the one it saved).
   std::size_t currentId() const { return ids_.at(index_); }
   std::size_t size() const { return states_.size(); }
+  std::size_t bytes() const { return bytes_; }
   std::size_t index() const { return index_; }
 
  private:
@@ -37,6 +42,8 @@ class UndoStack {
   std::size_t index_ = 0;
   std::size_t nextId_ = 0;
   std::size_t capacity_;
+  std::size_t maxBytes_;
+  std::size_t bytes_ = 0;  // of states_
 };
 
 }  // namespace voxflow::editor

@@ -20,7 +20,7 @@ using json = nlohmann::json;
 // One budget for everything one instance makes, however deep, whatever path:
 // the count starts when an instance is made from outside (a workspace, the
 // editor, registration's check) and every instance made inside counts.
-constexpr std::uint64_t kMaxCompositeInstances = 10000;
+constexpr std::uint64_t kMaxCompositeInstances = 1000;
 struct MakeBudget {
   int depth = 0;
   std::uint64_t made = 0;

@@ -1,5 +1,8 @@
 #include "voxflow/property.h"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "voxflow/json_parse.h"
 #include "voxflow/processor.h"
 
@@ -22,6 +25,16 @@ std::optional<std::string> Property::setFromString(std::string_view text, const 
     if (error && !firstError) firstError = error;
     return !error;
   };
+  // A number beyond double's range (1e400) is no JSON to nlohmann, and the
+  // text reading then said "got a string": say what it is instead.
+  if (!text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string_view::npos &&
+      text.find_first_of("0123456789") != std::string_view::npos) {
+    const std::string number(text);
+    char* end = nullptr;
+    const double v = std::strtod(number.c_str(), &end);
+    if (end == number.c_str() + number.size() && !std::isfinite(v))
+      return "'" + number + "' is a number beyond what a double holds (about 1.8e308)";
+  }
   auto parsed = parseJsonOrDiscarded(text);  // depth-bounded (json_parse.h)
   if (!parsed.is_discarded() && attempt(parsed)) return std::nullopt;
   if (text.find(',') != std::string_view::npos) {

@@ -85,7 +85,10 @@ struct InputFile::Stream {
 };
 
 InputFile::InputFile(const std::filesystem::path& file, const std::string& what, std::uint64_t maxBytes)
-    : path_(file), fd_(openChecked(file, what, maxBytes, size_)) {}
+    : path_(file) {
+  // In the body: size_ is initialised after fd_, which would reset it to 0.
+  fd_ = openChecked(file, what, maxBytes, size_);
+}
 
 InputFile::~InputFile() {
   if (!stream_ && fd_ >= 0) ::close(fd_);

@@ -1,6 +1,7 @@
 # Composites in the editor: group a selection into one node (the picture
 # stays the same), save it as a processor type, use that type, ungroup it,
-# and undo; a workspace with a missing plugin opens with a placeholder that
+# and undo (and, inside, what the composite's ports and properties are bound
+# to cannot be removed); a workspace with a missing plugin opens with a placeholder that
 # the plugin, loaded later, turns into the real processor.
 source "$(dirname "$0")/lib.sh"
 cat >"$TMP/group.txt" <<SCRIPT
@@ -16,6 +17,11 @@ export canvas $TMP/grouped.png
 save $TMP/grouped.json
 enter view
 expect-processors 4              # raycaster, background and the relays in-volume, out-image
+fail remove in-volume            # a relay of the composite's inport: the port would point at nothing
+fail remove raycaster            # what the composite's inport feeds
+fail remove background           # what its outport publishes
+fail group raycaster raycaster   # one id twice
+expect-processors 4
 set background.color [1,0,0,1]
 leave
 export canvas $TMP/red.png

@@ -1,5 +1,9 @@
 """numpy volumes into networks: every voxel type, spacing and transform,
 time series with a shared data range, and geometry through a ray caster."""
+import subprocess
+import sys
+import textwrap
+
 import numpy as np
 import pytest
 
@@ -67,6 +71,50 @@ def test_unsupported_arrays_are_refused_clearly():
         voxflow.Volume([[[1]]])
     with pytest.raises(TypeError, match="needs a VolumeInput"):
         voxflow.Network().add("Canvas").set_volume(np.zeros((2, 2, 2), np.uint8))
+
+
+def test_hostile_shapes_placements_and_ranges_are_refused():
+    # A broadcast view of 2^31 voxels along x costs no memory; its extent
+    # used to be cast to int (negative) and the copy wrote past the buffer.
+    wide = np.broadcast_to(np.zeros((1, 1, 1), np.uint8), (1, 1, 2**31))
+    with pytest.raises(ValueError, match=r"at most 2\^31 - 1 voxels, got shape \(1, 1, 2147483648\)"):
+        voxflow.Volume(wide)
+    with pytest.raises(ValueError, match="runs backwards"):
+        voxflow.Volume(np.zeros((2, 2, 2), np.uint8), data_range=(5, 1))
+    with pytest.raises(ValueError, match="not finite"):
+        voxflow.Volume(np.zeros((2, 2, 2), np.uint8), data_range=(0, float("nan")))
+    m = np.eye(4)
+    m[0, 3] = np.nan
+    with pytest.raises(ValueError, match="holds a value that is not finite"):
+        voxflow.Volume(np.zeros((2, 2, 2), np.uint8), model_to_world=m)
+
+
+def test_two_threads_rendering_on_first_use_do_not_deadlock(tmp_path):
+    """In a fresh interpreter (numpy's C API is set up on first use): two
+    threads render at once, each with its own size on one network."""
+    script = tmp_path / "race.py"
+    script.write_text(textwrap.dedent("""
+        import threading, numpy as np, voxflow
+        net = voxflow.Network()
+        net.add("VolumeInput", "vin").set_volume(np.ones((4, 4, 4), np.uint8))
+        net.add("RayCaster", "rc")
+        net.add("Canvas", "canvas")
+        net.connect("vin.volume", "rc.volume")
+        net.connect("rc.image", "canvas.image")
+        sizes, wrong = [(8, 6), (6, 8)], []
+        def run(size):
+            for _ in range(5):
+                image = net.render("canvas", size=size)
+                if (image.width, image.height) != size:
+                    wrong.append(((image.width, image.height), size))
+        threads = [threading.Thread(target=run, args=(s,)) for s in sizes]
+        [t.start() for t in threads]
+        [t.join() for t in threads]
+        assert not wrong, wrong
+        print("done")
+    """))
+    result = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0 and "done" in result.stdout, result.stderr
 
 
 def test_time_series_share_one_data_range():

@@ -18,7 +18,7 @@ PY
 args=()
 for f in "$TMP"/level*.composite.json; do args+=(--plugin "$f"); done
 refused 1 300 30 "40 composite types that each hold two of the one before" -- "$VOXFLOW" processors "${args[@]}"
-contains "$TMP/err" "more than 10000 composite instances" "says what multiplied"
+contains "$TMP/err" "more than 1000 composite instances" "says what multiplied"
 
 # A glTF scene whose 40 nodes each hold the next two: Fibonacci(40) paths to
 # the one triangle.

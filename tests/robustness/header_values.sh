@@ -11,7 +11,7 @@ render_volume() {  # render_volume FILE DESCRIPTION: a MIP of FILE must fail (ex
   cat >"$TMP/show.json" <<JSON
 {"format": "voxflow-workspace", "version": 1,
  "processors": [
-   {"id": "source", "type": "VolumeSource", "properties": {"file": "$1"}},
+   {"id": "source", "type": "VolumeSource", "properties": {"source": "file", "file": "$1", "placement": "file"}},
    {"id": "raycaster", "type": "RayCaster", "properties": {"mode": "mip"}},
    {"id": "canvas", "type": "Canvas", "properties": {"size": [16, 16]}}],
  "connections": [["source.volume", "raycaster.volume"], ["raycaster.image", "canvas.image"]]}
@@ -83,6 +83,11 @@ for name in headersize-huge headersize-2p64; do
   contains "$TMP/err" "$name.mhd: HeaderSize" "names the file and the key"
 done
 
+# Class H: a number beyond double's range is called that, not "a string".
+refused 2 300 30 "--set with 1e400" -- \
+  "$VOXFLOW" render "$SRC/workspaces/mip.json" --out "$TMP/out" --set raycaster.sampling_rate=1e400
+contains "$TMP/err" "'1e400' is a number beyond what a double holds" "says what the value is"
+
 # --- DICOM slices against each other ----------------------------------------
 python3 - "$TMP" <<'PY'
 import os, sys
@@ -112,10 +117,12 @@ data = open(f"{tmp}/damaged/s19.dcm", "rb").read()
 open(f"{tmp}/damaged/s19.dcm", "wb").write(data[:-10])
 # One file holding 16 frames whose Number of Frames says 0, or -1.
 for frames in ("0", "-1"):
-    write(f"{tmp}/frames{frames}.dcm", 2, 2, list(range(64)), frames=frames)
+    os.makedirs(f"{tmp}/frames{frames}")
+    write(f"{tmp}/frames{frames}/frames.dcm", 2, 2, list(range(64)), frames=frames, series="1.2.3.5")
 # An RT Dose grid: 3 frames of 4x4 at offsets 0, 2.5, 5 mm from (10, 20, 30).
-write(f"{tmp}/dose.dcm", 4, 4, [k // 16 * 100 + k % 16 for k in range(48)], frames=3, modality="RTDOSE",
-      sop_class=RT_DOSE, position=(10, 20, 30), grid_offsets=[0, 2.5, 5], spacing=(2, 2))
+os.makedirs(f"{tmp}/dose")
+write(f"{tmp}/dose/dose.dcm", 4, 4, [k // 16 * 100 + k % 16 for k in range(48)], frames=3, modality="RTDOSE",
+      sop_class=RT_DOSE, position=(10, 20, 30), grid_offsets=[0, 2.5, 5], spacing=(2, 2), series="1.2.3.6")
 PY
 refused 1 100 20 "slices that differ in Pixel Representation" -- "$VOXFLOW" info "$TMP/representation"
 contains "$TMP/err" "slices differ in Pixel Representation: s00.dcm has 0, s02.dcm has 1" "names both slices"
@@ -127,17 +134,17 @@ render_volume "$TMP/far" "slices at 1e30 mm"
 contains "$TMP/err" "beyond 1e9 mm" "says the placement is out of reach"
 refused 1 100 20 "gaps that drift" -- "$VOXFLOW" info "$TMP/drift"
 contains "$TMP/err" "non-uniform slice spacing" "says the spacing is not uniform"
-contains "$TMP/err" "from its place" "names the slice that is off"
+contains "$TMP/err" "from its place on a grid of the mean gap" "names the slice that is off"
 refused 0 100 20 "gaps within the tolerance of their mean" -- "$VOXFLOW" info --header-only "$TMP/mean"
 python3 -c 'import json,sys; z=json.load(open(sys.argv[1]))["spacing"][2]; assert abs(z - 99.05/19) < 1e-6, z' "$TMP/out" \
   && echo "ok: the spacing is the mean gap (the last slice where the grid ends)" || failures=$((failures + 1))
 refused 1 100 20 "a series whose last slice is damaged" -- "$VOXFLOW" info "$TMP/damaged"
 contains "$TMP/err" "a damaged DICOM file lies among the slices" "refused, not 19 of 20"
 for frames in 0 -1; do
-  refused 1 100 20 "Number of Frames $frames" -- "$VOXFLOW" info "$TMP/frames$frames.dcm"
+  refused 1 100 20 "Number of Frames $frames" -- "$VOXFLOW" info "$TMP/frames$frames/frames.dcm"
   contains "$TMP/err" "has Number of Frames '$frames'; it must be a whole number of at least 1" "says why"
 done
-refused 0 100 20 "an RT Dose grid" -- "$VOXFLOW" info --header-only "$TMP/dose.dcm"
+refused 0 100 20 "an RT Dose grid" -- "$VOXFLOW" info --header-only "$TMP/dose/dose.dcm"
 python3 - "$TMP/out" <<'PY' || failures=$((failures + 1))
 import json, sys
 j = json.load(open(sys.argv[1]))

@@ -76,7 +76,7 @@ cat >"$TMP/fifo-data.json" <<JSON
 {"format": "voxflow-raw", "file": "data.raw", "dimensions": [2, 2, 2], "voxel_type": "uint8"}
 JSON
 refused 1 60 10 "a raw description pointing at a FIFO" -- "$VOXFLOW" info "$TMP/fifo-data.json"
-contains "$TMP/err" "data.raw: is a FIFO" "the message names the data file"
+contains "$TMP/err" "data.raw: cannot open the raw data file: not a regular file (a FIFO)" "the message names the data file"
 
 # An invalid limit is an error, not silently the default.
 VOXFLOW_MAX_ALLOCATION=lots refused 1 60 10 "a VOXFLOW_MAX_ALLOCATION that is not a size" -- "$VOXFLOW" info "$TMP/f64.nii"

@@ -149,6 +149,14 @@ TEST(Composite, GroupingThatWouldMakeTheGroupFeedItselfIsRefusedAndChangesNothin
   EXPECT_THROW(groupIntoComposite(*c.net, {"add1", "sink"}), NetworkError);
   EXPECT_EQ(workspaceToText(*c.net, c.registry), before);
   EXPECT_THROW(groupIntoComposite(*c.net, {}), NetworkError);
+  // The same id twice was removed twice (the second time: nothing, then used).
+  try {
+    groupIntoComposite(*c.net, {"add1", "add1"});
+    FAIL() << "no error";
+  } catch (const NetworkError& e) {
+    EXPECT_NE(std::string(e.what()).find("'add1' is listed more than once"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(workspaceToText(*c.net, c.registry), before);
 }
 
 TEST(Composite, ACompositeFileIsAProcessorTypeMadeWithoutCxx) {

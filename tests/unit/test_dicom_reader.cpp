@@ -73,6 +73,24 @@ TEST(DicomGeometry, SortsAlongTheNormalAndPlacesVoxelCentresOnThePositions) {
       }
 }
 
+TEST(DicomGeometry, TheSpacingIsTheMeanGapAndDriftingGapsAreRefused) {
+  const glm::dvec3 row(1, 0, 0), col(0, 1, 0);
+  // Gaps of 5 mm, then nine of 5.24: each within 5 % of the first gap, but
+  // a 5 mm grid would put the last slice 2.2 mm off.
+  auto drift = stack(20, {0, 0, 0}, row, col, 5.0);
+  for (int k = 11; k < 20; ++k) drift[k].position.z = 50.0 + 5.24 * (k - 10);
+  const std::string m = errorOf(drift);
+  EXPECT_NE(m.find("s10.dcm lies -1.137 mm from its place on a grid of the mean gap"), std::string::npos) << m;
+  // Rounded positions: the grid runs from the first slice to the last.
+  auto rounded = stack(10, {0, 0, 0}, row, col, 7.0);
+  rounded[1].position.z = 7.1;
+  rounded[9].position.z = 62.9;
+  const DicomGeometry g = dicomGeometry(rounded, "series");
+  EXPECT_NEAR(g.spacing.z, 62.9 / 9, 1e-9);
+  const glm::dvec3 last(g.modelToWorld * glm::dvec4(0.5 / 4, 0.5 / 3, 9.5 / 10, 1.0));
+  EXPECT_NEAR(last.z, 62.9, 1e-9) << "the last voxel centre is on the last slice";
+}
+
 TEST(DicomGeometry, RefusesUnevenStacksNamingTheSlices) {
   const glm::dvec3 row(1, 0, 0), col(0, 1, 0);
   auto missing = stack(6, {0, 0, 0}, row, col, 3.0);

@@ -212,6 +212,14 @@ TEST_F(NiftiFiles, Reads4DInt16GzipWithTimeStamps) {
     EXPECT_EQ(v->valueRange(), glm::dvec2(t * 1000 - 500, t * 1000 - 500 + 23));
   }
   EXPECT_TRUE(readNiftiHeader(path).compressed);
+  // The same bytes as two gzip members one after the other (cat a.gz b.gz):
+  // one stream of data, as gzip itself reads it.
+  const std::string bytes = niftiBytes(s, pack(values));
+  const auto split = write("members.nii.gz", gzipStored(bytes.substr(0, 300)) + gzipStored(bytes.substr(300)));
+  const VolumeSequence again = readNifti(split);
+  ASSERT_EQ(again.size(), 3u);
+  for (int t = 0; t < 3; ++t)
+    EXPECT_TRUE(std::equal(again.step(t)->bytes().begin(), again.step(t)->bytes().end(), seq.step(t)->bytes().begin()));
 }
 
 TEST_F(NiftiFiles, ReadsBigEndianFiles) {

@@ -1,4 +1,4 @@
-// NIfTI-2 single files and NIfTI-1 .hdr/.img pairs, read through nifticlib:
+// NIfTI-2 single files and NIfTI-1 .hdr/.img pairs, read by the one NIfTI reader:
 // files written here with the official header structs (nifti2.h, nifti1.h)
 // load back with their voxels, spacing, time steps, scaling and sform.
 #include <cstdint>

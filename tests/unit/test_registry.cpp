@@ -62,6 +62,24 @@ TEST(Registry, AFactoryThatThrowsANonStdExceptionIsReportedWithTheType) {
   }
 }
 
+TEST(Registry, AFactoryThatReturnsNullIsAnErrorNamingTheType) {
+  ProcessorRegistry registry;
+  static const ProcessorInfo info{"Nothing", "Nothing", "Test", "Its factory returns null."};
+  registry.setOrigin("foreign", "/plugins/libforeign.so");
+  registry.add(info, []() -> std::unique_ptr<Processor> { return nullptr; });
+  for (int direct = 0; direct < 2; ++direct) {
+    try {
+      if (direct) registry.find("Nothing")->create();
+      else registry.create("Nothing");
+      FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("'Nothing' from plugin 'foreign' (/plugins/libforeign.so) made no processor"), std::string::npos)
+          << m;
+    }
+  }
+}
+
 TEST(Registry, ASecondRegistrationOfATypeIsRecordedAndTheFirstKept) {
   ProcessorRegistry registry;
   static const ProcessorInfo a{"Twice", "Twice", "Test", "first"};

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "voxflow/data/volume.h"
 #include "voxflow/data/volume_sequence.h"
 #include "voxflow/data/voxel_type.h"
@@ -121,6 +123,34 @@ TEST(Volume, DefaultModelToWorldScalesToExtentAndCentres) {
   Volume moved = vol;
   moved.setModelToWorld(glm::mat4(2.0f));
   EXPECT_EQ(moved.modelToWorld(), glm::mat4(2.0f));
+}
+
+TEST(Volume, RefusesAPlacementOrDataRangeThatShowsNothing) {
+  Volume v({2, 2, 2}, VoxelType::UInt8, std::vector<std::byte>(8));
+  const glm::mat4 good = v.modelToWorld();
+  auto refused = [&](const glm::mat4& m) {
+    try {
+      v.setModelToWorld(m);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("<accepted>");
+  };
+  glm::mat4 nan = good;
+  nan[3][0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_NE(refused(nan).find("not finite"), std::string::npos);
+  EXPECT_NE(refused(glm::scale(good, glm::vec3(1e30f, 1, 1))).find("more than the 1e9 mm"), std::string::npos);
+  glm::mat4 far = good;
+  far[3][2] = 1e12f;
+  EXPECT_NE(refused(far).find("beyond 1e9 mm"), std::string::npos);
+  glm::mat4 flat = good;
+  flat[2] = glm::vec4(0.0f);
+  EXPECT_NE(refused(flat).find("degenerate"), std::string::npos);
+  EXPECT_EQ(v.modelToWorld(), good) << "a refused matrix changes nothing";
+  EXPECT_THROW(v.setDataRange({5.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(v.setDataRange({0.0, std::nan("")}), std::invalid_argument);
+  v.setDataRange({1.0, 1.0});
+  EXPECT_EQ(v.dataRange(), glm::dvec2(1.0, 1.0));
 }
 
 TEST(VolumeSequence, ChecksItsSteps) {

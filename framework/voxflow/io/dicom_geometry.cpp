@@ -82,6 +82,8 @@ DicomGeometry dicomGeometry(const std::vector<DicomSlice>& slices, const std::st
     // distance from where the grid puts it: tolerates rounding, catches a
     // missing slice, a change of thickness and a drift.
     const double tolerance = std::max(0.05 * spacingZ, 0.1);
+    std::size_t worstGap = 0, worstPlace = 0;  // k of the largest deviation of each kind
+    double worstGapOff = 0.0, worstPlaceOff = 0.0;
     for (std::size_t k = 1; k < g.order.size(); ++k) {
       const DicomSlice& a = slices[g.order[k - 1]];
       const DicomSlice& b = slices[g.order[k]];
@@ -91,13 +93,9 @@ DicomGeometry dicomGeometry(const std::vector<DicomSlice>& slices, const std::st
                         " along the normal): several echoes, time points or series mixed into one; "
                         "a series must be one stack");
       }
+      if (std::fabs(d - spacingZ) > std::fabs(worstGapOff)) worstGapOff = d - spacingZ, worstGap = k;
       const double off = along[g.order[k]] - (firstAlong + static_cast<double>(k) * spacingZ);
-      if (std::fabs(d - spacingZ) > tolerance || std::fabs(off) > tolerance) {
-        fail(where, "non-uniform slice spacing: " + a.name + " to " + b.name + " is " + mm(d) + ", the mean gap " +
-                        slices[g.order[0]].name + " to " + slices[g.order[last]].name + " is " + mm(spacingZ) +
-                        (std::fabs(off) > tolerance ? " and " + b.name + " lies " + mm(off) + " from its place" : "") +
-                        " (missing slices or variable spacing)");
-      }
+      if (std::fabs(off) > std::fabs(worstPlaceOff)) worstPlaceOff = off, worstPlace = k;
       // The step between positions must be along the normal (no gantry tilt).
       const glm::dvec3 step = b.position - a.position;
       if (glm::length(step - d * n) > tolerance) {
@@ -105,6 +103,15 @@ DicomGeometry dicomGeometry(const std::vector<DicomSlice>& slices, const std::st
                         " does not step along the slice normal (gantry tilt?); not supported");
       }
     }
+    const std::string mean = ", the mean gap " + slices[g.order[0]].name + " to " + slices[g.order[last]].name +
+                             " is " + mm(spacingZ);
+    if (std::fabs(worstGapOff) > tolerance)
+      fail(where, "non-uniform slice spacing: " + slices[g.order[worstGap - 1]].name + " to " +
+                      slices[g.order[worstGap]].name + " is " + mm(spacingZ + worstGapOff) + mean +
+                      " (missing slices or variable spacing)");
+    if (std::fabs(worstPlaceOff) > tolerance)
+      fail(where, "non-uniform slice spacing: " + slices[g.order[worstPlace]].name + " lies " + mm(worstPlaceOff) +
+                      " from its place on a grid of the mean gap" + mean + " (the gaps drift)");
   }
   g.dimensions = {first.columns, first.rows, static_cast<int>(slices.size())};
   g.spacing = {first.pixelSpacing.x, first.pixelSpacing.y, spacingZ};

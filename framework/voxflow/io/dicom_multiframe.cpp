@@ -19,6 +19,7 @@
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -299,7 +300,8 @@ void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image,
 DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   // From the file, not memory: only the header is read, and a multi-frame
   // file's header is a few thousand elements.
-  std::ifstream in(file, std::ios::binary);
+  InputFile opened(file, "DICOM file");  // regular_file.h: checked on the descriptor read
+  std::istream& in = opened.stream();
   gdcm::Reader reader;
   reader.SetStream(in);
   if (!in || !reader.ReadUpToTag(kPixelData, {kPixelData}))

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
@@ -167,6 +168,34 @@ bool hasDicomPreamble(const fs::path& file) {
   }
 }
 
+// The Series Instance UID (0020,000E) of a file GDCM must not read (its
+// elements do not add up), found by its bytes in the first megabyte:
+// explicit VR ("UI", 16-bit length) or implicit (32-bit length), little
+// endian. Empty when it is not found.
+std::string seriesUidOf(const fs::path& file) {
+  std::string head;
+  try {
+    InputFile in(file, "DICOM file");
+    head.resize(1 << 20);
+    in.stream().read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.stream().gcount()));
+  } catch (const std::exception&) {
+    return {};
+  }
+  const std::string tag("\x20\x00\x0e\x00", 4);
+  for (std::size_t at = head.find(tag); at != std::string::npos && at + 8 <= head.size(); at = head.find(tag, at + 1)) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(head[i]); };
+    std::size_t length = 0;
+    if (head.compare(at + 4, 2, "UI") == 0) length = byte(at + 6) | (byte(at + 7) << 8);
+    else length = byte(at + 4) | (byte(at + 5) << 8) | (byte(at + 6) << 16) | (std::size_t(byte(at + 7)) << 24);
+    if (length == 0 || length > 64 || at + 8 + length > head.size()) continue;
+    std::string uid = head.substr(at + 8, length);
+    while (!uid.empty() && (uid.back() == '\0' || uid.back() == ' ')) uid.pop_back();
+    if (!uid.empty() && uid.find_first_not_of("0123456789.") == std::string::npos) return uid;
+  }
+  return {};
+}
+
 struct Scanned {
   std::vector<DicomSeries> series;
   std::unique_ptr<Scan> scan;
@@ -183,13 +212,12 @@ Scanned scanSeries(const fs::path& path) {
   // slice of the series: leaving it out would read a stack that silently
   // lacks it (19 slices of 20), so it is an error too.
   std::vector<fs::path> files;
+  std::vector<std::pair<fs::path, std::string>> damaged;
   for (const auto& f : filesIn(dir)) {
     if (auto problem = io::dicomElementProblem(f)) {
       std::error_code ec;
       if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problem);
-      if (hasDicomPreamble(f))
-        throw std::runtime_error(path.string() + ": a damaged DICOM file lies among the slices, and the series "
-                                 "would be read without it: " + *problem);
+      if (hasDicomPreamble(f)) damaged.emplace_back(f, *problem);
       continue;
     }
     files.push_back(f);
@@ -218,6 +246,15 @@ Scanned scanSeries(const fs::path& path) {
     }
     s.files.push_back(f);
     s.frames += static_cast<std::size_t>(std::clamp(scan.number(f, kFrames, 1.0), 1.0, 1e7));
+  }
+  // A damaged DICOM file of a series being read (its Series Instance UID
+  // is one of them, or, reading a folder, cannot be told) is an error.
+  for (const auto& [f, problem] : damaged) {
+    const std::string uid = seriesUidOf(f);
+    if (uid.empty() ? folder : byUid.contains(uid))
+      throw std::runtime_error(path.string() + ": a damaged DICOM file lies among the slices" +
+                               (uid.empty() ? std::string() : " of series " + uid) +
+                               ", and the series would be read without it: " + problem);
   }
   if (byUid.empty()) {
     throw std::runtime_error(path.string() + ": no DICOM image series in " +

@@ -89,9 +89,8 @@ std::size_t GzipReader::read(void* dst, std::size_t n) {
         continue;
       }
       ended_ = true;
-    } else if (status == Z_BUF_ERROR && produced == 0 && z.avail_in > 0) {
-      throw std::runtime_error(path_.string() + ": corrupt compressed data: inflate made no progress (after " +
-                               std::to_string(position_) + " bytes)");
+    } else if (status == Z_BUF_ERROR && produced == 0 && z.avail_in > 0 && !fill()) {
+      truncated_ = true;  // it needs more input than the file has
     } else if (status != Z_OK && status != Z_BUF_ERROR) {
       throw std::runtime_error(path_.string() + ": corrupt compressed data: " +
                                (z.msg ? z.msg : "zlib error " + std::to_string(status)) + " (after " +

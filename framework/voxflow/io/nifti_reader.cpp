@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <cstring>
 #include <limits>
 #include <memory>

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "voxflow/io/input_file.h"
+#include "voxflow/regular_file.h"
 
 namespace voxflow {
 namespace {
@@ -44,10 +45,10 @@ const VolumeReader& VolumeReaderRegistry::readerFor(const std::filesystem::path&
       if (r->info().readsFolders) return *r;
     throw std::runtime_error(path.string() + ": is a folder, and no reader scans folders");
   }
-  io::requireRegularFile(path);
+  InputFile file(path, "volume file");  // regular, or a message saying what it is
   if (const VolumeReader* r = readerForExtension(path)) return *r;
   unsigned char head[1024];
-  std::ifstream in(path, std::ios::binary);
+  std::istream& in = file.stream();
   in.read(reinterpret_cast<char*>(head), sizeof head);
   const std::span<const unsigned char> got(head, static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
   for (const auto& r : readers_)
