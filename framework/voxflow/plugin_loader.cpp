@@ -24,18 +24,19 @@ namespace {
 // again, which leaves a window only for someone who can already replace
 // files in the plugin folder.
 std::optional<std::string> whyNotPlugin(const std::filesystem::path& file) {
+  const std::string cannot = "cannot load plugin '" + file.string() + "': ";
   try {
     InputFile in(file, "plugin");
     unsigned char head[EI_NIDENT + 4] = {};
     in.stream().read(reinterpret_cast<char*>(head), sizeof head);
     if (in.stream().gcount() < static_cast<std::streamsize>(sizeof head) || std::memcmp(head, ELFMAG, SELFMAG) != 0)
-      return "'" + file.string() + "' is not a shared library (no ELF header)";
+      return cannot + "not a shared library (no ELF header)";
     const int wantClass = sizeof(void*) == 8 ? ELFCLASS64 : ELFCLASS32;
     if (head[EI_CLASS] != wantClass)
-      return "'" + file.string() + "' is a " + (head[EI_CLASS] == ELFCLASS64 ? "64" : "32") +
-             "-bit library; this Voxflow is " + std::to_string(8 * sizeof(void*)) + "-bit";
+      return cannot + "a " + (head[EI_CLASS] == ELFCLASS64 ? "64" : "32") + "-bit library; this Voxflow is " +
+             std::to_string(8 * sizeof(void*)) + "-bit";
     const int wantData = std::endian::native == std::endian::little ? ELFDATA2LSB : ELFDATA2MSB;
-    if (head[EI_DATA] != wantData) return "'" + file.string() + "' is a library of the other byte order";
+    if (head[EI_DATA] != wantData) return cannot + "a library of the other byte order";
     std::uint16_t machine = 0;
     std::memcpy(&machine, head + EI_NIDENT + 2, 2);  // e_machine, after e_type
 #if defined(__x86_64__)
@@ -49,10 +50,10 @@ std::optional<std::string> whyNotPlugin(const std::filesystem::path& file) {
     constexpr const char* kMachineName = "";
 #endif
     if (kMachine != 0 && machine != kMachine)
-      return "'" + file.string() + "' was built for another processor (ELF machine " + std::to_string(machine) +
+      return cannot + "built for another processor (ELF machine " + std::to_string(machine) +
              "); this Voxflow runs on " + kMachineName;
   } catch (const FileReadError& e) {
-    return "cannot load plugin '" + file.string() + "': " + e.reason();
+    return cannot + e.reason();
   }
   return std::nullopt;
 }

@@ -43,7 +43,7 @@ rm "$TMP/plugins/x.so"
 cp "$PLUGIN" "$TMP/plugins/other.so"
 printf '\xb7\x00' | dd of="$TMP/plugins/other.so" bs=1 seek=18 conv=notrunc status=none
 VOXFLOW_PLUGIN_PATH="$TMP/plugins" refused 0 100 10 "a plugin built for another processor" -- "$VOXFLOW" plugins
-contains "$TMP/out" "was built for another processor (ELF machine 183)" "says so, not 'No such file or directory'"
+contains "$TMP/out" "built for another processor (ELF machine 183)" "says so, not No such file or directory"
 rm "$TMP/plugins/other.so"
 
 # --- glTF ------------------------------------------------------------------

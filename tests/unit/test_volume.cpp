@@ -121,8 +121,9 @@ TEST(Volume, DefaultModelToWorldScalesToExtentAndCentres) {
   EXPECT_NEAR(v0.z, -6.0f, 1e-5f);
 
   Volume moved = vol;
-  moved.setModelToWorld(glm::mat4(2.0f));
-  EXPECT_EQ(moved.modelToWorld(), glm::mat4(2.0f));
+  const glm::mat4 twice = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));  // a placement is affine
+  moved.setModelToWorld(twice);
+  EXPECT_EQ(moved.modelToWorld(), twice);
 }
 
 TEST(Volume, RefusesAPlacementOrDataRangeThatShowsNothing) {
