@@ -51,7 +51,10 @@ wait "$runner" 2>/dev/null
 
 # A damaged autosave (a crash while it was written, a bad disk) of the
 # user's workspace is not "restored" as an empty network bound to that file,
-# and it is not deleted: it may be all that is left of the work.
+# and it is not deleted: it may be all that is left of the work. (A state
+# folder of its own: the killed editor above left an autosave too.)
+export VOXFLOW_EDITOR_STATE_DIR="$TMP/state-damaged"
+mkdir -p "$VOXFLOW_EDITOR_STATE_DIR"
 printf '{"format": "voxflow-workspace", "version": 1, "processors": [{"id": "canvas", "type": "Canvas"}]}\n' \
   >"$TMP/mine.json"
 cp "$TMP/mine.json" "$TMP/mine.before"
