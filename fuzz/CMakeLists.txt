@@ -11,7 +11,9 @@ file(GLOB VOXFLOW_FUZZ_READER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fr
 file(GLOB_RECURSE VOXFLOW_FUZZ_MODULE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/processors/medical_io/*.cpp)
 list(FILTER VOXFLOW_FUZZ_MODULE_SOURCES EXCLUDE REGEX "/tests/|/module\\.cpp$")
 list(APPEND VOXFLOW_FUZZ_READER_SOURCES ${VOXFLOW_FUZZ_MODULE_SOURCES})
+# What the readers use from outside io/: the volume and its checks.
 set(VOXFLOW_FUZZ_DATA_SOURCES
+    ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_checks.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_sequence.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/voxel_type.cpp)

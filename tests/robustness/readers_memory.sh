@@ -68,7 +68,7 @@ fi
 # FIFOs are never opened as volumes (they would block forever).
 mkfifo "$TMP/pipe.nii.gz" "$TMP/pipe.json"
 refused 1 60 10 "a FIFO named like a NIfTI file" -- "$VOXFLOW" info "$TMP/pipe.nii.gz"
-contains "$TMP/err" "pipe.nii.gz: is a FIFO (named pipe), not a regular file" "the message says what it is"
+contains "$TMP/err" "pipe.nii.gz: cannot open the volume file: not a regular file (a FIFO)" "the message says what it is"
 refused 1 60 10 "a FIFO as a raw description" -- "$VOXFLOW" info "$TMP/pipe.json"
 contains "$TMP/err" "not a regular file" "the message says what it is"
 mkfifo "$TMP/data.raw"
@@ -76,7 +76,7 @@ cat >"$TMP/fifo-data.json" <<JSON
 {"format": "voxflow-raw", "file": "data.raw", "dimensions": [2, 2, 2], "voxel_type": "uint8"}
 JSON
 refused 1 60 10 "a raw description pointing at a FIFO" -- "$VOXFLOW" info "$TMP/fifo-data.json"
-contains "$TMP/err" "data.raw: is a FIFO" "the message names the data file"
+contains "$TMP/err" "data.raw: cannot open the raw data file: not a regular file (a FIFO)" "the message names the data file"
 
 # An invalid limit is an error, not silently the default.
 VOXFLOW_MAX_ALLOCATION=lots refused 1 60 10 "a VOXFLOW_MAX_ALLOCATION that is not a size" -- "$VOXFLOW" info "$TMP/f64.nii"

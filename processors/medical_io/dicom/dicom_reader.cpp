@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
@@ -22,6 +23,7 @@
 #include "medical_io/dicom/dicom_pixels.h"
 #include "medical_io/dicom/dicom_prescan.h"
 #include "voxflow/io/input_file.h"
+#include "voxflow/io/regular_file.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/parallel_items.h"
 #include "voxflow/io/size_limits.h"
@@ -79,13 +81,20 @@ constexpr std::uintmax_t kScanInMemoryLimit = 64u << 20;
 std::unique_ptr<std::istream> scanStream(const fs::path& file, const std::optional<io::DicomPixelDataSpan>& span) {
   std::error_code ec;
   std::uintmax_t size = fs::file_size(file, ec);
+  // The header only, where the pre-scan found the Pixel Data: all the scan reads.
   if (span && span->offset <= size) size = span->offset;
   else if (!ec && size > kScanInMemoryLimit) return std::make_unique<std::ifstream>(file, std::ios::binary);
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes(ec ? 0 : static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-  return std::make_unique<std::istringstream>(std::move(bytes));
+  // Opened as every input is (regular_file.h: checked on the descriptor); a
+  // file that is no longer a regular file scans as empty (not DICOM).
+  try {
+    InputFile in(file, "DICOM file");
+    std::string bytes(ec ? 0 : static_cast<std::size_t>(size), '\0');
+    in.stream().read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.stream().gcount(), 0)));
+    return std::make_unique<std::istringstream>(std::move(bytes));
+  } catch (const FileReadError&) {
+    return std::make_unique<std::istringstream>(std::string());
+  }
 }
 
 // One scan of a set of files: the tags every step below needs, read up to
@@ -168,6 +177,46 @@ std::vector<fs::path> filesIn(const fs::path& folder) {
   return files;
 }
 
+// Whether `file` carries DICOM Part 10's "DICM" at byte 128.
+bool hasDicomPreamble(const fs::path& file) {
+  try {
+    InputFile in(file, "DICOM file");
+    char head[132] = {};
+    in.stream().read(head, sizeof head);
+    return in.stream().gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// The Series Instance UID (0020,000E) of a file GDCM must not read (its
+// elements do not add up), found by its bytes in the first megabyte:
+// explicit VR ("UI", 16-bit length) or implicit (32-bit length), little
+// endian. Empty when it is not found.
+std::string seriesUidOf(const fs::path& file) {
+  std::string head;
+  try {
+    InputFile in(file, "DICOM file");
+    head.resize(1 << 20);
+    in.stream().read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.stream().gcount()));
+  } catch (const std::exception&) {
+    return {};
+  }
+  const std::string tag("\x20\x00\x0e\x00", 4);
+  for (std::size_t at = head.find(tag); at != std::string::npos && at + 8 <= head.size(); at = head.find(tag, at + 1)) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(head[i]); };
+    std::size_t length = 0;
+    if (head.compare(at + 4, 2, "UI") == 0) length = byte(at + 6) | (byte(at + 7) << 8);
+    else length = byte(at + 4) | (byte(at + 5) << 8) | (byte(at + 6) << 16) | (std::size_t(byte(at + 7)) << 24);
+    if (length == 0 || length > 64 || at + 8 + length > head.size()) continue;
+    std::string uid = head.substr(at + 8, length);
+    while (!uid.empty() && (uid.back() == '\0' || uid.back() == ' ')) uid.pop_back();
+    if (!uid.empty() && uid.find_first_not_of("0123456789.") == std::string::npos) return uid;
+  }
+  return {};
+}
+
 struct Scanned {
   std::vector<DicomSeries> series;
   std::unique_ptr<Scan> scan;
@@ -189,8 +238,12 @@ Scanned scanSeries(const fs::path& path) {
   // Files whose element lengths do not add up never reach GDCM (which would
   // allocate what they claim): the one named is an error, others in a folder
   // are left out like any file that is not DICOM.
+  // A damaged file that says it is DICOM (the "DICM" preamble) may be a
+  // slice of the series: leaving it out would read a stack that silently
+  // lacks it (19 slices of 20), so it is an error too.
   Scanned out;
   std::vector<fs::path> files;
+  std::vector<std::pair<fs::path, std::string>> damaged;
   const std::vector<fs::path> all = filesIn(dir);
   std::vector<std::optional<std::string>> problems(all.size());
   std::vector<std::optional<io::DicomPixelDataSpan>> spans(all.size());
@@ -202,6 +255,7 @@ Scanned scanSeries(const fs::path& path) {
     if (problems[i]) {
       std::error_code ec;
       if (!folder && fs::equivalent(f, path, ec)) throw std::runtime_error(*problems[i]);
+      if (hasDicomPreamble(f)) damaged.emplace_back(f, *problems[i]);
       continue;
     }
     if (spans[i]) out.pixelData[f.string()] = *spans[i];
@@ -230,6 +284,15 @@ Scanned scanSeries(const fs::path& path) {
     }
     s.files.push_back(f);
     s.frames += static_cast<std::size_t>(std::clamp(scan.number(f, kFrames, 1.0), 1.0, 1e7));
+  }
+  // A damaged DICOM file of a series being read (its Series Instance UID
+  // is one of them, or, reading a folder, cannot be told) is an error.
+  for (const auto& [f, problem] : damaged) {
+    const std::string uid = seriesUidOf(f);
+    if (uid.empty() ? folder : byUid.contains(uid))
+      throw std::runtime_error(path.string() + ": a damaged DICOM file lies among the slices" +
+                               (uid.empty() ? std::string() : " of series " + uid) +
+                               ", and the series would be read without it: " + problem);
   }
   if (byUid.empty()) {
     throw std::runtime_error(path.string() + ": no DICOM image series in " +
@@ -295,9 +358,49 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
                              std::to_string(format.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
   }
   if (format.bitsStored < 1 || format.bitsStored > format.bitsAllocated) format.bitsStored = format.bitsAllocated;
+  // Every attribute that decides a slice's values is checked on every slice,
+  // not taken from the first: a slice stored unsigned among signed ones (its
+  // 40000 read as -25536) or with other Bits Stored (30000 masked to 1328)
+  // would be silently different otherwise.
+  const auto same = [&](const fs::path& file, const gdcm::Tag& tag, const char* name, double expected,
+                        double otherwise) {
+    const double v = scan.number(file, tag, otherwise);
+    if (v != expected)
+      throw std::runtime_error(where.string() + ": slices differ in " + name + ": " + f.filename().string() + " has " +
+                               std::to_string(static_cast<long long>(expected)) + ", " + file.filename().string() +
+                               " has " + (std::isfinite(v) ? std::to_string(static_cast<long long>(v)) : "none"));
+  };
+  const double firstStored = scan.number(f, kBitsStored, format.bitsAllocated);
+  for (const auto& file : s.files) {
+    same(file, kSamplesPerPixel, "Samples per Pixel", 1.0, 1.0);
+    same(file, kBitsAllocated, "Bits Allocated", format.bitsAllocated, 16.0);
+    same(file, kBitsStored, "Bits Stored", firstStored, format.bitsAllocated);
+    same(file, kPixelRepresentation, "Pixel Representation", format.isSigned ? 1.0 : 0.0, 0.0);
+    const double frames = scan.number(file, kFrames, 1.0);
+    if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Number of Frames '" +
+                               scan.text(file, kFrames) + "'; it must be a whole number of at least 1");
+  }
+  // Rescale Slope and Intercept decide every value: one that is not a finite
+  // number is an error (a slope of 0, which some writers leave, means none),
+  // and so is one that turns the stored range into values past float32.
+  const double storedMax = std::ldexp(1.0, format.bitsStored);
   for (const auto& file : s.files) {
     DicomRescale r{scan.number(file, kSlope, 1.0), scan.number(file, kIntercept, 0.0)};
-    if (!std::isfinite(r.slope) || r.slope == 0.0) r.slope = 1.0;
+    const auto finiteOrAbsent = [&](const gdcm::Tag& t) {
+      const auto v = numbers(scan.text(file, t));
+      return scan.text(file, t).empty() || (v.size() == 1 && std::isfinite(v[0]));
+    };
+    if (!finiteOrAbsent(kSlope) || !finiteOrAbsent(kIntercept))
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Rescale Slope '" +
+                               scan.text(file, kSlope) + "' and Intercept '" + scan.text(file, kIntercept) +
+                               "'; both must be finite numbers");
+    if (r.slope == 0.0) r.slope = 1.0;
+    if (std::fabs(r.slope) * storedMax + std::fabs(r.intercept) > 3.0e38)
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has Rescale Slope " +
+                               std::to_string(r.slope) + " and Intercept " + std::to_string(r.intercept) +
+                               ": its " + std::to_string(format.bitsStored) +
+                               "-bit values would pass what float32 holds");
     p.rescales.push_back(r);
     p.sameRescale = p.sameRescale && r == p.rescales.front();
   }

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "medical_io/tests/unit/dicom_multiframe_writer.h"
 #include "medical_io/tests/unit/dicom_slice_writer.h"
 #include "temp_dir_test.h"

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "temp_dir_test.h"
 #include "medical_io/metaimage_reader.h"
 #include "voxflow/io/volume_file.h"

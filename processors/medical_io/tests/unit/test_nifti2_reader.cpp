@@ -1,4 +1,4 @@
-// NIfTI-2 single files and NIfTI-1 .hdr/.img pairs, read through nifticlib:
+// NIfTI-2 single files and NIfTI-1 .hdr/.img pairs, read by the one NIfTI reader:
 // files written here with the official header structs (nifti2.h, nifti1.h)
 // load back with their voxels, spacing, time steps, scaling and sform.
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <nifti/nifti1.h>
 #include <nifti/nifti2.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "temp_dir_test.h"
 #include "voxflow/io/volume_file.h"
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nifti/nifti1.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "temp_dir_test.h"
 #include "medical_io/nifti_reader.h"
 #include "voxflow/io/volume_file.h"

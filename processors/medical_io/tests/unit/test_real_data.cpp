@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "medical_io/nifti_reader.h"
 #include "voxflow/io/raw_reader.h"
 #include "voxflow/io/volume_file.h"

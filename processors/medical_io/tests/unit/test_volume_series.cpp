@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "medical_io/tests/unit/read_with_module.h"
 #include "temp_dir_test.h"
 #include "voxflow/io/volume_file.h"
 #include "voxflow/io/volume_series.h"
@@ -43,7 +44,7 @@ TEST_F(VolumeSeries, ANumberedPatternIsReadInOrder) {
   EXPECT_EQ(j["files"].size(), 3u);
   EXPECT_EQ(j["min"], 10);
   EXPECT_EQ(j["max"], 30);
-  const VolumeSequence listed = loadVolumeSeries(standardVolumeReaders(), {files[2], files[0]});
+  const VolumeSequence listed = loadVolumeSeries(medicalVolumeReaders(), {files[2], files[0]});
   EXPECT_EQ(listed.step(0)->valueAt(0, 0, 0), 30.0) << "a list keeps the order given";
 }
 
