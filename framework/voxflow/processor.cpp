@@ -80,7 +80,18 @@ void Processor::removeProperty(Property& property) { std::erase(properties_, &pr
 
 void Processor::propertyChanged(Property& property) {
   invalidate(property.invalidationLevel());
-  if (network_) network_->propagateLinks(property);
+  // A property a composite exposes is one object seen from two networks:
+  // its processor's (inner links) and the composite's (links made outside,
+  // such as MotionEdges.current -> MotionLegend.current). Follow the links
+  // of every enclosing network that lists it as its composite's own, or a
+  // change made inside (a --set, the slider, Play) never leaves the
+  // composite and a linked legend shows a stale time step.
+  for (Network* net = network_; net;) {
+    net->propagateLinks(property);
+    Processor* composite = net->owner();
+    if (!composite || composite->property(property.id()) != &property) break;
+    net = composite->network_;
+  }
 }
 
 std::optional<std::string> Processor::notReadyReason() const {

@@ -36,6 +36,61 @@ Kernel3 kernelOf(EdgeSettings::Kernel k) {
   return {1.0f, 2.0f, 8.0f};
 }
 
+// Separable Gaussian of standard deviation `sigma` pixels, clamped border.
+void gaussianBlur(std::vector<float>& c, int w, int h, float sigma) {
+  const int r = std::max(1, static_cast<int>(std::ceil(3.0f * sigma)));
+  std::vector<float> k(static_cast<std::size_t>(2 * r + 1));
+  float sum = 0.0f;
+  for (int i = -r; i <= r; ++i) sum += k[i + r] = std::exp(-0.5f * i * i / (sigma * sigma));
+  for (float& x : k) x /= sum;
+  std::vector<float> t(c.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float a = 0.0f;
+      for (int i = -r; i <= r; ++i) a += k[i + r] * c[static_cast<std::size_t>(y) * w + std::clamp(x + i, 0, w - 1)];
+      t[static_cast<std::size_t>(y) * w + x] = a;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float a = 0.0f;
+      for (int i = -r; i <= r; ++i) a += k[i + r] * t[static_cast<std::size_t>(std::clamp(y + i, 0, h - 1)) * w + x];
+      c[static_cast<std::size_t>(y) * w + x] = a;
+    }
+}
+
+// Keeps the edge pixels whose 8-connected fragment has at least `minLength` pixels.
+std::vector<glm::ivec2> dropShortFragments(const std::vector<glm::ivec2>& edges, int w, int h, int minLength) {
+  std::vector<int> label(static_cast<std::size_t>(w) * h, -1);  // -1 none, -2 unvisited edge, >= 0 fragment
+  for (const auto& e : edges) label[static_cast<std::size_t>(e.y) * w + e.x] = -2;
+  std::vector<int> sizes;
+  std::vector<glm::ivec2> stack;
+  for (const auto& e : edges) {
+    if (label[static_cast<std::size_t>(e.y) * w + e.x] != -2) continue;
+    const int id = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    stack.push_back(e);
+    label[static_cast<std::size_t>(e.y) * w + e.x] = id;
+    while (!stack.empty()) {
+      const glm::ivec2 p = stack.back();
+      stack.pop_back();
+      ++sizes[id];
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+          const int x = p.x + i, y = p.y + j;
+          if (x < 0 || y < 0 || x >= w || y >= h) continue;
+          int& l = label[static_cast<std::size_t>(y) * w + x];
+          if (l != -2) continue;
+          l = id;
+          stack.push_back({x, y});
+        }
+    }
+  }
+  std::vector<glm::ivec2> kept;
+  for (const auto& e : edges)
+    if (sizes[label[static_cast<std::size_t>(e.y) * w + e.x]] >= minLength) kept.push_back(e);
+  return kept;
+}
+
 struct Gradients {
   std::vector<float> gx, gy, mag;
 };
@@ -47,11 +102,18 @@ Gradients gradients(const Image& img, const EdgeSettings& s) {
   g.gy = g.gx;
   g.mag = g.gx;
   if (w == 0 || h == 0) return g;
-  // The channel once, with a one-pixel clamped border.
+  // The channel once (pre-filtered when asked), then with a one-pixel
+  // clamped border.
+  std::vector<float> c(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) c[static_cast<std::size_t>(y) * w + x] = channelValue(img, x, y, s.channel);
+  if (s.smoothing > 0.0f) gaussianBlur(c, w, h, s.smoothing);
   const int pw = w + 2;
   std::vector<float> v(static_cast<std::size_t>(pw) * (h + 2));
   for (int y = -1; y <= h; ++y)
-    for (int x = -1; x <= w; ++x) v[static_cast<std::size_t>(y + 1) * pw + (x + 1)] = channelValue(img, x, y, s.channel);
+    for (int x = -1; x <= w; ++x)
+      v[static_cast<std::size_t>(y + 1) * pw + (x + 1)] =
+          c[static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
   auto at = [&](int x, int y) { return v[static_cast<std::size_t>(y + 1) * pw + (x + 1)]; };
   const Kernel3 k = kernelOf(s.kernel);
   for (int y = 0; y < h; ++y)
@@ -109,6 +171,7 @@ Image detectEdges(const Image& img, const EdgeSettings& s) {
       }
       edges.push_back({x, y});
     }
+  if (s.minLength > 1) edges = dropShortFragments(edges, w, h, s.minLength);
   // The depth an edge carries: the nearest around it.
   auto nearDepth = [&](int x, int y) {
     float d = 1.0f;
@@ -149,8 +212,12 @@ const ProcessorInfo EdgeDetect::processorInfo{
 EdgeDetect::EdgeDetect() : Processor(processorInfo) {
   addPort(in_);
   addPort(out_);
-  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_})
+  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_,
+                                                      &smoothing_, &minLength_})
     addProperty(*p);
+  smoothing_.setDescription("Blur the channel by a Gaussian of this standard deviation (px) before finding edges: "
+                            "noise of a real scan stops making edges (a blurred step reads less, so lower the threshold)");
+  minLength_.setDescription("Drop edge fragments (8-connected edge pixels) with fewer pixels than this");
   threshold_.setDescription("Only edges whose normalised gradient length is at least this show (a unit step reads 0.5).");
   thickness_.setDescription("Width of the drawn edge in pixels (a dilation of the detected edge).");
 }
@@ -167,6 +234,8 @@ void EdgeDetect::process(EvaluationContext&) {
   s.color = color_.get();
   s.thickness = thickness_.get();
   s.thin = thin_.get();
+  s.smoothing = smoothing_.get();
+  s.minLength = minLength_.get();
   out_.setData(std::make_shared<const Image>(detectEdges(*in_.data(), s)));
 }
 

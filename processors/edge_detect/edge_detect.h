@@ -5,6 +5,9 @@
 // considering the lengths of gradients) to show only edges exceeding a
 // certain thickness."
 //
+// 0. With `smoothing` > 0 the channel is first blurred by a Gaussian of
+//    that standard deviation (pixels): speckle of a noisy scan's coverage
+//    then no longer reaches the threshold (off by default).
 // 1. The chosen channel (luminance of the premultiplied colour, i.e. as seen
 //    over black; alpha; or depth) is convolved with the kernel's x and y
 //    derivative masks (Sobel, Scharr or Prewitt), normalised so that a unit
@@ -14,6 +17,9 @@
 // 3. With `thin` (default), non-maximum suppression along the gradient keeps
 //    one pixel across each edge (the one on the brighter / nearer side for
 //    a step: the object's own outermost pixel), so widths are controllable.
+// 3b. With `min_length` > 0, edge fragments (8-connected sets of edge
+//    pixels) of fewer pixels are dropped: what noise leaves after smoothing
+//    is short, a real boundary long (off by default).
 // 4. The edge pixels are dilated to `thickness` pixels: a pixel's coverage
 //    is clamp(thickness/2 + 0.5 - d, 0, 1), d its distance to the nearest
 //    edge pixel (thickness 1 = the edge pixels alone; 3 = three pixels wide).
@@ -26,7 +32,8 @@
 // Inport: image (Image).  Outport: image (Image).
 // Properties: kernel (sobel|scharr|prewitt), channel (luminance|alpha|depth),
 //   threshold (0..4, default 0.1), color (default white), thickness (px,
-//   1..32, default 1), thin (bool, default true).
+//   1..32, default 1), thin (bool, default true), smoothing (Gaussian sigma
+//   in px, 0..8, default 0 = none), min_length (px, 0..4096, default 0 = keep all).
 #include "voxflow/bool_property.h"
 #include "voxflow/color_property.h"
 #include "voxflow/numeric_property.h"
@@ -45,6 +52,8 @@ struct EdgeSettings {
   glm::vec4 color{1.0f};  // straight RGBA
   float thickness = 1.0f;
   bool thin = true;
+  float smoothing = 0.0f;  // Gaussian sigma (px) of the channel; 0: none
+  int minLength = 0;       // smallest fragment kept (edge pixels); 0: all
 };
 
 // The normalised gradient length of the chosen channel at every pixel (row-major).
@@ -70,6 +79,8 @@ class EdgeDetect : public Processor {
   ColorProperty color_{"color", "Edge colour", glm::vec4(1.0f)};
   FloatProperty thickness_{"thickness", "Thickness (px)", 1.0f, 1.0f, 32.0f};
   BoolProperty thin_{"thin", "Thin to one pixel first", true};
+  FloatProperty smoothing_{"smoothing", "Pre-filter: Gaussian sigma (px)", 0.0f, 0.0f, 8.0f};
+  IntProperty minLength_{"min_length", "Shortest edge fragment kept (px)", 0, 0, 4096};
 };
 
 }  // namespace voxflow

@@ -31,6 +31,9 @@ P& typedProperty(const Network& net, const std::string& path) {
   return *p;
 }
 
+// Properties both renderers have: exposed once (render_0's), linked on to slice_0.
+constexpr const char* kSharedRendererProperties[] = {"transfer_function", "opacity", "opacity_percentile"};
+
 // The processors every build keeps: their properties are MotionEdges' own.
 bool isPermanent(const std::string& id) {
   return id == "select_0" || id == "render_0" || id == "slice_0" || id == "in-sequence" || id == "in-clip" ||
@@ -51,7 +54,8 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
   net.add(std::make_unique<SliceRenderer>(), "slice_0");
   net.connect("select_0.volume", "render_0.volume");
   net.connect("select_0.volume", "slice_0.volume");
-  net.addLink({{"render_0", "transfer_function"}, {"slice_0", "transfer_function"}, false});
+  // The renderers share what they have in common; render_0's is exposed.
+  for (const char* shared : kSharedRendererProperties) net.addLink({{"render_0", shared}, {"slice_0", shared}, false});
   exposeInport("sequence", {"select_0.sequence"}, "The time steps");
   exposeInport("clip", {"render_0.clip"}, "A shared clipping plane for every step (optional)");
   exposeInport("geometry", {"render_0.geometry"}, "Opaque geometry for the current step's rendering (optional)");
@@ -63,8 +67,11 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&preceding_, &succeeding_, &renderer_}) addProperty(*p);
   for (Property* p : net.find("render_0")->properties()) exposeInnerProperty("render_0." + p->id());
   for (Property* p : net.find("slice_0")->properties())
-    if (p->id() != "transfer_function") exposeInnerProperty("slice_0." + p->id());
-  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &coldRamp_, &warmRamp_,
+    if (std::find(std::begin(kSharedRendererProperties), std::end(kSharedRendererProperties), p->id()) ==
+        std::end(kSharedRendererProperties))
+      exposeInnerProperty("slice_0." + p->id());
+  for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &smoothing_, &minLength_,
+                                                      &coldRamp_, &warmRamp_,
                                                       &thickness_, &falloff_, &falloffSucceeding_, &compose_,
                                                       &coverage_, &background_, &tolerance_})
     addProperty(*p);
@@ -133,7 +140,8 @@ void MotionEdges::applyEdgeLook() {
   const int n = preceding_.get(), m = succeeding_.get();
   for (int o : offsets_) {
     const std::string e = "edges_" + offsetId(o) + ".";
-    for (const Property* p : std::initializer_list<const Property*>{&kernel_, &channel_, &threshold_})
+    for (const Property* p :
+         std::initializer_list<const Property*>{&kernel_, &channel_, &threshold_, &smoothing_, &minLength_})
       net.findProperty(e + p->id())->copyValueFrom(*p);
     typedProperty<ColorProperty>(net, e + "color")
         .set(motion::offsetColor(o, n, m, coldRamp_.get(), warmRamp_.get()));
@@ -172,7 +180,7 @@ void MotionEdges::process(EvaluationContext& ctx) {
   if (builds_ == 0 || modified({&preceding_, &succeeding_, &renderer_})) {
     buildBranches();
   } else {
-    if (modified({&kernel_, &channel_, &threshold_, &coldRamp_, &warmRamp_, &thickness_, &falloff_,
+    if (modified({&kernel_, &channel_, &threshold_, &smoothing_, &minLength_, &coldRamp_, &warmRamp_, &thickness_, &falloff_,
                   &falloffSucceeding_}))
       applyEdgeLook();
     if (modified({&compose_, &coverage_, &background_, &tolerance_})) applyComposition();

@@ -44,14 +44,15 @@
 //                              itself as the network's time
 //   preceding (N, 0..8, 3), succeeding (M, 0..8, 3)
 //   renderer                   raycaster | slice
-//   mode, transfer_function, sampling_rate, iso_value, shading, camera,
+//   mode, transfer_function, opacity, opacity_percentile (auto_opacity.h),
+//   sampling_rate, iso_value, shading, camera,
 //   dvr_depth_threshold, early_termination, clip_enabled, clip_plane,
 //   plane_highlight, plane_highlight_thickness, plane_highlight_color,
 //   skip_empty_space           render_0's (RayCaster)
 //   axis, slice, position, interpolation, keep_aspect, region
 //                              slice_0's (SliceRenderer; it takes
-//                              transfer_function from render_0)
-//   kernel, channel, threshold the EdgeDetects'
+//                              transfer_function and opacity from render_0)
+//   kernel, channel, threshold, smoothing, min_length   the EdgeDetects'
 //   cold_ramp, warm_ramp       colour ramps (motion_colors.h)
 //   thickness (px of t±1), thickness_falloff (per step, preceding),
 //   falloff_succeeding (bool)
@@ -99,6 +100,8 @@ class MotionEdges : public CompositeProcessor {
   OptionProperty channel_{"channel", "Edge channel",
                           {{"luminance", "Luminance"}, {"alpha", "Alpha (silhouette)"}, {"depth", "Depth"}}, "alpha"};
   FloatProperty threshold_{"threshold", "Edge threshold (gradient length)", 0.1f, 0.0f, 4.0f};
+  FloatProperty smoothing_{"smoothing", "Edge pre-filter: Gaussian sigma (px)", 0.0f, 0.0f, 8.0f};
+  IntProperty minLength_{"min_length", "Shortest edge fragment kept (px)", 0, 0, 4096};
   TransferFunctionProperty coldRamp_{"cold_ramp", "Cold ramp (preceding)", motion::defaultColdRamp()};
   TransferFunctionProperty warmRamp_{"warm_ramp", "Warm ramp (succeeding)", motion::defaultWarmRamp()};
   FloatProperty thickness_{"thickness", "Edge thickness of t±1 (px)", 3.0f, 1.0f, 32.0f};

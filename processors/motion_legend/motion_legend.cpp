@@ -5,6 +5,7 @@
 #include "voxflow/image/image_rules.h"
 #include "voxflow/draw/draw.h"
 #include "voxflow/draw/text.h"
+#include "voxflow/network.h"
 
 namespace voxflow {
 
@@ -28,10 +29,22 @@ MotionLegend::MotionLegend() : Processor(processorInfo) {
   addPort(in_);
   addPort(out_);
   for (Property* p : std::initializer_list<Property*>{
-           &enabled_, &content_, &position_, &scale_, &title_, &current_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
+           &enabled_, &content_, &position_, &scale_, &title_, &current_, &stepFrom_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
            &thickness_, &falloff_, &falloffSucceeding_, &currentColor_, &succeedingColor_, &intersection_,
            &textColor_, &panelColor_})
     addProperty(*p);
+}
+
+void MotionLegend::updateDerived() {
+  // The network's time, read where it is driven: the first of the
+  // properties that drive it (they are set together).
+  if (!stepFrom_.is("time") || !network()) return;
+  for (const Property* p : network()->timeProperties()) {
+    const auto value = p->toJson();
+    if (!value.is_number_integer()) continue;
+    current_.set(value.get<int>());
+    return;
+  }
 }
 
 void MotionLegend::process(EvaluationContext&) {

@@ -20,6 +20,11 @@
 //                      replaced by `current` ("current step t = {t}")
 //   current            the current time step, for the title (link it from
 //                      MotionEdges.current or a TimeStepSelector's current)
+//   step_from          current (default): the title shows `current` as set
+//                      or linked | time: `current` follows the network's
+//                      time (Network::timeProperties, what Play and the
+//                      time slider drive) before every evaluation, so no
+//                      link is needed; a link into `current` is overridden
 //   preceding, succeeding, cold_ramp, warm_ramp, thickness,
 //   thickness_falloff, falloff_succeeding      as in MotionEdges
 //   current_color, succeeding_color, intersection_shows   as in DifferenceCompositor
@@ -40,6 +45,7 @@ class MotionLegend : public Processor {
  public:
   static const ProcessorInfo processorInfo;
   MotionLegend();
+  void updateDerived() override;
 
   // The legend panel's rectangle in the last output (top-left, size).
   glm::ivec4 lastPanel() const { return panel_; }
@@ -62,6 +68,10 @@ class MotionLegend : public Processor {
                            "top_right"};
   IntProperty scale_{"scale", "Text scale", 1, 1, 4};
   IntProperty current_{"current", "Current step (for {t} in the title)", 0, 0, 4095};
+  OptionProperty stepFrom_{"step_from", "Step shown",
+                           {{"current", "The current property (set or linked)"},
+                            {"time", "The network's time"}},
+                           "current"};
   StringProperty title_{"title", "Title", ""};
   IntProperty preceding_{"preceding", "Preceding steps (N)", 3, 0, 16};
   IntProperty succeeding_{"succeeding", "Succeeding steps (M)", 3, 0, 16};

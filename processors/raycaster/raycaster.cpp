@@ -67,6 +67,7 @@ RayCaster::RayCaster() : Processor(processorInfo) {
            &earlyTermination_, &clipEnabled_, &clipPlane_, &planeHighlight_, &planeHighlightThickness_,
            &planeHighlightColor_, &skipEmptySpace_})
     addProperty(*p);
+  for (Property* p : autoOpacity_.properties()) addProperty(*p);
   clipPlane_.setDescription("World normal (xyz) and offset (w, mm): samples with dot(normalize(n), p) < w are removed");
   planeHighlight_.setDescription("Draw visible samples within thickness/2 of the clip plane opaque in the highlight colour");
   skipEmptySpace_.setDescription(
@@ -174,12 +175,15 @@ const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::s
   });
 }
 
-void RayCaster::updateTransferTexture(float samplingRate) {
+void RayCaster::updateTransferTexture(float samplingRate, const TransferFunction& tf) {
   const bool dvr = mode_.is("dvr");
-  // The table depends on the function, the mode (its encoding) and, for
-  // DVR, the sampling rate (the opacity per step).
-  if (transferTexture_ && !transferFunction_.isModified() && (!dvr || samplingRate == transferSamplingRate_)) return;
-  const auto& tf = transferFunction_.get();
+  // The table depends on the function (the property's, or its automatic
+  // opacity for this volume), the mode (its encoding) and, for DVR, the
+  // sampling rate (the opacity per step).
+  if (transferTexture_ && tf == tableFunction_ && !transferFunction_.isModified() &&
+      (!dvr || samplingRate == transferSamplingRate_))
+    return;
+  tableFunction_ = tf;
   auto entry = [&](int i) {
     return glm::clamp(tf.evaluate(static_cast<float>(i) / (kTransferTableSize - 1)), 0.0f, 1.0f);
   };
@@ -225,7 +229,7 @@ void RayCaster::updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<c
   // The map depends on the volume and on what is visible: the DVR table,
   // the iso value, or (MIP) the volume alone.
   if (emptySpace_ && emptySpaceVolume_.lock() == volume && (mip || iso || emptySpaceTable_ == tableVersion_) &&
-      (!iso || emptySpaceIso_ == isoValue_.get()))
+      (!iso || emptySpaceIso_ == iso_))
     return;
   const BrickRanges& ranges = ctx.volumeTextures->brickRanges(volume);
   const glm::vec2 toNormalized = normalizedMapping(*volume);
@@ -239,7 +243,7 @@ void RayCaster::updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<c
       for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i + k] = d[i];
     }
   } else {
-    const auto d = chebyshevDistances(bricks, iso ? bricksReaching(ranges, toNormalized, isoValue_.get())
+    const auto d = chebyshevDistances(bricks, iso ? bricksReaching(ranges, toNormalized, iso_)
                                                   : bricksVisibleIn(ranges, toNormalized, tableAlpha_));
     for (std::size_t i = 0; i < d.size(); ++i) texels[4 * i] = texels[4 * i + 1] = texels[4 * i + 2] = texels[4 * i + 3] = d[i];
   }
@@ -254,7 +258,7 @@ void RayCaster::updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<c
   skippable_ = static_cast<float>(skippable) / static_cast<float>(std::max<std::size_t>(ranges.count(), 1));
   emptySpaceVolume_ = volume;
   emptySpaceTable_ = tableVersion_;
-  emptySpaceIso_ = isoValue_.get();
+  emptySpaceIso_ = iso_;
   ++emptySpaceBuilds_;
 }
 
@@ -343,7 +347,11 @@ void RayCaster::process(EvaluationContext& ctx) {
   const bool rgba8 = isPackedAsRgba8(*volume);
   const gl::Texture& original = ctx.volumeTextures->get(volume);
   const float rate = samplingRate_.get();
-  updateTransferTexture(rate);
+  // Automatic opacity (auto_opacity.h): the step at the series' threshold
+  // replaces the function's alpha; in iso mode the threshold is the iso value.
+  const TransferFunction tf = autoOpacity_.apply(transferFunction_.get(), volume);
+  iso_ = autoOpacity_.isAuto() && mode_.is("iso") ? autoOpacity_.threshold(volume) : isoValue_.get();
+  updateTransferTexture(rate, tf);
   if (programSkips_) updateEmptySpace(ctx, volume);
 
   const Camera camera = camera_.get();
@@ -368,7 +376,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   constexpr float tableScale = (kTransferTableSize - 1.0f) / kTransferTableSize;
   constexpr float tableOffset = 0.5f / kTransferTableSize;
   const glm::vec2 rawToTf(rawToValue.x * tableScale, rawToValue.y * tableScale + tableOffset);
-  const float iso = isoValue_.get();
+  const float iso = iso_;
   float isoRaw = 0.0f;
   if (rawToValue.x > 0.0f) isoRaw = (iso - rawToValue.y) / rawToValue.x;
   else isoRaw = iso <= rawToValue.y ? -3.4e38f : 3.4e38f;  // constant volume: normalised value 0 everywhere
@@ -419,7 +427,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("earlyTermination", earlyTermination_.get());
   p.setUniform("isoRaw", isoRaw);
   p.setUniform("isoValue", iso);
-  p.setUniform("isoColor", glm::vec3(transferFunction_.get().evaluate(iso)));
+  p.setUniform("isoColor", glm::vec3(tf.evaluate(iso)));
   p.setUniform("clipPlaneModel", planeModel);
   p.setUniform("clipNormalWorld", normal);
   p.setUniform("highlightHalfThickness", 0.5f * planeHighlightThickness_.get());

@@ -72,6 +72,12 @@
 //   skip_empty_space     bool, default true: empty-space skipping (below).
 //                        Changes the speed, never the picture (tests hold
 //                        it to 1/255). Rebuilds the shader.
+//   opacity, opacity_percentile  automatic opacity (voxflow/auto_opacity.h):
+//                        default transfer_function leaves everything above
+//                        as it is; auto / percentile replace the function's
+//                        alpha by a step at the series' threshold (opaque
+//                        from it on) and, in iso mode, use the threshold as
+//                        the iso value.
 //
 // Modes:
 //   DVR  front-to-back compositing of TF(value), opacity-corrected for the
@@ -171,6 +177,7 @@
 #include <memory>
 #include <string>
 
+#include "voxflow/auto_opacity.h"
 #include "voxflow/bool_property.h"
 #include "voxflow/camera_property.h"
 #include "voxflow/color_property.h"
@@ -216,7 +223,7 @@ class RayCaster : public Processor {
 
  private:
   const gl::Texture& packedTexture(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
-  void updateTransferTexture(float samplingRate);
+  void updateTransferTexture(float samplingRate, const TransferFunction& tf);
   void updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   glm::vec2 bindGeometry(const Image& geometry, glm::vec2 volumeRange);
   static void requireGl(const EvaluationContext& ctx);
@@ -255,6 +262,9 @@ class RayCaster : public Processor {
                                          100.0f};
   ColorProperty planeHighlightColor_{"plane_highlight_color", "Highlight colour", glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
   BoolProperty skipEmptySpace_{"skip_empty_space", "Skip empty space", true, InvalidationLevel::InvalidResources};
+  AutoOpacity autoOpacity_;
+  // This run's iso value: iso_value, or the automatic threshold in iso mode.
+  float iso_ = 0.5f;
 
   // Banded rendering under a deadline: rows done of the current picture,
   // the last band's rows and its measured cost per pixel.
@@ -270,6 +280,7 @@ class RayCaster : public Processor {
   std::unique_ptr<gl::RenderTarget> target_;
   gl::Texture transferTexture_;
   float transferSamplingRate_ = 0.0f;  // of the DVR table in transferTexture_
+  TransferFunction tableFunction_;     // ... and the function it holds
   int packs_ = 0;
   int programBuilds_ = 0;
   bool programClips_ = false;     // the program was built with CLIP

@@ -108,6 +108,7 @@ SliceRenderer::SliceRenderer() : Processor(processorInfo) {
   for (Property* p :
        std::initializer_list<Property*>{&axis_, &slice_, &position_, &tf_, &interpolation_, &keepAspect_, &region_})
     addProperty(*p);
+  for (Property* p : autoOpacity_.properties()) addProperty(*p);
 }
 
 void SliceRenderer::process(EvaluationContext&) {
@@ -117,7 +118,7 @@ void SliceRenderer::process(EvaluationContext&) {
                                   : SliceSettings::Axis::Axial;
   s.slice = slice_.get();
   s.position = position_.get();
-  s.transferFunction = tf_.get();
+  s.transferFunction = autoOpacity_.apply(tf_.get(), in_.data());
   s.linear = interpolation_.is("linear");
   s.keepAspect = keepAspect_.get();
   s.region = region_.get();

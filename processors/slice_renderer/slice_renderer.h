@@ -32,6 +32,11 @@
 //                      the part of the slice to show, in the slice's own
 //                      axes (u to the right, v up; axial: x and y), e.g. the
 //                      heart only
+//   opacity, opacity_percentile   automatic opacity (voxflow/auto_opacity.h):
+//                      default transfer_function keeps the function's alpha;
+//                      auto makes the series' Otsu class above the threshold
+//                      opaque and the rest transparent
+#include "voxflow/auto_opacity.h"
 #include "voxflow/bool_property.h"
 #include "voxflow/numeric_property.h"
 #include "voxflow/option_property.h"
@@ -62,6 +67,8 @@ class SliceRenderer : public Processor {
  public:
   static const ProcessorInfo processorInfo;
   SliceRenderer();
+  // The threshold the last automatic run used (-1: none yet).
+  float lastAutoThreshold() const { return autoOpacity_.lastThreshold(); }
 
  protected:
   void process(EvaluationContext& ctx) override;
@@ -80,6 +87,7 @@ class SliceRenderer : public Processor {
   OptionProperty interpolation_{"interpolation", "Interpolation", {{"nearest", "Nearest"}, {"linear", "Linear"}}, "linear"};
   BoolProperty keepAspect_{"keep_aspect", "Keep physical aspect", true};
   Vec4Property region_{"region", "Region (u0, v0, u1, v1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f), glm::vec4(1.0f)};
+  AutoOpacity autoOpacity_;
 };
 
 }  // namespace voxflow

@@ -91,3 +91,186 @@ TEST(Links, RefusesUnknownSelfAndMismatchedLinks) {
   t.net.addLink({{"a", "value"}, {"b", "value"}, false});
   EXPECT_THROW(t.net.addLink({{"b", "value"}, {"a", "value"}, false}), NetworkError);  // already linked
 }
+
+// ---------------------------------------------------------------------------
+// Links whose source is a property a composite exposes. The exposed
+// property is an inner processor's; a change made to it (by a typed set as
+// the editor's slider and Play do, by fromJson as workspaces, Python and
+// animation tracks do, by text as `voxflow render --set` does, or through
+// the network's time) must follow the links of every network that sees it.
+// MotionEdges.current -> MotionLegend.current once did not, and a still of
+// step 5 was labelled "t = 3".
+
+#include "voxflow/color_property.h"
+#include "voxflow/composite.h"
+#include "voxflow/transfer_function_property.h"
+
+namespace {
+
+// One property of every kind a link can join.
+class AllKinds : public Processor {
+ public:
+  static inline const ProcessorInfo processorInfo{"AllKinds", "All Kinds", "Test", "One property of every kind."};
+  AllKinds() : Processor(processorInfo) {
+    step.setTimeOffer(Property::TimeOffer::Yes);
+    for (Property* p : all()) addProperty(*p);
+  }
+  std::vector<Property*> all() {
+    return {&flag, &step, &amount, &size, &cells, &point, &position, &plane, &colour,
+            &mode, &label, &file, &camera, &tf};
+  }
+  // The k-th set of values (k >= 1), each different from the defaults and
+  // from the other sets, made by typed set() calls.
+  void setVariant(int k) {
+    flag.set(k % 2 == 1);
+    step.set(k);
+    amount.set(0.25f * static_cast<float>(k));
+    size.set({k, 2 * k});
+    cells.set({k, k + 1, k + 2});
+    point.set({0.5f * k, -0.5f * k});
+    position.set({k, 0, -k});
+    plane.set({0, 0, 1, static_cast<float>(k)});
+    colour.set({0.1f * k, 0.2f, 0.3f, 1.0f});
+    mode.set(k % 2 == 1 ? "b" : "c");
+    label.set("label " + std::to_string(k));
+    file.set(std::filesystem::path("/data") / ("file" + std::to_string(k) + ".nii"));
+    Camera c;
+    c.eye = {0.0f, static_cast<float>(k), 300.0f};
+    camera.set(c);
+    tf.set(TransferFunction({{0.0f, {0, 0, 0, 0}}, {0.1f * k, {1, 0.5f, 0.2f, 1}}, {1.0f, {1, 1, 1, 1}}}));
+  }
+  BoolProperty flag{"flag", "Flag", false};
+  IntProperty step{"step", "Step", 0, 0, 100};
+  FloatProperty amount{"amount", "Amount", 0.0f, -10.0f, 10.0f};
+  IVec2Property size{"size", "Size", {0, 0}, {0, 0}, {100, 100}};
+  IVec3Property cells{"cells", "Cells", {0, 0, 0}, {0, 0, 0}, {100, 100, 100}};
+  Vec2Property point{"point", "Point", {0, 0}, {-10, -10}, {10, 10}};
+  Vec3Property position{"position", "Position", {0, 0, 0}, {-10, -10, -10}, {10, 10, 10}};
+  Vec4Property plane{"plane", "Plane", {0, 0, 1, 0}, {-10, -10, -10, -10}, {10, 10, 10, 10}};
+  ColorProperty colour{"colour", "Colour", glm::vec4(0.0f)};
+  OptionProperty mode{"mode", "Mode", {{"a", "A"}, {"b", "B"}, {"c", "C"}}, "a"};
+  StringProperty label{"label", "Label", ""};
+  FilePathProperty file{"file", "File"};
+  CameraProperty camera{"camera", "Camera"};
+  TransferFunctionProperty tf{"tf", "Transfer function", TransferFunction::preset("grayscale")};
+
+ protected:
+  void process(EvaluationContext&) override {}
+};
+
+// top:  box (Composite) { group (Composite) { all (AllKinds) } }   mirror (AllKinds)
+// Every property of `all` is exposed by group and again by box; the top
+// network links box.<id> -> mirror.<id>.
+struct Nested {
+  Network top;
+  AllKinds* all = nullptr;
+  AllKinds& mirror = static_cast<AllKinds&>(top.add(std::make_unique<AllKinds>(), "mirror"));
+  AllKinds donor;  // outside any network: the values to set
+  Composite* group = nullptr;
+  Composite* box = nullptr;
+  Nested() {
+    auto boxOwned = std::make_unique<Composite>();
+    auto groupOwned = std::make_unique<Composite>();
+    all = static_cast<AllKinds*>(&groupOwned->inner().add(std::make_unique<AllKinds>(), "all"));
+    for (Property* p : all->all()) groupOwned->exposeInnerProperty("all." + p->id());
+    group = groupOwned.get();
+    boxOwned->inner().add(std::move(groupOwned), "group");
+    for (Property* p : all->all()) boxOwned->exposeInnerProperty("group." + p->id());
+    box = boxOwned.get();
+    top.add(std::move(boxOwned), "box");
+    for (Property* p : all->all()) top.addLink({{"box", p->id()}, {"mirror", p->id()}, false});
+  }
+  void expectMirrorFollows(const std::string& how) {
+    for (Property* p : all->all())
+      EXPECT_EQ(mirror.property(p->id())->toJson(), p->toJson()) << p->typeName() << " " << p->id() << " set " << how;
+  }
+};
+
+}  // namespace
+
+TEST(LinksThroughComposites, ExposedPropertiesAreTheInnerObjectsAtEveryLevel) {
+  Nested n;
+  for (Property* p : n.all->all()) {
+    EXPECT_EQ(n.top.findProperty("box." + p->id()), p);
+    EXPECT_EQ(n.box->inner().findProperty("group." + p->id()), p);
+  }
+}
+
+TEST(LinksThroughComposites, EveryKindFollowsATypedSetInside) {
+  Nested n;
+  n.all->setVariant(1);  // what the slider, Play and C++ code do
+  n.expectMirrorFollows("by a typed set on the inner processor");
+  EXPECT_EQ(n.mirror.step.get(), 1);
+  EXPECT_EQ(n.mirror.label.get(), "label 1");
+}
+
+TEST(LinksThroughComposites, EveryKindFollowsFromJsonThroughTheOuterPath) {
+  Nested n;
+  n.donor.setVariant(2);
+  for (Property* p : n.all->all()) {
+    Property* outer = n.top.findProperty("box." + p->id());  // as a workspace, Python or a track reaches it
+    ASSERT_FALSE(outer->fromJson(n.donor.property(p->id())->toJson())) << p->id();
+  }
+  n.expectMirrorFollows("by fromJson");
+  EXPECT_EQ(n.mirror.step.get(), 2);
+}
+
+TEST(LinksThroughComposites, EveryKindFollowsTextAsInTheCommandLinesSet) {
+  Nested n;
+  n.donor.setVariant(3);
+  for (Property* p : n.all->all()) {
+    Property* outer = n.top.findProperty("box." + p->id());
+    const auto j = n.donor.property(p->id())->toJson();
+    const std::string text = j.is_string() ? j.get<std::string>() : j.dump();  // --set box.label=label 3
+    ASSERT_FALSE(outer->setFromString(text)) << p->id() << " = " << text;
+  }
+  n.expectMirrorFollows("by setFromString");
+  EXPECT_EQ(n.mirror.step.get(), 3);
+}
+
+TEST(LinksThroughComposites, TheNetworksTimeReachesALinkedProperty) {
+  Nested n;
+  // The int offers itself as time; at the top it is seen through box, and
+  // mirror offers itself too: both are set, and the link agrees.
+  n.top.setTime(7);
+  EXPECT_EQ(n.all->step.get(), 7);
+  EXPECT_EQ(n.mirror.step.get(), 7);
+  n.top.setTimeTargets({{"box", "step"}});
+  n.top.setTime(9);
+  EXPECT_EQ(n.all->step.get(), 9);
+  EXPECT_EQ(n.mirror.step.get(), 9);
+}
+
+TEST(LinksThroughComposites, LinksInsideStillWorkAndInwardLinksToo) {
+  Nested n;
+  // An inner link inside group (all.step -> twin.step) and an inward link at
+  // the top (mirror -> box, the other way) both follow, without loops.
+  auto& twin = static_cast<AllKinds&>(n.group->inner().add(std::make_unique<AllKinds>(), "twin"));
+  n.group->inner().addLink({{"all", "step"}, {"twin", "step"}, false});
+  n.top.removeLink({{"box", "label"}, {"mirror", "label"}, false});
+  n.top.addLink({{"mirror", "label"}, {"box", "label"}, true});
+  n.all->step.set(11);
+  EXPECT_EQ(twin.step.get(), 11);
+  EXPECT_EQ(n.mirror.step.get(), 11);
+  n.mirror.label.set("from outside");
+  EXPECT_EQ(n.all->label.get(), "from outside");
+  n.all->label.set("from inside");
+  EXPECT_EQ(n.mirror.label.get(), "from inside");
+}
+
+TEST(LinksThroughComposites, AnUnexposedInnerPropertyStaysInside) {
+  // Only an exposed property is the composite's; one that is not exposed
+  // must not reach outer links that happen to use the same id.
+  Network top;
+  auto& mirror = static_cast<AllKinds&>(top.add(std::make_unique<AllKinds>(), "mirror"));
+  auto owned = std::make_unique<Composite>();
+  auto& inside = static_cast<AllKinds&>(owned->inner().add(std::make_unique<AllKinds>(), "all"));
+  auto& other = static_cast<AllKinds&>(owned->inner().add(std::make_unique<AllKinds>(), "other"));
+  owned->exposeInnerProperty("all.step");
+  top.add(std::move(owned), "box");
+  top.addLink({{"box", "step"}, {"mirror", "step"}, false});
+  other.step.set(5);  // same id, not exposed
+  EXPECT_EQ(mirror.step.get(), 0);
+  inside.step.set(6);
+  EXPECT_EQ(mirror.step.get(), 6);
+}

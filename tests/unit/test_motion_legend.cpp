@@ -101,3 +101,28 @@ TEST(MotionLegend, OffPassesTheImageThrough) {
   l.run();
   EXPECT_EQ(l.canvas.image(), static_cast<ImageOutport*>(l.src.outport("image"))->data());  // the same object
 }
+
+TEST(MotionLegend, StepFromTheNetworksTimeNeedsNoLink) {
+  // A selector drives the network's time; the legend, unlinked, shows it
+  // when step_from = time, and keeps its own `current` otherwise.
+  Legend l;
+  auto& selector = add<TimeStepSelector>(l.net, "select");
+  set(l.net, "legend.title", "t = {t}");
+  set(l.net, "legend.step_from", "time");
+  l.net.setTime(6);
+  l.run();
+  EXPECT_EQ(l.net.findProperty("legend.current")->toJson(), 6);
+  static_cast<IntProperty*>(selector.property("current"))->set(2);  // as the slider does
+  const Image at2 = l.run();
+  EXPECT_EQ(l.net.findProperty("legend.current")->toJson(), 2);
+  // The picture is that of a legend told t = 2 directly.
+  Legend direct;
+  set(direct.net, "legend.title", "t = {t}");
+  set(direct.net, "legend.current", 2);
+  EXPECT_EQ(direct.run().colors(), at2.colors());
+  set(l.net, "legend.step_from", "current");
+  set(l.net, "legend.current", 9);
+  l.net.setTime(4);
+  l.run();
+  EXPECT_EQ(l.net.findProperty("legend.current")->toJson(), 9);
+}

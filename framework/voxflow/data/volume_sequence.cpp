@@ -1,5 +1,7 @@
 #include "voxflow/data/volume_sequence.h"
 
+#include "voxflow/data/value_histogram.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -40,6 +42,9 @@ VolumeSequence VolumeSequence::withSharedDataRange(std::vector<std::shared_ptr<V
     if (s) s->setDataRange(range);
     shared.push_back(std::move(s));
   }
+  // One histogram for the series too (value_histogram.h), computed only
+  // when an automatic threshold asks for it.
+  registerSeries(shared);
   return VolumeSequence(std::move(shared), std::move(times));
 }
 

@@ -1,4 +1,5 @@
 #include "voxflow/io/volume_series.h"
+#include "voxflow/data/value_histogram.h"
 
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,8 @@ VolumeSequence loadVolumeSeries(const VolumeReaderRegistry& readers, const std::
       shared.push_back(v);
     }
   }
+  // One histogram for the series, not one per file (value_histogram.h).
+  registerSeries(shared);
   return VolumeSequence(std::move(shared), std::move(times));
 }
 

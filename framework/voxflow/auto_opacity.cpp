@@ -1,0 +1,58 @@
+#include "voxflow/auto_opacity.h"
+
+#include <algorithm>
+
+#include "voxflow/data/value_histogram.h"
+
+namespace voxflow {
+
+TransferFunction withStepOpacity(const TransferFunction& tf, float threshold) {
+  threshold = std::clamp(threshold, 0.0f, 1.0f);
+  // The original keys keep their colours (colour is interpolated between
+  // keys, so keys at the same places keep it exact); two keys at the
+  // threshold make the step: just below it transparent, at it opaque.
+  constexpr float kStep = 1e-4f;
+  std::vector<TransferKey> keys;
+  for (const auto& k : tf.keys())
+    if (std::abs(k.position - threshold) > kStep)
+      keys.push_back({k.position, glm::vec4(glm::vec3(k.color), k.position >= threshold ? 1.0f : 0.0f)});
+  const glm::vec3 at = glm::vec3(tf.evaluate(threshold));
+  if (threshold > 0.0f) keys.push_back({std::max(0.0f, threshold - kStep), glm::vec4(at, 0.0f)});
+  keys.push_back({threshold, glm::vec4(at, 1.0f)});
+  if (tf.keys().empty()) keys.push_back({1.0f, glm::vec4(glm::vec3(tf.evaluate(1.0f)), 1.0f)});
+  return TransferFunction(std::move(keys));
+}
+
+AutoOpacity::AutoOpacity()
+    : mode_("opacity", "Opacity",
+            {{"transfer_function", "From the transfer function"},
+             {"auto", "Automatic (Otsu threshold of the series)"},
+             {"percentile", "Automatic (percentile of the series)"}},
+            "transfer_function"),
+      percentile_("opacity_percentile", "Transparent share (percentile mode)", 0.9f, 0.0f, 1.0f) {
+  mode_.setDescription(
+      "auto: opaque from Otsu's two-class threshold of the whole series' histogram on, transparent below, "
+      "colours from the transfer function; every time step shares the threshold");
+  percentile_.setDescription("In percentile mode, the share of the series' voxels that stays transparent");
+}
+
+float AutoOpacity::threshold(const std::shared_ptr<const Volume>& volume) {
+  const auto series = seriesHistogramOf(*volume);
+  const bool same = cachedMode_ == mode_.get() && cachedPercentile_ == percentile_.get() &&
+                    (series ? series_.lock() == series : volume_.lock() == volume);
+  if (same && threshold_ >= 0.0f) return threshold_;
+  const ValueHistogram h = autoHistogram(*volume);
+  threshold_ = mode_.is("percentile") ? percentileThreshold(h, percentile_.get()) : otsuThreshold(h);
+  volume_ = volume;
+  series_ = series;
+  cachedMode_ = mode_.get();
+  cachedPercentile_ = percentile_.get();
+  return threshold_;
+}
+
+TransferFunction AutoOpacity::apply(const TransferFunction& tf, const std::shared_ptr<const Volume>& volume) {
+  if (!isAuto() || !volume) return tf;
+  return withStepOpacity(tf, threshold(volume));
+}
+
+}  // namespace voxflow

@@ -1,0 +1,214 @@
+// Measured quality of the motion edges on noisy data, with no hand tuning
+// (numbers of the last run in docs/motion-on-real-data.md):
+// the beating heart phantom (known geometry) with Gaussian noise added, a
+// slice through the left ventricle rendered with the automatic opacity
+// (Otsu's threshold of the whole series) and its edges found with the
+// pre-filter, as MotionEdges does for each step:
+//
+//  - the edges of step t+1 lie within 1.5 px of the phantom's true class
+//    boundary at t+1 (at least 95 % of them), and find at least 85 % of
+//    it, up to a contrast-to-noise ratio of 4 (the myocardium-to-body
+//    contrast of 140 over a noise sigma of 35);
+//  - under 10 % of the edge pixels lie in fragments shorter than 12 px;
+//  - another scanner's gain and offset change the edge pixel count < 10 %.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "edge_detect/edge_detect.h"
+#include "slice_renderer/slice_renderer.h"
+#include "voxflow/auto_opacity.h"
+#include "voxflow/data/value_histogram.h"
+#include "voxflow/phantoms/heart.h"
+#include "test_motion_helpers.h"
+
+using namespace voxflow;
+
+namespace {
+
+constexpr int kSize = 96;
+constexpr float kSliceZ = 0.52f;  // through the ventricles' centres
+// The smallest contrast across the boundary the threshold draws: the
+// myocardium (180) against the body (40), in intensity units.
+constexpr float kContrast = 140.0f;
+
+// The phantom's steps with Gaussian noise of `sigma` (a scan, clamped to
+// uint8), then that scan's values as another scanner writes them: a*v + b,
+// clamped; `hot` puts a 2^3 block of 255 in a corner (a hot spot that
+// stretches the data range, as real scans have).
+VolumeSequence noisyHeart(float sigma, float gain = 1.0f, float offset = 0.0f, bool hot = false, unsigned seed = 21) {
+  const VolumeSequence clean = makeHeart(kSize);
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<double> times;
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    const auto& v = *clean.step(i);
+    std::vector<std::byte> bytes(v.bytes().begin(), v.bytes().end());
+    auto clamp8 = [](float x) { return std::clamp(static_cast<int>(std::lround(x)), 0, 255); };
+    for (auto& b : bytes) {
+      const int scan = clamp8(static_cast<float>(std::to_integer<int>(b)) + sigma * noise(rng));
+      b = static_cast<std::byte>(clamp8(gain * static_cast<float>(scan) + offset));
+    }
+    if (hot)
+      for (int z = 0; z < 2; ++z)
+        for (int y = 0; y < 2; ++y)
+          for (int x = 0; x < 2; ++x) bytes[(static_cast<std::size_t>(z) * kSize + y) * kSize + x] = std::byte{255};
+    steps.push_back(std::make_shared<Volume>(v.dimensions(), v.voxelType(), std::move(bytes), v.spacing()));
+    times.push_back(clean.time(i));
+  }
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
+}
+
+struct Edges {
+  std::vector<glm::ivec2> pixels;  // edge pixels (one pixel wide)
+  float threshold = 0.0f;          // the automatic one, normalised
+  int width = 0, height = 0;
+};
+
+// As MotionEdges with renderer slice, opacity auto, the given pre-filter.
+Edges edgesOf(const VolumeSequence& seq, int step, float smoothing, int minLength) {
+  AutoOpacity opacity;
+  opacity.properties()[0]->fromJson("auto");
+  const auto& volume = seq.step(static_cast<std::size_t>(step));
+  SliceSettings s;
+  s.position = kSliceZ;
+  s.transferFunction = opacity.apply(TransferFunction::preset("grayscale"), volume);
+  const Image slice = renderSlice(*volume, s, {kSize, kSize});
+  EdgeSettings e;
+  e.smoothing = smoothing;
+  e.minLength = minLength;
+  e.thickness = 1.0f;  // the edge pixels themselves
+  const Image edges = detectEdges(slice, e);
+  Edges out;
+  out.threshold = opacity.threshold(volume);
+  out.width = edges.width();
+  out.height = edges.height();
+  for (int y = 0; y < edges.height(); ++y)
+    for (int x = 0; x < edges.width(); ++x)
+      if (edges.color(x, y).a > 0.5f) out.pixels.push_back({x, y});
+  return out;
+}
+
+// The true class boundary at `step`: whether the phantom's tissue at a
+// pixel position (continuous) of the slice is at or above the threshold.
+struct Truth {
+  HeartGeometry geometry;
+  int step;
+  float thresholdIntensity;
+  bool operator()(glm::vec2 p) const {
+    const glm::vec3 model((p.x) / kSize, 1.0f - p.y / kSize, (std::floor(kSliceZ * kSize) + 0.5f) / kSize);
+    return geometry.intensity(geometry.tissueAt(model, step)) >= thresholdIntensity;
+  }
+};
+
+// Share of pixels in 8-connected fragments of fewer than `n` pixels.
+double shortFragmentShare(const Edges& e, int n) {
+  std::vector<int> mark(static_cast<std::size_t>(e.width) * e.height, 0);
+  for (auto p : e.pixels) mark[static_cast<std::size_t>(p.y) * e.width + p.x] = 1;
+  int inShort = 0;
+  for (auto start : e.pixels) {
+    if (mark[static_cast<std::size_t>(start.y) * e.width + start.x] != 1) continue;
+    std::vector<glm::ivec2> stack{start}, seen;
+    mark[static_cast<std::size_t>(start.y) * e.width + start.x] = 2;
+    while (!stack.empty()) {
+      auto p = stack.back();
+      stack.pop_back();
+      seen.push_back(p);
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+          const int x = p.x + i, y = p.y + j;
+          if (x < 0 || y < 0 || x >= e.width || y >= e.height) continue;
+          int& m = mark[static_cast<std::size_t>(y) * e.width + x];
+          if (m == 1) {
+            m = 2;
+            stack.push_back({x, y});
+          }
+        }
+    }
+    if (static_cast<int>(seen.size()) < n) inShort += static_cast<int>(seen.size());
+  }
+  return e.pixels.empty() ? 0.0 : static_cast<double>(inShort) / e.pixels.size();
+}
+
+// The threshold in the clean phantom's intensities (the normalised one
+// maps back through the noisy data range).
+float thresholdIntensity(const VolumeSequence& seq, float normalised, float gain, float offset) {
+  const glm::dvec2 r = seq.step(0)->dataRange();
+  const double v = r.x + normalised * (r.y - r.x);
+  return static_cast<float>((v - offset) / gain);
+}
+
+// The pre-filter alone (no fragments dropped), so the share of short
+// fragments is measured, not made zero by construction.
+constexpr float kSmoothing = 2.0f;
+constexpr int kMinLength = 0;
+
+}  // namespace
+
+TEST(MotionQuality, OtsuOfTheSeriesSplitsTheHeartFromItsSurroundings) {
+  const VolumeSequence seq = noisyHeart(0.0f);
+  const float t = otsuThreshold(autoHistogram(*seq.step(0)));
+  const float level = thresholdIntensity(seq, t, 1.0f, 0.0f);
+  // Between the body (40) and the blood (90): the ventricles' myocardium
+  // and blood are the bright class, lungs and body the dark one.
+  EXPECT_GT(level, 40.0f);
+  EXPECT_LT(level, 90.0f);
+  // Every step shares it.
+  for (std::size_t i = 1; i < seq.size(); ++i) EXPECT_EQ(otsuThreshold(autoHistogram(*seq.step(i))), t);
+}
+
+TEST(MotionQuality, EdgesOfTheNextStepLieOnItsTrueBoundaryUpToCnr4) {
+  const int t = 2;  // contracting: the boundary at t+1 differs from t's
+  for (float sigma : {0.0f, 10.0f, 20.0f, 35.0f}) {  // CNR inf, 14, 7, 4
+    const VolumeSequence seq = noisyHeart(sigma);
+    const Edges e = edgesOf(seq, t + 1, kSmoothing, kMinLength);
+    const Truth truth{HeartGeometry{}, t + 1, thresholdIntensity(seq, e.threshold, 1.0f, 0.0f)};
+    ASSERT_FALSE(e.pixels.empty());
+    int near = 0;
+    for (auto p : e.pixels)
+      if (motion_test::nearOutline(glm::vec2(p.x + 0.5f, p.y + 0.5f), 1.5f, truth)) ++near;
+    // Recall: the true boundary's pixels with an edge within 1.5 px.
+    int boundary = 0, found = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const glm::vec2 c(x + 0.5f, y + 0.5f);
+        if (!motion_test::nearOutline(c, 0.5f, truth)) continue;
+        ++boundary;
+        found += std::any_of(e.pixels.begin(), e.pixels.end(),
+                             [&](glm::ivec2 q) { return glm::length(glm::vec2(q) + 0.5f - c) <= 1.5f; });
+      }
+    const double precision = static_cast<double>(near) / e.pixels.size();
+    const double recall = static_cast<double>(found) / boundary;
+    const double shortShare = shortFragmentShare(e, 12);
+    std::printf("sigma %4.1f (CNR %s): %zu edge px, %.1f %% within 1.5 px of the boundary at t+1, "
+                "%.1f %% of it found, %.1f %% in fragments < 12 px\n",
+                sigma, sigma > 0 ? std::to_string(kContrast / sigma).substr(0, 4).c_str() : "inf", e.pixels.size(),
+                100 * precision, 100 * recall, 100 * shortShare);
+    EXPECT_GE(precision, 0.95) << "sigma " << sigma;
+    EXPECT_GE(recall, 0.85) << "sigma " << sigma;
+    EXPECT_LT(shortShare, 0.10) << "sigma " << sigma;
+  }
+}
+
+TEST(MotionQuality, AnotherScannersGainAndOffsetChangeTheEdgesLittle) {
+  const int step = 3;
+  const float sigma = 20.0f;
+  const Edges reference = edgesOf(noisyHeart(sigma), step, kSmoothing, kMinLength);
+  struct Scanner {
+    float gain, offset;
+    bool hot;
+  };
+  for (auto [gain, offset, hot] : {Scanner{0.55f, 40.0f, false}, Scanner{1.3f, -10.0f, false},
+                                   Scanner{0.55f, 40.0f, true}}) {
+    const Edges other = edgesOf(noisyHeart(sigma, gain, offset, hot), step, kSmoothing, kMinLength);
+    const double change = std::abs(static_cast<double>(other.pixels.size()) - reference.pixels.size()) /
+                          reference.pixels.size();
+    std::printf("gain %.2f offset %+.0f%s: %zu edge px against %zu (%.1f %%); thresholds %.3f and %.3f\n", gain, offset,
+                hot ? " and a hot spot" : "", other.pixels.size(), reference.pixels.size(), 100 * change, other.threshold, reference.threshold);
+    EXPECT_LT(change, 0.10) << "gain " << gain << " offset " << offset;
+  }
+}
