@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs the dependencies, builds, fetches the real volumes
 # and renders every workspace in workspaces/ headlessly to PNG in renders/
-# (or the folder given as the first argument).
+# (or the folder given as the first argument). The workspaces on real data
+# (ct-head-*, dicom-mr-*, mri-dvr, fmri-motion, cine-heart-edges,
+# cine-heart-difference) need scripts/fetch-data.sh to have succeeded.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-renders}"

@@ -27,12 +27,14 @@ AutoOpacity::AutoOpacity()
     : mode_("opacity", "Opacity",
             {{"transfer_function", "From the transfer function"},
              {"auto", "Automatic (Otsu threshold of the series)"},
+             {"auto_bright", "Automatic, brightest class (Otsu within Otsu's upper class)"},
              {"percentile", "Automatic (percentile of the series)"}},
             "transfer_function"),
       percentile_("opacity_percentile", "Transparent share (percentile mode)", 0.9f, 0.0f, 1.0f) {
   mode_.setDescription(
       "auto: opaque from Otsu's two-class threshold of the whole series' histogram on, transparent below, "
-      "colours from the transfer function; every time step shares the threshold");
+      "colours from the transfer function; auto_bright: the same split once more within the upper class (the "
+      "blood pool of a bright-blood MR cine); every time step shares the threshold");
   percentile_.setDescription("In percentile mode, the share of the series' voxels that stays transparent");
 }
 
@@ -42,7 +44,9 @@ float AutoOpacity::threshold(const std::shared_ptr<const Volume>& volume) {
                     (series ? series_.lock() == series : volume_.lock() == volume);
   if (same && threshold_ >= 0.0f) return threshold_;
   const ValueHistogram h = autoHistogram(*volume);
-  threshold_ = mode_.is("percentile") ? percentileThreshold(h, percentile_.get()) : otsuThreshold(h);
+  threshold_ = mode_.is("percentile")    ? percentileThreshold(h, percentile_.get())
+               : mode_.is("auto_bright") ? otsuThresholdAbove(h, otsuThreshold(h))
+                                         : otsuThreshold(h);
   volume_ = volume;
   series_ = series;
   cachedMode_ = mode_.get();

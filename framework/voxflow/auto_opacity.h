@@ -10,7 +10,10 @@
 //
 // Properties (declared here once, added by each renderer):
 //   opacity             transfer_function (default: today's behaviour) |
-//                       auto (Otsu) | percentile
+//                       auto (Otsu) | auto_bright (Otsu within Otsu's upper
+//                       class: the brightest class, e.g. the blood pool of a
+//                       bright-blood MR cine, where plain Otsu only splits
+//                       air from the body) | percentile
 //   opacity_percentile  0..1 (default 0.9): in percentile mode, the share
 //                       of voxels that stays transparent
 #include <memory>

@@ -51,14 +51,19 @@ ValueHistogram histogramOf(const Volume& v) {
   return h;
 }
 
-float otsuThreshold(const ValueHistogram& h) {
-  const double n = h.total();
+float otsuThreshold(const ValueHistogram& h) { return otsuThresholdAbove(h, 0.0f); }
+
+float otsuThresholdAbove(const ValueHistogram& h, float lower) {
+  const int first = std::clamp(static_cast<int>(std::lround(lower * ValueHistogram::kBins)), 0, ValueHistogram::kBins - 1);
+  double n = 0.0, sumAll = 0.0;
+  for (int i = first; i < ValueHistogram::kBins; ++i) {
+    n += h.counts[i];
+    sumAll += (i + 0.5) * h.counts[i];
+  }
   if (n <= 0.0) return 0.5f;
-  double sumAll = 0.0;
-  for (int i = 0; i < ValueHistogram::kBins; ++i) sumAll += (i + 0.5) * h.counts[i];
   double below = 0.0, sumBelow = 0.0, best = -1.0;
   int bestSplit = -1;  // the first bin of the upper class
-  for (int split = 1; split < ValueHistogram::kBins; ++split) {
+  for (int split = first + 1; split < ValueHistogram::kBins; ++split) {
     below += h.counts[split - 1];
     sumBelow += (split - 0.5) * h.counts[split - 1];
     const double above = n - below;

@@ -30,6 +30,11 @@ ValueHistogram histogramOf(const Volume& volume);
 // maximises the between-class variance of {v < t} and {v >= t}. 0.5 for an
 // empty or constant histogram.
 float otsuThreshold(const ValueHistogram& histogram);
+// Otsu's threshold among the values at or above `lower` only: applied to
+// otsuThreshold's upper class, it splits the bright class once more (a
+// bright-blood MR cine: the first split separates air from the body, this
+// one the blood pool from the myocardium).
+float otsuThresholdAbove(const ValueHistogram& histogram, float lower);
 // The normalised value below which `fraction` (0..1) of the voxels lie.
 float percentileThreshold(const ValueHistogram& histogram, float fraction);
 
