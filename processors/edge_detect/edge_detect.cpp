@@ -215,8 +215,9 @@ EdgeDetect::EdgeDetect() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_,
                                                       &smoothing_, &minLength_})
     addProperty(*p);
-  smoothing_.setDescription("Blur the channel by a Gaussian of this standard deviation (px) before finding edges: "
-                            "noise of a real scan stops making edges (a blurred step reads less, so lower the threshold)");
+  smoothing_.setDescription(
+      "Blur the channel by a Gaussian of this standard deviation (px) before finding edges: noise of a real scan "
+      "stops making edges (a blurred step reads less, so lower the threshold)");
   minLength_.setDescription("Drop edge fragments (8-connected edge pixels) with fewer pixels than this");
   threshold_.setDescription("Only edges whose normalised gradient length is at least this show (a unit step reads 0.5).");
   thickness_.setDescription("Width of the drawn edge in pixels (a dilation of the detected edge).");

@@ -71,9 +71,9 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
         std::end(kSharedRendererProperties))
       exposeInnerProperty("slice_0." + p->id());
   for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &smoothing_, &minLength_,
-                                                      &coldRamp_, &warmRamp_,
-                                                      &thickness_, &falloff_, &falloffSucceeding_, &compose_,
-                                                      &coverage_, &background_, &tolerance_})
+                                                      &coldRamp_, &warmRamp_, &thickness_, &falloff_,
+                                                      &falloffSucceeding_, &compose_, &coverage_, &background_,
+                                                      &tolerance_})
     addProperty(*p);
   coldRamp_.setDescription("Colours of the preceding steps' edges: position 0 = t-1, 1 = t-N");
   warmRamp_.setDescription("Colours of the succeeding steps' edges: position 0 = t+1, 1 = t+M");
@@ -180,8 +180,8 @@ void MotionEdges::process(EvaluationContext& ctx) {
   if (builds_ == 0 || modified({&preceding_, &succeeding_, &renderer_})) {
     buildBranches();
   } else {
-    if (modified({&kernel_, &channel_, &threshold_, &smoothing_, &minLength_, &coldRamp_, &warmRamp_, &thickness_, &falloff_,
-                  &falloffSucceeding_}))
+    if (modified({&kernel_, &channel_, &threshold_, &smoothing_, &minLength_, &coldRamp_, &warmRamp_, &thickness_,
+                  &falloff_, &falloffSucceeding_}))
       applyEdgeLook();
     if (modified({&compose_, &coverage_, &background_, &tolerance_})) applyComposition();
   }

@@ -29,7 +29,8 @@ MotionLegend::MotionLegend() : Processor(processorInfo) {
   addPort(in_);
   addPort(out_);
   for (Property* p : std::initializer_list<Property*>{
-           &enabled_, &content_, &position_, &scale_, &title_, &current_, &stepFrom_, &preceding_, &succeeding_, &coldRamp_, &warmRamp_,
+           &enabled_, &content_, &position_, &scale_, &title_, &current_, &stepFrom_, &preceding_, &succeeding_,
+           &coldRamp_, &warmRamp_,
            &thickness_, &falloff_, &falloffSucceeding_, &currentColor_, &succeedingColor_, &intersection_,
            &textColor_, &panelColor_})
     addProperty(*p);

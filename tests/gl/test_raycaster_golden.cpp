@@ -10,6 +10,8 @@
 #include <filesystem>
 
 #include "test_raycaster_support.h"
+#include "voxflow/auto_opacity.h"
+#include "voxflow/data/value_histogram.h"
 #include "voxflow/phantoms/phantom.h"
 
 namespace voxflow::test {
@@ -107,6 +109,50 @@ TEST_F(RayCasterGolden, DvrVesselsClippedWithHighlight) {
   set("plane_highlight", true);
   set("plane_highlight_thickness", 3.0f);
   checkGolden("dvr_vessels_clip_highlight");
+}
+
+}  // namespace
+}  // namespace voxflow::test
+
+namespace voxflow::test {
+namespace {
+
+// Automatic opacity (auto_opacity.h) is the same picture as writing its
+// result by hand: in iso mode the series' Otsu threshold as the iso value,
+// in DVR the transfer function with the step opacity at that threshold.
+class RayCasterAutoOpacity : public RayCasterGlTest {};
+
+TEST_F(RayCasterAutoOpacity, IsoTakesTheSeriesThresholdAsItsIsoValue) {
+  const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
+  const float otsu = otsuThreshold(autoHistogram(*heart.step(2)));
+  build(heart.step(2), 48, true);
+  set("mode", "iso");
+  set("opacity", "auto");
+  const auto automatic = render();
+  set("opacity", "transfer_function");
+  set("iso_value", otsu);
+  const auto byHand = render();
+  ASSERT_TRUE(automatic && byHand);
+  EXPECT_EQ(automatic->rgba8(), byHand->rgba8());
+  // And it shows something: the threshold is not above the data.
+  int lit = 0;
+  for (const auto& c : automatic->colors()) lit += c.r > 0.05f;
+  EXPECT_GT(lit, 100);
+}
+
+TEST_F(RayCasterAutoOpacity, DvrUsesTheStepOpacityOfTheTransferFunction) {
+  const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
+  const float otsu = otsuThreshold(autoHistogram(*heart.step(0)));
+  build(heart.step(0), 48, true);
+  const auto plain = render()->rgba8();
+  set("opacity", "auto");
+  const auto automatic = render();
+  EXPECT_NE(automatic->rgba8(), plain);  // the phantom preset's ramp is not a step
+  set("opacity", "transfer_function");
+  set("transfer_function", nlohmann::json(withStepOpacity(TransferFunction::preset("phantom"), otsu)));
+  const auto byHand = render();
+  ASSERT_TRUE(automatic && byHand);
+  EXPECT_EQ(automatic->rgba8(), byHand->rgba8());
 }
 
 }  // namespace

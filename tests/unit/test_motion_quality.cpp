@@ -207,8 +207,57 @@ TEST(MotionQuality, AnotherScannersGainAndOffsetChangeTheEdgesLittle) {
     const Edges other = edgesOf(noisyHeart(sigma, gain, offset, hot), step, kSmoothing, kMinLength);
     const double change = std::abs(static_cast<double>(other.pixels.size()) - reference.pixels.size()) /
                           reference.pixels.size();
-    std::printf("gain %.2f offset %+.0f%s: %zu edge px against %zu (%.1f %%); thresholds %.3f and %.3f\n", gain, offset,
-                hot ? " and a hot spot" : "", other.pixels.size(), reference.pixels.size(), 100 * change, other.threshold, reference.threshold);
+    std::printf("gain %.2f offset %+.0f%s: %zu edge px against %zu (%.1f %%); thresholds %.3f and %.3f\n", gain,
+                offset, hot ? " and a hot spot" : "", other.pixels.size(), reference.pixels.size(), 100 * change,
+                other.threshold, reference.threshold);
     EXPECT_LT(change, 0.10) << "gain " << gain << " offset " << offset;
   }
+}
+
+TEST(AutoOpacity, OtsuSplitsTwoClassesInTheMiddleOfTheGap) {
+  ValueHistogram h;
+  h.counts[50] = 1000;
+  h.counts[200] = 300;
+  // Every split from bin 51 to 200 separates the classes equally well: the middle.
+  EXPECT_FLOAT_EQ(otsuThreshold(h), (51 + 200) * 0.5f / ValueHistogram::kBins);
+  // Within the upper class alone (one value) there is nothing to split.
+  h.counts[230] = 300;
+  const float upper = otsuThresholdAbove(h, otsuThreshold(h));
+  EXPECT_GT(upper, 200.0f / ValueHistogram::kBins);
+  EXPECT_LT(upper, 231.0f / ValueHistogram::kBins);
+  EXPECT_FLOAT_EQ(otsuThreshold(ValueHistogram{}), 0.5f);
+}
+
+TEST(AutoOpacity, PercentileOfAUniformHistogram) {
+  ValueHistogram h;
+  h.counts.fill(10.0);
+  for (float p : {0.1f, 0.5f, 0.9f}) EXPECT_NEAR(percentileThreshold(h, p), p, 1.0f / ValueHistogram::kBins);
+}
+
+TEST(AutoOpacity, StepOpacityKeepsTheColours) {
+  const TransferFunction tf({{0.0f, {0, 0, 1, 0.2f}}, {1.0f, {1, 0, 0, 0.2f}}});
+  const TransferFunction stepped = withStepOpacity(tf, 0.4f);
+  for (float v : {0.0f, 0.2f, 0.39f}) EXPECT_FLOAT_EQ(stepped.evaluate(v).a, 0.0f) << v;
+  for (float v : {0.4f, 0.7f, 1.0f}) EXPECT_FLOAT_EQ(stepped.evaluate(v).a, 1.0f) << v;
+  for (float v : {0.0f, 0.2f, 0.5f, 0.9f}) {
+    EXPECT_NEAR(stepped.evaluate(v).r, tf.evaluate(v).r, 1e-3f) << v;
+    EXPECT_NEAR(stepped.evaluate(v).b, tf.evaluate(v).b, 1e-3f) << v;
+  }
+}
+
+TEST(AutoOpacity, ASeriesSharesOneHistogramAndALoneVolumeHasNone) {
+  auto volumeOf = [](std::uint8_t value) {
+    return std::make_shared<Volume>(glm::ivec3(4, 4, 4), VoxelType::UInt8,
+                                    std::vector<std::byte>(64, std::byte{value}));
+  };
+  const VolumeSequence seq = VolumeSequence::withSharedDataRange({volumeOf(10), volumeOf(250)}, {0.0, 1.0});
+  const auto a = seriesHistogramOf(*seq.step(0)), b = seriesHistogramOf(*seq.step(1));
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a, b);
+  EXPECT_DOUBLE_EQ(a->get().total(), 128.0);  // both steps
+  EXPECT_DOUBLE_EQ(a->get().counts[0], 64.0);
+  EXPECT_DOUBLE_EQ(a->get().counts[ValueHistogram::kBins - 1], 64.0);
+  const auto lone = volumeOf(7);
+  EXPECT_EQ(seriesHistogramOf(*lone), nullptr);
+  EXPECT_DOUBLE_EQ(autoHistogram(*lone).total(), 64.0);  // its own
 }

@@ -54,7 +54,8 @@ ValueHistogram histogramOf(const Volume& v) {
 float otsuThreshold(const ValueHistogram& h) { return otsuThresholdAbove(h, 0.0f); }
 
 float otsuThresholdAbove(const ValueHistogram& h, float lower) {
-  const int first = std::clamp(static_cast<int>(std::lround(lower * ValueHistogram::kBins)), 0, ValueHistogram::kBins - 1);
+  const int first =
+      std::clamp(static_cast<int>(std::lround(lower * ValueHistogram::kBins)), 0, ValueHistogram::kBins - 1);
   double n = 0.0, sumAll = 0.0;
   for (int i = first; i < ValueHistogram::kBins; ++i) {
     n += h.counts[i];
@@ -132,7 +133,8 @@ SeriesRegistry& seriesRegistry() {
 }  // namespace
 
 void registerSeries(const std::vector<std::shared_ptr<const Volume>>& steps) {
-  auto histogram = std::make_shared<const SeriesHistogram>(std::vector<std::weak_ptr<const Volume>>(steps.begin(), steps.end()));
+  auto histogram =
+      std::make_shared<const SeriesHistogram>(std::vector<std::weak_ptr<const Volume>>(steps.begin(), steps.end()));
   auto& r = seriesRegistry();
   std::lock_guard lock(r.mutex);
   // Forget series whose steps are all gone, and those of a step registered
