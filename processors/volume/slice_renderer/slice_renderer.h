@@ -32,9 +32,20 @@
 //                      the part of the slice to show, in the slice's own
 //                      axes (u to the right, v up; axial: x and y), e.g. the
 //                      heart only
+<<<<<<< HEAD:processors/volume/slice_renderer/slice_renderer.h
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
+=======
+//   opacity, opacity_percentile   automatic opacity (voxflow/auto_opacity.h):
+//                      default transfer_function keeps the function's alpha;
+//                      auto makes the series' Otsu class above the threshold
+//                      opaque and the rest transparent
+#include "volume/auto_opacity.h"
+#include "voxflow/properties/bool_property.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/option_property.h"
+>>>>>>> issue-21:processors/volume/slice_renderer/slice_renderer.h
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/graph/processor.h"
@@ -62,6 +73,8 @@ class SliceRenderer : public Processor {
  public:
   static const ProcessorInfo processorInfo;
   SliceRenderer();
+  // The threshold the last automatic run used (-1: none yet).
+  float lastAutoThreshold() const { return autoOpacity_.lastThreshold(); }
 
  protected:
   void process(EvaluationContext& ctx) override;
@@ -80,6 +93,7 @@ class SliceRenderer : public Processor {
   OptionProperty interpolation_{"interpolation", "Interpolation", {{"nearest", "Nearest"}, {"linear", "Linear"}}, "linear"};
   BoolProperty keepAspect_{"keep_aspect", "Keep physical aspect", true};
   Vec4Property region_{"region", "Region (u0, v0, u1, v1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f), glm::vec4(1.0f)};
+  AutoOpacity autoOpacity_;
 };
 
 }  // namespace voxflow

@@ -1,21 +1,28 @@
 // Small golden images (64 x 64) of each RayCaster mode, over a Background,
-// compared with processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_<name>.png with a tolerance
+// compared with processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_<name>.png with a tolerance
 // (llvmpipe on another CPU may round a few pixels differently).
 //
 // To regenerate the goldens after an intended change of the pictures:
 //   VOXFLOW_UPDATE_GOLDEN=1 build/bin/gl_test_raycaster_golden
-// then LOOK at processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_*.png before committing them.
+// then LOOK at processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_*.png before committing them.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+<<<<<<< HEAD:processors/volume/tests/gl/test_raycaster_golden.cpp
 #include "volume/tests/gl/test_raycaster_support.h"
 #include "phantoms/phantom.h"
+=======
+#include "volume/tests/gl/test_raycaster_support.h"
+#include "volume/auto_opacity.h"
+#include "voxflow/data/value_histogram.h"
+#include "phantoms/phantom.h"
+>>>>>>> issue-21:tests/gl/test_raycaster_golden.cpp
 
 namespace voxflow::test {
 namespace {
 
-const std::filesystem::path kGoldenDir = std::filesystem::path(VOXFLOW_SOURCE_DIR) / "processors/volume/processors/volume/processors/volume/tests/gl/golden";
+const std::filesystem::path kGoldenDir = std::filesystem::path(VOXFLOW_SOURCE_DIR) / "processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden";
 
 struct Difference {
   double mean = 0.0;          // mean absolute difference per channel, in 1/255
@@ -107,6 +114,50 @@ TEST_F(RayCasterGolden, DvrVesselsClippedWithHighlight) {
   set("plane_highlight", true);
   set("plane_highlight_thickness", 3.0f);
   checkGolden("dvr_vessels_clip_highlight");
+}
+
+}  // namespace
+}  // namespace voxflow::test
+
+namespace voxflow::test {
+namespace {
+
+// Automatic opacity (auto_opacity.h) is the same picture as writing its
+// result by hand: in iso mode the series' Otsu threshold as the iso value,
+// in DVR the transfer function with the step opacity at that threshold.
+class RayCasterAutoOpacity : public RayCasterGlTest {};
+
+TEST_F(RayCasterAutoOpacity, IsoTakesTheSeriesThresholdAsItsIsoValue) {
+  const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
+  const float otsu = otsuThreshold(autoHistogram(*heart.step(2)));
+  build(heart.step(2), 48, true);
+  set("mode", "iso");
+  set("opacity", "auto");
+  const auto automatic = render();
+  set("opacity", "transfer_function");
+  set("iso_value", otsu);
+  const auto byHand = render();
+  ASSERT_TRUE(automatic && byHand);
+  EXPECT_EQ(automatic->rgba8(), byHand->rgba8());
+  // And it shows something: the threshold is not above the data.
+  int lit = 0;
+  for (const auto& c : automatic->colors()) lit += c.r > 0.05f;
+  EXPECT_GT(lit, 100);
+}
+
+TEST_F(RayCasterAutoOpacity, DvrUsesTheStepOpacityOfTheTransferFunction) {
+  const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
+  const float otsu = otsuThreshold(autoHistogram(*heart.step(0)));
+  build(heart.step(0), 48, true);
+  const auto plain = render()->rgba8();
+  set("opacity", "auto");
+  const auto automatic = render();
+  EXPECT_NE(automatic->rgba8(), plain);  // the phantom preset's ramp is not a step
+  set("opacity", "transfer_function");
+  set("transfer_function", nlohmann::json(withStepOpacity(TransferFunction::preset("phantom"), otsu)));
+  const auto byHand = render();
+  ASSERT_TRUE(automatic && byHand);
+  EXPECT_EQ(automatic->rgba8(), byHand->rgba8());
 }
 
 }  // namespace
