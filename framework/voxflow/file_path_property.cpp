@@ -1,5 +1,9 @@
 #include "voxflow/file_path_property.h"
 
+#include <algorithm>
+#include <stdexcept>
+
+#include "voxflow/option_property.h"
 #include "voxflow/property_visitor.h"
 
 namespace voxflow {
@@ -17,6 +21,21 @@ std::optional<std::string> FilePathProperty::valueFromJson(const nlohmann::json&
     p = (std::filesystem::absolute(ctx.baseDir) / p).lexically_normal();
   out = p;
   return std::nullopt;
+}
+
+void FilePathProperty::selects(OptionProperty& option, std::vector<std::string> readers) {
+  if (readers.empty()) throw std::logic_error("FilePathProperty '" + id() + "': selects() needs a reader option");
+  option.isOneOf(readers);  // names only options it has (throws otherwise)
+  selects_ = &option;
+  readers_ = std::move(readers);
+}
+
+OptionProperty* FilePathProperty::choose(std::filesystem::path file) {
+  set(std::move(file));
+  if (!selects_ || get().empty()) return nullptr;
+  if (std::find(readers_.begin(), readers_.end(), selects_->get()) != readers_.end()) return nullptr;
+  selects_->set(readers_.front());
+  return selects_;
 }
 
 void FilePathProperty::accept(PropertyVisitor& v) { v.visit(*this); }

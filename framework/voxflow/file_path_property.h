@@ -3,10 +3,13 @@
 // relative to the workspace file so a workspace and its data can move
 // together; held as an absolute path once loaded.
 #include <filesystem>
+#include <vector>
 
 #include "voxflow/value_property.h"
 
 namespace voxflow {
+
+class OptionProperty;
 
 class FilePathProperty : public ValueProperty<std::filesystem::path> {
  public:
@@ -16,6 +19,16 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
       : ValueProperty(std::move(id), std::move(displayName), std::move(defaultValue), level),
         filter_(std::move(filter)) {}
   const std::string& filter() const { return filter_; }
+
+  // A file property that selects its source: choosing a file makes
+  // `option` (a source: phantom | file | raw) the first of `readers` unless
+  // it is one of them already, so what is picked is what is read. Only a
+  // choice does this (choose(): the editor's field and picker); a workspace
+  // loading its values (fromJson) keeps the option it saved.
+  void selects(OptionProperty& option, std::vector<std::string> readers);
+  // A user's choice of file: sets the path and selects its reader. Returns
+  // the option it changed (null when none changed).
+  OptionProperty* choose(std::filesystem::path file);
   std::string_view typeName() const override { return "path"; }
   void accept(PropertyVisitor& v) override;
 
@@ -26,6 +39,8 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
 
  private:
   std::string filter_;
+  OptionProperty* selects_ = nullptr;
+  std::vector<std::string> readers_;
 };
 
 }  // namespace voxflow

@@ -53,6 +53,26 @@ class NumericProperty : public ValueProperty<T> {
 
   T minValue() const { return min_; }
   T maxValue() const { return max_; }
+
+  // The part of the range the data allows now (a time step: the steps its
+  // sequence has), set by the processor when it sees its data; the editor's
+  // slider spans it. Validation and clamping keep the declared range, so a
+  // saved value stays valid before the data is read, and nothing changes
+  // the value: setting it invalidates nothing.
+  void setDataRange(T lo, T hi) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      dataMin_ = std::clamp(lo, min_, max_);
+      dataMax_ = std::clamp(hi, dataMin_, max_);
+    } else {
+      dataMin_ = glm::clamp(lo, min_, max_);
+      dataMax_ = glm::clamp(hi, dataMin_, max_);
+    }
+    hasDataRange_ = true;
+  }
+  void clearDataRange() { hasDataRange_ = false; }
+  bool hasDataRange() const { return hasDataRange_; }
+  T sliderMin() const { return hasDataRange_ ? dataMin_ : min_; }
+  T sliderMax() const { return hasDataRange_ ? dataMax_ : max_; }
   std::string_view typeName() const override { return Traits::name; }
   void accept(PropertyVisitor& v) override;
 
@@ -111,6 +131,9 @@ class NumericProperty : public ValueProperty<T> {
  private:
   T min_;
   T max_;
+  T dataMin_{};
+  T dataMax_{};
+  bool hasDataRange_ = false;
 };
 
 using IntProperty = NumericProperty<int>;

@@ -1,5 +1,6 @@
 #include "voxflow/option_property.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "voxflow/property_visitor.h"
@@ -47,6 +48,16 @@ std::optional<std::string> OptionProperty::check(const std::string& v) const {
   std::string list;
   for (const auto& o : options_) list += (list.empty() ? "" : ", ") + o.id;
   return "'" + v + "' is not an option (choose one of: " + list + ")";
+}
+
+Property::Visibility OptionProperty::isOneOf(std::vector<std::string> ids) const {
+  for (const auto& id : ids)
+    if (check(id)) throw std::logic_error("OptionProperty '" + this->id() + "': visibility names '" + id +
+                                          "', which is not one of its options");
+  std::string words = this->id() + " is ";
+  for (std::size_t i = 0; i < ids.size(); ++i) words += (i == 0 ? "" : i + 1 == ids.size() ? " or " : ", ") + ids[i];
+  return {[this, ids = std::move(ids)] { return std::find(ids.begin(), ids.end(), get()) != ids.end(); },
+          std::move(words)};
 }
 
 std::string OptionProperty::constrain(std::string v) const { return check(v) ? get() : v; }

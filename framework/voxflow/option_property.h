@@ -22,6 +22,10 @@ class OptionProperty : public ValueProperty<std::string> {
   int selectedIndex() const;
   void select(int index) { set(options_.at(index).id); }
   bool is(std::string_view id) const { return get() == id; }
+  // "Applies while this option is one of `ids`": the visibility rule of a
+  // property that only matters for some choices (Property::showWhen).
+  // `ids` must be ids of this property's options.
+  Visibility isOneOf(std::vector<std::string> ids) const;
 
   std::string_view typeName() const override { return "option"; }
   nlohmann::json describe() const override;

@@ -7,6 +7,7 @@
 // (describe) and which editor widget shows it (accept a PropertyVisitor).
 // A change notifies the owning processor, which invalidates itself at the
 // property's level and lets the network follow property links.
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,6 +59,20 @@ class Property {
   TimeOffer timeOffer() const { return timeOffer_; }
   void setTimeOffer(TimeOffer offer) { timeOffer_ = offer; }
 
+  // When a property applies: a test of its processor's other values and
+  // the same condition in words ("source is phantom"), declared once with
+  // the property (OptionProperty::isOneOf makes the common kind). The
+  // editor shows only properties that apply; one that does not keeps its
+  // value, is saved, linked and set as ever, so workspaces are unaffected.
+  struct Visibility {
+    std::function<bool()> applies;
+    std::string condition;
+  };
+  void showWhen(Visibility rule) { visibility_ = std::move(rule); }
+  bool isVisible() const { return !visibility_.applies || visibility_.applies(); }
+  // The condition in words; empty for a property that always applies.
+  const std::string& visibilityCondition() const { return visibility_.condition; }
+
   // "bool", "int", "float", "vec3", "color", "option", "string", "path",
   // "camera", "transfer_function", ...: the type in JSON listings; two
   // properties of the same type name can be linked.
@@ -77,7 +92,8 @@ class Property {
   virtual std::optional<std::string> setFromString(std::string_view text,
                                                    const SerializeContext& ctx = {});
 
-  // {"id", "type", "display_name", "default", ...}: plus min/max, options.
+  // {"id", "type", "display_name", "default", ...}: plus min/max, options,
+  // "shown_when" (the visibility condition).
   virtual nlohmann::json describe() const;
 
   virtual bool canLinkTo(const Property& other) const { return typeName() == other.typeName(); }
@@ -105,6 +121,7 @@ class Property {
   bool modified_ = true;
   bool derived_ = false;
   TimeOffer timeOffer_ = TimeOffer::None;
+  Visibility visibility_;
 };
 
 // "expected a number, got a string": the JSON type name of a value.
