@@ -11,7 +11,7 @@ packages=(
   libgdcm-dev libgdcm-tools dcm2niix
   clang libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth time strace
+  xvfb xauth xdotool time strace  # xdotool: the editor test with real X input
   dpkg-dev binutils  # the SDK check: cpack -G DEB (dpkg-shlibdeps), readelf
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-nbconvert python3-nbclient python3-ipykernel

@@ -44,7 +44,7 @@ EditorApp::EditorApp(const EditorOptions& options)
       actions_(document_, setup_, log_),
       networkView_(document_, actions_, setup_.registry, selection_, log_),
       processorList_(setup_.registry, actions_, networkView_, selection_, log_),
-      propertyPanel_(document_, files_, outputs_),
+      propertyPanel_(document_, files_, outputs_, log_),
       canvases_(document_, log_),
       time_(document_, actions_, log_) {
   log_.info("OpenGL: " + context_->description());
@@ -565,15 +565,15 @@ bool button(const char* label, const char* target) {
 void EditorApp::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (beginMenu("File")) {
-    if (menuItem("New", "Ctrl+N")) confirmThen(Pending::New);
-    if (menuItem("Open...", "Ctrl+O")) confirmThen(Pending::Open);
+    if (menuItem("New", keysOf(Command::New))) runCommand(Command::New);
+    if (menuItem("Open...", keysOf(Command::Open))) runCommand(Command::Open);
     if (beginMenu("Open recent", !state_.recent().empty())) {
       for (const auto& f : state_.recent())
         if (menuItem(f.string().c_str())) confirmThen(Pending::OpenFile, f);
       ImGui::EndMenu();
     }
-    if (menuItem("Save", "Ctrl+S")) saveOrSaveAs();
-    if (menuItem("Save as...", "Ctrl+Shift+S")) chooseSaveAs();
+    if (menuItem("Save", keysOf(Command::Save))) runCommand(Command::Save);
+    if (menuItem("Save as...", keysOf(Command::SaveAs))) runCommand(Command::SaveAs);
     ImGui::Separator();
     if (beginMenu("Export canvas to PNG")) {
       bool any = false;
@@ -593,32 +593,23 @@ void EditorApp::drawMenuBar() {
       if (!any) ImGui::TextDisabled("the network has no canvas");
       ImGui::EndMenu();
     }
-    if (menuItem("Screenshot of the window...", "F12"))
-      files_.open("Save screenshot", FileDialog::Mode::Save, ".png", "screenshot.png",
-                  [this](const std::filesystem::path& f) { requestScreenshot(f, 1); });
+    if (menuItem("Screenshot of the window...", keysOf(Command::Screenshot))) runCommand(Command::Screenshot);
     ImGui::Separator();
-    if (menuItem("Quit", "Ctrl+Q")) confirmThen(Pending::Quit);
+    if (menuItem("Quit", keysOf(Command::Quit))) runCommand(Command::Quit);
     ImGui::EndMenu();
   }
   if (beginMenu("Edit")) {
-    if (menuItem("Undo", "Ctrl+Z", false, document_.canUndo())) undo();
-    if (menuItem("Redo", "Ctrl+Shift+Z", false, document_.canRedo())) redo();
+    if (menuItem("Undo", keysOf(Command::Undo), false, document_.canUndo())) undo();
+    if (menuItem("Redo", keysOf(Command::Redo), false, document_.canRedo())) redo();
     ImGui::Separator();
-    if (menuItem("Delete selected", "Del", false, !selection_.empty())) {
-      const auto ids = selection_.ids();
-      selection_.clear();
-      tryAction([&] { actions_.removeProcessors(ids); });
-    }
-    if (menuItem("Select all", "Ctrl+A"))
-      for (const auto& p : document_.edited().processors()) selection_.add(p->id());
-    if (menuItem("Group selected into a composite", "Ctrl+G", false, !selection_.empty())) {
-      const auto ids = selection_.ids();
-      tryAction([&] { selection_.set(actions_.group(ids)); });
-    }
+    if (menuItem("Delete selected", keysOf(Command::Delete), false, !selection_.empty())) runCommand(Command::Delete);
+    if (menuItem("Select all", keysOf(Command::SelectAll))) runCommand(Command::SelectAll);
+    if (menuItem("Group selected into a composite", keysOf(Command::Group), false, !selection_.empty()))
+      runCommand(Command::Group);
     ImGui::EndMenu();
   }
   if (beginMenu("View")) {
-    if (menuItem("Frame the network", "F")) networkView_.frameAll();
+    if (menuItem("Frame the network", keysOf(Command::FrameAll))) runCommand(Command::FrameAll);
     ImGui::Separator();
     ImGui::TextDisabled("canvases");
     for (const auto& p : document_.network().processors())
@@ -660,23 +651,46 @@ void EditorApp::drawMenuBar() {
 }
 
 void EditorApp::shortcuts() {
+  // The table (shortcuts.h) is what the menus show; the network view acts
+  // on its own keys (Delete, F) while it has the focus.
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || files_.isOpen()) return;
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) {
-    if (io.KeyShift) redo();
-    else undo();
+  for (const auto& s : shortcutTable())
+    if (!s.networkView && pressed(s)) runCommand(s.command);
+}
+
+void EditorApp::runCommand(Command command) {
+  switch (command) {
+    case Command::New: confirmThen(Pending::New); break;
+    case Command::Open: confirmThen(Pending::Open); break;
+    case Command::Save: saveOrSaveAs(); break;
+    case Command::SaveAs: chooseSaveAs(); break;
+    case Command::Quit: confirmThen(Pending::Quit); break;
+    case Command::Undo: undo(); break;
+    case Command::Redo: redo(); break;
+    case Command::SelectAll:
+      for (const auto& p : document_.edited().processors()) selection_.add(p->id());
+      break;
+    case Command::Group:
+      if (selection_.empty()) {
+        log_.warning("Group: select the processors to group first");
+      } else {
+        const auto ids = selection_.ids();
+        tryAction([&] { selection_.set(actions_.group(ids)); });
+      }
+      break;
+    case Command::Delete: {
+      const auto ids = selection_.ids();
+      selection_.clear();
+      tryAction([&] { actions_.removeProcessors(ids); });
+      break;
+    }
+    case Command::FrameAll: networkView_.frameAll(); break;
+    case Command::Screenshot:
+      files_.open("Save screenshot", FileDialog::Mode::Save, ".png", "screenshot.png",
+                  [this](const std::filesystem::path& f) { requestScreenshot(f, 1); });
+      break;
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) confirmThen(Pending::New);
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) confirmThen(Pending::Open);
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    if (io.KeyShift) chooseSaveAs();
-    else saveOrSaveAs();
-  }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) confirmThen(Pending::Quit);
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false))
-    files_.open("Save screenshot", FileDialog::Mode::Save, ".png", "screenshot.png",
-                [this](const std::filesystem::path& f) { requestScreenshot(f, 1); });
 }
 
 // ---------------------------------------------------------------- files and dialogs

@@ -28,6 +28,7 @@
 #include "property_panel.h"
 #include "script_runner.h"
 #include "selection.h"
+#include "shortcuts.h"
 #include "synthetic_input.h"
 #include "time_control.h"
 #include "voxflow/evaluation_context.h"
@@ -116,6 +117,8 @@ class EditorApp {
   void drawLog();
   void drawModals();
   void shortcuts();
+  // What a shortcut or its menu entry does (shortcuts.h).
+  void runCommand(Command command);
   void maybeCommit();
   void maybeAutosave(double now);
   void takeScreenshot(const std::filesystem::path& file);

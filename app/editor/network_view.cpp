@@ -12,6 +12,7 @@
 #include <map>
 
 #include "imgui_glm.h"
+#include "shortcuts.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
@@ -503,18 +504,19 @@ void NetworkView::draw() {
   if (hovered || drag_ != Drag::None) handleMouse(hover, hovered);
   contextMenus();
 
-  // Keyboard: Delete removes the selection, F frames everything.
+  // Keyboard: the view's own shortcuts (shortcuts.h: Delete removes the
+  // selection, F frames everything); the others are the editor's.
   const ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && !io.WantTextInput) {
-    if ((ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) && !selection_.empty()) {
-      const auto ids = selection_.ids();
-      selection_.clear();
-      tryAction([&] { actions_.removeProcessors(ids); });
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && !io.WantTextInput)
+    for (const auto& s : shortcutTable()) {
+      if (!s.networkView || !pressed(s)) continue;
+      if (s.command == Command::Delete && !selection_.empty()) {
+        const auto ids = selection_.ids();
+        selection_.clear();
+        tryAction([&] { actions_.removeProcessors(ids); });
+      }
+      if (s.command == Command::FrameAll) frameAll();
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F) && !io.KeyCtrl) frameAll();
-    if (ImGui::IsKeyPressed(GLFW_KEY_A) && io.KeyCtrl)
-      for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
-  }
 }
 
 void NetworkView::handleMouse(const Hover& hover, bool hovered) {
@@ -699,7 +701,7 @@ void NetworkView::contextMenus() {
       ImGui::Separator();
       // Composites: a selection becomes one node, and a Composite comes apart.
       const auto groupIds = selection_.ids().size() > 1 ? selection_.ids() : std::vector<std::string>{p->id()};
-      if (ImGui::MenuItem(("Group " + std::to_string(groupIds.size()) + " into a composite").c_str(), "Ctrl+G"))
+      if (ImGui::MenuItem(("Group " + std::to_string(groupIds.size()) + " into a composite").c_str(), keysOf(Command::Group)))
         tryAction([&] {
           const std::string id = actions_.group(groupIds);
           selection_.set(id);
@@ -762,7 +764,7 @@ void NetworkView::contextMenus() {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Frame all", "F")) frameAll();
-    if (ImGui::MenuItem("Select all", "Ctrl+A"))
+    if (ImGui::MenuItem("Select all", keysOf(Command::SelectAll)))
       for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
     ImGui::EndPopup();
   }

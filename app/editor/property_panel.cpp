@@ -4,6 +4,7 @@
 #include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ui_targets.h"
@@ -21,8 +22,6 @@
 
 namespace voxflow::editor {
 namespace {
-
-constexpr float kLabelWidth = 130.0f;
 
 template <class T>
 float minComponent(const T& v) {
@@ -50,7 +49,8 @@ template <class T> struct ComponentOf<T, std::void_t<typename T::value_type>> { 
 template <class T>
 bool numericWidget(NumericProperty<T>& p) {
   T value = p.get();
-  const float lo = minComponent(p.minValue()), hi = maxComponent(p.maxValue());
+  // The range the data allows (a time step: the steps there are), else the declared one.
+  const float lo = minComponent(p.sliderMin()), hi = maxComponent(p.sliderMax());
   const float range = hi - lo;
   using C = typename ComponentOf<T>::type;
   constexpr bool integral = std::is_integral_v<C>;
@@ -85,32 +85,73 @@ std::shared_ptr<const Volume> PropertyPanel::inputVolume(const Processor& p) con
   return nullptr;
 }
 
+bool PropertyPanel::labelText(const std::string& text, float width) {
+  // Wrapped by words into the column, two lines at most: the second of a
+  // longer name ends in "..." (the tooltip has it whole). Never clipped
+  // mid-glyph, never drawn under the widget.
+  constexpr int kMaxLines = 2;
+  ImFont* font = ImGui::GetFont();
+  const float scale = ImGui::GetFontSize() / font->FontSize;
+  const char* s = text.c_str();
+  const char* end = s + text.size();
+  bool cut = false;
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(ImGui::GetStyle().ItemSpacing.x, 0.0f));
+  ImGui::BeginGroup();
+  for (int line = 0; s < end; ++line) {
+    const char* wrap = font->CalcWordWrapPositionA(scale, s, end, width);
+    if (wrap <= s) wrap = s + 1;
+    if (line == kMaxLines - 1 && wrap < end) {
+      std::string rest(s, end);
+      while (!rest.empty() && ImGui::CalcTextSize((rest + "...").c_str()).x > width) rest.pop_back();
+      ImGui::TextUnformatted((rest + "...").c_str());
+      cut = true;
+      break;
+    }
+    ImGui::TextUnformatted(s, wrap);
+    s = wrap;
+    while (s < end && *s == ' ') ++s;
+  }
+  ImGui::EndGroup();
+  ImGui::PopStyleVar();
+  return cut;
+}
+
+bool PropertyPanel::rightButton(const char* text) {
+  const float w = ImGui::CalcTextSize(text).x + ImGui::GetStyle().FramePadding.x * 2.0f;
+  ImGui::SameLine(std::max(labelWidth_, ImGui::GetWindowContentRegionMax().x - w));
+  return ImGui::SmallButton(text);
+}
+
 void PropertyPanel::label(Property& p) {
-  ImGui::AlignTextToFramePadding();
   const bool modified = !p.isDefault();
-  ImGui::PushStyleColor(ImGuiCol_Text, modified ? IM_COL32(255, 255, 255, 255) : IM_COL32(175, 180, 190, 255));
-  // Long names are cut at the widget column (the tooltip has them whole).
-  const ImVec2 at = ImGui::GetCursorScreenPos();
-  ImGui::PushClipRect(at, ImVec2(at.x + kLabelWidth - 8.0f, at.y + ImGui::GetFrameHeight()), true);
-  ImGui::TextUnformatted(p.displayName().c_str());
-  ImGui::PopClipRect();
-  ImGui::PopStyleColor();
   std::vector<const PropertyLink*> links;
   if (p.owner())
     for (const auto& l : doc_.edited().links())
       if ((l.from.processor == p.owner()->id() && l.from.property == p.id()) ||
           (l.to.processor == p.owner()->id() && l.to.property == p.id()))
         links.push_back(&l);
+  ImGui::AlignTextToFramePadding();
+  ImGui::BeginGroup();
+  ImGui::PushStyleColor(ImGuiCol_Text, modified ? IM_COL32(255, 255, 255, 255) : IM_COL32(175, 180, 190, 255));
+  const bool cut = labelText(p.displayName(), labelWidth_ - 8.0f);
+  ImGui::PopStyleColor();
+  if (cut) cutLabels_.push_back((p.owner() ? p.owner()->id() + "." : std::string()) + p.id());
+  // Under the name, inside the label column: never over the value.
+  if (!links.empty()) ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.15f, 1.0f), "(linked)");
+  ImGui::EndGroup();
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
     ImGui::Text("%s", p.displayName().c_str());
     ImGui::Text("%s (%s)%s", p.id().c_str(), std::string(p.typeName()).c_str(), modified ? ", changed" : "");
     if (!p.description().empty()) ImGui::TextUnformatted(p.description().c_str());
     ImGui::TextDisabled("default: %s", p.defaultJson().dump().c_str());
+    if (!p.visibilityCondition().empty()) ImGui::TextDisabled("applies when %s", p.visibilityCondition().c_str());
     for (auto* l : links)
       ImGui::Text("linked: %s %s %s", l->from.toString().c_str(), l->bidirectional ? "<->" : "->",
                   l->to.toString().c_str());
     ImGui::TextDisabled("right-click to reset");
+    ImGui::PopTextWrapPos();
     ImGui::EndTooltip();
   }
   if (ImGui::BeginPopupContextItem("property_menu")) {
@@ -121,11 +162,7 @@ void PropertyPanel::label(Property& p) {
     if (p.owner() && ImGui::MenuItem("Copy path")) ImGui::SetClipboardText((p.owner()->id() + "." + p.id()).c_str());
     ImGui::EndPopup();
   }
-  if (!links.empty()) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.15f, 1.0f), "(linked)");
-  }
-  ImGui::SameLine(kLabelWidth);
+  ImGui::SameLine(labelWidth_);
   ImGui::SetNextItemWidth(-1.0f);
 }
 
@@ -142,36 +179,69 @@ bool PropertyPanel::textField(const std::string& current, std::string& out) {
   return false;
 }
 
+void PropertyPanel::drawStatus(Processor& p) {
+  // One line each, always drawn: the status (cut to the width, whole in the
+  // tooltip), then the progress bar and Cancel, disabled while nothing runs.
+  // Work starting or ending changes what they show, never where anything is.
+  const auto status = p.status();
+  const ImVec4 color = status.isError()                                      ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
+                       : status.kind() == ProcessorStatus::Kind::NotReady ? ImVec4(0.95f, 0.75f, 0.3f, 1.0f)
+                       : status.isWorking()                               ? ImVec4(0.45f, 0.7f, 1.0f, 1.0f)
+                                                                          : ImVec4(0.45f, 0.85f, 0.45f, 1.0f);
+  const std::string text = status.toString();
+  const float width = ImGui::GetContentRegionAvail().x;
+  std::string shown = text;
+  if (ImGui::CalcTextSize(shown.c_str()).x > width) {
+    while (!shown.empty() && ImGui::CalcTextSize((shown + "...").c_str()).x > width) shown.pop_back();
+    shown += "...";
+  }
+  ImGui::TextColored(color, "%s", shown.c_str());
+  if (shown != text && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
+  const bool working = status.isWorking();
+  ImGui::BeginDisabled(!working);
+  ImGui::ProgressBar(working ? status.fraction() : 0.0f, ImVec2(-80.0f, 0.0f), working ? nullptr : "");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(-1.0f, 0.0f))) p.cancel();
+  ImGui::EndDisabled();
+  uiTargets().recordLastItem("cancel:" + p.id());
+  ImGui::TextDisabled("runs: %llu, last %.1f ms", static_cast<unsigned long long>(p.stats().runCount),
+                      p.stats().lastRunTime.count() / 1000.0);
+}
+
 void PropertyPanel::draw(Processor* p) {
   current_ = p;
+  cutLabels_.clear();
   if (!p) {
     ImGui::TextDisabled("Select a processor in the network to edit its properties.");
     return;
   }
-  const auto status = p->status();
+  // The label column is a share of the panel's width.
+  labelWidth_ = std::clamp(ImGui::GetContentRegionAvail().x * 0.42f, 90.0f, 300.0f);
   ImGui::Text("%s", p->id().c_str());
   ImGui::SameLine();
   ImGui::TextDisabled("%s (%s)", p->info().displayName.c_str(), p->info().type.c_str());
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("%s", p->info().description.c_str());
-  const ImVec4 color = status.isError()                                      ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
-                       : status.kind() == ProcessorStatus::Kind::NotReady ? ImVec4(0.95f, 0.75f, 0.3f, 1.0f)
-                       : status.isWorking()                               ? ImVec4(0.45f, 0.7f, 1.0f, 1.0f)
-                                                                          : ImVec4(0.45f, 0.85f, 0.45f, 1.0f);
-  ImGui::TextColored(color, "%s", status.toString().c_str());
   ImGui::PopTextWrapPos();
-  if (status.isWorking()) {
-    // Work split across frames (a file read, a banded render): how far, and a way out.
-    ImGui::ProgressBar(status.fraction(), ImVec2(-80.0f, 0.0f));
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) p->cancel();
-    uiTargets().recordLastItem("cancel:" + p->id());
-  }
-  ImGui::TextDisabled("runs: %llu, last %.1f ms", static_cast<unsigned long long>(p->stats().runCount),
-                      p->stats().lastRunTime.count() / 1000.0);
+  drawStatus(*p);
   ImGui::Separator();
+  ImGui::BeginChild("property_list");
+  std::vector<const Property*> hidden;
+  const Processor* group = p;
   for (Property* prop : p->properties()) {
-    ImGui::PushID(prop->id().c_str());
+    if (!prop->isVisible()) {
+      hidden.push_back(prop);
+      continue;
+    }
+    // A composite's properties come in groups, one per inner processor.
+    if (prop->owner() && prop->owner() != group) {
+      group = prop->owner();
+      ImGui::Spacing();
+      ImGui::TextColored(ImVec4(0.6f, 0.75f, 0.95f, 1.0f), "%s", group == p ? p->id().c_str() : group->id().c_str());
+      ImGui::Separator();
+    }
+    ImGui::PushID(prop->owner() && prop->owner() != p ? (prop->owner()->id() + "." + prop->id()).c_str()
+                                                       : prop->id().c_str());
     // A derived property is computed by its processor: shown, not edited.
     ImGui::BeginDisabled(prop->isDerived());
     prop->accept(*this);
@@ -180,6 +250,17 @@ void PropertyPanel::draw(Processor* p) {
     ImGui::PopID();
   }
   if (p->properties().empty()) ImGui::TextDisabled("no properties");
+  if (!hidden.empty()) {
+    ImGui::Spacing();
+    ImGui::TextDisabled("%zu more that do not apply now", hidden.size());
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      for (const Property* h : hidden)
+        ImGui::Text("%s: when %s", h->displayName().c_str(), h->visibilityCondition().c_str());
+      ImGui::EndTooltip();
+    }
+  }
+  ImGui::EndChild();
 }
 
 void PropertyPanel::visit(BoolProperty& p) {
@@ -227,14 +308,26 @@ void PropertyPanel::visit(StringProperty& p) {
   }
 }
 
+void PropertyPanel::chooseFile(FilePathProperty& p, const std::filesystem::path& file) {
+  // The choice selects the source that reads it (a phantom source becomes a
+  // file source): what is picked is what is read, and the log says so.
+  const OptionProperty* selected = p.choose(file);
+  changed();
+  const std::string where = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
+  std::string text = where + ": chose " + (file.empty() ? std::string("no file") : file.string());
+  if (selected) {
+    const int i = selected->selectedIndex();
+    text += "; " + selected->id() + " is now '" + (i >= 0 ? selected->options()[i].label : selected->get()) + "'";
+  }
+  log_.info(text);
+}
+
 void PropertyPanel::visit(FilePathProperty& p) {
   label(p);
   ImGui::SetNextItemWidth(-40.0f);
   std::string text;
-  if (textField(p.get().string(), text)) {
-    p.set(text);
-    changed();
-  }
+  if (textField(p.get().string(), text)) chooseFile(p, text);
+  if (p.owner()) uiTargets().recordLastItem("field:" + p.owner()->id() + "." + p.id());
   ImGui::SameLine();
   if (ImGui::Button("...")) {
     const std::string path = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
@@ -243,10 +336,9 @@ void PropertyPanel::visit(FilePathProperty& p) {
                   outputs_.allowFile(file);
                   auto parts = splitPath(path);
                   if (!parts) return;
-                  if (Property* prop = doc_.edited().findProperty(PropertyPath{parts->first, parts->second})) {
-                    prop->fromJson(file.string());
-                    changed();
-                  }
+                  if (auto* prop = dynamic_cast<FilePathProperty*>(
+                          doc_.edited().findProperty(PropertyPath{parts->first, parts->second})))
+                    chooseFile(*prop, file);
                 });
   }
 }
@@ -262,21 +354,19 @@ void PropertyPanel::visit(ColorProperty& p) {
 
 void PropertyPanel::visit(CameraProperty& p) {
   ImGui::AlignTextToFramePadding();
-  const bool open = ImGui::TreeNodeEx(p.displayName().c_str(), ImGuiTreeNodeFlags_SpanAvailWidth);
-  ImGui::SameLine(kLabelWidth);
-  if (ImGui::SmallButton("Reset")) {
+  const bool open = ImGui::TreeNodeEx(p.displayName().c_str(), ImGuiTreeNodeFlags_AllowItemOverlap);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag in the canvas to rotate, wheel to zoom");
+  if (rightButton("Reset")) {
     p.resetToDefault();
     changed();
   }
-  ImGui::SameLine();
-  ImGui::TextDisabled("drag in the canvas to rotate, wheel to zoom");
   if (!open) return;
   Camera c = p.get();
   bool edited = false;
   auto row = [&](const char* name, auto&& widget) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(name);
-    ImGui::SameLine(kLabelWidth);
+    ImGui::SameLine(labelWidth_);
     ImGui::SetNextItemWidth(-1.0f);
     edited |= widget();
   };
@@ -292,8 +382,7 @@ void PropertyPanel::visit(CameraProperty& p) {
 void PropertyPanel::visit(TransferFunctionProperty& p) {
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted(p.displayName().c_str());
-  ImGui::SameLine(kLabelWidth);
-  if (ImGui::SmallButton("Reset")) {
+  if (rightButton("Reset")) {
     p.resetToDefault();
     changed();
   }

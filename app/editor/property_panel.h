@@ -10,13 +10,25 @@
 //   plugin types -> their JSON, edited through fromJson.
 //
 // Right-click a label to reset the property to its default. A property
-// differing from its default is drawn brighter; a linked one says so.
+// differing from its default is drawn brighter; a linked one says so under
+// its name. Labels wrap in a column that is a share of the panel's width
+// (the user sets the width with the splitter); one that needs more than two
+// lines ends in "..." and the tooltip has it whole. Only properties that
+// apply are shown (Property::isVisible); a line says how many do not.
+// The status, its progress bar and Cancel have a fixed place at the top,
+// drawn whether or not work is under way, so no widget moves when it starts.
+// Choosing a file (text field or picker) goes through
+// FilePathProperty::choose, which selects the source that reads it, and is
+// logged. A composite's properties are grouped by the inner processor.
+#include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "document.h"
 #include "file_dialog.h"
 #include "histogram.h"
+#include "log.h"
 #include "transfer_function_editor.h"
 #include "voxflow/output_policy.h"
 #include "voxflow/property_visitor.h"
@@ -26,11 +38,14 @@ namespace voxflow::editor {
 class PropertyPanel : public PropertyVisitor {
  public:
   // A file chosen in a dialog joins `outputs`: the user gave that path.
-  PropertyPanel(Document& document, FileDialog& files, OutputPolicy& outputs)
-      : doc_(document), files_(files), outputs_(outputs) {}
+  PropertyPanel(Document& document, FileDialog& files, OutputPolicy& outputs, Log& log)
+      : doc_(document), files_(files), outputs_(outputs), log_(log) {}
 
   // Draws the properties of `processor` (null: a hint) into the current window.
   void draw(Processor* processor);
+  // The labels of the last frame that did not fit their column whole
+  // ("PROC.PROP"): the `expect-labels-whole` script step checks it.
+  const std::vector<std::string>& cutLabels() const { return cutLabels_; }
 
   void visit(BoolProperty&) override;
   void visit(NumericProperty<int>&) override;
@@ -50,6 +65,13 @@ class PropertyPanel : public PropertyVisitor {
 
  private:
   void label(Property& p);
+  // A name wrapped into the label column (two lines at most); true when cut.
+  bool labelText(const std::string& text, float width);
+  // A button at the right end of the current row (Reset of a camera or a
+  // transfer function), clear of the label.
+  bool rightButton(const char* text);
+  void chooseFile(FilePathProperty& p, const std::filesystem::path& file);
+  void drawStatus(Processor& p);
   void changed() { doc_.markChanged(); }
   // A text field that applies its text when Enter is pressed or it loses focus.
   bool textField(const std::string& current, std::string& out);
@@ -58,6 +80,9 @@ class PropertyPanel : public PropertyVisitor {
   Document& doc_;
   FileDialog& files_;
   OutputPolicy& outputs_;
+  Log& log_;
+  float labelWidth_ = 150.0f;
+  std::vector<std::string> cutLabels_;
   TransferFunctionEditor tfEditor_;
   HistogramCache histogram_;
   std::map<std::string, std::string> textBuffers_;

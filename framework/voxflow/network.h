@@ -94,6 +94,12 @@ class Network {
   // Throws NetworkError when nothing drives time, or a target is not an int property.
   void setTime(int step);
 
+  // Opaque state of the editor for the whole workspace (its layout of
+  // panels), saved as the workspace's "editor" section; a processor's own
+  // is Processor::editorData.
+  nlohmann::json& editorData() { return editorData_; }
+  const nlohmann::json& editorData() const { return editorData_; }
+
   // The composite processor this network is the inside of (null at the top).
   Processor* owner() const { return owner_; }
   void setOwner(Processor* owner) { owner_ = owner; }
@@ -123,6 +129,7 @@ class Network {
   std::vector<PropertyLink> links_;
   std::vector<const Property*> propagating_;  // guards against link cycles
   std::vector<PropertyPath> timeTargets_;
+  nlohmann::json editorData_ = nlohmann::json::object();
   Processor* owner_ = nullptr;
 };
 

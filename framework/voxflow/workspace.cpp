@@ -333,9 +333,9 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   }
   for (const auto& [key, value] : ws->items()) {
     if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links" &&
-        key != "time")
-      problems.add("/" + key,
-                   "unknown section '" + key + "' (known: format, version, processors, connections, links, time)");
+        key != "time" && key != "editor")
+      problems.add("/" + key, "unknown section '" + key +
+                                  "' (known: format, version, processors, connections, links, time, editor)");
   }
   // A section by reference (json::value() would copy it), [] when absent.
   auto section = [&](const char* key) -> const json& {
@@ -349,6 +349,11 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   loadConnections(section("connections"), *result.network, problems);
   loadLinks(section("links"), *result.network, problems);
   if (ws->contains("time")) loadTime((*ws)["time"], *result.network, problems);
+  if (auto editor = ws->find("editor"); editor != ws->end()) {
+    // The editor's own state (its layout): kept as it is, read only by the editor.
+    if (editor->is_object()) result.network->editorData() = *editor;
+    else problems.add("/editor", "must be an object, not " + jsonTypeName(*editor));
+  }
   return result;
 }
 
@@ -467,6 +472,7 @@ nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegist
     ws["time"] = ojson::array();
     for (const auto& t : time) ws["time"].push_back(t.toString());
   }
+  if (!net.editorData().empty()) ws["editor"] = ojson::parse(net.editorData().dump());
   return ws;
 }
 

@@ -29,6 +29,9 @@ int TimeStepSelector::resolveStep(int current, int offset, int count, bool wrap)
 void TimeStepSelector::process(EvaluationContext&) {
   const auto sequence = in_.data();
   selected_ = resolveStep(current_.get(), offset_.get(), static_cast<int>(sequence->size()), boundary_.is("wrap"));
+  // The slider spans the steps there are (a drag over the declared 0..4095
+  // would jump thousands of steps, wrapped out of sight).
+  current_.setDataRange(0, std::max(0, static_cast<int>(sequence->size()) - 1));
   out_.setData(sequence->step(static_cast<std::size_t>(selected_)));
 }
 

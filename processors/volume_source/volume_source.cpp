@@ -24,6 +24,17 @@ VolumeSource::VolumeSource() : Processor(processorInfo) {
                                                       &placement_})
     addProperty(*p);
   timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
+  // Choosing a file reads it: a phantom source becomes a file source (a
+  // raw source stays raw). The file stays visible for a phantom source so
+  // that choosing one is how a newcomer gets there.
+  file_.selects(source_, {"file", "raw"});
+  phantom_.showWhen(source_.isOneOf({"phantom"}));
+  phantomSize_.showWhen(source_.isOneOf({"phantom"}));
+  dicomSeries_.showWhen(source_.isOneOf({"file"}));
+  placement_.showWhen(source_.isOneOf({"file", "raw"}));
+  for (Property* p : std::initializer_list<Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
+                                                      &rawHeaderOffset_, &rawTimesteps_})
+    p->showWhen(source_.isOneOf({"raw"}));
 }
 
 struct VolumeSource::Request {
@@ -140,6 +151,7 @@ void VolumeSource::process(EvaluationContext& ctx) {
   }
   sequenceOut_.setData(loaded_);
   const auto last = static_cast<int>(loaded_->size()) - 1;
+  timestep_.setDataRange(0, last);  // the slider spans the steps there are
   volumeOut_.setData(loaded_->step(static_cast<std::size_t>(std::clamp(timestep_.get(), 0, last))));
 }
 
