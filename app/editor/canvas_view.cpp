@@ -2,10 +2,14 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "canvas/canvas.h"
 #include "imgui_glm.h"
+#include "ui_targets.h"
 
 namespace voxflow::editor {
 
@@ -30,9 +34,11 @@ void CanvasView::upload(View& view, const std::shared_ptr<const Image>& image) {
 
 void CanvasView::deliver(Canvas& canvas, MouseEvent& event) {
   canvas.propagateEvent(event);
-  // Presses, releases and the wheel end or make interactions worth an undo
-  // step (a trackball drag, a zoom); plain hovering does not.
-  if (event.action() != MouseEvent::Action::Move) doc_.markChanged();
+  // Any event may change a saved value (a press starts a trackball drag, a
+  // hover moves the cross-hair): the document then compares itself with
+  // its file at the next quiet moment, and a hover that changed nothing
+  // records no undo step and leaves it clean.
+  doc_.markChanged();
 }
 
 void CanvasView::mouse(const std::string& canvasId, MouseEvent::Action action, glm::vec2 position, MouseButton button,
@@ -49,21 +55,35 @@ std::optional<glm::vec2> CanvasView::screenPosition(const std::string& canvasId,
   return it->second.shownAt + pixel * it->second.scale;
 }
 
-void CanvasView::draw(glm::vec2 placement, glm::vec2 maxSize,
+bool CanvasView::anyShown() const {
+  for (const auto& proc : doc_.network().processors())
+    if (dynamic_cast<const Canvas*>(proc.get())) {
+      auto it = views_.find(proc->id());
+      if (it == views_.end() || it->second.open) return true;
+    }
+  return false;
+}
+
+void CanvasView::draw(glm::vec2 regionMin, glm::vec2 regionSize,
                       const std::function<void(const std::string&)>& exportCanvas) {
-  int index = 0;
   // Forget views of canvases that are gone.
   for (auto it = views_.begin(); it != views_.end();) {
     if (!dynamic_cast<Canvas*>(doc_.network().find(it->first))) it = views_.erase(it);
     else ++it;
   }
-  for (const auto& proc : doc_.network().processors()) {
-    auto* canvas = dynamic_cast<Canvas*>(proc.get());
-    if (!canvas) continue;
+  std::vector<Canvas*> shownCanvases;
+  for (const auto& proc : doc_.network().processors())
+    if (auto* canvas = dynamic_cast<Canvas*>(proc.get())) {
+      views_[canvas->id()].scale = 0.0f;  // set again when it is drawn
+      if (views_[canvas->id()].open) shownCanvases.push_back(canvas);
+    }
+  // The canvases share their region, one above the other, each a plain
+  // window of its own: nothing floats over the network or the log.
+  const float each = shownCanvases.empty() ? 0.0f : std::floor(regionSize.y / shownCanvases.size());
+  int index = 0;
+  for (Canvas* canvas : shownCanvases) {
     View& view = views_[canvas->id()];
     const int myIndex = index++;
-    view.scale = 0.0f;  // set again when it is drawn
-    if (!view.open) continue;
     auto image = canvas->image();
     try {
       upload(view, image);
@@ -71,33 +91,36 @@ void CanvasView::draw(glm::vec2 placement, glm::vec2 maxSize,
       log_.error("canvas '" + canvas->id() + "': cannot show the image: " + e.what());
       view.texture = {};
     }
-    const glm::vec2 size = glm::vec2(canvas->size());
-    const float scale = std::min({1.0f, maxSize.x / size.x, maxSize.y / size.y});
-    const glm::vec2 shown = glm::floor(size * scale);
-    if (!view.placed) {
-      ImGui::SetNextWindowPos(iv(placement + glm::vec2(-30.0f * myIndex, 30.0f * myIndex)), ImGuiCond_Always,
-                              ImVec2(1.0f, 0.0f));
-      view.placed = true;
-    }
+    ImGui::SetNextWindowPos(iv(regionMin + glm::vec2(0.0f, each * myIndex)));
+    ImGui::SetNextWindowSize(iv(glm::vec2(regionSize.x, each)));
     const std::string title = "Canvas " + canvas->id() + "###canvas_" + canvas->id();
     if (!ImGui::Begin(title.c_str(), &view.open,
-                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoScrollbar |
-                          ImGuiWindowFlags_NoSavedSettings) || !view.open) {
+                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                          ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus) ||
+        !view.open) {
       ImGui::End();
       continue;
     }
+    const glm::vec2 size = glm::vec2(canvas->size());
     ImGui::Text("%d x %d", canvas->size().x, canvas->size().y);
+    const float textLine = ImGui::GetFrameHeightWithSpacing();
+    const glm::vec2 avail = glm::max(gv(ImGui::GetContentRegionAvail()) - glm::vec2(0.0f, textLine), glm::vec2(1.0f));
+    const float scale = std::min({1.0f, avail.x / size.x, avail.y / size.y});
+    const glm::vec2 shown = glm::max(glm::floor(size * scale), glm::vec2(1.0f));
     if (scale < 1.0f) {
       ImGui::SameLine();
       ImGui::TextDisabled("(shown at %.0f%%)", scale * 100.0f);
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("Export PNG...")) exportCanvas(canvas->id());
+    uiTargets().recordLastItem("canvas-export:" + canvas->id());
     const glm::vec2 p0 = gv(ImGui::GetCursorScreenPos());
     ImGui::InvisibleButton("image", iv(shown),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
+    uiTargets().recordLastItem("canvas:" + canvas->id());
     view.shownAt = p0;
     view.scale = scale;
     ImDrawList* dl = ImGui::GetWindowDrawList();

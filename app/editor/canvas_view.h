@@ -31,10 +31,12 @@ class CanvasView {
  public:
   CanvasView(Document& document, Log& log) : doc_(document), log_(log) {}
 
-  // One window per canvas; `placement` is the top-right corner where new
-  // windows are stacked; `maxSize` bounds the shown size. `exportCanvas` is
-  // called when the user asks to export one.
-  void draw(glm::vec2 placement, glm::vec2 maxSize, const std::function<void(const std::string&)>& exportCanvas);
+  // One window per shown canvas, stacked in the region (the layout's canvas
+  // column), each image scaled down to fit. `exportCanvas` is called when
+  // the user asks to export one.
+  void draw(glm::vec2 regionMin, glm::vec2 regionSize, const std::function<void(const std::string&)>& exportCanvas);
+  // Whether any canvas is to be shown (the layout gives them a region then).
+  bool anyShown() const;
 
   // The path shared by the UI and scripts: builds the event and delivers it.
   // Throws std::runtime_error for an unknown canvas id.
@@ -64,7 +66,6 @@ class CanvasView {
     const Image* shown = nullptr;
     std::weak_ptr<const Image> image;
     bool open = true;
-    bool placed = false;
     std::array<bool, 3> captured{};
     glm::vec2 shownAt{0.0f};
     float scale = 0.0f;

@@ -2,6 +2,7 @@
 
 #include "voxflow/composite.h"
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -74,7 +75,7 @@ void placeUnplacedProcessors(Network& net) {
 Document::Document(const ProcessorRegistry& registry, Log& log)
     : registry_(registry), log_(log), network_(std::make_unique<Network>()) {
   undo_.reset(snapshot());
-  savedId_ = undo_.currentId();
+  savedState_ = comparableState();
 }
 
 Document::~Document() = default;
@@ -85,10 +86,34 @@ void Document::adopt(std::unique_ptr<Network> network) {
   ++generation_;
   pending_ = false;
   undo_.reset(snapshot());
-  savedId_ = undo_.currentId();
+  savedState_ = comparableState();
+  dirty_ = false;
 }
 
-bool Document::isDirty() const { return pending_ || undo_.currentId() != savedId_; }
+std::string Document::comparableState() const {
+  // The workspace as it would be saved, less the time step: playing or
+  // stepping through time views the data, it does not edit the workspace.
+  nlohmann::json state = parseJson(snapshot());
+  std::map<std::string, std::vector<std::string>> timeIds;  // processor -> its properties that are the time
+  const auto timeProps = network_->timeProperties();
+  for (const auto& p : network_->processors())
+    for (const Property* prop : p->properties())
+      if (std::find(timeProps.begin(), timeProps.end(), prop) != timeProps.end()) timeIds[p->id()].push_back(prop->id());
+  if (!timeIds.empty() && state.contains("processors"))
+    for (auto& entry : state["processors"]) {
+      auto it = timeIds.find(entry.value("id", std::string()));
+      if (it == timeIds.end() || !entry.contains("properties")) continue;
+      for (const auto& id : it->second) entry["properties"].erase(id);
+    }
+  return state.dump();
+}
+
+void Document::refreshDirty() {
+  dirty_ = savedState_.empty() || comparableState() != savedState_;
+  lastRefresh_ = now();
+}
+
+bool Document::isDirty() const { return dirty_; }
 
 std::string Document::title() const {
   std::string name = path_.empty() ? "untitled" : path_.filename().string();
@@ -120,13 +145,19 @@ void Document::enter(const std::string& id) {
                                      ": only a Composite is edited from inside (a C++ composite's inside is its code's)"
                                : "no processor '" + id + "' to open");
   editedPath_.push_back(id);
+  // The relays (CompositeInput/Output) have no place of their own yet: laid
+  // out by layer like a hand-written workspace, not all at the origin.
+  placeUnplacedProcessors(edited());
   ++generation_;
+  log_.info("opened composite " + id + " (edit its inside; Up goes back)");
 }
 
 bool Document::leave() {
   if (editedPath_.empty()) return false;
+  const std::string id = editedPath_.back();
   editedPath_.pop_back();
   ++generation_;
+  log_.info("left composite " + id + ", up to " + (editedPath_.empty() ? std::string("the workspace") : editedPath_.back()));
   return true;
 }
 
@@ -144,7 +175,8 @@ std::vector<Problem> Document::restore(const std::string& text, const std::files
   auto loaded = workspaceFromText(text, registry_);
   path_ = origin;
   adopt(std::move(loaded.network));
-  savedId_ = static_cast<std::size_t>(-1);  // restored work is unsaved
+  savedState_.clear();  // restored work is unsaved
+  dirty_ = true;
   return loaded.problems;
 }
 
@@ -152,7 +184,8 @@ void Document::save(const std::filesystem::path& file) {
   commit();
   saveWorkspace(*network_, registry_, file);
   path_ = std::filesystem::absolute(file).lexically_normal();
-  savedId_ = undo_.currentId();
+  savedState_ = comparableState();
+  dirty_ = false;
 }
 
 void Document::markChanged() {
@@ -167,7 +200,15 @@ std::string Document::snapshot() const { return workspaceToText(*network_, regis
 bool Document::commit() {
   if (!pending_) return false;
   pending_ = false;
-  return undo_.push(snapshot());
+  const bool recorded = undo_.push(snapshot());
+  refreshDirty();
+  return recorded;
+}
+
+void Document::refreshDirtyWhilePending() {
+  // A change not yet committed (a slider held, time playing): compared now
+  // and then, so the mark follows without a snapshot every frame.
+  if (pending_ && now() - lastRefresh_ > 0.25) refreshDirty();
 }
 
 void Document::restoreState(const std::string& state) {
@@ -180,6 +221,7 @@ bool Document::undo() {
   auto state = undo_.undo();
   if (!state) return false;
   restoreState(*state);
+  refreshDirty();
   return true;
 }
 
@@ -188,6 +230,7 @@ bool Document::redo() {
   auto state = undo_.redo();
   if (!state) return false;
   restoreState(*state);
+  refreshDirty();
   return true;
 }
 

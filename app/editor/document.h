@@ -46,7 +46,14 @@ class Document {
   unsigned generation() const { return generation_; }
 
   const std::filesystem::path& path() const { return path_; }
+  // Whether the workspace differs from its file (for an untitled one: from
+  // the empty workspace; restored work always does): exactly that, compared
+  // as saved text less the time step, so undoing back to the saved state
+  // clears it, playing time does not set it and a cross-hair hover that
+  // moved a saved position does. Compared at commit() and, while a change is
+  // pending, by refreshDirtyWhilePending() (each frame; a few times a second).
   bool isDirty() const;
+  void refreshDirtyWhilePending();
   // "mip.json* - Voxflow editor"
   std::string title() const;
 
@@ -89,7 +96,12 @@ class Document {
   std::vector<std::string> editedPath_;
   std::filesystem::path path_;
   UndoStack undo_;
-  std::size_t savedId_ = 0;
+  // The saved state as comparableState() gives it; empty: nothing saved matches.
+  std::string comparableState() const;
+  void refreshDirty();
+  std::string savedState_;
+  bool dirty_ = false;
+  double lastRefresh_ = 0.0;
   bool pending_ = false;
   double lastChange_ = 0.0;
 };

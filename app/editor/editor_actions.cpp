@@ -126,6 +126,45 @@ void EditorActions::disconnect(Outport& from, Inport& to) {
   log_.info("disconnected " + from.path() + " -> " + to.path());
 }
 
+void EditorActions::insertIntoConnection(const std::string& id, const std::string& fromPath,
+                                         const std::string& toPath) {
+  Network& net = doc_.edited();
+  Processor& p = processor(id);
+  Outport* from = net.findOutport(fromPath);
+  Inport* to = net.findInport(toPath);
+  if (!from || !to || !net.isConnected(*from, *to)) throw ActionError(fromPath + " is not connected to " + toPath);
+  net.disconnect(*from, *to);
+  Inport* in = nullptr;
+  Outport* out = nullptr;
+  for (Inport* i : p.inports())
+    if (!net.whyNotConnectable(*from, *i)) {
+      in = i;
+      break;
+    }
+  for (Outport* o : p.outports())
+    if (!net.whyNotConnectable(*o, *to)) {
+      out = o;
+      break;
+    }
+  if (!in || !out) {
+    net.connect(*from, *to);  // as it was
+    throw ActionError("cannot put " + id + " between " + fromPath + " and " + toPath + ": " +
+                      (!in ? "no inport of it takes " + std::string(from->dataType()) : "no outport of it gives " + std::string(to->dataType())));
+  }
+  try {
+    net.connect(*from, *in);
+    net.connect(*out, *to);
+  } catch (const NetworkError& e) {
+    if (in->isConnected()) net.disconnect(*from, *in);
+    if (net.isConnected(*out, *to)) net.disconnect(*out, *to);
+    net.connect(*from, *to);
+    throw ActionError(e.what());
+  }
+  doc_.markChanged();
+  log_.info("inserted " + id + " into " + fromPath + " -> " + toPath + " (" + from->path() + " -> " + in->path() +
+            ", " + out->path() + " -> " + to->path() + ")");
+}
+
 void EditorActions::disconnect(const std::string& fromPath, const std::string& toPath) {
   Outport* from = doc_.edited().findOutport(fromPath);
   Inport* to = doc_.edited().findInport(toPath);
@@ -236,6 +275,9 @@ std::vector<std::string> EditorActions::ungroup(const std::string& id) {
   try {
     auto ids = ungroupComposite(doc_.edited(), id);
     doc_.markChanged();
+    std::string names;
+    for (const auto& i : ids) names += (names.empty() ? "" : ", ") + i;
+    log_.info("ungrouped " + id + " into " + std::to_string(ids.size()) + " processor(s): " + names);
     return ids;
   } catch (const NetworkError& e) {
     throw ActionError(e.what());

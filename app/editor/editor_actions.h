@@ -37,6 +37,11 @@ class EditorActions {
   void connect(const std::string& fromPath, const std::string& toPath);
   void disconnect(Outport& from, Inport& to);
   void disconnect(const std::string& fromPath, const std::string& toPath);
+  // Puts processor `id` into the connection from -> to (a node dropped on
+  // its wire): from feeds id's first inport that takes its data, id's first
+  // outport that `to` takes feeds to. Throws ActionError, changing nothing,
+  // when it fits no way.
+  void insertIntoConnection(const std::string& id, const std::string& fromPath, const std::string& toPath);
 
   void addLink(const std::string& fromPath, const std::string& toPath, bool bidirectional);
   void removeLink(const PropertyLink& link);

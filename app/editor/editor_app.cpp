@@ -16,15 +16,15 @@
 #include "voxflow/evaluator.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/gl.h"
+#include "editor_font.h"
+#include "imgui_glm.h"
 #include "ui_targets.h"
 
 namespace voxflow::editor {
 namespace {
 
-constexpr float kLeftWidth = 250.0f;
-constexpr float kRightWidth = 390.0f;
-constexpr float kBottomHeight = 190.0f;
 constexpr double kAutosaveSeconds = 30.0;
+constexpr int kSettleFrames = 3;
 
 double seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -81,9 +81,13 @@ EditorApp::EditorApp(const EditorOptions& options)
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // the layout is fixed; canvases are placed anew
+  io.IniFilename = nullptr;  // the layout is the workspace's (layout.h)
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
+  // Dialogs and menus opaque: the dark theme's see-through popups showed
+  // the network through the Save dialog.
+  ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w = 1.0f;
+  log_.info("font: " + loadEditorFont());
   ImGui_ImplGlfw_InitForOpenGL(context_->window(), true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
   imguiReady_ = true;
@@ -91,6 +95,7 @@ EditorApp::EditorApp(const EditorOptions& options)
   if (!scripted_) frameBudgetMs_ = kFrameBudgetMs;
 
   if (options.script) script_ = ScriptRunner::fromFile(*options.script);
+  if (options.uiMap) uiMap_.emplace(*options.uiMap);
   if (options.workspace) {
     auto problems = openWorkspace(*options.workspace);
     if (!problems.empty() && !scripted_) {
@@ -345,8 +350,17 @@ int EditorApp::run() {
     bool busy = scripted_ || time_.isPlaying() || document_.hasPendingChange() || screenshotFile_;
     for (const auto& p : document_.network().processors())
       if ((!p->isValid() && p->status().isReady()) || p->hasUnfinishedWork()) busy = true;
-    if (busy) glfwPollEvents();
-    else glfwWaitEventsTimeout(0.5);
+    // Idle, it sleeps until input arrives (or the next autosave is due);
+    // then it draws a few frames more, which Dear ImGui needs to settle what
+    // the input began (a menu or a combo opening, a text selection drawn),
+    // so nothing waits for the mouse to move again.
+    if (busy || settleFrames_ > 0) {
+      glfwPollEvents();
+      if (settleFrames_ > 0) --settleFrames_;
+    } else {
+      glfwWaitEventsTimeout(kAutosaveSeconds);
+      settleFrames_ = kSettleFrames;
+    }
     if (glfwWindowShouldClose(context_->window())) {
       glfwSetWindowShouldClose(context_->window(), GLFW_FALSE);
       if (scripted_) quit_ = true;
@@ -384,6 +398,7 @@ void EditorApp::frame(double dt) {
   evaluate(frameBudgetMs_);
   recordDragFrame(frameStart, dragging);
   selection_.prune(document_.edited());
+  document_.refreshDirtyWhilePending();
   drawLayout();
   if (const std::string id = networkView_.takeSaveCompositeRequest(); !id.empty())
     files_.open("Save the composite as a processor type", FileDialog::Mode::Save, ".composite.json",
@@ -395,6 +410,7 @@ void EditorApp::frame(double dt) {
                 });
   drawModals();
   files_.draw();
+  if (uiMap_) uiMap_->update(*this);
   shortcuts();
   maybeCommit();
   maybeAutosave(seconds());
@@ -467,16 +483,19 @@ void EditorApp::drawLayout() {
   drawMenuBar();
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const glm::vec2 origin(vp->WorkPos.x, vp->WorkPos.y), size(vp->WorkSize.x, vp->WorkSize.y);
-  const float middleH = size.y - kBottomHeight;
-  const float centreW = size.x - kLeftWidth - kRightWidth;
+  // The sizes are the workspace's (undo, open and new bring theirs).
+  layout_.fromJson(document_.network().editorData());
+  const Layout::Regions r = layout_.regions(origin, size, canvases_.anyShown());
+  auto place = [](const Region& region) {
+    ImGui::SetNextWindowPos(iv(region.min));
+    ImGui::SetNextWindowSize(iv(region.size));
+  };
 
-  ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y));
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, middleH));
+  place(r.processors);
   if (ImGui::Begin("Processors", nullptr, kPanelFlags)) processorList_.draw();
   ImGui::End();
 
-  ImGui::SetNextWindowPos(ImVec2(origin.x + kLeftWidth, origin.y));
-  ImGui::SetNextWindowSize(ImVec2(centreW, middleH));
+  place(r.network);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   const std::string networkTitle = "Network - " + (document_.path().empty() ? std::string("untitled")
                                                                            : document_.path().filename().string()) +
@@ -487,13 +506,11 @@ void EditorApp::drawLayout() {
   ImGui::End();
   ImGui::PopStyleVar();
 
-  ImGui::SetNextWindowPos(ImVec2(origin.x + size.x - kRightWidth, origin.y));
-  ImGui::SetNextWindowSize(ImVec2(kRightWidth, middleH));
+  place(r.properties);
   if (ImGui::Begin("Properties", nullptr, kPanelFlags)) propertyPanel_.draw(selection_.primary(document_.edited()));
   ImGui::End();
 
-  ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y + middleH));
-  ImGui::SetNextWindowSize(ImVec2(size.x, kBottomHeight));
+  place(r.bottom);
   if (ImGui::Begin("Time and log", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
     time_.draw(ImGui::GetIO().DeltaTime, evaluationComplete_);
     ImGui::SameLine();
@@ -503,17 +520,20 @@ void EditorApp::drawLayout() {
   }
   ImGui::End();
 
-  // Canvases float over the right part of the network view.
-  canvases_.draw(origin + glm::vec2(kLeftWidth + centreW - 8.0f, 28.0f),
-                 glm::vec2(centreW * 0.62f, middleH - 90.0f), [this](const std::string& id) {
-                   auto* c = dynamic_cast<Canvas*>(document_.network().find(id));
-                   exportCanvasId_ = id;
-                   exportSize_ = c ? c->size() : glm::ivec2(512);
-                   const auto dir = document_.path().empty() ? std::filesystem::current_path()
-                                                             : document_.path().parent_path();
-                   exportPath_ = (dir / (id + ".png")).string();
-                   showExport_ = true;
-                 });
+  canvases_.draw(r.canvases.min, r.canvases.size, [this](const std::string& id) {
+    auto* c = dynamic_cast<Canvas*>(document_.network().find(id));
+    exportCanvasId_ = id;
+    exportSize_ = c ? c->size() : glm::ivec2(512);
+    const auto dir = document_.path().empty() ? std::filesystem::current_path() : document_.path().parent_path();
+    exportPath_ = (dir / (id + ".png")).string();
+    showExport_ = true;
+  });
+
+  if (layout_.drawSplitters(r)) {
+    // A resized panel is part of the workspace: saved, undone, marked.
+    layout_.toJson(document_.network().editorData());
+    document_.markChanged();
+  }
 }
 
 void EditorApp::drawLog() {

@@ -22,6 +22,7 @@
 #include "file_dialog.h"
 #include "glfw_context.h"
 #include "interaction_coarseness.h"
+#include "layout.h"
 #include "log.h"
 #include "network_view.h"
 #include "processor_list.h"
@@ -31,6 +32,7 @@
 #include "shortcuts.h"
 #include "synthetic_input.h"
 #include "time_control.h"
+#include "ui_map.h"
 #include "voxflow/evaluation_context.h"
 #include "voxflow/gl/volume_textures.h"
 
@@ -86,6 +88,8 @@ class EditorApp {
   SyntheticInput& input() { return input_; }
   NetworkView& networkView() { return networkView_; }
   Log& log() { return log_; }
+  Layout& layout() { return layout_; }
+  PropertyPanel& propertyPanel() { return propertyPanel_; }
 
   // What a measured canvas drag showed (the `measure-drag` script step):
   // frames while the button was held, their wall time, the smallest image
@@ -149,15 +153,18 @@ class EditorApp {
   CanvasView canvases_;
   TimeControl time_;
   std::optional<ScriptRunner> script_;
+  std::optional<UiMap> uiMap_;
   SyntheticInput input_;
   gl::VolumeTextures volumeTextures_;
   EvaluationContext evaluation_;
   bool imguiReady_ = false;
   InteractionCoarseness coarseness_;
+  Layout layout_;
   DragMeasurement drag_;
   void applyCoarseness();
   void recordDragFrame(double frameStart, bool dragging);
 
+  int settleFrames_ = 0;  // frames still drawn after an input woke the loop
   bool quit_ = false;
   int exitCode_ = 0;
   Pending pending_ = Pending::None;

@@ -7,6 +7,7 @@
 namespace voxflow::editor {
 
 const char* kEditorHelp = R"(usage: voxflow-editor [WORKSPACE] [--script FILE] [--plugin FILE]... [--python FILE.py]... [--size WxH]
+                      [--ui-map FILE] [--help-script]
 
 The Voxflow graph editor: build networks of processors, edit their properties,
 interact with the canvases, and load and save workspaces (docs/editor.md).
@@ -15,11 +16,16 @@ interact with the canvases, and load and save workspaces (docs/editor.md).
   --script FILE   replay the actions in FILE through the editor's own code
                   paths, then exit: 0 when every step succeeded, 1 with a
                   message naming the failing line otherwise (for tests, under
-                  xvfb-run -a). The format is described in docs/editor.md.
+                  xvfb-run -a). The format is described in docs/editor.md;
+                  --help-script lists every step with its usage.
   --plugin FILE   load a plugin library (repeatable; VOXFLOW_PLUGIN_PATH too)
   --python F.py   run a Python file that registers processors written in
                   Python (repeatable; only in an editor built with Python)
   --size WxH      the window size (default 1600x1000)
+  --ui-map FILE   write where the named widgets, ports and nodes are and each
+                  processor's status to FILE (JSON) whenever they change, for
+                  tools that drive the editor with real input (xdotool)
+  --help-script   list the script steps and their usage, then exit
 )";
 
 glm::ivec2 parseWindowSize(const std::string& text) {
@@ -55,6 +61,8 @@ EditorOptions parseEditorOptions(const std::vector<std::string>& args) {
     else if (a == "--plugin") o.plugins.emplace_back(value());
     else if (a == "--python") o.python.emplace_back(value());
     else if (a == "--size") o.windowSize = parseWindowSize(value());
+    else if (a == "--ui-map") o.uiMap = value();
+    else if (a == "--help-script") o.helpScript = true;
     else if (a.starts_with("-")) throw UsageError("unknown option '" + a + "'");
     else if (!o.workspace) o.workspace = a;
     else throw UsageError("expects at most one WORKSPACE, got '" + o.workspace->string() + "' and '" + a + "'");

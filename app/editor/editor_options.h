@@ -1,6 +1,6 @@
 #pragma once
 // The editor's command line:
-//   voxflow-editor [WORKSPACE] [--script FILE] [--plugin FILE]... [--size WxH]
+//   voxflow-editor [WORKSPACE] [--script FILE] [--plugin FILE]... [--size WxH] [--ui-map FILE] [--help-script]
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -16,8 +16,12 @@ struct EditorOptions {
   std::optional<std::filesystem::path> script;
   std::vector<std::filesystem::path> plugins;
   std::vector<std::filesystem::path> python;  // --python FILE.py (repeatable)
+  // --ui-map FILE: where each frame's named widgets, ports and statuses are
+  // written (ui_map.h), for tools that drive the editor with real X input.
+  std::optional<std::filesystem::path> uiMap;
   glm::ivec2 windowSize{1600, 1000};
   bool help = false;
+  bool helpScript = false;  // --help-script: the script steps' usage
 };
 
 class UsageError : public std::runtime_error {

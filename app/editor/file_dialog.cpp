@@ -115,6 +115,7 @@ void FileDialog::draw() {
     if (ImGui::InputTextWithHint("##name", "file name", &name_, ImGuiInputTextFlags_EnterReturnsTrue) &&
         !name_.empty())
       chosen = dir_ / name_;
+    uiTargets().recordLastItem("dialog:name");
   }
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
   const char* ok = mode_ == Mode::Save ? "Save" : mode_ == Mode::Folder ? "Choose this folder" : "Open";

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
     std::cout << kEditorHelp;
     return 0;
   }
+  if (options.helpScript) {
+    std::cout << ScriptRunner::stepHelp();
+    return 0;
+  }
   try {
     EditorApp app(options);
     return app.run();

@@ -13,6 +13,7 @@
 
 #include "imgui_glm.h"
 #include "shortcuts.h"
+#include "ui_targets.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
@@ -157,6 +158,7 @@ glm::vec2 NetworkView::emptyPointNear(glm::vec2 p) const {
 }
 
 glm::vec2 NetworkView::dropOffset() { return {kNodeWidth * 0.5f, 10.0f}; }
+glm::vec2 NetworkView::nodeExtent() { return {kNodeWidth, kNodeHeight}; }
 
 glm::vec2 NetworkView::suggestPosition() {
   const glm::vec2 centre = toGraph(origin_ + size_ * 0.5f) - glm::vec2(kNodeWidth, kNodeHeight) * 0.5f;
@@ -210,17 +212,7 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
       return h;
     }
   }
-  for (const auto& c : doc_.edited().connections()) {
-    const auto& from = c.from->owner()->outports();
-    const auto& to = c.to->owner()->inports();
-    glm::vec2 curve[4];
-    connectionCurve(outportPosition(*c.from->owner(), std::find(from.begin(), from.end(), c.from) - from.begin()),
-                    inportPosition(*c.to->owner(), std::find(to.begin(), to.end(), c.to) - to.begin()), zoom_, curve);
-    if (distanceToCurve(curve, mouse) < 5.0f) {
-      h.connection = c;
-      return h;
-    }
-  }
+  if ((h.connection = connectionAt(mouse))) return h;
   for (const auto& l : doc_.edited().links()) {
     glm::vec2 curve[4];
     if (!linkCurve(l, curve)) continue;
@@ -230,6 +222,47 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
     }
   }
   return h;
+}
+
+void NetworkView::wireCurve(const Connection& c, glm::vec2 (&curve)[4]) const {
+  const auto& from = c.from->owner()->outports();
+  const auto& to = c.to->owner()->inports();
+  connectionCurve(outportPosition(*c.from->owner(), std::find(from.begin(), from.end(), c.from) - from.begin()),
+                  inportPosition(*c.to->owner(), std::find(to.begin(), to.end(), c.to) - to.begin()), zoom_, curve);
+}
+
+std::optional<Connection> NetworkView::connectionAt(glm::vec2 mouse, const Processor* except) const {
+  for (const auto& c : doc_.edited().connections()) {
+    if (except && (c.from->owner() == except || c.to->owner() == except)) continue;
+    glm::vec2 curve[4];
+    wireCurve(c, curve);
+    if (distanceToCurve(curve, mouse) < 5.0f) return c;
+  }
+  return std::nullopt;
+}
+
+std::optional<glm::vec2> NetworkView::wireMidpoint(const std::string& fromPath, const std::string& toPath) const {
+  Outport* o = doc_.edited().findOutport(fromPath);
+  Inport* i = doc_.edited().findInport(toPath);
+  if (!o || !i || !doc_.edited().isConnected(*o, *i)) return std::nullopt;
+  glm::vec2 c[4];
+  wireCurve({o, i}, c);
+  return 0.125f * c[0] + 0.375f * c[1] + 0.375f * c[2] + 0.125f * c[3];  // the bezier at t = 1/2
+}
+
+void NetworkView::insertOnWire(const std::string& id, glm::vec2 mouse) {
+  // A node dropped on a wire goes into it, as in Inviwo; one that fits no
+  // way stays where it was dropped and the log says why.
+  const Processor* p = doc_.edited().find(id);
+  if (!p) return;
+  for (auto* in : p->inports())
+    if (in->isConnected()) return;  // already wired: moving it only moves it
+  for (auto* out : p->outports())
+    if (!out->connections().empty()) return;
+  if (auto c = connectionAt(mouse, p)) {
+    const std::string from = c->from->path(), to = c->to->path();
+    tryAction([&] { actions_.insertIntoConnection(id, from, to); });
+  }
 }
 
 bool NetworkView::linkCurve(const PropertyLink& l, glm::vec2 (&curve)[4]) const {
@@ -423,11 +456,17 @@ void NetworkView::draw() {
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
+  uiTargets().recordLastItem("network");
   if (ImGui::BeginDragDropTarget()) {
     if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kProcessorPayload)) {
       const std::string type(static_cast<const char*>(payload->Data), payload->DataSize);
       const glm::vec2 at = glm::round(toGraph(gv(ImGui::GetMousePos())) - dropOffset());
-      tryAction([&] { selection_.set(actions_.addProcessor(type, {}, at).id()); });
+      std::string added;
+      tryAction([&] { added = actions_.addProcessor(type, {}, at).id(); });
+      if (!added.empty()) {
+        selection_.set(added);
+        insertOnWire(added, gv(ImGui::GetMousePos()));
+      }
     }
     ImGui::EndDragDropTarget();
   }
@@ -607,6 +646,9 @@ void NetworkView::finishDrag(const Hover& hover) {
   drag_ = Drag::None;
   const glm::vec2 mouse = gv(ImGui::GetIO().MousePos);
   switch (drag) {
+    case Drag::Nodes:
+      if (moved_ && dragStartPositions_.size() == 1) insertOnWire(dragStartPositions_.front().first, mouse);
+      break;
     case Drag::Connect:
       if (hover.inport) {
         Outport* from = doc_.edited().findOutport(dragOutport_);

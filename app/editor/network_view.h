@@ -58,6 +58,10 @@ class NetworkView {
 
   // Where, relative to a node's position, the mouse drops a processor.
   static glm::vec2 dropOffset();
+  // A node's size in graph units.
+  static glm::vec2 nodeExtent();
+  // The middle of the wire from -> to on the screen (nullopt: no such wire).
+  std::optional<glm::vec2> wireMidpoint(const std::string& fromPath, const std::string& toPath) const;
 
   // Graph <-> screen (ImGui) coordinates of the last drawn frame.
   glm::vec2 toScreen(glm::vec2 graph) const { return origin_ + (graph + pan_) * zoom_; }
@@ -77,6 +81,11 @@ class NetworkView {
   glm::vec2 inportPosition(const Processor& p, std::size_t i) const;
   glm::vec2 outportPosition(const Processor& p, std::size_t i) const;
   Hover hitTest(glm::vec2 mouse) const;
+  void wireCurve(const Connection& c, glm::vec2 (&curve)[4]) const;
+  // The wire under the mouse, leaving out those of `except`.
+  std::optional<Connection> connectionAt(glm::vec2 mouse, const Processor* except = nullptr) const;
+  // After a drop of the unconnected node `id` at `mouse`: into the wire there, if any.
+  void insertOnWire(const std::string& id, glm::vec2 mouse);
   // The screen-space bezier of a property link; false if an end is gone.
   bool linkCurve(const PropertyLink& link, glm::vec2 (&curve)[4]) const;
   void drawGrid(ImDrawList* dl) const;

@@ -308,7 +308,7 @@ void PropertyPanel::visit(StringProperty& p) {
   }
 }
 
-void PropertyPanel::chooseFile(FilePathProperty& p, const std::filesystem::path& file) {
+void PropertyPanel::choose(FilePathProperty& p, const std::filesystem::path& file) {
   // The choice selects the source that reads it (a phantom source becomes a
   // file source): what is picked is what is read, and the log says so.
   const OptionProperty* selected = p.choose(file);
@@ -326,7 +326,7 @@ void PropertyPanel::visit(FilePathProperty& p) {
   label(p);
   ImGui::SetNextItemWidth(-40.0f);
   std::string text;
-  if (textField(p.get().string(), text)) chooseFile(p, text);
+  if (textField(p.get().string(), text)) choose(p, text);
   if (p.owner()) uiTargets().recordLastItem("field:" + p.owner()->id() + "." + p.id());
   ImGui::SameLine();
   if (ImGui::Button("...")) {
@@ -338,7 +338,7 @@ void PropertyPanel::visit(FilePathProperty& p) {
                   if (!parts) return;
                   if (auto* prop = dynamic_cast<FilePathProperty*>(
                           doc_.edited().findProperty(PropertyPath{parts->first, parts->second})))
-                    chooseFile(*prop, file);
+                    choose(*prop, file);
                 });
   }
 }

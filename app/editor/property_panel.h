@@ -46,6 +46,9 @@ class PropertyPanel : public PropertyVisitor {
   // The labels of the last frame that did not fit their column whole
   // ("PROC.PROP"): the `expect-labels-whole` script step checks it.
   const std::vector<std::string>& cutLabels() const { return cutLabels_; }
+  // What choosing a file in the field or the picker does: sets the path,
+  // selects the source that reads it (FilePathProperty::choose), logs both.
+  void choose(FilePathProperty& p, const std::filesystem::path& file);
 
   void visit(BoolProperty&) override;
   void visit(NumericProperty<int>&) override;
@@ -70,7 +73,6 @@ class PropertyPanel : public PropertyVisitor {
   // A button at the right end of the current row (Reset of a camera or a
   // transfer function), clear of the label.
   bool rightButton(const char* text);
-  void chooseFile(FilePathProperty& p, const std::filesystem::path& file);
   void drawStatus(Processor& p);
   void changed() { doc_.markChanged(); }
   // A text field that applies its text when Enter is pressed or it loses focus.

@@ -1,6 +1,7 @@
 #include "script_runner.h"
 
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 #include <cctype>
 #include <cstdlib>
@@ -11,8 +12,12 @@
 
 #include "canvas/canvas.h"
 #include "editor_app.h"
+#include "editor_font.h"
+#include "shortcuts.h"
 #include "ui_targets.h"
+#include "voxflow/file_path_property.h"
 #include "voxflow/json_parse.h"
+#include "voxflow/option_property.h"
 #include "voxflow/regular_file.h"
 
 namespace voxflow::editor {
@@ -22,16 +27,6 @@ class StepError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-const char* kSteps =
-    "new, open, save, add, remove, connect, disconnect, link, unlink, set, reset, move, select, undo, redo, "
-    "time, time-target, speed, play, pause, mouse, drag, wheel, export, screenshot, frames, evaluate, plugin, "
-    "expect, expect-status, expect-connected, expect-not-connected, expect-processors, expect-dirty, "
-    "expect-clean, expect-no-errors, remember, expect-changed, remember-runs, expect-ran, expect-ran-within, "
-    "group, ungroup, save-composite, enter, leave, autosave, crash, restore-autosave, fail, log, quit, "
-    "ui-connect, ui-disconnect, ui-move, ui-select, ui-canvas-drag, ui-canvas-move, ui-click, ui-drag, ui-key, "
-    "ui-click-item, ui-drop, ui-tf-click, ui-tf-drag, measure-drag, expect-drag-coarsened, expect-drag-full-size, "
-    "frame-budget, wait-finished, cancel";
 
 UiRect target(const std::string& name) {
   auto r = uiTargets().find(name);
@@ -113,11 +108,6 @@ unsigned toModifier(const std::string& s) {
   throw StepError("a modifier is shift, ctrl or alt, not '" + s + "'");
 }
 
-void need(const std::vector<std::string>& w, std::size_t at, std::size_t min, std::size_t max, const char* usage) {
-  const std::size_t n = w.size() - at - 1;
-  if (n < min || n > max) throw StepError(std::string("usage: ") + usage);
-}
-
 }  // namespace
 
 ScriptRunner ScriptRunner::fromFile(const std::filesystem::path& file) {
@@ -176,7 +166,7 @@ ScriptRunner::State ScriptRunner::advance(EditorApp& app) {
   }
   // A ui-* step is still being played, or a measured drag not yet recorded.
   if (app.input().pending() || app.dragMeasurement().active) return state_;
-  app.document().commit();                   // what the played input changed is one undo step
+  app.document().commit();  // what the played input changed is one undo step
   if (next_ >= steps_.size()) {
     state_ = State::Finished;
     return state_;
@@ -206,457 +196,852 @@ ScriptRunner::State ScriptRunner::advance(EditorApp& app) {
   return state_;
 }
 
-void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
-  const auto& w = step.words;
-  const std::string& cmd = w[at];
-  auto arg = [&](std::size_t i) -> const std::string& { return w[at + i]; };
-  auto args = w.size() - at - 1;
-  EditorActions& actions = app.actions();
-  Document& doc = app.document();
+const std::vector<ScriptRunner::StepDef>& ScriptRunner::stepTable() {
+  // Every step: its names, its usage line (the `--help-script` listing and
+  // the message of a wrong call) and what it does. New steps are added
+  // here; the syntax of those that exist is a contract with the scripts
+  // that use them: extend it, never change it.
+  static const std::vector<StepDef> table{
+      {{"new"},
+       "new",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.newWorkspace();
+       }},
+      {{"open"},
+       "open FILE",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         auto problems = c.app.openWorkspace(c.arg(1));
+         if (!problems.empty()) {
+           std::string all;
+           for (const auto& p : problems) all += "\n  " + p.toString();
+           throw StepError(std::to_string(problems.size()) + " problem(s) loading " + c.arg(1) + ":" + all);
+         }
+       }},
+      {{"save"},
+       "save [FILE]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 1);
+         if (c.args == 0 && c.doc.path().empty()) throw StepError("the workspace has no file yet: save FILE");
+         c.app.saveWorkspace(c.args ? std::filesystem::path(c.arg(1)) : c.doc.path());
+       }},
+      {{"add"},
+       "add TYPE [ID] [X Y]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 4);
+         std::string id = c.args == 2 || c.args == 4 ? c.arg(2) : std::string();
+         std::optional<glm::vec2> pos;
+         if (c.args == 3) pos = glm::vec2(toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y"));
+         if (c.args == 4) pos = glm::vec2(toFloat(c.arg(3), "X"), toFloat(c.arg(4), "Y"));
+         c.app.selection().set(c.actions.addProcessor(c.arg(1), id, pos).id());
+       }},
+      {{"remove"},
+       "remove ID...",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1000);
+         c.actions.removeProcessors(std::vector<std::string>(c.step.words.begin() + c.at + 1, c.step.words.end()));
+         c.app.selection().prune(c.doc.edited());
+       }},
+      {{"connect"},
+       "connect PROC.OUTPORT PROC.INPORT",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         c.actions.connect(c.arg(1), c.arg(2));
+       }},
+      {{"disconnect"},
+       "disconnect PROC.OUTPORT PROC.INPORT",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         c.actions.disconnect(c.arg(1), c.arg(2));
+       }},
+      {{"link"},
+       "link PROC.PROP PROC.PROP [both]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 3);
+         if (c.args == 3 && c.arg(3) != "both") throw StepError("the third word of link can only be 'both'");
+         c.actions.addLink(c.arg(1), c.arg(2), c.args == 3);
+       }},
+      {{"unlink"},
+       "unlink PROC.PROP PROC.PROP",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         auto a = splitPath(c.arg(1)), b = splitPath(c.arg(2));
+         if (!a || !b) throw StepError("link ends are PROC.PROP");
+         for (const auto& l : c.doc.edited().links())
+           if (l.from == PropertyPath{a->first, a->second} && l.to == PropertyPath{b->first, b->second}) {
+             c.actions.removeLink(l);
+             return;
+           }
+         throw StepError("no link from " + c.arg(1) + " to " + c.arg(2));
+       }},
+      {{"set"},
+       "set PROC.PROP VALUE (JSON, a comma list, or text)",
+       [](ScriptRunner&, StepCall& c) {
+         if (c.args < 2) c.usageError();
+         // The value is the rest of the line, so JSON may contain blanks.
+         std::string text = c.step.text;
+         const auto pathAt = text.find(c.arg(1));
+         std::string value = text.substr(pathAt + c.arg(1).size());
+         value.erase(0, value.find_first_not_of(" \t"));
+         value.erase(value.find_last_not_of(" \t") + 1);
+         if (value.size() >= 2 && value.front() == '"' && value.back() == '"' && value.find('"', 1) == value.size() - 1)
+           value = value.substr(1, value.size() - 2);
+         c.actions.setProperty(c.arg(1), value);
+       }},
+      {{"reset"},
+       "reset PROC.PROP",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.actions.resetProperty(c.arg(1));
+       }},
+      {{"move"},
+       "move ID X Y",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         c.actions.processor(c.arg(1));
+         c.actions.moveProcessor(c.arg(1), {toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y")});
+       }},
+      {{"select"},
+       "select [ID...]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 1000);
+         c.app.selection().clear();
+         for (std::size_t i = 1; i <= c.args; ++i) {
+           c.actions.processor(c.arg(i));
+           c.app.selection().add(c.arg(i));
+         }
+       }},
+      {{"undo"},
+       "undo",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         if (!c.app.undo()) throw StepError("there is nothing to undo");
+       }},
+      {{"redo"},
+       "redo",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         if (!c.app.redo()) throw StepError("there is nothing to redo");
+       }},
+      {{"time"},
+       "time STEP",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.app.time().setTime(toInt(c.arg(1), "STEP"));
+       }},
+      {{"time-target"},
+       "time-target [PROC.PROP]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 1);
+         c.app.time().setTarget(c.args ? c.arg(1) : std::string());
+       }},
+      {{"speed"},
+       "speed STEPS_PER_SECOND",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.app.time().setSpeed(toFloat(c.arg(1), "STEPS_PER_SECOND"));
+       }},
+      {{"play", "pause"},
+       "play | pause",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.time().setPlaying(c.cmd == "play");
+       }},
+      {{"mouse"},
+       "mouse CANVAS press|release|move|wheel X Y [BUTTON] [shift|ctrl|alt]... [DELTA]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(4, 8);
+         const std::string& a = c.arg(2);
+         MouseEvent::Action action;
+         if (a == "press")
+           action = MouseEvent::Action::Press;
+         else if (a == "release")
+           action = MouseEvent::Action::Release;
+         else if (a == "move")
+           action = MouseEvent::Action::Move;
+         else if (a == "wheel")
+           action = MouseEvent::Action::Wheel;
+         else
+           throw StepError("a mouse action is press, release, move or wheel, not '" + a + "'");
+         const glm::vec2 pos(toFloat(c.arg(3), "X"), toFloat(c.arg(4), "Y"));
+         MouseButton button = action == MouseEvent::Action::Press || action == MouseEvent::Action::Release
+                                  ? MouseButton::Left
+                                  : MouseButton::None;
+         unsigned mods = 0;
+         float wheel = 0.0f;
+         for (std::size_t i = 5; i <= c.args; ++i) {
+           const std::string& x = c.arg(i);
+           if (x == "left" || x == "right" || x == "middle" || x == "none")
+             button = toButton(x);
+           else if (x == "shift" || x == "ctrl" || x == "alt")
+             mods |= toModifier(x);
+           else
+             wheel = toFloat(x, "DELTA");
+         }
+         c.app.canvases().mouse(c.arg(1), action, pos, button, mods, wheel);
+       }},
+      {{"drag"},
+       "drag CANVAS X0 Y0 X1 Y1 [BUTTON] [shift|ctrl|alt]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(5, 7);
+         const glm::vec2 a(toFloat(c.arg(2), "X0"), toFloat(c.arg(3), "Y0")),
+             b(toFloat(c.arg(4), "X1"), toFloat(c.arg(5), "Y1"));
+         MouseButton button = MouseButton::Left;
+         unsigned mods = 0;
+         for (std::size_t i = 6; i <= c.args; ++i) {
+           if (c.arg(i) == "shift" || c.arg(i) == "ctrl" || c.arg(i) == "alt")
+             mods |= toModifier(c.arg(i));
+           else
+             button = toButton(c.arg(i));
+         }
+         auto& canvases = c.app.canvases();
+         canvases.mouse(c.arg(1), MouseEvent::Action::Press, a, button, mods);
+         constexpr int kMoves = 8;
+         for (int i = 1; i <= kMoves; ++i)
+           canvases.mouse(c.arg(1), MouseEvent::Action::Move, glm::mix(a, b, i / float(kMoves)), button, mods);
+         canvases.mouse(c.arg(1), MouseEvent::Action::Release, b, button, mods);
+       }},
+      {{"wheel"},
+       "wheel CANVAS X Y DELTA",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(4, 4);
+         c.app.canvases().mouse(c.arg(1), MouseEvent::Action::Wheel, {toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y")},
+                                MouseButton::None, 0, toFloat(c.arg(4), "DELTA"));
+       }},
+      {{"export"},
+       "export CANVAS FILE [WxH]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 3);
+         std::optional<glm::ivec2> size;
+         if (c.args == 3) {
+           int x = 0, y = 0;
+           char sep = 0;
+           if (std::sscanf(c.arg(3).c_str(), "%d%c%d", &x, &sep, &y) != 3 || sep != 'x' || x < 1 || y < 1)
+             throw StepError("the export size is WxH, got '" + c.arg(3) + "'");
+           size = glm::ivec2(x, y);
+         }
+         c.app.exportCanvas(c.arg(1), c.arg(2), size);
+       }},
+      {{"screenshot"},
+       "screenshot FILE",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(1, 1);
+         // Let windows that just appeared settle their size first.
+         c.app.requestScreenshot(c.arg(1), 3);
+         r.waitFrames_ = 4;
+       }},
+      {{"frames"},
+       "frames N",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(1, 1);
+         r.waitFrames_ = std::max(0, toInt(c.arg(1), "N") - 1);
+       }},
+      {{"evaluate"},
+       "evaluate",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.evaluate();
+       }},
+      {{"frame-budget"},
+       "frame-budget MS|none",
+       [](ScriptRunner&, StepCall& c) {
+         // frame-budget MS | none: each frame's evaluation hands back after MS
+         // (work goes on in bands and threads over the next frames), or none.
+         c.need(1, 1);
+         if (c.arg(1) == "none") {
+           c.app.setFrameBudget(std::nullopt);
+         } else {
+           const float ms = toFloat(c.arg(1), "MS");
+           if (!(ms > 0.0f && ms <= 10000.0f)) throw StepError("MS must be more than 0 and at most 10000");
+           c.app.setFrameBudget(ms);
+         }
+       }},
+      {{"wait-finished"},
+       "wait-finished [FRAMES]",
+       [](ScriptRunner& r, StepCall& c) {
+         // wait-finished [FRAMES]: frames pass until nothing waits for a later
+         // frame (at most FRAMES, default 2000; then the script fails).
+         c.need(0, 1);
+         r.waitFinished_ = c.args == 1 ? toInt(c.arg(1), "FRAMES") : 2000;
+         if (r.waitFinished_ < 1) throw StepError("FRAMES must be at least 1");
+       }},
+      {{"cancel"},
+       "cancel PROC",
+       [](ScriptRunner&, StepCall& c) {
+         // cancel PROC: what the node's Cancel button does; fails when PROC has
+         // no unfinished work.
+         c.need(1, 1);
+         if (!c.actions.processor(c.arg(1)).cancel()) throw StepError(c.arg(1) + " has no unfinished work to cancel");
+       }},
+      {{"plugin"},
+       "plugin FILE",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.actions.loadPlugin(c.arg(1));
+       }},
+      {{"expect"},
+       "expect PROC.PROP JSON",
+       [](ScriptRunner&, StepCall& c) {
+         if (c.args < 2) c.usageError();
+         std::string text = c.step.text.substr(c.step.text.find(c.arg(1)) + c.arg(1).size());
+         const auto expected = parseJsonOrDiscarded(text);
+         if (expected.is_discarded()) throw StepError("the expected value is not JSON: " + text);
+         const auto actual = c.actions.property(c.arg(1)).toJson();
+         if (actual != expected) throw StepError(c.arg(1) + " is " + actual.dump() + ", expected " + expected.dump());
+       }},
+      {{"expect-status"},
+       "expect-status PROC ready|not-ready|error|working [TEXT...]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 1000);
+         // Under a frame budget the frames evaluate: the status is what they left.
+         if (!c.app.frameBudget()) c.app.evaluate();
+         const auto status = c.actions.processor(c.arg(1)).status();
+         const std::string kind = status.isReady()     ? "ready"
+                                  : status.isError()   ? "error"
+                                  : status.isWorking() ? "working"
+                                                       : "not-ready";
+         if (kind != c.arg(2)) throw StepError(c.arg(1) + " is " + status.toString() + ", expected " + c.arg(2));
+         for (std::size_t i = 3; i <= c.args; ++i)
+           if (status.reason().find(c.arg(i)) == std::string::npos)
+             throw StepError(c.arg(1) + ": '" + c.arg(i) + "' is not in '" + status.toString() + "'");
+       }},
+      {{"expect-connected", "expect-not-connected"},
+       "expect-connected PROC.OUTPORT PROC.INPORT",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         Outport* o = c.doc.edited().findOutport(c.arg(1));
+         Inport* i = c.doc.edited().findInport(c.arg(2));
+         const bool connected = o && i && c.doc.edited().isConnected(*o, *i);
+         if (connected != (c.cmd == "expect-connected"))
+           throw StepError(c.arg(1) + (connected ? " is" : " is not") + " connected to " + c.arg(2));
+       }},
+      {{"expect-processors"},
+       "expect-processors N",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         const int n = static_cast<int>(c.doc.edited().processors().size());
+         if (n != toInt(c.arg(1), "N"))
+           throw StepError("the network has " + std::to_string(n) + " processor(s), expected " + c.arg(1));
+       }},
+      {{"expect-position"},
+       "expect-position ID X Y [TOLERANCE]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 4);
+         const glm::vec2 p = EditorActions::positionOf(c.actions.processor(c.arg(1)));
+         const glm::vec2 want(toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y"));
+         const float tolerance = c.args == 4 ? toFloat(c.arg(4), "TOLERANCE") : 0.5f;
+         if (glm::any(glm::greaterThan(glm::abs(p - want), glm::vec2(tolerance))))
+           throw StepError(c.arg(1) + " is at " + std::to_string(p.x) + ", " + std::to_string(p.y));
+       }},
+      {{"expect-links"},
+       "expect-links N",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         const int n = static_cast<int>(c.doc.edited().links().size());
+         if (n != toInt(c.arg(1), "N"))
+           throw StepError("the network has " + std::to_string(n) + " link(s), expected " + c.arg(1));
+       }},
+      {{"expect-dirty", "expect-clean"},
+       "expect-dirty | expect-clean",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.doc.commit();
+         if (c.doc.isDirty() != (c.cmd == "expect-dirty"))
+           throw StepError(std::string("the workspace is ") + (c.doc.isDirty() ? "dirty (unsaved changes)" : "clean"));
+       }},
+      {{"expect-no-errors"},
+       "expect-no-errors",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.evaluate();
+         std::string errors;
+         for (const auto& p : c.doc.network().processors())
+           if (p->status().isError()) errors += "\n  " + p->id() + ": " + p->status().toString();
+         if (!errors.empty()) throw StepError("processors failed:" + errors);
+       }},
+      {{"measure-drag"},
+       "measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]   (canvas pixels)",
+       [](ScriptRunner&, StepCall& c) {
+         // measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]: a canvas drag of
+         // STEPS moves (default 20), timed frame by frame (printed when done).
+         c.need(5, 7);
+         const auto sa = c.app.canvases().screenPosition(c.arg(1), {toFloat(c.arg(2), "X0"), toFloat(c.arg(3), "Y0")});
+         const auto sb = c.app.canvases().screenPosition(c.arg(1), {toFloat(c.arg(4), "X1"), toFloat(c.arg(5), "Y1")});
+         if (!sa || !sb) throw StepError("canvas '" + c.arg(1) + "' is not shown");
+         const int steps = c.args >= 6 ? static_cast<int>(toFloat(c.arg(6), "STEPS")) : 20;
+         if (steps < 1 || steps > 10000) throw StepError("STEPS must be 1 to 10000");
+         c.app.startDragMeasurement(c.arg(1));
+         c.app.input().drag(*sa, *sb, c.args == 7 ? buttonIndex(c.arg(7)) : 0, false, false, steps);
+       }},
+      {{"expect-drag-coarsened", "expect-drag-full-size"},
+       "expect-drag-coarsened | expect-drag-full-size",
+       [](ScriptRunner&, StepCall& c) {
+         // After measure-drag: the drag rendered coarser images (a slow
+         // evaluation) or only full-size ones (a cheap one); either way the
+         // canvas is back at full size after the release.
+         c.need(0, 0);
+         const auto& m = c.app.dragMeasurement();
+         if (!m.done) throw StepError("no measure-drag has finished");
+         auto* canvas = dynamic_cast<Canvas*>(c.doc.network().find(m.canvas));
+         if (!canvas) throw StepError("no canvas '" + m.canvas + "'");
+         const glm::ivec2 full = canvas->size();
+         auto text = [](glm::ivec2 s) { return std::to_string(s.x) + "x" + std::to_string(s.y); };
+         if (m.frames == 0) throw StepError("the drag showed no frame with the button held");
+         if (c.cmd == "expect-drag-coarsened" && !(m.maxFactor > 1 && m.coarsest.x < full.x && m.coarsest.y < full.y))
+           throw StepError("the drag was not coarsened: smallest image " + text(m.coarsest) + ", canvas " + text(full));
+         if (c.cmd == "expect-drag-full-size" && (m.maxFactor != 1 || m.coarsest != full))
+           throw StepError("the drag was coarsened to " + text(m.coarsest) + " (coarseness " +
+                           std::to_string(m.maxFactor) + "), canvas " + text(full));
+         if (m.after != full)
+           throw StepError("after the release the canvas shows " + text(m.after) + ", not its size " + text(full));
+       }},
+      {{"remember-runs"},
+       "remember-runs",
+       [](ScriptRunner& r, StepCall& c) {
+         // Run counts now, for expect-ran / expect-ran-within after some steps.
+         c.need(0, 0);
+         c.app.evaluate();
+         r.rememberedRuns_.clear();
+         for (const auto& p : c.doc.network().processors()) r.rememberedRuns_[p->id()] = p->stats().runCount;
+       }},
+      {{"expect-ran", "expect-ran-within"},
+       "expect-ran | expect-ran-within PROC...",
+       [](ScriptRunner& r, StepCall& c) {
+         // expect-ran PROC...: each ran since remember-runs. expect-ran-within
+         // PROC...: something ran, and nothing outside the list did.
+         c.need(1, 10000);
+         c.app.evaluate();
+         std::set<std::string> listed;
+         for (std::size_t i = 1; i <= c.args; ++i) listed.insert(c.arg(i));
+         std::string ran, outside;
+         for (const auto& p : c.doc.network().processors()) {
+           auto it = r.rememberedRuns_.find(p->id());
+           const bool didRun = p->stats().runCount != (it == r.rememberedRuns_.end() ? 0 : it->second);
+           if (didRun) ran += " " + p->id();
+           if (didRun && !listed.count(p->id())) outside += " " + p->id();
+           if (c.cmd == "expect-ran" && listed.count(p->id()) && !didRun) throw StepError(p->id() + " did not run");
+         }
+         if (c.cmd == "expect-ran-within" && ran.empty()) throw StepError("nothing ran");
+         if (c.cmd == "expect-ran-within" && !outside.empty())
+           throw StepError("these ran too:" + outside + " (ran:" + ran + ")");
+       }},
+      {{"enter"},
+       "enter COMPOSITE",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         try {
+           c.doc.enter(c.arg(1));
+         } catch (const std::runtime_error& e) {
+           throw StepError(e.what());
+         }
+       }},
+      {{"leave"},
+       "leave",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         if (!c.doc.leave()) throw StepError("not inside a composite");
+       }},
+      {{"group"},
+       "group PROC... [as ID]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 10000);
+         std::vector<std::string> ids;
+         std::string as;
+         for (std::size_t i = 1; i <= c.args; ++i) {
+           if (c.arg(i) == "as" && i + 1 == c.args) {
+             as = c.arg(i + 1);
+             break;
+           }
+           ids.push_back(c.arg(i));
+         }
+         c.actions.group(ids, as);
+       }},
+      {{"ungroup"},
+       "ungroup ID",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.actions.ungroup(c.arg(1));
+       }},
+      {{"save-composite"},
+       "save-composite ID TYPE FILE",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         c.actions.saveComposite(c.arg(1), c.arg(2), c.arg(3));
+       }},
+      {{"remember"},
+       "remember PROC.PROP",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(1, 1);
+         r.remembered_[c.arg(1)] = c.actions.property(c.arg(1)).toJson();
+       }},
+      {{"expect-changed"},
+       "expect-changed PROC.PROP",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(1, 1);
+         auto it = r.remembered_.find(c.arg(1));
+         if (it == r.remembered_.end()) throw StepError("remember " + c.arg(1) + " first");
+         if (c.actions.property(c.arg(1)).toJson() == it->second)
+           throw StepError(c.arg(1) + " did not change (still " + it->second.dump() + ")");
+       }},
+      {{"autosave"},
+       "autosave",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.autosaveNow();
+       }},
+      {{"crash"},
+       "crash",
+       [](ScriptRunner&, StepCall& c) {
+         // Ends the process the way a crash does: no clean-up, the autosave stays.
+         c.need(0, 0);
+         std::cerr << "voxflow-editor: crash requested by the script\n";
+         std::_Exit(70);
+       }},
+      {{"restore-autosave"},
+       "restore-autosave",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         auto orphans = c.app.orphanedAutosaves();
+         if (orphans.empty()) throw StepError("no autosave of a crashed editor to restore");
+         c.app.restoreAutosave(orphans.front());
+       }},
+      {{"ui-connect", "ui-disconnect"},
+       "ui-connect | ui-disconnect PROC.OUTPORT PROC.INPORT",
+       [](ScriptRunner&, StepCall& c) {
+         // Drags in the network view: from the outport onto the inport, or the
+         // connection off its inport onto empty space.
+         c.need(2, 2);
+         auto& view = c.app.networkView();
+         const auto from = view.portPosition(c.arg(1), true);
+         const auto to = view.portPosition(c.arg(2), false);
+         if (!from) throw StepError("no outport '" + c.arg(1) + "' in the network view");
+         if (!to) throw StepError("no inport '" + c.arg(2) + "' in the network view");
+         if (c.cmd == "ui-connect")
+           c.app.input().drag(*from, *to);
+         else
+           c.app.input().drag(*to, view.emptyPointNear(*to));
+       }},
+      {{"ui-move"},
+       "ui-move ID DX DY   (screen pixels)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         const auto p = c.app.networkView().nodePosition(c.arg(1));
+         if (!p) throw StepError("no processor '" + c.arg(1) + "' in the network view");
+         c.app.input().drag(*p, *p + glm::vec2(toFloat(c.arg(2), "DX"), toFloat(c.arg(3), "DY")));
+       }},
+      {{"ui-select"},
+       "ui-select ID [ctrl]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 2);
+         const auto p = c.app.networkView().nodePosition(c.arg(1));
+         if (!p) throw StepError("no processor '" + c.arg(1) + "' in the network view");
+         if (c.args == 2 && c.arg(2) != "ctrl") throw StepError("ui-select ID [ctrl]");
+         InputFrame f;
+         f.mouse = *p;
+         f.ctrl = c.args == 2;
+         c.app.input().add(f);
+         c.app.input().add(f);
+         f.buttons[0] = true;
+         c.app.input().add(f);
+         f.buttons[0] = false;
+         c.app.input().add(f);
+         c.app.input().add(f);
+       }},
+      {{"ui-canvas-drag", "ui-canvas-move"},
+       "ui-canvas-drag CANVAS X0 Y0 X1 Y1 [BUTTON]   (canvas pixels) | ui-canvas-move CANVAS X Y   (canvas pixels)",
+       [](ScriptRunner&, StepCall& c) {
+         const bool drag = c.cmd == "ui-canvas-drag";
+         if (drag)
+           c.need(5, 6, "ui-canvas-drag CANVAS X0 Y0 X1 Y1 [BUTTON]   (canvas pixels)");
+         else
+           c.need(3, 3, "ui-canvas-move CANVAS X Y   (canvas pixels)");
+         const glm::vec2 a(toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y"));
+         const auto sa = c.app.canvases().screenPosition(c.arg(1), a);
+         if (!sa) throw StepError("canvas '" + c.arg(1) + "' is not shown");
+         if (drag) {
+           const auto sb =
+               c.app.canvases().screenPosition(c.arg(1), {toFloat(c.arg(4), "X1"), toFloat(c.arg(5), "Y1")});
+           c.app.input().drag(*sa, *sb, c.args == 6 ? buttonIndex(c.arg(6)) : 0);
+         } else {
+           InputFrame f;
+           f.mouse = *sa - glm::vec2(3.0f);
+           c.app.input().add(f);
+           f.mouse = *sa;
+           c.app.input().add(f);
+           c.app.input().add(f);
+         }
+       }},
+      {{"ui-click"},
+       "ui-click X Y [BUTTON] [double]   (window pixels)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 4);
+         int button = 0;
+         bool twice = false;
+         for (std::size_t i = 3; i <= c.args; ++i) {
+           if (c.arg(i) == "double")
+             twice = true;
+           else
+             button = buttonIndex(c.arg(i));
+         }
+         c.app.input().click({toFloat(c.arg(1), "X"), toFloat(c.arg(2), "Y")}, button, twice);
+       }},
+      {{"ui-drag"},
+       "ui-drag X0 Y0 X1 Y1 [BUTTON]   (window pixels)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(4, 5);
+         c.app.input().drag({toFloat(c.arg(1), "X0"), toFloat(c.arg(2), "Y0")},
+                            {toFloat(c.arg(3), "X1"), toFloat(c.arg(4), "Y1")},
+                            c.args == 5 ? buttonIndex(c.arg(5)) : 0);
+       }},
+      {{"ui-click-item"},
+       "ui-click-item NAME [right] [double]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 3);
+         int button = 0;
+         bool twice = false;
+         for (std::size_t i = 2; i <= c.args; ++i) {
+           if (c.arg(i) == "double")
+             twice = true;
+           else
+             button = buttonIndex(c.arg(i));
+         }
+         c.app.input().click(target(c.arg(1)).centre(), button, twice);
+       }},
+      {{"ui-drop"},
+       "ui-drop TYPE X Y   (graph coordinates of the node)",
+       [](ScriptRunner&, StepCall& c) {
+         // Drags a processor from the list onto the network view so that its node lands at X Y.
+         c.need(3, 3);
+         const UiRect from = target("processor:" + c.arg(1));
+         const glm::vec2 to = c.app.networkView().toScreen(glm::vec2(toFloat(c.arg(2), "X"), toFloat(c.arg(3), "Y")) +
+                                                           NetworkView::dropOffset());
+         c.app.input().drag(from.centre(), to, 0, false, false, 12);
+       }},
+      {{"ui-tf-click", "ui-tf-drag"},
+       "ui-tf-drag PROC.PROP VALUE0 ALPHA0 VALUE1 ALPHA1 | ui-tf-click PROC.PROP VALUE ALPHA [right]",
+       [](ScriptRunner&, StepCall& c) {
+         const bool drag = c.cmd == "ui-tf-drag";
+         if (drag)
+           c.need(5, 5, "ui-tf-drag PROC.PROP VALUE0 ALPHA0 VALUE1 ALPHA1");
+         else
+           c.need(3, 4, "ui-tf-click PROC.PROP VALUE ALPHA [right]");
+         const UiRect r = target("tf:" + c.arg(1));
+         auto at2 = [&](const std::string& v, const std::string& a) {
+           return r.min + glm::vec2(toFloat(v, "VALUE"), 1.0f - toFloat(a, "ALPHA")) * (r.max - r.min);
+         };
+         if (drag)
+           c.app.input().drag(at2(c.arg(2), c.arg(3)), at2(c.arg(4), c.arg(5)));
+         else
+           c.app.input().click(at2(c.arg(2), c.arg(3)), c.args == 4 ? buttonIndex(c.arg(4)) : 0);
+       }},
+      {{"ui-key"},
+       "ui-key [ctrl+][shift+]KEY",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         std::string k = c.arg(1);
+         bool ctrl = false, shift = false;
+         for (;;) {
+           if (k.starts_with("ctrl+"))
+             ctrl = true, k = k.substr(5);
+           else if (k.starts_with("shift+"))
+             shift = true, k = k.substr(6);
+           else
+             break;
+         }
+         c.app.input().key(keyCode(k), ctrl, shift);
+       }},
+      {{"choose"},
+       "choose PROC.PROP FILE",
+       [](ScriptRunner&, StepCall& c) {
+         // What choosing a file in the property panel does (its field or its
+         // picker): the path, and the source that reads it.
+         c.need(2, 2);
+         auto* file = dynamic_cast<FilePathProperty*>(&c.actions.property(c.arg(1)));
+         if (!file) throw StepError(c.arg(1) + " is not a file property");
+         c.app.propertyPanel().choose(*file, c.arg(2));
+       }},
+      {{"expect-shown", "expect-not-shown"},
+       "expect-shown | expect-not-shown PROC.PROP",
+       [](ScriptRunner&, StepCall& c) {
+         // Whether the property panel drew the property in the last frame (its
+         // processor selected): properties that do not apply are not drawn.
+         c.need(1, 1);
+         c.actions.property(c.arg(1));
+         const bool shown = uiTargets().find("property:" + c.arg(1)).has_value();
+         if (shown != (c.cmd == "expect-shown"))
+           throw StepError(c.arg(1) + (shown ? " is shown" : " is not shown") + " in the property panel");
+       }},
+      {{"expect-labels-whole"},
+       "expect-labels-whole",
+       [](ScriptRunner&, StepCall& c) {
+         // No property label of the last frame was cut (two lines of the panel's label column at most).
+         c.need(0, 0);
+         std::string cut;
+         for (const auto& l : c.app.propertyPanel().cutLabels()) cut += " " + l;
+         if (!cut.empty()) throw StepError("labels cut in the property panel:" + cut);
+       }},
+      {{"expect-glyphs"},
+       "expect-glyphs",
+       [](ScriptRunner&, StepCall& c) {
+         // The editor's font has a glyph for every character of the network's
+         // processors' names, descriptions, property names and option labels.
+         c.need(0, 0);
+         const ImFont& font = *ImGui::GetFont();
+         std::string missing;
+         auto check = [&](const std::string& where, const std::string& text) {
+           if (auto m = missingGlyphs(font, text); !m.empty())
+             missing += "\n  " + where + ": '" + m + "' in \"" + text + "\"";
+         };
+         for (const auto& p : c.doc.network().processors()) {
+           check(p->id(), p->info().displayName);
+           check(p->id(), p->info().description);
+           for (const Property* prop : p->properties()) {
+             const std::string where = p->id() + "." + prop->id();
+             check(where, prop->displayName());
+             check(where, prop->description());
+             if (auto* o = dynamic_cast<const OptionProperty*>(prop))
+               for (const auto& option : o->options()) check(where, option.label);
+           }
+         }
+         if (!missing.empty()) throw StepError("characters without a glyph in the editor's font:" + missing);
+       }},
+      {{"remember-item"},
+       "remember-item NAME",
+       [](ScriptRunner& r, StepCall& c) {
+         // Where a named widget was drawn, for expect-item-unmoved.
+         c.need(1, 1);
+         r.rememberedItems_[c.arg(1)] = {target(c.arg(1)).min, target(c.arg(1)).max};
+       }},
+      {{"expect-item-unmoved"},
+       "expect-item-unmoved NAME [TOLERANCE]",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(1, 2);
+         auto it = r.rememberedItems_.find(c.arg(1));
+         if (it == r.rememberedItems_.end()) throw StepError("remember-item " + c.arg(1) + " first");
+         const UiRect now = target(c.arg(1));
+         const float tolerance = c.args == 2 ? toFloat(c.arg(2), "TOLERANCE") : 0.5f;
+         const glm::vec2 moved = glm::abs(now.min - it->second.first);
+         if (moved.x > tolerance || moved.y > tolerance)
+           throw StepError(c.arg(1) + " moved by " + std::to_string(now.min.x - it->second.first.x) + ", " +
+                           std::to_string(now.min.y - it->second.first.y) + " px");
+       }},
+      {{"expect-shortcut"},
+       "expect-shortcut KEYS",
+       [](ScriptRunner&, StepCall& c) {
+         // The keys (as the menus and docs write them: Ctrl+G, Del, F12) are bound.
+         c.need(1, 1);
+         if (!findShortcut(c.arg(1))) {
+           std::string bound;
+           for (const auto& s : shortcutTable()) bound += std::string(bound.empty() ? "" : ", ") + s.keys;
+           throw StepError("no shortcut " + c.arg(1) + " is bound (bound: " + bound + ")");
+         }
+       }},
+      {{"layout"},
+       "layout processors|canvases|properties|bottom PIXELS",
+       [](ScriptRunner&, StepCall& c) {
+         // Sets a region's size as its splitter does (processors, canvases,
+         // properties: widths; bottom: the height of the time line and log).
+         c.need(2, 2);
+         if (!c.app.layout().set(c.arg(1), toFloat(c.arg(2), "PIXELS")))
+           throw StepError("a region is processors, canvases, properties or bottom, and PIXELS at least 0");
+         c.app.layout().toJson(c.doc.network().editorData());
+         c.doc.markChanged();
+       }},
+      {{"expect-layout"},
+       "expect-layout processors|canvases|properties|bottom PIXELS [TOLERANCE]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 3);
+         const auto& data = c.doc.network().editorData();
+         if (!data.contains("layout") || !data["layout"].contains(c.arg(1)) || !data["layout"][c.arg(1)].is_number())
+           throw StepError("the workspace's layout has no size '" + c.arg(1) + "' (" + data.dump() + ")");
+         const float v = data["layout"][c.arg(1)].get<float>(), want = toFloat(c.arg(2), "PIXELS");
+         if (std::abs(v - want) > (c.args == 3 ? toFloat(c.arg(3), "TOLERANCE") : 0.5f))
+           throw StepError("the layout's " + c.arg(1) + " is " + std::to_string(v) + ", expected " + c.arg(2));
+       }},
+      {{"ui-drop-on-wire"},
+       "ui-drop-on-wire TYPE PROC.OUTPORT PROC.INPORT",
+       [](ScriptRunner&, StepCall& c) {
+         // Drags a processor from the list and drops it on the middle of a wire.
+         c.need(3, 3);
+         const UiRect from = target("processor:" + c.arg(1));
+         const auto to = c.app.networkView().wireMidpoint(c.arg(2), c.arg(3));
+         if (!to) throw StepError(c.arg(2) + " is not connected to " + c.arg(3));
+         c.app.input().drag(from.centre(), *to, 0, false, false, 12);
+       }},
+      {{"ui-drag-item"},
+       "ui-drag-item NAME DX DY   (screen pixels, from the middle of the named widget)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         const glm::vec2 from = target(c.arg(1)).centre();
+         c.app.input().drag(from, from + glm::vec2(toFloat(c.arg(2), "DX"), toFloat(c.arg(3), "DY")));
+       }},
+      {{"expect-range"},
+       "expect-range PROC.PROP MIN MAX   (a number property's value is within MIN..MAX)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         const auto v = c.actions.property(c.arg(1)).toJson();
+         if (!v.is_number()) throw StepError(c.arg(1) + " is " + v.dump() + ", not a number");
+         const double x = v.get<double>();
+         if (x < toFloat(c.arg(2), "MIN") || x > toFloat(c.arg(3), "MAX"))
+           throw StepError(c.arg(1) + " is " + v.dump() + ", outside " + c.arg(2) + ".." + c.arg(3));
+       }},
+      {{"expect-apart"},
+       "expect-apart ID ID   (the two nodes do not overlap in the network view)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         const glm::vec2 a = EditorActions::positionOf(c.actions.processor(c.arg(1)));
+         const glm::vec2 b = EditorActions::positionOf(c.actions.processor(c.arg(2)));
+         const glm::vec2 node = NetworkView::nodeExtent();
+         if (std::abs(a.x - b.x) < node.x && std::abs(a.y - b.y) < node.y)
+           throw StepError(c.arg(1) + " and " + c.arg(2) + " overlap (at " + std::to_string(a.x) + ", " +
+                           std::to_string(a.y) + " and " + std::to_string(b.x) + ", " + std::to_string(b.y) + ")");
+       }},
+      {{"log"},
+       "log TEXT...",
+       [](ScriptRunner&, StepCall& c) {
+         c.app.log().info("script: " + c.step.text.substr(c.step.text.find("log") + 3));
+       }},
+      {{"quit"},
+       "quit [CODE]",
+       [](ScriptRunner& r, StepCall& c) {
+         c.need(0, 1);
+         r.exitCode_ = c.args ? toInt(c.arg(1), "CODE") : 0;
+         r.state_ = State::Finished;
+         r.next_ = r.steps_.size();
+       }},
+  };
+  return table;
+}
 
-  if (cmd == "new") {
-    need(w, at, 0, 0, "new");
-    app.newWorkspace();
-  } else if (cmd == "open") {
-    need(w, at, 1, 1, "open FILE");
-    auto problems = app.openWorkspace(arg(1));
-    if (!problems.empty()) {
-      std::string all;
-      for (const auto& p : problems) all += "\n  " + p.toString();
-      throw StepError(std::to_string(problems.size()) + " problem(s) loading " + arg(1) + ":" + all);
-    }
-  } else if (cmd == "save") {
-    need(w, at, 0, 1, "save [FILE]");
-    if (args == 0 && doc.path().empty()) throw StepError("the workspace has no file yet: save FILE");
-    app.saveWorkspace(args ? std::filesystem::path(arg(1)) : doc.path());
-  } else if (cmd == "add") {
-    need(w, at, 1, 4, "add TYPE [ID] [X Y]");
-    std::string id = args == 2 || args == 4 ? arg(2) : std::string();
-    std::optional<glm::vec2> pos;
-    if (args == 3) pos = glm::vec2(toFloat(arg(2), "X"), toFloat(arg(3), "Y"));
-    if (args == 4) pos = glm::vec2(toFloat(arg(3), "X"), toFloat(arg(4), "Y"));
-    app.selection().set(actions.addProcessor(arg(1), id, pos).id());
-  } else if (cmd == "remove") {
-    need(w, at, 1, 1000, "remove ID...");
-    actions.removeProcessors(std::vector<std::string>(w.begin() + at + 1, w.end()));
-    app.selection().prune(doc.edited());
-  } else if (cmd == "connect") {
-    need(w, at, 2, 2, "connect PROC.OUTPORT PROC.INPORT");
-    actions.connect(arg(1), arg(2));
-  } else if (cmd == "disconnect") {
-    need(w, at, 2, 2, "disconnect PROC.OUTPORT PROC.INPORT");
-    actions.disconnect(arg(1), arg(2));
-  } else if (cmd == "link") {
-    need(w, at, 2, 3, "link PROC.PROP PROC.PROP [both]");
-    if (args == 3 && arg(3) != "both") throw StepError("the third word of link can only be 'both'");
-    actions.addLink(arg(1), arg(2), args == 3);
-  } else if (cmd == "unlink") {
-    need(w, at, 2, 2, "unlink PROC.PROP PROC.PROP");
-    auto a = splitPath(arg(1)), b = splitPath(arg(2));
-    if (!a || !b) throw StepError("link ends are PROC.PROP");
-    for (const auto& l : doc.edited().links())
-      if (l.from == PropertyPath{a->first, a->second} && l.to == PropertyPath{b->first, b->second}) {
-        actions.removeLink(l);
+std::string ScriptRunner::stepHelp() {
+  std::string text =
+      "Script steps (one per line; '#' starts a comment; a step that fails stops the script with exit status 1):\n"
+      "  fail STEP...   (the step must fail)\n";
+  for (const auto& def : stepTable()) text += "  " + def.usage + "\n";
+  return text;
+}
+
+void ScriptRunner::StepCall::need(std::size_t min, std::size_t max, const char* usage) const {
+  if (args < min || args > max) throw StepError(std::string("usage: ") + (usage ? usage : def.usage.c_str()));
+}
+
+void ScriptRunner::StepCall::usageError() const { throw StepError("usage: " + def.usage); }
+
+void ScriptRunner::run(EditorApp& app, const ScriptStep& step, std::size_t at) {
+  const std::string& cmd = step.words[at];
+  for (const auto& def : stepTable())
+    for (const auto& name : def.names)
+      if (name == cmd) {
+        StepCall c{app, app.actions(), app.document(), step, at, cmd, step.words.size() - at - 1, def};
+        def.run(*this, c);
         return;
       }
-    throw StepError("no link from " + arg(1) + " to " + arg(2));
-  } else if (cmd == "set") {
-    if (args < 2) throw StepError("usage: set PROC.PROP VALUE (JSON, a comma list, or text)");
-    // The value is the rest of the line, so JSON may contain blanks.
-    std::string text = step.text;
-    const auto pathAt = text.find(arg(1));
-    std::string value = text.substr(pathAt + arg(1).size());
-    value.erase(0, value.find_first_not_of(" \t"));
-    value.erase(value.find_last_not_of(" \t") + 1);
-    if (value.size() >= 2 && value.front() == '"' && value.back() == '"' && value.find('"', 1) == value.size() - 1)
-      value = value.substr(1, value.size() - 2);
-    actions.setProperty(arg(1), value);
-  } else if (cmd == "reset") {
-    need(w, at, 1, 1, "reset PROC.PROP");
-    actions.resetProperty(arg(1));
-  } else if (cmd == "move") {
-    need(w, at, 3, 3, "move ID X Y");
-    actions.processor(arg(1));
-    actions.moveProcessor(arg(1), {toFloat(arg(2), "X"), toFloat(arg(3), "Y")});
-  } else if (cmd == "select") {
-    need(w, at, 0, 1000, "select [ID...]");
-    app.selection().clear();
-    for (std::size_t i = 1; i <= args; ++i) {
-      actions.processor(arg(i));
-      app.selection().add(arg(i));
-    }
-  } else if (cmd == "undo") {
-    need(w, at, 0, 0, "undo");
-    if (!app.undo()) throw StepError("there is nothing to undo");
-  } else if (cmd == "redo") {
-    need(w, at, 0, 0, "redo");
-    if (!app.redo()) throw StepError("there is nothing to redo");
-  } else if (cmd == "time") {
-    need(w, at, 1, 1, "time STEP");
-    app.time().setTime(toInt(arg(1), "STEP"));
-  } else if (cmd == "time-target") {
-    need(w, at, 0, 1, "time-target [PROC.PROP]");
-    app.time().setTarget(args ? arg(1) : std::string());
-  } else if (cmd == "speed") {
-    need(w, at, 1, 1, "speed STEPS_PER_SECOND");
-    app.time().setSpeed(toFloat(arg(1), "STEPS_PER_SECOND"));
-  } else if (cmd == "play" || cmd == "pause") {
-    need(w, at, 0, 0, "play | pause");
-    app.time().setPlaying(cmd == "play");
-  } else if (cmd == "mouse") {
-    need(w, at, 4, 8, "mouse CANVAS press|release|move|wheel X Y [BUTTON] [shift|ctrl|alt]... [DELTA]");
-    const std::string& a = arg(2);
-    MouseEvent::Action action;
-    if (a == "press") action = MouseEvent::Action::Press;
-    else if (a == "release") action = MouseEvent::Action::Release;
-    else if (a == "move") action = MouseEvent::Action::Move;
-    else if (a == "wheel") action = MouseEvent::Action::Wheel;
-    else throw StepError("a mouse action is press, release, move or wheel, not '" + a + "'");
-    const glm::vec2 pos(toFloat(arg(3), "X"), toFloat(arg(4), "Y"));
-    MouseButton button = action == MouseEvent::Action::Press || action == MouseEvent::Action::Release
-                             ? MouseButton::Left
-                             : MouseButton::None;
-    unsigned mods = 0;
-    float wheel = 0.0f;
-    for (std::size_t i = 5; i <= args; ++i) {
-      const std::string& x = arg(i);
-      if (x == "left" || x == "right" || x == "middle" || x == "none") button = toButton(x);
-      else if (x == "shift" || x == "ctrl" || x == "alt") mods |= toModifier(x);
-      else wheel = toFloat(x, "DELTA");
-    }
-    app.canvases().mouse(arg(1), action, pos, button, mods, wheel);
-  } else if (cmd == "drag") {
-    need(w, at, 5, 7, "drag CANVAS X0 Y0 X1 Y1 [BUTTON] [shift|ctrl|alt]");
-    const glm::vec2 a(toFloat(arg(2), "X0"), toFloat(arg(3), "Y0")), b(toFloat(arg(4), "X1"), toFloat(arg(5), "Y1"));
-    MouseButton button = MouseButton::Left;
-    unsigned mods = 0;
-    for (std::size_t i = 6; i <= args; ++i) {
-      if (arg(i) == "shift" || arg(i) == "ctrl" || arg(i) == "alt") mods |= toModifier(arg(i));
-      else button = toButton(arg(i));
-    }
-    auto& canvases = app.canvases();
-    canvases.mouse(arg(1), MouseEvent::Action::Press, a, button, mods);
-    constexpr int kMoves = 8;
-    for (int i = 1; i <= kMoves; ++i)
-      canvases.mouse(arg(1), MouseEvent::Action::Move, glm::mix(a, b, i / float(kMoves)), button, mods);
-    canvases.mouse(arg(1), MouseEvent::Action::Release, b, button, mods);
-  } else if (cmd == "wheel") {
-    need(w, at, 4, 4, "wheel CANVAS X Y DELTA");
-    app.canvases().mouse(arg(1), MouseEvent::Action::Wheel, {toFloat(arg(2), "X"), toFloat(arg(3), "Y")},
-                         MouseButton::None, 0, toFloat(arg(4), "DELTA"));
-  } else if (cmd == "export") {
-    need(w, at, 2, 3, "export CANVAS FILE [WxH]");
-    std::optional<glm::ivec2> size;
-    if (args == 3) {
-      int x = 0, y = 0;
-      char sep = 0;
-      if (std::sscanf(arg(3).c_str(), "%d%c%d", &x, &sep, &y) != 3 || sep != 'x' || x < 1 || y < 1)
-        throw StepError("the export size is WxH, got '" + arg(3) + "'");
-      size = glm::ivec2(x, y);
-    }
-    app.exportCanvas(arg(1), arg(2), size);
-  } else if (cmd == "screenshot") {
-    need(w, at, 1, 1, "screenshot FILE");
-    // Let windows that just appeared settle their size first.
-    app.requestScreenshot(arg(1), 3);
-    waitFrames_ = 4;
-  } else if (cmd == "frames") {
-    need(w, at, 1, 1, "frames N");
-    waitFrames_ = std::max(0, toInt(arg(1), "N") - 1);
-  } else if (cmd == "evaluate") {
-    need(w, at, 0, 0, "evaluate");
-    app.evaluate();
-  } else if (cmd == "frame-budget") {
-    // frame-budget MS | none: each frame's evaluation hands back after MS
-    // (work goes on in bands and threads over the next frames), or none.
-    need(w, at, 1, 1, "frame-budget MS|none");
-    if (arg(1) == "none") {
-      app.setFrameBudget(std::nullopt);
-    } else {
-      const float ms = toFloat(arg(1), "MS");
-      if (!(ms > 0.0f && ms <= 10000.0f)) throw StepError("MS must be more than 0 and at most 10000");
-      app.setFrameBudget(ms);
-    }
-  } else if (cmd == "wait-finished") {
-    // wait-finished [FRAMES]: frames pass until nothing waits for a later
-    // frame (at most FRAMES, default 2000; then the script fails).
-    need(w, at, 0, 1, "wait-finished [FRAMES]");
-    waitFinished_ = args == 1 ? toInt(arg(1), "FRAMES") : 2000;
-    if (waitFinished_ < 1) throw StepError("FRAMES must be at least 1");
-  } else if (cmd == "cancel") {
-    // cancel PROC: what the node's Cancel button does; fails when PROC has
-    // no unfinished work.
-    need(w, at, 1, 1, "cancel PROC");
-    if (!actions.processor(arg(1)).cancel()) throw StepError(arg(1) + " has no unfinished work to cancel");
-  } else if (cmd == "plugin") {
-    need(w, at, 1, 1, "plugin FILE");
-    actions.loadPlugin(arg(1));
-  } else if (cmd == "expect") {
-    if (args < 2) throw StepError("usage: expect PROC.PROP JSON");
-    std::string text = step.text.substr(step.text.find(arg(1)) + arg(1).size());
-    const auto expected = parseJsonOrDiscarded(text);
-    if (expected.is_discarded()) throw StepError("the expected value is not JSON: " + text);
-    const auto actual = actions.property(arg(1)).toJson();
-    if (actual != expected) throw StepError(arg(1) + " is " + actual.dump() + ", expected " + expected.dump());
-  } else if (cmd == "expect-status") {
-    need(w, at, 2, 1000, "expect-status PROC ready|not-ready|error|working [TEXT...]");
-    // Under a frame budget the frames evaluate: the status is what they left.
-    if (!app.frameBudget()) app.evaluate();
-    const auto status = actions.processor(arg(1)).status();
-    const std::string kind = status.isReady()     ? "ready"
-                             : status.isError()   ? "error"
-                             : status.isWorking() ? "working"
-                                                  : "not-ready";
-    if (kind != arg(2)) throw StepError(arg(1) + " is " + status.toString() + ", expected " + arg(2));
-    for (std::size_t i = 3; i <= args; ++i)
-      if (status.reason().find(arg(i)) == std::string::npos)
-        throw StepError(arg(1) + ": '" + arg(i) + "' is not in '" + status.toString() + "'");
-  } else if (cmd == "expect-connected" || cmd == "expect-not-connected") {
-    need(w, at, 2, 2, "expect-connected PROC.OUTPORT PROC.INPORT");
-    Outport* o = doc.edited().findOutport(arg(1));
-    Inport* i = doc.edited().findInport(arg(2));
-    const bool connected = o && i && doc.edited().isConnected(*o, *i);
-    if (connected != (cmd == "expect-connected"))
-      throw StepError(arg(1) + (connected ? " is" : " is not") + " connected to " + arg(2));
-  } else if (cmd == "expect-processors") {
-    need(w, at, 1, 1, "expect-processors N");
-    const int n = static_cast<int>(doc.edited().processors().size());
-    if (n != toInt(arg(1), "N"))
-      throw StepError("the network has " + std::to_string(n) + " processor(s), expected " + arg(1));
-  } else if (cmd == "expect-position") {
-    need(w, at, 3, 4, "expect-position ID X Y [TOLERANCE]");
-    const glm::vec2 p = EditorActions::positionOf(actions.processor(arg(1)));
-    const glm::vec2 want(toFloat(arg(2), "X"), toFloat(arg(3), "Y"));
-    const float tolerance = args == 4 ? toFloat(arg(4), "TOLERANCE") : 0.5f;
-    if (glm::any(glm::greaterThan(glm::abs(p - want), glm::vec2(tolerance))))
-      throw StepError(arg(1) + " is at " + std::to_string(p.x) + ", " + std::to_string(p.y));
-  } else if (cmd == "expect-links") {
-    need(w, at, 1, 1, "expect-links N");
-    const int n = static_cast<int>(doc.edited().links().size());
-    if (n != toInt(arg(1), "N")) throw StepError("the network has " + std::to_string(n) + " link(s), expected " + arg(1));
-  } else if (cmd == "expect-dirty" || cmd == "expect-clean") {
-    need(w, at, 0, 0, "expect-dirty | expect-clean");
-    doc.commit();
-    if (doc.isDirty() != (cmd == "expect-dirty"))
-      throw StepError(std::string("the workspace is ") + (doc.isDirty() ? "dirty (unsaved changes)" : "clean"));
-  } else if (cmd == "expect-no-errors") {
-    need(w, at, 0, 0, "expect-no-errors");
-    app.evaluate();
-    std::string errors;
-    for (const auto& p : doc.network().processors())
-      if (p->status().isError()) errors += "\n  " + p->id() + ": " + p->status().toString();
-    if (!errors.empty()) throw StepError("processors failed:" + errors);
-  } else if (cmd == "measure-drag") {
-    // measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]: a canvas drag of
-    // STEPS moves (default 20), timed frame by frame (printed when done).
-    need(w, at, 5, 7, "measure-drag CANVAS X0 Y0 X1 Y1 [STEPS] [BUTTON]   (canvas pixels)");
-    const auto sa = app.canvases().screenPosition(arg(1), {toFloat(arg(2), "X0"), toFloat(arg(3), "Y0")});
-    const auto sb = app.canvases().screenPosition(arg(1), {toFloat(arg(4), "X1"), toFloat(arg(5), "Y1")});
-    if (!sa || !sb) throw StepError("canvas '" + arg(1) + "' is not shown");
-    const int steps = args >= 6 ? static_cast<int>(toFloat(arg(6), "STEPS")) : 20;
-    if (steps < 1 || steps > 10000) throw StepError("STEPS must be 1 to 10000");
-    app.startDragMeasurement(arg(1));
-    app.input().drag(*sa, *sb, args == 7 ? buttonIndex(arg(7)) : 0, false, false, steps);
-  } else if (cmd == "expect-drag-coarsened" || cmd == "expect-drag-full-size") {
-    // After measure-drag: the drag rendered coarser images (a slow
-    // evaluation) or only full-size ones (a cheap one); either way the
-    // canvas is back at full size after the release.
-    need(w, at, 0, 0, cmd.c_str());
-    const auto& m = app.dragMeasurement();
-    if (!m.done) throw StepError("no measure-drag has finished");
-    auto* canvas = dynamic_cast<Canvas*>(doc.network().find(m.canvas));
-    if (!canvas) throw StepError("no canvas '" + m.canvas + "'");
-    const glm::ivec2 full = canvas->size();
-    auto text = [](glm::ivec2 s) { return std::to_string(s.x) + "x" + std::to_string(s.y); };
-    if (m.frames == 0) throw StepError("the drag showed no frame with the button held");
-    if (cmd == "expect-drag-coarsened" && !(m.maxFactor > 1 && m.coarsest.x < full.x && m.coarsest.y < full.y))
-      throw StepError("the drag was not coarsened: smallest image " + text(m.coarsest) + ", canvas " + text(full));
-    if (cmd == "expect-drag-full-size" && (m.maxFactor != 1 || m.coarsest != full))
-      throw StepError("the drag was coarsened to " + text(m.coarsest) + " (coarseness " + std::to_string(m.maxFactor) +
-                      "), canvas " + text(full));
-    if (m.after != full)
-      throw StepError("after the release the canvas shows " + text(m.after) + ", not its size " + text(full));
-  } else if (cmd == "remember-runs") {
-    // Run counts now, for expect-ran / expect-ran-within after some steps.
-    need(w, at, 0, 0, "remember-runs");
-    app.evaluate();
-    rememberedRuns_.clear();
-    for (const auto& p : doc.network().processors()) rememberedRuns_[p->id()] = p->stats().runCount;
-  } else if (cmd == "expect-ran" || cmd == "expect-ran-within") {
-    // expect-ran PROC...: each ran since remember-runs. expect-ran-within
-    // PROC...: something ran, and nothing outside the list did.
-    need(w, at, 1, 10000, "expect-ran | expect-ran-within PROC...");
-    app.evaluate();
-    std::set<std::string> listed;
-    for (std::size_t i = 1; i <= args; ++i) listed.insert(arg(i));
-    std::string ran, outside;
-    for (const auto& p : doc.network().processors()) {
-      auto it = rememberedRuns_.find(p->id());
-      const bool didRun = p->stats().runCount != (it == rememberedRuns_.end() ? 0 : it->second);
-      if (didRun) ran += " " + p->id();
-      if (didRun && !listed.count(p->id())) outside += " " + p->id();
-      if (cmd == "expect-ran" && listed.count(p->id()) && !didRun) throw StepError(p->id() + " did not run");
-    }
-    if (cmd == "expect-ran-within" && ran.empty()) throw StepError("nothing ran");
-    if (cmd == "expect-ran-within" && !outside.empty()) throw StepError("these ran too:" + outside + " (ran:" + ran + ")");
-  } else if (cmd == "enter") {
-    need(w, at, 1, 1, "enter COMPOSITE");
-    try {
-      doc.enter(arg(1));
-    } catch (const std::runtime_error& e) {
-      throw StepError(e.what());
-    }
-  } else if (cmd == "leave") {
-    need(w, at, 0, 0, "leave");
-    if (!doc.leave()) throw StepError("not inside a composite");
-  } else if (cmd == "group") {
-    need(w, at, 1, 10000, "group PROC... [as ID]");
-    std::vector<std::string> ids;
-    std::string as;
-    for (std::size_t i = 1; i <= args; ++i) {
-      if (arg(i) == "as" && i + 1 == args) {
-        as = arg(i + 1);
-        break;
-      }
-      ids.push_back(arg(i));
-    }
-    actions.group(ids, as);
-  } else if (cmd == "ungroup") {
-    need(w, at, 1, 1, "ungroup ID");
-    actions.ungroup(arg(1));
-  } else if (cmd == "save-composite") {
-    need(w, at, 3, 3, "save-composite ID TYPE FILE");
-    actions.saveComposite(arg(1), arg(2), arg(3));
-  } else if (cmd == "remember") {
-    need(w, at, 1, 1, "remember PROC.PROP");
-    remembered_[arg(1)] = actions.property(arg(1)).toJson();
-  } else if (cmd == "expect-changed") {
-    need(w, at, 1, 1, "expect-changed PROC.PROP");
-    auto it = remembered_.find(arg(1));
-    if (it == remembered_.end()) throw StepError("remember " + arg(1) + " first");
-    if (actions.property(arg(1)).toJson() == it->second)
-      throw StepError(arg(1) + " did not change (still " + it->second.dump() + ")");
-  } else if (cmd == "autosave") {
-    need(w, at, 0, 0, "autosave");
-    app.autosaveNow();
-  } else if (cmd == "crash") {
-    // Ends the process the way a crash does: no clean-up, the autosave stays.
-    need(w, at, 0, 0, "crash");
-    std::cerr << "voxflow-editor: crash requested by the script\n";
-    std::_Exit(70);
-  } else if (cmd == "restore-autosave") {
-    need(w, at, 0, 0, "restore-autosave");
-    auto orphans = app.orphanedAutosaves();
-    if (orphans.empty()) throw StepError("no autosave of a crashed editor to restore");
-    app.restoreAutosave(orphans.front());
-  } else if (cmd == "ui-connect" || cmd == "ui-disconnect") {
-    // Drags in the network view: from the outport onto the inport, or the
-    // connection off its inport onto empty space.
-    need(w, at, 2, 2, "ui-connect | ui-disconnect PROC.OUTPORT PROC.INPORT");
-    auto& view = app.networkView();
-    const auto from = view.portPosition(arg(1), true);
-    const auto to = view.portPosition(arg(2), false);
-    if (!from) throw StepError("no outport '" + arg(1) + "' in the network view");
-    if (!to) throw StepError("no inport '" + arg(2) + "' in the network view");
-    if (cmd == "ui-connect") app.input().drag(*from, *to);
-    else app.input().drag(*to, view.emptyPointNear(*to));
-  } else if (cmd == "ui-move") {
-    need(w, at, 3, 3, "ui-move ID DX DY   (screen pixels)");
-    const auto p = app.networkView().nodePosition(arg(1));
-    if (!p) throw StepError("no processor '" + arg(1) + "' in the network view");
-    app.input().drag(*p, *p + glm::vec2(toFloat(arg(2), "DX"), toFloat(arg(3), "DY")));
-  } else if (cmd == "ui-select") {
-    need(w, at, 1, 2, "ui-select ID [ctrl]");
-    const auto p = app.networkView().nodePosition(arg(1));
-    if (!p) throw StepError("no processor '" + arg(1) + "' in the network view");
-    if (args == 2 && arg(2) != "ctrl") throw StepError("ui-select ID [ctrl]");
-    InputFrame f;
-    f.mouse = *p;
-    f.ctrl = args == 2;
-    app.input().add(f);
-    app.input().add(f);
-    f.buttons[0] = true;
-    app.input().add(f);
-    f.buttons[0] = false;
-    app.input().add(f);
-    app.input().add(f);
-  } else if (cmd == "ui-canvas-drag" || cmd == "ui-canvas-move") {
-    const bool drag = cmd == "ui-canvas-drag";
-    if (drag) need(w, at, 5, 6, "ui-canvas-drag CANVAS X0 Y0 X1 Y1 [BUTTON]   (canvas pixels)");
-    else need(w, at, 3, 3, "ui-canvas-move CANVAS X Y   (canvas pixels)");
-    const glm::vec2 a(toFloat(arg(2), "X"), toFloat(arg(3), "Y"));
-    const auto sa = app.canvases().screenPosition(arg(1), a);
-    if (!sa) throw StepError("canvas '" + arg(1) + "' is not shown");
-    if (drag) {
-      const auto sb = app.canvases().screenPosition(arg(1), {toFloat(arg(4), "X1"), toFloat(arg(5), "Y1")});
-      app.input().drag(*sa, *sb, args == 6 ? buttonIndex(arg(6)) : 0);
-    } else {
-      InputFrame f;
-      f.mouse = *sa - glm::vec2(3.0f);
-      app.input().add(f);
-      f.mouse = *sa;
-      app.input().add(f);
-      app.input().add(f);
-    }
-  } else if (cmd == "ui-click") {
-    need(w, at, 2, 4, "ui-click X Y [BUTTON] [double]   (window pixels)");
-    int button = 0;
-    bool twice = false;
-    for (std::size_t i = 3; i <= args; ++i) {
-      if (arg(i) == "double") twice = true;
-      else button = buttonIndex(arg(i));
-    }
-    app.input().click({toFloat(arg(1), "X"), toFloat(arg(2), "Y")}, button, twice);
-  } else if (cmd == "ui-drag") {
-    need(w, at, 4, 5, "ui-drag X0 Y0 X1 Y1 [BUTTON]   (window pixels)");
-    app.input().drag({toFloat(arg(1), "X0"), toFloat(arg(2), "Y0")}, {toFloat(arg(3), "X1"), toFloat(arg(4), "Y1")},
-                     args == 5 ? buttonIndex(arg(5)) : 0);
-  } else if (cmd == "ui-click-item") {
-    need(w, at, 1, 3, "ui-click-item NAME [right] [double]");
-    int button = 0;
-    bool twice = false;
-    for (std::size_t i = 2; i <= args; ++i) {
-      if (arg(i) == "double") twice = true;
-      else button = buttonIndex(arg(i));
-    }
-    app.input().click(target(arg(1)).centre(), button, twice);
-  } else if (cmd == "ui-drop") {
-    // Drags a processor from the list onto the network view so that its node lands at X Y.
-    need(w, at, 3, 3, "ui-drop TYPE X Y   (graph coordinates of the node)");
-    const UiRect from = target("processor:" + arg(1));
-    const glm::vec2 to = app.networkView().toScreen(
-        glm::vec2(toFloat(arg(2), "X"), toFloat(arg(3), "Y")) + NetworkView::dropOffset());
-    app.input().drag(from.centre(), to, 0, false, false, 12);
-  } else if (cmd == "ui-tf-click" || cmd == "ui-tf-drag") {
-    const bool drag = cmd == "ui-tf-drag";
-    if (drag) need(w, at, 5, 5, "ui-tf-drag PROC.PROP VALUE0 ALPHA0 VALUE1 ALPHA1");
-    else need(w, at, 3, 4, "ui-tf-click PROC.PROP VALUE ALPHA [right]");
-    const UiRect r = target("tf:" + arg(1));
-    auto at2 = [&](const std::string& v, const std::string& a) {
-      return r.min + glm::vec2(toFloat(v, "VALUE"), 1.0f - toFloat(a, "ALPHA")) * (r.max - r.min);
-    };
-    if (drag) app.input().drag(at2(arg(2), arg(3)), at2(arg(4), arg(5)));
-    else app.input().click(at2(arg(2), arg(3)), args == 4 ? buttonIndex(arg(4)) : 0);
-  } else if (cmd == "ui-key") {
-    need(w, at, 1, 1, "ui-key [ctrl+][shift+]KEY");
-    std::string k = arg(1);
-    bool ctrl = false, shift = false;
-    for (;;) {
-      if (k.starts_with("ctrl+")) ctrl = true, k = k.substr(5);
-      else if (k.starts_with("shift+")) shift = true, k = k.substr(6);
-      else break;
-    }
-    app.input().key(keyCode(k), ctrl, shift);
-  } else if (cmd == "log") {
-    app.log().info("script: " + step.text.substr(step.text.find("log") + 3));
-  } else if (cmd == "quit") {
-    need(w, at, 0, 1, "quit [CODE]");
-    exitCode_ = args ? toInt(arg(1), "CODE") : 0;
-    state_ = State::Finished;
-    next_ = steps_.size();
-  } else {
-    throw StepError("unknown step '" + cmd + "' (known: " + kSteps + ")");
-  }
+  std::string known;
+  for (const auto& def : stepTable())
+    for (const auto& name : def.names) known += (known.empty() ? "" : ", ") + name;
+  throw StepError("unknown step '" + cmd + "' (known: fail, " + known +
+                  "; voxflow-editor --help-script lists their usage)");
 }
 
 }  // namespace voxflow::editor

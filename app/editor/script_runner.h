@@ -22,11 +22,14 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 namespace voxflow::editor {
 
 class EditorApp;
+class EditorActions;
+class Document;
 
 struct ScriptStep {
   int line = 0;
@@ -49,12 +52,37 @@ class ScriptRunner {
   // unless it is waiting for frames to pass.
   State advance(EditorApp& app);
   State state() const { return state_; }
+  // Every step's usage line, one a line (`voxflow-editor --help-script`).
+  static std::string stepHelp();
   const std::string& failure() const { return failure_; }
   int exitCode() const { return exitCode_; }
 
  private:
   // Runs one step; throws std::exception with the reason when it fails.
   void run(EditorApp& app, const ScriptStep& step, std::size_t firstWord);
+
+  struct StepDef;
+  // One step being run: its words (from `at`, the step's name) and what it works on.
+  struct StepCall {
+    EditorApp& app;
+    EditorActions& actions;
+    Document& doc;
+    const ScriptStep& step;
+    std::size_t at;
+    const std::string& cmd;
+    std::size_t args;  // the words after the name
+    const StepDef& def;
+    const std::string& arg(std::size_t i) const { return step.words[at + i]; }
+    // Throws "usage: ..." (the step's usage line or `usage`) unless min <= args <= max.
+    void need(std::size_t min, std::size_t max, const char* usage = nullptr) const;
+    [[noreturn]] void usageError() const;
+  };
+  struct StepDef {
+    std::vector<std::string> names;  // a step may have two spellings of one action (play, pause)
+    std::string usage;
+    void (*run)(ScriptRunner&, StepCall&);
+  };
+  static const std::vector<StepDef>& stepTable();
 
   std::filesystem::path name_;
   std::vector<ScriptStep> steps_;
@@ -66,6 +94,7 @@ class ScriptRunner {
   int exitCode_ = 0;
   std::map<std::string, nlohmann::json> remembered_;
   std::map<std::string, std::uint64_t> rememberedRuns_;  // remember-runs: run count per processor
+  std::map<std::string, std::pair<glm::vec2, glm::vec2>> rememberedItems_;  // remember-item: where it was drawn
 };
 
 }  // namespace voxflow::editor

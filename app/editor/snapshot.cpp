@@ -137,6 +137,8 @@ std::vector<std::string> applySnapshot(Network& net, const json& ws, const Proce
     if (auto parts = name.is_string() ? splitPath(name.get<std::string>()) : std::nullopt)
       time.push_back({parts->first, parts->second});
   net.setTimeTargets(std::move(time));
+  // 6. The editor's own data for the workspace (its layout).
+  net.editorData() = ws.value("editor", json::object());
   return problems;
 }
 

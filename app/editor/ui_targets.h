@@ -25,6 +25,8 @@ class UiTargets {
   // Call at the start of each frame: what was drawn last frame becomes findable.
   void newFrame();
   std::optional<UiRect> find(const std::string& name) const;
+  // What this frame drew so far (the whole frame once it is drawn).
+  const std::map<std::string, UiRect>& current() const { return current_; }
 
  private:
   std::map<std::string, UiRect> current_, last_;

@@ -96,6 +96,13 @@ Composite& groupIntoComposite(Network& net, const std::vector<std::string>& ids,
     inside.processor = "";  // filled with the composite's id below
     outerLinks.push_back(l);
   }
+  // The members' own properties are the composite's too, grouped by member
+  // (in the editor's panel): what could be set before grouping can be set
+  // after it from outside. The first of several with one id is exposed (a
+  // composite's properties have distinct ids); derived ones stay inside.
+  for (const auto& id : ids)
+    for (const Property* p : c.inner().find(id)->properties())
+      if (!p->isDerived() && !c.property(p->id())) c.exposeInnerProperty(id + "." + p->id());
   if (placed > 0) c.editorData() = {{"x", position.x / placed}, {"y", position.y / placed}};
 
   Composite& added = static_cast<Composite&>(net.add(std::move(composite), compositeId));

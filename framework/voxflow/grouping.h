@@ -7,7 +7,8 @@
 // connections between them stay inside; a connection from outside becomes
 // an exposed inport (one per outside outport, feeding every inner inport it
 // fed), one to outside an exposed outport (one per inner outport); a link
-// that crosses the border links the exposed inner property. Ungrouping
+// that crosses the border links the exposed inner property; the members'
+// properties are exposed too (the first of each id). Ungrouping
 // does the reverse. Both refuse (NetworkError) what they cannot do without
 // loss, and change nothing then.
 #include <string>

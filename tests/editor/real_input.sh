@@ -1,0 +1,202 @@
+# The newcomer's path with real X input (xdotool, not --script): drag
+# VolumeSource, RayCaster, Background and Canvas from the processor list
+# into the network, wire them by dragging port to port, export the canvas
+# (the phantom), select the source and type the DICOM folder into its file
+# field, export again (the scan), save with Ctrl+S through the Save dialog,
+# quit with Ctrl+Q, and reopen the saved workspace. Checks: choosing the
+# file selected the file source and hid the phantom's and the raw reader's
+# properties; the scan's picture is not the phantom's; it is what `voxflow
+# render` makes of the saved workspace; the saved workspace reads the file
+# (source "file", the path relative to the workspace) with the three
+# connections; the reopened workspace shows the same picture.
+#
+# Where to point comes from --ui-map (ui_map.h), as a user looks before
+# clicking. Skipped, saying why, without xdotool or the DICOM folder
+# (scripts/fetch-data.sh fetches it into data-cache/dicom).
+source "$(dirname "$0")/lib.sh"
+DICOM="$SRC/data-cache/dicom"
+if ! command -v xdotool >/dev/null 2>&1 || ! command -v Xvfb >/dev/null 2>&1; then
+  echo "SKIP: xdotool or Xvfb is not installed (scripts/install-deps.sh installs both)"
+  exit 77
+fi
+if [ ! -f "$DICOM/brain_001.dcm" ]; then
+  echo "SKIP: no DICOM folder at $DICOM (scripts/fetch-data.sh fetches it)"
+  exit 77
+fi
+for type in VolumeSource RayCaster Background Canvas; do
+  registered "$type" || { echo "SKIP: $type is not registered"; exit 77; }
+done
+
+# One X server of our own for the editor and xdotool.
+for attempt in 1 2 3; do
+  display=$((100 + RANDOM % 3000))
+  Xvfb ":$display" -screen 0 1600x1000x24 -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  for _ in $(seq 50); do
+    [ -e "/tmp/.X11-unix/X$display" ] && break
+    sleep 0.1
+  done
+  kill -0 "$xvfb_pid" 2>/dev/null && [ -e "/tmp/.X11-unix/X$display" ] && break
+done
+export DISPLAY=":$display"
+editor_pid=""
+stop_all() {
+  [ -n "$editor_pid" ] && kill "$editor_pid" 2>/dev/null
+  kill "$xvfb_pid" 2>/dev/null
+  rm -rf "$TMP"
+}
+trap stop_all EXIT
+MAP="$TMP/map.json"
+
+# map EXPRESSION: a Python expression over the map `m` (waits for the file).
+map() {
+  python3 -c '
+import json, sys, time
+for _ in range(100):
+    try:
+        m = json.load(open(sys.argv[1])); break
+    except Exception: time.sleep(0.05)
+print(eval(sys.argv[2]))' "$MAP" "$1"
+}
+# wait_for EXPRESSION [SECONDS]: until the expression over the map is true.
+wait_for() {
+  local limit=$(( ${2:-20} * 10 ))
+  for _ in $(seq "$limit"); do
+    [ "$(map "$1" 2>/dev/null)" = True ] && return 0
+    sleep 0.1
+  done
+  echo "FAIL: timed out waiting for: $1"
+  failures=$((failures + 1))
+  return 1
+}
+centre() { map "' '.join(str(int(v)) for v in ((m['targets']['$1'][0]+m['targets']['$1'][2])/2, (m['targets']['$1'][1]+m['targets']['$1'][3])/2))"; }
+point() { map "' '.join(str(int(v)) for v in m['$1']['$2'])"; }
+window() { xdotool search --sync --name "Voxflow editor" | head -1; }
+move() { xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.06; }
+click() { move "$1" "$2"; xdotool click 1; sleep 0.15; }
+# drag X0 Y0 X1 Y1: press, move there in steps (frames see each), release.
+drag() {
+  move "$1" "$2"
+  xdotool mousedown 1
+  sleep 0.1
+  for i in 1 2 3 4 5 6 7 8 9 10; do
+    move $(( $1 + ($3 - $1) * i / 10 )) $(( $2 + ($4 - $2) * i / 10 ))
+  done
+  sleep 0.1
+  xdotool mouseup 1
+  sleep 0.2
+}
+# Keys go to the window under the pointer (no window manager: the X
+# server's focus follows the pointer); --window would send synthetic events.
+keys() { xdotool key "$@"; sleep 0.2; }
+type_text() { xdotool type --delay 15 "$1"; sleep 0.1; }
+
+(cd "$TMP" && exec "$EDITOR" --ui-map "$MAP") >"$TMP/log" 2>&1 &
+editor_pid=$!
+WIN=$(window)
+wait_for "'processor:VolumeSource' in m['targets'] and 'network' in m['targets']" 60 || { cat "$TMP/log" | tail; finish; }
+
+# The four nodes, dropped in a column of the network view.
+read -r nx0 ny0 nx1 ny1 <<<"$(map "' '.join(str(int(v)) for v in m['targets']['network'])")"
+y=$((ny0 + 40))
+for type in VolumeSource RayCaster Background Canvas; do
+  read -r px py <<<"$(centre "processor:$type")"
+  drag "$px" "$py" $((nx0 + 160)) "$y"
+  y=$((y + 130))
+done
+wait_for "sorted(m['nodes']) == ['background', 'canvas', 'raycaster', 'volumesource']" || { tail "$TMP/log"; finish; }
+for wire in "volumesource.volume raycaster.volume" "raycaster.image background.image" "background.image canvas.image"; do
+  set -- $wire
+  read -r ax ay <<<"$(point outports "$1")"
+  read -r bx by <<<"$(point inports "$2")"
+  drag "$ax" "$ay" "$bx" "$by"
+done
+contains "$TMP/log" "connected background.image -> canvas.image" "the wires were drawn port to port"
+wait_for "m['status'].get('canvas') == 'ready' and 'canvas-export:canvas' in m['targets']" 60
+
+# Export the phantom's picture through the canvas's button and the dialog.
+export_canvas() {
+  rm -f "$TMP/canvas.png"
+  read -r x y <<<"$(centre canvas-export:canvas)"
+  click "$x" "$y"
+  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(centre dialog:Export)"; click "$x" "$y"; }
+  for _ in $(seq 100); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done
+  cp "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
+}
+export_canvas phantom.png
+check "the phantom's picture was exported" test -s "$TMP/phantom.png"
+
+# Select the source and type the DICOM folder into its file field.
+read -r x y <<<"$(point nodes volumesource)"
+click "$x" "$y"
+wait_for "m['selected'] == 'volumesource' and 'field:volumesource.file' in m['targets']"
+check "the phantom's properties are shown for a phantom source" \
+  test "$(map "'property:volumesource.phantom' in m['targets']")" = True
+read -r x y <<<"$(centre field:volumesource.file)"
+click "$x" "$y"
+keys ctrl+a
+type_text "$DICOM"
+keys Return
+for _ in $(seq 50); do grep -q "source is now" "$TMP/log" && break; sleep 0.1; done
+wait_for "m['status'].get('volumesource') == 'ready' and m['status'].get('canvas') == 'ready'" 60
+contains "$TMP/log" "volumesource.file: chose $DICOM; source is now 'File'" "choosing the file selected the file source (logged)"
+check "the phantom's properties are hidden for a file source" \
+  test "$(map "[k for k in m['targets'] if k.startswith('property:volumesource.') and k.split('.')[-1] in ('phantom', 'phantom_size', 'raw_dimensions', 'raw_voxel_type', 'raw_spacing', 'raw_big_endian', 'raw_header_offset', 'raw_timesteps')]")" = "[]"
+check "the DICOM series property is shown for a file source" \
+  test "$(map "'property:volumesource.dicom_series' in m['targets']")" = True
+sleep 0.5
+export_canvas scan.png
+check "the scan's picture was exported" test -s "$TMP/scan.png"
+if "$COMPARE" "$TMP/scan.png" "$TMP/phantom.png" >"$TMP/differ.txt" 2>&1; then
+  echo "FAIL: the canvas still shows the phantom after the file was chosen"
+  cat "$TMP/differ.txt"
+  failures=$((failures + 1))
+else
+  echo "ok: the canvas shows the scan, not the phantom ($(tail -1 "$TMP/differ.txt"))"
+fi
+
+# Save with Ctrl+S: the Save dialog, a typed name, Enter; quit with Ctrl+Q.
+keys ctrl+s
+wait_for "'dialog:name' in m['targets']" && {
+  read -r x y <<<"$(centre dialog:name)"
+  click "$x" "$y"
+  keys ctrl+a
+  type_text newcomer.json
+  keys Return
+}
+wait_for "m['path'].endswith('newcomer.json') and not m['dirty']"
+keys ctrl+q
+for _ in $(seq 50); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
+check "Ctrl+Q quit the saved workspace without asking" bash -c "! kill -0 $editor_pid 2>/dev/null"
+editor_pid=""
+
+check "the saved workspace reads the DICOM folder with three connections" python3 -c '
+import json, os, sys
+ws = json.load(open(sys.argv[1]))
+src = next(p for p in ws["processors"] if p["type"] == "VolumeSource")
+props = src.get("properties", {})
+assert props.get("source") == "file", props
+assert not os.path.isabs(props["file"]), props["file"]
+assert os.path.samefile(os.path.join(os.path.dirname(sys.argv[1]), props["file"]), sys.argv[2]), props["file"]
+assert len(ws["connections"]) == 3, ws["connections"]
+' "$TMP/newcomer.json" "$DICOM"
+if "$VOXFLOW" render "$TMP/newcomer.json" --out "$TMP/render" >"$TMP/render.log" 2>&1; then
+  check "voxflow render of the saved workspace gives the editor's picture of the scan" \
+    "$COMPARE" "$TMP/render/canvas.png" "$TMP/scan.png"
+else
+  echo "FAIL: voxflow render of the saved workspace"
+  tail -5 "$TMP/render.log"
+  failures=$((failures + 1))
+fi
+
+# Reopen it: the same picture, the file source kept.
+cat >"$TMP/reopen.txt" <<SCRIPT
+expect volumesource.source "file"
+expect-no-errors
+export canvas $TMP/reopened.png
+expect-clean
+SCRIPT
+(cd "$TMP" && "$EDITOR" "$TMP/newcomer.json" --script "$TMP/reopen.txt") >"$TMP/reopen.log" 2>&1
+check "the reopened workspace loads without problems" test $? -eq 0
+check "the reopened workspace shows the scan's picture" "$COMPARE" "$TMP/reopened.png" "$TMP/scan.png"
+finish
