@@ -114,6 +114,8 @@ void CompositeProcessor::resourceOutport(const std::string& name, const std::str
 }
 
 void CompositeProcessor::exposeInnerProperty(const std::string& innerPath) {
+  for (const auto& e : exposedProperties_)
+    if (e.first == innerPath) return;  // exposed already (grouping exposes the members' properties)
   Property* p = inner_->findProperty(innerPath);
   if (!p) throw NetworkError(info().type + ": no inner property '" + innerPath + "'");
   if (property(p->id()))

@@ -199,3 +199,13 @@ TEST(Composite, ACompositeFileIsAProcessorTypeMadeWithoutCxx) {
   EXPECT_EQ(c.registry.find("Broken"), nullptr);
   std::filesystem::remove_all(dir);
 }
+
+TEST(Composite, GroupingExposesTheMembersPropertiesTheFirstOfEachId) {
+  Chain c;
+  Composite& group = groupIntoComposite(*c.net, {"add1", "add2"}, "adder");
+  // add1.offset is exposed; add2's offset has the same id and stays inside.
+  ASSERT_NE(group.property("offset"), nullptr);
+  EXPECT_EQ(group.property("offset")->owner()->id(), "add1");
+  EXPECT_NO_THROW(group.exposeInnerProperty("add1.offset"));  // exposed already: nothing to do
+  EXPECT_THROW(group.exposeInnerProperty("add2.offset"), NetworkError);
+}

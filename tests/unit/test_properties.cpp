@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "test_processors.h"
+#include "volume_source/volume_source.h"
 #include "voxflow/color_property.h"
+#include "voxflow/file_path_property.h"
 #include "voxflow/network.h"
 #include "voxflow/transfer_function_property.h"
 
@@ -107,4 +109,55 @@ TEST(Properties, AChangeInvalidatesItsOwnerAtThePropertysLevel) {
   src.mode.setInvalidationLevel(InvalidationLevel::InvalidResources);
   src.mode.set("negated");
   EXPECT_EQ(src.invalidationLevel(), InvalidationLevel::InvalidResources);
+}
+
+TEST(Properties, AVisibilityRuleFollowsItsOptionAndIsDescribed) {
+  OptionProperty source("source", "Source", {{"phantom", "Phantom"}, {"file", "File"}, {"raw", "Raw"}}, "phantom");
+  IntProperty size("size", "Size", 64, 16, 512);
+  EXPECT_TRUE(size.isVisible());  // no rule: always applies
+  size.showWhen(source.isOneOf({"file", "raw"}));
+  EXPECT_FALSE(size.isVisible());
+  source.set("raw");
+  EXPECT_TRUE(size.isVisible());
+  EXPECT_EQ(size.describe()["shown_when"], "source is file or raw");
+  EXPECT_THROW(source.isOneOf({"nifti"}), std::logic_error);  // a rule names options that exist
+}
+
+TEST(Properties, ChoosingAFileSelectsItsReaderButLoadingAValueDoesNot) {
+  OptionProperty source("source", "Source", {{"phantom", "Phantom"}, {"file", "File"}, {"raw", "Raw"}}, "phantom");
+  FilePathProperty file("file", "File");
+  file.selects(source, {"file", "raw"});
+  EXPECT_FALSE(file.fromJson("/data/a.nii"));  // a workspace's value: the source stays
+  EXPECT_TRUE(source.is("phantom"));
+  EXPECT_EQ(file.choose("/data/b.nii"), &source);  // a user's choice: the file is read
+  EXPECT_TRUE(source.is("file"));
+  source.set("raw");
+  EXPECT_EQ(file.choose("/data/c.raw"), nullptr);  // a raw source reads files already
+  EXPECT_TRUE(source.is("raw"));
+}
+
+TEST(Properties, ADataRangeBoundsTheSliderNotTheValue) {
+  IntProperty step("step", "Step", 0, 0, 4095);
+  EXPECT_EQ(step.sliderMax(), 4095);
+  step.setDataRange(0, 6);
+  EXPECT_EQ(step.sliderMin(), 0);
+  EXPECT_EQ(step.sliderMax(), 6);
+  EXPECT_FALSE(step.fromJson(100));  // a saved value beyond the data stays valid
+  EXPECT_EQ(step.get(), 100);
+  step.setDataRange(-5, 9000);  // kept inside the declared range
+  EXPECT_EQ(step.sliderMin(), 0);
+  EXPECT_EQ(step.sliderMax(), 4095);
+}
+
+TEST(Properties, AVolumeSourceShowsOnlyWhatItsSourceUsesAndReadsAChosenFile) {
+  VolumeSource source;
+  auto visible = [&](const char* id) { return source.property(id)->isVisible(); };
+  EXPECT_TRUE(visible("phantom") && visible("phantom_size") && visible("file"));
+  EXPECT_FALSE(visible("raw_dimensions") || visible("dicom_series") || visible("placement"));
+  auto* file = dynamic_cast<FilePathProperty*>(source.property("file"));
+  ASSERT_NE(file, nullptr);
+  file->choose("/data/scan.nii.gz");
+  EXPECT_EQ(source.property("source")->toJson(), "file");
+  EXPECT_FALSE(visible("phantom") || visible("phantom_size") || visible("raw_timesteps"));
+  EXPECT_TRUE(visible("dicom_series") && visible("placement") && visible("file"));
 }

@@ -70,6 +70,21 @@ TEST(Workspace, LoadsProcessorsPropertiesConnectionsLinksAndEditorData) {
   EXPECT_EQ(static_cast<NumberSource*>(net.find("other"))->value.get(), 5);  // linked
 }
 
+TEST(Workspace, TheEditorSectionIsKeptAsItIsAndMustBeAnObject) {
+  auto registry = testRegistry();
+  auto j = json::parse(kGood);
+  j["editor"] = {{"layout", {{"properties", 480}, {"bottom", 200}}}};
+  auto w = workspaceFromText(j.dump(), registry, {"/ws"});
+  ASSERT_TRUE(w.ok()) << ::testing::PrintToString(problemTexts(w));
+  EXPECT_EQ(w.network->editorData()["layout"]["properties"], 480);
+  EXPECT_EQ(json::parse(workspaceToText(*w.network, registry, {"/ws"}))["editor"], j["editor"]);
+  // Without editor data there is no section (older workspaces stay byte-identical).
+  EXPECT_FALSE(json::parse(workspaceToText(*workspaceFromText(kGood, registry, {"/ws"}).network, registry, {"/ws"}))
+                   .contains("editor"));
+  j["editor"] = 3;
+  EXPECT_TRUE(anyContains(workspaceFromText(j.dump(), registry, {"/ws"}), "/editor", "must be an object"));
+}
+
 TEST(Workspace, SaveLoadSaveGivesIdenticalJson) {
   auto registry = testRegistry();
   auto w = workspaceFromText(kGood, registry, {"/ws"});
