@@ -35,10 +35,9 @@ void Layout::fromJson(const nlohmann::json& editorData) {
 }
 
 void Layout::toJson(nlohmann::json& editorData) const {
-  nlohmann::json l = {{"processors", std::round(processors_)},
-                      {"properties", std::round(properties_)},
-                      {"bottom", std::round(bottom_)}};
-  if (canvases_ >= 0.0f) l["canvases"] = std::round(canvases_);
+  auto px = [](float v) { return static_cast<int>(std::lround(v)); };  // whole pixels in the file
+  nlohmann::json l = {{"processors", px(processors_)}, {"properties", px(properties_)}, {"bottom", px(bottom_)}};
+  if (canvases_ >= 0.0f) l["canvases"] = px(canvases_);
   editorData["layout"] = std::move(l);
 }
 

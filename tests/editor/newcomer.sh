@@ -86,13 +86,13 @@ screenshot $shot
 select source
 frames 2
 remember-item property:source.phantom
-frame-budget 5
-set source.phantom_size 160
-frames 1
-expect-status source working
-frames 1
+frame-budget 20
+set source.phantom heart
+set source.phantom_size 256
+frames 2
+expect-status source working heart
 expect-item-unmoved property:source.phantom
-wait-finished
+cancel source
 frame-budget none
 ui-drag-item splitter:properties -120 0
 expect-layout properties 510 4
@@ -116,7 +116,12 @@ cat >"$TMP/slider.txt" <<SCRIPT
 add VolumeSource source 40 40
 set source.phantom_size 16
 add TimeStepSelector select 40 160
+add SliceRenderer slice 40 280
+add Canvas canvas 40 400
+set canvas.size [32,32]
 connect source.sequence select.sequence
+connect select.volume slice.volume
+connect slice.image canvas.image
 evaluate
 select select
 frames 3
@@ -132,8 +137,11 @@ add VolumeSource source 40 40
 set source.phantom_size 16
 add RayCaster raycaster 40 160
 add Background background 40 280
+add Canvas canvas 40 400
+set canvas.size [32,32]
 connect source.volume raycaster.volume
 connect raycaster.image background.image
+connect background.image canvas.image
 group raycaster background as inner
 set inner.mode mip
 expect inner.mode "mip"
@@ -186,11 +194,13 @@ add VolumeSource source 40 40
 set source.phantom_size 16
 add RayCaster raycaster 40 160
 add Canvas canvas 40 420
+set canvas.size [32,32]
 connect source.volume raycaster.volume
 connect raycaster.image canvas.image
 expect-glyphs
 frames 2
 ui-drop-on-wire Background raycaster.image canvas.image
+frames 2
 expect-connected raycaster.image background.image
 expect-connected background.image canvas.image
 expect-not-connected raycaster.image canvas.image

@@ -37,4 +37,15 @@ check "an unknown option is a usage error (2)" test "$rc" -eq 2
 
 printf 'quit 3\n' >"$TMP/quit.txt"
 session 3 "quit CODE sets the exit status" "$TMP/quit.txt"
+
+# Every step has its usage line in one table: --help-script lists them
+# (no window needed), and a wrong call answers with the step's usage.
+"$EDITOR" --help-script >"$TMP/steps.txt" 2>&1
+check "--help-script exits 0" test $? -eq 0
+contains "$TMP/steps.txt" "expect-status PROC ready|not-ready|error|working [TEXT...]" "--help-script lists a step with its usage"
+contains "$TMP/steps.txt" "ui-drop-on-wire TYPE PROC.OUTPORT PROC.INPORT" "... the new steps too"
+contains "$TMP/steps.txt" "fail STEP..." "... and fail"
+printf 'connect a.image\n' >"$TMP/usage.txt"
+session 1 "a wrong call fails" "$TMP/usage.txt"
+contains "$TMP/log" "usage: connect PROC.OUTPORT PROC.INPORT" "with the step's usage line"
 finish
