@@ -12,6 +12,8 @@
 #include <map>
 
 #include "imgui_glm.h"
+#include "shortcuts.h"
+#include "ui_targets.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/ports/volume_sequence_port.h"
@@ -156,6 +158,7 @@ glm::vec2 NetworkView::emptyPointNear(glm::vec2 p) const {
 }
 
 glm::vec2 NetworkView::dropOffset() { return {kNodeWidth * 0.5f, 10.0f}; }
+glm::vec2 NetworkView::nodeExtent() { return {kNodeWidth, kNodeHeight}; }
 
 glm::vec2 NetworkView::suggestPosition() {
   const glm::vec2 centre = toGraph(origin_ + size_ * 0.5f) - glm::vec2(kNodeWidth, kNodeHeight) * 0.5f;
@@ -209,17 +212,7 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
       return h;
     }
   }
-  for (const auto& c : doc_.edited().connections()) {
-    const auto& from = c.from->owner()->outports();
-    const auto& to = c.to->owner()->inports();
-    glm::vec2 curve[4];
-    connectionCurve(outportPosition(*c.from->owner(), std::find(from.begin(), from.end(), c.from) - from.begin()),
-                    inportPosition(*c.to->owner(), std::find(to.begin(), to.end(), c.to) - to.begin()), zoom_, curve);
-    if (distanceToCurve(curve, mouse) < 5.0f) {
-      h.connection = c;
-      return h;
-    }
-  }
+  if ((h.connection = connectionAt(mouse))) return h;
   for (const auto& l : doc_.edited().links()) {
     glm::vec2 curve[4];
     if (!linkCurve(l, curve)) continue;
@@ -229,6 +222,47 @@ NetworkView::Hover NetworkView::hitTest(glm::vec2 mouse) const {
     }
   }
   return h;
+}
+
+void NetworkView::wireCurve(const Connection& c, glm::vec2 (&curve)[4]) const {
+  const auto& from = c.from->owner()->outports();
+  const auto& to = c.to->owner()->inports();
+  connectionCurve(outportPosition(*c.from->owner(), std::find(from.begin(), from.end(), c.from) - from.begin()),
+                  inportPosition(*c.to->owner(), std::find(to.begin(), to.end(), c.to) - to.begin()), zoom_, curve);
+}
+
+std::optional<Connection> NetworkView::connectionAt(glm::vec2 mouse, const Processor* except) const {
+  for (const auto& c : doc_.edited().connections()) {
+    if (except && (c.from->owner() == except || c.to->owner() == except)) continue;
+    glm::vec2 curve[4];
+    wireCurve(c, curve);
+    if (distanceToCurve(curve, mouse) < 5.0f) return c;
+  }
+  return std::nullopt;
+}
+
+std::optional<glm::vec2> NetworkView::wireMidpoint(const std::string& fromPath, const std::string& toPath) const {
+  Outport* o = doc_.edited().findOutport(fromPath);
+  Inport* i = doc_.edited().findInport(toPath);
+  if (!o || !i || !doc_.edited().isConnected(*o, *i)) return std::nullopt;
+  glm::vec2 c[4];
+  wireCurve({o, i}, c);
+  return 0.125f * c[0] + 0.375f * c[1] + 0.375f * c[2] + 0.125f * c[3];  // the bezier at t = 1/2
+}
+
+void NetworkView::insertOnWire(const std::string& id, glm::vec2 mouse) {
+  // A node dropped on a wire goes into it, as in Inviwo; one that fits no
+  // way stays where it was dropped and the log says why.
+  const Processor* p = doc_.edited().find(id);
+  if (!p) return;
+  for (auto* in : p->inports())
+    if (in->isConnected()) return;  // already wired: moving it only moves it
+  for (auto* out : p->outports())
+    if (!out->connections().empty()) return;
+  if (auto c = connectionAt(mouse, p)) {
+    const std::string from = c->from->path(), to = c->to->path();
+    tryAction([&] { actions_.insertIntoConnection(id, from, to); });
+  }
 }
 
 bool NetworkView::linkCurve(const PropertyLink& l, glm::vec2 (&curve)[4]) const {
@@ -422,11 +456,17 @@ void NetworkView::draw() {
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
+  uiTargets().recordLastItem("network");
   if (ImGui::BeginDragDropTarget()) {
     if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kProcessorPayload)) {
       const std::string type(static_cast<const char*>(payload->Data), payload->DataSize);
       const glm::vec2 at = glm::round(toGraph(gv(ImGui::GetMousePos())) - dropOffset());
-      tryAction([&] { selection_.set(actions_.addProcessor(type, {}, at).id()); });
+      std::string added;
+      tryAction([&] { added = actions_.addProcessor(type, {}, at).id(); });
+      if (!added.empty()) {
+        selection_.set(added);
+        insertOnWire(added, gv(ImGui::GetMousePos()));
+      }
     }
     ImGui::EndDragDropTarget();
   }
@@ -503,18 +543,19 @@ void NetworkView::draw() {
   if (hovered || drag_ != Drag::None) handleMouse(hover, hovered);
   contextMenus();
 
-  // Keyboard: Delete removes the selection, F frames everything.
+  // Keyboard: the view's own shortcuts (shortcuts.h: Delete removes the
+  // selection, F frames everything); the others are the editor's.
   const ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && !io.WantTextInput) {
-    if ((ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) && !selection_.empty()) {
-      const auto ids = selection_.ids();
-      selection_.clear();
-      tryAction([&] { actions_.removeProcessors(ids); });
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && !io.WantTextInput)
+    for (const auto& s : shortcutTable()) {
+      if (!s.networkView || !pressed(s)) continue;
+      if (s.command == Command::Delete && !selection_.empty()) {
+        const auto ids = selection_.ids();
+        selection_.clear();
+        tryAction([&] { actions_.removeProcessors(ids); });
+      }
+      if (s.command == Command::FrameAll) frameAll();
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F) && !io.KeyCtrl) frameAll();
-    if (ImGui::IsKeyPressed(GLFW_KEY_A) && io.KeyCtrl)
-      for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
-  }
 }
 
 void NetworkView::handleMouse(const Hover& hover, bool hovered) {
@@ -605,6 +646,9 @@ void NetworkView::finishDrag(const Hover& hover) {
   drag_ = Drag::None;
   const glm::vec2 mouse = gv(ImGui::GetIO().MousePos);
   switch (drag) {
+    case Drag::Nodes:
+      if (moved_ && dragStartPositions_.size() == 1) insertOnWire(dragStartPositions_.front().first, mouse);
+      break;
     case Drag::Connect:
       if (hover.inport) {
         Outport* from = doc_.edited().findOutport(dragOutport_);
@@ -699,7 +743,7 @@ void NetworkView::contextMenus() {
       ImGui::Separator();
       // Composites: a selection becomes one node, and a Composite comes apart.
       const auto groupIds = selection_.ids().size() > 1 ? selection_.ids() : std::vector<std::string>{p->id()};
-      if (ImGui::MenuItem(("Group " + std::to_string(groupIds.size()) + " into a composite").c_str(), "Ctrl+G"))
+      if (ImGui::MenuItem(("Group " + std::to_string(groupIds.size()) + " into a composite").c_str(), keysOf(Command::Group)))
         tryAction([&] {
           const std::string id = actions_.group(groupIds);
           selection_.set(id);
@@ -762,7 +806,7 @@ void NetworkView::contextMenus() {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Frame all", "F")) frameAll();
-    if (ImGui::MenuItem("Select all", "Ctrl+A"))
+    if (ImGui::MenuItem("Select all", keysOf(Command::SelectAll)))
       for (const auto& p : doc_.edited().processors()) selection_.add(p->id());
     ImGui::EndPopup();
   }

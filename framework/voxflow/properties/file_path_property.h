@@ -3,10 +3,13 @@
 // relative to the workspace file so a workspace and its data can move
 // together; held as an absolute path once loaded.
 #include <filesystem>
+#include <vector>
 
 #include "voxflow/properties/value_property.h"
 
 namespace voxflow {
+
+class OptionProperty;
 
 class FilePathProperty : public ValueProperty<std::filesystem::path> {
  public:
@@ -19,6 +22,16 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
   // The offered extensions can depend on what the application knows (the
   // volume readers its modules added): set by the owner's constructor.
   void setFilter(std::string filter) { filter_ = std::move(filter); }
+
+  // A file property that selects its source: choosing a file makes
+  // `option` (a source: phantom | file | raw) the first of `readers` unless
+  // it is one of them already, so what is picked is what is read. Only a
+  // choice does this (choose(): the editor's field and picker); a workspace
+  // loading its values (fromJson) keeps the option it saved.
+  void selects(OptionProperty& option, std::vector<std::string> readers);
+  // A user's choice of file: sets the path and selects its reader. Returns
+  // the option it changed (null when none changed).
+  OptionProperty* choose(std::filesystem::path file);
   std::string_view typeName() const override { return "path"; }
   void accept(PropertyVisitor& v) override;
 
@@ -29,6 +42,8 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
 
  private:
   std::string filter_;
+  OptionProperty* selects_ = nullptr;
+  std::vector<std::string> readers_;
 };
 
 }  // namespace voxflow

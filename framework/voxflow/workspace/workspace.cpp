@@ -387,9 +387,9 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   }
   for (const auto& [key, value] : ws->items()) {
     if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links" &&
-        key != "time" && key != "modules")
+        key != "time" && key != "modules" && key != "editor")
       problems.add("/" + key, "unknown section '" + key +
-                                  "' (known: format, version, processors, connections, links, time, modules)");
+                                  "' (known: format, version, processors, connections, links, time, modules, editor)");
   }
   // A section by reference (json::value() would copy it), [] when absent.
   auto section = [&](const char* key) -> const json& {
@@ -403,6 +403,11 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   loadConnections(section("connections"), *result.network, problems);
   loadLinks(section("links"), *result.network, problems);
   if (ws->contains("time")) loadTime((*ws)["time"], *result.network, problems);
+  if (auto editor = ws->find("editor"); editor != ws->end()) {
+    // The editor's own state (its layout): kept as it is, read only by the editor.
+    if (editor->is_object()) result.network->editorData() = *editor;
+    else problems.add("/editor", "must be an object, not " + jsonTypeName(*editor));
+  }
   return result;
 }
 
@@ -532,6 +537,7 @@ nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegist
   const auto& versions = registry.moduleVersions();
   for (const auto& name : used)
     if (auto it = versions.find(name); it != versions.end()) ws["modules"][name] = it->second.version;
+  if (!net.editorData().empty()) ws["editor"] = ojson::parse(net.editorData().dump());
   return ws;
 }
 

@@ -26,6 +26,17 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
   // The editor's file dialog offers what the application's readers read
   // (every module's formats), and raw files.
   if (readers_) file_.setFilter(readers_->extensionFilter() + " .raw");
+  // Choosing a file reads it: a phantom source becomes a file source (a
+  // raw source stays raw). The file stays visible for a phantom source so
+  // that choosing one is how a newcomer gets there.
+  file_.selects(source_, {"file", "raw"});
+  phantom_.showWhen(source_.isOneOf({"phantom"}));
+  phantomSize_.showWhen(source_.isOneOf({"phantom"}));
+  dicomSeries_.showWhen(source_.isOneOf({"file"}));
+  placement_.showWhen(source_.isOneOf({"file", "raw"}));
+  for (Property* p : std::initializer_list<Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
+                                                      &rawHeaderOffset_, &rawTimesteps_})
+    p->showWhen(source_.isOneOf({"raw"}));
 }
 
 struct VolumeSource::Request {
@@ -126,6 +137,7 @@ void VolumeSource::process(EvaluationContext& ctx) {
   const auto& loaded = *answer.result;
   sequenceOut_.setData(loaded);
   const auto last = static_cast<int>(loaded->size()) - 1;
+  timestep_.setDataRange(0, last);  // the slider spans the steps there are
   volumeOut_.setData(loaded->step(static_cast<std::size_t>(std::clamp(timestep_.get(), 0, last))));
 }
 
