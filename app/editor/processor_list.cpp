@@ -66,7 +66,7 @@ void ProcessorList::draw() {
         ImGui::PushTextWrapPos(380.0f);
         ImGui::TextUnformatted(r->info->description.c_str());
         ImGui::PopTextWrapPos();
-        ImGui::TextDisabled("from: %s%s", r->origin.c_str(), r->info->isSink ? "  (sink)" : "");
+        ImGui::TextDisabled("module: %s%s", r->origin.c_str(), r->info->isSink ? "  (sink)" : "");
         ImGui::TextDisabled("double-click to add, or drag onto the network");
         ImGui::EndTooltip();
       }

@@ -38,31 +38,16 @@ Build it with:  cmake -S DIR -B DIR/build -DCMAKE_PREFIX_PATH=<voxflow prefix> &
 }  // namespace
 
 int newProcessorCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> positional;
-  std::string kind = "volume";
-  std::filesystem::path dir;
-  bool help = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* option) {
-      if (i + 1 >= args.size()) throw UsageError(std::string("option ") + option + " needs a value");
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") help = true;
-    else if (a == "--dir") dir = value("--dir");
-    else if (a == "--kind") kind = value("--kind");
-    else if (a.rfind("--", 0) == 0) throw UsageError("unknown option '" + a + "'");
-    else positional.push_back(a);
-  }
-  if (help) {
+  const ScaffoldArgs parsed = parseScaffoldArgs(args, {"--kind"});
+  if (parsed.help) {
     std::cout << kHelp;
     return kOk;
   }
-  if (positional.size() != 1) throw UsageError("expects exactly one NAME");
-  const std::string name = positional.front();
-  requireClassName(name);
+  const std::string& name = parsed.name;
+  const std::string kind = parsed.option("--kind", "volume");
   if (kind != "image" && kind != "volume" && kind != "render")
     throw UsageError("--kind must be image, volume or render, got '" + kind + "'");
+  std::filesystem::path dir = parsed.option("--dir");
   const std::string snake = snakeCase(name);
   if (dir.empty()) dir = snake;
   const bool render = kind == "render";

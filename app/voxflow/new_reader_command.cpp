@@ -4,6 +4,7 @@
 // loads the module beside the standard ones and reads a file through the
 // application's readers and a VolumeSource. The templates are files
 // (app/voxflow/templates/reader/, embedded: scaffold.h).
+#include <cctype>
 #include <iostream>
 #include <regex>
 
@@ -30,29 +31,14 @@ Build it with:  cmake -S DIR -B DIR/build -DCMAKE_PREFIX_PATH=<voxflow prefix> &
 }  // namespace
 
 int newReaderCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> positional;
-  std::string extension;
-  std::filesystem::path dir;
-  bool help = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* option) {
-      if (i + 1 >= args.size()) throw UsageError(std::string("option ") + option + " needs a value");
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") help = true;
-    else if (a == "--dir") dir = value("--dir");
-    else if (a == "--extension") extension = value("--extension");
-    else if (a.rfind("--", 0) == 0) throw UsageError("unknown option '" + a + "'");
-    else positional.push_back(a);
-  }
-  if (help) {
+  const ScaffoldArgs parsed = parseScaffoldArgs(args, {"--extension"});
+  if (parsed.help) {
     std::cout << kHelp;
     return kOk;
   }
-  if (positional.size() != 1) throw UsageError("expects exactly one NAME");
-  const std::string name = positional.front();
-  requireClassName(name);
+  const std::string& name = parsed.name;
+  std::string extension = parsed.option("--extension");
+  std::filesystem::path dir = parsed.option("--dir");
   if (extension.empty()) throw UsageError("--extension EXT is required (e.g. --extension .vol)");
   if (extension.front() != '.') extension = "." + extension;
   // Lower case, as the registry matches extensions; letters, digits, dots only.

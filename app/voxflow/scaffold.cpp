@@ -1,5 +1,6 @@
 #include "scaffold.h"
 
+#include <algorithm>
 #include <cctype>
 #include <iostream>
 #include <regex>
@@ -37,6 +38,30 @@ std::string fill(std::string text, const TemplateValues& values) {
 }
 
 }  // namespace
+
+ScaffoldArgs parseScaffoldArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions) {
+  ScaffoldArgs out;
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool known = a == "--dir" || std::find(valueOptions.begin(), valueOptions.end(), a) != valueOptions.end();
+    if (a == "-h" || a == "--help") {
+      out.help = true;
+    } else if (known) {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      out.options[a] = args[++i];
+    } else if (a.rfind("--", 0) == 0) {
+      throw UsageError("unknown option '" + a + "'");
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (out.help) return out;
+  if (positional.size() != 1) throw UsageError("expects exactly one NAME");
+  out.name = positional.front();
+  requireClassName(out.name);
+  return out;
+}
 
 std::string snakeCase(const std::string& camel) {
   std::string out;

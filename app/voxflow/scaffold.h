@@ -17,6 +17,21 @@ struct ScaffoldFile {
   std::string templateName;    // e.g. "processor/plugin.cpp.tpl"
 };
 
+// A scaffold command's arguments: NAME, then options that each take a value
+// (`--dir DIR`, and those in `valueOptions`), or -h/--help. Throws
+// UsageError for an unknown option, a missing value or not exactly one NAME
+// (unless help is asked for).
+struct ScaffoldArgs {
+  std::string name;
+  std::map<std::string, std::string> options;  // "--dir" -> "x"
+  bool help = false;
+  std::string option(const std::string& key, std::string fallback = {}) const {
+    auto it = options.find(key);
+    return it == options.end() ? fallback : it->second;
+  }
+};
+ScaffoldArgs parseScaffoldArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions);
+
 // "DepthGlow" -> "depth_glow", "Depth Glow".
 std::string snakeCase(const std::string& camel);
 std::string titleCase(const std::string& camel);

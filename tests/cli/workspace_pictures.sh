@@ -1,6 +1,6 @@
 # Every workspace in workspaces/ renders the pictures it rendered before the
 # processors became modules (issue 19): workspace_pictures/<workspace>/ holds
-# what commit a43d58c (the last before the change) rendered at 128x128 on
+# what commit a43d58c (the last before the change; the two cine workspaces, added beside it, by the issue-21 branch before the merge) rendered at 128x128 on
 # Mesa llvmpipe (make_workspace_pictures.sh). Identical on the machine that
 # made them; compare_pictures.py allows 1 of 255 per channel so that another
 # CPU's llvmpipe code generation cannot fail the check, and prints how many
@@ -18,8 +18,12 @@ for ws in "$SRC"/workspaces/*.json; do
     failures=$((failures + 1))
     continue
   fi
-  if grep -q 'data-cache' "$ws" && [ ! -d "$SRC/data-cache" ]; then
-    echo "skip: $name needs data-cache/ (scripts/fetch-data.sh)"
+  missing=""
+  for f in $(grep -o '"[^"]*data-cache/[^"]*"' "$ws" | tr -d '"'); do
+    [ -e "$SRC/workspaces/$f" ] || missing="$f"
+  done
+  if [ -n "$missing" ]; then
+    echo "skip: $name needs $missing (scripts/fetch-data.sh)"
     continue
   fi
   expect 0 "render $name" -- "$VOXFLOW" render "$ws" --size 128x128 --out "$TMP/$name"

@@ -32,20 +32,12 @@
 // Inport: image (Image).  Outport: image (Image).
 // Properties: kernel (sobel|scharr|prewitt), channel (luminance|alpha|depth),
 //   threshold (0..4, default 0.1), color (default white), thickness (px,
-<<<<<<< HEAD:processors/perception/edge_detect/edge_detect.h
-//   1..32, default 1), thin (bool, default true).
-#include "voxflow/properties/bool_property.h"
-#include "voxflow/properties/color_property.h"
-#include "voxflow/properties/numeric_property.h"
-#include "voxflow/properties/option_property.h"
-=======
 //   1..32, default 1), thin (bool, default true), smoothing (Gaussian sigma
 //   in px, 0..8, default 0 = none), min_length (px, 0..4096, default 0 = keep all).
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/color_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
->>>>>>> issue-21:processors/perception/edge_detect/edge_detect.h
 #include "voxflow/ports/image_port.h"
 #include "voxflow/graph/processor.h"
 

@@ -3,14 +3,9 @@
 #include <algorithm>
 
 #include "voxflow/image/image_rules.h"
-<<<<<<< HEAD:processors/perception/motion_legend/motion_legend.cpp
-#include "perception/draw/draw.h"
-#include "perception/draw/text.h"
-=======
 #include "perception/draw/draw.h"
 #include "perception/draw/text.h"
 #include "voxflow/graph/network.h"
->>>>>>> issue-21:processors/perception/motion_legend/motion_legend.cpp
 
 namespace voxflow {
 

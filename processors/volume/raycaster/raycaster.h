@@ -177,16 +177,10 @@
 #include <memory>
 #include <string>
 
-<<<<<<< HEAD:processors/volume/raycaster/raycaster.h
-#include "voxflow/properties/bool_property.h"
-#include "voxflow/properties/camera_property.h"
-#include "voxflow/properties/color_property.h"
-=======
 #include "volume/auto_opacity.h"
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/color_property.h"
->>>>>>> issue-21:processors/volume/raycaster/raycaster.h
 #include "voxflow/gl/fullscreen_pass.h"
 #include "voxflow/gl/program.h"
 #include "voxflow/gl/render_target.h"

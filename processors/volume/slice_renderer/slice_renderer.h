@@ -32,11 +32,6 @@
 //                      the part of the slice to show, in the slice's own
 //                      axes (u to the right, v up; axial: x and y), e.g. the
 //                      heart only
-<<<<<<< HEAD:processors/volume/slice_renderer/slice_renderer.h
-#include "voxflow/properties/bool_property.h"
-#include "voxflow/properties/numeric_property.h"
-#include "voxflow/properties/option_property.h"
-=======
 //   opacity, opacity_percentile   automatic opacity (voxflow/auto_opacity.h):
 //                      default transfer_function keeps the function's alpha;
 //                      auto makes the series' Otsu class above the threshold
@@ -45,7 +40,6 @@
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
->>>>>>> issue-21:processors/volume/slice_renderer/slice_renderer.h
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/graph/processor.h"
