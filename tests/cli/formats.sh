@@ -8,7 +8,7 @@ names = [f["name"] for f in j]
 for want in ("nifti", "dicom", "raw"):
     assert want in names, names
 for f in j:
-    assert set(f) == {"name", "extensions", "folders", "reads"}, f
+    assert set(f) == {"name", "module", "extensions", "folders", "reads"}, f
     assert f["reads"] and all(e.startswith(".") and e == e.lower() for e in f["extensions"]), f
 assert [f["name"] for f in j if f["folders"]] == ["dicom"], j
 print("ok: formats lists every reader with extensions and a description")

@@ -28,7 +28,7 @@ if [ -f "$DATA/dicom/brain_020.dcm" ]; then
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["format"] == "dicom" and j["dimensions"] == [256, 256, 20] and j["voxel_type"] == "int16", j
-assert abs(j["spacing"][2] - 7.07) < 0.01, j["spacing"]
+assert abs(j["spacing"][2] - 7.0005) < 0.01, j["spacing"]  # the mean gap (dicom_geometry.cpp)
 assert len(j["series"]) == 1 and j["series"][0]["modality"] == "MR" and j["series"][0]["size"] == [256, 256, 20], j["series"]
 m = j["model_to_world"]
 assert len(m) == 4 and all(len(r) == 4 for r in m) and m[3] == [0, 0, 0, 1], m

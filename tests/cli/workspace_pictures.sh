@@ -1,7 +1,9 @@
 # Every workspace in workspaces/ renders the pictures it rendered before the
 # processors became modules (issue 19): workspace_pictures/<workspace>/ holds
 # what commit a43d58c (the last before the change; the two cine workspaces, added beside it, by the issue-21 branch before the merge) rendered at 128x128 on
-# Mesa llvmpipe (make_workspace_pictures.sh). Identical on the machine that
+# Mesa llvmpipe (workspace_pictures/make_pictures.sh); the two DICOM MR
+# workspaces by the issue-20 branch before the merge (its mean slice gap
+# moves their slices by up to 0.19 of a slice). Identical on the machine that
 # made them; compare_pictures.py allows 1 of 255 per channel so that another
 # CPU's llvmpipe code generation cannot fail the check, and prints how many
 # pixels differ at all. A workspace whose real data is not fetched is
@@ -14,7 +16,7 @@ checked=0
 for ws in "$SRC"/workspaces/*.json; do
   name=$(basename "$ws" .json)
   if [ ! -d "$REF/$name" ]; then
-    echo "FAIL: $name has no reference pictures (run tests/cli/make_workspace_pictures.sh with the previous commit's voxflow)"
+    echo "FAIL: $name has no reference pictures (run tests/cli/workspace_pictures/make_pictures.sh with the previous commit's voxflow)"
     failures=$((failures + 1))
     continue
   fi

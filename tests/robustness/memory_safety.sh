@@ -36,7 +36,7 @@ done
 
 NULL_PLUGIN="$BIN/../lib/libvoxflow-null-factory-plugin.so"
 refused 0 100 10 "processors with a plugin whose factory returns null" -- "$VOXFLOW" processors --plugin "$NULL_PLUGIN"
-contains "$TMP/err" "the factory of processor type 'MakesNothing' from plugin 'null-factory'" "names the type and the plugin"
+contains "$TMP/err" "the factory of processor type 'MakesNothing' from module 'null-factory'" "names the type and the plugin"
 contains "$TMP/err" "made no processor (it returned null)" "says what it did"
 contains "$TMP/out" '"type": "Background"' "the other types are still listed"
 cat >"$TMP/nothing.json" <<JSON

@@ -76,7 +76,7 @@ TEST(Registry, AFactoryThatReturnsNullIsAnErrorNamingTheType) {
       FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
       const std::string m = e.what();
-      EXPECT_NE(m.find("'Nothing' from plugin 'foreign' (/plugins/libforeign.so) made no processor"), std::string::npos)
+      EXPECT_NE(m.find("'Nothing' from module 'foreign' (/plugins/libforeign.so) made no processor"), std::string::npos)
           << m;
     }
   }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 
+#include "medical_io/medical_readers.h"
 #include "test_processors.h"
 #include "geometry/iso_surface_extractor/iso_surface_extractor.h"
 #include "volume/volume_source/volume_source.h"
@@ -199,8 +200,9 @@ TEST(SplitWork, CancellingACompositeCancelsItsInside) {
 namespace {
 
 struct Source {
+  VolumeReaderRegistry readers = medicalVolumeReaders();  // as the application's modules give them
   Network net;
-  VolumeSource& source = static_cast<VolumeSource&>(net.add(std::make_unique<VolumeSource>(), "source"));
+  VolumeSource& source = static_cast<VolumeSource&>(net.add(std::make_unique<VolumeSource>(&readers), "source"));
   Source() {
     // Run directly (Processor::run), as an evaluator would: the source is no sink.
     source.property("source")->fromJson("phantom");

@@ -55,6 +55,10 @@ class MissingProcessor : private MissingProcessorInfo, public Processor {
   // The entry to save: as loaded, with the current id, property values and
   // editor data.
   nlohmann::ordered_json entryToSave() const;
+  // The version of its module the workspace was saved with: saved back with
+  // it, since this program does not know the module.
+  int moduleVersion() const { return moduleVersion_; }
+  void setModuleVersion(int version) { moduleVersion_ = version; }
 
   // Ports and properties are made on demand, for the connections and links
   // that name them; the data type is that of the other end (null: the other
@@ -69,6 +73,7 @@ class MissingProcessor : private MissingProcessorInfo, public Processor {
 
  private:
   nlohmann::ordered_json entry_;
+  int moduleVersion_ = 1;
   std::vector<std::unique_ptr<GenericInport>> ownedInports_;
   std::vector<std::unique_ptr<GenericOutport>> ownedOutports_;
   std::vector<std::unique_ptr<OpaqueProperty>> ownedProperties_;

@@ -1,6 +1,7 @@
 #include "voxflow/workspace/workspace.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <fstream>
 #include <sstream>
@@ -400,6 +401,13 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   const ojson* orderedProcessors =
       ordered && ordered->is_object() && ordered->contains("processors") ? &(*ordered)["processors"] : nullptr;
   loadProcessors(section("processors"), orderedProcessors, *result.network, registry, ctx, problems);
+  // A placeholder keeps the version of its (unknown) module, to save it back.
+  for (const auto& p : result.network->processors())
+    if (auto* missing = dynamic_cast<MissingProcessor*>(p.get())) {
+      const ojson entry = missing->entryToSave();
+      if (entry.contains("plugin") && entry["plugin"].is_string())
+        missing->setModuleVersion(savedModuleVersion(*ws, entry["plugin"].get<std::string>()));
+    }
   loadConnections(section("connections"), *result.network, problems);
   loadLinks(section("links"), *result.network, problems);
   if (ws->contains("time")) loadTime((*ws)["time"], *result.network, problems);
@@ -457,7 +465,8 @@ bool isCompositeRelay(const Processor& p) {
   return p.info().type == "CompositeInput" || p.info().type == "CompositeOutput";
 }
 
-using ModulesUsed = std::set<std::string, std::less<>>;
+// The modules of the processor types written, with the versions to record.
+using ModulesUsed = std::map<std::string, int, std::less<>>;
 ojson compositeDefinitionToJson(const Composite& c, const ProcessorRegistry& registry, const SerializeContext& ctx,
                                 ModulesUsed& used);
 
@@ -470,14 +479,18 @@ void networkToJson(const Network& net, const ProcessorRegistry& registry, const 
   for (const auto& p : net.processors()) {
     if (isCompositeRelay(*p)) continue;
     if (const auto* missing = dynamic_cast<const MissingProcessor*>(p.get())) {
-      out["processors"].push_back(missing->entryToSave());
+      ojson entry = missing->entryToSave();
+      if (entry.contains("plugin") && entry["plugin"].is_string())
+        used.emplace(entry["plugin"].get<std::string>(), missing->moduleVersion());
+      out["processors"].push_back(std::move(entry));
       continue;
     }
     ojson entry;
     entry["id"] = p->id();
     entry["type"] = p->info().type;
     if (auto* reg = registry.find(p->info().type); reg && !reg->origin.empty()) {
-      used.insert(reg->origin);
+      if (auto v = registry.moduleVersions().find(reg->origin); v != registry.moduleVersions().end())
+        used[reg->origin] = v->second.version;
       if (!reg->builtIn) entry["plugin"] = reg->origin;
     }
     if (const auto* c = dynamic_cast<const Composite*>(p.get()); c && c->savesInside())
@@ -534,9 +547,7 @@ nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegist
     ws["time"] = ojson::array();
     for (const auto& t : time) ws["time"].push_back(t.toString());
   }
-  const auto& versions = registry.moduleVersions();
-  for (const auto& name : used)
-    if (auto it = versions.find(name); it != versions.end()) ws["modules"][name] = it->second.version;
+  for (const auto& [name, version] : used) ws["modules"][name] = version;
   if (!net.editorData().empty()) ws["editor"] = ojson::parse(net.editorData().dump());
   return ws;
 }

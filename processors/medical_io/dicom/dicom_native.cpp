@@ -23,18 +23,20 @@ void swapEach(char* p, std::size_t bytes, Swap swap) {
 
 void swapInPlace(char* p, std::size_t bytes, std::size_t unit) {
   if (unit == 2) swapEach<std::uint16_t>(p, bytes, [](std::uint16_t v) { return __builtin_bswap16(v); });
+  if (unit == 4) swapEach<std::uint32_t>(p, bytes, [](std::uint32_t v) { return __builtin_bswap32(v); });
 }
 
 // The bytes to reverse as one. A big endian file's OW value is a run of
-// 16-bit words each stored most significant byte first (PS3.5 7.3; GDCM's
-// and DCMTK's writers swap OW values word by word whatever Bits
-// Allocated), so it is undone word by word: 8-bit pixels swap in pairs,
-// and a 32-bit pixel's two words come out low word first, as a little
-// endian machine holds it. 0: a layout this path leaves to GDCM (a big
+// 16-bit words each stored most significant byte first (PS3.5 7.3), so
+// 8-bit pixels swap in pairs and 16-bit pixels each. A 32-bit pixel cell is
+// stored most significant byte first as a whole, as pydicom and dcmtk read
+// it (the RT Dose files of pydicom's test data: 1.254e6 Gy scaled, not
+// 4.29e9); GDCM's writer instead swaps such a cell word by word, which this
+// reader does not follow. 0: a layout this path leaves to GDCM (a big
 // endian value of wider pixels that is not OW).
 std::size_t swapUnit(const io::DicomPixelDataSpan& span, const DicomPixelFormat& format) {
   if (!io::needsSwap(span.bigEndian)) return 1;
-  if (span.words) return 2;
+  if (span.words) return format.bitsAllocated == 32 ? 4 : 2;
   return format.bitsAllocated == 8 ? 1 : 0;
 }
 

@@ -340,6 +340,11 @@ TEST_F(DicomMultiFrameFile, NativePixelsCopiedFromTheFileAreGdcmsDecodingBitForB
   int folder = 0;
   for (const auto& [syntaxName, syntax] : syntaxes) {
     for (const NativeCase& c : cases) {
+      // GDCM's writer swaps a big endian 32-bit cell word by word, which is
+      // not how the standard stores it (dicom_native.cpp); the peer test
+      // (tests/python/test_peers.py, pydicom's rtdose_expb.dcm) checks
+      // those cells against pydicom instead.
+      if (syntax == gdcm::TransferSyntax::ExplicitVRBigEndian && c.allocated == 32) continue;
       const std::string what = syntaxName + " " + std::to_string(c.allocated) + "/" + std::to_string(c.stored) +
                                (c.isSigned ? " signed" : " unsigned") + (c.words ? " OW" : "");
       SCOPED_TRACE(what);

@@ -152,7 +152,9 @@ TEST_F(DaikonSeries, LoadsAs256x256x20Int16WithSpacingFromPositions) {
   EXPECT_EQ(v->dimensions(), glm::ivec3(256, 256, 20));
   EXPECT_EQ(v->voxelType(), VoxelType::Int16);
   EXPECT_NEAR(v->spacing().x, 0.859375, 1e-6);
-  EXPECT_NEAR(v->spacing().z, 7.07, 0.01);
+  // The mean gap, first to last slice (dicom_geometry.cpp): the positions
+  // step 7.07 mm, then 6.96-7.07 mm, and the grid ends where the last is.
+  EXPECT_NEAR(v->spacing().z, 7.0005, 0.01);
   // The first voxel's centre is brain_001's Image Position (Patient).
   const glm::vec3 first(v->modelToWorld() * glm::vec4(0.5f / 256, 0.5f / 256, 0.5f / 20, 1.0f));
   EXPECT_NEAR(first.x, -110.5, 1e-3);
@@ -173,7 +175,12 @@ TEST_F(DaikonSeries, AgreesWithDcm2niixVoxelByVoxelInPatientCoordinates) {
   const VolumeSequence ref = readNifti(dir_ / "ref.nii");
   const auto a = ours.step(0), b = ref.step(0);
   ASSERT_EQ(b->dimensions(), a->dimensions());
-  EXPECT_NEAR(b->spacing().z, a->spacing().z, 1e-3);
+  // dcm2niix takes its slice distance from the first two slices (7.071 mm),
+  // Voxflow the mean gap (7.0005 mm): slice k lies k * 0.07 mm apart in the
+  // two, at most 1.34 mm (0.19 of a slice) at the last. In the slice plane
+  // the voxel centres coincide.
+  EXPECT_NEAR(b->spacing().z, 7.0711, 1e-3);
+  EXPECT_NEAR(a->spacing().z, 7.0005, 1e-3);
   const glm::dmat4 toRefModel = glm::inverse(glm::dmat4(b->modelToWorld()));
   const glm::dvec3 dims(a->dimensions());
   int compared = 0;
@@ -183,7 +190,8 @@ TEST_F(DaikonSeries, AgreesWithDcm2niixVoxelByVoxelInPatientCoordinates) {
         const glm::dvec4 world = glm::dmat4(a->modelToWorld()) * glm::dvec4((glm::dvec3(i, j, k) + 0.5) / dims, 1.0);
         const glm::dvec3 refIndex = glm::dvec3(toRefModel * world) * dims - 0.5;
         const glm::ivec3 r(glm::round(refIndex));
-        ASSERT_LT(glm::length(refIndex - glm::dvec3(r)), 0.01) << "voxel centres must coincide";
+        ASSERT_LT(glm::length(glm::dvec2(refIndex) - glm::dvec2(r)), 0.01) << "voxel centres must coincide in-plane";
+        ASSERT_LT(std::fabs(refIndex.z - r.z), 0.2) << "and lie in the same slice";
         ASSERT_EQ(a->valueAt(i, j, k), b->valueAt(r.x, r.y, r.z)) << i << "," << j << "," << k;
         ++compared;
       }

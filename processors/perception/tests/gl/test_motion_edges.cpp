@@ -13,7 +13,7 @@
 #include "volume/clipping_plane/clipping_plane.h"
 #include "perception/motion_edges/motion_edges.h"
 #include "volume/raycaster/raycaster.h"
-#include "unit/test_motion_helpers.h"
+#include "perception/tests/unit/test_motion_helpers.h"
 #include "voxflow/graph/evaluator.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"

@@ -1,10 +1,10 @@
 // Small golden images (64 x 64) of each RayCaster mode, over a Background,
-// compared with processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_<name>.png with a tolerance
+// compared with processors/volume/tests/gl/golden/raycaster_<name>.png with a tolerance
 // (llvmpipe on another CPU may round a few pixels differently).
 //
 // To regenerate the goldens after an intended change of the pictures:
 //   VOXFLOW_UPDATE_GOLDEN=1 build/bin/gl_test_raycaster_golden
-// then LOOK at processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden/raycaster_*.png before committing them.
+// then LOOK at processors/volume/tests/gl/golden/raycaster_*.png before committing them.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +17,7 @@
 namespace voxflow::test {
 namespace {
 
-const std::filesystem::path kGoldenDir = std::filesystem::path(VOXFLOW_SOURCE_DIR) / "processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/processors/volume/tests/gl/golden";
+const std::filesystem::path kGoldenDir = std::filesystem::path(VOXFLOW_SOURCE_DIR) / "processors/volume/tests/gl/golden";
 
 struct Difference {
   double mean = 0.0;          // mean absolute difference per channel, in 1/255

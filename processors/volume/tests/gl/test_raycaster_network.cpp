@@ -141,7 +141,7 @@ TEST_F(RayCasterGlTest, ABrokenShaderFileIsTheErrorStatusWithFileAndLine) {
   // VOXFLOW_SHADER_DIR overrides the embedded raycaster.frag with a copy
   // whose line 20 is not GLSL.
   const auto dir = std::filesystem::temp_directory_path() / ("voxflow-broken-shader-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "raycaster");
+  std::filesystem::create_directories(dir / "volume" / "raycaster");
   {
     std::ifstream in(std::filesystem::path(VOXFLOW_SOURCE_DIR) / "processors/volume/raycaster/raycaster.frag");
     std::ostringstream text;

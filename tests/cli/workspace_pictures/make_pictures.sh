@@ -5,7 +5,7 @@
 # checkout with data-cache/ fetched, and look at the pictures.
 set -euo pipefail
 VOXFLOW="$(realpath "$1")"
-here="$(cd "$(dirname "$0")" && pwd)"
+here="$(cd "$(dirname "$0")/.." && pwd)"
 src="$(cd "$here/../.." && pwd)"
 for ws in "$src"/workspaces/*.json; do
   name=$(basename "$ws" .json)
