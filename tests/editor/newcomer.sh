@@ -189,11 +189,11 @@ session 0 "Play leaves the workspace clean; a cross-hair hover marks it" "$TMP/m
 
 # --- glyphs, insert on a wire ---
 cat >"$TMP/wire.txt" <<SCRIPT
-add MotionLegend legend 300 40
 add VolumeSource source 40 40
 set source.phantom_size 16
 add RayCaster raycaster 40 160
 add Canvas canvas 40 420
+add MotionLegend legend 300 40
 set canvas.size [32,32]
 connect source.volume raycaster.volume
 connect raycaster.image canvas.image

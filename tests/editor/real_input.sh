@@ -60,12 +60,13 @@ print(eval(sys.argv[2]))' "$MAP" "$1"
 }
 # wait_for EXPRESSION [SECONDS]: until the expression over the map is true.
 wait_for() {
-  local limit=$(( ${2:-20} * 10 ))
+  local limit=$(( ${2:-30} * 5 ))
   for _ in $(seq "$limit"); do
     [ "$(map "$1" 2>/dev/null)" = True ] && return 0
+    kill -0 "$editor_pid" 2>/dev/null || break  # the editor is gone: no use waiting
     sleep 0.1
   done
-  echo "FAIL: timed out waiting for: $1"
+  echo "FAIL: timed out waiting for: $1 (editor log: $(tail -1 "$TMP/log"))"
   failures=$((failures + 1))
   return 1
 }
@@ -88,7 +89,18 @@ drag() {
 }
 # Keys go to the window under the pointer (no window manager: the X
 # server's focus follows the pointer); --window would send synthetic events.
-keys() { xdotool key "$@"; sleep 0.2; }
+# A chord is held for a moment as a hand holds it: Dear ImGui 1.86 reads
+# the keys once a frame, so a press and release within one is not seen.
+keys() {
+  local chord k
+  for chord in "$@"; do
+    IFS=+ read -r -a k <<<"$chord"
+    xdotool keydown "${k[@]}"
+    sleep 0.15
+    xdotool keyup $(printf '%s\n' "${k[@]}" | tac)
+    sleep 0.2
+  done
+}
 type_text() { xdotool type --delay 15 "$1"; sleep 0.1; }
 
 (cd "$TMP" && exec "$EDITOR" --ui-map "$MAP") >"$TMP/log" 2>&1 &
@@ -120,7 +132,7 @@ export_canvas() {
   read -r x y <<<"$(centre canvas-export:canvas)"
   click "$x" "$y"
   wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(centre dialog:Export)"; click "$x" "$y"; }
-  for _ in $(seq 100); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done
+  for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
   cp "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
 }
 export_canvas phantom.png
