@@ -21,11 +21,6 @@ pydicom = pytest.importorskip("pydicom", reason="python3-pydicom is not installe
 NIBABEL_DATA = pathlib.Path(nibabel.__file__).parent / "tests" / "data"
 PYDICOM_DATA = pathlib.Path(pydicom.__file__).parent / "data" / "test_files"
 
-# Read differently until the big-endian pixel copy of issue 27 is merged
-# (dicom_pixels: 32-bit big-endian data byte-swapped by the wrong width).
-PENDING_ISSUE_27 = {"rtdose_expb_1frame.dcm"}
-
-
 def read_with_voxflow(path):
     """The steps of `path` as Voxflow reads it, placed as in the file; or the
     reason it is refused."""
@@ -57,14 +52,14 @@ class Ledger:
     """What each file came to: same, refused (with why), or different."""
 
     def __init__(self, peer):
-        self.peer, self.same, self.refused, self.different, self.pending = peer, [], [], [], []
+        self.peer, self.same, self.refused, self.different = peer, [], [], []
 
     def report(self):
         print(f"\n{self.peer}: {len(self.same)} read the same, {len(self.refused)} refused, "
-              f"{len(self.different)} different, {len(self.pending)} pending issue 27")
+              f"{len(self.different)} different")
         for name, why in self.refused:
             print(f"  refused {name}: {why}")
-        for name, why in self.different + self.pending:
+        for name, why in self.different:
             print(f"  DIFFERENT {name}: {why}")
 
 
@@ -181,9 +176,7 @@ def compare_dicom(path, workdir, ledger):
         columns = [0, 1, 3] + ([2] if expected.shape[0] > 1 else [])
         if not np.allclose(mine[:3, columns], affine[:3, columns], atol=1e-3):
             problems.append(f"voxel-centre affine\n{mine}\nfrom the file\n{affine}")
-    if problems and path.name in PENDING_ISSUE_27:
-        ledger.pending.append((path.name, "; ".join(problems)))
-    elif problems:
+    if problems:
         ledger.different.append((path.name, "; ".join(problems)))
     else:
         ledger.same.append(path.name)
