@@ -9,6 +9,9 @@
 # pixels differ at all. A workspace whose real data is not fetched is
 # skipped, and says so.
 source "$(dirname "$0")/lib.sh"
+# The pictures are the normal build's to compare; the sanitizer run renders
+# through the same code in cli.render already (and would take minutes here).
+if [ "${VOXFLOW_SANITIZED:-0}" = 1 ]; then echo "skip: pictures are compared in the normal build"; exit 0; fi
 REF="$SRC/tests/cli/workspace_pictures"
 export XDG_DATA_HOME="$TMP/xdg"
 unset VOXFLOW_PLUGIN_PATH
