@@ -14,6 +14,7 @@ list(APPEND VOXFLOW_FUZZ_READER_SOURCES ${VOXFLOW_FUZZ_MODULE_SOURCES})
 # What the readers use from outside io/: the volume and its checks.
 set(VOXFLOW_FUZZ_DATA_SOURCES
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_checks.cpp
+    ${PROJECT_SOURCE_DIR}/framework/voxflow/data/value_histogram.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/volume_sequence.cpp
     ${PROJECT_SOURCE_DIR}/framework/voxflow/data/voxel_type.cpp)
