@@ -13,13 +13,13 @@ target_link_libraries(bench_cheap_paths PRIVATE voxflow::processors voxflow::por
 
 # The readers against a plain read of the same bytes, in one process.
 add_executable(bench_reader_load reader_load_bench.cpp)
-target_link_libraries(bench_reader_load PRIVATE voxflow::core)
+target_link_libraries(bench_reader_load PRIVATE voxflow::processors)
 # The DICOM half of bench/reader_peers.sh (series written with GDCM, a bare
 # gdcm::ImageReader loop as the peer of compressed decoding).
 find_package(GDCM REQUIRED)
 add_executable(bench_dicom_peer dicom_peer_bench.cpp)
 target_include_directories(bench_dicom_peer PRIVATE ${GDCM_INCLUDE_DIRS})
-target_link_libraries(bench_dicom_peer PRIVATE voxflow::core gdcmMSFF)
+target_link_libraries(bench_dicom_peer PRIVATE voxflow::processors gdcmMSFF)
 
 # The VTK peer (bench/vtk_peer_bench.cpp): opt-in, so that the default build
 # and CI never look for VTK (scripts/bench.sh installs libvtk9-dev and turns

@@ -24,6 +24,7 @@
 #include <gdcmReader.h>
 #include <gdcmWriter.h>
 
+#include "medical_io/medical_readers.h"
 #include "voxflow/io/volume_file.h"
 
 namespace fs = std::filesystem;
@@ -145,7 +146,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (task == "load" && argc == 3) {
-    const voxflow::VolumeSequence seq = voxflow::loadVolumeFile(argv[2]);
+    const voxflow::VolumeSequence seq = voxflow::loadVolumeFile(voxflow::medicalVolumeReaders(), argv[2]);
     double sum = 0.0;
     const auto& v = *seq.step(0);
     const glm::ivec3 d = v.dimensions();
@@ -154,7 +155,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (task == "scan" && argc == 3) {
-    const auto j = voxflow::describeVolumeFile(argv[2], {}, false);
+    const auto j = voxflow::describeVolumeFile(voxflow::medicalVolumeReaders(), argv[2], {}, false);
     std::printf("%s\n", j.value("dimensions", nlohmann::json()).dump().c_str());
     return 0;
   }

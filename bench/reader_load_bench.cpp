@@ -28,6 +28,7 @@
 
 #include <nifti/nifti1.h>
 
+#include "medical_io/medical_readers.h"
 #include "voxflow/io/volume_file.h"
 #include "voxflow/io/voxel_buffer.h"
 
@@ -137,6 +138,7 @@ std::vector<Input> writeTestFiles(const fs::path& dir, int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const VolumeReaderRegistry readers = medicalVolumeReaders();  // what the application's medical_io module adds
   int size = 256, rounds = 5;
   std::vector<Input> inputs;
   for (int i = 1; i < argc; ++i) {
@@ -193,7 +195,7 @@ int main(int argc, char** argv) {
       long peakKb = 0;
       for (int r = 0; r < rounds + 1; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        const VolumeSequence seq = loadVolumeFile(input.path);
+        const VolumeSequence seq = loadVolumeFile(readers, input.path);
         const double ms = msSince(t0);
         if (r == 0) {
           peakKb = statusKb("VmHWM:") - rssBefore;
