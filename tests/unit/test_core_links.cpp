@@ -36,27 +36,46 @@ std::string run(const std::string& command) {
 // libGLX, libGLdispatch, libGLES*, libgbm.
 const std::regex kGlLibrary(R"((^|\s|/)lib(GL|OpenGL|EGL|GLX|GLdispatch|GLES\w*|gbm)\.so)");
 
-void expectNoGl(const std::filesystem::path& lib) {
-  ASSERT_TRUE(std::filesystem::exists(lib)) << lib;
-  const std::string deps = run("ldd '" + lib.string() + "' 2>&1");
-  ASSERT_NE(deps.find("libc.so"), std::string::npos) << "ldd gave no dependency list for " << lib << ":\n" << deps;
-  std::smatch m;
-  EXPECT_FALSE(std::regex_search(deps, m, kGlLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
-}
-
 // The domain libraries the standard modules use: GDCM (libgdcm*), nifticlib
 // (libnifti*, libznz) and tinygltf.
 const std::regex kDomainLibrary(R"((^|\s|/)lib(gdcm\w*|nifti\w*|znz|tinygltf)\.so)");
 
+// `lib` needs no library that `forbidden` matches, as the dynamic loader sees it.
+void expectNoLibrary(const std::filesystem::path& lib, const std::regex& forbidden) {
+  ASSERT_TRUE(std::filesystem::exists(lib)) << lib;
+  const std::string deps = run("ldd '" + lib.string() + "' 2>&1");
+  ASSERT_NE(deps.find("libc.so"), std::string::npos) << "ldd gave no dependency list for " << lib << ":\n" << deps;
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(deps, m, forbidden)) << lib << " needs " << m.str() << ":\n" << deps;
+}
+void expectNoGl(const std::filesystem::path& lib) { expectNoLibrary(lib, kGlLibrary); }
+
+// No .h or .cpp below `dirs` (but those under `skip`, when given) includes
+// what `include` matches; returns how many files were read.
+int expectNoInclude(std::initializer_list<std::filesystem::path> dirs, const std::regex& include,
+                    const std::string& skip = {}) {
+  int files = 0;
+  for (const auto& dir : dirs)
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+      const auto& p = e.path();
+      if (!skip.empty() && p.string().find(skip) != std::string::npos) continue;
+      if (p.extension() != ".h" && p.extension() != ".cpp") continue;
+      std::ifstream in(p);
+      std::stringstream text;
+      text << in.rdbuf();
+      const std::string s = text.str();
+      std::smatch m;
+      EXPECT_FALSE(std::regex_search(s, m, include)) << p << " includes " << m.str();
+      ++files;
+    }
+  return files;
+}
+
 }  // namespace
 
 TEST(CoreLinks, TheEngineLinksNoDomainLibrary) {
-  const auto lib = kLibDir / "libvoxflow-core.so";
-  const std::string deps = run("ldd '" + lib.string() + "' 2>&1");
-  ASSERT_NE(deps.find("libc.so"), std::string::npos) << deps;
-  std::smatch m;
-  EXPECT_FALSE(std::regex_search(deps, m, kDomainLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
-  EXPECT_FALSE(std::regex_search(deps, m, kGlLibrary)) << lib << " needs " << m.str() << ":\n" << deps;
+  expectNoLibrary(kLibDir / "libvoxflow-core.so", kDomainLibrary);
+  expectNoGl(kLibDir / "libvoxflow-core.so");
 }
 
 TEST(CoreLinks, TheModulesLibraryDoesLinkThem) {
@@ -70,18 +89,7 @@ TEST(CoreLinks, TheModulesLibraryDoesLinkThem) {
 TEST(CoreLinks, NoEngineSourceIncludesADomainOrModuleHeader) {
   const std::regex domainInclude(
       R"(#\s*include\s*[<"](gdcm\w*\.h|nifti\w*\.h|znzlib\.h|tiny_gltf\.h|(base|volume|perception|geometry|medical_io|phantoms)/))");
-  int files = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(kSourceDir / "framework" / "voxflow")) {
-    const auto& p = e.path();
-    if (p.extension() != ".h" && p.extension() != ".cpp") continue;
-    std::ifstream in(p);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string s = text.str();
-    std::smatch m;
-    EXPECT_FALSE(std::regex_search(s, m, domainInclude)) << p << " includes " << m.str();
-    ++files;
-  }
+  const int files = expectNoInclude({kSourceDir / "framework" / "voxflow"}, domainInclude);
   EXPECT_GT(files, 100);
 }
 
@@ -99,20 +107,7 @@ TEST(CoreLinks, TheGlLibraryDoesNeedGl) {
 
 TEST(CoreLinks, NoCoreSourceIncludesAGlHeader) {
   const std::regex glInclude(R"(#\s*include\s*[<"](GL/|EGL/|GLES|KHR/|voxflow/gl/))");
-  int files = 0;
-  for (const auto& dir : {kSourceDir / "framework" / "voxflow", kSourceDir / "ports" / "voxflow"}) {
-    for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-      const auto& p = e.path();
-      if (p.string().find("/voxflow/gl/") != std::string::npos) continue;
-      if (p.extension() != ".h" && p.extension() != ".cpp") continue;
-      std::ifstream in(p);
-      std::stringstream text;
-      text << in.rdbuf();
-      const std::string s = text.str();
-      std::smatch m;
-      EXPECT_FALSE(std::regex_search(s, m, glInclude)) << p << " includes " << m.str();
-      ++files;
-    }
-  }
+  const int files =
+      expectNoInclude({kSourceDir / "framework" / "voxflow", kSourceDir / "ports" / "voxflow"}, glInclude, "/voxflow/gl/");
   EXPECT_GT(files, 50);
 }
