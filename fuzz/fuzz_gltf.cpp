@@ -8,8 +8,8 @@
 //     -Iframework -Iprocessors fuzz/fuzz_gltf.cpp processors/geometry/mesh_source/gltf_reader.cpp \
 //     framework/voxflow/data/mesh.cpp framework/voxflow/io/regular_file.cpp framework/voxflow/io/json_parse.cpp \
 //     framework/voxflow/io/size_limits.cpp framework/voxflow/io/byte_count.cpp -ltinygltf -o build/fuzz_gltf
-//   build/fuzz_gltf -max_total_time=60 -max_len=65536 fuzz/corpus_gltf
-// The seed corpus (fuzz/corpus_gltf) holds small valid .gltf and .glb files.
+//   build/fuzz_gltf -max_total_time=60 -max_len=65536 fuzz/corpus/gltf
+// The seed corpus (fuzz/corpus/gltf) holds small valid .gltf and .glb files.
 #include <cstddef>
 #include <cstdint>
 #include <span>

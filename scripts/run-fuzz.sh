@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the reader fuzz targets with clang (libFuzzer + ASan + UBSan) in
+# Builds the fuzz targets (readers, glTF, workspaces, composite files) with clang (libFuzzer + ASan + UBSan) in
 # build-fuzz/ and runs each for a few seconds on its seed corpus (fuzz/corpus/).
 #   scripts/run-fuzz.sh            VOXFLOW_FUZZ_SECONDS=4 per target
 #   VOXFLOW_FUZZ_SECONDS=600 scripts/run-fuzz.sh    a longer hunt
@@ -11,7 +11,7 @@ command -v clang++ >/dev/null || { echo "run-fuzz: clang++ is not installed; ski
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOXFLOW_BUILD_FUZZ=ON \
   -DVOXFLOW_BUILD_TESTS=OFF -DVOXFLOW_BUILD_EDITOR=OFF -DVOXFLOW_BUILD_BENCH=OFF \
   -DVOXFLOW_FUZZ_SECONDS="${VOXFLOW_FUZZ_SECONDS:-4}" >/dev/null
-ninja -C build-fuzz fuzz_nifti fuzz_niftigz fuzz_dicom fuzz_metaimage fuzz_voreen fuzz_raw
+ninja -C build-fuzz fuzz_targets
 # fuzz.dicom runs with the others: its findings are fixed, and the minutes of
 # fuzzing after the last fix found nothing new (fuzz/findings/README.md).
 cd build-fuzz && ctest -L fuzz --output-on-failure

@@ -33,6 +33,7 @@ struct Options {
   std::optional<glm::ivec2> size;              // --size WxH
   std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
   std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
+  std::vector<std::filesystem::path> inputsWithin;  // --inputs-within DIR (repeatable)
   bool help = false;
 };
 

@@ -60,6 +60,7 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
     else if (name == "--size") o.size = parseSize(value);
     else if (name == "--set") o.sets.push_back(value);
     else if (name == "--python") o.python.emplace_back(value);
+    else if (name == "--inputs-within") o.inputsWithin.emplace_back(value);
   }
   return o;
 }

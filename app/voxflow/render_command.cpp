@@ -10,6 +10,7 @@
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/volume_textures.h"
+#include "voxflow/workspace/input_policy.h"
 #include "voxflow/workspace/output_policy.h"
 #include "voxflow/workspace/workspace.h"
 
@@ -17,6 +18,7 @@ namespace voxflow::cli {
 namespace {
 
 const char* kHelp = R"(usage: voxflow render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]... [--python F.py]...
+                      [--inputs-within DIR]...
 
 Evaluates the workspace with a headless OpenGL context (EGL; Mesa llvmpipe works
 without a GPU or display) and writes DIR/<canvas id>.png for every canvas,
@@ -30,6 +32,9 @@ printing each path. DIR defaults to the current folder and is created if needed.
   --python F.py          run a Python file first (repeatable): the processors it
                          registers with voxflow.register can be in the workspace
                          (only in a voxflow built with Python)
+  --inputs-within DIR    read only files inside DIR (repeatable), for a workspace
+                         from elsewhere: a file property naming anything else is
+                         refused (by default any file you can read may be read)
 )";
 
 std::string listIds(const Network& net) {
@@ -70,7 +75,7 @@ void explainFailure(const Evaluator& evaluator, const Canvas& canvas) {
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set"});
+  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set", "--inputs-within"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -149,6 +154,13 @@ int renderCommand(const std::vector<std::string>& args) {
   OutputPolicy outputs;
   outputs.allowFolder(outDir);
   ctx.outputs = &outputs;
+  InputPolicy inputs;
+  for (const auto& folder : options.inputsWithin) {
+    if (!std::filesystem::is_directory(folder))
+      throw UsageError("--inputs-within " + folder.string() + ": no such folder");
+    inputs.allowFolder(folder);
+  }
+  ctx.inputs = &inputs;
   Evaluator evaluator(net);
   evaluator.evaluate(ctx);
   if (terminal) std::cerr << "\r\033[K" << std::flush;

@@ -1,11 +1,13 @@
 #include "core/python_processor.h"
 
 #include <set>
+#include <sstream>
 
 #include "voxflow/graph/network.h"
 
 #include "core/data_arrays.h"
 #include "core/json_python.h"
+#include "core/python_time_limit.h"
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/color_property.h"
@@ -22,7 +24,15 @@ namespace py = pybind11;
 namespace voxflow::python {
 namespace {
 
+// What a Python processor's process() may take when its class says nothing.
+constexpr double kDefaultTimeLimitSeconds = 60.0;
+
 std::string str(py::handle h) { return py::str(h); }
+std::string formatSeconds(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
+}
 std::string typeName(py::handle h) { return str(py::type::of(h).attr("__name__")); }
 
 std::string attrString(py::handle cls, const char* name, std::string fallback) {
@@ -80,6 +90,19 @@ std::unique_ptr<Property> numeric(const std::string& id, const std::string& name
   }
 }
 
+// The class's `time_limit`: seconds (a number > 0) or None for no limit.
+std::optional<std::chrono::duration<double>> timeLimitOf(py::handle cls, const std::string& type) {
+  if (!py::hasattr(cls, "time_limit")) return std::chrono::duration<double>(kDefaultTimeLimitSeconds);
+  py::object v = cls.attr("time_limit");
+  if (v.is_none()) return std::nullopt;
+  if (!py::isinstance<py::int_>(v) && !py::isinstance<py::float_>(v))
+    throw py::type_error(type + ".time_limit must be seconds (a number > 0) or None, got a " + typeName(v));
+  const double seconds = v.cast<double>();
+  if (!(seconds > 0) || seconds > 1e9)
+    throw py::value_error(type + ".time_limit must be seconds between 0 and 1e9, or None for no limit; got " + str(v));
+  return std::chrono::duration<double>(seconds);
+}
+
 }  // namespace
 
 std::unique_ptr<Property> makeProperty(const nlohmann::json& s) {
@@ -133,6 +156,7 @@ std::shared_ptr<PythonProcessorType> PythonProcessorType::fromClass(py::handle c
   std::string doc = attrString(cls, "__doc__", "");
   info.description = attrString(cls, "description", doc.substr(0, doc.find("\n\n")));
   info.isSink = py::hasattr(cls, "sink") && cls.attr("sink").cast<bool>();
+  t->timeLimit_ = timeLimitOf(cls, info.type);
   t->inports_ = portSpecs(cls, "inports", info.type);
   t->outports_ = portSpecs(cls, "outports", info.type);
   std::set<std::string> ids;
@@ -252,7 +276,19 @@ void PythonProcessor::process(EvaluationContext&) {
   py::gil_scoped_acquire gil;
   for (auto& o : ownedOutports_) o->clearData();
   try {
-    py::object result = instance_.attr("process")();
+    py::object result;
+    {
+      PythonTimeLimit limit(type_->timeLimit());
+      try {
+        result = instance_.attr("process")();
+      } catch (py::error_already_set& e) {
+        if (!limit.expired() || !e.matches(PyExc_TimeoutError)) throw;
+        throw std::runtime_error("process() ran longer than its time limit of " +
+                                 formatSeconds(type_->timeLimit()->count()) + " s and was stopped (" +
+                                 describePythonError(e) + "); raise " + info().type +
+                                 ".time_limit (seconds, or None for no limit) if it needs longer");
+      }
+    }
     if (py::isinstance<py::dict>(result)) {
       for (auto [k, v] : result.cast<py::dict>()) setOutput(str(k), v);
     } else if (!result.is_none()) {

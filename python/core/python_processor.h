@@ -19,11 +19,14 @@
 // type is saved by its name; the CLI and the editor get it back by running
 // the same file (--python FILE.py).
 //
-// process() runs with the GIL taken (evaluation itself releases it). A Python
+// process() runs with the GIL taken (evaluation itself releases it), within
+// the class's `time_limit` (PythonTimeLimit). A Python
 // exception, a wrong type or shape, or an outport left without data becomes
 // the processor's error status, naming the processor, the exception and
 // where it was raised.
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +58,9 @@ class VOXFLOW_PYTHON_LOCAL PythonProcessorType {
   const std::vector<PortSpec>& outports() const { return outports_; }
   const std::vector<nlohmann::json>& properties() const { return properties_; }
   pybind11::handle pythonClass() const { return cls_; }
+  // How long one process() may run (the class's `time_limit` in seconds,
+  // None for no limit); past it the call gets a TimeoutError.
+  std::optional<std::chrono::duration<double>> timeLimit() const { return timeLimit_; }
 
   // Adds the type to `registry` (throws when the name is taken).
   static void registerInto(const std::shared_ptr<PythonProcessorType>& type, ProcessorRegistry& registry);
@@ -64,6 +70,7 @@ class VOXFLOW_PYTHON_LOCAL PythonProcessorType {
   ProcessorInfo info_;
   std::vector<PortSpec> inports_, outports_;
   std::vector<nlohmann::json> properties_;  // {"kind", "id", "name", "default", "min", "max", "options", ...}
+  std::optional<std::chrono::duration<double>> timeLimit_;
   pybind11::object cls_;
 };
 

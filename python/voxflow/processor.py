@@ -140,6 +140,7 @@ class Processor:
     category = "Python"
     description = None   # default: the first paragraph of the docstring
     sink = False         # evaluation is rooted at sinks (canvases, writers)
+    time_limit = 60.0    # seconds one process() may take (None: no limit); past it, a TimeoutError
     inports = []
     outports = []
     properties = []

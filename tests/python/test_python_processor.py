@@ -132,3 +132,42 @@ def test_cli_reports_a_broken_python_file(tmp_path):
     result = run_voxflow("processors", "--python", broken, check=False)
     assert result.returncode == 1
     assert f"{broken}: RuntimeError: no luck ({broken} line 2, in <module>)" in result.stderr
+
+
+@voxflow.register
+class TestForever(voxflow.Processor):
+    """Never returns unless told to stop after `loops` rounds (0: never)."""
+    inports = [voxflow.Inport("image", "Image")]
+    outports = [voxflow.Outport("image", "Image")]
+    properties = [voxflow.IntProperty("loops", "Loops", 0, 0, 1000)]
+    time_limit = 0.5
+
+    def process(self):
+        n = 0
+        while self.loops == 0 or n < self.loops:
+            n += 1
+        return self.input("image")
+
+
+def test_a_python_processor_past_its_time_limit_is_stopped_with_a_reason():
+    net = voxflow.Network()
+    net.add("TestPattern", "pattern")
+    net.add("TestForever", "forever")
+    net.add("Canvas", "canvas")
+    net.connect("pattern.image", "forever.image")
+    net.connect("forever.image", "canvas.image")
+    with pytest.raises(voxflow.RenderError):
+        net.render("canvas")
+    assert "ran longer than its time limit of 0.5 s" in net["forever"].error
+    assert "TestForever.time_limit" in net["forever"].error
+    # It recovers, and no stray TimeoutError reaches later Python code.
+    net["forever"].loops = 10
+    assert net.render("canvas").shape == (6, 8)
+    sum(range(100000))
+
+
+def test_time_limits_are_checked_when_the_class_is_registered():
+    for bad, message in [(-1, "between 0 and 1e9"), ("soon", "must be seconds")]:
+        cls = type("BadLimit", (voxflow.Processor,), {"time_limit": bad, "process": lambda self: None})
+        with pytest.raises((ValueError, TypeError), match=message):
+            voxflow.register(cls)

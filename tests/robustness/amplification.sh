@@ -54,4 +54,21 @@ head -c 262144 /dev/zero >"$TMP/step.raw"
   printf 'Resolution: 64 64 64\nFormat: UCHAR\n'; } >"$TMP/many.dat"
 VOXFLOW_MAX_ALLOCATION=1M refused 1 100 30 "a .dat naming one raw file 400 times" -- "$VOXFLOW" info "$TMP/many.dat"
 contains "$TMP/err" "many.dat: 400 time steps needs 104.9 MB" "one budget for all steps, named"
+# 8,000 processors joined by a chain of both-way links: one change crosses
+# all of them. Followed by recursion with a copy of the links at every
+# level, that was 8,000 copies of 8,000 links (gigabytes, and a stack 8,000
+# calls deep); one wave with a queue (Network::propagateLinks) is linear.
+python3 - "$TMP" <<'PY'
+import json, sys
+n = 8000
+procs = [{"id": f"m{i}", "type": "ImageMosaic"} for i in range(n)]
+procs += [{"id": "bg", "type": "Background"}, {"id": "canvas", "type": "Canvas", "properties": {"size": [8, 8]}}]
+links = [{"from": f"m{i}.columns", "to": f"m{i + 1}.columns", "both": True} for i in range(n - 1)]
+json.dump({"format": "voxflow-workspace", "version": 1, "processors": procs,
+           "connections": [["bg.image", "canvas.image"]], "links": links}, open(f"{sys.argv[1]}/chain.json", "w"))
+PY
+refused 0 300 60 "a chain of 8,000 both-way links, changed at one end" -- \
+  "$VOXFLOW" render "$TMP/chain.json" --out "$TMP/chain" --set m0.columns=3
+refused 0 300 60 "the same chain changed at the other end" -- \
+  "$VOXFLOW" render "$TMP/chain.json" --out "$TMP/chain" --set m7999.columns=5
 finish

@@ -107,4 +107,35 @@ contains "$TMP/err" "up.json: \"file\" '../secret/voxels.raw' leads outside" "na
 cp "$TMP/secret/voxels.raw" "$TMP/data/voxels.raw"
 printf 'NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = voxels.raw\n' >"$TMP/data/inside.mhd"
 refused 0 100 10 "a MetaImage naming a file beside it still reads" -- "$VOXFLOW" info "$TMP/data/inside.mhd"
+# --- a workspace's own file properties (workspace/input_policy.h) -----------
+# By default a workspace reads the user's data wherever it lies; run
+# confined with --inputs-within, a file property naming anything outside is
+# the reader's error (exit 1), and what lies inside still renders.
+cp "$TMP/data/inside.mhd" "$TMP/secret/outside.mhd"
+cp "$TMP/secret/voxels.raw" "$TMP/secret/voxels2.raw"
+sed -i 's/voxels.raw/voxels2.raw/' "$TMP/secret/outside.mhd"
+for target in "../secret/outside.mhd" "$TMP/secret/outside.mhd" "link/outside.mhd" "inside.mhd"; do
+  cat >"$TMP/data/reads.json" <<JSON
+{"format": "voxflow-workspace", "version": 1,
+ "processors": [
+   {"id": "source", "type": "VolumeSource", "properties": {"source": "file", "file": "$target"}},
+   {"id": "slice", "type": "SliceRenderer"},
+   {"id": "canvas", "type": "Canvas", "properties": {"size": [8, 8]}}],
+ "connections": [["source.volume", "slice.volume"], ["slice.image", "canvas.image"]]}
+JSON
+  if [ "$target" = inside.mhd ]; then
+    refused 0 300 30 "confined: a file inside the allowed folder renders" -- \
+      "$VOXFLOW" render "$TMP/data/reads.json" --out "$TMP/o" --inputs-within "$TMP/data"
+  else
+    refused 1 300 30 "confined: a workspace reading $target" -- \
+      "$VOXFLOW" render "$TMP/data/reads.json" --out "$TMP/o" --inputs-within "$TMP/data"
+    contains "$TMP/err" "refusing to read" "says it refused"
+    contains "$TMP/err" "inputs may be read only inside $TMP/data" "says where reading is allowed"
+    refused 0 300 30 "not confined: the same workspace reads $target" -- \
+      "$VOXFLOW" render "$TMP/data/reads.json" --out "$TMP/o"
+  fi
+done
+refused 2 100 10 "--inputs-within a folder that does not exist" -- \
+  "$VOXFLOW" render "$TMP/data/reads.json" --out "$TMP/o" --inputs-within "$TMP/nowhere"
+contains "$TMP/err" "no such folder" "says so"
 finish

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "test_processors.h"
 #include "voxflow/graph/evaluator.h"
 #include "voxflow/graph/network.h"
@@ -273,4 +275,39 @@ TEST(LinksThroughComposites, AnUnexposedInnerPropertyStaysInside) {
   EXPECT_EQ(mirror.step.get(), 0);
   inside.step.set(6);
   EXPECT_EQ(mirror.step.get(), 6);
+}
+
+// A long chain of both-way links: one change reaches every property, from
+// either end, as one wave (linear memory and stack; the robustness catalogue
+// bounds the memory of the same chain through the CLI).
+TEST(Links, ALongBothWayChainCarriesAChangeFromEitherEnd) {
+  constexpr int n = 8000;
+  Network net;
+  std::vector<NumberSource*> chain;
+  for (int i = 0; i < n; ++i)
+    chain.push_back(&static_cast<NumberSource&>(net.add(std::make_unique<NumberSource>(), "n" + std::to_string(i))));
+  for (int i = 0; i + 1 < n; ++i)
+    net.addLink({{"n" + std::to_string(i), "value"}, {"n" + std::to_string(i + 1), "value"}, true});
+  chain.front()->value.set(42);
+  EXPECT_TRUE(std::all_of(chain.begin(), chain.end(), [](auto* p) { return p->value.get() == 42; }));
+  chain.back()->value.set(-17);
+  EXPECT_TRUE(std::all_of(chain.begin(), chain.end(), [](auto* p) { return p->value.get() == -17; }));
+  chain[n / 2]->value.set(5);
+  EXPECT_TRUE(std::all_of(chain.begin(), chain.end(), [](auto* p) { return p->value.get() == 5; }));
+}
+
+// Removing a link keeps the rest working (the index of links is rebuilt).
+TEST(Links, RemovingALinkLeavesTheOthersFollowing) {
+  Three t;
+  t.net.addLink({{"a", "value"}, {"b", "value"}, true});
+  t.net.addLink({{"b", "value"}, {"c", "value"}, false});
+  t.net.removeLink({{"a", "value"}, {"b", "value"}, true});
+  t.a.value.set(8);
+  EXPECT_NE(t.b.value.get(), 8);
+  t.b.value.set(6);
+  EXPECT_EQ(t.c.value.get(), 6);
+  EXPECT_NE(t.a.value.get(), 6);
+  t.net.remove("c");
+  t.b.value.set(4);  // no link left: nothing to follow, nothing dangling
+  EXPECT_EQ(t.b.value.get(), 4);
 }

@@ -10,6 +10,7 @@
 
 namespace voxflow {
 
+class InputPolicy;
 class OutputPolicy;
 
 namespace gl {
@@ -25,6 +26,9 @@ struct EvaluationContext {
   // Where files may be written (output_policy.h): processors that write call
   // checkedOutputPath(ctx, path). Null: no file may be written.
   const OutputPolicy* outputs = nullptr;
+  // Which files processors may read (input_policy.h): readers call
+  // checkInputPath(ctx, path). Null: any file the user can read.
+  const InputPolicy* inputs = nullptr;
   // When set, the evaluation hands control back by about this time (the
   // editor's frame budget): a processor whose work can be split (a
   // RayCaster renders bands of rows, a VolumeSource reads on a thread) does

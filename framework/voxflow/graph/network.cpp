@@ -73,6 +73,7 @@ std::unique_ptr<Processor> Network::remove(std::string_view id) {
   links_.erase(std::remove_if(links_.begin(), links_.end(),
                               [&](const PropertyLink& l) { return l.from.processor == id || l.to.processor == id; }),
                links_.end());
+  linkIndexStale_ = true;
   auto owned = std::move(*it);
   processors_.erase(it);
   byId_.erase(byId_.find(owned->id()));
@@ -497,32 +498,75 @@ void Network::addLink(const PropertyLink& link) {
                          ", and a processor never writes a property of a processor it depends on");
   }
   links_.push_back(link);
+  if (!linkIndexStale_) {  // kept up to date rather than rebuilt: loading N links stays linear
+    linkIndex_.emplace(link.from.toString(), links_.size() - 1);
+    linkIndex_.emplace(link.to.toString(), links_.size() - 1);
+  }
   to->copyValueFrom(*from);
 }
 
 void Network::removeLink(const PropertyLink& link) {
   links_.erase(std::remove(links_.begin(), links_.end(), link), links_.end());
+  linkIndexStale_ = true;
 }
 
+const std::unordered_multimap<std::string, std::size_t>& Network::linkIndex() {
+  if (linkIndexStale_) {
+    linkIndex_.clear();
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      linkIndex_.emplace(links_[i].from.toString(), i);
+      linkIndex_.emplace(links_[i].to.toString(), i);
+    }
+    linkIndexStale_ = false;
+  }
+  return linkIndex_;
+}
+
+// A change spreads as one wave, breadth first: the first call (the change
+// from outside) drains a queue, and the changes its copies cause only join
+// the queue. Every property the wave reaches is copied into at most once,
+// which ends link cycles, and nothing is copied per level, so a chain of N
+// links costs O(N) time, memory and stack instead of a copy of every link
+// at every level of a recursion N deep.
 void Network::propagateLinks(Property& changed) {
   if (links_.empty()) return;
-  if (std::find(propagating_.begin(), propagating_.end(), &changed) != propagating_.end()) return;
-  propagating_.push_back(&changed);
-  // By identity, not by owner id: a composite's exposed property is an
-  // inner processor's, reached here under the composite's id.
-  const auto links = links_;  // a link target's change may not add links, but be safe anyway
-  for (const auto& l : links) {
-    const PropertyPath* target = nullptr;
-    if (l.from.property == changed.id() || l.to.property == changed.id()) {
-      if (findProperty(l.from) == &changed) target = &l.to;
-      else if (l.bidirectional && findProperty(l.to) == &changed) target = &l.from;
+  if (!wave_.reached.insert(&changed).second) return;
+  wave_.pending.push_back(&changed);
+  if (wave_.draining) return;
+  wave_.draining = true;
+  struct EndOfWave {
+    LinkWave& wave;
+    ~EndOfWave() { wave = LinkWave{}; }
+  } endOfWave{wave_};
+  std::vector<PropertyPath> targets;
+  std::vector<std::size_t> order;
+  while (!wave_.pending.empty()) {
+    Property& source = *wave_.pending.front();
+    wave_.pending.pop_front();
+    // Links name a property by the processor of this network that holds it:
+    // for a composite's exposed property (an inner processor's object) that
+    // is the composite. The match is then by identity, as the links are
+    // followed in the order they were made. The targets are copied out
+    // first because a copy may change the links.
+    targets.clear();
+    order.clear();
+    const Processor* holder = source.owner();
+    while (holder && holder->network_ != this) holder = holder->network_ ? holder->network_->owner() : nullptr;
+    if (!holder) continue;
+    const auto& index = linkIndex();
+    for (auto [it, last] = index.equal_range(holder->id() + "." + source.id()); it != last; ++it)
+      order.push_back(it->second);
+    std::sort(order.begin(), order.end());
+    for (std::size_t i : order) {
+      const PropertyLink& l = links_[i];
+      if (findProperty(l.from) == &source) targets.push_back(l.to);
+      else if (l.bidirectional && findProperty(l.to) == &source) targets.push_back(l.from);
     }
-    if (!target) continue;
-    Property* dst = findProperty(*target);
-    if (dst && std::find(propagating_.begin(), propagating_.end(), dst) == propagating_.end())
-      dst->copyValueFrom(changed);
+    for (const auto& target : targets) {
+      Property* dst = findProperty(target);
+      if (dst && !wave_.reached.contains(dst)) dst->copyValueFrom(source);
+    }
   }
-  propagating_.pop_back();
 }
 
 std::vector<Property*> Network::timeProperties() const {

@@ -3,6 +3,7 @@
 // ports, and property links. Every change to a graph goes through here, from
 // the CLI, the workspace loader and the editor alike, and each is checked:
 // a connection must join equal data types and must not close a cycle.
+#include <deque>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "voxflow/graph/processor.h"
@@ -127,7 +129,20 @@ class Network {
   // resolved by id, and a linear find made loading quadratic.
   std::unordered_map<std::string, Processor*, IdHash, std::equal_to<>> byId_;
   std::vector<PropertyLink> links_;
-  std::vector<const Property*> propagating_;  // guards against link cycles
+  // Property id -> indices into links_ of the links naming it at either
+  // end, rebuilt after links_ changes: a change looks at its own links, not
+  // at all of them.
+  const std::unordered_multimap<std::string, std::size_t>& linkIndex();
+  std::unordered_multimap<std::string, std::size_t> linkIndex_;
+  bool linkIndexStale_ = true;
+  // One wave of link propagation: every property a change reaches, and the
+  // ones still to follow. See propagateLinks.
+  struct LinkWave {
+    std::unordered_set<const Property*> reached;
+    std::deque<Property*> pending;
+    bool draining = false;
+  };
+  LinkWave wave_;
   std::vector<PropertyPath> timeTargets_;
   nlohmann::json editorData_ = nlohmann::json::object();
   Processor* owner_ = nullptr;

@@ -3,21 +3,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "voxflow/io/path_containment.h"
+
 namespace voxflow::io {
-namespace {
-
-std::filesystem::path resolved(const std::filesystem::path& p) {
-  std::error_code ec;
-  auto canon = std::filesystem::weakly_canonical(p, ec);
-  return (ec ? std::filesystem::absolute(p) : canon).lexically_normal();
-}
-
-bool inside(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  const auto rel = file.lexically_relative(folder);
-  return !rel.empty() && *rel.begin() != "..";
-}
-
-}  // namespace
 
 bool readingOutsideAllowed() {
   const char* env = std::getenv("VOXFLOW_READ_OUTSIDE");
@@ -35,8 +23,8 @@ std::filesystem::path referencedFile(const std::filesystem::path& header, const 
                               "(set VOXFLOW_READ_OUTSIDE=1 to allow it)");
   };
   if (named.is_absolute()) throw refuse("is an absolute path");
-  const auto target = resolved(folder / named);
-  if (!inside(target, resolved(folder.empty() ? std::filesystem::path(".") : folder)))
+  const auto target = resolvedPath(folder / named);
+  if (!isInsideFolder(target, resolvedPath(folder.empty() ? std::filesystem::path(".") : folder)))
     throw refuse("leads outside the header's folder");
   return folder / named;
 }

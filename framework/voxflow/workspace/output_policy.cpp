@@ -3,42 +3,23 @@
 #include <algorithm>
 
 #include "voxflow/graph/evaluation_context.h"
+#include "voxflow/io/path_containment.h"
 
 namespace voxflow {
-namespace {
+using io::isInsideFolder;
+using io::resolvedPath;
 
-// Absolute, without '.' or '..', symbolic links resolved as far as the path
-// exists (weakly_canonical), so that containment is a prefix test.
-std::filesystem::path resolved(const std::filesystem::path& p) {
-  std::error_code ec;
-  auto abs = std::filesystem::absolute(p, ec);
-  if (ec) abs = p;
-  auto canon = std::filesystem::weakly_canonical(abs, ec);
-  return (ec ? abs : canon).lexically_normal();
-}
+void OutputPolicy::allowFolder(const std::filesystem::path& folder) { folders_.push_back(resolvedPath(folder)); }
 
-bool isInside(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  auto f = file.begin();
-  for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
-    if (d->empty()) continue;  // a trailing separator
-    if (f == file.end() || *f != *d) return false;
-  }
-  return f != file.end();  // the folder itself is not a file inside it
-}
-
-}  // namespace
-
-void OutputPolicy::allowFolder(const std::filesystem::path& folder) { folders_.push_back(resolved(folder)); }
-
-void OutputPolicy::allowFile(const std::filesystem::path& file) { files_.push_back(resolved(file)); }
+void OutputPolicy::allowFile(const std::filesystem::path& file) { files_.push_back(resolvedPath(file)); }
 
 std::filesystem::path OutputPolicy::resolve(const std::filesystem::path& requested) const {
   if (requested.empty()) throw OutputRefused("no output file given");
   const auto wanted = requested.is_relative() && !folders_.empty() ? folders_.front() / requested : requested;
-  const auto path = resolved(wanted);
+  const auto path = resolvedPath(wanted);
   if (std::find(files_.begin(), files_.end(), path) != files_.end()) return path;
   for (const auto& folder : folders_)
-    if (isInside(path, folder)) return path;
+    if (isInsideFolder(path, folder)) return path;
   throw OutputRefused("refusing to write '" + path.string() + "': outputs may go " + describe() +
                       " (a workspace cannot choose where files are written; give the folder with --out, or choose "
                       "the file in a dialog)");

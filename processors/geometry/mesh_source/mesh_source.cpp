@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "geometry/mesh_source/gltf_reader.h"
+#include "voxflow/workspace/input_policy.h"
 
 namespace voxflow {
 
@@ -21,6 +22,7 @@ MeshSource::MeshSource() : Processor(processorInfo) {
 void MeshSource::process(EvaluationContext& ctx) {
   const std::filesystem::path& path = file_.get();
   if (path.empty()) throw std::runtime_error("no file chosen: set 'file' (supported: .gltf, .glb)");
+  checkInputPath(ctx, path);
   if (path != loadedPath_ || !loaded_) {
     loaded_.reset();
     loadedPath_.clear();

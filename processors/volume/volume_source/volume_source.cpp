@@ -5,6 +5,7 @@
 
 #include "voxflow/io/raw_reader.h"
 #include "voxflow/io/volume_file.h"
+#include "voxflow/workspace/input_policy.h"
 #include "phantoms/phantom.h"
 
 namespace voxflow {
@@ -119,6 +120,7 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(const Request& r,
 
 void VolumeSource::process(EvaluationContext& ctx) {
   const Request r = request();
+  if (r.source != "phantom" && !r.file.empty()) checkInputPath(ctx, r.file);
   const std::string what =
       r.source == "phantom" ? "making the " + r.phantom + " phantom" : "reading " + r.file.filename().string();
   const auto answer = reading_.get(
