@@ -118,12 +118,19 @@ void FileDialog::draw() {
     uiTargets().recordLastItem("dialog:name");
   }
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-  const char* ok = mode_ == Mode::Save ? "Save" : mode_ == Mode::Folder ? "Choose this folder" : "Open";
-  const bool okClicked = ImGui::Button(ok);
-  uiTargets().recordLastItem(mode_ == Mode::Save ? "dialog:Save" : mode_ == Mode::Folder ? "dialog:Choose" : "dialog:Open");
-  if (okClicked) {
-    if (mode_ == Mode::Folder) chosen = dir_;
-    else if (!name_.empty()) chosen = dir_ / name_;
+  // A folder mode's button takes the folder shown (go into it first).
+  const bool folderButton = mode_ == Mode::Folder || mode_ == Mode::OpenFileOrFolder;
+  if (mode_ != Mode::Folder) {
+    const bool okClicked = ImGui::Button(mode_ == Mode::Save ? "Save" : "Open");
+    uiTargets().recordLastItem(mode_ == Mode::Save ? "dialog:Save" : "dialog:Open");
+    if (okClicked && !name_.empty()) chosen = dir_ / name_;
+    if (folderButton) ImGui::SameLine();
+  }
+  if (folderButton) {
+    const bool folderClicked = ImGui::Button("Choose this folder");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", dir_.string().c_str());
+    uiTargets().recordLastItem("dialog:Choose");
+    if (folderClicked) chosen = dir_;
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) keepOpen = false;

@@ -10,7 +10,10 @@ namespace voxflow::editor {
 
 class FileDialog {
  public:
-  enum class Mode { Open, Save, Folder };
+  // Open: a file; Save: a file name; Folder: a folder; OpenFileOrFolder: a
+  // file (Open) or the folder shown (Choose this folder), for a property
+  // that takes either (FilePathProperty::takesFolders).
+  enum class Mode { Open, Save, Folder, OpenFileOrFolder };
   using Callback = std::function<void(const std::filesystem::path&)>;
 
   // `extensions`: ".json .nii" (space separated; empty: every file).

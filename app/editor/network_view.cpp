@@ -180,7 +180,9 @@ void NetworkView::frameAll() {
   }
   if (size_.x > 0 && size_.y > 0) {
     const glm::vec2 extent = hi - lo + glm::vec2(80.0f);
-    zoom_ = std::clamp(std::min(size_.x / extent.x, size_.y / extent.y), 0.35f, 1.0f);
+    // Readable text bounds the zoom, not the size of the network.
+    const float readable = std::min(1.0f, kMinFitTextPx / ImGui::GetFontSize());
+    zoom_ = std::clamp(std::min(size_.x / extent.x, size_.y / extent.y), readable, 1.0f);
   }
   pan_ = -lo + glm::vec2(40.0f);
 }
@@ -344,6 +346,7 @@ void NetworkView::drawNode(ImDrawList* dl, Processor& p, bool hovered) const {
 
   ImFont* font = ImGui::GetFont();
   const float fs = ImGui::GetFontSize() * zoom_;
+  nodeTextPx_ = fs < 5.0f ? 0.0f : fs;
   if (fs < 5.0f) return;
   const ImVec4 clip(min.x + 2, min.y, max.x - 2, max.y);
   const float pad = 6.0f * zoom_;

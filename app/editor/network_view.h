@@ -45,8 +45,14 @@ class NetworkView {
   // Where a processor added without a drop position goes: the middle of the
   // visible area, staggered so that several do not overlap.
   glm::vec2 suggestPosition();
-  // Pans so that every node is visible (on open).
+  // Pans and zooms so that every node is visible (on open, F, Frame all),
+  // but never so far out that node text is smaller than kMinFitTextPx: a
+  // network too large for that is framed from its top left corner and the
+  // rest is a pan away (the wheel still zooms out further on request).
   void frameAll();
+  static constexpr float kMinFitTextPx = 11.0f;
+  // The pixel size of the node text drawn in the last frame (0: none drawn).
+  float nodeTextPixels() const { return nodeTextPx_; }
 
   // Where a port is drawn ("proc.port"), in screen coordinates, as of the
   // last frame; nullopt for an unknown port. For scripts driving the mouse.
@@ -110,6 +116,7 @@ class NetworkView {
   glm::vec2 size_{0.0f};
   glm::vec2 pan_{0.0f};
   float zoom_ = 1.0f;
+  mutable float nodeTextPx_ = 0.0f;
   unsigned generation_ = ~0u;
   int staggered_ = 0;
 

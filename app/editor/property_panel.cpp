@@ -329,9 +329,12 @@ void PropertyPanel::visit(FilePathProperty& p) {
   if (textField(p.get().string(), text)) choose(p, text);
   if (p.owner()) uiTargets().recordLastItem("field:" + p.owner()->id() + "." + p.id());
   ImGui::SameLine();
-  if (ImGui::Button("...")) {
+  const bool pick = ImGui::Button("...");
+  if (p.owner()) uiTargets().recordLastItem("pick:" + p.owner()->id() + "." + p.id());
+  if (pick) {
     const std::string path = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
-    files_.open("Choose " + p.displayName(), FileDialog::Mode::Open, p.filter(), p.get(),
+    files_.open("Choose " + p.displayName(), p.takesFolders() ? FileDialog::Mode::OpenFileOrFolder : FileDialog::Mode::Open,
+                p.filter(), p.get(),
                 [this, path](const std::filesystem::path& file) {
                   outputs_.allowFile(file);
                   auto parts = splitPath(path);

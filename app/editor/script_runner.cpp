@@ -18,6 +18,7 @@
 #include "voxflow/properties/file_path_property.h"
 #include "voxflow/io/json_parse.h"
 #include "voxflow/properties/option_property.h"
+#include "voxflow/properties/transfer_function_property.h"
 #include "voxflow/io/regular_file.h"
 
 namespace voxflow::editor {
@@ -985,6 +986,47 @@ const std::vector<ScriptRunner::StepDef>& ScriptRunner::stepTable() {
          const double x = v.get<double>();
          if (x < toFloat(c.arg(2), "MIN") || x > toFloat(c.arg(3), "MAX"))
            throw StepError(c.arg(1) + " is " + v.dump() + ", outside " + c.arg(2) + ".." + c.arg(3));
+       }},
+      {{"expect-node-text"},
+       "expect-node-text MIN_PIXELS   (the network view drew its node text at least this large in the last frame)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         const float px = c.app.networkView().nodeTextPixels(), want = toFloat(c.arg(1), "MIN_PIXELS");
+         if (px < want)
+           throw StepError("the node text is " + std::to_string(px) + " px, smaller than " + c.arg(1) + " px");
+         c.app.log().info("node text " + std::to_string(px) + " px");
+       }},
+      {{"expect-disjoint"},
+       "expect-disjoint NAME NAME   (two named widgets of the last frame do not overlap: canvas:ID, network, ...)",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         const UiRect a = target(c.arg(1)), b = target(c.arg(2));
+         const bool overlap = a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+         if (overlap)
+           throw StepError(c.arg(1) + " (" + std::to_string(a.min.x) + ", " + std::to_string(a.min.y) + " .. " +
+                           std::to_string(a.max.x) + ", " + std::to_string(a.max.y) + ") overlaps " + c.arg(2) +
+                           " (" + std::to_string(b.min.x) + ", " + std::to_string(b.min.y) + " .. " +
+                           std::to_string(b.max.x) + ", " + std::to_string(b.max.y) + ")");
+       }},
+      {{"expect-tf-mark"},
+       "expect-tf-mark PROC.PROP MIN MAX   (the transfer function editor marked a value within MIN..MAX, where it lies)",
+       [](ScriptRunner&, StepCall& c) {
+         // The processor's mark (the automatic threshold) as the editor drew
+         // it in the last frame: at the value's place across the histogram.
+         c.need(3, 3);
+         auto* tf = dynamic_cast<TransferFunctionProperty*>(&c.actions.property(c.arg(1)));
+         if (!tf) throw StepError(c.arg(1) + " is not a transfer function");
+         const auto mark = tf->mark();
+         if (!mark) throw StepError(c.arg(1) + " has no mark (the processor set none)");
+         if (*mark < toFloat(c.arg(2), "MIN") || *mark > toFloat(c.arg(3), "MAX"))
+           throw StepError(c.arg(1) + "'s mark is " + std::to_string(*mark) + ", outside " + c.arg(2) + ".." + c.arg(3));
+         const UiRect area = target("tf:" + c.arg(1)), line = target("tf-mark:" + c.arg(1));
+         const float want = area.min.x + *mark * (area.max.x - area.min.x), drawn = line.centre().x;
+         if (std::abs(drawn - want) > 1.0f)
+           throw StepError("the mark is drawn at x " + std::to_string(drawn) + ", its value lies at " +
+                           std::to_string(want));
+         c.app.log().info(c.arg(1) + ": " + tf->markLabel() + " " + std::to_string(*mark) + " marked at x " +
+                          std::to_string(drawn));
        }},
       {{"expect-apart"},
        "expect-apart ID ID   (the two nodes do not overlap in the network view)",

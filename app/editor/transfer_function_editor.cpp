@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "imgui_glm.h"
 #include "ui_targets.h"
@@ -56,6 +57,22 @@ bool TransferFunctionEditor::draw(TransferFunctionProperty& prop, const std::vec
     }
   } else {
     dl->AddText(iv(p0 + glm::vec2(6, 6)), IM_COL32(120, 120, 130, 255), "no volume input: no histogram");
+  }
+
+  // The processor's mark on the data (the automatic opacity's threshold):
+  // a line across the histogram at its value, with what it is.
+  if (const auto mark = prop.mark()) {
+    const float x = p0.x + std::clamp(*mark, 0.0f, 1.0f) * size.x;
+    constexpr ImU32 kMark = IM_COL32(255, 170, 60, 255);
+    for (float y = p0.y; y < p0.y + size.y; y += 8.0f)
+      dl->AddLine(ImVec2(x, y), ImVec2(x, std::min(y + 5.0f, p0.y + size.y)), kMark, 2.0f);
+    char text[96];
+    std::snprintf(text, sizeof text, "%s %.3f", prop.markLabel().c_str(), *mark);
+    const float w = ImGui::CalcTextSize(text).x;
+    // Beside the line, on the side with room.
+    const float tx = x + 4.0f + w <= p0.x + size.x ? x + 4.0f : std::max(p0.x + 2.0f, x - 4.0f - w);
+    dl->AddText(ImVec2(tx, p0.y + 3.0f), kMark, text);
+    uiTargets().record("tf-mark:" + key, {glm::vec2(x - 1.0f, p0.y), glm::vec2(x + 1.0f, p0.y + size.y)});
   }
 
   auto toScreen = [&](float pos, float alpha) { return p0 + glm::vec2(pos * size.x, (1.0f - alpha) * size.y); };

@@ -30,20 +30,31 @@ AutoOpacity::AutoOpacity()
              {"auto_bright", "Automatic, brightest class (Otsu within Otsu's upper class)"},
              {"percentile", "Automatic (percentile of the series)"}},
             "transfer_function"),
-      percentile_("opacity_percentile", "Transparent share (percentile mode)", 0.9f, 0.0f, 1.0f) {
+      percentile_("opacity_percentile", "Transparent share (percentile mode)", 0.9f, 0.0f, 1.0f),
+      roiMin_("opacity_roi_min", "Threshold region from", glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(1.0f)),
+      roiMax_("opacity_roi_max", "Threshold region to", glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f)) {
   mode_.setDescription(
       "auto: opaque from Otsu's two-class threshold of the whole series' histogram on, transparent below, "
       "colours from the transfer function; auto_bright: the same split once more within the upper class (the "
       "blood pool of a bright-blood MR cine); every time step shares the threshold");
   percentile_.setDescription("In percentile mode, the share of the series' voxels that stays transparent");
+  roiMin_.setDescription("The region of interest whose voxels (of every step) make the automatic threshold's "
+                         "histogram: a box in the volume's [0,1]^3 from this corner (draw it with Ctrl + left drag "
+                         "on a slice's canvas)");
+  roiMax_.setDescription("The region of interest's opposite corner (default: the whole volume)");
+  const auto automatic = mode_.isOneOf({"auto", "auto_bright", "percentile"});
+  percentile_.showWhen(mode_.isOneOf({"percentile"}));
+  roiMin_.showWhen(automatic);
+  roiMax_.showWhen(automatic);
 }
 
 float AutoOpacity::threshold(const std::shared_ptr<const Volume>& volume) {
-  const auto series = seriesHistogramOf(*volume);
-  const bool same = cachedMode_ == mode_.get() && cachedPercentile_ == percentile_.get() &&
-                    (series ? series_.lock() == series : volume_.lock() == volume);
+  const auto series = seriesHistogramOf(volume);
+  const glm::vec3 lo = roiLow(), hi = roiHigh();
+  const bool same = cachedMode_ == mode_.get() && cachedPercentile_ == percentile_.get() && cachedLow_ == lo &&
+                    cachedHigh_ == hi && (series ? series_.lock() == series : volume_.lock() == volume);
   if (same && threshold_ >= 0.0f) return threshold_;
-  const ValueHistogram h = autoHistogram(*volume);
+  const ValueHistogram h = hasRoi() ? autoHistogram(volume, lo, hi) : autoHistogram(volume);
   threshold_ = mode_.is("percentile")    ? percentileThreshold(h, percentile_.get())
                : mode_.is("auto_bright") ? otsuThresholdAbove(h, otsuThreshold(h))
                                          : otsuThreshold(h);
@@ -51,7 +62,25 @@ float AutoOpacity::threshold(const std::shared_ptr<const Volume>& volume) {
   series_ = series;
   cachedMode_ = mode_.get();
   cachedPercentile_ = percentile_.get();
+  cachedLow_ = lo;
+  cachedHigh_ = hi;
   return threshold_;
+}
+
+void AutoOpacity::setRoi(glm::vec3 lo, glm::vec3 hi) {
+  roiMin_.set(glm::clamp(glm::min(lo, hi), 0.0f, 1.0f));
+  roiMax_.set(glm::clamp(glm::max(lo, hi), 0.0f, 1.0f));
+}
+
+void AutoOpacity::mark(TransferFunctionProperty& tf) const {
+  if (!isAuto() || threshold_ < 0.0f) {
+    tf.clearMark();
+    return;
+  }
+  std::string what = mode_.is("percentile")    ? "threshold (percentile"
+                     : mode_.is("auto_bright") ? "threshold (Otsu, bright"
+                                               : "threshold (Otsu";
+  tf.setMark(threshold_, what + (hasRoi() ? ", region)" : ")"));
 }
 
 TransferFunction AutoOpacity::apply(const TransferFunction& tf, const std::shared_ptr<const Volume>& volume) {

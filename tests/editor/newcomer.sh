@@ -208,4 +208,115 @@ quit
 SCRIPT
 session 0 "the font has the texts' glyphs; a node dropped on a wire goes into it" "$TMP/wire.txt"
 contains "$TMP/log" "inserted background into raycaster.image -> canvas.image" "the insertion is logged"
+# --- Fit keeps node text readable (at least 11 px) ---
+{
+  echo "new"
+  for i in $(seq 0 23); do echo "add Background n$i $(( (i % 6) * 700 )) $(( (i / 6) * 600 ))"; done
+  cat <<SCRIPT
+frames 2
+ui-click-item network
+ui-key f
+frames 2
+expect-node-text 11
+quit
+SCRIPT
+} >"$TMP/fit.txt"
+session 0 "Fit on a large network keeps the node text at least 11 px" "$TMP/fit.txt"
+contains "$TMP/log" "node text" "the node text size is logged"
+
+# --- the canvas lies beside the network, never over it ---
+cat >"$TMP/beside.txt" <<SCRIPT
+add VolumeSource source 40 40
+set source.phantom_size 16
+add RayCaster raycaster 40 160
+add Canvas canvas 40 280
+set canvas.size [256,256]
+connect source.volume raycaster.volume
+connect raycaster.image canvas.image
+frames 3
+expect-disjoint canvas:canvas network
+quit
+SCRIPT
+session 0 "the canvas does not cover the network" "$TMP/beside.txt"
+
+# --- the picker chooses a folder (a DICOM series) ---
+if [ -f "$SRC/data-cache/dicom/brain_001.dcm" ]; then
+  cat >"$TMP/folder.txt" <<SCRIPT
+add VolumeSource source 40 40
+set source.file $SRC/data-cache
+select source
+frames 2
+ui-click-item pick:source.file
+ui-click-item file:dicom double
+ui-click-item dialog:Choose
+frames 2
+expect source.source "file"
+expect-status source ready
+quit
+SCRIPT
+  session 0 "the file picker chooses a folder: the DICOM series is read" "$TMP/folder.txt"
+  contains "$TMP/log" "source.file: chose $SRC/data-cache/dicom; source is now 'File'" "the folder choice is logged"
+else
+  echo "SKIP (part): no DICOM folder at $SRC/data-cache/dicom (scripts/fetch-data.sh fetches it)"
+fi
+
+# --- the automatic threshold on the histogram; a region of interest drawn on the canvas ---
+cat >"$TMP/threshold.txt" <<SCRIPT
+add VolumeSource source 40 40
+set source.phantom heart
+set source.phantom_size 32
+add SliceRenderer slice 40 160
+set slice.opacity auto
+add Canvas canvas 40 280
+set canvas.size [128,128]
+connect source.volume slice.volume
+connect slice.image canvas.image
+select slice
+frames 3
+expect-tf-mark slice.transfer_function 0.05 0.95
+export canvas $TMP/whole.png
+drag canvas 10 10 60 100 left ctrl
+frames 3
+expect slice.opacity_roi_min [0.078125, 0.21875, 0]
+expect slice.opacity_roi_max [0.46875, 0.921875, 1]
+expect-tf-mark slice.transfer_function 0.0 1.0
+export canvas $TMP/region.png
+quit
+SCRIPT
+session 0 "the threshold is marked on the histogram; Ctrl+drag on the canvas draws the region of interest" "$TMP/threshold.txt"
+contains "$TMP/log" "threshold (Otsu)" "the whole series' threshold is marked"
+contains "$TMP/log" "threshold (Otsu, region)" "the region's threshold is marked"
+check "the region is outlined on the slice where it was drawn (x 10..60, y 10..100)" python3 -c '
+import sys, zlib, struct
+def rgba(path):
+    data = open(path, "rb").read()
+    w, h, depth, kind = struct.unpack(">IIBB", data[16:26])
+    assert depth == 8 and kind in (2, 6), (depth, kind)
+    n = 4 if kind == 6 else 3
+    idat, pos = b"", 8
+    while pos < len(data):
+        size = struct.unpack(">I", data[pos:pos + 4])[0]
+        if data[pos + 4:pos + 8] == b"IDAT": idat += data[pos + 8:pos + 8 + size]
+        pos += 12 + size
+    raw, rows, prev, i = zlib.decompress(idat), [], bytearray(w * n), 0
+    for _ in range(h):
+        f, line = raw[i], bytearray(raw[i + 1:i + 1 + w * n]); i += 1 + w * n
+        for x in range(len(line)):
+            a = line[x - n] if x >= n else 0
+            b = prev[x]
+            c = prev[x - n] if x >= n else 0
+            p = a + b - c
+            pred = [0, a, b, (a + b) // 2, a if abs(p - a) <= min(abs(p - b), abs(p - c)) else (b if abs(p - b) <= abs(p - c) else c)][f]
+            line[x] = (line[x] + pred) & 255
+        rows.append(line); prev = line
+    return lambda x, y: tuple(rows[y][x * n:x * n + 3])
+orange = lambda px: abs(px[0] - 255) <= 3 and abs(px[1] - 171) <= 3 and abs(px[2] - 61) <= 3
+region, whole = rgba(sys.argv[2]), rgba(sys.argv[1])
+edge = [(x, 10) for x in range(12, 59)] + [(x, 100) for x in range(12, 59)] + [(10, y) for y in range(12, 99)] + [(60, y) for y in range(12, 99)]
+on = sum(orange(region(x, y)) for x, y in edge)
+inside = sum(orange(region(x, y)) for x in range(20, 50) for y in range(20, 90))
+before = sum(orange(whole(x, y)) for x, y in edge)
+print(on, "of", len(edge), "edge pixels orange;", inside, "inside;", before, "before the region was drawn")
+assert on == len(edge) and inside == 0 and before == 0
+' "$TMP/whole.png" "$TMP/region.png"
 finish

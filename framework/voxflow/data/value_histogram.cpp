@@ -21,34 +21,52 @@ void ValueHistogram::add(const ValueHistogram& other) {
 
 namespace {
 
+// Bins the voxels of index range [first, last) per axis (x fastest).
 template <typename T>
-void binAll(const Volume& v, ValueHistogram& h) {
+void binBox(const Volume& v, glm::ivec3 first, glm::ivec3 last, ValueHistogram& h) {
   const glm::dvec2 range = v.dataRange();
   const double width = range.y - range.x;
   const auto bytes = v.bytes();
-  const std::size_t n = bytes.size() / sizeof(T);
-  for (std::size_t i = 0; i < n; ++i) {
-    T x;
-    std::memcpy(&x, bytes.data() + i * sizeof(T), sizeof(T));  // no alignment guarantee
-    if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(x)) continue;
-    // As normalizedAt: a constant volume maps to 0.
-    const double t = width > 0.0 ? std::clamp((static_cast<double>(x) - range.x) / width, 0.0, 1.0) : 0.0;
-    h.counts[std::min(ValueHistogram::kBins - 1, static_cast<int>(t * ValueHistogram::kBins))] += 1.0;
+  const glm::ivec3 d = v.dimensions();
+  for (int z = first.z; z < last.z; ++z)
+    for (int y = first.y; y < last.y; ++y) {
+      const std::size_t row = (static_cast<std::size_t>(z) * d.y + y) * d.x;
+      for (int xi = first.x; xi < last.x; ++xi) {
+        T x;
+        std::memcpy(&x, bytes.data() + (row + xi) * sizeof(T), sizeof(T));  // no alignment guarantee
+        if constexpr (std::is_floating_point_v<T>)
+          if (!std::isfinite(x)) continue;
+        // As normalizedAt: a constant volume maps to 0.
+        const double t = width > 0.0 ? std::clamp((static_cast<double>(x) - range.x) / width, 0.0, 1.0) : 0.0;
+        h.counts[std::min(ValueHistogram::kBins - 1, static_cast<int>(t * ValueHistogram::kBins))] += 1.0;
+      }
+    }
+}
+
+ValueHistogram histogramOfIndices(const Volume& v, glm::ivec3 first, glm::ivec3 last) {
+  ValueHistogram h;
+  switch (v.voxelType()) {
+    case VoxelType::UInt8: binBox<std::uint8_t>(v, first, last, h); break;
+    case VoxelType::Int16: binBox<std::int16_t>(v, first, last, h); break;
+    case VoxelType::UInt16: binBox<std::uint16_t>(v, first, last, h); break;
+    case VoxelType::Float32: binBox<float>(v, first, last, h); break;
   }
+  return h;
 }
 
 }  // namespace
 
-ValueHistogram histogramOf(const Volume& v) {
-  ValueHistogram h;
-  switch (v.voxelType()) {
-    case VoxelType::UInt8: binAll<std::uint8_t>(v, h); break;
-    case VoxelType::Int16: binAll<std::int16_t>(v, h); break;
-    case VoxelType::UInt16: binAll<std::uint16_t>(v, h); break;
-    case VoxelType::Float32: binAll<float>(v, h); break;
-  }
-  return h;
+ValueHistogram histogramOf(const Volume& v) { return histogramOfIndices(v, glm::ivec3(0), v.dimensions()); }
+
+ValueHistogram histogramOf(const Volume& v, glm::vec3 lo, glm::vec3 hi) {
+  // Voxel i's centre (i + 0.5) / n lies in [lo, hi] for i in
+  // [ceil(lo n - 0.5), floor(hi n - 0.5)].
+  const glm::vec3 n(v.dimensions());
+  const glm::ivec3 first = glm::max(glm::ivec3(glm::ceil(glm::clamp(lo, 0.0f, 1.0f) * n - 0.5f)), glm::ivec3(0));
+  const glm::ivec3 last =
+      glm::min(glm::ivec3(glm::floor(glm::clamp(hi, 0.0f, 1.0f) * n - 0.5f)) + 1, v.dimensions());
+  if (glm::any(glm::greaterThanEqual(first, last))) return {};
+  return histogramOfIndices(v, first, last);
 }
 
 float otsuThreshold(const ValueHistogram& h) { return otsuThresholdAbove(h, 0.0f); }
@@ -107,59 +125,49 @@ const ValueHistogram& SeriesHistogram::get() const {
   return histogram_;
 }
 
-bool SeriesHistogram::has(const Volume* volume) const {
+ValueHistogram SeriesHistogram::within(glm::vec3 lo, glm::vec3 hi) const {
+  ValueHistogram h;
   for (const auto& w : steps_)
-    if (auto step = w.lock(); step.get() == volume) return true;
-  return false;
+    if (auto step = w.lock()) h.add(histogramOf(*step, lo, hi));
+  return h;
 }
 
-bool SeriesHistogram::expired() const {
-  for (const auto& w : steps_)
-    if (!w.expired()) return false;
-  return true;
+std::vector<std::shared_ptr<const Volume>> asSeries(std::vector<std::shared_ptr<const Volume>> steps) {
+  // Unwrap steps of an older series: a step's owner is its voxels' owner,
+  // never a chain of series.
+  for (auto& step : steps)
+    if (step)
+      if (const auto* older = std::get_deleter<SeriesStep>(step)) step = older->owner;
+  auto series = std::make_shared<SeriesHistogram>();
+  std::vector<std::shared_ptr<const Volume>> out;
+  out.reserve(steps.size());
+  for (auto& step : steps) {
+    if (!step) {
+      out.push_back(nullptr);
+      continue;
+    }
+    const Volume* raw = step.get();
+    out.push_back(std::shared_ptr<const Volume>(raw, SeriesStep{std::move(step), series}));
+  }
+  // The histogram's steps are the wrapped ones (no one has asked yet).
+  series->steps_.assign(out.begin(), out.end());
+  return out;
 }
 
-namespace {
-
-struct SeriesRegistry {
-  std::mutex mutex;
-  std::vector<std::shared_ptr<const SeriesHistogram>> series;
-};
-SeriesRegistry& seriesRegistry() {
-  static SeriesRegistry registry;
-  return registry;
+std::shared_ptr<const SeriesHistogram> seriesHistogramOf(const std::shared_ptr<const Volume>& volume) {
+  if (!volume) return nullptr;
+  const auto* step = std::get_deleter<SeriesStep>(volume);
+  return step ? step->series : nullptr;
 }
 
-}  // namespace
-
-void registerSeries(const std::vector<std::shared_ptr<const Volume>>& steps) {
-  auto histogram =
-      std::make_shared<const SeriesHistogram>(std::vector<std::weak_ptr<const Volume>>(steps.begin(), steps.end()));
-  auto& r = seriesRegistry();
-  std::lock_guard lock(r.mutex);
-  // Forget series whose steps are all gone, and those of a step registered
-  // again (a series of files, each read as a series of its own first): a
-  // step belongs to the newest series only.
-  std::erase_if(r.series, [&](const auto& h) {
-    if (h->expired()) return true;
-    for (const auto& s : steps)
-      if (s && h->has(s.get())) return true;
-    return false;
-  });
-  r.series.push_back(std::move(histogram));
-}
-
-std::shared_ptr<const SeriesHistogram> seriesHistogramOf(const Volume& volume) {
-  auto& r = seriesRegistry();
-  std::lock_guard lock(r.mutex);
-  for (auto it = r.series.rbegin(); it != r.series.rend(); ++it)
-    if ((*it)->has(&volume)) return *it;
-  return nullptr;
-}
-
-ValueHistogram autoHistogram(const Volume& volume) {
+ValueHistogram autoHistogram(const std::shared_ptr<const Volume>& volume) {
   if (const auto series = seriesHistogramOf(volume)) return series->get();
-  return histogramOf(volume);
+  return histogramOf(*volume);
+}
+
+ValueHistogram autoHistogram(const std::shared_ptr<const Volume>& volume, glm::vec3 lo, glm::vec3 hi) {
+  if (const auto series = seriesHistogramOf(volume)) return series->within(lo, hi);
+  return histogramOf(*volume, lo, hi);
 }
 
 }  // namespace voxflow

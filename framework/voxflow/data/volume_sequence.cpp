@@ -37,15 +37,12 @@ VolumeSequence VolumeSequence::withSharedDataRange(std::vector<std::shared_ptr<V
     range = first ? r : glm::dvec2(std::min(range.x, r.x), std::max(range.y, r.y));
     first = false;
   }
-  std::vector<std::shared_ptr<const Volume>> shared;
-  for (auto& s : steps) {
+  for (auto& s : steps)
     if (s) s->setDataRange(range);
-    shared.push_back(std::move(s));
-  }
-  // One histogram for the series too (value_histogram.h), computed only
-  // when an automatic threshold asks for it.
-  registerSeries(shared);
-  return VolumeSequence(std::move(shared), std::move(times));
+  // One histogram for the series too (value_histogram.h), carried by its
+  // steps and computed only when an automatic threshold asks for it.
+  return VolumeSequence(asSeries(std::vector<std::shared_ptr<const Volume>>(steps.begin(), steps.end())),
+                        std::move(times));
 }
 
 }  // namespace voxflow

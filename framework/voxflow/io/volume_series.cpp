@@ -1,5 +1,4 @@
 #include "voxflow/io/volume_series.h"
-#include "voxflow/data/value_histogram.h"
 
 #include <cmath>
 #include <cstdio>
@@ -81,24 +80,12 @@ VolumeSequence loadVolumeSeries(const VolumeReaderRegistry& readers, const std::
     }
     next = times.back() + (step > 0.0 ? step : 1.0);
   }
-  // One data range for all steps: the union of theirs.
-  glm::dvec2 range = steps.front()->valueRange();
-  for (const auto& s : steps) range = {std::min(range.x, s->valueRange().x), std::max(range.y, s->valueRange().y)};
-  std::vector<std::shared_ptr<const Volume>> shared;
-  for (const auto& s : steps) {
-    if (s->dataRange() == range) {
-      shared.push_back(s);
-    } else {
-      // Each file's sequence is gone, so its steps are ours alone: set the
-      // range on them rather than copying voxels.
-      auto v = std::const_pointer_cast<Volume>(s);
-      v->setDataRange(range);
-      shared.push_back(v);
-    }
-  }
-  // One histogram for the series, not one per file (value_histogram.h).
-  registerSeries(shared);
-  return VolumeSequence(std::move(shared), std::move(times));
+  // One data range and one histogram for all steps, not one per file. Each
+  // file's sequence is gone, so its steps are ours alone: set them on the
+  // steps rather than copying voxels.
+  std::vector<std::shared_ptr<Volume>> own;
+  for (const auto& s : steps) own.push_back(std::const_pointer_cast<Volume>(s));
+  return VolumeSequence::withSharedDataRange(std::move(own), std::move(times));
 }
 
 }  // namespace voxflow

@@ -22,6 +22,10 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
   // The offered extensions can depend on what the application knows (the
   // volume readers its modules added): set by the owner's constructor.
   void setFilter(std::string filter) { filter_ = std::move(filter); }
+  // Whether a folder is a value too (a DICOM series is a folder): the
+  // editor's picker then offers "Choose this folder" beside "Open".
+  bool takesFolders() const { return takesFolders_; }
+  void setTakesFolders(bool folders) { takesFolders_ = folders; }
 
   // A file property that selects its source: choosing a file makes
   // `option` (a source: phantom | file | raw) the first of `readers` unless
@@ -42,6 +46,7 @@ class FilePathProperty : public ValueProperty<std::filesystem::path> {
 
  private:
   std::string filter_;
+  bool takesFolders_ = false;
   OptionProperty* selects_ = nullptr;
   std::vector<std::string> readers_;
 };

@@ -1,6 +1,9 @@
 #pragma once
 // A transfer function (the transfer function editor in the editor). JSON: an
 // array of {"pos", "color"} keys, or a preset name ("ct-bone").
+#include <optional>
+#include <string>
+
 #include "voxflow/properties/transfer_function.h"
 #include "voxflow/properties/value_property.h"
 
@@ -13,10 +16,26 @@ class TransferFunctionProperty : public ValueProperty<TransferFunction> {
   void accept(PropertyVisitor& v) override;
   nlohmann::json describe() const override;
 
+  // A normalised data value that the editor marks on the histogram under
+  // the function, with what it is ("automatic threshold (Otsu)"): set by
+  // the processor when it sees its data, as NumericProperty::setDataRange.
+  // Never saved; setting it changes and invalidates nothing.
+  void setMark(float value, std::string what) {
+    mark_ = value;
+    markLabel_ = std::move(what);
+  }
+  void clearMark() { mark_.reset(); }
+  std::optional<float> mark() const { return mark_; }
+  const std::string& markLabel() const { return markLabel_; }
+
  protected:
   nlohmann::json valueToJson(const TransferFunction& v, const SerializeContext&) const override { return v; }
   std::optional<std::string> valueFromJson(const nlohmann::json& j, const SerializeContext&,
                                            TransferFunction& out) const override;
+
+ private:
+  std::optional<float> mark_;
+  std::string markLabel_;
 };
 
 }  // namespace voxflow

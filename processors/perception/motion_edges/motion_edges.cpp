@@ -32,7 +32,8 @@ P& typedProperty(const Network& net, const std::string& path) {
 }
 
 // Properties both renderers have: exposed once (render_0's), linked on to slice_0.
-constexpr const char* kSharedRendererProperties[] = {"transfer_function", "opacity", "opacity_percentile"};
+constexpr const char* kSharedRendererProperties[] = {"transfer_function", "opacity", "opacity_percentile",
+                                                     "opacity_roi_min", "opacity_roi_max"};
 
 // The processors every build keeps: their properties are MotionEdges' own.
 bool isPermanent(const std::string& id) {

@@ -351,6 +351,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   // replaces the function's alpha; in iso mode the threshold is the iso value.
   const TransferFunction tf = autoOpacity_.apply(transferFunction_.get(), volume);
   iso_ = autoOpacity_.isAuto() && mode_.is("iso") ? autoOpacity_.threshold(volume) : isoValue_.get();
+  autoOpacity_.mark(transferFunction_);
   updateTransferTexture(rate, tf);
   if (programSkips_) updateEmptySpace(ctx, volume);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "voxflow/graph/event.h"
 #include "voxflow/image/premultiply.h"
 
 namespace voxflow {
@@ -30,17 +31,21 @@ int sliceIndex(const Volume& volume, const SliceSettings& s) {
   return std::clamp(static_cast<int>(std::floor(s.position * n)), 0, n - 1);
 }
 
-Image renderSlice(const Volume& volume, const SliceSettings& s, glm::ivec2 size) {
+namespace {
+
+// Where the shown region of the slice lies in an image: one rule for the
+// picture and for mapping the mouse back onto the slice.
+struct SliceLayout {
+  glm::ivec2 size;
+  glm::vec2 r0, span;   // the region shown, normalised slice coordinates (u right, v up)
+  glm::vec2 origin, rect;  // its rectangle in the image, pixels
+};
+
+SliceLayout layoutOf(const Volume& volume, const SliceSettings& s, glm::ivec2 size) {
   const Frame f = frameOf(s.axis);
   const glm::ivec3 dims = volume.dimensions();
   const int nu = dims[f.u], nv = dims[f.v];
   if (size.x <= 0 || size.y <= 0) size = {nu, nv};
-  Image out(size.x, size.y);
-  const float extentW = volume.worldExtent()[f.w];
-  out.setDepthRange({0.0f, extentW > 0.0f ? extentW : 1.0f});
-  const int k = sliceIndex(volume, s);
-  const float depth = (k + 0.5f) / static_cast<float>(dims[f.w]);
-
   // The region of the slice shown (normalised, u right, v up), at least a voxel.
   glm::vec2 r0(s.region.x, s.region.y), r1(s.region.z, s.region.w);
   r0 = glm::clamp(glm::min(r0, r1), 0.0f, 1.0f);
@@ -52,7 +57,44 @@ Image renderSlice(const Volume& volume, const SliceSettings& s, glm::ivec2 size)
   if (!s.keepAspect || !(physical.x > 0.0f && physical.y > 0.0f)) physical = glm::vec2(size);
   const float fit = std::min(size.x / physical.x, size.y / physical.y);
   const glm::vec2 rect = physical * fit;
-  const glm::vec2 origin = (glm::vec2(size) - rect) * 0.5f;
+  return {size, r0, span, (glm::vec2(size) - rect) * 0.5f, rect};
+}
+
+}  // namespace
+
+glm::vec3 modelPointAt(const Volume& volume, const SliceSettings& s, glm::ivec2 size, glm::vec2 pixel) {
+  const Frame f = frameOf(s.axis);
+  const SliceLayout l = layoutOf(volume, s, size);
+  const glm::vec2 t = glm::clamp((pixel - l.origin) / l.rect, glm::vec2(0.0f), glm::vec2(1.0f));
+  glm::vec3 m(0.0f);
+  m[f.u] = l.r0.x + t.x * l.span.x;
+  m[f.v] = l.r0.y + (1.0f - t.y) * l.span.y;  // rows run down, v up
+  m[f.w] = (sliceIndex(volume, s) + 0.5f) / static_cast<float>(volume.dimensions()[f.w]);
+  return m;
+}
+
+glm::vec2 pixelAt(const Volume& volume, const SliceSettings& s, glm::ivec2 size, glm::vec3 model) {
+  const Frame f = frameOf(s.axis);
+  const SliceLayout l = layoutOf(volume, s, size);
+  const glm::vec2 t((model[f.u] - l.r0.x) / l.span.x, 1.0f - (model[f.v] - l.r0.y) / l.span.y);
+  return l.origin + t * l.rect;
+}
+
+int sliceUAxis(SliceSettings::Axis axis) { return frameOf(axis).u; }
+int sliceVAxis(SliceSettings::Axis axis) { return frameOf(axis).v; }
+
+Image renderSlice(const Volume& volume, const SliceSettings& s, glm::ivec2 size) {
+  const Frame f = frameOf(s.axis);
+  const glm::ivec3 dims = volume.dimensions();
+  const int nu = dims[f.u], nv = dims[f.v];
+  const SliceLayout layout = layoutOf(volume, s, size);
+  size = layout.size;
+  Image out(size.x, size.y);
+  const float extentW = volume.worldExtent()[f.w];
+  out.setDepthRange({0.0f, extentW > 0.0f ? extentW : 1.0f});
+  const int k = sliceIndex(volume, s);
+  const float depth = (k + 0.5f) / static_cast<float>(dims[f.w]);
+  const glm::vec2 r0 = layout.r0, span = layout.span, rect = layout.rect, origin = layout.origin;
 
   // Lookup table of the transfer function: 1024 entries is finer than
   // uint8/uint16 data needs for this purpose and keeps the loop cheap.
@@ -112,17 +154,69 @@ SliceRenderer::SliceRenderer() : Processor(processorInfo) {
 }
 
 void SliceRenderer::process(EvaluationContext&) {
+  SliceSettings s = settings();
+  s.transferFunction = autoOpacity_.apply(tf_.get(), in_.data());
+  autoOpacity_.mark(tf_);
+  s.linear = interpolation_.is("linear");
+  Image image = renderSlice(*in_.data(), s, out_.requestedSize());
+  if (autoOpacity_.isAuto() && autoOpacity_.hasRoi()) outlineRoi(image, *in_.data(), s);
+  out_.setData(std::make_shared<const Image>(std::move(image)));
+}
+
+SliceSettings SliceRenderer::settings() const {
   SliceSettings s;
   s.axis = axis_.is("coronal") ? SliceSettings::Axis::Coronal
            : axis_.is("sagittal") ? SliceSettings::Axis::Sagittal
                                   : SliceSettings::Axis::Axial;
   s.slice = slice_.get();
   s.position = position_.get();
-  s.transferFunction = autoOpacity_.apply(tf_.get(), in_.data());
-  s.linear = interpolation_.is("linear");
   s.keepAspect = keepAspect_.get();
   s.region = region_.get();
-  out_.setData(std::make_shared<const Image>(renderSlice(*in_.data(), s, out_.requestedSize())));
+  return s;
+}
+
+void SliceRenderer::outlineRoi(Image& image, const Volume& volume, const SliceSettings& s) const {
+  // The region of interest's rectangle in this slice's plane, one pixel
+  // wide in the threshold mark's orange, so the picture says which voxels
+  // chose the threshold.
+  if (image.width() <= 0 || image.height() <= 0) return;
+  const glm::vec3 lo = autoOpacity_.roiLow(), hi = autoOpacity_.roiHigh();
+  const glm::ivec2 size(image.width(), image.height());
+  const glm::vec2 p0 = pixelAt(volume, s, size, lo), p1 = pixelAt(volume, s, size, hi);
+  const glm::ivec2 q0 = glm::clamp(glm::ivec2(glm::floor(glm::min(p0, p1))), glm::ivec2(0),
+                                   glm::ivec2(image.width() - 1, image.height() - 1));
+  const glm::ivec2 q1 = glm::clamp(glm::ivec2(glm::floor(glm::max(p0, p1))), glm::ivec2(0),
+                                   glm::ivec2(image.width() - 1, image.height() - 1));
+  const glm::vec4 orange(1.0f, 0.67f, 0.24f, 1.0f);
+  for (int x = q0.x; x <= q1.x; ++x) image.color(x, q0.y) = image.color(x, q1.y) = orange;
+  for (int y = q0.y; y <= q1.y; ++y) image.color(q0.x, y) = image.color(q1.x, y) = orange;
+}
+
+void SliceRenderer::handleEvent(Event& event) {
+  // Ctrl + left drag draws the region of interest of the automatic
+  // threshold: the rectangle from the press to the mouse, through the
+  // whole volume across the slice.
+  auto* mouse = dynamic_cast<MouseEvent*>(&event);
+  const auto volume = in_.data();
+  if (!mouse || !volume) return Processor::handleEvent(event);
+  using A = MouseEvent::Action;
+  const bool ctrl = (mouse->modifiers() & Control) != 0;
+  if (mouse->action() == A::Press && mouse->button() == MouseButton::Left && ctrl) {
+    drawingRoi_ = true;
+    roiStart_ = mouse->position();
+  }
+  if (!drawingRoi_) return Processor::handleEvent(event);
+  const SliceSettings s = settings();
+  const glm::ivec2 view = glm::max(mouse->viewSize(), glm::ivec2(1));
+  const glm::vec3 from = modelPointAt(*volume, s, view, roiStart_);
+  const glm::vec3 to = modelPointAt(*volume, s, view, mouse->position());
+  const int w = 3 - sliceUAxis(s.axis) - sliceVAxis(s.axis);
+  glm::vec3 lo = glm::min(from, to), hi = glm::max(from, to);
+  lo[w] = 0.0f;
+  hi[w] = 1.0f;
+  if (mouse->action() == A::Move || mouse->action() == A::Release) autoOpacity_.setRoi(lo, hi);
+  if (mouse->action() == A::Release) drawingRoi_ = false;
+  event.markHandled();
 }
 
 }  // namespace voxflow

@@ -32,10 +32,13 @@
 //                      the part of the slice to show, in the slice's own
 //                      axes (u to the right, v up; axial: x and y), e.g. the
 //                      heart only
-//   opacity, opacity_percentile   automatic opacity (voxflow/auto_opacity.h):
-//                      default transfer_function keeps the function's alpha;
-//                      auto makes the series' Otsu class above the threshold
-//                      opaque and the rest transparent
+//   opacity, opacity_percentile, opacity_roi_min/max
+//                      automatic opacity (volume/auto_opacity.h): default
+//                      transfer_function keeps the function's alpha; auto
+//                      makes the series' Otsu class above the threshold
+//                      opaque and the rest transparent. Ctrl + left drag on
+//                      the slice's canvas draws the region of interest whose
+//                      voxels choose the threshold (outlined in orange)
 #include "volume/auto_opacity.h"
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/numeric_property.h"
@@ -62,6 +65,15 @@ struct SliceSettings {
 int sliceIndex(const Volume& volume, const SliceSettings& settings);
 // Renders into an image of `size`; (0,0) means the slice's own voxel size.
 Image renderSlice(const Volume& volume, const SliceSettings& settings, glm::ivec2 size);
+// The point of the volume's model space [0,1]^3 that renderSlice shows at
+// `pixel` of an image of `size` (clamped to the region shown; across the
+// slice: the slice's centre).
+glm::vec3 modelPointAt(const Volume& volume, const SliceSettings& settings, glm::ivec2 size, glm::vec2 pixel);
+// The inverse along the slice's axes: the pixel where `model` is shown.
+glm::vec2 pixelAt(const Volume& volume, const SliceSettings& settings, glm::ivec2 size, glm::vec3 model);
+// The grid axes (0 = x, 1 = y, 2 = z) along the image's columns and rows.
+int sliceUAxis(SliceSettings::Axis axis);
+int sliceVAxis(SliceSettings::Axis axis);
 
 class SliceRenderer : public Processor {
  public:
@@ -72,6 +84,7 @@ class SliceRenderer : public Processor {
 
  protected:
   void process(EvaluationContext& ctx) override;
+  void handleEvent(Event& event) override;
 
  private:
   VolumeInport in_{"volume", "The volume to slice"};
@@ -88,6 +101,11 @@ class SliceRenderer : public Processor {
   BoolProperty keepAspect_{"keep_aspect", "Keep physical aspect", true};
   Vec4Property region_{"region", "Region (u0, v0, u1, v1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f), glm::vec4(1.0f)};
   AutoOpacity autoOpacity_;
+  bool drawingRoi_ = false;
+  glm::vec2 roiStart_{0.0f};  // view pixels
+
+  SliceSettings settings() const;  // all but the transfer function and interpolation
+  void outlineRoi(Image& image, const Volume& volume, const SliceSettings& s) const;
 };
 
 }  // namespace voxflow

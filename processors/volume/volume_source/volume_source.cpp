@@ -26,6 +26,8 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
   // The editor's file dialog offers what the application's readers read
   // (every module's formats), and raw files.
   if (readers_) file_.setFilter(readers_->extensionFilter() + " .raw");
+  // A DICOM series is a folder: the picker can choose one.
+  file_.setTakesFolders(true);
   // Choosing a file reads it: a phantom source becomes a file source (a
   // raw source stays raw). The file stays visible for a phantom source so
   // that choosing one is how a newcomer gets there.

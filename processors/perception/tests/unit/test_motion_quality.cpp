@@ -151,14 +151,14 @@ constexpr int kMinLength = 0;
 
 TEST(MotionQuality, OtsuOfTheSeriesSplitsTheHeartFromItsSurroundings) {
   const VolumeSequence seq = noisyHeart(0.0f);
-  const float t = otsuThreshold(autoHistogram(*seq.step(0)));
+  const float t = otsuThreshold(autoHistogram(seq.step(0)));
   const float level = thresholdIntensity(seq, t, 1.0f, 0.0f);
   // Between the body (40) and the blood (90): the ventricles' myocardium
   // and blood are the bright class, lungs and body the dark one.
   EXPECT_GT(level, 40.0f);
   EXPECT_LT(level, 90.0f);
   // Every step shares it.
-  for (std::size_t i = 1; i < seq.size(); ++i) EXPECT_EQ(otsuThreshold(autoHistogram(*seq.step(i))), t);
+  for (std::size_t i = 1; i < seq.size(); ++i) EXPECT_EQ(otsuThreshold(autoHistogram(seq.step(i))), t);
 }
 
 TEST(MotionQuality, EdgesOfTheNextStepLieOnItsTrueBoundaryUpToCnr4) {
@@ -251,13 +251,91 @@ TEST(AutoOpacity, ASeriesSharesOneHistogramAndALoneVolumeHasNone) {
                                     std::vector<std::byte>(64, std::byte{value}));
   };
   const VolumeSequence seq = VolumeSequence::withSharedDataRange({volumeOf(10), volumeOf(250)}, {0.0, 1.0});
-  const auto a = seriesHistogramOf(*seq.step(0)), b = seriesHistogramOf(*seq.step(1));
+  const auto a = seriesHistogramOf(seq.step(0)), b = seriesHistogramOf(seq.step(1));
   ASSERT_NE(a, nullptr);
   EXPECT_EQ(a, b);
   EXPECT_DOUBLE_EQ(a->get().total(), 128.0);  // both steps
   EXPECT_DOUBLE_EQ(a->get().counts[0], 64.0);
   EXPECT_DOUBLE_EQ(a->get().counts[ValueHistogram::kBins - 1], 64.0);
-  const auto lone = volumeOf(7);
-  EXPECT_EQ(seriesHistogramOf(*lone), nullptr);
-  EXPECT_DOUBLE_EQ(autoHistogram(*lone).total(), 64.0);  // its own
+  // Copies of a step (a port's data, a selector's output) know the series.
+  const std::shared_ptr<const Volume> copy = seq.step(1);
+  EXPECT_EQ(seriesHistogramOf(copy), a);
+  const std::shared_ptr<const Volume> lone = volumeOf(7);
+  EXPECT_EQ(seriesHistogramOf(lone), nullptr);
+  EXPECT_DOUBLE_EQ(autoHistogram(lone).total(), 64.0);  // its own
+  // A step put into a newer series belongs to that one only, and shares
+  // its voxels (no copy).
+  const VolumeSequence again = VolumeSequence::withSharedDataRange(
+      {std::const_pointer_cast<Volume>(seq.step(0)), volumeOf(250)}, {0.0, 1.0});
+  EXPECT_EQ(again.step(0).get(), seq.step(0).get());
+  const auto c = seriesHistogramOf(again.step(0));
+  ASSERT_NE(c, nullptr);
+  EXPECT_NE(c, a);
+  EXPECT_EQ(seriesHistogramOf(again.step(1)), c);
+  EXPECT_DOUBLE_EQ(c->get().total(), 128.0);
+  EXPECT_DOUBLE_EQ(c->get().counts[0], 64.0);  // the step of value 10
+  // The histogram lives as long as a step of its series does, no longer.
+  std::weak_ptr<const SeriesHistogram> weak;
+  std::shared_ptr<const Volume> kept;
+  {
+    const VolumeSequence scoped = VolumeSequence::withSharedDataRange({volumeOf(1), volumeOf(2)}, {0.0, 1.0});
+    weak = seriesHistogramOf(scoped.step(0));
+    kept = scoped.step(1);
+  }
+  EXPECT_FALSE(weak.expired());
+  EXPECT_DOUBLE_EQ(seriesHistogramOf(kept)->get().total(), 64.0);  // the step gone is not counted
+  kept.reset();
+  EXPECT_TRUE(weak.expired());
+}
+
+TEST(AutoOpacity, ARegionOfInterestChoosesTheThresholdFromItsVoxels) {
+  // 8 x 8 x 1: the left half dark (10) with a bright bar (200) in x = 2,
+  // the right half mid (120) with a brighter bar (250) in x = 6.
+  std::vector<std::byte> bytes(64);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      bytes[y * 8 + x] = std::byte{static_cast<std::uint8_t>(x == 2 ? 200 : x == 6 ? 250 : x < 4 ? 10 : 120)};
+  auto volume = std::make_shared<Volume>(glm::ivec3(8, 8, 1), VoxelType::UInt8, bytes);
+  const VolumeSequence seq = VolumeSequence::withSharedDataRange({volume}, {0.0});
+  // The box holds the voxels whose centres lie in it: x = 0..3 of the left half.
+  EXPECT_DOUBLE_EQ(histogramOf(*seq.step(0), {0.0f, 0.0f, 0.0f}, {0.5f, 1.0f, 1.0f}).total(), 32.0);
+  EXPECT_DOUBLE_EQ(histogramOf(*seq.step(0), {0.0f, 0.0f, 0.0f}, {0.1f, 1.0f, 1.0f}).total(), 8.0);  // x = 0 (centre 1/16)
+  EXPECT_DOUBLE_EQ(histogramOf(*seq.step(0), {0.0f, 0.0f, 0.0f}, {0.05f, 1.0f, 1.0f}).total(), 0.0);
+  EXPECT_DOUBLE_EQ(autoHistogram(seq.step(0), {0.5f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f}).total(), 32.0);
+
+  AutoOpacity opacity;
+  opacity.properties()[0]->fromJson("auto");
+  const float whole = opacity.threshold(seq.step(0));
+  opacity.setRoi({0.5f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f});  // the right half only
+  EXPECT_TRUE(opacity.hasRoi());
+  const float right = opacity.threshold(seq.step(0));
+  // Normalised over 10..250: the right half splits between 120 and 250.
+  const auto level = [](float t) { return 10.0f + t * 240.0f; };
+  EXPECT_GT(level(right), 120.0f);
+  EXPECT_LT(level(right), 250.0f);
+  EXPECT_NE(right, whole);
+  TransferFunctionProperty tf("tf", "TF", TransferFunction::preset("grayscale"));
+  opacity.mark(tf);
+  ASSERT_TRUE(tf.mark().has_value());
+  EXPECT_FLOAT_EQ(*tf.mark(), right);
+  EXPECT_NE(tf.markLabel().find("region"), std::string::npos);
+  opacity.properties()[0]->fromJson("transfer_function");
+  opacity.mark(tf);
+  EXPECT_FALSE(tf.mark().has_value());
+}
+
+TEST(SliceRendererLayout, PixelsAndModelPointsMapBothWays) {
+  auto volume = std::make_shared<Volume>(glm::ivec3(20, 10, 4), VoxelType::UInt8, std::vector<std::byte>(800));
+  SliceSettings s;
+  s.region = {0.25f, 0.0f, 1.0f, 1.0f};
+  const glm::ivec2 size(200, 200);  // letterboxed: the region is 15 x 10 voxels wide
+  for (glm::vec3 m : {glm::vec3(0.3f, 0.2f, 0.5f), glm::vec3(0.9f, 0.8f, 0.5f)}) {
+    const glm::vec2 p = pixelAt(*volume, s, size, m);
+    const glm::vec3 back = modelPointAt(*volume, s, size, p);
+    EXPECT_NEAR(back.x, m.x, 1e-4f);
+    EXPECT_NEAR(back.y, m.y, 1e-4f);
+  }
+  // The region's left edge is the image's left edge (it is wider than high); v runs up.
+  EXPECT_NEAR(pixelAt(*volume, s, size, {0.25f, 1.0f, 0.5f}).x, 0.0f, 1e-3f);
+  EXPECT_LT(pixelAt(*volume, s, size, {0.5f, 1.0f, 0.5f}).y, pixelAt(*volume, s, size, {0.5f, 0.0f, 0.5f}).y);
 }

@@ -124,7 +124,7 @@ class RayCasterAutoOpacity : public RayCasterGlTest {};
 
 TEST_F(RayCasterAutoOpacity, IsoTakesTheSeriesThresholdAsItsIsoValue) {
   const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
-  const float otsu = otsuThreshold(autoHistogram(*heart.step(2)));
+  const float otsu = otsuThreshold(autoHistogram(heart.step(2)));
   build(heart.step(2), 48, true);
   set("mode", "iso");
   set("opacity", "auto");
@@ -142,7 +142,7 @@ TEST_F(RayCasterAutoOpacity, IsoTakesTheSeriesThresholdAsItsIsoValue) {
 
 TEST_F(RayCasterAutoOpacity, DvrUsesTheStepOpacityOfTheTransferFunction) {
   const VolumeSequence heart = makePhantom(Phantom::Heart, 48);
-  const float otsu = otsuThreshold(autoHistogram(*heart.step(0)));
+  const float otsu = otsuThreshold(autoHistogram(heart.step(0)));
   build(heart.step(0), 48, true);
   const auto plain = render()->rgba8();
   set("opacity", "auto");
