@@ -8,7 +8,9 @@
 # properties; the scan's picture is not the phantom's; it is what `voxflow
 # render` makes of the saved workspace; the saved workspace reads the file
 # (source "file", the path relative to the workspace) with the three
-# connections; the reopened workspace shows the same picture.
+# connections; the reopened workspace shows the same picture. Then, in a
+# new session, the file picker chooses the series' folder ("Choose this
+# folder") and the source reads it.
 #
 # Where to point comes from --ui-map (ui_map.h), as a user looks before
 # clicking. Skipped, saying why, without xdotool or the DICOM folder
@@ -211,4 +213,36 @@ SCRIPT
 (cd "$TMP" && "$EDITOR" "$TMP/newcomer.json" --script "$TMP/reopen.txt") >"$TMP/reopen.log" 2>&1
 check "the reopened workspace loads without problems" test $? -eq 0
 check "the reopened workspace shows the scan's picture" "$COMPARE" "$TMP/reopened.png" "$TMP/scan.png"
+# The picker chooses a folder: a second session, a VolumeSource dragged in,
+# its file's "..." clicked, the series' folder (a link to it beside the
+# editor's start folder) double-clicked open and "Choose this folder".
+ln -s "$DICOM" "$TMP/series"
+rm -f "$MAP"
+(cd "$TMP" && exec "$EDITOR" --ui-map "$MAP") >"$TMP/log" 2>&1 &
+editor_pid=$!
+WIN=$(window)
+if wait_for "'processor:VolumeSource' in m['targets'] and 'network' in m['targets']" 60; then
+  read -r nx0 ny0 nx1 ny1 <<<"$(map "' '.join(str(int(v)) for v in m['targets']['network'])")"
+  read -r px py <<<"$(centre processor:VolumeSource)"
+  drag "$px" "$py" $((nx0 + 160)) $((ny0 + 40))
+  wait_for "'volumesource' in m['nodes']" && { read -r x y <<<"$(point nodes volumesource)"; click "$x" "$y"; }
+  wait_for "'pick:volumesource.file' in m['targets']" && { read -r x y <<<"$(centre pick:volumesource.file)"; click "$x" "$y"; }
+  wait_for "'file:series' in m['targets']" && {
+    read -r x y <<<"$(centre file:series)"
+    move "$x" "$y"
+    xdotool click --repeat 2 --delay 120 1
+    sleep 0.3
+  }
+  wait_for "'dialog:Choose' in m['targets'] and 'file:brain_001.dcm' in m['targets']" && {
+    read -r x y <<<"$(centre dialog:Choose)"
+    click "$x" "$y"
+  }
+  wait_for "m['status'].get('volumesource') == 'ready'" 60
+  contains "$TMP/log" "volumesource.file: chose $TMP/series; source is now 'File'" "the picker chose the series' folder (logged)"
+  keys ctrl+q
+  sleep 0.5
+  wait_for "'dialog:Discard changes' in m['targets']" && { read -r x y <<<"$(centre 'dialog:Discard changes')"; click "$x" "$y"; }
+  for _ in $(seq 50); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
+fi
+editor_pid=""
 finish
