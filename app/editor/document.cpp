@@ -104,6 +104,9 @@ std::string Document::comparableState() const {
       auto it = timeIds.find(entry.value("id", std::string()));
       if (it == timeIds.end() || !entry.contains("properties")) continue;
       for (const auto& id : it->second) entry["properties"].erase(id);
+      // A processor whose only changed property was the time writes none:
+      // as saved at step 0, not as an empty object.
+      if (entry["properties"].empty()) entry.erase("properties");
     }
   return state.dump();
 }

@@ -162,7 +162,7 @@ contains "$TMP/log" "ungrouped inner into" "ungrouping is logged"
 # --- modified means "differs from the file" ---
 cat >"$TMP/modified.txt" <<SCRIPT
 add VolumeSource source 40 40
-set source.phantom vessels
+set source.phantom heart
 set source.phantom_size 32
 add RayCaster raycaster 40 160
 add DepthCrosshair crosshair 40 280
@@ -173,11 +173,16 @@ connect raycaster.image crosshair.image
 connect crosshair.image canvas.image
 add TimeStepSelector select 300 40
 connect source.sequence select.sequence
+# The heart's steps: Play has steps to go through (the vessels have one).
+evaluate
 save $TMP/modified.json
 expect-clean
+remember select.current
+speed 1000
 play
 frames 8
 pause
+expect-changed select.current
 expect-clean
 frames 2
 ui-canvas-move canvas 30 60
