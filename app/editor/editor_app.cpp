@@ -492,6 +492,11 @@ void EditorApp::drawLayout() {
   // The sizes are the workspace's (undo, open and new bring theirs).
   layout_.fromJson(document_.network().editorData());
   const Layout::Regions r = layout_.regions(origin, size, canvases_.anyShown());
+  // Where each region is, for tests (a canvas must lie in its own).
+  for (const auto& [name, region] : {std::pair{"processors", &r.processors}, {"network", &r.network},
+                                     {"canvases", &r.canvases}, {"properties", &r.properties},
+                                     {"bottom", &r.bottom}})
+    uiTargets().record(std::string("region:") + name, {region->min, region->max()});
   auto place = [](const Region& region) {
     ImGui::SetNextWindowPos(iv(region.min));
     ImGui::SetNextWindowSize(iv(region.size));

@@ -239,10 +239,13 @@ set canvas.size [256,256]
 connect source.volume raycaster.volume
 connect raycaster.image canvas.image
 frames 3
-expect-disjoint canvas:canvas network
+expect-disjoint canvas:canvas region:network
+expect-disjoint canvas:canvas region:processors
+expect-disjoint canvas:canvas region:properties
+expect-disjoint canvas:canvas region:bottom
 quit
 SCRIPT
-session 0 "the canvas does not cover the network" "$TMP/beside.txt"
+session 0 "the canvas lies in a region of its own, over no other" "$TMP/beside.txt"
 
 # --- the picker chooses a folder (a DICOM series) ---
 if [ -f "$SRC/data-cache/dicom/brain_001.dcm" ]; then
