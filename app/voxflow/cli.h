@@ -33,6 +33,8 @@ struct Options {
   std::optional<glm::ivec2> size;              // --size WxH
   std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
   std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
+  std::optional<std::string> jobs;             // --jobs N (batch)
+  std::optional<std::string> index;            // --index I[:STRIDE] (batch)
   bool help = false;
 };
 
@@ -53,5 +55,6 @@ int versionCommand(const std::vector<std::string>& args);
 int newProcessorCommand(const std::vector<std::string>& args);
 int newReaderCommand(const std::vector<std::string>& args);
 int formatsCommand(const std::vector<std::string>& args);
+int batchCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

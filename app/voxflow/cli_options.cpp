@@ -60,6 +60,8 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
     else if (name == "--size") o.size = parseSize(value);
     else if (name == "--set") o.sets.push_back(value);
     else if (name == "--python") o.python.emplace_back(value);
+    else if (name == "--jobs") o.jobs = value;
+    else if (name == "--index") o.index = value;
   }
   return o;
 }

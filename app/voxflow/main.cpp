@@ -14,6 +14,9 @@ const char* kUsageText = R"(usage: voxflow COMMAND [ARGS...]
 Commands:
   render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]...
                        evaluate a workspace headlessly and write DIR/<canvas id>.png per canvas
+  batch MANIFEST --out DIR [--jobs N] [--index I|I:STRIDE] [--plugin F]...
+                       render every job of a manifest (JSON or CSV) into DIR/<job>/<canvas id>.png
+                       with DIR/summary.json; Slurm arrays, GNU parallel: see docs/scale.md
   validate WORKSPACE [--plugin F]...
                        check a workspace; list every problem and exit 1 if there are any
   processors [--plugin F]...
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "new-reader") return newReaderCommand(args);
     if (command == "--version" || command == "version") return versionCommand(args);
     if (command == "formats") return formatsCommand(args);
+    if (command == "batch") return batchCommand(args);
     std::cerr << "voxflow: unknown command '" << command << "'\n\n" << kUsageText;
     return kUsage;
   } catch (const UsageError& e) {

@@ -3,15 +3,11 @@
 
 #include <unistd.h>
 
-#include "base/canvas/canvas.h"
 #include "cli.h"
 #include "common/app_setup.h"
-#include "voxflow/graph/evaluator.h"
+#include "render_job.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
-#include "voxflow/gl/volume_textures.h"
-#include "voxflow/workspace/output_policy.h"
-#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::cli {
 namespace {
@@ -32,41 +28,6 @@ printing each path. DIR defaults to the current folder and is created if needed.
                          (only in a voxflow built with Python)
 )";
 
-std::string listIds(const Network& net) {
-  std::string s;
-  for (auto& p : net.processors()) s += (s.empty() ? "" : ", ") + p->id();
-  return s;
-}
-
-void applySet(Network& net, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos) throw UsageError("--set expects PROC.PROP=VALUE, got '" + assignment + "'");
-  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  auto parts = splitPath(path);
-  if (!parts) throw UsageError("--set " + assignment + ": '" + path + "' is not of the form PROC.PROP");
-  Processor* proc = net.find(parts->first);
-  if (!proc) throw UsageError("--set " + assignment + ": no processor '" + parts->first + "' (the workspace has: " +
-                              listIds(net) + ")");
-  Property* prop = proc->property(parts->second);
-  if (!prop) {
-    std::string known;
-    for (auto* q : proc->properties()) known += (known.empty() ? "" : ", ") + q->id();
-    throw UsageError("--set " + assignment + ": " + proc->info().type + " '" + proc->id() + "' has no property '" +
-                     parts->second + "' (it has: " + known + ")");
-  }
-  if (auto err = prop->setFromString(value)) throw UsageError("--set " + assignment + ": " + *err);
-}
-
-// Why a canvas got no image: the statuses of what it depends on.
-void explainFailure(const Evaluator& evaluator, const Canvas& canvas) {
-  std::cerr << "canvas '" << canvas.id() << "' has no image: " << canvas.status().toString() << "\n";
-  for (auto* p : evaluator.order()) {
-    auto status = p->status();
-    if (!status.isReady() && p != &canvas) std::cerr << "  " << p->id() << " (" << p->info().type << "): "
-                                                     << status.toString() << "\n";
-  }
-}
-
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
@@ -85,96 +46,22 @@ int renderCommand(const std::vector<std::string>& args) {
   loadPythonFiles(setup, options.python);
   for (const auto& w : setup.warnings) std::cerr << "warning: " << w << "\n";
 
-  auto loaded = loadWorkspace(file, setup.registry);
-  if (!loaded.ok()) {
-    std::cerr << file.string() << " does not load:\n";
-    printProblems(std::cerr, loaded.problems);
-    return kFailed;
-  }
-  Network& net = *loaded.network;
-  for (const auto& s : options.sets) applySet(net, s);
-  std::vector<Canvas*> canvases;
-  for (auto& p : net.processors())
-    if (auto* c = dynamic_cast<Canvas*>(p.get())) canvases.push_back(c);
-  if (canvases.empty()) {
-    std::cerr << file.string() << " has no Canvas processor, so there is nothing to render\n";
-    return kFailed;
-  }
-  if (options.size)
-    for (auto* c : canvases) c->setSize(*options.size);
-
   try {
     context = gl::createHeadlessContext();
   } catch (const gl::Unavailable& e) {
     std::cerr << "voxflow render: " << e.what() << "\n";
     return kFailed;
   }
-  // One size limit, the GL's: a canvas (from the workspace or --size) the GL
-  // cannot render is a usage error, never a silently smaller PNG.
-  const int maxSide = context->info().maxImageSide();
-  for (auto* c : canvases)
-    if (c->size().x > maxSide || c->size().y > maxSide) {
-      std::cerr << "voxflow render: canvas '" << c->id() << "' is " << c->size().x << "x" << c->size().y
-                << " pixels; this OpenGL (" << context->description() << ") renders at most " << maxSide
-                << " pixels per side\n";
-      return kUsage;
-    }
-  gl::VolumeTextures textures;
-  try {
-    textures.setBudget(gl::VolumeTextures::configuredBudget());
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "voxflow render: " << e.what() << "\n";
-    return kUsage;
-  }
-  EvaluationContext ctx;
-  ctx.gl = context.get();
-  ctx.volumeTextures = &textures;
+  RenderJob job;
+  job.workspace = file;
+  job.sets = options.sets;
+  job.size = options.size;
+  job.outDir = options.out.value_or(".");
   // Progress on a terminal only, redrawn in place; nothing in a pipe or a log.
-  const bool terminal = isatty(STDERR_FILENO);
-  if (terminal) {
-    ctx.progress = [](float fraction, std::string_view what) {
-      std::cerr << "\r\033[K  " << static_cast<int>(fraction * 100.0f + 0.5f) << "% " << what << std::flush;
-    };
-  }
-  // Processors that write files may write only inside the output folder
-  // (output_policy.h): a workspace does not choose where files go.
-  // The folder exists before the evaluation: writers (MeshWriter) write there too.
-  const std::filesystem::path outDir = options.out.value_or(".");
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) {
-    std::cerr << "voxflow render: cannot create output folder '" << outDir.string() << "': " << ec.message() << "\n";
-    return kFailed;
-  }
-  OutputPolicy outputs;
-  outputs.allowFolder(outDir);
-  ctx.outputs = &outputs;
-  Evaluator evaluator(net);
-  evaluator.evaluate(ctx);
-  if (terminal) std::cerr << "\r\033[K" << std::flush;
-
-  int result = kOk;
-  // A sink that is not a canvas (a writer) failing fails the render too.
-  for (const auto& p : net.processors())
-    if (p->isSink() && !dynamic_cast<Canvas*>(p.get()) && p->status().isError()) {
-      std::cerr << p->id() << " (" << p->info().type << "): " << p->status().toString() << "\n";
-      result = kFailed;
-    }
-  for (auto* canvas : canvases) {
-    auto image = canvas->image();
-    if (!image) {
-      explainFailure(evaluator, *canvas);
-      result = kFailed;
-      continue;
-    }
-    const auto path = outDir / (canvas->id() + ".png");
-    writePng(*image, path);
-    std::cout << path.string() << "\n";
-  }
-  // Free GL objects while the context is current, before it goes.
-  loaded.network.reset();
-  textures.clear();
-  return result;
+  job.showProgress = isatty(STDERR_FILENO);
+  const RenderResult result = renderJob(job, setup.registry, *context, std::cerr);
+  for (const auto& path : result.outputs) std::cout << path.string() << "\n";
+  return result.code;
 }
 
 }  // namespace voxflow::cli
