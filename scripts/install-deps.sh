@@ -16,6 +16,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-nbconvert python3-nbclient python3-ipykernel
   python3-nibabel python3-pydicom  # peers: tests/python/test_peers.py reads their test data with both
+  libopenmpi-dev openmpi-bin  # mpirun voxflow render --distributed (optional: found at configure time, then built)
 )
 
 missing=()

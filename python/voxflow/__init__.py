@@ -43,5 +43,6 @@ from .processor import (
     register,
 )
 from .values import Camera, TransferFunction
+from .batch import BatchError, batch
 
 __all__ = [name for name in dir() if not name.startswith("_")]
