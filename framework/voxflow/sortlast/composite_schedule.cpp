@@ -1,0 +1,161 @@
+#include "voxflow/sortlast/composite_schedule.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "voxflow/sortlast/visibility_order.h"
+
+namespace voxflow::sortlast {
+namespace {
+
+Rect fullImage(glm::ivec2 size) { return Rect{glm::ivec2(0), size}; }
+
+// Halves along the longer side, so pieces stay compact.
+std::pair<Rect, Rect> halve(const Rect& r) {
+  Rect a = r, b = r;
+  const glm::ivec2 s = r.empty() ? glm::ivec2(0) : r.hi - r.lo;
+  if (s.y >= s.x) {
+    a.hi.y = b.lo.y = r.lo.y + s.y / 2;
+  } else {
+    a.hi.x = b.lo.x = r.lo.x + s.x / 2;
+  }
+  return {a, b};
+}
+
+int floorLog2(int n) {
+  int d = 0;
+  while ((2 << d) <= n) ++d;
+  return d;
+}
+
+struct SwapBuilder {
+  const KdPartition& p;
+  glm::vec3 eye;
+  CompositePlan& plan;
+  std::vector<Rect> held;
+  int leafDepth;  // floor(log2 N): the depth of every group after folding
+  bool folds;     // N is not a power of two
+
+  // Returns the ranks holding parts of the node's picture, in position order.
+  std::vector<int> visit(int index) {
+    const KdNode& n = p.nodes[index];
+    if (n.isLeaf()) return {n.rank};
+    const KdNode& l = p.nodes[n.left];
+    const KdNode& r = p.nodes[n.right];
+    const bool leftFront = leftInFront(n, eye);
+    if (folds && l.isLeaf() && r.isLeaf() && n.depth == leafDepth) {
+      // A deepest sibling pair: the right one hands its whole picture over.
+      plan.rounds[0].push_back({r.rank, l.rank, fullImage(plan.size), !leftFront});
+      held[r.rank] = Rect{};
+      return {l.rank};
+    }
+    std::vector<int> a = visit(n.left), b = visit(n.right);
+    if (a.size() != b.size())
+      throw std::logic_error("binary swap: the k-d tree's halves hold " + std::to_string(a.size()) + " and " +
+                             std::to_string(b.size()) + " groups");
+    const std::size_t round = (folds ? 1 : 0) + static_cast<std::size_t>(leafDepth - 1 - n.depth);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto [keepA, keepB] = halve(held[a[i]]);
+      held[a[i]] = keepA;
+      held[b[i]] = keepB;
+      plan.rounds[round].push_back({b[i], a[i], keepA, !leftFront});
+      plan.rounds[round].push_back({a[i], b[i], keepB, leftFront});
+    }
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  }
+};
+
+}  // namespace
+
+Rect intersect(const Rect& a, const Rect& b) {
+  Rect r{glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)};
+  return r.empty() ? Rect{} : r;
+}
+
+Rect unite(const Rect& a, const Rect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return Rect{glm::min(a.lo, b.lo), glm::max(a.hi, b.hi)};
+}
+
+CompositePlan planDirectSend(int ranks, glm::ivec2 size, const std::vector<int>& order) {
+  CompositePlan plan;
+  plan.size = size;
+  plan.ranks = ranks;
+  plan.rounds.resize(1);
+  plan.finalRegion.resize(ranks);
+  std::vector<int> position(ranks);
+  for (int i = 0; i < ranks; ++i) position[order[i]] = i;
+  for (int s = 0; s < ranks; ++s) {
+    const Rect band{glm::ivec2(0, static_cast<int>(static_cast<long long>(size.y) * s / ranks)),
+                    glm::ivec2(size.x, static_cast<int>(static_cast<long long>(size.y) * (s + 1) / ranks))};
+    plan.finalRegion[s] = band;
+    // The owner holds its own layer; those in front come nearest first, each
+    // in front of what it holds, then those behind, nearest first: what it
+    // holds is always a run of neighbours in the order, as "over" needs.
+    for (int k = position[s] - 1; k >= 0; --k) plan.rounds[0].push_back({order[k], s, band, true});
+    for (int k = position[s] + 1; k < ranks; ++k) plan.rounds[0].push_back({order[k], s, band, false});
+  }
+  return plan;
+}
+
+CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
+  const int n = partition.rankCount();
+  CompositePlan plan;
+  plan.size = size;
+  plan.ranks = n;
+  const int leafDepth = floorLog2(n);
+  const bool folds = (1 << leafDepth) != n;
+  plan.rounds.resize((folds ? 1 : 0) + leafDepth);
+  SwapBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds};
+  b.visit(0);
+  plan.finalRegion = b.held;
+  return plan;
+}
+
+Layer runPlan(const CompositePlan& plan, std::vector<Layer> layers, CompositeOp op, Traffic* traffic) {
+  if (static_cast<int>(layers.size()) != plan.ranks)
+    throw std::invalid_argument("runPlan: " + std::to_string(layers.size()) + " layers for a plan of " +
+                                std::to_string(plan.ranks) + " ranks");
+  Traffic local;
+  Traffic& t = traffic ? *traffic : local;
+  t.bytesSent.assign(plan.ranks, 0);
+  t.messages.assign(plan.ranks, 0);
+  t.gatherBytes.assign(plan.ranks, 0);
+  // What each rank may hold that is not empty: known to every rank from the
+  // rectangles exchanged up front and the plan, so sender and receiver agree
+  // on what is sent (and on sending nothing) without asking.
+  std::vector<Rect> visible(plan.ranks);
+  for (int r = 0; r < plan.ranks; ++r) visible[r] = visibleRect(layers[r], fullImage(plan.size), op);
+  for (const auto& round : plan.rounds) {
+    std::vector<Piece> pieces;
+    pieces.reserve(round.size());
+    for (const auto& tr : round) {
+      pieces.push_back(cut(layers[tr.from], intersect(visible[tr.from], tr.region)));
+      if (!pieces.back().rect.empty()) {
+        t.bytesSent[tr.from] += pieces.back().bytes();
+        ++t.messages[tr.from];
+      }
+    }
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      combine(layers[round[i].to], pieces[i], op, round[i].senderInFront);
+      visible[round[i].to] = unite(visible[round[i].to], pieces[i].rect);
+    }
+  }
+  Layer result(plan.size, op);
+  for (int r = 0; r < plan.ranks; ++r) {
+    const Piece piece = cut(layers[r], intersect(visible[r], plan.finalRegion[r]));
+    if (piece.rect.empty()) continue;
+    if (r != plan.root) {
+      t.bytesSent[r] += piece.bytes();
+      t.gatherBytes[r] += piece.bytes();
+      ++t.messages[r];
+    }
+    combine(result, piece, op, true);
+  }
+  return result;
+}
+
+}  // namespace voxflow::sortlast
