@@ -47,3 +47,12 @@ file(GLOB_RECURSE VOXFLOW_PROCESSOR_SHADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_C
      ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
 voxflow_embed_shaders(TARGET voxflow_processors FUNCTION standardProcessorShaders
                       BASE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${VOXFLOW_PROCESSOR_SHADERS})
+
+# Sort-last compositing over MPI (processors/distributed/): optional, built
+# where Open MPI is found (libopenmpi-dev), so the rest builds without it.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_subdirectory(distributed)
+else()
+  message(STATUS "MPI not found: no processors/distributed (mpirun compositing)")
+endif()

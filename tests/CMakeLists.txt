@@ -58,6 +58,15 @@ foreach(script IN LISTS robustness_tests)
   set_tests_properties(robustness.${name} PROPERTIES LABELS robustness)
 endforeach()
 
+# Sort-last compositing over MPI with 2, 3 and 4 ranks, where MPI was found
+# (processors/distributed/); skipped where mpirun is absent.
+if(TARGET sortlast_mpi_check)
+  add_test(NAME mpi.sortlast_compositing
+           COMMAND bash ${PROJECT_SOURCE_DIR}/processors/distributed/tests/run_mpi_check.sh
+                   $<TARGET_FILE:sortlast_mpi_check>)
+  set_tests_properties(mpi.sortlast_compositing PROPERTIES LABELS mpi SKIP_RETURN_CODE 77 TIMEOUT 400)
+endif()
+
 # Python tests, examples and notebook (tests/python), where the module is built.
 if(TARGET voxflow_python_module)
   add_subdirectory(python)

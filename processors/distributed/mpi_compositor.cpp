@@ -1,0 +1,139 @@
+#include "distributed/mpi_compositor.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace voxflow::distributed {
+namespace {
+
+using sortlast::Layer;
+using sortlast::Piece;
+using sortlast::Rect;
+
+// A piece as floats: RGBA and the key per pixel, row by row.
+std::vector<float> pack(const Piece& p) {
+  std::vector<float> out;
+  out.reserve(p.color.size() * 5);
+  for (std::size_t i = 0; i < p.color.size(); ++i) {
+    out.insert(out.end(), {p.color[i].r, p.color[i].g, p.color[i].b, p.color[i].a, p.key[i]});
+  }
+  return out;
+}
+
+Piece unpack(const Rect& rect, const std::vector<float>& data) {
+  Piece p;
+  p.rect = rect;
+  const std::size_t n = data.size() / 5;
+  p.color.resize(n);
+  p.key.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.color[i] = glm::vec4(data[5 * i], data[5 * i + 1], data[5 * i + 2], data[5 * i + 3]);
+    p.key[i] = data[5 * i + 4];
+  }
+  return p;
+}
+
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI ") + what + " failed (error " + std::to_string(code) + ")");
+}
+
+// Pieces can exceed 2^31 floats only for pictures far beyond kMaxImageSide.
+int count(std::size_t n) { return static_cast<int>(n); }
+
+}  // namespace
+
+Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlast::CompositeOp op, MPI_Comm comm,
+                       MpiTraffic* traffic) {
+  const double start = MPI_Wtime();
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  if (size != plan.ranks)
+    throw std::invalid_argument("the plan is for " + std::to_string(plan.ranks) + " ranks, the communicator has " +
+                                std::to_string(size));
+  MpiTraffic local;
+  MpiTraffic& t = traffic ? *traffic : local;
+  t = MpiTraffic{};
+  const Rect full{glm::ivec2(0), plan.size};
+
+  // Everyone's visible rectangle, so that sender and receiver agree on each
+  // transfer without a word more (composite_schedule.cpp does the same).
+  const Rect mine = sortlast::visibleRect(layer, full, op);
+  int own[4] = {mine.lo.x, mine.lo.y, mine.hi.x, mine.hi.y};
+  std::vector<int> all(4 * static_cast<std::size_t>(size));
+  check(MPI_Allgather(own, 4, MPI_INT, all.data(), 4, MPI_INT, comm), "Allgather");
+  std::vector<Rect> visible(size);
+  for (int r = 0; r < size; ++r) visible[r] = Rect{{all[4 * r], all[4 * r + 1]}, {all[4 * r + 2], all[4 * r + 3]}};
+
+  int tag = 0;
+  for (const auto& round : plan.rounds) {
+    ++tag;
+    std::vector<MPI_Request> requests;
+    std::vector<std::vector<float>> outgoing, incoming(round.size());
+    std::vector<Rect> rects(round.size());
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      const auto& tr = round[i];
+      rects[i] = sortlast::intersect(visible[tr.from], tr.region);
+      if (rects[i].empty()) continue;
+      if (tr.from == me) {
+        outgoing.push_back(pack(sortlast::cut(layer, rects[i])));
+        requests.emplace_back();
+        check(MPI_Isend(outgoing.back().data(), count(outgoing.back().size()), MPI_FLOAT, tr.to, tag, comm,
+                        &requests.back()),
+              "Isend");
+        t.bytesSent += outgoing.back().size() * sizeof(float);
+        ++t.messages;
+      }
+      if (tr.to == me) {
+        incoming[i].resize(static_cast<std::size_t>(rects[i].pixels()) * 5);
+        requests.emplace_back();
+        check(MPI_Irecv(incoming[i].data(), count(incoming[i].size()), MPI_FLOAT, tr.from, tag, comm,
+                        &requests.back()),
+              "Irecv");
+      }
+    }
+    check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      if (rects[i].empty()) continue;
+      if (round[i].to == me) sortlast::combine(layer, unpack(rects[i], incoming[i]), op, round[i].senderInFront);
+      visible[round[i].to] = sortlast::unite(visible[round[i].to], rects[i]);
+    }
+  }
+
+  // The gather: every rank's final part to the root.
+  ++tag;
+  Layer result;
+  if (me == plan.root) result = Layer(plan.size, op);
+  std::vector<MPI_Request> requests;
+  std::vector<std::vector<float>> incoming(size);
+  std::vector<float> outgoing;
+  std::vector<Rect> rects(size);
+  for (int r = 0; r < size; ++r) {
+    rects[r] = sortlast::intersect(visible[r], plan.finalRegion[r]);
+    if (rects[r].empty()) continue;
+    if (r == me && me == plan.root) {
+      sortlast::combine(result, sortlast::cut(layer, rects[r]), op, true);
+    } else if (r == me) {
+      outgoing = pack(sortlast::cut(layer, rects[r]));
+      requests.emplace_back();
+      check(MPI_Isend(outgoing.data(), count(outgoing.size()), MPI_FLOAT, plan.root, tag, comm, &requests.back()),
+            "Isend");
+      t.bytesSent += outgoing.size() * sizeof(float);
+      ++t.messages;
+    } else if (me == plan.root) {
+      incoming[r].resize(static_cast<std::size_t>(rects[r].pixels()) * 5);
+      requests.emplace_back();
+      check(MPI_Irecv(incoming[r].data(), count(incoming[r].size()), MPI_FLOAT, r, tag, comm, &requests.back()),
+            "Irecv");
+    }
+  }
+  check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
+  if (me == plan.root)
+    for (int r = 0; r < size; ++r)
+      if (r != me && !rects[r].empty()) sortlast::combine(result, unpack(rects[r], incoming[r]), op, true);
+  t.seconds = MPI_Wtime() - start;
+  return result;
+}
+
+}  // namespace voxflow::distributed

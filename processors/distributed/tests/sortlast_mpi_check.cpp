@@ -1,0 +1,127 @@
+// mpirun -np N sortlast_mpi_check [--bench WxH]: composites layers over MPI
+// with direct send and binary swap, for every mode and several views, and
+// checks on rank 0 that the picture is the one the same plan gives in one
+// process (runPlan) and the one compositing every pixel in order gives.
+// Every rank makes every rank's layer from one seed, so rank 0 knows them
+// all. Exit 0 when all agree; 1 with what differs.
+//
+// --bench WxH: times one binary-swap "over" composite of full layers at that
+// size and prints rank 0's seconds, each rank's bytes and messages (JSON).
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "distributed/mpi_compositor.h"
+#include "voxflow/sortlast/visibility_order.h"
+
+using namespace voxflow;
+using namespace voxflow::sortlast;
+
+namespace {
+
+std::vector<Layer> layersFor(int n, glm::ivec2 size, CompositeOp op, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<Layer> layers;
+  for (int r = 0; r < n; ++r) {
+    Layer l(size, op);
+    if (r % 3 != 2) {  // every third rank sees nothing
+      const glm::ivec2 a(random() % size.x, random() % size.y), b(random() % size.x, random() % size.y);
+      for (int y = std::min(a.y, b.y); y <= std::max(a.y, b.y); ++y)
+        for (int x = std::min(a.x, b.x); x <= std::max(a.x, b.x); ++x) {
+          const float alpha = 0.2f + 0.7f * u(random);
+          l.color[l.at(x, y)] = glm::vec4(u(random) * alpha, u(random) * alpha, u(random) * alpha, alpha);
+          l.key[l.at(x, y)] = u(random);
+        }
+    }
+    layers.push_back(std::move(l));
+  }
+  return layers;
+}
+
+float difference(const Layer& a, const Layer& b) {
+  float d = 0.0f;
+  for (std::size_t i = 0; i < a.color.size(); ++i) {
+    const glm::vec4 e = glm::abs(a.color[i] - b.color[i]);
+    d = std::max({d, e.r, e.g, e.b, e.a});
+    if (a.key[i] != b.key[i]) d = std::max(d, std::abs(a.key[i] - b.key[i]));
+  }
+  return d;
+}
+
+int bench(glm::ivec2 size, int me, int n) {
+  const KdPartition p = partitionVolume({256, 256, 256}, n);
+  const glm::vec3 eye(128, -600, 128);
+  Layer layer(size, CompositeOp::Over);
+  for (std::size_t i = 0; i < layer.color.size(); ++i) {
+    layer.color[i] = glm::vec4(0.1f, 0.1f, 0.1f, 0.25f);
+    layer.key[i] = 0.5f;
+  }
+  const CompositePlan plan = planBinarySwap(p, eye, size);
+  distributed::MpiTraffic t;
+  MPI_Barrier(MPI_COMM_WORLD);
+  distributed::compositeOverMpi(plan, layer, CompositeOp::Over, MPI_COMM_WORLD, &t);
+  unsigned long long bytes = t.bytesSent;
+  std::vector<unsigned long long> all(n);
+  MPI_Gather(&bytes, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  if (me == 0) {
+    std::printf("{\"ranks\": %d, \"size\": [%d, %d], \"seconds\": %.6f, \"image_bytes\": %zu, \"bytes_sent\": [", n,
+                size.x, size.y, t.seconds, static_cast<std::size_t>(size.x) * size.y * kBytesPerPixel);
+    for (int r = 0; r < n; ++r) std::printf("%s%llu", r ? ", " : "", all[r]);
+    std::printf("]}\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int me = 0, n = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  int failures = 0;
+  if (argc == 3 && std::strcmp(argv[1], "--bench") == 0) {
+    int w = 0, h = 0;
+    if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1) {
+      if (me == 0) std::fprintf(stderr, "--bench expects WxH\n");
+      MPI_Finalize();
+      return 2;
+    }
+    bench({w, h}, me, n);
+    MPI_Finalize();
+    return 0;
+  }
+  const glm::ivec2 size(29, 19);
+  const KdPartition p = partitionVolume({24, 20, 16}, n);
+  const glm::vec3 eyes[] = {{12, 10, -90}, {-50, 40, 30}, {60, -20, 8}, {12, 10, 8}};
+  unsigned seed = 1;
+  for (CompositeOp op : {CompositeOp::Over, CompositeOp::Max, CompositeOp::Min, CompositeOp::NearestDepth})
+    for (const glm::vec3& eye : eyes)
+      for (bool swap : {false, true}) {
+        const auto layers = layersFor(n, size, op, seed++);
+        const std::vector<int> order = frontToBack(p, eye);
+        const CompositePlan plan = swap ? planBinarySwap(p, eye, size) : planDirectSend(n, size, order);
+        const Layer got = distributed::compositeOverMpi(plan, layers[me], op, MPI_COMM_WORLD);
+        if (me != 0) continue;
+        Layer inOrder(size, op);
+        for (int r : order) combine(inOrder, cut(layers[r], Rect{glm::ivec2(0), size}), op, false);
+        const float vsPlan = difference(got, runPlan(plan, layers, op));
+        const float vsOrder = difference(got, inOrder);
+        // The same plan in one process does the same arithmetic in the same order.
+        if (vsPlan != 0.0f || vsOrder > 1e-5f) {
+          std::printf("FAIL: %d ranks, op %d, %s, eye (%g, %g, %g): differs from runPlan by %g, from in-order by %g\n",
+                      n, static_cast<int>(op), swap ? "binary swap" : "direct send", eye.x, eye.y, eye.z, vsPlan,
+                      vsOrder);
+          ++failures;
+        }
+      }
+  if (me == 0 && failures == 0) std::printf("ok: %d ranks: MPI compositing equals the plan run in one process\n", n);
+  MPI_Bcast(&failures, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return failures ? 1 : 0;
+}
