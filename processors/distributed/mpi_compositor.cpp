@@ -11,29 +11,6 @@ using sortlast::Layer;
 using sortlast::Piece;
 using sortlast::Rect;
 
-// A piece as floats: RGBA and the key per pixel, row by row.
-std::vector<float> pack(const Piece& p) {
-  std::vector<float> out;
-  out.reserve(p.color.size() * 5);
-  for (std::size_t i = 0; i < p.color.size(); ++i) {
-    out.insert(out.end(), {p.color[i].r, p.color[i].g, p.color[i].b, p.color[i].a, p.key[i]});
-  }
-  return out;
-}
-
-Piece unpack(const Rect& rect, const std::vector<float>& data) {
-  Piece p;
-  p.rect = rect;
-  const std::size_t n = data.size() / 5;
-  p.color.resize(n);
-  p.key.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    p.color[i] = glm::vec4(data[5 * i], data[5 * i + 1], data[5 * i + 2], data[5 * i + 3]);
-    p.key[i] = data[5 * i + 4];
-  }
-  return p;
-}
-
 void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI ") + what + " failed (error " + std::to_string(code) + ")");
 }
@@ -70,25 +47,27 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
   for (const auto& round : plan.rounds) {
     ++tag;
     std::vector<MPI_Request> requests;
-    std::vector<std::vector<float>> outgoing, incoming(round.size());
+    std::vector<Piece> outgoing, incoming(round.size());
     std::vector<Rect> rects(round.size());
     for (std::size_t i = 0; i < round.size(); ++i) {
       const auto& tr = round[i];
       rects[i] = sortlast::intersect(visible[tr.from], tr.region);
       if (rects[i].empty()) continue;
       if (tr.from == me) {
-        outgoing.push_back(pack(sortlast::cut(layer, rects[i])));
+        // Moving a Piece keeps its buffer where it is, so a pending send stays valid.
+        outgoing.push_back(sortlast::cut(layer, rects[i]));
         requests.emplace_back();
-        check(MPI_Isend(outgoing.back().data(), count(outgoing.back().size()), MPI_FLOAT, tr.to, tag, comm,
+        check(MPI_Isend(outgoing.back().data.data(), count(outgoing.back().data.size()), MPI_FLOAT, tr.to, tag, comm,
                         &requests.back()),
               "Isend");
-        t.bytesSent += outgoing.back().size() * sizeof(float);
+        t.bytesSent += outgoing.back().bytes();
         ++t.messages;
       }
       if (tr.to == me) {
-        incoming[i].resize(static_cast<std::size_t>(rects[i].pixels()) * 5);
+        incoming[i].rect = rects[i];
+        incoming[i].data.resize(static_cast<std::size_t>(rects[i].pixels()) * 5);
         requests.emplace_back();
-        check(MPI_Irecv(incoming[i].data(), count(incoming[i].size()), MPI_FLOAT, tr.from, tag, comm,
+        check(MPI_Irecv(incoming[i].data.data(), count(incoming[i].data.size()), MPI_FLOAT, tr.from, tag, comm,
                         &requests.back()),
               "Irecv");
       }
@@ -96,7 +75,7 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
     for (std::size_t i = 0; i < round.size(); ++i) {
       if (rects[i].empty()) continue;
-      if (round[i].to == me) sortlast::combine(layer, unpack(rects[i], incoming[i]), op, round[i].senderInFront);
+      if (round[i].to == me) sortlast::combine(layer, incoming[i], op, round[i].senderInFront);
       visible[round[i].to] = sortlast::unite(visible[round[i].to], rects[i]);
     }
   }
@@ -106,8 +85,8 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
   Layer result;
   if (me == plan.root) result = Layer(plan.size, op);
   std::vector<MPI_Request> requests;
-  std::vector<std::vector<float>> incoming(size);
-  std::vector<float> outgoing;
+  std::vector<Piece> incoming(size);
+  Piece outgoing;
   std::vector<Rect> rects(size);
   for (int r = 0; r < size; ++r) {
     rects[r] = sortlast::intersect(visible[r], plan.finalRegion[r]);
@@ -115,23 +94,26 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     if (r == me && me == plan.root) {
       sortlast::combine(result, sortlast::cut(layer, rects[r]), op, true);
     } else if (r == me) {
-      outgoing = pack(sortlast::cut(layer, rects[r]));
+      outgoing = sortlast::cut(layer, rects[r]);
       requests.emplace_back();
-      check(MPI_Isend(outgoing.data(), count(outgoing.size()), MPI_FLOAT, plan.root, tag, comm, &requests.back()),
+      check(MPI_Isend(outgoing.data.data(), count(outgoing.data.size()), MPI_FLOAT, plan.root, tag, comm,
+                      &requests.back()),
             "Isend");
-      t.bytesSent += outgoing.size() * sizeof(float);
+      t.bytesSent += outgoing.bytes();
       ++t.messages;
     } else if (me == plan.root) {
-      incoming[r].resize(static_cast<std::size_t>(rects[r].pixels()) * 5);
+      incoming[r].rect = rects[r];
+      incoming[r].data.resize(static_cast<std::size_t>(rects[r].pixels()) * 5);
       requests.emplace_back();
-      check(MPI_Irecv(incoming[r].data(), count(incoming[r].size()), MPI_FLOAT, r, tag, comm, &requests.back()),
+      check(MPI_Irecv(incoming[r].data.data(), count(incoming[r].data.size()), MPI_FLOAT, r, tag, comm,
+                      &requests.back()),
             "Irecv");
     }
   }
   check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
   if (me == plan.root)
     for (int r = 0; r < size; ++r)
-      if (r != me && !rects[r].empty()) sortlast::combine(result, unpack(rects[r], incoming[r]), op, true);
+      if (r != me && !rects[r].empty()) sortlast::combine(result, incoming[r], op, true);
   t.seconds = MPI_Wtime() - start;
   return result;
 }

@@ -6,32 +6,35 @@
 namespace voxflow::sortlast {
 namespace {
 
-// One pixel: the front one and the back one, in that order.
+// One pixel: the front one and the back one, in that order. A template, so
+// that the mode is chosen once per piece, not once per pixel.
+template <CompositeOp op>
 void combinePixel(glm::vec4& color, float& key, glm::vec4 frontColor, float frontKey, glm::vec4 backColor,
-                  float backKey, CompositeOp op) {
-  switch (op) {
-    case CompositeOp::Max: {
-      const bool back = backKey > frontKey;  // a tie keeps the front
-      color = back ? backColor : frontColor;
-      key = back ? backKey : frontKey;
-      return;
+                  float backKey) {
+  if constexpr (op == CompositeOp::Over) {
+    color = frontColor + (1.0f - frontColor.a) * backColor;
+    key = frontKey < 1.0f ? frontKey : backKey;
+  } else {
+    // Max: the greater wins; Min and NearestDepth: the smaller. A tie keeps the front.
+    const bool back = op == CompositeOp::Max ? backKey > frontKey : backKey < frontKey;
+    color = back ? backColor : frontColor;
+    key = back ? backKey : frontKey;
+  }
+}
+
+template <CompositeOp op>
+void combineAll(Layer& layer, const Piece& piece, bool pieceInFront) {
+  const Rect& r = piece.rect;
+  const float* d = piece.data.data();
+  for (int y = r.lo.y; y < r.hi.y; ++y) {
+    std::size_t i = layer.at(r.lo.x, y);
+    for (int x = r.lo.x; x < r.hi.x; ++x, ++i, d += 5) {
+      const glm::vec4 pc(d[0], d[1], d[2], d[3]);
+      const glm::vec4 c = layer.color[i];
+      const float key = layer.key[i];
+      if (pieceInFront) combinePixel<op>(layer.color[i], layer.key[i], pc, d[4], c, key);
+      else combinePixel<op>(layer.color[i], layer.key[i], c, key, pc, d[4]);
     }
-    case CompositeOp::Min: {
-      const bool back = backKey < frontKey;
-      color = back ? backColor : frontColor;
-      key = back ? backKey : frontKey;
-      return;
-    }
-    case CompositeOp::NearestDepth: {
-      const bool back = backKey < frontKey;
-      color = back ? backColor : frontColor;
-      key = back ? backKey : frontKey;
-      return;
-    }
-    case CompositeOp::Over:
-      color = frontColor + (1.0f - frontColor.a) * backColor;
-      key = frontKey < 1.0f ? frontKey : backKey;
-      return;
   }
 }
 
@@ -71,28 +74,30 @@ Piece cut(const Layer& layer, const Rect& rect) {
   Piece p;
   p.rect = rect;
   if (rect.empty()) return p;
-  p.color.reserve(rect.pixels());
-  p.key.reserve(rect.pixels());
-  for (int y = rect.lo.y; y < rect.hi.y; ++y)
-    for (int x = rect.lo.x; x < rect.hi.x; ++x) {
-      p.color.push_back(layer.color[layer.at(x, y)]);
-      p.key.push_back(layer.key[layer.at(x, y)]);
+  p.data.resize(static_cast<std::size_t>(rect.pixels()) * 5);
+  float* d = p.data.data();
+  for (int y = rect.lo.y; y < rect.hi.y; ++y) {
+    std::size_t i = layer.at(rect.lo.x, y);
+    for (int x = rect.lo.x; x < rect.hi.x; ++x, ++i, d += 5) {
+      const glm::vec4& c = layer.color[i];
+      d[0] = c.r;
+      d[1] = c.g;
+      d[2] = c.b;
+      d[3] = c.a;
+      d[4] = layer.key[i];
     }
+  }
   return p;
 }
 
 void combine(Layer& layer, const Piece& piece, CompositeOp op, bool pieceInFront) {
   if (piece.rect.empty()) return;
-  const Rect& r = piece.rect;
-  std::size_t k = 0;
-  for (int y = r.lo.y; y < r.hi.y; ++y)
-    for (int x = r.lo.x; x < r.hi.x; ++x, ++k) {
-      const std::size_t i = layer.at(x, y);
-      const glm::vec4 c = layer.color[i];
-      const float key = layer.key[i];
-      if (pieceInFront) combinePixel(layer.color[i], layer.key[i], piece.color[k], piece.key[k], c, key, op);
-      else combinePixel(layer.color[i], layer.key[i], c, key, piece.color[k], piece.key[k], op);
-    }
+  switch (op) {
+    case CompositeOp::Max: return combineAll<CompositeOp::Max>(layer, piece, pieceInFront);
+    case CompositeOp::Min: return combineAll<CompositeOp::Min>(layer, piece, pieceInFront);
+    case CompositeOp::NearestDepth: return combineAll<CompositeOp::NearestDepth>(layer, piece, pieceInFront);
+    case CompositeOp::Over: return combineAll<CompositeOp::Over>(layer, piece, pieceInFront);
+  }
 }
 
 }  // namespace voxflow::sortlast

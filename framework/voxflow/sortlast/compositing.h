@@ -49,12 +49,13 @@ bool isEmptyPixel(const Layer& layer, std::size_t i, CompositeOp op);
 // The smallest rectangle within `region` holding every non-empty pixel.
 Rect visibleRect(const Layer& layer, const Rect& region, CompositeOp op);
 
-// A rectangle of pixels cut out of a layer: what one message carries.
+// A rectangle of pixels cut out of a layer: what one message carries, as
+// it goes over the wire (r, g, b, a, key per pixel, rows top to bottom), so
+// that sending and receiving copy nothing.
 struct Piece {
   Rect rect;
-  std::vector<glm::vec4> color;
-  std::vector<float> key;
-  std::size_t bytes() const { return color.size() * kBytesPerPixel; }
+  std::vector<float> data;
+  std::size_t bytes() const { return data.size() * sizeof(float); }
 };
 Piece cut(const Layer& layer, const Rect& rect);
 

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Batches and sort-last compositing (docs/scale.md, docs/performance.md):
+#
+#   bench/batch_scale.sh [BUILD_DIR]        (default build)
+#
+# 1. batch: 8 jobs of workspaces/dvr.json (512x512, each job its own phantom
+#    size, so no two are alike) with `voxflow batch --jobs 2`, against the
+#    same 8 as `voxflow render` runs one after another. Target: at most 0.6x.
+# 2. compositing over MPI (sortlast_mpi_check --bench): binary-swap "over" of
+#    full 1024x1024 layers with 1, 2 and 4 ranks: seconds on rank 0 and bytes
+#    sent per rank against the image size (target: at most 2x). On a machine
+#    with fewer cores than ranks this is oversubscribed: say so with the figure.
+# 3. per-message cost: the same at 2 ranks for 64x64 and 1024x1024 gives the
+#    latency and the bandwidth of one message (a line through two points),
+#    the inputs of the 8-64 node model in docs/scale.md.
+# Prints the date and load average before and after; figures for
+# docs/performance.md must come from an idle machine (load below 0.5).
+set -euo pipefail
+BUILD="${1:-build}"
+SRC="$(cd "$(dirname "$0")/.." && pwd)"
+VOXFLOW="$BUILD/bin/voxflow"
+CHECK="$BUILD/bin/sortlast_mpi_check"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+echo "start: $(date -u '+%F %T') UTC, load average $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
+
+now() { date +%s.%N; }
+jobs_json=""
+for k in 0 1 2 3 4 5 6 7; do
+  jobs_json+="${jobs_json:+,}{\"name\": \"j$k\", \"workspace\": \"$SRC/workspaces/dvr.json\", \"set\": {\"source.phantom_size\": $((144 + 4 * k))}}"
+done
+echo "{\"format\": \"voxflow-batch\", \"version\": 1, \"jobs\": [$jobs_json]}" >"$TMP/m.json"
+
+t0=$(now)
+for k in 0 1 2 3 4 5 6 7; do
+  "$VOXFLOW" render "$SRC/workspaces/dvr.json" --out "$TMP/seq/j$k" --set source.phantom_size=$((144 + 4 * k)) >/dev/null
+done
+t1=$(now)
+"$VOXFLOW" batch "$TMP/m.json" --out "$TMP/batch" --jobs 2 >/dev/null
+t2=$(now)
+python3 - "$t0" "$t1" "$t2" <<'PY'
+import sys
+t0, t1, t2 = map(float, sys.argv[1:])
+seq, batch = t1 - t0, t2 - t1
+print(f"batch: 8 renders one after another {seq:.2f} s; voxflow batch --jobs 2 {batch:.2f} s; "
+      f"ratio {batch / seq:.2f} (target <= 0.60)")
+PY
+
+if [ -x "$CHECK" ] && command -v mpirun >/dev/null; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_plm=isolated
+  export LP_NUM_THREADS=1
+  for n in 1 2 4; do
+    echo "composite $n rank(s), 1024x1024 (oversubscribed when $n > $(nproc) cores): $(mpirun --oversubscribe -np $n "$CHECK" --bench 1024x1024)"
+  done
+  small=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 64x64)
+  large=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 1024x1024)
+  python3 - "$small" "$large" <<'PY'
+import json, sys
+s, l = (json.loads(a) for a in sys.argv[1:])
+# At 2 ranks binary swap is one exchange of half the image plus the gather of the other half.
+bs, bl = s["bytes_sent"][1], l["bytes_sent"][1]
+beta = (l["seconds"] - s["seconds"]) / (bl - bs)
+alpha = max(s["seconds"] - beta * bs, 0.0) / 2
+print(f"per message: latency {alpha * 1e6:.1f} us, {1 / beta / 1e9:.2f} GB/s (shared memory, this machine)")
+PY
+else
+  echo "compositing: skipped (no $CHECK or no mpirun; configure with libopenmpi-dev installed)"
+fi
+echo "end: $(date -u '+%F %T') UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
