@@ -52,6 +52,19 @@ if [ -x "$CHECK" ] && command -v mpirun >/dev/null; then
   for n in 1 2 4; do
     echo "composite $n rank(s), 1024x1024 (oversubscribed when $n > $(nproc) cores): $(mpirun --oversubscribe -np $n "$CHECK" --bench 1024x1024)"
   done
+  # The share of compositing in a 4-rank frame, modelled as a quarter of the
+  # one-process render (the bricks rendered at once) plus the composite.
+  r0=$(now)
+  "$VOXFLOW" render "$SRC/workspaces/dvr.json" --out "$TMP/big" --size 1024x1024 >/dev/null
+  r1=$(now)
+  four=$(mpirun --oversubscribe -np 4 "$CHECK" --bench 1024x1024)
+  python3 - "$r0" "$r1" "$four" <<'PY'
+import json, sys
+render = float(sys.argv[2]) - float(sys.argv[1])
+c = json.loads(sys.argv[3])["seconds"]
+print(f"1024x1024 DVR: one process {render:.2f} s (process start included); 4 ranks: render/4 {render / 4:.2f} s + "
+      f"composite {c:.3f} s: compositing {100 * c / (render / 4 + c):.0f} % of the frame (target <= 10 %)")
+PY
   small=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 64x64)
   large=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 1024x1024)
   python3 - "$small" "$large" <<'PY'

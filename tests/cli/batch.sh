@@ -64,6 +64,12 @@ check "$TMP/s" 'j["a"]["status"] == "done" and j["bad"]["status"] == "failed" an
 expect 0 "SLURM_ARRAY_TASK_ID=3" -- env SLURM_ARRAY_TASK_ID=3 "$VOXFLOW" batch "$TMP/m.json" --out "$TMP/i"
 # The second task's summary keeps what the first left.
 check "$TMP/i" 'j["b"]["status"] == "done" and j["c"]["status"] == "done" and j["a"]["status"] == "pending"'
+# Two array tasks at once into one folder: the summary keeps both tasks' jobs.
+"$VOXFLOW" batch "$TMP/m.json" --out "$TMP/par" --index 0:2 >"$TMP/par0.out" 2>&1 &
+task0=$!
+"$VOXFLOW" batch "$TMP/m.json" --out "$TMP/par" --index 1:2 >"$TMP/par1.out" 2>&1
+wait "$task0"
+check "$TMP/par" 's["counts"] == {"done": 3, "failed": 1, "skipped": 0, "pending": 0}'
 expect 0 "an array task past the end runs nothing" -- "$VOXFLOW" batch "$TMP/m.json" --out "$TMP/e" --index 7:8
 expect 2 "--index past the end" -- "$VOXFLOW" batch "$TMP/m.json" --out "$TMP/x" --index 4
 contains "$TMP/err" "the manifest has 4 jobs (0 to 3)" "says how many jobs there are"
