@@ -5,7 +5,7 @@ expect 2 "unknown command" -- "$VOXFLOW" frobnicate
 contains "$TMP/err" "unknown command 'frobnicate'" "names the unknown command"
 expect 0 "--help" -- "$VOXFLOW" --help
 contains "$TMP/out" "render WORKSPACE" "help lists render"
-for cmd in render validate processors info plugins new-processor; do
+for cmd in render batch validate processors info plugins new-processor; do
   expect 0 "$cmd --help" -- "$VOXFLOW" "$cmd" --help
   contains "$TMP/out" "usage: voxflow $cmd" "$cmd help shows its usage"
 done
