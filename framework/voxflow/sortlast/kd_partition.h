@@ -15,6 +15,14 @@
 
 namespace voxflow::sortlast {
 
+// Ghost layers a rank needs around its brick so that its samples are the
+// whole volume's: trilinear values read the voxels within one of a sample;
+// gradients (central differences of trilinear values, one voxel to each
+// side: shaded DVR, isosurfaces) read within two. The RayCaster tests
+// (test_raycaster_regions.cpp) show both, and the seams with fewer.
+inline constexpr int kGhostForValues = 1;
+inline constexpr int kGhostForGradients = 2;
+
 // Voxels [lo, hi) per axis.
 struct Box {
   glm::ivec3 lo{0};
@@ -43,8 +51,8 @@ struct KdPartition {
 
   int rankCount() const { return static_cast<int>(bricks.size()); }
   // The brick grown by `ghost` voxels on every side that has a neighbour (not
-  // past the volume): what a rank needs to sample (trilinear filtering,
-  // central-difference gradients) its own voxels the way the whole volume does.
+  // past the volume): what a rank must hold to sample its own region the way
+  // the whole volume does (kGhostForValues, kGhostForGradients).
   Box withGhost(int rank, int ghost) const;
 };
 

@@ -123,6 +123,7 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   if (programClips_) defines.push_back("CLIP");
   if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
   if (programGeometry_) defines.push_back("GEOMETRY");
+  if (region_) defines.push_back("REGION");
   program_ = gl::Program();  // a failed build leaves no stale program behind
   program_ = gl::buildProgram(shaderSources(), gl::kFullscreenVertexShader, "volume/raycaster/raycaster.frag", defines);
   ++programBuilds_;
@@ -328,6 +329,12 @@ bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
   return false;
 }
 
+void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox) {
+  if (modelBox == region_) return;
+  region_ = modelBox;
+  invalidate(InvalidationLevel::InvalidResources);
+}
+
 void RayCaster::process(EvaluationContext& ctx) {
   requireGl(ctx);
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
@@ -432,6 +439,10 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("clipNormalWorld", normal);
   p.setUniform("highlightHalfThickness", 0.5f * planeHighlightThickness_.get());
   p.setUniform("highlightColor", glm::vec3(planeHighlightColor_.get()));
+  if (region_) {
+    p.setUniform("regionLo", region_->first);
+    p.setUniform("regionHi", region_->second);
+  }
   if (geometry) {
     geometryColor_.bind(3);
     geometryDepth_.bind(4);

@@ -4,7 +4,8 @@
 // Defines: exactly one of MODE_DVR, MODE_MIP, MODE_ISO; one of SHADING_PHONG,
 // SHADING_TONE, SHADING_NONE; optionally PACKED (DVR with shading: samples
 // come from the packed value + gradient texture, else from the volume's own
-// texture), SKIP (empty-space skipping), CLIP, HIGHLIGHT and GEOMETRY.
+// texture), SKIP (empty-space skipping), CLIP, HIGHLIGHT, GEOMETRY and
+// REGION (sort-last rendering: only the samples inside a box of the cube).
 // Variants are defines rather than uniforms because llvmpipe executes both
 // sides of every branch, uniform or not: a feature that is off must cost
 // nothing.
@@ -58,6 +59,14 @@ uniform vec4 clipPlaneModel;
 uniform vec3 clipNormalWorld;
 uniform float highlightHalfThickness;
 uniform vec3 highlightColor;
+
+#if defined(REGION)
+// The part of the unit cube (model space) whose samples this render takes;
+// the samples stay on the whole cube's lattice (tEnter + (i + phase) step),
+// so the parts of neighbouring renders meet without a gap or an overlap.
+uniform vec3 regionLo;
+uniform vec3 regionHi;
+#endif
 
 #if defined(GEOMETRY)
 // Opaque geometry in the same camera (an Image: rows top to bottom).
@@ -207,6 +216,23 @@ void main() {
 #endif
   float span = tExit - tEnter;
   int steps = span > 0.0 ? int(ceil(span / stepLength - phase)) : 0;
+  // The samples [first, last) of the ray: all of them, or those in the region.
+  int first = 0;
+  int last = steps;
+#if defined(REGION)
+  {
+    // The same slab test as the cube's: a plane two regions share gives both
+    // the same t, so a sample is in exactly one of them.
+    vec3 ra = (regionLo - o) * inv;
+    vec3 rb = (regionHi - o) * inv;
+    vec3 rLow = min(ra, rb);
+    vec3 rHigh = max(ra, rb);
+    float rEnter = max(max(rLow.x, rLow.y), rLow.z);
+    float rExit = min(min(rHigh.x, rHigh.y), rHigh.z);
+    first = clamp(int(ceil((rEnter - tEnter) / stepLength - phase)), 0, steps);
+    last = rExit > rEnter ? clamp(int(ceil((rExit - tEnter) / stepLength - phase)), first, steps) : first;
+  }
+#endif
   vec3 p0 = o + (tEnter + phase * stepLength) * d;
   vec3 p = p0;
   vec3 dp = d * stepLength;
@@ -237,7 +263,7 @@ void main() {
 #if defined(MODE_DVR)
   vec4 acc = vec4(0.0);
   int depthIndex = -1;
-  for (int i = 0; i < steps && acc.a < earlyTermination; i += kUnroll) {
+  for (int i = first; i < last && acc.a < earlyTermination; i += kUnroll) {
     TRIP_START(i)
 #if defined(SKIP)
     LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
@@ -251,7 +277,7 @@ void main() {
       vec4 c = texture(transferFunction, vec2(texture(volume, p).r * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = c.rgb;
 #endif
-      float alpha = i + k < steps ? c.a * c.a : 0.0;
+      float alpha = i + k < last ? c.a * c.a : 0.0;
 #if defined(HIGHLIGHT)
       bool cut = abs(planeDistance) < highlightHalfThickness && alpha > 0.0;
       rgb = cut ? highlightColor : rgb;
@@ -273,7 +299,7 @@ void main() {
 #if defined(HIGHLIGHT)
   int cutIndex = -1;
 #endif
-  for (int i = 0; i < steps; i += kUnroll) {
+  for (int i = first; i < last; i += kUnroll) {
     TRIP_START(i)
 #if defined(SKIP)
     {
@@ -285,12 +311,12 @@ void main() {
 #endif
     for (int k = 0; k < kUnroll; ++k) {
       float a = texture(volume, p).r;
-      bool greater = a > m && i + k < steps;
+      bool greater = a > m && i + k < last;
       m = greater ? a : m;
       maxIndex = greater ? i + k : maxIndex;
 #if defined(HIGHLIGHT)
       float visible = texture(transferFunction, vec2(a * rawToTf.x + rawToTf.y, 0.5)).a;
-      bool cut = cutIndex < 0 && i + k < steps && abs(planeDistance) < highlightHalfThickness && visible > 0.0;
+      bool cut = cutIndex < 0 && i + k < last && abs(planeDistance) < highlightHalfThickness && visible > 0.0;
       cutIndex = cut ? i + k : cutIndex;
       planeDistance += planeStep;
 #endif
@@ -310,14 +336,14 @@ void main() {
 
 #elif defined(MODE_ISO)
   int hitIndex = -1;
-  for (int i = 0; i < steps && hitIndex < 0; i += kUnroll) {
+  for (int i = first; i < last && hitIndex < 0; i += kUnroll) {
     TRIP_START(i)
 #if defined(SKIP)
     LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
 #endif
     for (int k = 0; k < kUnroll; ++k) {
       float a = texture(volume, p).r;
-      bool hit = hitIndex < 0 && i + k < steps && a >= isoRaw;
+      bool hit = hitIndex < 0 && i + k < last && a >= isoRaw;
       hitIndex = hit ? i + k : hitIndex;
       p += dp;
     }

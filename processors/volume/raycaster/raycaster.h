@@ -175,6 +175,8 @@
 #include <map>
 #include <vector>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 
 #include "volume/auto_opacity.h"
@@ -209,6 +211,14 @@ class RayCaster : public Processor {
   int emptySpaceBuildCount() const { return emptySpaceBuilds_; }
   // The share of bricks the last map lets a ray skip (MIP: at its lowest level).
   float skippableBrickFraction() const { return skippable_; }
+
+  // Sort-last rendering (framework/voxflow/sortlast/): take only the samples
+  // inside `modelBox` (lo, hi: part of the volume's unit cube), on the whole
+  // volume's sample lattice, so that the pictures of the parts composite
+  // (front to back, in visibility order) into the picture of the whole. Not
+  // a property: whoever splits the work sets it; nullopt takes everything.
+  // Rebuilds the shader (REGION).
+  void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox);
 
   // The pieces of a ray's setup shared by the shader and the tests.
   // (near, far) distances from `camera`'s eye to the bounding sphere of
@@ -287,6 +297,7 @@ class RayCaster : public Processor {
   bool programGeometry_ = false;  // ... with GEOMETRY
   bool programPacked_ = false;    // ... with PACKED
   bool programSkips_ = false;     // ... with SKIP
+  std::optional<std::pair<glm::vec3, glm::vec3>> region_;  // setRegion
   // The DVR table's opacity bytes (for the empty-space map) and a counter
   // that changes whenever the table is rebuilt.
   std::vector<std::uint8_t> tableAlpha_;

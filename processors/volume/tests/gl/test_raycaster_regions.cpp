@@ -1,0 +1,126 @@
+// Sort-last rendering with the RayCaster: each "rank" renders only the
+// samples of its k-d brick (setRegion) from a volume that holds nothing but
+// its brick and a ghost layer, and the bricks' pictures, composited in
+// visibility order (framework/voxflow/sortlast/), are the picture of the
+// whole volume within 2/255. With too few ghost layers the seams show, so
+// the check can fail.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "phantoms/phantom.h"
+#include "volume/tests/gl/test_raycaster_support.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/sortlast/composite_schedule.h"
+#include "voxflow/sortlast/visibility_order.h"
+
+namespace voxflow::test {
+namespace {
+
+using namespace voxflow::sortlast;
+
+// What a rank holds: the voxels of `keep`; every other voxel is the volume's
+// smallest value (nothing under the transfer function), with the data range
+// of the whole, so the transfer function means the same on every rank.
+std::shared_ptr<const Volume> onlyBox(const Volume& v, const Box& keep) {
+  const glm::ivec3 d = v.dimensions();
+  const std::size_t size = voxelSize(v.voxelType());
+  std::size_t smallest = 0;
+  double low = v.valueAt(0, 0, 0);
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x)
+        if (v.valueAt(x, y, z) < low) {
+          low = v.valueAt(x, y, z);
+          smallest = (static_cast<std::size_t>(z) * d.y + y) * d.x + x;
+        }
+  const auto bytes = v.bytes();
+  std::vector<std::byte> out(bytes.begin(), bytes.end());
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x) {
+        const bool inside = x >= keep.lo.x && x < keep.hi.x && y >= keep.lo.y && y < keep.hi.y && z >= keep.lo.z &&
+                            z < keep.hi.z;
+        if (!inside)
+          std::memcpy(out.data() + ((static_cast<std::size_t>(z) * d.y + y) * d.x + x) * size,
+                      bytes.data() + smallest * size, size);
+      }
+  auto result = std::make_shared<Volume>(d, v.voxelType(), std::move(out), v.spacing());
+  result->setModelToWorld(v.modelToWorld());
+  result->setDataRange(v.dataRange());
+  return result;
+}
+
+Layer layerOf(const Image& image, CompositeOp op) {
+  Layer l(image.size(), op);
+  l.color = image.colors();
+  l.key = image.depths();
+  return l;
+}
+
+class RayCasterRegions : public RayCasterGlTest {
+ protected:
+  // The largest channel difference (of 1) between the whole volume's picture
+  // and the composite of `ranks` bricks with `ghost` layers.
+  float compositeError(const std::string& mode, const std::string& shading, int ranks, int ghost) {
+    const std::shared_ptr<const Volume> whole = makePhantom(Phantom::Heart, 40).step(0);
+    build(whole, 56);
+    set("mode", mode);
+    set("shading", shading);
+    set("early_termination", 1.0);  // a ray stops nowhere, neither whole nor in parts
+    Camera camera = static_cast<CameraProperty*>(raycaster_->property("camera"))->get();
+    camera.eye = glm::vec3(150.0f, 110.0f, 260.0f);  // oblique: every brick plane is seen at an angle
+    set("camera", camera);
+    const auto reference = render();
+    if (!reference) return 1.0f;
+    const Image full = *reference;
+
+    const KdPartition p = partitionVolume(whole->dimensions(), ranks);
+    const glm::vec3 eyeModel = glm::vec3(glm::inverse(whole->modelToWorld()) * glm::vec4(camera.eye, 1.0f));
+    const glm::vec3 eyeVoxel = eyeModel * glm::vec3(whole->dimensions());
+    const CompositeOp op = mode == "iso" ? CompositeOp::NearestDepth : CompositeOp::Over;
+    std::vector<Layer> layers;
+    for (int r = 0; r < ranks; ++r) {
+      source_->setVolume(onlyBox(*whole, p.withGhost(r, ghost)));
+      const glm::vec3 dims(whole->dimensions());
+      raycaster_->setRegion(std::make_pair(glm::vec3(p.bricks[r].lo) / dims, glm::vec3(p.bricks[r].hi) / dims));
+      const auto part = render();
+      if (!part) return 1.0f;
+      layers.push_back(layerOf(*part, op));
+    }
+    const Layer composite = runPlan(planBinarySwap(p, eyeVoxel, full.size()), layers, op);
+    float largest = 0.0f;
+    int visible = 0;
+    for (std::size_t i = 0; i < full.colors().size(); ++i) {
+      const glm::vec4 e = glm::abs(full.colors()[i] - composite.color[i]);
+      largest = std::max({largest, e.r, e.g, e.b, e.a});
+      visible += full.colors()[i].a > 0.1f;
+    }
+    EXPECT_GT(visible, 200) << "the picture is nearly empty: the comparison proves nothing";
+    return largest;
+  }
+};
+
+TEST_F(RayCasterRegions, ShadedDvrBricksWithTwoGhostLayersCompositeIntoTheWholePicture) {
+  for (int ranks : {2, 3, 4})
+    EXPECT_LE(compositeError("dvr", "phong", ranks, kGhostForGradients), 2.0f / 255.0f) << ranks << " ranks";
+}
+
+TEST_F(RayCasterRegions, UnshadedDvrNeedsOneGhostLayer) {
+  EXPECT_LE(compositeError("dvr", "none", 3, kGhostForValues), 2.0f / 255.0f);
+}
+
+TEST_F(RayCasterRegions, IsoBricksCompositeIntoTheWholePicture) {
+  EXPECT_LE(compositeError("iso", "phong", 3, kGhostForGradients), 2.0f / 255.0f);
+}
+
+TEST_F(RayCasterRegions, WithTooFewGhostLayersTheSeamShows) {
+  // No ghost: the values at the brick's faces are interpolated with nothing.
+  EXPECT_GT(compositeError("dvr", "none", 2, 0), 4.0f / 255.0f);
+  // One ghost layer: the values are right, the gradients at the faces are not.
+  EXPECT_GT(compositeError("dvr", "phong", 2, 1), 4.0f / 255.0f);
+}
+
+}  // namespace
+}  // namespace voxflow::test
