@@ -169,7 +169,7 @@
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
-// HIGHLIGHT, GEOMETRY), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
+// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
 // (the compute shader that packs the volume).
 #include <cstdint>
 #include <map>
