@@ -24,3 +24,8 @@ voxflow_embed_shaders(TARGET voxflow FUNCTION scaffoldTemplates BASE ${CMAKE_CUR
 if(VOXFLOW_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()
+# mpirun ... voxflow render --distributed: where Open MPI was found (processors/distributed).
+if(TARGET voxflow_distributed)
+  target_link_libraries(voxflow PRIVATE voxflow_distributed)
+  target_compile_definitions(voxflow PRIVATE VOXFLOW_WITH_MPI)
+endif()

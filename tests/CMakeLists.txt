@@ -46,6 +46,8 @@ foreach(script IN LISTS cli_tests)
            COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+# It needs mpirun and a voxflow built with MPI, and says SKIP (77) without.
+set_tests_properties(cli.distributed PROPERTIES SKIP_RETURN_CODE 77)
 
 # The bad-input catalogue (tests/robustness/*.sh, see lib.sh there): hostile
 # inputs to the real binaries, each with its exit code, message and bounds.

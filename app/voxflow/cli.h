@@ -35,6 +35,8 @@ struct Options {
   std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
   std::optional<std::string> jobs;             // --jobs N (batch)
   std::optional<std::string> index;            // --index I[:STRIDE] (batch)
+  bool distributed = false;                    // --distributed (render, under mpirun)
+  std::optional<std::string> ghost;            // --ghost N (render --distributed)
   bool help = false;
 };
 

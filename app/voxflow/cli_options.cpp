@@ -51,6 +51,11 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
       inlineValue = true;
     }
     if (!takes(name)) throw UsageError("unknown option '" + name + "'");
+    if (name == "--distributed") {  // a flag: takes no value
+      if (inlineValue) throw UsageError("--distributed takes no value");
+      o.distributed = true;
+      continue;
+    }
     if (!inlineValue) {
       if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value");
       value = args[++i];
@@ -62,6 +67,7 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
     else if (name == "--python") o.python.emplace_back(value);
     else if (name == "--jobs") o.jobs = value;
     else if (name == "--index") o.index = value;
+    else if (name == "--ghost") o.ghost = value;
   }
   return o;
 }

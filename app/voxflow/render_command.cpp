@@ -1,10 +1,12 @@
 // voxflow render: evaluate a workspace headlessly, one PNG per canvas.
+#include <charconv>
 #include <iostream>
 
 #include <unistd.h>
 
 #include "cli.h"
 #include "common/app_setup.h"
+#include "distributed_render.h"
 #include "render_job.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
@@ -26,12 +28,16 @@ printing each path. DIR defaults to the current folder and is created if needed.
   --python F.py          run a Python file first (repeatable): the processors it
                          registers with voxflow.register can be in the workspace
                          (only in a voxflow built with Python)
+  --distributed          under mpirun: every rank renders its brick of the volume and
+                         the pictures are composited; rank 0 writes the PNGs
+                         (DVR and isosurfaces; a voxflow built with MPI; docs/scale.md)
+  --ghost N              with --distributed: ghost layers around each brick (default 2)
 )";
 
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set"});
+  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set", "--distributed", "--ghost"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -39,6 +45,16 @@ int renderCommand(const std::vector<std::string>& args) {
   if (options.positional.size() != 1) throw UsageError("expects exactly one WORKSPACE file");
   const std::filesystem::path file = options.positional.front();
 
+  if (options.ghost && !options.distributed) throw UsageError("--ghost goes with --distributed");
+  int ghost = 2;
+  if (options.ghost) {
+    auto r = std::from_chars(options.ghost->data(), options.ghost->data() + options.ghost->size(), ghost);
+    if (r.ec != std::errc() || r.ptr != options.ghost->data() + options.ghost->size() || ghost < 0 || ghost > 8)
+      throw UsageError("--ghost expects a number of voxel layers from 0 to 8, got '" + *options.ghost + "'");
+  }
+  // MPI before anything else and finalised last.
+  std::unique_ptr<MpiSession> mpi;
+  if (options.distributed) mpi = std::make_unique<MpiSession>();
   // Declared first so it is destroyed last: GL objects die with it current.
   std::unique_ptr<gl::Context> context;
   AppSetup setup;
@@ -58,7 +74,12 @@ int renderCommand(const std::vector<std::string>& args) {
   job.size = options.size;
   job.outDir = options.out.value_or(".");
   // Progress on a terminal only, redrawn in place; nothing in a pipe or a log.
-  job.showProgress = isatty(STDERR_FILENO);
+  job.showProgress = isatty(STDERR_FILENO) && !mpi;
+  if (mpi) {
+    const DistributedRender setup{mpi->rank(), mpi->ranks(), ghost};
+    job.rewire = [setup](Network& net) { return rewireForSortLast(net, setup); };
+    job.writeOutputs = mpi->rank() == 0;
+  }
   const RenderResult result = renderJob(job, setup.registry, *context, std::cerr);
   for (const auto& path : result.outputs) std::cout << path.string() << "\n";
   return result.code;

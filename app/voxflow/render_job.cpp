@@ -62,6 +62,12 @@ RenderResult renderJob(const RenderJob& job, const ProcessorRegistry& registry, 
   }
   Network& net = *loaded.network;
   for (const auto& s : job.sets) applySet(net, s);
+  if (job.rewire)
+    if (auto why = job.rewire(net)) {
+      log << *why << "\n";
+      result.code = kUsage;
+      return result;
+    }
   std::vector<Canvas*> canvases;
   for (auto& p : net.processors())
     if (auto* c = dynamic_cast<Canvas*>(p.get())) canvases.push_back(c);
@@ -129,6 +135,7 @@ RenderResult renderJob(const RenderJob& job, const ProcessorRegistry& registry, 
       result.code = kFailed;
       continue;
     }
+    if (!job.writeOutputs) continue;
     const auto path = job.outDir / (canvas->id() + ".png");
     writePng(*image, path);  // atomic (atomic_file.h)
     result.outputs.push_back(path);

@@ -2,6 +2,7 @@
 // One headless render of a workspace into a folder: what `voxflow render`
 // does, and what each job of `voxflow batch` does, in one place.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include <glm/glm.hpp>
 
 namespace voxflow {
+class Network;
 class ProcessorRegistry;
 namespace gl {
 class Context;
@@ -24,6 +26,10 @@ struct RenderJob {
   std::optional<glm::ivec2> size;  // every canvas at this size instead of its own
   std::filesystem::path outDir;    // created if needed; DIR/<canvas id>.png
   bool showProgress = false;       // redraw a percentage on stderr
+  bool writeOutputs = true;        // false: evaluate only (the other ranks of --distributed)
+  // Changes the network after the sets, before the evaluation (--distributed);
+  // a message refuses the job (exit 2).
+  std::function<std::optional<std::string>(Network&)> rewire;
 };
 
 struct RenderResult {

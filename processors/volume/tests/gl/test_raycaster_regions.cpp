@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 
 #include "phantoms/phantom.h"
 #include "volume/tests/gl/test_raycaster_support.h"
 #include "voxflow/properties/camera_property.h"
+#include "voxflow/sortlast/brick_volume.h"
 #include "voxflow/sortlast/composite_schedule.h"
 #include "voxflow/sortlast/visibility_order.h"
 
@@ -19,38 +19,6 @@ namespace voxflow::test {
 namespace {
 
 using namespace voxflow::sortlast;
-
-// What a rank holds: the voxels of `keep`; every other voxel is the volume's
-// smallest value (nothing under the transfer function), with the data range
-// of the whole, so the transfer function means the same on every rank.
-std::shared_ptr<const Volume> onlyBox(const Volume& v, const Box& keep) {
-  const glm::ivec3 d = v.dimensions();
-  const std::size_t size = voxelSize(v.voxelType());
-  std::size_t smallest = 0;
-  double low = v.valueAt(0, 0, 0);
-  for (int z = 0; z < d.z; ++z)
-    for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x)
-        if (v.valueAt(x, y, z) < low) {
-          low = v.valueAt(x, y, z);
-          smallest = (static_cast<std::size_t>(z) * d.y + y) * d.x + x;
-        }
-  const auto bytes = v.bytes();
-  std::vector<std::byte> out(bytes.begin(), bytes.end());
-  for (int z = 0; z < d.z; ++z)
-    for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x) {
-        const bool inside = x >= keep.lo.x && x < keep.hi.x && y >= keep.lo.y && y < keep.hi.y && z >= keep.lo.z &&
-                            z < keep.hi.z;
-        if (!inside)
-          std::memcpy(out.data() + ((static_cast<std::size_t>(z) * d.y + y) * d.x + x) * size,
-                      bytes.data() + smallest * size, size);
-      }
-  auto result = std::make_shared<Volume>(d, v.voxelType(), std::move(out), v.spacing());
-  result->setModelToWorld(v.modelToWorld());
-  result->setDataRange(v.dataRange());
-  return result;
-}
 
 Layer layerOf(const Image& image, CompositeOp op) {
   Layer l(image.size(), op);
@@ -82,7 +50,7 @@ class RayCasterRegions : public RayCasterGlTest {
     const CompositeOp op = mode == "iso" ? CompositeOp::NearestDepth : CompositeOp::Over;
     std::vector<Layer> layers;
     for (int r = 0; r < ranks; ++r) {
-      source_->setVolume(onlyBox(*whole, p.withGhost(r, ghost)));
+      source_->setVolume(keepBox(*whole, p.withGhost(r, ghost)));
       const glm::vec3 dims(whole->dimensions());
       raycaster_->setRegion(std::make_pair(glm::vec3(p.bricks[r].lo) / dims, glm::vec3(p.bricks[r].hi) / dims));
       const auto part = render();

@@ -1,0 +1,168 @@
+#include "distributed_render.h"
+
+#include <stdexcept>
+
+#include "voxflow/graph/network.h"
+
+#if defined(VOXFLOW_WITH_MPI)
+#include <mpi.h>
+
+#include "distributed/mpi_compositor.h"
+#include "volume/raycaster/raycaster.h"
+#include "voxflow/ports/image_port.h"
+#include "voxflow/ports/volume_port.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/properties/option_property.h"
+#include "voxflow/sortlast/brick_volume.h"
+#include "voxflow/sortlast/visibility_order.h"
+#endif
+
+namespace voxflow::cli {
+
+#if defined(VOXFLOW_WITH_MPI)
+namespace {
+
+// What KeepBrick learns from the volume and SortLastComposite needs.
+struct Frame {
+  sortlast::KdPartition partition;
+  glm::mat4 modelToWorld{1.0f};
+};
+
+class KeepBrick : public Processor {
+ public:
+  static inline const ProcessorInfo processorInfo{"KeepBrick", "Keep brick", "Distributed",
+                                                  "Keeps this rank's brick of the volume (sort-last rendering)."};
+  KeepBrick(DistributedRender setup, RayCaster* raycaster, std::shared_ptr<Frame> frame)
+      : Processor(processorInfo), setup_(setup), raycaster_(raycaster), frame_(std::move(frame)) {
+    addPort(in_);
+    addPort(out_);
+  }
+
+ protected:
+  void process(EvaluationContext&) override {
+    const auto volume = in_.data();
+    if (!volume) throw std::runtime_error("no volume");
+    frame_->partition = sortlast::partitionVolume(volume->dimensions(), setup_.ranks);
+    frame_->modelToWorld = volume->modelToWorld();
+    const sortlast::Box& brick = frame_->partition.bricks[setup_.rank];
+    const glm::vec3 dims(volume->dimensions());
+    // The region before the ray caster runs (it is downstream, so it has not yet).
+    raycaster_->setRegion(std::make_pair(glm::vec3(brick.lo) / dims, glm::vec3(brick.hi) / dims));
+    out_.setData(sortlast::keepBox(*volume, frame_->partition.withGhost(setup_.rank, setup_.ghost)));
+  }
+
+ private:
+  DistributedRender setup_;
+  RayCaster* raycaster_;
+  std::shared_ptr<Frame> frame_;
+  VolumeInport in_{"volume", "The whole volume"};
+  VolumeOutport out_{"volume", "This rank's brick and ghost layers"};
+};
+
+class SortLastComposite : public Processor {
+ public:
+  static inline const ProcessorInfo processorInfo{"SortLastComposite", "Sort-last composite", "Distributed",
+                                                  "Composites the ranks' pictures over MPI (binary swap)."};
+  SortLastComposite(DistributedRender setup, RayCaster* raycaster, std::shared_ptr<Frame> frame)
+      : Processor(processorInfo), setup_(setup), raycaster_(raycaster), frame_(std::move(frame)) {
+    addPort(in_);
+    addPort(out_);
+  }
+
+ protected:
+  void process(EvaluationContext&) override {
+    const auto image = in_.data();
+    if (!image) throw std::runtime_error("no image");
+    const auto* mode = static_cast<const OptionProperty*>(raycaster_->property("mode"));
+    if (mode->is("mip"))
+      throw std::runtime_error("MIP over ranks is not built yet (it needs the ray's maximum as its key); "
+                               "render DVR or an isosurface with --distributed");
+    const sortlast::CompositeOp op = mode->is("iso") ? sortlast::CompositeOp::NearestDepth : sortlast::CompositeOp::Over;
+    const Camera camera = static_cast<const CameraProperty*>(raycaster_->property("camera"))->get();
+    const glm::vec3 eyeModel = glm::vec3(glm::inverse(frame_->modelToWorld) * glm::vec4(camera.eye, 1.0f));
+    const glm::vec3 eyeVoxel = eyeModel * glm::vec3(frame_->partition.dims);
+    const auto plan = sortlast::planBinarySwap(frame_->partition, eyeVoxel, image->size());
+    sortlast::Layer layer(image->size(), op);
+    layer.color = image->colors();
+    layer.key = image->depths();
+    const sortlast::Layer whole = distributed::compositeOverMpi(plan, std::move(layer), op, MPI_COMM_WORLD);
+    if (setup_.rank != plan.root) {
+      out_.setData(image);  // not written: only rank 0's pictures are
+      return;
+    }
+    auto out = std::make_shared<Image>(image->size().x, image->size().y);
+    out->colors() = whole.color;
+    out->depths() = whole.key;
+    out->setDepthRange(image->depthRange());
+    out_.setData(std::move(out));
+  }
+
+ private:
+  DistributedRender setup_;
+  RayCaster* raycaster_;
+  std::shared_ptr<Frame> frame_;
+  ImageInport in_{"image", "This rank's picture of its brick"};
+  ImageOutport out_{"image", "On rank 0, the picture of the whole volume"};
+};
+
+}  // namespace
+
+bool distributedAvailable() { return true; }
+
+MpiSession::MpiSession() {
+  MPI_Init(nullptr, nullptr);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+std::optional<std::string> rewireForSortLast(Network& net, const DistributedRender& setup) {
+  RayCaster* raycaster = nullptr;
+  for (const auto& p : net.processors())
+    if (auto* r = dynamic_cast<RayCaster*>(p.get())) {
+      if (raycaster) return "--distributed renders a workspace with one RayCaster; this one has '" + raycaster->id() +
+                            "' and '" + r->id() + "'";
+      raycaster = r;
+    }
+  if (!raycaster) return "--distributed needs a RayCaster in the workspace, and it has none";
+  Inport* volumeIn = raycaster->inport("volume");
+  Outport* imageOut = raycaster->outport("image");
+  Outport* source = nullptr;
+  std::vector<Inport*> consumers;
+  for (const Connection& c : net.connections()) {
+    if (c.to == volumeIn) source = c.from;
+    if (c.from == imageOut) consumers.push_back(c.to);
+  }
+  if (!source) return "the RayCaster '" + raycaster->id() + "' has no volume connected";
+  auto frame = std::make_shared<Frame>();
+  auto& keep = net.add(std::make_unique<KeepBrick>(setup, raycaster, frame), net.uniqueId("keep_brick"));
+  auto& composite = net.add(std::make_unique<SortLastComposite>(setup, raycaster, frame), net.uniqueId("sort_last"));
+  net.disconnect(*source, *volumeIn);
+  net.connect(*source, *keep.inport("volume"));
+  net.connect(*keep.outport("volume"), *volumeIn);
+  for (Inport* to : consumers) {
+    net.disconnect(*imageOut, *to);
+    net.connect(*composite.outport("image"), *to);
+  }
+  net.connect(*imageOut, *composite.inport("image"));
+  return std::nullopt;
+}
+
+#else
+
+bool distributedAvailable() { return false; }
+
+MpiSession::MpiSession() {
+  throw std::runtime_error("--distributed: this voxflow was built without MPI (install libopenmpi-dev and configure again)");
+}
+
+MpiSession::~MpiSession() = default;
+
+std::optional<std::string> rewireForSortLast(Network&, const DistributedRender&) {
+  return "this voxflow was built without MPI (install libopenmpi-dev and configure again)";
+}
+
+#endif
+
+}  // namespace voxflow::cli

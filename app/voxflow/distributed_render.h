@@ -1,0 +1,53 @@
+#pragma once
+// `mpirun -np N voxflow render --distributed WORKSPACE`: every rank loads the
+// same workspace, and before it is evaluated the network is rewired around
+// its one RayCaster:
+//
+//   source -> KeepBrick -> RayCaster -> SortLastComposite -> (what followed)
+//
+// KeepBrick splits the volume among the ranks (sortlast/kd_partition.h),
+// keeps this rank's brick and ghost layers (a reader that reads the whole)
+// and sets the RayCaster's region to the brick; SortLastComposite composites
+// the ranks' pictures over MPI (binary swap, in visibility order from the
+// camera), so that on rank 0 the processors after the ray caster (cross-hair,
+// edges, legends) see the picture of the whole volume; rank 0 writes the PNGs.
+// DVR and isosurfaces; MIP needs the ray's maximum as its key, which the ray
+// caster does not output yet, and is refused.
+#include <optional>
+#include <string>
+
+namespace voxflow {
+class Network;
+}
+
+namespace voxflow::cli {
+
+struct DistributedRender {
+  int rank = 0;
+  int ranks = 1;
+  int ghost = 2;  // sortlast::kGhostForGradients
+};
+
+// Whether this voxflow was built with MPI.
+bool distributedAvailable();
+
+// MPI for the life of the object (MPI_Init, MPI_Finalize); throws
+// std::runtime_error in a voxflow built without MPI.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+
+ private:
+  int rank_ = 0;
+  int ranks_ = 1;
+};
+
+// Rewires `net` as above; returns why it cannot be (no RayCaster, two, ...).
+std::optional<std::string> rewireForSortLast(Network& net, const DistributedRender& setup);
+
+}  // namespace voxflow::cli

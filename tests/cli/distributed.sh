@@ -1,0 +1,51 @@
+# `mpirun -np N voxflow render --distributed`: the picture of 2, 3 and 4
+# ranks against the single-process render (DVR and isosurface within 2/255),
+# the seam without ghost layers (so the check can fail), MIP refused with a
+# message. Skipped (77) without mpirun or in a voxflow built without MPI.
+source "$(dirname "$0")/lib.sh"
+command -v mpirun >/dev/null || { echo "SKIP: no mpirun (openmpi-bin: scripts/install-deps.sh)"; exit 77; }
+if "$VOXFLOW" render --help | grep -q -- "--distributed" &&
+   "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/probe" --size 8x8 2>&1 | grep -q "without MPI"; then
+  echo "SKIP: this voxflow was built without MPI"; exit 77
+fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_plm=isolated
+export OMPI_MCA_rmaps_base_oversubscribe=1 LP_NUM_THREADS=1
+mpi() { timeout 120 mpirun --oversubscribe "$@"; }
+
+# within MAX REFERENCE PICTURE: every channel of every pixel within MAX/255.
+within() {
+  python3 - "$@" <<'PY'
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "cli"))
+from png_pixels import read_png
+limit, a, b = int(sys.argv[1]), read_png(sys.argv[2]), read_png(sys.argv[3])
+largest = max(abs(p - q) for ra, rb in zip(a, b) for pa, pb in zip(ra, rb) for p, q in zip(pa, pb))
+lit = sum(1 for row in a for px in row if px[3] > 0 and max(px[:3]) > 40)
+print(f"  largest difference {largest}/255, {lit} lit pixels")
+sys.exit(0 if largest <= limit and lit > 100 else 1)
+PY
+}
+export SRC
+DVR=(--size 48x48 --set raycaster.early_termination=1)
+expect 0 "single-process DVR" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --out "$TMP/one" "${DVR[@]}"
+for n in 2 3 4; do
+  expect 0 "DVR over $n ranks" -- mpi -np "$n" "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/dvr$n" "${DVR[@]}"
+  if within 2 "$TMP/one/canvas.png" "$TMP/dvr$n/canvas.png"; then echo "ok: $n ranks: DVR within 2/255"
+  else echo "FAIL: $n ranks: DVR differs by more than 2/255"; failures=$((failures + 1)); fi
+done
+# The seam: at 64x64 pixels the first cut (x = 80 of 160 voxels) crosses lit heart.
+SEAM=(--size 64x64 --set raycaster.early_termination=1)
+expect 0 "single-process DVR at 64x64" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --out "$TMP/one64" "${SEAM[@]}"
+expect 0 "DVR over 2 ranks without ghost layers" -- mpi -np 2 "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --ghost 0 --out "$TMP/seam" "${SEAM[@]}"
+if within 8 "$TMP/one64/canvas.png" "$TMP/seam/canvas.png"; then echo "FAIL: no seam without ghost layers: the check cannot fail"; failures=$((failures + 1))
+else echo "ok: without ghost layers the seam shows"; fi
+
+expect 0 "single-process isosurface" -- "$VOXFLOW" render "$SRC/workspaces/isosurface.json" --out "$TMP/iso1" --size 48x48
+expect 0 "isosurface over 3 ranks" -- mpi -np 3 "$VOXFLOW" render "$SRC/workspaces/isosurface.json" --distributed --out "$TMP/iso3" --size 48x48
+if within 2 "$TMP/iso1/canvas.png" "$TMP/iso3/canvas.png"; then echo "ok: 3 ranks: isosurface within 2/255"
+else echo "FAIL: 3 ranks: the isosurface differs by more than 2/255"; failures=$((failures + 1)); fi
+
+expect 1 "MIP over ranks is refused" -- mpi -np 2 "$VOXFLOW" render "$SRC/workspaces/mip.json" --distributed --out "$TMP/mip" --size 16x16
+contains "$TMP/err" "MIP over ranks is not built yet" "says why"
+expect 2 "--ghost without --distributed" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --ghost 1 --out "$TMP/x"
+finish
