@@ -12,7 +12,7 @@ namespace {
 const char* kUsageText = R"(usage: voxflow COMMAND [ARGS...]
 
 Commands:
-  render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]...
+  render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]... [--distributed]
                        evaluate a workspace headlessly and write DIR/<canvas id>.png per canvas
   batch MANIFEST --out DIR [--jobs N] [--index I|I:STRIDE] [--plugin F]...
                        render every job of a manifest (JSON or CSV) into DIR/<job>/<canvas id>.png

@@ -1,12 +1,18 @@
 # `mpirun -np N voxflow render --distributed`: the picture of 2, 3 and 4
 # ranks against the single-process render (DVR and isosurface within 2/255),
 # the seam without ghost layers (so the check can fail), MIP refused with a
-# message. Skipped (77) without mpirun or in a voxflow built without MPI.
+# message. Skipped (77) without mpirun, in a voxflow built without MPI and
+# under AddressSanitizer.
 source "$(dirname "$0")/lib.sh"
 command -v mpirun >/dev/null || { echo "SKIP: no mpirun (openmpi-bin: scripts/install-deps.sh)"; exit 77; }
 if "$VOXFLOW" render --help | grep -q -- "--distributed" &&
    "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/probe" --size 8x8 2>&1 | grep -q "without MPI"; then
   echo "SKIP: this voxflow was built without MPI"; exit 77
+fi
+# Open MPI's memory hooks and AddressSanitizer's interceptors have not been
+# tried together here; the plain build runs this test.
+if { nm "$VOXFLOW" 2>/dev/null; nm -D "$VOXFLOW" 2>/dev/null; } | grep -q __asan_init; then
+  echo "SKIP: an AddressSanitizer build (the plain build runs this test)"; exit 77
 fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_plm=isolated
 export OMPI_MCA_rmaps_base_oversubscribe=1 LP_NUM_THREADS=1
