@@ -10,9 +10,9 @@
 #    full 1024x1024 layers with 1, 2 and 4 ranks: seconds on rank 0 and bytes
 #    sent per rank against the image size (target: at most 2x). On a machine
 #    with fewer cores than ranks this is oversubscribed: say so with the figure.
-# 3. per-message cost: the same at 2 ranks for 64x64 and 1024x1024 gives the
-#    latency and the bandwidth of one message (a line through two points),
-#    the inputs of the 8-64 node model in docs/scale.md.
+# 3. the share of compositing in a 4-rank 1024x1024 frame (target: at most
+#    10 %), and strong and weak scaling of `voxflow render --distributed`
+#    over 1, 2 and 4 ranks.
 # Prints the date and load average before and after; figures for
 # docs/performance.md must come from an idle machine (load below 0.5).
 set -euo pipefail
@@ -65,17 +65,20 @@ c = json.loads(sys.argv[3])["seconds"]
 print(f"1024x1024 DVR: one process {render:.2f} s (process start included); 4 ranks: render/4 {render / 4:.2f} s + "
       f"composite {c:.3f} s: compositing {100 * c / (render / 4 + c):.0f} % of the frame (target <= 10 %)")
 PY
-  small=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 64x64)
-  large=$(mpirun --oversubscribe -np 2 "$CHECK" --bench 1024x1024)
-  python3 - "$small" "$large" <<'PY'
-import json, sys
-s, l = (json.loads(a) for a in sys.argv[1:])
-# At 2 ranks binary swap is one exchange of half the image plus the gather of the other half.
-bs, bl = s["bytes_sent"][1], l["bytes_sent"][1]
-beta = (l["seconds"] - s["seconds"]) / (bl - bs)
-alpha = max(s["seconds"] - beta * bs, 0.0) / 2
-print(f"per message: latency {alpha * 1e6:.1f} us, {1 / beta / 1e9:.2f} GB/s (shared memory, this machine)")
-PY
+  # Strong scaling: one 256x256 DVR frame of the 160^3 heart over 1, 2, 4
+  # ranks; weak scaling: the phantom grows with the ranks (voxels per rank
+  # about 100^3). Whole runs, process start and volume making included.
+  for n in 1 2 4; do
+    s0=$(now)
+    mpirun --oversubscribe -np $n "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/strong$n" \
+      --size 256x256 >/dev/null
+    s1=$(now)
+    size=$(python3 -c "print(round(100 * $n ** (1 / 3)))")
+    mpirun --oversubscribe -np $n "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/weak$n" \
+      --size 256x256 --set source.phantom_size=$size >/dev/null
+    s2=$(now)
+    python3 -c "print(f'render --distributed, {$n} rank(s) on $(nproc) cores: strong (160^3) {$s1 - $s0:.2f} s, weak ({$size}^3) {$s2 - $s1:.2f} s')"
+  done
 else
   echo "compositing: skipped (no $CHECK or no mpirun; configure with libopenmpi-dev installed)"
 fi
