@@ -74,25 +74,44 @@ class SortLastComposite : public Processor {
     const auto image = in_.data();
     if (!image) throw std::runtime_error("no image");
     const auto* mode = static_cast<const OptionProperty*>(raycaster_->property("mode"));
-    if (mode->is("mip"))
-      throw std::runtime_error("MIP over ranks is not built yet (it needs the ray's maximum as its key); "
-                               "render DVR or an isosurface with --distributed");
-    const sortlast::CompositeOp op = mode->is("iso") ? sortlast::CompositeOp::NearestDepth : sortlast::CompositeOp::Over;
+    const sortlast::CompositeOp op = mode->is("iso")   ? sortlast::CompositeOp::NearestDepth
+                                     : mode->is("mip") ? sortlast::CompositeOp::Max
+                                                       : sortlast::CompositeOp::Over;
     const Camera camera = static_cast<const CameraProperty*>(raycaster_->property("camera"))->get();
     const glm::vec3 eyeModel = glm::vec3(glm::inverse(frame_->modelToWorld) * glm::vec4(camera.eye, 1.0f));
     const glm::vec3 eyeVoxel = eyeModel * glm::vec3(frame_->partition.dims);
     const auto plan = sortlast::planBinarySwap(frame_->partition, eyeVoxel, image->size());
     sortlast::Layer layer(image->size(), op);
     layer.color = image->colors();
-    layer.key = image->depths();
+    // MIP composites by the ray's maximum, the others by depth.
+    layer.key = op == sortlast::CompositeOp::Max ? raycaster_->regionKeys() : image->depths();
+    if (layer.key.size() != layer.color.size())
+      throw std::runtime_error("the RayCaster gave no keys for its MIP picture");
+    // MIP: the winner's depth too, as the colour of a second composite by
+    // the same keys (a max only selects, so the depth comes through exact).
+    sortlast::Layer depthLayer;
+    if (op == sortlast::CompositeOp::Max) {
+      depthLayer = sortlast::Layer(image->size(), op);
+      depthLayer.key = layer.key;
+      for (std::size_t i = 0; i < depthLayer.color.size(); ++i)
+        if (layer.key[i] != sortlast::emptyKey(op)) depthLayer.color[i] = glm::vec4(image->depths()[i], 0, 0, 0);
+    }
     const sortlast::Layer whole = distributed::compositeOverMpi(plan, std::move(layer), op, MPI_COMM_WORLD);
+    sortlast::Layer wholeDepth;
+    if (op == sortlast::CompositeOp::Max)
+      wholeDepth = distributed::compositeOverMpi(plan, std::move(depthLayer), op, MPI_COMM_WORLD);
     if (setup_.rank != plan.root) {
       out_.setData(image);  // not written: only rank 0's pictures are
       return;
     }
     auto out = std::make_shared<Image>(image->size().x, image->size().y);
     out->colors() = whole.color;
-    out->depths() = whole.key;
+    if (op == sortlast::CompositeOp::Max) {
+      for (std::size_t i = 0; i < whole.color.size(); ++i)
+        out->depths()[i] = whole.key[i] != sortlast::emptyKey(op) && whole.color[i].a > 0.0f ? wholeDepth.color[i].r : 1.0f;
+    } else {
+      out->depths() = whole.key;
+    }
     out->setDepthRange(image->depthRange());
     out_.setData(std::move(out));
   }

@@ -30,7 +30,7 @@ printing each path. DIR defaults to the current folder and is created if needed.
                          (only in a voxflow built with Python)
   --distributed          under mpirun: every rank renders its brick of the volume and
                          the pictures are composited; rank 0 writes the PNGs
-                         (DVR and isosurfaces; a voxflow built with MPI; docs/scale.md)
+                         (a voxflow built with MPI; docs/scale.md)
   --ghost N              with --distributed: ghost layers around each brick (default 2)
 )";
 

@@ -1,7 +1,7 @@
 # `mpirun -np N voxflow render --distributed`: the picture of 2, 3 and 4
-# ranks against the single-process render (DVR and isosurface within 2/255),
-# the seam without ghost layers (so the check can fail), MIP refused with a
-# message. Skipped (77) without mpirun, in a voxflow built without MPI and
+# ranks against the single-process render (MIP identical, DVR and
+# isosurface within 2/255), and the seam without ghost layers (so the check
+# can fail). Skipped (77) without mpirun, in a voxflow built without MPI and
 # under AddressSanitizer.
 source "$(dirname "$0")/lib.sh"
 command -v mpirun >/dev/null || { echo "SKIP: no mpirun (openmpi-bin: scripts/install-deps.sh)"; exit 77; }
@@ -51,7 +51,12 @@ expect 0 "isosurface over 3 ranks" -- mpi -np 3 "$VOXFLOW" render "$SRC/workspac
 if within 2 "$TMP/iso1/canvas.png" "$TMP/iso3/canvas.png"; then echo "ok: 3 ranks: isosurface within 2/255"
 else echo "FAIL: 3 ranks: the isosurface differs by more than 2/255"; failures=$((failures + 1)); fi
 
-expect 1 "MIP over ranks is refused" -- mpi -np 2 "$VOXFLOW" render "$SRC/workspaces/mip.json" --distributed --out "$TMP/mip" --size 16x16
-contains "$TMP/err" "MIP over ranks is not built yet" "says why"
+# MIP composites by the ray's maximum: the same samples, so the same picture.
+expect 0 "single-process MIP" -- "$VOXFLOW" render "$SRC/workspaces/mip.json" --out "$TMP/mip1" --size 40x40
+for n in 2 3 4; do
+  expect 0 "MIP over $n ranks" -- mpi -np "$n" "$VOXFLOW" render "$SRC/workspaces/mip.json" --distributed --out "$TMP/mip$n" --size 40x40
+  if within 0 "$TMP/mip1/canvas.png" "$TMP/mip$n/canvas.png"; then echo "ok: $n ranks: MIP identical"
+  else echo "FAIL: $n ranks: the MIP differs"; failures=$((failures + 1)); fi
+done
 expect 2 "--ghost without --distributed" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --ghost 1 --out "$TMP/x"
 finish

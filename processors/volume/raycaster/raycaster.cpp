@@ -455,7 +455,34 @@ void RayCaster::process(EvaluationContext& ctx) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
-  if (!ctx.deadline) {
+  const bool keyed = region_ && mode_.is("mip");
+  if (keyed) {
+    // One draw into the target's colour and depth and the key (a region's
+    // picture is one part of a sort-last frame: never in bands).
+    if (keySize_ != size || !keyFramebuffer_) {
+      keyTexture_ = gl::Texture::create2D(GL_R32F, size);
+      keyTexture_.setFilter(GL_NEAREST, GL_NEAREST);
+      keyFramebuffer_ = gl::Framebuffer::create();
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT0, target_->colorTexture());
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT1, target_->depthTexture());
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT2, keyTexture_);
+      keyFramebuffer_.setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2});
+      keyFramebuffer_.checkComplete();
+      keySize_ = size;
+    }
+    target_->clear(glm::vec4(0.0f), 1.0f);
+    keyFramebuffer_.bind();
+    glViewport(0, 0, size.x, size.y);
+    pass_->draw(p);
+    regionKeys_.resize(static_cast<std::size_t>(size.x) * size.y);
+    keyTexture_.download(GL_RED, GL_FLOAT, std::as_writable_bytes(std::span(regionKeys_)));
+    // Rows top to bottom, as the Image's.
+    for (int y = 0; y < size.y / 2; ++y)
+      std::swap_ranges(regionKeys_.begin() + static_cast<std::ptrdiff_t>(y) * size.x,
+                       regionKeys_.begin() + static_cast<std::ptrdiff_t>(y + 1) * size.x,
+                       regionKeys_.begin() + static_cast<std::ptrdiff_t>(size.y - 1 - y) * size.x);
+  } else if (!ctx.deadline) {
+    regionKeys_.clear();
     target_->clear(glm::vec4(0.0f), 1.0f);
     target_->bind();
     pass_->draw(p);

@@ -18,6 +18,11 @@
 in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outDepth;
+#if defined(REGION) && defined(MODE_MIP)
+// Sort-last MIP: the ray's maximum (raw), the key the ranks composite by;
+// minus infinity where this region took no sample.
+layout(location = 2) out float outKey;
+#endif
 
 #if defined(PACKED)
 // The packed volume (pack_volume.glsl): rgb normal * confidence, a value.
@@ -327,6 +332,9 @@ void main() {
   float alpha = c.a;
   outColor = vec4(c.rgb * alpha, alpha);
   outDepth = alpha > 0.0 ? normalizedDepth(tEnter + (float(maxIndex) + 0.5) * stepLength) : 1.0;
+#if defined(REGION)
+  outKey = maxIndex >= 0 ? m : uintBitsToFloat(0xff800000u);
+#endif
 #if defined(HIGHLIGHT)
   if (cutIndex >= 0) {
     outColor = vec4(highlightColor, 1.0);

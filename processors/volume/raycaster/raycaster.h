@@ -183,6 +183,7 @@
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/color_property.h"
+#include "voxflow/gl/framebuffer.h"
 #include "voxflow/gl/fullscreen_pass.h"
 #include "voxflow/gl/program.h"
 #include "voxflow/gl/render_target.h"
@@ -219,6 +220,10 @@ class RayCaster : public Processor {
   // a property: whoever splits the work sets it; nullopt takes everything.
   // Rebuilds the shader (REGION).
   void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox);
+  // With a region in MIP mode: each pixel's maximum (raw sample units, rows
+  // top to bottom, minus infinity where the region took no sample) of the
+  // last picture, the key that MIP pictures of regions composite by.
+  const std::vector<float>& regionKeys() const { return regionKeys_; }
 
   // The pieces of a ray's setup shared by the shader and the tests.
   // (near, far) distances from `camera`'s eye to the bounding sphere of
@@ -298,6 +303,11 @@ class RayCaster : public Processor {
   bool programPacked_ = false;    // ... with PACKED
   bool programSkips_ = false;     // ... with SKIP
   std::optional<std::pair<glm::vec3, glm::vec3>> region_;  // setRegion
+  // Region + MIP: the target's two textures and the key, drawn at once.
+  gl::Texture keyTexture_;
+  gl::Framebuffer keyFramebuffer_;
+  glm::ivec2 keySize_{0};
+  std::vector<float> regionKeys_;
   // The DVR table's opacity bytes (for the empty-space map) and a counter
   // that changes whenever the table is rebuilt.
   std::vector<std::uint8_t> tableAlpha_;
