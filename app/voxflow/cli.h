@@ -34,6 +34,10 @@ struct Options {
   std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
   std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
   std::vector<std::filesystem::path> inputsWithin;  // --inputs-within DIR (repeatable)
+  std::optional<std::string> jobs;             // --jobs N (batch)
+  std::optional<std::string> index;            // --index I[:STRIDE] (batch)
+  bool distributed = false;                    // --distributed (render, under mpirun)
+  std::optional<std::string> ghost;            // --ghost N (render --distributed)
   bool help = false;
 };
 
@@ -54,5 +58,6 @@ int versionCommand(const std::vector<std::string>& args);
 int newProcessorCommand(const std::vector<std::string>& args);
 int newReaderCommand(const std::vector<std::string>& args);
 int formatsCommand(const std::vector<std::string>& args);
+int batchCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

@@ -123,6 +123,7 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   if (programClips_) defines.push_back("CLIP");
   if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
   if (programGeometry_) defines.push_back("GEOMETRY");
+  if (region_) defines.push_back("REGION");
   program_ = gl::Program();  // a failed build leaves no stale program behind
   program_ = gl::buildProgram(shaderSources(), gl::kFullscreenVertexShader, "volume/raycaster/raycaster.frag", defines);
   ++programBuilds_;
@@ -328,6 +329,12 @@ bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
   return false;
 }
 
+void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox) {
+  if (modelBox == region_) return;
+  region_ = modelBox;
+  invalidate(InvalidationLevel::InvalidResources);
+}
+
 void RayCaster::process(EvaluationContext& ctx) {
   requireGl(ctx);
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
@@ -433,6 +440,10 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("clipNormalWorld", normal);
   p.setUniform("highlightHalfThickness", 0.5f * planeHighlightThickness_.get());
   p.setUniform("highlightColor", glm::vec3(planeHighlightColor_.get()));
+  if (region_) {
+    p.setUniform("regionLo", region_->first);
+    p.setUniform("regionHi", region_->second);
+  }
   if (geometry) {
     geometryColor_.bind(3);
     geometryDepth_.bind(4);
@@ -445,7 +456,34 @@ void RayCaster::process(EvaluationContext& ctx) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
-  if (!ctx.deadline) {
+  const bool keyed = region_ && mode_.is("mip");
+  if (keyed) {
+    // One draw into the target's colour and depth and the key (a region's
+    // picture is one part of a sort-last frame: never in bands).
+    if (keySize_ != size || !keyFramebuffer_) {
+      keyTexture_ = gl::Texture::create2D(GL_R32F, size);
+      keyTexture_.setFilter(GL_NEAREST, GL_NEAREST);
+      keyFramebuffer_ = gl::Framebuffer::create();
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT0, target_->colorTexture());
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT1, target_->depthTexture());
+      keyFramebuffer_.attach(GL_COLOR_ATTACHMENT2, keyTexture_);
+      keyFramebuffer_.setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2});
+      keyFramebuffer_.checkComplete();
+      keySize_ = size;
+    }
+    target_->clear(glm::vec4(0.0f), 1.0f);
+    keyFramebuffer_.bind();
+    glViewport(0, 0, size.x, size.y);
+    pass_->draw(p);
+    regionKeys_.resize(static_cast<std::size_t>(size.x) * size.y);
+    keyTexture_.download(GL_RED, GL_FLOAT, std::as_writable_bytes(std::span(regionKeys_)));
+    // Rows top to bottom, as the Image's.
+    for (int y = 0; y < size.y / 2; ++y)
+      std::swap_ranges(regionKeys_.begin() + static_cast<std::ptrdiff_t>(y) * size.x,
+                       regionKeys_.begin() + static_cast<std::ptrdiff_t>(y + 1) * size.x,
+                       regionKeys_.begin() + static_cast<std::ptrdiff_t>(size.y - 1 - y) * size.x);
+  } else if (!ctx.deadline) {
+    regionKeys_.clear();
     target_->clear(glm::vec4(0.0f), 1.0f);
     target_->bind();
     pass_->draw(p);

@@ -169,18 +169,21 @@
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
-// HIGHLIGHT, GEOMETRY), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
+// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
 // (the compute shader that packs the volume).
 #include <cstdint>
 #include <map>
 #include <vector>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 
 #include "volume/auto_opacity.h"
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/color_property.h"
+#include "voxflow/gl/framebuffer.h"
 #include "voxflow/gl/fullscreen_pass.h"
 #include "voxflow/gl/program.h"
 #include "voxflow/gl/render_target.h"
@@ -209,6 +212,18 @@ class RayCaster : public Processor {
   int emptySpaceBuildCount() const { return emptySpaceBuilds_; }
   // The share of bricks the last map lets a ray skip (MIP: at its lowest level).
   float skippableBrickFraction() const { return skippable_; }
+
+  // Sort-last rendering (framework/voxflow/sortlast/): take only the samples
+  // inside `modelBox` (lo, hi: part of the volume's unit cube), on the whole
+  // volume's sample lattice, so that the pictures of the parts composite
+  // (front to back, in visibility order) into the picture of the whole. Not
+  // a property: whoever splits the work sets it; nullopt takes everything.
+  // Rebuilds the shader (REGION).
+  void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox);
+  // With a region in MIP mode: each pixel's maximum (raw sample units, rows
+  // top to bottom, minus infinity where the region took no sample) of the
+  // last picture, the key that MIP pictures of regions composite by.
+  const std::vector<float>& regionKeys() const { return regionKeys_; }
 
   // The pieces of a ray's setup shared by the shader and the tests.
   // (near, far) distances from `camera`'s eye to the bounding sphere of
@@ -287,6 +302,12 @@ class RayCaster : public Processor {
   bool programGeometry_ = false;  // ... with GEOMETRY
   bool programPacked_ = false;    // ... with PACKED
   bool programSkips_ = false;     // ... with SKIP
+  std::optional<std::pair<glm::vec3, glm::vec3>> region_;  // setRegion
+  // Region + MIP: the target's two textures and the key, drawn at once.
+  gl::Texture keyTexture_;
+  gl::Framebuffer keyFramebuffer_;
+  glm::ivec2 keySize_{0};
+  std::vector<float> regionKeys_;
   // The DVR table's opacity bytes (for the empty-space map) and a counter
   // that changes whenever the table is rebuilt.
   std::vector<std::uint8_t> tableAlpha_;

@@ -1,0 +1,103 @@
+#include "voxflow/sortlast/compositing.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace voxflow::sortlast {
+namespace {
+
+// One pixel: the front one and the back one, in that order. A template, so
+// that the mode is chosen once per piece, not once per pixel.
+template <CompositeOp op>
+void combinePixel(glm::vec4& color, float& key, glm::vec4 frontColor, float frontKey, glm::vec4 backColor,
+                  float backKey) {
+  if constexpr (op == CompositeOp::Over) {
+    color = frontColor + (1.0f - frontColor.a) * backColor;
+    key = frontKey < 1.0f ? frontKey : backKey;
+  } else {
+    // Max: the greater wins; Min and NearestDepth: the smaller. A tie keeps the front.
+    const bool back = op == CompositeOp::Max ? backKey > frontKey : backKey < frontKey;
+    color = back ? backColor : frontColor;
+    key = back ? backKey : frontKey;
+  }
+}
+
+template <CompositeOp op>
+void combineAll(Layer& layer, const Piece& piece, bool pieceInFront) {
+  const Rect& r = piece.rect;
+  const float* d = piece.data.data();
+  for (int y = r.lo.y; y < r.hi.y; ++y) {
+    std::size_t i = layer.at(r.lo.x, y);
+    for (int x = r.lo.x; x < r.hi.x; ++x, ++i, d += 5) {
+      const glm::vec4 pc(d[0], d[1], d[2], d[3]);
+      const glm::vec4 c = layer.color[i];
+      const float key = layer.key[i];
+      if (pieceInFront) combinePixel<op>(layer.color[i], layer.key[i], pc, d[4], c, key);
+      else combinePixel<op>(layer.color[i], layer.key[i], c, key, pc, d[4]);
+    }
+  }
+}
+
+}  // namespace
+
+float emptyKey(CompositeOp op) {
+  switch (op) {
+    case CompositeOp::Max: return -std::numeric_limits<float>::infinity();
+    case CompositeOp::Min: return std::numeric_limits<float>::infinity();
+    case CompositeOp::NearestDepth:
+    case CompositeOp::Over: return 1.0f;
+  }
+  return 1.0f;
+}
+
+Layer::Layer(glm::ivec2 s, CompositeOp op)
+    : size(s),
+      color(static_cast<std::size_t>(s.x) * s.y, glm::vec4(0.0f)),
+      key(static_cast<std::size_t>(s.x) * s.y, emptyKey(op)) {}
+
+bool isEmptyPixel(const Layer& layer, std::size_t i, CompositeOp op) {
+  return layer.key[i] == emptyKey(op) && layer.color[i] == glm::vec4(0.0f);
+}
+
+Rect visibleRect(const Layer& layer, const Rect& region, CompositeOp op) {
+  Rect r{glm::ivec2(std::numeric_limits<int>::max()), glm::ivec2(std::numeric_limits<int>::min())};
+  for (int y = region.lo.y; y < region.hi.y; ++y)
+    for (int x = region.lo.x; x < region.hi.x; ++x)
+      if (!isEmptyPixel(layer, layer.at(x, y), op)) {
+        r.lo = glm::min(r.lo, glm::ivec2(x, y));
+        r.hi = glm::max(r.hi, glm::ivec2(x + 1, y + 1));
+      }
+  return r.empty() ? Rect{} : r;
+}
+
+Piece cut(const Layer& layer, const Rect& rect) {
+  Piece p;
+  p.rect = rect;
+  if (rect.empty()) return p;
+  p.data.resize(static_cast<std::size_t>(rect.pixels()) * 5);
+  float* d = p.data.data();
+  for (int y = rect.lo.y; y < rect.hi.y; ++y) {
+    std::size_t i = layer.at(rect.lo.x, y);
+    for (int x = rect.lo.x; x < rect.hi.x; ++x, ++i, d += 5) {
+      const glm::vec4& c = layer.color[i];
+      d[0] = c.r;
+      d[1] = c.g;
+      d[2] = c.b;
+      d[3] = c.a;
+      d[4] = layer.key[i];
+    }
+  }
+  return p;
+}
+
+void combine(Layer& layer, const Piece& piece, CompositeOp op, bool pieceInFront) {
+  if (piece.rect.empty()) return;
+  switch (op) {
+    case CompositeOp::Max: return combineAll<CompositeOp::Max>(layer, piece, pieceInFront);
+    case CompositeOp::Min: return combineAll<CompositeOp::Min>(layer, piece, pieceInFront);
+    case CompositeOp::NearestDepth: return combineAll<CompositeOp::NearestDepth>(layer, piece, pieceInFront);
+    case CompositeOp::Over: return combineAll<CompositeOp::Over>(layer, piece, pieceInFront);
+  }
+}
+
+}  // namespace voxflow::sortlast
