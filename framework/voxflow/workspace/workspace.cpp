@@ -388,9 +388,10 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
   }
   for (const auto& [key, value] : ws->items()) {
     if (key != "format" && key != "version" && key != "processors" && key != "connections" && key != "links" &&
-        key != "time" && key != "modules" && key != "editor")
+        key != "time" && key != "modules" && key != "editor" && key != "animation")
       problems.add("/" + key, "unknown section '" + key +
-                                  "' (known: format, version, processors, connections, links, time, modules, editor)");
+                                  "' (known: format, version, processors, connections, links, time, modules, editor, "
+                                  "animation)");
   }
   // A section by reference (json::value() would copy it), [] when absent.
   auto section = [&](const char* key) -> const json& {
@@ -415,6 +416,11 @@ LoadedWorkspace load(const json& input, const ojson* ordered, const ProcessorReg
     // The editor's own state (its layout): kept as it is, read only by the editor.
     if (editor->is_object()) result.network->editorData() = *editor;
     else problems.add("/editor", "must be an object, not " + jsonTypeName(*editor));
+  }
+  if (auto section = ws->find("animation"); section != ws->end()) {
+    auto anim = animation::animationFromJson(*section, result.problems);
+    animation::checkAnimation(anim, *result.network, result.problems);
+    result.animation = std::move(anim);
   }
   return result;
 }
@@ -535,7 +541,7 @@ ojson compositeDefinitionToJson(const Composite& c, const ProcessorRegistry& reg
 }  // namespace
 
 nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegistry& registry,
-                                       const SerializeContext& ctx) {
+                                       const SerializeContext& ctx, const animation::Animation* animation) {
   ojson ws;
   ws["format"] = kWorkspaceFormat;
   ws["version"] = kWorkspaceVersion;
@@ -549,11 +555,13 @@ nlohmann::ordered_json workspaceToJson(const Network& net, const ProcessorRegist
   }
   for (const auto& [name, version] : used) ws["modules"][name] = version;
   if (!net.editorData().empty()) ws["editor"] = ojson::parse(net.editorData().dump());
+  if (animation) ws["animation"] = animation::animationToJson(*animation);
   return ws;
 }
 
-std::string workspaceToText(const Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx) {
-  return workspaceToJson(net, registry, ctx).dump(2) + "\n";
+std::string workspaceToText(const Network& net, const ProcessorRegistry& registry, const SerializeContext& ctx,
+                            const animation::Animation* animation) {
+  return workspaceToJson(net, registry, ctx, animation).dump(2) + "\n";
 }
 
 nlohmann::ordered_json compositeToJson(const Composite& composite, const ProcessorRegistry& registry,
@@ -588,9 +596,10 @@ std::vector<Problem> replacePlaceholders(Network& net, const ProcessorRegistry& 
   return result;
 }
 
-void saveWorkspace(const Network& net, const ProcessorRegistry& registry, const std::filesystem::path& file) {
+void saveWorkspace(const Network& net, const ProcessorRegistry& registry, const std::filesystem::path& file,
+                   const animation::Animation* animation) {
   SerializeContext ctx{std::filesystem::absolute(file).parent_path()};
-  writeFileAtomically(file, workspaceToText(net, registry, ctx));
+  writeFileAtomically(file, workspaceToText(net, registry, ctx, animation));
 }
 
 }  // namespace voxflow

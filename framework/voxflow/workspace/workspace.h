@@ -6,7 +6,8 @@
 //                    "properties": {"phantom": "vessels"}, "editor": {"x": 40, "y": 80}}],
 //    "connections": [["source.volume", "raycaster.volume"]],
 //    "links": [{"from": "left.camera", "to": "right.camera", "both": true}],
-//    "modules": {"volume": 1, "perception": 1}}
+//    "modules": {"volume": 1, "perception": 1},
+//    "animation": {"duration": 4, "fps": 25, "tracks": [...]}}   (animation/animation.h)
 //
 // Processors are stored by stable id and type, properties by id and only
 // when they differ from the default, file paths relative to the workspace
@@ -18,11 +19,13 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "voxflow/animation/animation.h"
 #include "voxflow/graph/network.h"
 #include "voxflow/workspace/serialize_context.h"
 
@@ -43,6 +46,9 @@ struct Problem {
 struct LoadedWorkspace {
   std::unique_ptr<Network> network;  // never null; holds what could be built
   std::vector<Problem> problems;
+  // The "animation" section, checked against the network; absent when the
+  // workspace has none.
+  std::optional<animation::Animation> animation;
   bool ok() const { return problems.empty(); }
 };
 
@@ -76,10 +82,12 @@ LoadedWorkspace workspaceFromJson(const nlohmann::json& workspace, const Process
 LoadedWorkspace workspaceFromText(std::string_view text, const ProcessorRegistry& registry,
                                   const SerializeContext& ctx = {});
 
+// `animation`, when given, is saved as the "animation" section.
 nlohmann::ordered_json workspaceToJson(const Network& network, const ProcessorRegistry& registry,
-                                       const SerializeContext& ctx = {});
+                                       const SerializeContext& ctx = {},
+                                       const animation::Animation* animation = nullptr);
 std::string workspaceToText(const Network& network, const ProcessorRegistry& registry,
-                            const SerializeContext& ctx = {});
+                            const SerializeContext& ctx = {}, const animation::Animation* animation = nullptr);
 class Composite;
 // A generic composite's inside as JSON ({"network", "inports", "outports",
 // "properties"}, see composite.h), and back: builds the inside of an empty
@@ -97,6 +105,7 @@ std::vector<Problem> replacePlaceholders(Network& network, const ProcessorRegist
                                          const SerializeContext& ctx = {});
 
 // Atomic: the previous file survives any failure. Throws std::runtime_error.
-void saveWorkspace(const Network& network, const ProcessorRegistry& registry, const std::filesystem::path& file);
+void saveWorkspace(const Network& network, const ProcessorRegistry& registry, const std::filesystem::path& file,
+                   const animation::Animation* animation = nullptr);
 
 }  // namespace voxflow
