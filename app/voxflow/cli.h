@@ -2,7 +2,9 @@
 // The `voxflow` command line: one function per command, each returning the
 // process exit code (0 ok, 1 the work failed, 2 usage error).
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <set>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -33,12 +35,16 @@ struct Options {
   std::optional<glm::ivec2> size;              // --size WxH
   std::vector<std::string> sets;               // --set PROC.PROP=VALUE (repeatable)
   std::vector<std::filesystem::path> python;   // --python FILE.py (repeatable)
+  std::map<std::string, std::string> values;   // a command's own options (--fps 25), last one wins
+  std::set<std::string> flags;                 // a command's own flags without a value (--resume)
   bool help = false;
 };
 
 // Parses the arguments after the command name; `allowed` lists the options
-// the command takes ("--plugin", "--out", ...). Throws UsageError.
-Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed);
+// the command takes ("--plugin", "--out", ...; others than the common ones
+// land in Options::values), `flags` those that take no value. Throws UsageError.
+Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed,
+                     const std::vector<std::string>& flags = {});
 
 // Prints a workspace's problems, one a line, indented; past the first 100
 // only how many more there are (a hostile workspace can have 50,000).
@@ -53,5 +59,6 @@ int versionCommand(const std::vector<std::string>& args);
 int newProcessorCommand(const std::vector<std::string>& args);
 int newReaderCommand(const std::vector<std::string>& args);
 int formatsCommand(const std::vector<std::string>& args);
+int animateCommand(const std::vector<std::string>& args);
 
 }  // namespace voxflow::cli

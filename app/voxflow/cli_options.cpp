@@ -28,7 +28,8 @@ glm::ivec2 parseSize(const std::string& text) {
 
 }  // namespace
 
-Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed) {
+Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed,
+                     const std::vector<std::string>& flags) {
   Options o;
   auto takes = [&](const std::string& name) {
     return std::find(allowed.begin(), allowed.end(), name) != allowed.end();
@@ -50,6 +51,11 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
       value = a.substr(eq + 1);
       inlineValue = true;
     }
+    if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
+      if (inlineValue) throw UsageError("option " + name + " takes no value");
+      o.flags.insert(name);
+      continue;
+    }
     if (!takes(name)) throw UsageError("unknown option '" + name + "'");
     if (!inlineValue) {
       if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value");
@@ -60,6 +66,7 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
     else if (name == "--size") o.size = parseSize(value);
     else if (name == "--set") o.sets.push_back(value);
     else if (name == "--python") o.python.emplace_back(value);
+    else o.values[name] = value;
   }
   return o;
 }

@@ -14,6 +14,8 @@ const char* kUsageText = R"(usage: voxflow COMMAND [ARGS...]
 Commands:
   render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]...
                        evaluate a workspace headlessly and write DIR/<canvas id>.png per canvas
+  animate WORKSPACE --out DIR [--format png|mp4|webm|gif] [--fps F] [--frames A:B] [--resume] ...
+                       render the workspace's animation: DIR/<canvas>-00000.png per frame, a video
   validate WORKSPACE [--plugin F]...
                        check a workspace; list every problem and exit 1 if there are any
   processors [--plugin F]...
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
     if (command == "processors") return processorsCommand(args);
     if (command == "validate") return validateCommand(args);
     if (command == "render") return renderCommand(args);
+    if (command == "animate") return animateCommand(args);
     if (command == "info") return infoCommand(args);
     if (command == "plugins") return pluginsCommand(args);
     if (command == "new-processor") return newProcessorCommand(args);
