@@ -15,6 +15,7 @@ packages=(
   dpkg-dev binutils  # the SDK check: cpack -G DEB (dpkg-shlibdeps), readelf
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-nbconvert python3-nbclient python3-ipykernel
+  ffmpeg  # voxflow animate --format mp4|webm|gif (and ffprobe for its tests)
   python3-nibabel python3-pydicom  # peers: tests/python/test_peers.py reads their test data with both
 )
 

@@ -73,6 +73,27 @@ std::string fileBytes(const std::filesystem::path& file) {
   return s.str();
 }
 
+// What an export killed outright (SIGKILL, a power cut) leaves behind: the
+// temporary files of atomic writes (.NAME.tmp-PID-N) and a video's
+// .partial. Removed before an export starts, so the folder holds only
+// complete files.
+void removeLeftovers(const std::filesystem::path& dir, const std::vector<std::string>& canvases) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    bool ours = false;
+    if (const auto tmp = name.find(".tmp-"); name.starts_with(".") && tmp != std::string::npos) {
+      const std::string target = name.substr(1, tmp - 1);
+      ours = target == AnimationManifest::pathIn(dir).filename().string();
+      for (const auto& id : canvases)
+        ours = ours || (target.size() == id.size() + 10 && target.starts_with(id + "-") && target.ends_with(".png"));
+    } else if (name.ends_with(".partial")) {
+      for (const auto& id : canvases) ours = ours || name.starts_with(id + ".");
+    }
+    if (ours) std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 int animateCommand(const std::vector<std::string>& args) {
@@ -156,6 +177,7 @@ int animateCommand(const std::vector<std::string>& args) {
       }
     }
   }
+  removeLeftovers(outDir, canvasIds);
   manifest.write(outDir);
 
   StopSignals stop;
