@@ -168,6 +168,7 @@ std::vector<Problem> Document::open(const std::filesystem::path& file) {
   auto loaded = loadWorkspace(file, registry_);
   path_ = std::filesystem::absolute(file).lexically_normal();
   adopt(std::move(loaded.network));
+  animation_ = std::move(loaded.animation);
   return loaded.problems;
 }
 
@@ -175,6 +176,7 @@ std::vector<Problem> Document::restore(const std::string& text, const std::files
   auto loaded = workspaceFromText(text, registry_);
   path_ = origin;
   adopt(std::move(loaded.network));
+  animation_ = std::move(loaded.animation);
   savedState_.clear();  // restored work is unsaved
   dirty_ = true;
   return loaded.problems;
@@ -182,7 +184,7 @@ std::vector<Problem> Document::restore(const std::string& text, const std::files
 
 void Document::save(const std::filesystem::path& file) {
   commit();
-  saveWorkspace(*network_, registry_, file);
+  saveWorkspace(*network_, registry_, file, animation_ ? &*animation_ : nullptr);
   path_ = std::filesystem::absolute(file).lexically_normal();
   savedState_ = comparableState();
   dirty_ = false;
@@ -195,7 +197,9 @@ void Document::markChanged() {
 
 double Document::secondsSinceChange() const { return now() - lastChange_; }
 
-std::string Document::snapshot() const { return workspaceToText(*network_, registry_, SerializeContext{}); }
+std::string Document::snapshot() const {
+  return workspaceToText(*network_, registry_, SerializeContext{}, animation_ ? &*animation_ : nullptr);
+}
 
 bool Document::commit() {
   if (!pending_) return false;

@@ -92,6 +92,9 @@ class Document {
   const ProcessorRegistry& registry_;
   Log& log_;
   std::unique_ptr<Network> network_;
+  // The workspace's animation section, kept so that saving does not lose it
+  // (the editor has no timeline yet to change it).
+  std::optional<animation::Animation> animation_;
   unsigned generation_ = 0;
   std::vector<std::string> editedPath_;
   std::filesystem::path path_;
