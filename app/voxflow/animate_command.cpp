@@ -3,6 +3,7 @@
 // ffmpeg_pipe.h, stop_signals.h). Each frame is evaluated by RenderSession,
 // the evaluation `voxflow render --frame N` does.
 #include <charconv>
+#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -173,7 +174,11 @@ int animateCommand(const std::vector<std::string>& args) {
       for (int f : previous->done) {
         bool complete = true;
         for (const auto& id : canvasIds) complete = complete && std::filesystem::exists(outDir / frameName(id, f));
-        if (complete) manifest.done.insert(f);
+        if (complete) {
+          manifest.done.insert(f);
+          if (auto s = previous->renderSeconds.find(f); s != previous->renderSeconds.end())
+            manifest.renderSeconds[f] = s->second;
+        }
       }
     }
   }
@@ -202,16 +207,16 @@ int animateCommand(const std::vector<std::string>& args) {
       lastDone = f;
       continue;
     }
+    const auto started = std::chrono::steady_clock::now();
     animation::applyAnimationFrame(anim, session.network(), f);
     if (session.evaluate() != kOk) {
       std::cerr << "voxflow animate: frame " << f << " (" << anim.clock.timeOfFrame(f) << " s) failed\n";
       result = kFailed;
       break;
     }
-    for (auto* canvas : session.canvases()) {
-      writePng(*canvas->image(), outDir / frameName(canvas->id(), f));
-      encode(canvas->id(), *canvas->image());
-    }
+    for (auto* canvas : session.canvases()) writePng(*canvas->image(), outDir / frameName(canvas->id(), f));
+    manifest.renderSeconds[f] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    for (auto* canvas : session.canvases()) encode(canvas->id(), *canvas->image());
     manifest.done.insert(f);
     manifest.write(outDir);
     ++rendered;

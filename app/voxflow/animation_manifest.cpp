@@ -34,6 +34,8 @@ std::optional<AnimationManifest> AnimationManifest::read(const std::filesystem::
     m.animationHash = j.at("animation_hash").get<std::string>();
     m.request = j.at("request");
     for (const auto& f : j.at("done")) m.done.insert(f.get<int>());
+    if (auto seconds = j.find("render_seconds"); seconds != j.end())
+      for (const auto& [frame, s] : seconds->items()) m.renderSeconds[std::stoi(frame)] = s.get<double>();
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + " is malformed (" + e.what() + "); remove the folder to export afresh");
@@ -47,6 +49,8 @@ void AnimationManifest::write(const std::filesystem::path& dir) const {
   j["animation_hash"] = animationHash;
   j["request"] = nlohmann::ordered_json::parse(request.dump());
   j["done"] = done;
+  j["render_seconds"] = nlohmann::ordered_json::object();
+  for (const auto& [frame, s] : renderSeconds) j["render_seconds"][std::to_string(frame)] = s;
   writeFileAtomically(pathIn(dir), j.dump(1) + "\n");
 }
 

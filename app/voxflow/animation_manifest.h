@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <map>
 #include <set>
 #include <string>
 
@@ -22,6 +23,9 @@ struct AnimationManifest {
   std::string animationHash;  // the animation section as loaded (after migration)
   nlohmann::json request;     // size, fps, frames, --set, format: what changes the output
   std::set<int> done;
+  // Seconds each frame took to evaluate and write (frames rendered by this
+  // run or a run it resumed): what bench/animate_export.sh adds up.
+  std::map<int, double> renderSeconds;
 
   static std::filesystem::path pathIn(const std::filesystem::path& dir) { return dir / "animation.json"; }
   // nullopt when the folder has no manifest; throws std::runtime_error for a malformed one.

@@ -128,6 +128,39 @@ PyImage render(PyNetwork& n, const std::string& canvasId, std::optional<std::pai
   return PyImage{image, floatColor};
 }
 
+py::object animationOf(const PyNetwork& n) {
+  if (!n.animation) return py::none();
+  return fromJson(nlohmann::json::parse(animation::animationToJson(*n.animation).dump()));
+}
+
+void setAnimation(PyNetwork& n, py::handle value) {
+  if (value.is_none()) {
+    n.animation.reset();
+    return;
+  }
+  std::vector<Problem> problems;
+  auto anim = animation::animationFromJson(toJson(value), problems);
+  animation::checkAnimation(anim, *n.network, problems);
+  if (!problems.empty()) {
+    std::string msg = "the animation does not fit this network:";
+    for (const auto& p : problems) msg += "\n  " + p.toString();
+    raise(errors().workspace, msg);
+  }
+  n.animation = std::move(anim);
+}
+
+PyImage renderFrame(PyNetwork& n, int frame, const std::string& canvasId, std::optional<std::pair<int, int>> size,
+                    bool floatColor) {
+  if (!n.animation) raise(errors().render, "the network has no animation (set ws.animation first)");
+  if (frame < 0) throw py::value_error("frame must be >= 0, got " + std::to_string(frame));
+  try {
+    animation::applyAnimationFrame(*n.animation, *n.network, frame);
+  } catch (const std::runtime_error& e) {
+    raise(errors().render, e.what());
+  }
+  return render(n, canvasId, size, floatColor);
+}
+
 std::shared_ptr<PyNetwork> load(const std::shared_ptr<Session>& session, const std::filesystem::path& file) {
   auto loaded = loadWorkspace(file, session->registry);
   if (!loaded.ok()) {
@@ -137,6 +170,7 @@ std::shared_ptr<PyNetwork> load(const std::shared_ptr<Session>& session, const s
   }
   auto net = std::make_shared<PyNetwork>(session);
   net->network = std::move(loaded.network);
+  net->animation = std::move(loaded.animation);
   net->path = file;
   return net;
 }
@@ -359,14 +393,24 @@ changes raise NetworkError with the network's message.)")
 float_color=True makes .color float32 premultiplied instead of uint8 straight alpha.)")
       .def("save", [](PyNetwork& n, const std::filesystem::path& path) {
         try {
-          saveWorkspace(*n.network, n.session->registry, path);  // atomic
+          saveWorkspace(*n.network, n.session->registry, path, n.animation ? &*n.animation : nullptr);  // atomic
         } catch (const std::runtime_error& e) {
           raise(errors().workspace, e.what());
         }
         n.path = path;
       }, py::arg("path"), "Writes the workspace atomically (file paths relative to it)")
-      .def("to_json", [](const PyNetwork& n) { return workspaceToText(*n.network, n.session->registry); },
-           "The workspace as JSON text");
+      .def("to_json", [](const PyNetwork& n) {
+        return workspaceToText(*n.network, n.session->registry, {}, n.animation ? &*n.animation : nullptr);
+      }, "The workspace as JSON text")
+      .def_property("animation", &animationOf, &setAnimation,
+                    R"(The workspace's "animation" section as a dict ({"duration", "fps", "tracks": [{"target",
+"keys": [{"time", "value", "interpolation", "easing"}]}], "time"}), or None. Assigning checks it against
+the network (WorkspaceError naming every problem); None removes it. See docs/animation.md.)")
+      .def_property_readonly("frame_count", [](const PyNetwork& n) { return n.animation ? n.animation->clock.frameCount() : 0; },
+                             "How many frames the animation has (0 without one)")
+      .def("render_frame", &renderFrame, py::arg("frame"), py::arg("canvas"), py::arg("size") = py::none(),
+           py::arg("float_color") = false,
+           "Sets the network to the animation's frame and renders the canvas (the picture `voxflow animate` writes)");
 
   m.def("load", [session](const std::filesystem::path& path) { return load(session, path); }, py::arg("path"),
         "Loads a workspace file; every problem it has raises WorkspaceError (all of them in one message)");
@@ -379,6 +423,7 @@ float_color=True makes .color float32 premultiplied instead of uint8 straight al
     }
     auto net = std::make_shared<PyNetwork>(session);
     net->network = std::move(loaded.network);
+    net->animation = std::move(loaded.animation);
     return net;
   }, py::arg("text"), "Loads a workspace from JSON text");
 }

@@ -2,12 +2,14 @@
 // The pieces of the module, one per concept; module.cpp calls them in order.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <string>
 
 #include <pybind11/pybind11.h>
 
 #include "module/session.h"
+#include "voxflow/animation/animation.h"
 #include "voxflow/graph/network.h"
 
 namespace voxflow::python {
@@ -18,6 +20,8 @@ struct VOXFLOW_PYTHON_LOCAL PyNetwork {
   std::shared_ptr<Session> session;
   std::unique_ptr<Network> network;
   std::filesystem::path path;
+  // The workspace's "animation" section (ws.animation), saved with it.
+  std::optional<animation::Animation> animation;
   // One render at a time: render(size=...) sets the canvas's size, evaluates
   // (without the GIL) and takes the image; two threads interleaving those
   // steps got each other's sizes.
