@@ -140,6 +140,9 @@ int animateCommand(const std::vector<std::string>& args) {
   }
   animation::Animation anim = *session.animation();
   if (fps) anim.clock.fps = *fps;
+  if (anim.clock.duration * anim.clock.fps > animation::AnimationClock::kMaxFrames)
+    throw UsageError("--fps " + std::to_string(anim.clock.fps) + ": more than " +
+                     std::to_string(static_cast<int>(animation::AnimationClock::kMaxFrames)) + " frames");
   const int count = anim.clock.frameCount();
   if (count < 1) {
     std::cerr << file.string() << ": the animation has no frames (duration " << anim.clock.duration << " s at "

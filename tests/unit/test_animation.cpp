@@ -233,6 +233,10 @@ std::string problemsText(const LoadedWorkspace& w) {
   return s;
 }
 
+bool anyProblem(const LoadedWorkspace& w, const std::string& text) {
+  return problemsText(w).find(text) != std::string::npos;
+}
+
 }  // namespace
 
 TEST(AnimationWorkspace, SectionRoundTrips) {
@@ -277,6 +281,12 @@ TEST(AnimationWorkspace, ProblemsNameTheTrackAndKey) {
   tracks[2]["keys"][0]["interpolation"] = "linear";        // a string only steps
   tracks.push_back({{"target", "nosuch.value"}, {"keys", json::array()}});
   j["animation"]["fps"] = -1;
+  {
+    json huge = json::parse(kAnimated);
+    huge["animation"]["duration"] = 1e300;
+    huge["animation"]["fps"] = 1000;
+    EXPECT_TRUE(anyProblem(workspaceFromText(huge.dump(), r), "/animation/duration: duration times fps is more than"));
+  }
   j["animation"]["time"] = {{"frames_per_step", 2}};       // nothing drives time here
   auto w = workspaceFromText(j.dump(), r);
   const std::string text = problemsText(w);

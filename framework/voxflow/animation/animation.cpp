@@ -107,6 +107,11 @@ Animation animationFromJson(const json& section, std::vector<Problem>& problems)
       r.add("/" + name, "unknown field '" + name + "' (known: duration, fps, tracks, time)");
   if (auto d = r.positive(section, "duration", a.clock.duration)) a.clock.duration = *d;
   if (auto f = r.positive(section, "fps", a.clock.fps)) a.clock.fps = *f;
+  if (a.clock.duration * a.clock.fps > AnimationClock::kMaxFrames) {
+    r.add("/duration", "duration times fps is more than " + std::to_string(static_cast<int>(AnimationClock::kMaxFrames)) +
+                           " frames");
+    a.clock = AnimationClock{};
+  }
   if (auto tracks = section.find("tracks"); tracks != section.end()) {
     if (!tracks->is_array()) r.add("/tracks", "must be a list of {\"target\", \"keys\"}");
     else

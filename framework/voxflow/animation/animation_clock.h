@@ -6,6 +6,10 @@
 namespace voxflow::animation {
 
 struct AnimationClock {
+  // At most this many frames (over 9 hours at 30 fps): a hostile duration
+  // times fps must not overflow a frame number.
+  static constexpr double kMaxFrames = 1e6;
+
   double duration = 1.0;  // seconds
   double fps = 25.0;
 
