@@ -122,6 +122,7 @@ std::string Document::title() const {
 
 void Document::reset() {
   path_.clear();
+  animation_.reset();
   adopt(std::make_unique<Network>());
 }
 
@@ -167,16 +168,16 @@ std::vector<Problem> Document::open(const std::filesystem::path& file) {
     return {{file.string(), "cannot open the workspace file: " + *why}};
   auto loaded = loadWorkspace(file, registry_);
   path_ = std::filesystem::absolute(file).lexically_normal();
+  animation_ = std::move(loaded.animation);  // before adopt(), which records the saved state
   adopt(std::move(loaded.network));
-  animation_ = std::move(loaded.animation);
   return loaded.problems;
 }
 
 std::vector<Problem> Document::restore(const std::string& text, const std::filesystem::path& origin) {
   auto loaded = workspaceFromText(text, registry_);
   path_ = origin;
+  animation_ = std::move(loaded.animation);  // before adopt(), which records the saved state
   adopt(std::move(loaded.network));
-  animation_ = std::move(loaded.animation);
   savedState_.clear();  // restored work is unsaved
   dirty_ = true;
   return loaded.problems;
