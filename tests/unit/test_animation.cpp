@@ -79,6 +79,11 @@ TEST(AnimationTrack, NumbersAtKeysAndBetween) {
   Track bend{"p.x", {{0, json(0.0), Interpolation::CatmullRom}, {1, json(10.0), Interpolation::CatmullRom},
                      {2, json(0.0), Interpolation::CatmullRom}}};
   EXPECT_NEAR(bend.valueAt(0.5, ValueKind::Number).get<double>(), 5.625, 1e-9);  // rounds the peak at t = 1
+  // Catmull-Rom would overshoot 10 on the way into a plateau (10.625 half-way):
+  // it stays within the keys, which the property accepted.
+  Track plateau{"p.x", {{0, json(0.0), Interpolation::CatmullRom}, {1, json(10.0), Interpolation::CatmullRom},
+                        {2, json(10.0), Interpolation::CatmullRom}}};
+  for (int s = 0; s <= 20; ++s) EXPECT_LE(plateau.valueAt(1.0 + s / 20.0, ValueKind::Number).get<double>(), 10.0);
   EXPECT_LT(numberTrack(Interpolation::Linear, Easing::InOut).valueAt(1.25, ValueKind::Number).get<double>(), 12.5);
 }
 

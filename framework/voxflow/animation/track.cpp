@@ -102,7 +102,17 @@ json Track::valueAt(double time, ValueKind kind) const {
   switch (kind) {
     case ValueKind::Number:
     case ValueKind::Integer: {
-      const auto blended = blendNumbers({numbers(*p[0]), numbers(*p[1]), numbers(*p[2]), numbers(*p[3])}, w);
+      const std::array<std::vector<double>, 4> values{numbers(*p[0]), numbers(*p[1]), numbers(*p[2]), numbers(*p[3])};
+      auto blended = blendNumbers(values, w);
+      // Catmull-Rom overshoots past the keys near a turn; kept within the
+      // keys' own span per component, so a value the property accepted at
+      // every key (a range, an int's bounds) is accepted between them too.
+      for (std::size_t c = 0; c < blended.size(); ++c) {
+        double lo = values[1][c], hi = values[1][c];
+        for (const auto& v : values)
+          if (c < v.size()) lo = std::min(lo, v[c]), hi = std::max(hi, v[c]);
+        blended[c] = std::clamp(blended[c], lo, hi);
+      }
       json out = json::array();
       for (double x : blended) {
         if (kind == ValueKind::Integer) out.push_back(static_cast<long long>(std::llround(x)));
