@@ -24,9 +24,8 @@ check "frames differ over time" test "$(sha256sum <"$TMP/a/canvas-00000.png")" !
 $A "$WS" --out "$TMP/full" --fps 24 >/dev/null 2>&1
 $A "$WS" --out "$TMP/k" --fps 24 >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 500); do
-  done_now=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["done"]))' "$TMP/k/animation.json" 2>/dev/null || echo 0)
-  [ "$done_now" -ge 3 ] && break
+for _ in $(seq 1 1000); do
+  [ -f "$TMP/k/canvas-00003.png" ] && break
   sleep 0.01
 done
 kill -9 "$pid" 2>/dev/null
