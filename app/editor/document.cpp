@@ -216,9 +216,22 @@ void Document::refreshDirtyWhilePending() {
   if (pending_ && now() - lastRefresh_ > 0.25) refreshDirty();
 }
 
+void Document::setAnimation(std::optional<animation::Animation> animation) {
+  animation_ = std::move(animation);
+  markChanged();
+}
+
 void Document::restoreState(const std::string& state) {
-  const auto problems = applySnapshot(*network_, parseJson(state), registry_, SerializeContext{});
+  const nlohmann::json json = parseJson(state);
+  const auto problems = applySnapshot(*network_, json, registry_, SerializeContext{});
   for (const auto& p : problems) log_.warning("restoring: " + p);
+  // The animation is part of the state: undoing a key removes it.
+  animation_.reset();
+  if (auto it = json.find("animation"); it != json.end()) {
+    std::vector<Problem> animationProblems;
+    animation_ = animation::animationFromJson(*it, animationProblems);
+    for (const auto& p : animationProblems) log_.warning("restoring the animation: " + p.toString());
+  }
 }
 
 bool Document::undo() {

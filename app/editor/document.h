@@ -85,6 +85,11 @@ class Document {
   // The workspace as JSON text with absolute paths (undo states, autosave).
   std::string snapshot() const;
 
+  // The workspace's animation section (the timeline edits it). Setting it
+  // is a change like any other: undone, marked unsaved, saved.
+  const std::optional<animation::Animation>& animation() const { return animation_; }
+  void setAnimation(std::optional<animation::Animation> animation);
+
  private:
   void adopt(std::unique_ptr<Network> network);
   void restoreState(const std::string& state);
@@ -92,8 +97,7 @@ class Document {
   const ProcessorRegistry& registry_;
   Log& log_;
   std::unique_ptr<Network> network_;
-  // The workspace's animation section, kept so that saving does not lose it
-  // (the editor has no timeline yet to change it).
+  // The workspace's animation section: saved, part of every undo state.
   std::optional<animation::Animation> animation_;
   unsigned generation_ = 0;
   std::vector<std::string> editedPath_;

@@ -46,7 +46,8 @@ EditorApp::EditorApp(const EditorOptions& options)
       processorList_(setup_.registry, actions_, networkView_, selection_, log_),
       propertyPanel_(document_, files_, outputs_, log_, setup_.modules.propertyWidgets()),
       canvases_(document_, log_),
-      time_(document_, actions_, log_) {
+      time_(document_, actions_, log_),
+      timeline_(document_, log_) {
   log_.info("OpenGL: " + context_->description());
   setUpApplication(setup_, options.plugins);
   for (const auto& w : setup_.warnings) log_.warning(w);
@@ -391,6 +392,7 @@ void EditorApp::frame(double dt) {
       quit_ = true;
     }
   }
+  timeline_.step(*this, ImGui::GetIO().DeltaTime, evaluationComplete_);  // an export frame, or playback
   const double frameStart = seconds();
   const bool dragging = canvases_.interacting();
   coarseness_.beforeEvaluation(dragging);
@@ -521,6 +523,8 @@ void EditorApp::drawLayout() {
     time_.draw(ImGui::GetIO().DeltaTime, evaluationComplete_);
     ImGui::SameLine();
     ImGui::TextDisabled("| last evaluation: %zu ran, %.0f ms", lastEvaluationRan_, lastEvaluationMs_);
+    ImGui::Separator();
+    timeline_.draw(document_.editedPath().empty() ? selection_.primary(document_.edited()) : nullptr);
     ImGui::Separator();
     drawLog();
   }

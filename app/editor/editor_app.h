@@ -32,6 +32,7 @@
 #include "shortcuts.h"
 #include "synthetic_input.h"
 #include "time_control.h"
+#include "timeline.h"
 #include "ui_map.h"
 #include "voxflow/graph/evaluation_context.h"
 #include "voxflow/gl/volume_textures.h"
@@ -84,6 +85,7 @@ class EditorApp {
   EditorActions& actions() { return actions_; }
   CanvasView& canvases() { return canvases_; }
   TimeControl& time() { return time_; }
+  Timeline& timeline() { return timeline_; }
   Selection& selection() { return selection_; }
   SyntheticInput& input() { return input_; }
   NetworkView& networkView() { return networkView_; }
@@ -152,6 +154,7 @@ class EditorApp {
   PropertyPanel propertyPanel_;
   CanvasView canvases_;
   TimeControl time_;
+  Timeline timeline_;
   std::optional<ScriptRunner> script_;
   std::optional<UiMap> uiMap_;
   SyntheticInput input_;

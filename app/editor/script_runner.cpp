@@ -164,6 +164,18 @@ ScriptRunner::State ScriptRunner::advance(EditorApp& app) {
     }
     waitFinished_ = 0;
   }
+  // wait-export: frames pass until the animation export has ended.
+  if (waitExport_ > 0) {
+    if (app.timeline().exporting()) {
+      if (--waitExport_ == 0) {
+        failure_ = name_.filename().string() + ": wait-export: the export is still under way";
+        state_ = State::Failed;
+        exitCode_ = 1;
+      }
+      return state_;
+    }
+    waitExport_ = 0;
+  }
   // A ui-* step is still being played, or a measured drag not yet recorded.
   if (app.input().pending() || app.dragMeasurement().active) return state_;
   app.document().commit();  // what the played input changed is one undo step
@@ -422,6 +434,110 @@ const std::vector<ScriptRunner::StepDef>& ScriptRunner::stepTable() {
            size = glm::ivec2(x, y);
          }
          c.app.exportCanvas(c.arg(1), c.arg(2), size);
+       }},
+      // The timeline (timeline.h): keys, scrubbing, an animation export.
+      {{"key"},
+       "key PROC.PROP TIME",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         c.app.timeline().addKey(c.arg(1), toFloat(c.arg(2), "TIME"));
+       }},
+      {{"move-key"},
+       "move-key PROC.PROP FROM TO",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 3);
+         c.app.timeline().moveKey(c.arg(1), toFloat(c.arg(2), "FROM"), toFloat(c.arg(3), "TO"));
+       }},
+      {{"delete-key"},
+       "delete-key PROC.PROP TIME",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         c.app.timeline().deleteKey(c.arg(1), toFloat(c.arg(2), "TIME"));
+       }},
+      {{"expect-keys"},
+       "expect-keys PROC.PROP N",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         const auto n = c.app.timeline().keyCount(c.arg(1));
+         if (static_cast<int>(n) != toInt(c.arg(2), "N"))
+           throw StepError(c.arg(1) + " has " + std::to_string(n) + " key(s), expected " + c.arg(2));
+       }},
+      {{"animation-clock"},
+       "animation-clock DURATION FPS",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(2, 2);
+         c.app.timeline().setClock(toFloat(c.arg(1), "DURATION"), toFloat(c.arg(2), "FPS"));
+       }},
+      {{"scrub"},
+       "scrub TIME",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 1);
+         c.app.timeline().scrub(toFloat(c.arg(1), "TIME"));
+       }},
+      {{"play-animation", "pause-animation"},
+       "play-animation | pause-animation",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.timeline().setPlaying(c.cmd == "play-animation");
+       }},
+      {{"export-animation"},
+       "export-animation DIR [png|mp4|webm|gif] [fps=F] [frames=A:B] [size=WxH]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 5);
+         AnimationExportOptions o;
+         o.dir = c.arg(1);
+         for (std::size_t i = 2; i <= c.args; ++i) {
+           const std::string& w = c.arg(i);
+           int a = 0, b = 0;
+           char sep = 0;
+           if (w.starts_with("fps=")) {
+             o.fps = toFloat(w.substr(4), "fps");
+           } else if (w.starts_with("frames=")) {
+             if (std::sscanf(w.c_str() + 7, "%d%c%d", &a, &sep, &b) != 3 || sep != ':')
+               throw StepError("frames=A:B, got '" + w + "'");
+             o.frames = std::make_pair(a, b);
+           } else if (w.starts_with("size=")) {
+             if (std::sscanf(w.c_str() + 5, "%d%c%d", &a, &sep, &b) != 3 || sep != 'x' || a < 1 || b < 1)
+               throw StepError("size=WxH, got '" + w + "'");
+             o.size = glm::ivec2(a, b);
+           } else if (i == 2) {
+             o.format = w;
+           } else {
+             c.usageError();
+           }
+         }
+         c.app.timeline().startExport(o);
+       }},
+      {{"wait-export"},
+       "wait-export [FRAMES]",
+       [](ScriptRunner& r, StepCall& c) {
+         // Frames pass (one animation frame each) until the export ends.
+         c.need(0, 1);
+         r.waitExport_ = c.args == 1 ? toInt(c.arg(1), "FRAMES") : 5000;
+         if (r.waitExport_ < 1) throw StepError("FRAMES must be at least 1");
+       }},
+      {{"cancel-export"},
+       "cancel-export",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(0, 0);
+         c.app.timeline().cancelExport();  // what the dialog's Cancel does
+       }},
+      {{"expect-export"},
+       "expect-export done|cancelled|failed|running [FRAMES]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(1, 2);
+         const auto& e = c.app.timeline().lastExport();
+         using S = Timeline::ExportResult::State;
+         const char* state = e.state == S::Done        ? "done"
+                             : e.state == S::Cancelled ? "cancelled"
+                             : e.state == S::Failed    ? "failed"
+                             : e.state == S::Running   ? "running"
+                                                       : "none";
+         if (c.arg(1) != state)
+           throw StepError("the export is " + std::string(state) + " (" + e.message + "), expected " + c.arg(1));
+         if (c.args == 2 && e.written != toInt(c.arg(2), "FRAMES"))
+           throw StepError("the export wrote " + std::to_string(e.written) + " frame(s), expected " + c.arg(2));
+         std::cout << "export " << state << ": " << e.written << " of " << e.total << " frame(s)\n";
        }},
       {{"screenshot"},
        "screenshot FILE",

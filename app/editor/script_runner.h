@@ -89,6 +89,7 @@ class ScriptRunner {
   std::size_t next_ = 0;
   int waitFrames_ = 0;
   int waitFinished_ = 0;  // wait-finished: frames left
+  int waitExport_ = 0;    // wait-export: frames left
   State state_ = State::Running;
   std::string failure_;
   int exitCode_ = 0;
