@@ -48,6 +48,7 @@ EditorApp::EditorApp(const EditorOptions& options)
       canvases_(document_, log_),
       time_(document_, actions_, log_),
       timeline_(document_, log_) {
+  propertyPanel_.setKeyAction([this](const std::string& path) { timeline_.keyNow(path); });
   log_.info("OpenGL: " + context_->description());
   setUpApplication(setup_, options.plugins);
   for (const auto& w : setup_.warnings) log_.warning(w);

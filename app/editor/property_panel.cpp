@@ -160,6 +160,8 @@ void PropertyPanel::label(Property& p) {
       changed();
     }
     if (p.owner() && ImGui::MenuItem("Copy path")) ImGui::SetClipboardText((p.owner()->id() + "." + p.id()).c_str());
+    if (p.owner() && keyAction_ && !p.isDerived() && ImGui::MenuItem("Key the current value (timeline)"))
+      keyAction_(p.owner()->id() + "." + p.id());
     ImGui::EndPopup();
   }
   ImGui::SameLine(labelWidth_);

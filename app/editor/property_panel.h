@@ -21,6 +21,7 @@
 // FilePathProperty::choose, which selects the source that reads it, and is
 // logged. A composite's properties are grouped by the inner processor.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ class PropertyPanel : public PropertyVisitor {
   // What choosing a file in the field or the picker does: sets the path,
   // selects the source that reads it (FilePathProperty::choose), logs both.
   void choose(FilePathProperty& p, const std::filesystem::path& file);
+  // What a label's "Key" menu entry does with "PROC.PROP" (the timeline keys it).
+  void setKeyAction(std::function<void(const std::string&)> action) { keyAction_ = std::move(action); }
 
   void visit(BoolProperty&) override;
   void visit(NumericProperty<int>&) override;
@@ -77,6 +80,7 @@ class PropertyPanel : public PropertyVisitor {
   // transfer function), clear of the label.
   bool rightButton(const char* text);
   void drawStatus(Processor& p);
+  std::function<void(const std::string&)> keyAction_;
   void changed() { doc_.markChanged(); }
   // A text field that applies its text when Enter is pressed or it loses focus.
   bool textField(const std::string& current, std::string& out);

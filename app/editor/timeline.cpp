@@ -130,6 +130,14 @@ void Timeline::addKey(const std::string& target, double time) {
   log_.info("key " + target + " at " + std::to_string(time) + " s = " + key.value.dump());
 }
 
+void Timeline::keyNow(const std::string& target) {
+  try {
+    addKey(target, current().clock.timeOfFrame(frameOf(time_)));
+  } catch (const std::exception& e) {
+    log_.error(e.what());
+  }
+}
+
 void Timeline::moveKey(const std::string& target, double from, double to) {
   animation::Animation a = current();
   animation::Track* track = findTrack(a, target);
@@ -143,6 +151,7 @@ void Timeline::moveKey(const std::string& target, double from, double to) {
   if (to > a.clock.duration) a.clock.duration = to;
   track->sortKeys();
   doc_.setAnimation(std::move(a));
+  log_.info("moved the key of " + target + " from " + std::to_string(from) + " s to " + std::to_string(to) + " s");
 }
 
 void Timeline::deleteKey(const std::string& target, double time) {
@@ -336,24 +345,25 @@ void Timeline::draw(Processor* selected) {
       if (!p->isDerived()) ids.push_back(p->id());
     if (std::find(ids.begin(), ids.end(), keyProperty_) == ids.end()) keyProperty_ = ids.empty() ? "" : ids.front();
     ImGui::SetNextItemWidth(150.0f);
-    if (ImGui::BeginCombo("##keyprop", keyProperty_.c_str())) {
-      for (const auto& id : ids)
+    const bool open = ImGui::BeginCombo("##keyprop", keyProperty_.c_str());
+    uiTargets().recordLastItem("timeline:property");
+    if (open) {
+      for (const auto& id : ids) {
         if (ImGui::Selectable(id.c_str(), id == keyProperty_)) keyProperty_ = id;
+        uiTargets().recordLastItem("option:" + id);
+      }
       ImGui::EndCombo();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Key") && !keyProperty_.empty()) {
-      try {
-        addKey(selected->id() + "." + keyProperty_, a.clock.timeOfFrame(frameOf(time_)));
-      } catch (const std::exception& e) {
-        log_.error(e.what());
-      }
-    }
+    if (ImGui::Button("Key") && !keyProperty_.empty()) keyNow(selected->id() + "." + keyProperty_);
     uiTargets().recordLastItem("timeline:key");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Key the chosen property's current value at the time shown");
     ImGui::SameLine();
   }
-  if (ImGui::Button("Export...##anim")) showExport_ = true;
+  if (ImGui::Button("Export...##anim")) {
+    showExport_ = true;
+    dialogFirst_ = 0, dialogLast_ = -1, dialogFps_ = 0.0f;  // the animation's, as it is now
+  }
   uiTargets().recordLastItem("timeline:export");
   ImGui::SameLine();
   float duration = static_cast<float>(a.clock.duration), fps = static_cast<float>(a.clock.fps);

@@ -59,6 +59,8 @@ class Timeline {
   // with what is wrong: an unknown property, a derived one, a time outside
   // 0..duration (a time after the end lengthens the animation), no key there.
   void addKey(const std::string& target, double time);  // the property's current value
+  // At the frame the timeline shows (the property panel's "Key" entry); logs a refusal.
+  void keyNow(const std::string& target);
   void moveKey(const std::string& target, double from, double to);
   void deleteKey(const std::string& target, double time);
   std::size_t keyCount(const std::string& target) const;

@@ -84,6 +84,32 @@ PY
   done
 fi
 
+# The same with the mouse: the timeline's Key button keys the selected
+# processor's property at the time shown, a key dragged along its row moves
+# (snapped to frames), a right-click on it deletes it.
+cat >"$TMP/mouse.txt" <<SCRIPT
+open $TMP/plain.json
+animation-clock 1 8
+select background
+set background.color [0.2,0.4,0.6,1]
+scrub 0.5
+frames 2
+ui-click-item timeline:property
+ui-click-item option:color
+ui-click-item timeline:key
+expect-keys background.color 1
+frames 2
+ui-drag-item track:background.color -400 0
+frames 2
+fail delete-key background.color 0.5
+undo
+expect-keys background.color 1
+ui-click-item track:background.color right
+expect-keys background.color 0
+quit
+SCRIPT
+session 0 "keys with the mouse: Key button, drag along the row, right-click deletes" "$TMP/mouse.txt"
+
 # Cancel: a long export stopped after a few frames.
 cat >"$TMP/cancel.txt" <<SCRIPT
 open $TMP/keyed.json
@@ -93,10 +119,20 @@ frames 3
 cancel-export
 expect-export cancelled
 frames 2
+animation-clock 5 8
+ui-click-item timeline:export
+frames 2
+ui-click-item "dialog:Export animation"
+frames 3
+expect-export running
+ui-click-item "dialog:Cancel export"
+expect-export cancelled
 quit
 SCRIPT
-if session 0 "an export cancelled" "$TMP/cancel.txt"; then
-  written=$(sed -n 's/^export cancelled: \([0-9]*\) of 40.*/\1/p' "$TMP/log")
+if session 0 "an export cancelled (by the step, and by the dialog's Cancel)" "$TMP/cancel.txt"; then
+  written=$(sed -n 's/^export cancelled: \([0-9]*\) of 40.*/\1/p' "$TMP/log" | head -1)
+  dialog=$(ls "$TMP/frames" | grep -c '^canvas-.*\.png$')
+  check "the dialog's export (to ./frames) stopped early ($dialog of 40 frames)" test "$dialog" -ge 1 -a "$dialog" -lt 40
   pngs=$(ls "$TMP/cancelled" | grep -c '^canvas-.*\.png$')
   check "the cancelled export stopped early ($written of 40 frames)" test -n "$written" -a "$written" -ge 1 -a "$written" -lt 40
   check "its PNGs are the frames it reported ($pngs)" test "$pngs" = "$written"
