@@ -385,6 +385,11 @@ void Timeline::draw(Processor* selected) {
   const float nameWidth = 200.0f;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const bool wasDragging = drag_.active;
+  // The rows scroll within at most half of what is left, so the log below stays in view.
+  const float rowsHeight = std::min(static_cast<float>(a.tracks.size()) * ImGui::GetFrameHeightWithSpacing(),
+                                    std::max(ImGui::GetFrameHeightWithSpacing(), ImGui::GetContentRegionAvail().y * 0.5f));
+  if (!a.tracks.empty()) ImGui::BeginChild("##tracks", ImVec2(0.0f, rowsHeight), false);
+  dl = ImGui::GetWindowDrawList();
   for (const auto& track : a.tracks) {
     ImGui::PushID(track.target.c_str());
     ImGui::TextUnformatted(track.target.c_str());
@@ -438,6 +443,7 @@ void Timeline::draw(Processor* selected) {
     dl->AddLine(ImVec2(px, origin.y), ImVec2(px, origin.y + rowHeight), IM_COL32(120, 180, 255, 255), 2.0f);
     ImGui::PopID();
   }
+  if (!a.tracks.empty()) ImGui::EndChild();
   if (a.tracks.empty())
     ImGui::TextDisabled("No tracks: select a processor, choose a property and press Key to animate it.");
   ImGui::PopID();
