@@ -125,6 +125,7 @@ std::string Document::title() const {
 
 void Document::reset() {
   path_.clear();
+  animation_.reset();
   adopt(std::make_unique<Network>());
 }
 
@@ -170,6 +171,7 @@ std::vector<Problem> Document::open(const std::filesystem::path& file) {
     return {{file.string(), "cannot open the workspace file: " + *why}};
   auto loaded = loadWorkspace(file, registry_);
   path_ = std::filesystem::absolute(file).lexically_normal();
+  animation_ = std::move(loaded.animation);  // before adopt(), which records the saved state
   adopt(std::move(loaded.network));
   return loaded.problems;
 }
@@ -177,6 +179,7 @@ std::vector<Problem> Document::open(const std::filesystem::path& file) {
 std::vector<Problem> Document::restore(const std::string& text, const std::filesystem::path& origin) {
   auto loaded = workspaceFromText(text, registry_);
   path_ = origin;
+  animation_ = std::move(loaded.animation);  // before adopt(), which records the saved state
   adopt(std::move(loaded.network));
   savedState_.clear();  // restored work is unsaved
   dirty_ = true;
@@ -185,7 +188,7 @@ std::vector<Problem> Document::restore(const std::string& text, const std::files
 
 void Document::save(const std::filesystem::path& file) {
   commit();
-  saveWorkspace(*network_, registry_, file);
+  saveWorkspace(*network_, registry_, file, animation_ ? &*animation_ : nullptr);
   path_ = std::filesystem::absolute(file).lexically_normal();
   savedState_ = comparableState();
   dirty_ = false;
@@ -198,7 +201,9 @@ void Document::markChanged() {
 
 double Document::secondsSinceChange() const { return now() - lastChange_; }
 
-std::string Document::snapshot() const { return workspaceToText(*network_, registry_, SerializeContext{}); }
+std::string Document::snapshot() const {
+  return workspaceToText(*network_, registry_, SerializeContext{}, animation_ ? &*animation_ : nullptr);
+}
 
 bool Document::commit() {
   if (!pending_) return false;
@@ -214,9 +219,22 @@ void Document::refreshDirtyWhilePending() {
   if (pending_ && now() - lastRefresh_ > 0.25) refreshDirty();
 }
 
+void Document::setAnimation(std::optional<animation::Animation> animation) {
+  animation_ = std::move(animation);
+  markChanged();
+}
+
 void Document::restoreState(const std::string& state) {
-  const auto problems = applySnapshot(*network_, parseJson(state), registry_, SerializeContext{});
+  const nlohmann::json json = parseJson(state);
+  const auto problems = applySnapshot(*network_, json, registry_, SerializeContext{});
   for (const auto& p : problems) log_.warning("restoring: " + p);
+  // The animation is part of the state: undoing a key removes it.
+  animation_.reset();
+  if (auto it = json.find("animation"); it != json.end()) {
+    std::vector<Problem> animationProblems;
+    animation_ = animation::animationFromJson(*it, animationProblems);
+    for (const auto& p : animationProblems) log_.warning("restoring the animation: " + p.toString());
+  }
 }
 
 bool Document::undo() {

@@ -56,13 +56,13 @@ int batchCommand(const std::vector<std::string>& args) {
   }
   if (options.positional.size() != 1) throw UsageError("expects exactly one MANIFEST file");
   if (!options.out) throw UsageError("needs --out DIR (where the jobs' folders and summary.json go)");
-  const int workers = options.jobs ? parseJobs(*options.jobs) : 1;
+  const int workers = options.value("--jobs") ? parseJobs(*options.value("--jobs")) : 1;
   const BatchManifest manifest = readBatchManifest(options.positional.front());
 
   BatchRun run;
   run.outDir = *options.out;
   run.workers = workers;
-  std::optional<std::string> index = options.index;
+  std::optional<std::string> index = options.value("--index");
   if (!index)
     if (const char* task = std::getenv("SLURM_ARRAY_TASK_ID"); task && *task) index = std::string(task);
   if (index) {

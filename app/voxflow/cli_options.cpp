@@ -28,7 +28,8 @@ glm::ivec2 parseSize(const std::string& text) {
 
 }  // namespace
 
-Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed) {
+Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& allowed,
+                     const std::vector<std::string>& flags) {
   Options o;
   auto takes = [&](const std::string& name) {
     return std::find(allowed.begin(), allowed.end(), name) != allowed.end();
@@ -50,12 +51,12 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
       value = a.substr(eq + 1);
       inlineValue = true;
     }
-    if (!takes(name)) throw UsageError("unknown option '" + name + "'");
-    if (name == "--distributed") {  // a flag: takes no value
-      if (inlineValue) throw UsageError("--distributed takes no value");
-      o.distributed = true;
+    if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
+      if (inlineValue) throw UsageError("option " + name + " takes no value");
+      o.flags.insert(name);
       continue;
     }
+    if (!takes(name)) throw UsageError("unknown option '" + name + "'");
     if (!inlineValue) {
       if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value");
       value = args[++i];
@@ -66,9 +67,7 @@ Options parseOptions(const std::vector<std::string>& args, const std::vector<std
     else if (name == "--set") o.sets.push_back(value);
     else if (name == "--python") o.python.emplace_back(value);
     else if (name == "--inputs-within") o.inputsWithin.emplace_back(value);
-    else if (name == "--jobs") o.jobs = value;
-    else if (name == "--index") o.index = value;
-    else if (name == "--ghost") o.ghost = value;
+    else o.values[name] = value;
   }
   return o;
 }

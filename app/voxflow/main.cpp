@@ -17,6 +17,8 @@ Commands:
   batch MANIFEST --out DIR [--jobs N] [--index I|I:STRIDE] [--plugin F]...
                        render every job of a manifest (JSON or CSV) into DIR/<job>/<canvas id>.png
                        with DIR/summary.json; Slurm arrays, GNU parallel: see docs/scale.md
+  animate WORKSPACE --out DIR [--format png|mp4|webm|gif] [--fps F] [--frames A:B] [--resume] ...
+                       render the workspace's animation: DIR/<canvas>-00000.png per frame, a video
   validate WORKSPACE [--plugin F]...
                        check a workspace; list every problem and exit 1 if there are any
   processors [--plugin F]...
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
     if (command == "processors") return processorsCommand(args);
     if (command == "validate") return validateCommand(args);
     if (command == "render") return renderCommand(args);
+    if (command == "animate") return animateCommand(args);
     if (command == "info") return infoCommand(args);
     if (command == "plugins") return pluginsCommand(args);
     if (command == "new-processor") return newProcessorCommand(args);

@@ -14,8 +14,8 @@
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--plugin F]... [--python F.py]...
-                      [--inputs-within DIR]...
+const char* kHelp = R"(usage: voxflow render WORKSPACE [--out DIR] [--size WxH] [--set PROC.PROP=VALUE]... [--frame N]
+                      [--plugin F]... [--python F.py]... [--inputs-within DIR]...
 
 Evaluates the workspace with a headless OpenGL context (EGL; Mesa llvmpipe works
 without a GPU or display) and writes DIR/<canvas id>.png for every canvas,
@@ -26,6 +26,8 @@ printing each path. DIR defaults to the current folder and is created if needed.
                          JSON or plain text: --set raycaster.mode=mip
                          --set crosshair.position=0.57,0.08 (normalised, (0,0) top-left)
                          --set canvas.size=[800,600]
+  --frame N              render frame N of the workspace's animation (the picture
+                         'voxflow animate' writes as <canvas>-0000N.png)
   --python F.py          run a Python file first (repeatable): the processors it
                          registers with voxflow.register can be in the workspace
                          (only in a voxflow built with Python)
@@ -41,8 +43,9 @@ printing each path. DIR defaults to the current folder and is created if needed.
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
-  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set", "--distributed", "--ghost",
-                                     "--inputs-within"});
+  auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set", "--frame", "--ghost",
+                                     "--inputs-within"},
+                              {"--distributed"});
   if (options.help) {
     std::cout << kHelp;
     return kOk;
@@ -50,16 +53,27 @@ int renderCommand(const std::vector<std::string>& args) {
   if (options.positional.size() != 1) throw UsageError("expects exactly one WORKSPACE file");
   const std::filesystem::path file = options.positional.front();
 
-  if (options.ghost && !options.distributed) throw UsageError("--ghost goes with --distributed");
+  const auto ghostText = options.value("--ghost");
+  const bool distributed = options.flag("--distributed");
+  if (ghostText && !distributed) throw UsageError("--ghost goes with --distributed");
   int ghost = 2;
-  if (options.ghost) {
-    auto r = std::from_chars(options.ghost->data(), options.ghost->data() + options.ghost->size(), ghost);
-    if (r.ec != std::errc() || r.ptr != options.ghost->data() + options.ghost->size() || ghost < 0 || ghost > 8)
-      throw UsageError("--ghost expects a number of voxel layers from 0 to 8, got '" + *options.ghost + "'");
+  if (ghostText) {
+    auto r = std::from_chars(ghostText->data(), ghostText->data() + ghostText->size(), ghost);
+    if (r.ec != std::errc() || r.ptr != ghostText->data() + ghostText->size() || ghost < 0 || ghost > 8)
+      throw UsageError("--ghost expects a number of voxel layers from 0 to 8, got '" + *ghostText + "'");
+  }
+  std::optional<int> frame;
+  if (auto it = options.values.find("--frame"); it != options.values.end()) {
+    int n = -1;
+    const auto& text = it->second;
+    auto r = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || n < 0)
+      throw UsageError("--frame expects a frame number >= 0, got '" + text + "'");
+    frame = n;
   }
   // MPI before anything else and finalised last.
   std::unique_ptr<MpiSession> mpi;
-  if (options.distributed) mpi = std::make_unique<MpiSession>();
+  if (distributed) mpi = std::make_unique<MpiSession>();
   // Declared first so it is destroyed last: GL objects die with it current.
   std::unique_ptr<gl::Context> context;
   AppSetup setup;
@@ -78,6 +92,7 @@ int renderCommand(const std::vector<std::string>& args) {
   job.sets = options.sets;
   job.size = options.size;
   job.outDir = options.out.value_or(".");
+  job.frame = frame;
   for (const auto& folder : options.inputsWithin) {
     if (!std::filesystem::is_directory(folder))
       throw UsageError("--inputs-within " + folder.string() + ": no such folder");

@@ -4,40 +4,12 @@
 
 #include "base/canvas/canvas.h"
 #include "cli.h"
+#include "voxflow/animation/property_target.h"
 #include "voxflow/gl/context.h"
-#include "voxflow/gl/volume_textures.h"
 #include "voxflow/graph/evaluator.h"
-#include "voxflow/workspace/input_policy.h"
-#include "voxflow/workspace/output_policy.h"
-#include "voxflow/workspace/workspace.h"
 
 namespace voxflow::cli {
 namespace {
-
-std::string listIds(const Network& net) {
-  std::string s;
-  for (auto& p : net.processors()) s += (s.empty() ? "" : ", ") + p->id();
-  return s;
-}
-
-void applySet(Network& net, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos) throw UsageError("--set expects PROC.PROP=VALUE, got '" + assignment + "'");
-  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  auto parts = splitPath(path);
-  if (!parts) throw UsageError("--set " + assignment + ": '" + path + "' is not of the form PROC.PROP");
-  Processor* proc = net.find(parts->first);
-  if (!proc) throw UsageError("--set " + assignment + ": no processor '" + parts->first + "' (the workspace has: " +
-                              listIds(net) + ")");
-  Property* prop = proc->property(parts->second);
-  if (!prop) {
-    std::string known;
-    for (auto* q : proc->properties()) known += (known.empty() ? "" : ", ") + q->id();
-    throw UsageError("--set " + assignment + ": " + proc->info().type + " '" + proc->id() + "' has no property '" +
-                     parts->second + "' (it has: " + known + ")");
-  }
-  if (auto err = prop->setFromString(value)) throw UsageError("--set " + assignment + ": " + *err);
-}
 
 // Why a canvas got no image: the statuses of what it depends on.
 void explainFailure(const Evaluator& evaluator, const Canvas& canvas, std::ostream& log) {
@@ -51,58 +23,68 @@ void explainFailure(const Evaluator& evaluator, const Canvas& canvas, std::ostre
 
 }  // namespace
 
-RenderResult renderJob(const RenderJob& job, const ProcessorRegistry& registry, gl::Context& context,
-                       std::ostream& log) {
-  RenderResult result;
-  auto loaded = loadWorkspace(job.workspace, registry);
-  if (!loaded.ok()) {
-    log << job.workspace.string() << " does not load:\n";
-    printProblems(log, loaded.problems);
-    result.code = kFailed;
-    return result;
+void applySet(Network& net, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw UsageError("--set expects PROC.PROP=VALUE, got '" + assignment + "'");
+  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  auto target = findPropertyTarget(net, path);
+  if (!target.property) throw UsageError("--set " + assignment + ": " + target.error);
+  if (auto err = target.property->setFromString(value)) throw UsageError("--set " + assignment + ": " + *err);
+}
+
+RenderSession::RenderSession(const ProcessorRegistry& registry, gl::Context& context, std::ostream& log)
+    : registry_(registry), context_(context), log_(log) {}
+
+RenderSession::~RenderSession() {
+  // Free GL objects while the context is current, before it goes.
+  evaluator_.reset();
+  loaded_.network.reset();
+  textures_.clear();
+}
+
+int RenderSession::open(const RenderJob& job) {
+  loaded_ = loadWorkspace(job.workspace, registry_);
+  if (!loaded_.ok()) {
+    log_ << job.workspace.string() << " does not load:\n";
+    printProblems(log_, loaded_.problems);
+    return kFailed;
   }
-  Network& net = *loaded.network;
+  Network& net = *loaded_.network;
   for (const auto& s : job.sets) applySet(net, s);
   if (job.rewire)
     if (auto why = job.rewire(net)) {
-      log << *why << "\n";
-      result.code = kUsage;
-      return result;
+      log_ << *why << "\n";
+      return kUsage;
     }
-  std::vector<Canvas*> canvases;
   for (auto& p : net.processors())
-    if (auto* c = dynamic_cast<Canvas*>(p.get())) canvases.push_back(c);
-  if (canvases.empty()) {
-    log << job.workspace.string() << " has no Canvas processor, so there is nothing to render\n";
-    result.code = kFailed;
-    return result;
+    if (auto* c = dynamic_cast<Canvas*>(p.get())) canvases_.push_back(c);
+  if (canvases_.empty()) {
+    log_ << job.workspace.string() << " has no Canvas processor, so there is nothing to render\n";
+    return kFailed;
   }
   if (job.size)
-    for (auto* c : canvases) c->setSize(*job.size);
+    for (auto* c : canvases_) c->setSize(*job.size);
 
   // One size limit, the GL's: a canvas (from the workspace or --size) the GL
   // cannot render is a usage error, never a silently smaller PNG.
-  const int maxSide = context.info().maxImageSide();
-  for (auto* c : canvases)
+  const int maxSide = context_.info().maxImageSide();
+  for (auto* c : canvases_)
     if (c->size().x > maxSide || c->size().y > maxSide) {
-      log << "canvas '" << c->id() << "' is " << c->size().x << "x" << c->size().y << " pixels; this OpenGL ("
-          << context.description() << ") renders at most " << maxSide << " pixels per side\n";
-      result.code = kUsage;
-      return result;
+      log_ << "canvas '" << c->id() << "' is " << c->size().x << "x" << c->size().y << " pixels; this OpenGL ("
+           << context_.description() << ") renders at most " << maxSide << " pixels per side\n";
+      return kUsage;
     }
-  gl::VolumeTextures textures;
   try {
-    textures.setBudget(gl::VolumeTextures::configuredBudget());
+    textures_.setBudget(gl::VolumeTextures::configuredBudget());
   } catch (const std::invalid_argument& e) {
-    log << e.what() << "\n";
-    result.code = kUsage;
-    return result;
+    log_ << e.what() << "\n";
+    return kUsage;
   }
-  EvaluationContext ctx;
-  ctx.gl = &context;
-  ctx.volumeTextures = &textures;
-  if (job.showProgress) {
-    ctx.progress = [](float fraction, std::string_view what) {
+  ctx_.gl = &context_;
+  ctx_.volumeTextures = &textures_;
+  showProgress_ = job.showProgress;
+  if (showProgress_) {
+    ctx_.progress = [](float fraction, std::string_view what) {
       std::cerr << "\r\033[K  " << static_cast<int>(fraction * 100.0f + 0.5f) << "% " << what << std::flush;
     };
   }
@@ -112,41 +94,56 @@ RenderResult renderJob(const RenderJob& job, const ProcessorRegistry& registry, 
   std::error_code ec;
   std::filesystem::create_directories(job.outDir, ec);
   if (ec) {
-    log << "cannot create output folder '" << job.outDir.string() << "': " << ec.message() << "\n";
-    result.code = kFailed;
-    return result;
+    log_ << "cannot create output folder '" << job.outDir.string() << "': " << ec.message() << "\n";
+    return kFailed;
   }
-  OutputPolicy outputs;
-  outputs.allowFolder(job.outDir);
-  ctx.outputs = &outputs;
-  InputPolicy inputs;
-  for (const auto& folder : job.inputsWithin) inputs.allowFolder(folder);
-  ctx.inputs = &inputs;
-  Evaluator evaluator(net);
-  evaluator.evaluate(ctx);
-  if (job.showProgress) std::cerr << "\r\033[K" << std::flush;
+  outputs_.allowFolder(job.outDir);
+  ctx_.outputs = &outputs_;
+  for (const auto& folder : job.inputsWithin) inputs_.allowFolder(folder);
+  ctx_.inputs = &inputs_;
+  evaluator_ = std::make_unique<Evaluator>(net);
+  return kOk;
+}
 
+int RenderSession::evaluate() {
+  evaluator_->evaluate(ctx_);
+  if (showProgress_) std::cerr << "\r\033[K" << std::flush;
+  int result = kOk;
   // A sink that is not a canvas (a writer) failing fails the render too.
-  for (const auto& p : net.processors())
+  for (const auto& p : loaded_.network->processors())
     if (p->isSink() && !dynamic_cast<Canvas*>(p.get()) && p->status().isError()) {
-      log << p->id() << " (" << p->info().type << "): " << p->status().toString() << "\n";
-      result.code = kFailed;
+      log_ << p->id() << " (" << p->info().type << "): " << p->status().toString() << "\n";
+      result = kFailed;
     }
-  for (auto* canvas : canvases) {
-    auto image = canvas->image();
-    if (!image) {
-      explainFailure(evaluator, *canvas, log);
-      result.code = kFailed;
-      continue;
+  for (auto* canvas : canvases_)
+    if (!canvas->image()) {
+      explainFailure(*evaluator_, *canvas, log_);
+      result = kFailed;
     }
-    if (!job.writeOutputs) continue;
-    const auto path = job.outDir / (canvas->id() + ".png");
-    writePng(*image, path);  // atomic (atomic_file.h)
-    result.outputs.push_back(path);
+  return result;
+}
+
+RenderResult renderJob(const RenderJob& job, const ProcessorRegistry& registry, gl::Context& context,
+                       std::ostream& log) {
+  RenderResult result;
+  RenderSession session(registry, context, log);
+  if ((result.code = session.open(job)) != kOk) return result;
+  if (job.frame) {
+    if (!session.animation()) {
+      log << job.workspace.string() << " has no \"animation\" section, so there is no frame " << *job.frame << "\n";
+      result.code = kUsage;
+      return result;
+    }
+    animation::applyAnimationFrame(*session.animation(), session.network(), *job.frame);
   }
-  // Free GL objects while the context is current, before it goes.
-  loaded.network.reset();
-  textures.clear();
+  result.code = session.evaluate();
+  if (!job.writeOutputs) return result;
+  for (auto* canvas : session.canvases())
+    if (auto image = canvas->image()) {
+      const auto path = job.outDir / (canvas->id() + ".png");
+      writePng(*image, path);  // atomic (atomic_file.h)
+      result.outputs.push_back(path);
+    }
   return result;
 }
 
