@@ -106,9 +106,17 @@ undo
 expect-keys background.color 1
 ui-click-item track:background.color right
 expect-keys background.color 0
+open $TMP/keyed.json
+animation-clock 1 100
+scrub 0
+remember raycaster.camera
+ui-click-item timeline:play
+frames 100
+pause-animation
+expect-changed raycaster.camera
 quit
 SCRIPT
-session 0 "keys with the mouse: Key button, drag along the row, right-click deletes" "$TMP/mouse.txt"
+session 0 "keys with the mouse: Key button, drag along the row, right-click deletes; Play moves the camera" "$TMP/mouse.txt"
 
 # Cancel: a long export stopped after a few frames.
 cat >"$TMP/cancel.txt" <<SCRIPT
