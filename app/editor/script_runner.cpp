@@ -454,6 +454,16 @@ const std::vector<ScriptRunner::StepDef>& ScriptRunner::stepTable() {
          c.need(2, 2);
          c.app.timeline().deleteKey(c.arg(1), toFloat(c.arg(2), "TIME"));
        }},
+      {{"key-style"},
+       "key-style PROC.PROP TIME step|linear|catmull-rom [none|in|out|in-out]",
+       [](ScriptRunner&, StepCall& c) {
+         c.need(3, 4);
+         const auto i = animation::parseInterpolation(c.arg(3));
+         if (!i) throw StepError("an interpolation is step, linear or catmull-rom, not '" + c.arg(3) + "'");
+         const auto e = animation::parseEasing(c.args == 4 ? c.arg(4) : "none");
+         if (!e) throw StepError("an easing is none, in, out or in-out, not '" + c.arg(4) + "'");
+         c.app.timeline().setKeyStyle(c.arg(1), toFloat(c.arg(2), "TIME"), *i, *e);
+       }},
       {{"expect-keys"},
        "expect-keys PROC.PROP N",
        [](ScriptRunner&, StepCall& c) {

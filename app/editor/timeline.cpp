@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -390,6 +391,7 @@ void Timeline::draw(Processor* selected) {
                                     std::max(ImGui::GetFrameHeightWithSpacing(), ImGui::GetContentRegionAvail().y * 0.5f));
   if (!a.tracks.empty()) ImGui::BeginChild("##tracks", ImVec2(0.0f, rowsHeight), false);
   dl = ImGui::GetWindowDrawList();
+  bool openMenu = false;
   for (const auto& track : a.tracks) {
     ImGui::PushID(track.target.c_str());
     ImGui::TextUnformatted(track.target.c_str());
@@ -422,13 +424,8 @@ void Timeline::draw(Processor* selected) {
       else scrub(timeOf(mouseX));
     }
     if (hoveredKey && ImGui::IsItemClicked(ImGuiMouseButton_Right)) {
-      try {
-        deleteKey(track.target, hoveredKey->time);
-      } catch (const std::exception& e) {
-        log_.error(e.what());
-      }
-      ImGui::PopID();
-      break;  // the tracks changed under this loop
+      menuKey_ = {track.target, hoveredKey->time, true};
+      openMenu = true;
     }
     if (wasDragging && drag_.target == track.target && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       drag_.active = false;
@@ -444,10 +441,79 @@ void Timeline::draw(Processor* selected) {
     ImGui::PopID();
   }
   if (!a.tracks.empty()) ImGui::EndChild();
+  drawKeyMenu(openMenu);
   if (a.tracks.empty())
     ImGui::TextDisabled("No tracks: select a processor, choose a property and press Key to animate it.");
   ImGui::PopID();
   drawExportDialog();
+}
+
+void Timeline::drawKeyMenu(bool open) {
+  // A key's menu: delete it, or choose how its segment runs to the next key.
+  if (open) ImGui::OpenPopup("##keymenu");
+  if (!ImGui::BeginPopup("##keymenu")) return;
+  const std::string target = menuKey_.target;
+  const double time = menuKey_.from;
+  auto act = [&](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      log_.error(e.what());
+    }
+  };
+  const animation::Key* key = nullptr;
+  if (doc_.animation())
+    for (const auto& t : doc_.animation()->tracks)
+      if (t.target == target)
+        for (const auto& k : t.keys)
+          if (std::abs(k.time - time) < 5e-4) key = &k;
+  if (!key) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  ImGui::TextDisabled("%s at %.3f s", target.c_str(), time);
+  const bool del = ImGui::MenuItem("Delete key");
+  uiTargets().recordLastItem("menu:Delete key");
+  ImGui::Separator();
+  const auto interpolation = key->interpolation;
+  const auto easing = key->easing;
+  std::optional<animation::Interpolation> newInterpolation;
+  std::optional<animation::Easing> newEasing;
+  for (auto i : {animation::Interpolation::Step, animation::Interpolation::Linear, animation::Interpolation::CatmullRom}) {
+    const std::string name(animation::interpolationName(i));
+    if (ImGui::MenuItem(name.c_str(), nullptr, i == interpolation)) newInterpolation = i;
+    uiTargets().recordLastItem("menu:" + name);
+  }
+  ImGui::Separator();
+  for (auto e : {animation::Easing::None, animation::Easing::In, animation::Easing::Out, animation::Easing::InOut}) {
+    const std::string name = "ease " + std::string(animation::easingName(e));
+    if (ImGui::MenuItem(name.c_str(), nullptr, e == easing)) newEasing = e;
+    uiTargets().recordLastItem("menu:" + name);
+  }
+  ImGui::EndPopup();
+  // After the last use of `key`: each of these replaces the animation.
+  if (del) act([&] { deleteKey(target, time); });
+  if (newInterpolation || newEasing)
+    act([&] { setKeyStyle(target, time, newInterpolation.value_or(interpolation), newEasing.value_or(easing)); });
+}
+
+void Timeline::setKeyStyle(const std::string& target, double time, animation::Interpolation interpolation,
+                           animation::Easing easing) {
+  animation::Animation a = current();
+  animation::Track* track = findTrack(a, target);
+  if (!track) throw std::runtime_error("no track '" + target + "'");
+  auto it = keyAt(*track, time);
+  if (it == track->keys.end()) throw std::runtime_error("'" + target + "' has no key at " + std::to_string(time) + " s");
+  it->interpolation = interpolation;
+  it->easing = easing;
+  std::vector<Problem> problems;
+  animation::checkAnimation(a, doc_.network(), problems);  // a bool only steps
+  if (!problems.empty()) throw std::runtime_error(problems.front().toString());
+  doc_.setAnimation(std::move(a));
+  log_.info("the key of " + target + " at " + std::to_string(time) + " s runs " +
+            std::string(animation::interpolationName(interpolation)) + ", easing " +
+            std::string(animation::easingName(easing)));
 }
 
 void Timeline::drawExportDialog() {

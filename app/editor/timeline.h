@@ -64,6 +64,9 @@ class Timeline {
   void moveKey(const std::string& target, double from, double to);
   void deleteKey(const std::string& target, double time);
   std::size_t keyCount(const std::string& target) const;
+  // How the segment from the key at `time` runs (a key's menu).
+  void setKeyStyle(const std::string& target, double time, animation::Interpolation interpolation,
+                   animation::Easing easing);
   // The clock: `duration` seconds at `fps` frames per second (both > 0).
   void setClock(double duration, double fps);
 
@@ -102,6 +105,7 @@ class Timeline {
   void applyFrame(int frame);
   void finishExport(ExportResult::State state, std::string message);
   void drawExportDialog();
+  void drawKeyMenu(bool open);
 
   Document& doc_;
   Log& log_;
@@ -112,7 +116,7 @@ class Timeline {
     std::string target;
     double from = 0.0;
     bool active = false;
-  } drag_;
+  } drag_, menuKey_;  // the key being dragged, the key whose menu is open
   std::unique_ptr<Job> job_;
   ExportResult result_;
   bool showExport_ = false;

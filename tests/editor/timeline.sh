@@ -38,6 +38,9 @@ delete-key background.color 0.375
 expect-keys background.color 2
 fail delete-key background.color 0.375
 fail key nosuch.prop 0
+key-style raycaster.camera 0 catmull-rom in-out
+fail key-style raycaster.camera 0 cubic
+key-style raycaster.camera 0 linear
 scrub 0
 export canvas $TMP/t0.png
 remember background.color
@@ -105,7 +108,15 @@ fail delete-key background.color 0.5
 undo
 expect-keys background.color 1
 ui-click-item track:background.color right
+ui-click-item menu:catmull-rom
+ui-click-item track:background.color right
+ui-click-item "menu:ease in-out"
+ui-click-item track:background.color right
+ui-click-item "menu:Delete key"
 expect-keys background.color 0
+undo
+expect-keys background.color 1
+save $TMP/styled.json
 open $TMP/keyed.json
 animation-clock 1 100
 scrub 0
@@ -117,6 +128,12 @@ expect-changed raycaster.camera
 quit
 SCRIPT
 session 0 "keys with the mouse: Key button, drag along the row, right-click deletes; Play moves the camera" "$TMP/mouse.txt"
+
+check "the key's menu set catmull-rom and in-out" python3 - "$TMP/styled.json" <<'PY'
+import json, sys
+k = json.load(open(sys.argv[1]))["animation"]["tracks"][0]["keys"][0]
+assert k["interpolation"] == "catmull-rom" and k["easing"] == "in-out", k
+PY
 
 # Cancel: a long export stopped after a few frames.
 cat >"$TMP/cancel.txt" <<SCRIPT
