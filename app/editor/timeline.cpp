@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <signal.h>
+
 #include "../voxflow/ffmpeg_pipe.h"
 #include "base/canvas/canvas.h"
 #include "document.h"
@@ -71,6 +73,20 @@ struct Timeline::Job {
   std::optional<cli::VideoFormat> video;
   std::optional<std::filesystem::path> ffmpeg;
   std::map<std::string, std::unique_ptr<cli::FfmpegPipe>> encoders;
+  // While a video is fed, a dead ffmpeg must be a write error, not SIGPIPE
+  // ending the editor (voxflow animate ignores it the same way, stop_signals.cpp).
+  struct sigaction oldPipe {};
+  bool pipeIgnored = false;
+  void ignorePipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    pipeIgnored = sigaction(SIGPIPE, &ignore, &oldPipe) == 0;
+  }
+  ~Job() {
+    encoders.clear();  // stops an unfinished ffmpeg and removes its partial file
+    if (pipeIgnored) sigaction(SIGPIPE, &oldPipe, nullptr);
+  }
 };
 
 Timeline::Timeline(Document& document, Log& log) : doc_(document), log_(log) {}
@@ -236,6 +252,7 @@ void Timeline::startExport(const AnimationExportOptions& options) {
   if (ec) throw std::runtime_error("cannot make the folder " + options.dir.string() + ": " + ec.message());
   if (job->video) {
     job->ffmpeg = cli::findFfmpeg();
+    if (job->ffmpeg) job->ignorePipe();
     if (!job->ffmpeg)
       log_.warning("no ffmpeg program on PATH: writing the PNG frames, no " + options.format + " video");
   }

@@ -178,6 +178,19 @@ SCRIPT
       -of csv=p=0 "$TMP/video/canvas.mp4")
     check "the MP4 has 4 frames of 34x22 ($frames)" test "$frames" = "34,22,4"
   fi
+  # An ffmpeg that dies at once: the export fails with a message, the
+  # editor lives on, and no partial video is left.
+  printf '#!/bin/sh\nexit 3\n' >"$TMP/bad-ffmpeg"
+  chmod +x "$TMP/bad-ffmpeg"
+  cat >"$TMP/bad.txt" <<SCRIPT
+open $TMP/keyed.json
+export-animation $TMP/bad webm
+wait-export
+expect-export failed
+quit
+SCRIPT
+  VOXFLOW_FFMPEG="$TMP/bad-ffmpeg" session 0 "an export whose ffmpeg dies fails cleanly" "$TMP/bad.txt" &&
+    check "no partial video is left" bash -c "! ls -A '$TMP/bad' | grep -v '^canvas-[0-9]*\.png$'"
 else
   echo "note: no ffmpeg, the video export is not checked"
 fi
