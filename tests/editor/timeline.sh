@@ -38,6 +38,9 @@ delete-key background.color 0.375
 expect-keys background.color 2
 fail delete-key background.color 0.375
 fail key nosuch.prop 0
+key-style raycaster.camera 0 catmull-rom in-out
+fail key-style raycaster.camera 0 cubic
+key-style raycaster.camera 0 linear
 scrub 0
 export canvas $TMP/t0.png
 remember background.color
@@ -105,10 +108,32 @@ fail delete-key background.color 0.5
 undo
 expect-keys background.color 1
 ui-click-item track:background.color right
+ui-click-item menu:catmull-rom
+ui-click-item track:background.color right
+ui-click-item "menu:ease in-out"
+ui-click-item track:background.color right
+ui-click-item "menu:Delete key"
 expect-keys background.color 0
+undo
+expect-keys background.color 1
+save $TMP/styled.json
+open $TMP/keyed.json
+animation-clock 1 100
+scrub 0
+remember raycaster.camera
+ui-click-item timeline:play
+frames 100
+pause-animation
+expect-changed raycaster.camera
 quit
 SCRIPT
-session 0 "keys with the mouse: Key button, drag along the row, right-click deletes" "$TMP/mouse.txt"
+session 0 "keys with the mouse: Key button, drag along the row, right-click deletes; Play moves the camera" "$TMP/mouse.txt"
+
+check "the key's menu set catmull-rom and in-out" python3 - "$TMP/styled.json" <<'PY'
+import json, sys
+k = json.load(open(sys.argv[1]))["animation"]["tracks"][0]["keys"][0]
+assert k["interpolation"] == "catmull-rom" and k["easing"] == "in-out", k
+PY
 
 # Cancel: a long export stopped after a few frames.
 cat >"$TMP/cancel.txt" <<SCRIPT
@@ -153,6 +178,19 @@ SCRIPT
       -of csv=p=0 "$TMP/video/canvas.mp4")
     check "the MP4 has 4 frames of 34x22 ($frames)" test "$frames" = "34,22,4"
   fi
+  # An ffmpeg that dies at once: the export fails with a message, the
+  # editor lives on, and no partial video is left.
+  printf '#!/bin/sh\nexit 3\n' >"$TMP/bad-ffmpeg"
+  chmod +x "$TMP/bad-ffmpeg"
+  cat >"$TMP/bad.txt" <<SCRIPT
+open $TMP/keyed.json
+export-animation $TMP/bad webm
+wait-export
+expect-export failed
+quit
+SCRIPT
+  VOXFLOW_FFMPEG="$TMP/bad-ffmpeg" session 0 "an export whose ffmpeg dies fails cleanly" "$TMP/bad.txt" &&
+    check "no partial video is left" bash -c "! ls -A '$TMP/bad' | grep -v '^canvas-[0-9]*\.png$'"
 else
   echo "note: no ffmpeg, the video export is not checked"
 fi
