@@ -25,21 +25,6 @@ namespace {
 
 constexpr const char* kFormats[] = {"png", "mp4", "webm", "gif"};
 
-// The name voxflow animate gives a frame (animate_command.cpp): the same
-// files, so an editor export and a command's can be compared or resumed.
-std::string frameName(const std::string& canvas, int frame) {
-  std::ostringstream s;
-  s << canvas << "-" << std::setw(5) << std::setfill('0') << frame << ".png";
-  return s.str();
-}
-
-std::vector<unsigned char> rgbOf(const std::vector<unsigned char>& rgba) {
-  std::vector<unsigned char> rgb(rgba.size() / 4 * 3);
-  for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
-  return rgb;
-}
-
 std::vector<Canvas*> canvasesOf(Network& net) {
   std::vector<Canvas*> out;
   for (const auto& p : net.processors())
@@ -316,14 +301,14 @@ void Timeline::step(EditorApp& app, double dt, bool pictureFinished) {
       for (auto* c : canvases) {
         auto image = c->image();
         if (!image) throw std::runtime_error("canvas '" + c->id() + "' has no image: " + c->status().toString());
-        writePng(*image, j.options.dir / frameName(c->id(), f));
+        writePng(*image, j.options.dir / cli::frameFileName(c->id(), f));
         if (j.video && j.ffmpeg) {
           auto& encoder = j.encoders[c->id()];
           if (!encoder)
             encoder = std::make_unique<cli::FfmpegPipe>(
                 *j.ffmpeg, *j.video, image->width(), image->height(), j.anim.clock.fps,
                 j.options.dir / (c->id() + "." + cli::videoExtension(*j.video)));
-          encoder->write(rgbOf(image->rgba8()));
+          encoder->writeRgba(image->rgba8());
         }
       }
     } catch (const std::exception& e) {

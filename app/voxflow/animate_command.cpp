@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "animation_manifest.h"
+#include "base/canvas/canvas.h"
 #include "cli.h"
 #include "ffmpeg_pipe.h"
 #include "common/app_setup.h"
@@ -20,6 +21,7 @@
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/errors.h"
 #include "stop_signals.h"
+#include "voxflow/data/image.h"
 
 namespace voxflow::cli {
 namespace {
@@ -52,22 +54,6 @@ int parseCount(const std::string& text, const std::string& what) {
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || n < 0)
     throw UsageError(what + " expects frame numbers >= 0, got '" + text + "'");
   return n;
-}
-
-std::string frameName(const std::string& canvas, int frame) {
-  std::ostringstream s;
-  s << canvas << "-" << std::setw(5) << std::setfill('0') << frame << ".png";
-  return s.str();
-}
-
-std::vector<unsigned char> rgbOf(const std::vector<unsigned char>& rgba) {
-  std::vector<unsigned char> rgb(rgba.size() / 4 * 3);
-  for (std::size_t i = 0, j = 0; i < rgba.size(); i += 4, j += 3) {
-    rgb[j] = rgba[i];
-    rgb[j + 1] = rgba[i + 1];
-    rgb[j + 2] = rgba[i + 2];
-  }
-  return rgb;
 }
 
 std::string fileBytes(const std::filesystem::path& file) {
@@ -197,7 +183,7 @@ int animateCommand(const std::vector<std::string>& args) {
       }
       for (int f : previous->done) {
         bool complete = true;
-        for (const auto& id : canvasIds) complete = complete && std::filesystem::exists(outDir / frameName(id, f));
+        for (const auto& id : canvasIds) complete = complete && std::filesystem::exists(outDir / frameFileName(id, f));
         if (complete) {
           manifest.done.insert(f);
           if (auto s = previous->renderSeconds.find(f); s != previous->renderSeconds.end())
@@ -218,7 +204,7 @@ int animateCommand(const std::vector<std::string>& args) {
     if (!encoder)
       encoder = std::make_unique<FfmpegPipe>(*ffmpeg, *video, image.width(), image.height(), anim.clock.fps,
                                              outDir / (id + "." + videoExtension(*video)));
-    encoder->write(rgbOf(image.rgba8()));
+    encoder->writeRgba(image.rgba8());
   };
 
   int result = kOk, rendered = 0, lastDone = -1;
@@ -227,7 +213,7 @@ int animateCommand(const std::vector<std::string>& args) {
     if (manifest.done.count(f)) {
       // Done before: the video still needs it, from its PNG.
       if (ffmpeg)
-        for (const auto& id : canvasIds) encode(id, readPng(outDir / frameName(id, f)));
+        for (const auto& id : canvasIds) encode(id, readPng(outDir / frameFileName(id, f)));
       lastDone = f;
       continue;
     }
@@ -238,7 +224,7 @@ int animateCommand(const std::vector<std::string>& args) {
       result = kFailed;
       break;
     }
-    for (auto* canvas : session.canvases()) writePng(*canvas->image(), outDir / frameName(canvas->id(), f));
+    for (auto* canvas : session.canvases()) writePng(*canvas->image(), outDir / frameFileName(canvas->id(), f));
     manifest.renderSeconds[f] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     for (auto* canvas : session.canvases()) encode(canvas->id(), *canvas->image());
     manifest.done.insert(f);

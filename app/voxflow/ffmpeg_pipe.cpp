@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -147,6 +148,19 @@ void FfmpegPipe::finish() {
   std::error_code ec;
   std::filesystem::rename(partial_, target_, ec);
   if (ec) throw std::runtime_error("cannot rename " + partial_.string() + " to " + target_.string() + ": " + ec.message());
+}
+
+void FfmpegPipe::writeRgba(const std::vector<unsigned char>& rgba) {
+  std::vector<unsigned char> rgb(rgba.size() / 4 * 3);
+  for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+  write(rgb);
+}
+
+std::string frameFileName(const std::string& canvas, int frame) {
+  std::ostringstream s;
+  s << canvas << "-" << std::setw(5) << std::setfill('0') << frame << ".png";
+  return s.str();
 }
 
 }  // namespace voxflow::cli

@@ -27,6 +27,10 @@ std::optional<std::filesystem::path> findFfmpeg();
 // The size a video of a `width` x `height` picture has (even sides).
 int paddedToEven(int side);
 
+// "<canvas>-00042.png": the file of a frame, written by `voxflow animate`
+// and the editor's export alike, so the two can be compared and resumed.
+std::string frameFileName(const std::string& canvas, int frame);
+
 class FfmpegPipe {
  public:
   // Starts ffmpeg. Throws std::runtime_error saying what failed.
@@ -38,6 +42,8 @@ class FfmpegPipe {
 
   // One frame, width * height * 3 bytes, rows top to bottom. Throws on a write error.
   void write(const std::vector<unsigned char>& rgb);
+  // The same from an RGBA8 picture (Image::rgba8()); the alpha is dropped.
+  void writeRgba(const std::vector<unsigned char>& rgba);
   // Closes the input, waits for ffmpeg and renames the video into place.
   // Throws std::runtime_error with ffmpeg's exit status.
   void finish();
