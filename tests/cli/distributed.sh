@@ -11,7 +11,10 @@ if "$VOXFLOW" render --help | grep -q -- "--distributed" &&
 fi
 # Open MPI's memory hooks and AddressSanitizer's interceptors have not been
 # tried together here; the plain build runs this test.
-if { nm "$VOXFLOW" 2>/dev/null; nm -D "$VOXFLOW" 2>/dev/null; } | grep -q __asan_init; then
+# (The symbols are read whole: under pipefail, `nm | grep -q` fails when grep
+# stops early and nm dies of SIGPIPE, which hid the sanitized build.)
+symbols=$({ nm "$VOXFLOW" 2>/dev/null; nm -D "$VOXFLOW" 2>/dev/null; } || true)
+if [ -n "${VOXFLOW_SANITIZED:-}" ] || [[ "$symbols" == *__asan_init* ]]; then
   echo "SKIP: an AddressSanitizer build (the plain build runs this test)"; exit 77
 fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_plm=isolated
