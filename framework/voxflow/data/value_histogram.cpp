@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 #include "voxflow/data/volume.h"
@@ -44,6 +45,7 @@ void binBox(const Volume& v, glm::ivec3 first, glm::ivec3 last, ValueHistogram& 
 }
 
 ValueHistogram histogramOfIndices(const Volume& v, glm::ivec3 first, glm::ivec3 last) {
+  if (v.channels() != 1) throw std::invalid_argument("a histogram of values needs a one-channel volume");
   ValueHistogram h;
   switch (v.voxelType()) {
     case VoxelType::UInt8: binBox<std::uint8_t>(v, first, last, h); break;

@@ -29,6 +29,20 @@ T load(const std::byte* p) {
 }
 
 template <typename T>
+glm::dvec2 rangeOf(std::span<const std::byte> bytes);
+
+// The range of every `channels`-th value from `first` (a strided copy into a
+// dense buffer, then the vectorised loop of rangeOf).
+template <typename T>
+glm::dvec2 channelRangeOf(std::span<const std::byte> bytes, int channels, int first) {
+  const std::size_t n = bytes.size() / sizeof(T) / static_cast<std::size_t>(channels);
+  std::vector<std::byte> dense(n * sizeof(T));
+  for (std::size_t i = 0; i < n; ++i)
+    std::memcpy(dense.data() + i * sizeof(T), bytes.data() + (i * channels + first) * sizeof(T), sizeof(T));
+  return rangeOf<T>(dense);
+}
+
+template <typename T>
 glm::dvec2 rangeOf(std::span<const std::byte> bytes) {
   const std::size_t n = bytes.size() / sizeof(T);
   if (n == 0) return {0.0, 0.0};
@@ -68,7 +82,14 @@ glm::dvec2 rangeOf(std::span<const std::byte> bytes) {
 }  // namespace
 
 Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, glm::vec3 spacing)
-    : dims_(dims), type_(type), voxels_(std::move(voxels)), spacing_(spacing) {
+    : Volume(dims, type, 1, std::move(voxels), spacing) {}
+
+Volume::Volume(glm::ivec3 dims, VoxelType type, int channels, std::vector<std::byte> voxels, glm::vec3 spacing)
+    : dims_(dims), type_(type), voxels_(std::move(voxels)), spacing_(spacing), channels_(channels) {
+  if (channels < 1 || channels > kMaxChannels) {
+    throw std::invalid_argument("Volume: " + std::to_string(channels) + " channels; a volume has 1 to " +
+                                std::to_string(kMaxChannels));
+  }
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
     throw std::invalid_argument("Volume: dimensions " + dimsText(dims) + " must be positive");
   }
@@ -86,7 +107,7 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
     throw std::invalid_argument(what.str());
   }
   std::size_t expected = 0;
-  if (__builtin_mul_overflow(voxelCount(), voxelSize(type), &expected) ||
+  if (__builtin_mul_overflow(voxelCount(), voxelSize(type) * static_cast<std::size_t>(channels), &expected) ||
       static_cast<std::uint64_t>(dims.x) * static_cast<std::uint64_t>(dims.y) >
           std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(dims.z)) {
     throw std::invalid_argument("Volume: " + dimsText(dims) + " " + std::string(voxelTypeName(type)) +
@@ -94,6 +115,7 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
   }
   if (voxels_.size() != expected) {
     throw std::invalid_argument("Volume: " + dimsText(dims) + " " + std::string(voxelTypeName(type)) +
+                                (channels > 1 ? " x " + std::to_string(channels) + " channels" : std::string()) +
                                 " needs " + std::to_string(expected) + " bytes, got " +
                                 std::to_string(voxels_.size()));
   }
@@ -102,6 +124,18 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, std::vector<std::byte> voxels, g
     case VoxelType::Int16: range_ = rangeOf<std::int16_t>(voxels_); break;
     case VoxelType::UInt16: range_ = rangeOf<std::uint16_t>(voxels_); break;
     case VoxelType::Float32: range_ = rangeOf<float>(voxels_); break;
+  }
+  if (channels_ == 1) {
+    channelRanges_ = {range_};
+  } else {
+    for (int c = 0; c < channels_; ++c) {
+      switch (type_) {
+        case VoxelType::UInt8: channelRanges_.push_back(channelRangeOf<std::uint8_t>(voxels_, channels_, c)); break;
+        case VoxelType::Int16: channelRanges_.push_back(channelRangeOf<std::int16_t>(voxels_, channels_, c)); break;
+        case VoxelType::UInt16: channelRanges_.push_back(channelRangeOf<std::uint16_t>(voxels_, channels_, c)); break;
+        case VoxelType::Float32: channelRanges_.push_back(channelRangeOf<float>(voxels_, channels_, c)); break;
+      }
+    }
   }
   dataRange_ = range_;
   // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
@@ -124,13 +158,15 @@ std::size_t Volume::voxelCount() const {
          static_cast<std::size_t>(dims_.z);
 }
 
-double Volume::valueAt(int x, int y, int z) const {
-  if (x < 0 || y < 0 || z < 0 || x >= dims_.x || y >= dims_.y || z >= dims_.z) {
+double Volume::valueAt(int x, int y, int z, int channel) const {
+  if (x < 0 || y < 0 || z < 0 || x >= dims_.x || y >= dims_.y || z >= dims_.z || channel < 0 ||
+      channel >= channels_) {
     throw std::out_of_range("Volume::valueAt(" + std::to_string(x) + "," + std::to_string(y) + "," +
-                            std::to_string(z) + ") outside " + dimsText(dims_));
+                            std::to_string(z) + ", channel " + std::to_string(channel) + ") outside " +
+                            dimsText(dims_) + " x " + std::to_string(channels_));
   }
   const std::size_t i =
-      (static_cast<std::size_t>(z) * dims_.y + static_cast<std::size_t>(y)) * dims_.x + x;
+      ((static_cast<std::size_t>(z) * dims_.y + static_cast<std::size_t>(y)) * dims_.x + x) * channels_ + channel;
   const std::byte* p = voxels_.data() + i * voxelSize(type_);
   switch (type_) {
     case VoxelType::UInt8: return load<std::uint8_t>(p);
@@ -139,6 +175,44 @@ double Volume::valueAt(int x, int y, int z) const {
     case VoxelType::Float32: return load<float>(p);
   }
   return 0.0;
+}
+
+void Volume::setLabels(std::shared_ptr<const LabelTable> table) {
+  if (table) {
+    if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume: a label map holds integers, not float32");
+    if (channels_ != 1) throw std::invalid_argument("Volume: a label map has one channel");
+    const double largest = type_ == VoxelType::UInt8 ? 255.0 : type_ == VoxelType::UInt16 ? 65535.0 : 32767.0;
+    for (const Label& l : table->labels()) {
+      if (l.value > largest) {
+        throw std::invalid_argument("Volume: label " + std::to_string(l.value) + " ('" + l.name + "') does not fit " +
+                                    std::string(voxelTypeName(type_)));
+      }
+    }
+  }
+  labels_ = std::move(table);
+}
+
+std::vector<std::uint32_t> Volume::distinctValues() const {
+  if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume::distinctValues: float32 values are not labels");
+  const std::size_t n = voxels_.size() / voxelSize(type_);
+  std::vector<bool> seen(65536, false);
+  const std::byte* p = voxels_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    switch (type_) {
+      case VoxelType::UInt8: seen[load<std::uint8_t>(p + i)] = true; break;
+      case VoxelType::UInt16: seen[load<std::uint16_t>(p + 2 * i)] = true; break;
+      case VoxelType::Int16: {
+        const std::int16_t v = load<std::int16_t>(p + 2 * i);
+        if (v >= 0) seen[static_cast<std::size_t>(v)] = true;  // negative values name no label
+        break;
+      }
+      case VoxelType::Float32: break;
+    }
+  }
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t v = 0; v < seen.size(); ++v)
+    if (seen[v]) out.push_back(v);
+  return out;
 }
 
 float Volume::normalizedAt(int x, int y, int z) const {

@@ -133,11 +133,21 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
                              std::to_string(d.z) + " voxels, larger than this GL implementation's 3D texture limit of " +
                              std::to_string(maxSize) + " per side");
   }
+  // One value per texel: a colour or multi-channel volume would be read
+  // as a scalar volume three times as long. Refuse rather than draw that.
+  if (volume->channels() != 1) {
+    throw std::runtime_error("the volume has " + std::to_string(volume->channels()) +
+                             " channels; this renderer draws one-channel volumes (use a multi-channel renderer, or "
+                             "pick one channel first)");
+  }
   const VoxelType type = volume->voxelType();
   makeRoom(volume->bytes().size(), volume.get());
   Texture texture = Texture::create3D(internalFormat(type), volume->dimensions());
   texture.upload(GL_RED, uploadType(type), volume->bytes());
-  texture.setFilter(GL_LINEAR, GL_LINEAR);
+  // A label map's values are categories: blending label 1 and 3 would
+  // invent a 2 at their boundary, so it samples the nearest voxel.
+  const GLenum filter = volume->isLabelMap() ? GL_NEAREST : GL_LINEAR;
+  texture.setFilter(filter, filter);
   texture.setWrap(GL_CLAMP_TO_EDGE);
   ++uploads_;
   Entry& e = entries_[volume.get()];

@@ -34,7 +34,7 @@
 // ValueMapping turns s into the volume's normalised value, dataRange()
 // mapped to [0,1], as Volume::normalizedAt gives it (a constant volume: 0):
 //   float normalized = texture(volume, p).r * valueScale + valueOffset;
-// All textures filter linearly and clamp to the edge; texture coordinates
+// All textures filter linearly (label maps: nearest) and clamp to the edge; texture coordinates
 // are the volume's model space ([0,1]^3, voxel centres at (i+0.5)/dims).
 #include <cstddef>
 #include <cstdint>

@@ -26,6 +26,22 @@ nlohmann::json tidy3(const nlohmann::json& a) {
   return {tidy(a[0].get<double>()), tidy(a[1].get<double>()), tidy(a[2].get<double>())};
 }
 
+// The labels of a label map's values present in any step, with their
+// names and colours from the table (or a default name and colour).
+nlohmann::json presentLabels(const VolumeSequence& seq) {
+  std::vector<std::uint32_t> values;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const auto present = seq.step(i)->distinctValues();
+    values.insert(values.end(), present.begin(), present.end());
+  }
+  const LabelTable table = LabelTable::covering(values, *seq.step(0)->labels());
+  nlohmann::json out = nlohmann::json::array();
+  for (const Label& l : table.labels()) {
+    out.push_back({{"value", l.value}, {"name", l.name}, {"color", {l.color.r, l.color.g, l.color.b, l.color.a}}});
+  }
+  return out;
+}
+
 }  // namespace
 
 VolumeSequence loadVolumeFile(const VolumeReaderRegistry& readers, const std::filesystem::path& path,
@@ -70,6 +86,7 @@ nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std
     }
     j["model_to_world"] = matrixJson(m);
   }
+  if (!j.contains("channels")) j["channels"] = 1;  // readers of colour or multi-channel data say otherwise
   if (!withRange) return j;
   VolumeReadOptions chosen = options;
   if (j.contains("series_index") && chosen.series.empty()) chosen.series = std::to_string(j["series_index"].get<int>());
@@ -87,6 +104,8 @@ nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std
     j["max"] = static_cast<long long>(hi);
   }
   j["timesteps"] = seq.size();
+  j["channels"] = seq.step(0)->channels();
+  if (seq.step(0)->isLabelMap()) j["labels"] = presentLabels(seq);
   if (!j.contains("times")) {
     nlohmann::json times = nlohmann::json::array();
     for (std::size_t i = 0; i < seq.size(); ++i) times.push_back(seq.time(i));

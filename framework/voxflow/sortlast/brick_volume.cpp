@@ -1,11 +1,13 @@
 #include "voxflow/sortlast/brick_volume.h"
 
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 namespace voxflow::sortlast {
 
 std::shared_ptr<const Volume> keepBox(const Volume& v, const Box& keep) {
+  if (v.channels() != 1) throw std::invalid_argument("distributed rendering draws one-channel volumes");
   const glm::ivec3 d = v.dimensions();
   const std::size_t size = voxelSize(v.voxelType());
   auto index = [&](int x, int y, int z) { return (static_cast<std::size_t>(z) * d.y + y) * d.x + x; };
@@ -30,6 +32,7 @@ std::shared_ptr<const Volume> keepBox(const Volume& v, const Box& keep) {
   auto result = std::make_shared<Volume>(d, v.voxelType(), std::move(out), v.spacing());
   result->setModelToWorld(v.modelToWorld());
   result->setDataRange(v.dataRange());
+  result->setLabels(v.labels());
   return result;
 }
 
