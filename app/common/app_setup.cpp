@@ -42,21 +42,44 @@ void setUpApplication(AppSetup& setup, const std::vector<std::filesystem::path>&
     if (r.state == PluginRecord::State::Refused) setup.warnings.push_back(r.reason + " (from " + r.foundIn + ")");
     for (const auto& c : r.conflicts) setup.warnings.push_back(c);
   };
+  // Development mode: the libraries named by --plugin load before the
+  // search path, so a fresh build wins over a copy installed earlier in the
+  // user or system folder (which is then skipped with a warning naming
+  // both), rather than being refused as a second module of that name.
+  std::vector<std::filesystem::path> composites;
+  for (const auto& file : pluginFiles) {
+    if (isCompositeFile(file)) composites.push_back(file);
+    else refused(setup.plugins.tryLoad(file, setup.modules, "--plugin"));
+  }
+  auto explicitCopy = [&](const PluginRecord& r) -> const PluginRecord* {
+    if (r.state != PluginRecord::State::Refused || r.name.empty()) return nullptr;
+    for (const auto& other : setup.plugins.records())
+      if (&other != &r && other.foundIn == "--plugin" && other.state == PluginRecord::State::Loaded &&
+          other.name == r.name)
+        return &other;
+    return nullptr;
+  };
+  auto report = [&](const PluginRecord& r) {
+    if (const PluginRecord* chosen = explicitCopy(r)) {
+      setup.warnings.push_back("plugin '" + r.name + "': using " + chosen->file.string() + " (--plugin), not the copy " +
+                               r.file.string() + " (from " + r.foundIn + ")");
+      return;
+    }
+    refused(r);
+  };
   for (const auto& entry : pluginSearchPath()) {
     std::error_code ec;
     if (std::filesystem::is_directory(entry.path, ec)) {
       const auto before = setup.plugins.records().size();
       setup.plugins.loadDirectory(entry.path, setup.modules, entry.foundIn);
-      for (auto i = before; i < setup.plugins.records().size(); ++i) refused(setup.plugins.records()[i]);
+      for (auto i = before; i < setup.plugins.records().size(); ++i) report(setup.plugins.records()[i]);
     } else if (entry.required || std::filesystem::exists(entry.path, ec)) {
-      refused(setup.plugins.tryLoad(entry.path, setup.modules, entry.foundIn));
+      report(setup.plugins.tryLoad(entry.path, setup.modules, entry.foundIn));
     }
   }
-  for (const auto& file : pluginFiles) {
-    // A composite file is a processor type made without C++.
-    if (isCompositeFile(file)) registerCompositeFile(setup.registry, file);
-    else refused(setup.plugins.tryLoad(file, setup.modules, "--plugin"));
-  }
+  // A composite file is a processor type made without C++, from types the
+  // plugins above may bring: registered last.
+  for (const auto& file : composites) registerCompositeFile(setup.registry, file);
 }
 
 bool pythonAvailable() {

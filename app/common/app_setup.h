@@ -1,13 +1,16 @@
 #pragma once
 // What an application session knows: the standard modules
-// (standard_modules.h), then the plugins found on the plugin search path, in this
-// order (the first registration of a type wins):
-//   1. <prefix>/lib/voxflow/plugins       next to the installed program ("install")
-//   2. $XDG_DATA_HOME/voxflow/plugins     default ~/.local/share/voxflow/plugins ("user")
-//   3. the folders and files of VOXFLOW_PLUGIN_PATH (':'-separated)
-//   4. the files named by --plugin
-// A folder of 1 or 2 that does not exist is skipped silently; anything named
-// explicitly (3, 4) that is missing is reported. A plugin that cannot be
+// (standard_modules.h), then the plugins, in this order (the first
+// registration of a type, and of a module name, wins):
+//   1. the libraries named by --plugin (development mode: a fresh build
+//      wins over an installed copy of the same plugin, which is skipped
+//      with a warning naming both files)
+//   2. <prefix>/lib/voxflow/plugins       next to the installed program ("install")
+//   3. $XDG_DATA_HOME/voxflow/plugins     default ~/.local/share/voxflow/plugins ("user")
+//   4. the folders and files of VOXFLOW_PLUGIN_PATH (':'-separated)
+//   5. the composite files named by --plugin
+// A folder of 2 or 3 that does not exist is skipped silently; anything named
+// explicitly (1, 4) that is missing is reported. A plugin that cannot be
 // loaded is reported (warnings) and skipped: the session goes on without it.
 // Owned by main(); destroy networks first.
 #include <filesystem>

@@ -308,9 +308,11 @@ void EditorApp::exportCanvas(const std::string& canvasId, const std::filesystem:
     log_.warning("canvas '" + canvasId + "' got a " + std::to_string(image->width()) + "x" +
                  std::to_string(image->height()) + " image, not the requested size");
   try {
+    // As `voxflow render --out`: a folder that does not exist yet is made.
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
     writePng(*image, file);
   } catch (const std::exception& e) {
-    throw ActionError(e.what());
+    throw ActionError("cannot export canvas '" + canvasId + "' to " + file.string() + ": " + e.what());
   }
   log_.info("exported canvas '" + canvasId + "' (" + std::to_string(image->width()) + "x" +
             std::to_string(image->height()) + ") to " + file.string());

@@ -63,6 +63,7 @@ echo "renderer: $renderer${camera:+ (camera property '$camera')}"
   echo "expect-clean"
   echo "export canvas $TMP/export.png"
   echo "export canvas $TMP/export-big.png 400x320"
+  echo "export canvas $TMP/new/folders/export.png   # folders that do not exist yet are made"
   echo "expect canvas.size [200,160]   # the export restored the canvas size"
   echo "expect-clean"
   echo "screenshot $TMP/window.png"
@@ -75,6 +76,7 @@ contains "$TMP/log" "refused as expected: cannot connect source.volume (Volume) 
 check "the workspace was saved" test -s "$TMP/session.json"
 check "the export has the canvas size" bash -c "[ \"\$('$COMPARE' --size '$TMP/export.png')\" = '200 160' ]"
 check "the large export has the chosen size" bash -c "[ \"\$('$COMPARE' --size '$TMP/export-big.png')\" = '400 320' ]"
+check "the export into new folders made them" test -s "$TMP/new/folders/export.png"
 check "the window screenshot is 1600x1000" bash -c "[ \"\$('$COMPARE' --size '$TMP/window.png')\" = '1600 1000' ]"
 
 if "$VOXFLOW" render "$TMP/session.json" --out "$TMP/render" >"$TMP/render.log" 2>&1; then

@@ -85,6 +85,14 @@ expect 0 "voxflow plugins finds it in \$XDG_DATA_HOME/voxflow/plugins" -- "$V" p
 contains "$TMP/out" "(user): SdkVolumeProbe" "loaded from the user folder"
 expect 0 "processors says which file a type came from" -- "$V" processors
 contains "$TMP/out" "\"file\": \"$XDG_DATA_HOME/voxflow/plugins/libsdk_volume_probe.so\"" "the type's file is recorded"
+# Development mode: with the old copy still in the user folder, a fresh
+# build named by --plugin wins (and the skipped copy is named).
+sed -i 's/"Volume Operation",/"Volume Operation FRESH",/' "$TMP/scaffold-volume/sdk_volume_probe.cpp"
+expect 0 "rebuild the volume scaffold after an edit" -- cmake --build "$TMP/scaffold-volume/build" -j2
+expect 0 "processors --plugin with an installed copy in the user folder" -- "$V" processors --plugin "$PLUGIN_SO"
+contains "$TMP/out" '"Volume Operation FRESH"' "the fresh build's type is the one registered"
+contains "$TMP/err" "using $PLUGIN_SO (--plugin), not the copy $XDG_DATA_HOME/voxflow/plugins/libsdk_volume_probe.so" \
+  "the warning names the build used and the copy skipped"
 rm -r "$XDG_DATA_HOME/voxflow"
 stage "plugin folders"
 
@@ -148,6 +156,23 @@ if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null; then
   expect 0 "render from the scratch root" -- \
     "$TMP/debroot/usr/bin/voxflow" render "$SRC/workspaces/isosurface.json" --size 96x96 --out "$TMP/deb-out"
   [ -s "$TMP/deb-out/canvas.png" ] && echo "ok: rendered from the package" || { echo "FAIL: no image"; failures=$((failures + 1)); }
+  abi=$("$V" --version | sed -n 's/.*plugin ABI \([0-9]*\).*/\1/p')
+  expect 0 "read the package's Provides" -- dpkg-deb -f "$DEB" Provides
+  contains "$TMP/out" "voxflow-plugin-abi-$abi" "Voxflow's package provides its plugin ABI"
+  # The scaffold's packaging recipe: a stripped plugin .deb that depends on that ABI.
+  SV="$TMP/scaffold-volume"
+  expect 0 "cpack builds the scaffold's plugin .deb" -- cpack -G DEB --config "$SV/build/CPackConfig.cmake" -B "$TMP/plugin-deb"
+  PDEB=$(ls "$TMP"/plugin-deb/voxflow-plugin-sdk-volume-probe_*.deb 2>/dev/null | head -1)
+  if [ -n "$PDEB" ]; then echo "ok: $(basename "$PDEB") built"; else echo "FAIL: no plugin .deb"; ls "$TMP/plugin-deb"; failures=$((failures + 1)); fi
+  expect 0 "read the plugin package's Depends" -- dpkg-deb -f "$PDEB" Depends
+  contains "$TMP/out" "voxflow-plugin-abi-$abi" "the plugin depends on the ABI it was built for"
+  expect 0 "dpkg -x the plugin into the same scratch root" -- dpkg -x "$PDEB" "$TMP/debroot"
+  PINST="$TMP/debroot/usr/lib/voxflow/plugins/libsdk_volume_probe.so"
+  sections=$(readelf -S "$PINST" 2>&1 || true)
+  if [ -f "$PINST" ] && [[ "$sections" != *.symtab* && "$sections" != *.debug_info* ]]; then echo "ok: the packaged plugin is stripped ($(stat -c %s "$PINST") bytes)"
+  else echo "FAIL: no stripped plugin at $PINST"; failures=$((failures + 1)); fi
+  expect 0 "the packaged voxflow finds the packaged plugin" -- "$TMP/debroot/usr/bin/voxflow" plugins
+  contains "$TMP/out" "(install): SdkVolumeProbe" "loaded from /usr/lib/voxflow/plugins"
   stage "deb"
 else
   echo "FAIL: dpkg-deb/dpkg-shlibdeps missing (install dpkg-dev)"; failures=$((failures + 1))

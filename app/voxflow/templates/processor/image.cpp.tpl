@@ -3,7 +3,7 @@
 namespace plugin {
 
 const voxflow::ProcessorInfo @NAME@::processorInfo{
-    "@NAME@", "@TITLE@", "Image Operation", "Multiplies an image's colour by a tint; alpha and depth pass through."};
+    "@NAME@", "@TITLE@", "Image Operation", "An image operation (scaffold example, to replace: multiplies the colour by a tint)."};
 
 @NAME@::@NAME@() : Processor(processorInfo) {
   addPort(in_);

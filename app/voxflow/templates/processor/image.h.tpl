@@ -1,7 +1,12 @@
 #pragma once
-// @NAME@: tints an image: each pixel's colour multiplied by a colour, by
-// an amount (0 leaves the image as it is). Alpha and depth pass through.
+// @NAME@: an image operation (image in, image out), scaffolded by
+// `voxflow new-processor --kind image`. It starts as a working example to
+// replace: it tints the image (each pixel's colour multiplied by a colour,
+// by an amount; 0 leaves it as it is; alpha and depth pass through).
+// Rewrite this comment, the description in @SNAKE@.cpp, the ports, the
+// properties and process() to say and do what @NAME@ does.
 //
+// As scaffolded (the example):
 // Inports:    image (Image)
 // Outports:   image (Image)
 // Properties: tint   (colour, straight RGBA; default orange)
@@ -23,8 +28,8 @@ class @NAME@ : public voxflow::Processor {
   void process(voxflow::EvaluationContext& ctx) override;
 
  private:
-  voxflow::ImageInport in_{"image", "The image to tint"};
-  voxflow::ImageOutport out_{"image", "The tinted image"};
+  voxflow::ImageInport in_{"image", "The input image"};
+  voxflow::ImageOutport out_{"image", "The result (example: the tinted image)"};
   voxflow::ColorProperty tint_{"tint", "Tint", {1.0f, 0.6f, 0.2f, 1.0f}};
   voxflow::FloatProperty amount_{"amount", "Amount", 1.0f, 0.0f, 1.0f};
 };

@@ -14,7 +14,7 @@ std::span<const voxflow::gl::ShaderFile> @SNAKE@_shaders();
 namespace plugin {
 
 const voxflow::ProcessorInfo @NAME@::processorInfo{
-    "@NAME@", "@TITLE@", "Rendering", "Maximum intensity projection of a volume along z, in a colour."};
+    "@NAME@", "@TITLE@", "Rendering", "A GL renderer (scaffold example, to replace: a maximum intensity projection along z)."};
 
 @NAME@::@NAME@() : Processor(processorInfo) {
   addPort(in_);

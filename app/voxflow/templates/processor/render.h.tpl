@@ -1,8 +1,13 @@
 #pragma once
-// @NAME@: renders a volume as its maximum intensity along the view axis
-// (orthographic, looking along -z in model space), drawn in a colour.
-// One fragment shader (@SNAKE@.frag) marches each pixel's ray.
+// @NAME@: a GL renderer (volume in, image out), scaffolded by
+// `voxflow new-processor --kind render`. It starts as a working example to
+// replace: the maximum intensity along the view axis (orthographic,
+// looking along -z in model space), drawn in a colour, by one fragment
+// shader (@SNAKE@.frag) that marches each pixel's ray. Rewrite this
+// comment, the description in @SNAKE@.cpp, the ports, the properties,
+// process() and the shader to say and do what @NAME@ does.
 //
+// As scaffolded (the example):
 // Inports:    volume (Volume)
 // Outports:   image (Image)  premultiplied colour = colour * maximum,
 //                            depth = where along the ray the maximum was
@@ -35,8 +40,8 @@ class @NAME@ : public voxflow::Processor {
   void process(voxflow::EvaluationContext& ctx) override;
 
  private:
-  voxflow::VolumeInport in_{"volume", "The volume to project"};
-  voxflow::ImageOutport out_{"image", "Its maximum intensity projection"};
+  voxflow::VolumeInport in_{"volume", "The volume to render"};
+  voxflow::ImageOutport out_{"image", "The rendered image (example: a maximum intensity projection)"};
   voxflow::ColorProperty color_{"color", "Colour", {1.0f, 1.0f, 1.0f, 1.0f}};
   voxflow::IntProperty samples_{"samples", "Samples", 128, 8, 1024};
   voxflow::gl::Program program_;

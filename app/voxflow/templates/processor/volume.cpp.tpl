@@ -8,7 +8,7 @@ namespace plugin {
 
 const voxflow::ProcessorInfo @NAME@::processorInfo{
     "@NAME@", "@TITLE@", "Volume Operation",
-    "Maps the values in a window of the data range onto [0, 1] (a float32 volume)."};
+    "A volume operation (scaffold example, to replace: maps a window of the data range onto [0, 1])."};
 
 @NAME@::@NAME@() : Processor(processorInfo) {
   addPort(in_);

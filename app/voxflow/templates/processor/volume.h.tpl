@@ -1,8 +1,12 @@
 #pragma once
-// @NAME@: maps the volume's values through a window [low, high] of its
-// data range onto [0, 1] (below low: 0, above high: 1), as a float32 volume
-// on the same grid.
+// @NAME@: a volume operation (volume in, volume out), scaffolded by
+// `voxflow new-processor --kind volume`. It starts as a working example to
+// replace: it maps the values through a window [low, high] of the data
+// range onto [0, 1] (below low: 0, above high: 1), as a float32 volume on
+// the same grid. Rewrite this comment, the description in @SNAKE@.cpp, the
+// ports, the properties and process() to say and do what @NAME@ does.
 //
+// As scaffolded (the example):
 // Inports:    volume (Volume)
 // Outports:   volume (Volume)  float32, same grid, spacing and placement
 // Properties: low  (float 0..1, of the input's data range; default 0.25)
@@ -23,8 +27,8 @@ class @NAME@ : public voxflow::Processor {
   void process(voxflow::EvaluationContext& ctx) override;
 
  private:
-  voxflow::VolumeInport in_{"volume", "The volume to window"};
-  voxflow::VolumeOutport out_{"volume", "The windowed values in [0, 1]"};
+  voxflow::VolumeInport in_{"volume", "The input volume"};
+  voxflow::VolumeOutport out_{"volume", "The result (example: the windowed values in [0, 1])"};
   voxflow::FloatProperty low_{"low", "Low", 0.25f, 0.0f, 1.0f};
   voxflow::FloatProperty high_{"high", "High", 0.75f, 0.0f, 1.0f};
 };
