@@ -145,6 +145,7 @@ void PropertyPanel::label(Property& p) {
     ImGui::Text("%s", p.displayName().c_str());
     ImGui::Text("%s (%s)%s", p.id().c_str(), std::string(p.typeName()).c_str(), modified ? ", changed" : "");
     if (!p.description().empty()) ImGui::TextUnformatted(p.description().c_str());
+    if (!p.unit().empty()) ImGui::Text("Unit: %s", p.unit().c_str());
     ImGui::TextDisabled("default: %s", p.defaultJson().dump().c_str());
     if (!p.visibilityCondition().empty()) ImGui::TextDisabled("applies when %s", p.visibilityCondition().c_str());
     for (auto* l : links)

@@ -30,7 +30,7 @@ void Camera::fit(glm::vec3 sphereCenter, float radius) {
 }
 
 void to_json(nlohmann::json& j, const Camera& c) {
-  j = {{"eye", c.eye}, {"center", c.center}, {"up", c.up}, {"fov", c.fovY}, {"near", c.nearPlane}, {"far", c.farPlane}};
+  j = {{"eye", c.eye}, {"center", c.center}, {"up", c.up}, {"fov", jsonNumber(c.fovY)}, {"near", jsonNumber(c.nearPlane)}, {"far", jsonNumber(c.farPlane)}};
 }
 
 void from_json(const nlohmann::json& j, Camera& c) {

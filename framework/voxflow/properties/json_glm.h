@@ -7,13 +7,14 @@
 #include <glm/glm.hpp>
 
 #include "voxflow/properties/json_number.h"
+#include "voxflow/properties/shortest_float.h"
 
 namespace glm {
 
 template <length_t L, typename T, qualifier Q>
 void to_json(nlohmann::json& j, const vec<L, T, Q>& v) {
   j = nlohmann::json::array();
-  for (length_t i = 0; i < L; ++i) j.push_back(v[i]);
+  for (length_t i = 0; i < L; ++i) j.push_back(voxflow::jsonNumber(v[i]));
 }
 
 template <length_t L, typename T, qualifier Q>

@@ -78,13 +78,17 @@ class NumericProperty : public ValueProperty<T> {
 
   nlohmann::json describe() const override {
     auto j = ValueProperty<T>::describe();
-    j["min"] = min_;
-    j["max"] = max_;
+    j["min"] = valueToJson(min_, {});
+    j["max"] = valueToJson(max_, {});
     return j;
   }
 
  protected:
-  nlohmann::json valueToJson(const T& v, const SerializeContext&) const override { return v; }
+  // Floats as the shortest decimal that reads back as the same value.
+  nlohmann::json valueToJson(const T& v, const SerializeContext&) const override {
+    if constexpr (std::is_arithmetic_v<T>) return jsonNumber(v);
+    else return v;
+  }
   // Strict (json_number.h): 4294967312 for an int, 2.5 for an int or 1e39 for
   // a float is refused, never wrapped, truncated or made infinite. Numbers are
   // checked against the range here, before narrowing, so the message names

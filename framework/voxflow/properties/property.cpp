@@ -52,6 +52,7 @@ nlohmann::json Property::describe() const {
   j["display_name"] = displayName_;
   j["default"] = defaultJson();
   if (!description_.empty()) j["description"] = description_;
+  if (!unit_.empty()) j["unit"] = unit_;
   if (!visibility_.condition.empty()) j["shown_when"] = visibility_.condition;
   return j;
 }

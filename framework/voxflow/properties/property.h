@@ -35,6 +35,16 @@ class Property {
   const std::string& displayName() const { return displayName_; }
   const std::string& description() const { return description_; }
   void setDescription(std::string d) { description_ = std::move(d); }
+  // The unit of a number ("mm", "px", "s", "degrees", "fraction of the data
+  // range"); empty where a value has none. Shown beside the description in
+  // the editor, `voxflow processors` and Python's help().
+  const std::string& unit() const { return unit_; }
+  void setUnit(std::string u) { unit_ = std::move(u); }
+  // Both at once, the usual way a processor documents a property.
+  void document(std::string description, std::string unit = {}) {
+    description_ = std::move(description);
+    unit_ = std::move(unit);
+  }
   InvalidationLevel invalidationLevel() const { return level_; }
   void setInvalidationLevel(InvalidationLevel l) { level_ = l; }
   Processor* owner() const { return owner_; }
@@ -116,6 +126,7 @@ class Property {
   std::string id_;
   std::string displayName_;
   std::string description_;
+  std::string unit_;
   InvalidationLevel level_;
   Processor* owner_ = nullptr;
   bool modified_ = true;

@@ -92,7 +92,7 @@ TransferFunction TransferFunction::preset(const std::string& name) {
 
 void to_json(nlohmann::json& j, const TransferFunction& tf) {
   j = nlohmann::json::array();
-  for (const auto& k : tf.keys()) j.push_back({{"pos", k.position}, {"color", k.color}});
+  for (const auto& k : tf.keys()) j.push_back({{"pos", jsonNumber(k.position)}, {"color", k.color}});
 }
 
 void from_json(const nlohmann::json& j, TransferFunction& tf) {
