@@ -19,6 +19,7 @@
 #include <gdcmSwapper.h>
 
 #include "medical_io/dicom/dicom_gdcm.h"
+#include "medical_io/dicom/dicom_rle.h"
 #include "voxflow/io/size_limits.h"
 
 namespace voxflow {
@@ -43,14 +44,14 @@ unsigned shortValue(const gdcm::DataSet& ds, const gdcm::Tag& t, unsigned fallba
 // when it lies (fuzz/corpus/dicom/regression-rle-segments.dcm: 65538
 // segments), so it is checked here first.
 void checkRle(const std::filesystem::path& file, const gdcm::DataElement& pixelData, const DicomPixelFormat& format,
-              std::size_t frames) {
+              std::size_t frames, int samples = 1) {
   const gdcm::SequenceOfFragments* fragments = pixelData.GetSequenceOfFragments();
   if (!fragments) throw std::runtime_error(file.string() + ": RLE pixel data that is not encapsulated");
   if (fragments->GetNumberOfFragments() != frames) {
     throw std::runtime_error(file.string() + ": RLE pixel data in " + std::to_string(fragments->GetNumberOfFragments()) +
                              " fragments for " + std::to_string(frames) + " frames");
   }
-  const std::uint32_t segments = static_cast<std::uint32_t>(format.bitsAllocated / 8);
+  const std::uint32_t segments = static_cast<std::uint32_t>(samples * format.bitsAllocated / 8);
   for (std::size_t f = 0; f < frames; ++f) {
     const gdcm::ByteValue* bv = fragments->GetFragment(static_cast<unsigned>(f)).GetByteValue();
     const std::string where = file.string() + ": RLE fragment " + std::to_string(f + 1);
@@ -98,13 +99,44 @@ gdcm::DataElement fragmentsAt(const std::filesystem::path& file, const io::Dicom
   return pixelData;
 }
 
-}  // namespace
+// RLE colour frames, one fragment each, decoded by dicom_rle.h into
+// interleaved samples.
+std::vector<char> decodeRleColour(const std::filesystem::path& file, const gdcm::DataElement& pixelData,
+                                  const DicomPixelFormat& format, int columns, int rows, std::size_t frames) {
+  const gdcm::SequenceOfFragments* fragments = pixelData.GetSequenceOfFragments();
+  if (!fragments) throw std::runtime_error(file.string() + ": RLE pixel data that is not encapsulated");
+  if (fragments->GetNumberOfFragments() != frames) {
+    throw std::runtime_error(file.string() + ": RLE pixel data in " + std::to_string(fragments->GetNumberOfFragments()) +
+                             " fragments for " + std::to_string(frames) + " frames");
+  }
+  const int bytes = format.bitsAllocated / 8;
+  const std::size_t pixels = static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+  const std::size_t frameBytes = pixels * 3 * static_cast<std::size_t>(bytes);
+  io::checkAllocation(file, static_cast<std::uint64_t>(frameBytes) * frames, "the decoded pixels");
+  std::vector<char> out(frameBytes * frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const gdcm::ByteValue* bv = fragments->GetFragment(static_cast<unsigned>(f)).GetByteValue();
+    decodeRleFrame(bv ? bv->GetPointer() : nullptr, bv ? static_cast<std::size_t>(bv->GetLength()) : std::size_t{0}, pixels, 3, bytes,
+                   out.data() + f * frameBytes, file.string() + ": RLE fragment " + std::to_string(f + 1));
+  }
+  return out;
+}
 
-std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
-                                    int rows, std::size_t frames, const std::optional<io::DicomPixelDataSpan>& span) {
+// Both decoders: greyscale where `colour` is null, else 3 samples a pixel
+// whose decoded layout goes to `decoded`.
+std::vector<char> decode(const std::filesystem::path& file, const DicomPixelFormat& format, int columns, int rows,
+                         std::size_t frames, const std::optional<io::DicomPixelDataSpan>& span,
+                         const DicomColour* colour, DicomColour* decoded) {
+  const std::uint64_t samples = colour ? 3 : 1;
   const auto want = io::checkedProduct({static_cast<std::uint64_t>(columns), static_cast<std::uint64_t>(rows), frames,
-                                        static_cast<std::uint64_t>(format.bitsAllocated / 8)});
-  if (!want) throw std::runtime_error(file.string() + ": the pixels' size overflows");
+                                        static_cast<std::uint64_t>(format.bitsAllocated / 8), samples});
+  // What native pixel data must hold: YBR_FULL_422 stores two samples a pixel.
+  const auto wantStored = colour ? io::checkedProduct({static_cast<std::uint64_t>(columns),
+                                                       static_cast<std::uint64_t>(rows), frames,
+                                                       static_cast<std::uint64_t>(format.bitsAllocated / 8),
+                                                       storedSamplesPerPixel(*colour)})
+                                 : want;
+  if (!want || !wantStored) throw std::runtime_error(file.string() + ": the pixels' size overflows");
   io::prepareGdcm();
   gdcm::DataElement pixelData;
   gdcm::TransferSyntax ts;
@@ -141,10 +173,21 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   // (dicom_pixels.h) as it does any decoded pixels.
   const int bitsStored = format.bitsAllocated == 16 ? format.bitsStored : format.bitsAllocated;
   const unsigned highBit = static_cast<unsigned>(bitsStored - 1);
-  image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(format.bitsAllocated),
+  image.SetPixelFormat(gdcm::PixelFormat(static_cast<unsigned short>(samples),
+                                         static_cast<unsigned short>(format.bitsAllocated),
                                          static_cast<unsigned short>(bitsStored),
                                          static_cast<unsigned short>(highBit), format.isSigned ? 1 : 0));
-  image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  if (colour) {
+    if (ts == gdcm::TransferSyntax::RLELossless) {
+      checkRle(file, pixelData, format, frames, 3);
+      *decoded = DicomColour{colour->model, false, colour->photometric};
+      return decodeRleColour(file, pixelData, format, columns, rows, frames);
+    }
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::GetPIType(colour->photometric.c_str()));
+    image.SetPlanarConfiguration(colour->planar ? 1 : 0);
+  } else {
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  }
   if (ts == gdcm::TransferSyntax::RLELossless) checkRle(file, pixelData, format, frames);
   image.SetTransferSyntax(ts);
   image.SetDataElement(pixelData);
@@ -152,14 +195,51 @@ std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const Dic
   // copies it (it would read past the value).
   const gdcm::ByteValue* native = pixelData.GetByteValue();
   const std::uint64_t have = native ? static_cast<std::uint64_t>(native->GetLength()) : image.GetBufferLength();
-  if (have < *want || image.GetBufferLength() < *want) {
+  if (have < (native ? *wantStored : *want) || image.GetBufferLength() < *want) {
     throw std::runtime_error(file.string() + ": holds " + std::to_string(have) + " bytes of pixels, its header says " +
-                             std::to_string(*want) + (frames > 1 ? " (" + std::to_string(frames) + " frames)" : ""));
+                             std::to_string(native ? *wantStored : *want) +
+                             (frames > 1 ? " (" + std::to_string(frames) + " frames)" : ""));
   }
   io::checkAllocation(file, image.GetBufferLength(), "the decoded pixels");
   std::vector<char> pixels(image.GetBufferLength());
   if (!image.GetBuffer(pixels.data())) throw std::runtime_error(file.string() + ": cannot decode its pixel data");
+  if (colour) {
+    // The decoders report what they hand back: GDCM's JPEG codec keeps
+    // YCbCr as stored but upsampled and interleaved, its native path
+    // expands YBR_FULL_422 too (tested in test_dicom_colour.cpp).
+    const std::string pi = gdcm::PhotometricInterpretation::GetPIString(image.GetPhotometricInterpretation());
+    std::string trimmed = pi;
+    while (!trimmed.empty() && (trimmed.back() == ' ' || trimmed.back() == '\0')) trimmed.pop_back();
+    if (trimmed == "RGB") *decoded = DicomColour{DicomColourModel::Rgb, false, trimmed};
+    else if (trimmed == "YBR_FULL" || trimmed == "YBR_FULL_422") *decoded = DicomColour{DicomColourModel::YbrFull, false, trimmed};
+    else throw std::runtime_error(file.string() + ": GDCM decodes its " + colour->photometric + " pixels as " + trimmed +
+                                  ", which Voxflow does not convert to RGB");
+    decoded->planar = image.GetPlanarConfiguration() == 1;
+    // Lossy JPEG labelled RGB whose stream says YCbCr (dicom_colour.h):
+    // GDCM hands back the YCbCr samples.
+    const gdcm::SequenceOfFragments* fragments = pixelData.GetSequenceOfFragments();
+    if (decoded->model == DicomColourModel::Rgb && fragments && fragments->GetNumberOfFragments() > 0 &&
+        (ts == gdcm::TransferSyntax::JPEGBaselineProcess1 || ts == gdcm::TransferSyntax::JPEGExtendedProcess2_4)) {
+      const gdcm::ByteValue* first = fragments->GetFragment(0).GetByteValue();
+      if (first && first->GetPointer() &&
+          jpegStreamIsYcbcr(reinterpret_cast<const unsigned char*>(first->GetPointer()), first->GetLength()))
+        decoded->model = DicomColourModel::YbrFull;
+    }
+  }
   return pixels;
+}
+
+}  // namespace
+
+std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
+                                    int rows, std::size_t frames, const std::optional<io::DicomPixelDataSpan>& span) {
+  return decode(file, format, columns, rows, frames, span, nullptr, nullptr);
+}
+
+std::vector<char> decodeDicomColourPixels(const std::filesystem::path& file, const DicomPixelFormat& format,
+                                          const DicomColour& colour, int columns, int rows, std::size_t frames,
+                                          const std::optional<io::DicomPixelDataSpan>& span, DicomColour& decoded) {
+  return decode(file, format, columns, rows, frames, span, &colour, &decoded);
 }
 
 }  // namespace voxflow

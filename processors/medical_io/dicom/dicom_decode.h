@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "medical_io/dicom/dicom_colour.h"
 #include "medical_io/dicom/dicom_pixels.h"
 #include "medical_io/dicom/dicom_prescan.h"
 
@@ -31,5 +32,14 @@ namespace voxflow {
 std::vector<char> decodeDicomPixels(const std::filesystem::path& file, const DicomPixelFormat& format, int columns,
                                     int rows, std::size_t frames,
                                     const std::optional<io::DicomPixelDataSpan>& span = std::nullopt);
+
+// The same for colour pixels (dicom_colour.h): 3 samples a pixel. `decoded`
+// is set to the layout of what comes back, as the decoder reports it (a
+// JPEG's YBR_FULL_422 comes back upsampled, interleaved). RLE Lossless is
+// decoded by dicom_rle.h, into interleaved samples of the file's colour
+// model.
+std::vector<char> decodeDicomColourPixels(const std::filesystem::path& file, const DicomPixelFormat& format,
+                                          const DicomColour& colour, int columns, int rows, std::size_t frames,
+                                          const std::optional<io::DicomPixelDataSpan>& span, DicomColour& decoded);
 
 }  // namespace voxflow

@@ -14,7 +14,9 @@
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 
+#include "medical_io/dicom/dicom_colour.h"
 #include "medical_io/dicom/dicom_decode.h"
+#include "medical_io/dicom/dicom_elements.h"
 #include "medical_io/dicom/dicom_gdcm.h"
 #include "medical_io/dicom/dicom_native.h"
 #include "medical_io/dicom/dicom_prescan.h"
@@ -41,7 +43,7 @@ const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x001
     kFrameContent(0x0020, 0x9111), kTemporalPositionIndex(0x0020, 0x9128), kDimensionIndexValues(0x0020, 0x9157),
     kDimensionIndex(0x0020, 0x9222), kDimensionIndexPointer(0x0020, 0x9165), kCardiacSync(0x0018, 0x9118),
     kTriggerDelay(0x0020, 0x9153), kTemporalPosition(0x0020, 0x9310), kTimeOffset(0x0020, 0x930D),
-    kPixelData(0x7fe0, 0x0010);
+    kPixelData(0x7fe0, 0x0010), kPhotometric(0x0028, 0x0004), kPlanarConfiguration(0x0028, 0x0006);
 
 // Dimensions whose index is a time step: what a Dimension Index Pointer
 // names in cardiac and dynamic enhanced files.
@@ -55,97 +57,6 @@ bool isTemporalAttribute(std::uint32_t tag) {
       return true;
     default: return false;
   }
-}
-
-std::vector<double> textNumbers(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, '\\')) {
-    try {
-      v.push_back(std::stod(part));
-    } catch (const std::exception&) {
-      v.push_back(std::numeric_limits<double>::quiet_NaN());
-    }
-  }
-  return v;
-}
-
-template <typename T>
-std::vector<double> binaryNumbers(const char* p, std::size_t n) {
-  std::vector<double> v;
-  for (std::size_t i = 0; i + sizeof(T) <= n; i += sizeof(T)) {
-    T x;
-    std::memcpy(&x, p + i, sizeof x);
-    v.push_back(static_cast<double>(x));
-  }
-  return v;
-}
-
-// An element's numbers, decoded by its VR (the dictionary's, `expected`,
-// where an implicit VR file gives none). Not through gdcm::Attribute: it
-// asserts on a VR it does not expect, and these elements sit in sequences.
-// GDCM holds the binary values of a big endian file in the machine's
-// order once read, so these are the same for both.
-std::vector<double> numbersOf(const gdcm::DataSet& ds, const Tag& t, gdcm::VR::VRType expected) {
-  if (!ds.FindDataElement(t)) return {};
-  const gdcm::DataElement& de = ds.GetDataElement(t);
-  const gdcm::ByteValue* bv = de.GetByteValue();
-  if (!bv || bv->GetLength() == 0 || !bv->GetPointer()) return {};
-  gdcm::VR::VRType vr = de.GetVR();
-  if (vr == gdcm::VR::INVALID || vr == gdcm::VR::UN) vr = expected;
-  const char* p = bv->GetPointer();
-  const std::size_t n = bv->GetLength();
-  switch (vr) {
-    case gdcm::VR::FD: return binaryNumbers<double>(p, n);
-    case gdcm::VR::FL: return binaryNumbers<float>(p, n);
-    case gdcm::VR::US: return binaryNumbers<std::uint16_t>(p, n);
-    case gdcm::VR::SS: return binaryNumbers<std::int16_t>(p, n);
-    case gdcm::VR::UL: return binaryNumbers<std::uint32_t>(p, n);
-    case gdcm::VR::SL: return binaryNumbers<std::int32_t>(p, n);
-    case gdcm::VR::AT: {  // (group, element) pairs as group << 16 | element
-      std::vector<double> v;
-      for (std::size_t i = 0; i + 4 <= n; i += 4) {
-        std::uint16_t g, e;
-        std::memcpy(&g, p + i, 2);
-        std::memcpy(&e, p + i + 2, 2);
-        v.push_back(static_cast<double>((std::uint32_t{g} << 16) | e));
-      }
-      return v;
-    }
-    case gdcm::VR::DS:
-    case gdcm::VR::IS: return textNumbers(std::string(p, n));
-    default: return {};
-  }
-}
-
-std::optional<double> numberOf(const gdcm::DataSet& ds, const Tag& t, gdcm::VR::VRType expected) {
-  const auto v = numbersOf(ds, t, expected);
-  if (v.size() == 1 && std::isfinite(v[0])) return v[0];
-  return std::nullopt;
-}
-
-// A sequence's items; holds the sequence alive while they are used.
-struct Items {
-  gdcm::SmartPointer<gdcm::SequenceOfItems> sq;
-  std::size_t size() const { return sq ? sq->GetNumberOfItems() : 0; }
-  const gdcm::DataSet& item(std::size_t i) const { return sq->GetItem(i + 1).GetNestedDataSet(); }
-};
-
-Items itemsOf(const gdcm::DataSet& ds, const Tag& t) {
-  if (!ds.FindDataElement(t)) return {};
-  const gdcm::DataElement& de = ds.GetDataElement(t);
-  if (de.IsEmpty()) return {};
-  const gdcm::VR::VRType vr = de.GetVR();
-  if (vr != gdcm::VR::SQ && vr != gdcm::VR::INVALID && vr != gdcm::VR::UN) return {};
-  return Items{de.GetValueAsSQ()};
-}
-
-// A functional group macro of one frame: its own, else the shared one.
-Items macro(const gdcm::DataSet& frame, const gdcm::DataSet* shared, const Tag& t) {
-  Items own = itemsOf(frame, t);
-  if (own.size() > 0 || !shared) return own;
-  return itemsOf(*shared, t);
 }
 
 void setPosition(DicomSlice& s, const std::vector<double>& p) {
@@ -317,8 +228,6 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
     throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
   h.frames = static_cast<std::size_t>(frames);
-  if (numberOf(ds, kSamples, gdcm::VR::US).value_or(1.0) != 1.0)
-    throw std::runtime_error(file.string() + ": has colour pixels (Samples per Pixel is not 1); only greyscale is read");
   h.columns = static_cast<int>(numberOf(ds, kColumns, gdcm::VR::US).value_or(0.0));
   h.rows = static_cast<int>(numberOf(ds, kRows, gdcm::VR::US).value_or(0.0));
   if (h.columns <= 0 || h.rows <= 0) throw std::runtime_error(file.string() + ": no image size (Rows/Columns)");
@@ -331,6 +240,9 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   }
   if (h.format.bitsStored < 1 || h.format.bitsStored > h.format.bitsAllocated)
     h.format.bitsStored = h.format.bitsAllocated;
+  h.colour = dicomColourOf(file.string(), static_cast<int>(numberOf(ds, kSamples, gdcm::VR::US).value_or(1.0)),
+                           textOf(ds, kPhotometric),
+                           static_cast<int>(numberOf(ds, kPlanarConfiguration, gdcm::VR::US).value_or(0.0)), h.format);
 
   DicomSlice image;
   image.columns = h.columns;
@@ -342,7 +254,16 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   h.enhanced = ds.FindDataElement(kPerFrame);
   if (h.enhanced) enhancedFrames(file, ds, image, topRescale, h);
   else cineFrames(file, ds, image, topRescale, h);
-  h.output = dicomVoxelType(h.format, h.rescales);
+  if (h.colour) {
+    // As for a series of colour slices (dicom_reader.cpp): colour is unscaled.
+    for (const DicomRescale& r : h.rescales)
+      if (!(r == DicomRescale{}))
+        throw std::runtime_error(file.string() + ": has colour pixels with Rescale Slope " + std::to_string(r.slope) +
+                                 " and Intercept " + std::to_string(r.intercept) + "; colour is read unscaled only");
+    h.output = h.format.bitsAllocated == 8 ? VoxelType::UInt8 : VoxelType::UInt16;
+  } else {
+    h.output = dicomVoxelType(h.format, h.rescales);
+  }
   return h;
 }
 
@@ -360,6 +281,11 @@ nlohmann::json describeMultiFrame(const DicomMultiFrame& h) {
   j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
   j["voxel_type"] = voxelTypeName(h.output);
   j["stored_type"] = h.format.storedName();
+  j["channels"] = h.colour ? 3 : 1;
+  if (h.colour) {
+    j["photometric_interpretation"] = h.colour->photometric;
+    j["planar_configuration"] = h.colour->planar ? 1 : 0;
+  }
   const bool same = std::all_of(h.rescales.begin(), h.rescales.end(),
                                 [&](const DicomRescale& r) { return r == h.rescales.front(); });
   j["rescale"] = same ? nlohmann::json{{"slope", h.rescales.front().slope}, {"intercept", h.rescales.front().intercept}}
@@ -372,8 +298,11 @@ nlohmann::json describeMultiFrame(const DicomMultiFrame& h) {
 VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions& options) {
   const std::string name = h.file.filename().string();
   const glm::ivec3 dims = h.layout.steps.front().geometry.dimensions;
-  const std::size_t outSize = voxelSize(h.output);
-  const std::size_t storedSize = static_cast<std::size_t>(h.format.bitsAllocated / 8);
+  // A pixel's bytes, its channels side by side (colour: r, g, b, as
+  // colourDicomFrames hands them over).
+  const std::size_t channels = h.colour ? 3 : 1;
+  const std::size_t outSize = voxelSize(h.output) * channels;
+  const std::size_t storedSize = static_cast<std::size_t>(h.format.bitsAllocated / 8) * channels;
   const auto frameVoxels = io::checkedProduct({static_cast<std::uint64_t>(h.columns), static_cast<std::uint64_t>(h.rows)});
   const auto stored = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, storedSize}) : std::nullopt;
   const auto out = frameVoxels ? io::checkedProduct({*frameVoxels, h.frames, outSize}) : std::nullopt;
@@ -386,7 +315,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
   io::dicomElementProblem(h.file, &span);
   const std::size_t frameBytes = *frameVoxels * storedSize;
   std::optional<DicomNativePixels> native;
-  if (span && nativeFramesReadable(*span, h.format, frameBytes))
+  if (!h.colour && span && nativeFramesReadable(*span, h.format, frameBytes))
     native.emplace(h.file, *span, h.format, h.columns, h.rows, h.frames);  // refuses a short value
   const bool direct = native.has_value();
   io::checkAllocation(h.file, direct ? *out + frameBytes : 2 * *stored + *out,
@@ -397,7 +326,8 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
     pixels.resize(frameBytes);
   } else {
     options.report(0.0f, "decoding " + name);
-    pixels = decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames, span);
+    pixels = h.colour ? colourDicomFrames(h.file, span, h.format, *h.colour, h.columns, h.rows, h.frames)
+                      : decodeDicomPixels(h.file, h.format, h.columns, h.rows, h.frames, span);
   }
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
@@ -410,9 +340,11 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
       options.report(static_cast<float>(done) / static_cast<float>(h.frames), "reading " + name + " " + frameName(f));
       const char* frame = pixels.data() + (direct ? 0 : f * frameBytes);
       if (direct) native->readFrame(f, pixels.data());
-      rescalePixels(frame, *frameVoxels, h.format, h.rescales[f], h.output, voxels.data() + k * *frameVoxels * outSize);
+      rescalePixels(frame, *frameVoxels * channels, h.format, h.rescales[f], h.output,
+                    voxels.data() + k * *frameVoxels * outSize);
     }
-    auto volume = std::make_shared<Volume>(dims, h.output, std::move(voxels), glm::vec3(step.geometry.spacing));
+    auto volume = std::make_shared<Volume>(dims, h.output, static_cast<int>(channels), std::move(voxels),
+                                           glm::vec3(step.geometry.spacing));
     volume->setModelToWorld(glm::mat4(step.geometry.modelToWorld));
     steps.push_back(std::move(volume));
     times.push_back(step.time);

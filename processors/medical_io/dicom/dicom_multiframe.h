@@ -24,14 +24,18 @@
 //    peak memory: the volumes and one frame), compressed ones decoded by
 //    GDCM alone (dicom_decode.h); converted frame by frame with a progress
 //    report per frame.
-//  - Refused: colour, a per-frame sequence whose item count is not the
-//    Number of Frames.
+//  - Colour frames (dicom_colour.h: RGB, YBR_FULL, YBR_FULL_422; an
+//    ultrasound cine, a multi-frame secondary capture) become volumes of 3
+//    channels, r, g, b interleaved.
+//  - Refused: a per-frame sequence whose item count is not the Number of
+//    Frames, and the colour dicom_colour.h refuses.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "medical_io/dicom/dicom_colour.h"
 #include "medical_io/dicom/dicom_frames.h"
 #include "medical_io/dicom/dicom_pixels.h"
 #include "voxflow/io/volume_reader.h"
@@ -44,6 +48,7 @@ struct DicomMultiFrame {
   std::size_t frames = 0;
   int columns = 0, rows = 0;
   DicomPixelFormat format;
+  std::optional<DicomColour> colour;   // colour frames: 3 channels
   std::vector<DicomRescale> rescales;  // one per frame
   VoxelType output = VoxelType::Float32;
   DicomFrameLayout layout;

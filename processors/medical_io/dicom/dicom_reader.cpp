@@ -16,12 +16,14 @@
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
 
+#include "medical_io/dicom/dicom_colour.h"
 #include "medical_io/dicom/dicom_gdcm.h"
 #include "medical_io/dicom/dicom_native.h"
 #include "medical_io/dicom/dicom_geometry.h"
 #include "medical_io/dicom/dicom_multiframe.h"
 #include "medical_io/dicom/dicom_pixels.h"
 #include "medical_io/dicom/dicom_prescan.h"
+#include "medical_io/dicom/dicom_seg.h"
 #include "voxflow/io/input_file.h"
 #include "voxflow/io/regular_file.h"
 #include "voxflow/io/model_to_world.h"
@@ -39,7 +41,8 @@ const gdcm::Tag kSeriesUid(0x0020, 0x000e), kSeriesDescription(0x0008, 0x103e), 
     kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kPixelSpacing(0x0028, 0x0030),
     kSamplesPerPixel(0x0028, 0x0002), kFrames(0x0028, 0x0008), kBitsAllocated(0x0028, 0x0100),
     kBitsStored(0x0028, 0x0101), kPixelRepresentation(0x0028, 0x0103), kIntercept(0x0028, 0x1052),
-    kSlope(0x0028, 0x1053), kSliceThickness(0x0018, 0x0050), kPerFrameGroups(0x5200, 0x9230);
+    kSlope(0x0028, 0x1053), kSliceThickness(0x0018, 0x0050), kPerFrameGroups(0x5200, 0x9230),
+    kPhotometric(0x0028, 0x0004), kPlanarConfiguration(0x0028, 0x0006), kSopClass(0x0008, 0x0016);
 
 std::string trimmed(const char* s) {
   std::string t = s ? s : "";
@@ -130,7 +133,7 @@ class Scan {
           for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kSeriesNumber, kPosition,
                                      kOrientation, kRows, kColumns, kPixelSpacing, kSamplesPerPixel, kFrames,
                                      kBitsAllocated, kBitsStored, kPixelRepresentation, kIntercept, kSlope,
-                                     kSliceThickness})
+                                     kSliceThickness, kPhotometric, kPlanarConfiguration, kSopClass})
             if (ds.FindDataElement(t)) h.values[t] = strings.ToString(t);
         },
         [](std::size_t) {});
@@ -335,6 +338,7 @@ std::size_t chooseSeries(const fs::path& path, const std::vector<DicomSeries>& s
 
 struct PixelInfo {
   DicomPixelFormat format;
+  std::optional<DicomColour> colour;  // colour slices (dicom_colour.h): 3 channels
   std::vector<DicomRescale> rescales;  // one per file, in s.files' order
   bool sameRescale = true;             // every slice has the same slope and intercept
   VoxelType output = VoxelType::Float32;
@@ -344,11 +348,6 @@ struct PixelInfo {
 PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& s) {
   const fs::path& f = s.files.front();
   PixelInfo p;
-  if (scan.number(f, kSamplesPerPixel, 1.0) != 1.0) {
-    throw std::runtime_error(where.string() + ": " + f.filename().string() +
-                             " has colour pixels (Samples per Pixel " + scan.text(f, kSamplesPerPixel) +
-                             "); only greyscale is read");
-  }
   DicomPixelFormat& format = p.format;
   format.bitsAllocated = static_cast<int>(scan.number(f, kBitsAllocated, 16.0));
   format.bitsStored = static_cast<int>(scan.number(f, kBitsStored, format.bitsAllocated));
@@ -358,6 +357,10 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
                              std::to_string(format.bitsAllocated) + "-bit pixels; 8, 16 and 32 are read");
   }
   if (format.bitsStored < 1 || format.bitsStored > format.bitsAllocated) format.bitsStored = format.bitsAllocated;
+  const double samples = scan.number(f, kSamplesPerPixel, 1.0);
+  p.colour = dicomColourOf(f.string(), std::isfinite(samples) ? static_cast<int>(samples) : 0,
+                           scan.text(f, kPhotometric), static_cast<int>(scan.number(f, kPlanarConfiguration, 0.0)),
+                           format);
   // Every attribute that decides a slice's values is checked on every slice,
   // not taken from the first: a slice stored unsigned among signed ones (its
   // 40000 read as -25536) or with other Bits Stored (30000 masked to 1328)
@@ -372,7 +375,14 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
   };
   const double firstStored = scan.number(f, kBitsStored, format.bitsAllocated);
   for (const auto& file : s.files) {
-    same(file, kSamplesPerPixel, "Samples per Pixel", 1.0, 1.0);
+    same(file, kSamplesPerPixel, "Samples per Pixel", p.colour ? 3.0 : 1.0, 1.0);
+    if (p.colour) {
+      same(file, kPlanarConfiguration, "Planar Configuration", p.colour->planar ? 1.0 : 0.0, 0.0);
+      if (scan.text(file, kPhotometric) != p.colour->photometric)
+        throw std::runtime_error(where.string() + ": slices differ in Photometric Interpretation: " +
+                                 f.filename().string() + " has " + p.colour->photometric + ", " +
+                                 file.filename().string() + " has " + scan.text(file, kPhotometric));
+    }
     same(file, kBitsAllocated, "Bits Allocated", format.bitsAllocated, 16.0);
     same(file, kBitsStored, "Bits Stored", firstStored, format.bitsAllocated);
     same(file, kPixelRepresentation, "Pixel Representation", format.isSigned ? 1.0 : 0.0, 0.0);
@@ -401,10 +411,17 @@ PixelInfo pixelInfo(const fs::path& where, const Scan& scan, const DicomSeries& 
                                std::to_string(r.slope) + " and Intercept " + std::to_string(r.intercept) +
                                ": its " + std::to_string(format.bitsStored) +
                                "-bit values would pass what float32 holds");
+    // Colour samples are colours, not measurements: a rescale on them would
+    // have to be applied to each channel, which no viewer does; refused.
+    if (p.colour && !(r == DicomRescale{}))
+      throw std::runtime_error(where.string() + ": " + file.filename().string() + " has colour pixels with Rescale Slope " +
+                               std::to_string(r.slope) + " and Intercept " + std::to_string(r.intercept) +
+                               "; colour is read unscaled only");
     p.rescales.push_back(r);
     p.sameRescale = p.sameRescale && r == p.rescales.front();
   }
-  p.output = dicomVoxelType(format, p.rescales);
+  p.output = p.colour ? (format.bitsAllocated == 8 ? VoxelType::UInt8 : VoxelType::UInt16)
+                      : dicomVoxelType(format, p.rescales);
   return p;
 }
 
@@ -464,7 +481,8 @@ const VolumeReaderInfo& DicomReader::info() const {
   static const VolumeReaderInfo kInfo{
       "dicom", {".dcm", ".dicom", ".ima"},
       "DICOM image series (GDCM): a folder or one file of a series; sorted by position, rescaled, "
-      "placed in patient coordinates; multi-frame files (enhanced CT/MR, cine) as volumes or time series",
+      "placed in patient coordinates; multi-frame files (enhanced CT/MR, cine) as volumes or time series; "
+      "colour (RGB, YBR) as 3 channels; DICOM SEG as label maps",
       true};
   return kInfo;
 }
@@ -498,7 +516,10 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
   j["series_uid"] = s.uid;
   j["modality"] = s.modality;
   if (const auto multi = multiFrameFile(path, *scanned.scan, s)) {
-    j.update(describeMultiFrame(scanMultiFrame(*multi)));
+    if (scanned.scan->text(*multi, kSopClass) == kSegmentationStorageUid)
+      j.update(describeDicomSegmentation(scanDicomSegmentation(*multi)));
+    else
+      j.update(describeMultiFrame(scanMultiFrame(*multi)));
     j["multiframe_file"] = multi->string();
     return j;
   }
@@ -511,6 +532,11 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
   j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
   j["voxel_type"] = voxelTypeName(p.output);
   j["stored_type"] = p.format.storedName();
+  j["channels"] = p.colour ? 3 : 1;
+  if (p.colour) {
+    j["photometric_interpretation"] = p.colour->photometric;
+    j["planar_configuration"] = p.colour->planar ? 1 : 0;
+  }
   j["rescale"] = p.sameRescale ? nlohmann::json{{"slope", p.rescales.front().slope}, {"intercept", p.rescales.front().intercept}}
                                : nlohmann::json("per slice");
   j["model_to_world"] = matrixJson(g.modelToWorld);
@@ -522,11 +548,17 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   const Scanned scanned = scanSeries(path);
   const DicomSeries& s = scanned.series[chooseSeries(path, scanned.series, options.series)];
   const Scan& scan = *scanned.scan;
-  if (const auto multi = multiFrameFile(path, scan, s)) return readMultiFrame(scanMultiFrame(*multi), options);
+  if (const auto multi = multiFrameFile(path, scan, s)) {
+    if (scan.text(*multi, kSopClass) == kSegmentationStorageUid)
+      return readDicomSegmentation(scanDicomSegmentation(*multi), options);
+    return readMultiFrame(scanMultiFrame(*multi), options);
+  }
   const PixelInfo p = pixelInfo(path, scan, s);
   const DicomGeometry g = dicomGeometry(slicesOf(scan, s), path.string(), scan.number(s.files.front(), kSliceThickness, 1.0));
 
-  const std::size_t outSize = voxelSize(p.output);
+  // A voxel's bytes: its channels side by side (colour: r, g, b).
+  const std::size_t channels = p.colour ? 3 : 1;
+  const std::size_t outSize = voxelSize(p.output) * channels;
   const auto sliceVoxels = io::checkedProduct({static_cast<std::uint64_t>(g.dimensions.x),
                                                static_cast<std::uint64_t>(g.dimensions.y)});
   const auto total = io::checkedProduct({*sliceVoxels, static_cast<std::uint64_t>(g.dimensions.z), outSize});
@@ -543,14 +575,23 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
       g.order.size(),
       [&](std::size_t k) {
         const fs::path& file = s.files[g.order[k]];
-        if (scan.number(file, kSamplesPerPixel, 1.0) != 1.0)
-          throw std::runtime_error(file.string() + ": has colour pixels; the series' first slice has not");
+        if (scan.number(file, kSamplesPerPixel, 1.0) != static_cast<double>(channels))
+          throw std::runtime_error(file.string() + ": has " + scan.text(file, kSamplesPerPixel) +
+                                   " samples per pixel; the series' first slice " + std::to_string(channels));
         if (scan.number(file, kBitsAllocated, 0.0) != static_cast<double>(bitsAllocated))
           throw std::runtime_error(file.string() + ": its pixel format (Bits Allocated) is not the series'");
         // Native pixels as wide as the voxels are copied into their place and
         // rescaled there; others go through a slice of stored values.
         std::byte* const dest = voxels.data() + k * *sliceVoxels * outSize;
         const auto span = scanned.pixelDataOf(file);
+        if (p.colour) {
+          // r, g, b samples as stored, their bits above Bits Stored cleared
+          // by the identity rescale as greyscale ones are.
+          const std::vector<char> rgb =
+              colourDicomFrames(file, span, p.format, *p.colour, g.dimensions.x, g.dimensions.y, 1);
+          rescalePixels(rgb.data(), *sliceVoxels * channels, p.format, DicomRescale{}, p.output, dest);
+          return;
+        }
         std::vector<char> slice;
         const bool inPlace = outSize * 8 == bitsAllocated &&
                              copyNativePixels(file, span, p.format, g.dimensions.x, g.dimensions.y, 1,
@@ -564,7 +605,8 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
                        "reading " + std::to_string(done) + " of " + std::to_string(g.order.size()) + " slices");
       });
   options.report(1.0f, "read " + std::to_string(g.order.size()) + " slices");
-  auto volume = std::make_shared<Volume>(g.dimensions, p.output, std::move(voxels), glm::vec3(g.spacing));
+  auto volume = std::make_shared<Volume>(g.dimensions, p.output, static_cast<int>(channels), std::move(voxels),
+                                         glm::vec3(g.spacing));
   volume->setModelToWorld(glm::mat4(g.modelToWorld));
   applyPlacement({volume}, options);
   return VolumeSequence::withSharedDataRange({volume}, {0.0});

@@ -28,7 +28,11 @@
 //    file as a 2D+t series (each frame w x h x 1), step times from the
 //    file. `describe` says the frames, time steps and step times from the
 //    header alone.
-//  - Not read: colour (RGB) pixels are refused.
+//  - Colour (RGB, YBR_FULL, YBR_FULL_422, any planar configuration;
+//    dicom_colour.h): a Volume of 3 channels, r, g, b interleaved;
+//    `describe` says "channels": 3 and the Photometric Interpretation.
+//  - DICOM SEG (dicom_seg.h): a label map with the segments' names,
+//    colours and terminology.
 #include <filesystem>
 #include <string>
 #include <vector>

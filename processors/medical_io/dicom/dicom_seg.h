@@ -1,0 +1,98 @@
+#pragma once
+// DICOM Segmentation (SEG, SOP class 1.2.840.10008.5.1.4.1.1.66.4) read as
+// a label map: one value per voxel, the segment's Segment Number, with a
+// LabelTable of the segments (name: Segment Label; colour: Recommended
+// Display CIELab Value as sRGB, dicom_cielab.h; terminology: the Segmented
+// Property Type Code Sequence's first item as "code value^scheme^meaning").
+//
+// Read through GDCM, not DCMTK's dcmseg: GDCM has no SEG object model, but
+// a SEG is a multi-frame image whose attributes this reader takes one by
+// one as the enhanced-image reader does (dicom_elements.h), and GDCM is the
+// one DICOM parser Voxflow guards: every file is walked by the pre-scan
+// (dicom_prescan.h) before GDCM reads it, a hardening DCMTK's parser would
+// bypass, and dcmseg would bring a second toolkit of a dozen libraries into
+// the process for what is a few sequences and a bit array.
+//
+//  - Binary segmentations (Bits Allocated 1): the frames' bits are one run,
+//    frame after frame with no padding between them, the lowest bit of each
+//    byte first (PS3.5 8.1.1); native pixel data only.
+//  - Fractional ones (Bits Allocated 8, probability or occupancy): a pixel
+//    is in its frame's segment where its value is at least half of Maximum
+//    Fractional Value (0.5 as a fraction); native or compressed (GDCM).
+//  - Frames are placed by their own Plane Position (Image Position
+//    (Patient)) and the orientation (shared, or each frame's own, which must
+//    be the same): sorted along the slice normal onto one grid, its spacing
+//    Spacing Between Slices where the Pixel Measures give it, else the
+//    smallest distance between the frames' positions; slices no frame
+//    covers are 0 (background). A frame off that grid (between its slices,
+//    or shifted in its plane) is refused naming it.
+//  - Overlapping segments are refused, naming both and a voxel they share:
+//    a label map holds one value per voxel, and keeping either would
+//    silently drop the other. (Slicer's layers are the NRRD reader's; a SEG
+//    of overlapping segments would need the same and is not read yet.)
+//  - Refused too: a frame without a position or a segment, a segment number
+//    the Segment Sequence does not list or lists twice, encapsulated or big
+//    endian 1-bit data, pixel data shorter than the frames need.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "medical_io/dicom/dicom_geometry.h"
+#include "voxflow/io/volume_reader.h"
+
+namespace voxflow {
+
+inline constexpr const char* kSegmentationStorageUid = "1.2.840.10008.5.1.4.1.1.66.4";
+
+struct DicomSegment {
+  unsigned number = 0;
+  std::string label;
+  std::optional<glm::uvec3> cielab;  // DICOM-scaled, where the file recommends a colour
+  std::string terminology;           // "code value^scheme^meaning", or empty
+};
+
+// One frame's place: its position and orientation (DicomSlice's fields).
+struct DicomSegFrame {
+  DicomSlice slice;      // name: "frame N"
+  unsigned segment = 0;  // Referenced Segment Number
+};
+
+struct DicomSegGrid {
+  glm::ivec3 dimensions{0};
+  glm::dvec3 spacing{1.0};
+  glm::dmat4 modelToWorld{1.0};
+  std::vector<int> sliceOfFrame;  // the grid's slice (z) of each frame
+};
+
+// The grid the frames lie on (see above). Throws std::runtime_error prefixed
+// by `where`. `spacingBetweenSlices` and `sliceThickness` are 0 where absent.
+DicomSegGrid segmentationGrid(const std::vector<DicomSegFrame>& frames, const std::string& where,
+                              double spacingBetweenSlices, double sliceThickness);
+
+struct DicomSegmentation {
+  std::filesystem::path file;
+  int columns = 0, rows = 0;
+  std::size_t frames = 0;
+  bool fractional = false;
+  std::string fractionalType;  // PROBABILITY or OCCUPANCY, for fractional ones
+  unsigned maxFractional = 1;  // Maximum Fractional Value (fractional)
+  std::vector<DicomSegment> segments;
+  std::vector<DicomSegFrame> frameInfo;
+  DicomSegGrid grid;
+};
+
+// The SEG file's header (up to its pixel data). Throws naming the file.
+DicomSegmentation scanDicomSegmentation(const std::filesystem::path& file);
+
+// The keys `voxflow info` shows, header only: dimensions, geometry,
+// segments [{number, label, color, terminology}].
+nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg);
+
+VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeReadOptions& options);
+
+}  // namespace voxflow
