@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import voxflow
+from conftest import run_voxflow
 
 nibabel = pytest.importorskip("nibabel", reason="python3-nibabel is not installed (scripts/install-deps.sh)")
 pydicom = pytest.importorskip("pydicom", reason="python3-pydicom is not installed (scripts/install-deps.sh)")
@@ -151,12 +152,67 @@ def dicom_expected(ds):
     return arr, affine
 
 
+# JPEG baseline goes through two decoders (GDCM's IJG libjpeg, Pillow's
+# libjpeg-turbo) whose inverse DCT and chroma upsampling differ by a few
+# levels; every other colour file is the same to the level. Measured on
+# every sample in processors/medical_io/tests/unit/test_dicom_colour_peers.cpp.
+JPEG_BASELINE = "1.2.840.10008.1.2.4.50"
+JPEG_TOLERANCE = 8
+
+
+def colour_expected(ds):
+    """pydicom's colour frames (frames, rows, cols, 3) as RGB: YBR converted
+    with pydicom's own convert_color_space."""
+    from pydicom.pixel_data_handlers.util import convert_color_space
+    arr = np.asarray(ds.pixel_array)
+    pi = str(ds.PhotometricInterpretation)
+    if pi in ("YBR_FULL", "YBR_FULL_422"):
+        arr = convert_color_space(arr, pi, "RGB")
+    frames = int(getattr(ds, "NumberOfFrames", 1) or 1)
+    return arr.reshape(frames, int(ds.Rows), int(ds.Columns), 3).astype(np.float64)
+
+
+def compare_colour_dicom(path, ds, workdir, ledger):
+    """A colour file through `voxflow info`: 3 channels, the frames, and the
+    smallest and largest sample pydicom gives (the Python module does not
+    show a volume's channels yet; the C++ peer test compares every sample)."""
+    try:
+        expected = colour_expected(ds)
+    except Exception:
+        return  # pydicom cannot decode it here (no handler)
+    folder = workdir / path.stem
+    folder.mkdir()
+    shutil.copy(path, folder / path.name)
+    info = run_voxflow("info", "--quiet", folder / path.name, check=False)
+    if info.returncode != 0:
+        ledger.refused.append((path.name, info.stderr.strip()))
+        return
+    j = json.loads(info.stdout)
+    frames, rows, columns = expected.shape[:3]
+    problems = []
+    if j["channels"] != 3:
+        problems.append(f"{j['channels']} channels, pydicom 3")
+    if j["dimensions"] != [columns, rows, 1] or j["timesteps"] != frames:
+        problems.append(f"{j['timesteps']} steps of {j['dimensions']}, pydicom {frames} of {[columns, rows, 1]}")
+    tolerance = JPEG_TOLERANCE if str(ds.file_meta.TransferSyntaxUID) == JPEG_BASELINE else 0
+    if abs(j["min"] - expected.min()) > tolerance or abs(j["max"] - expected.max()) > tolerance:
+        problems.append(f"samples {j['min']}..{j['max']}, pydicom {expected.min()}..{expected.max()}")
+    if problems:
+        ledger.different.append((path.name, "; ".join(problems)))
+    else:
+        ledger.same.append(path.name)
+
+
 def compare_dicom(path, workdir, ledger):
     try:
         ds = pydicom.dcmread(str(path))
-        expected, affine = dicom_expected(ds)
+        colour = int(getattr(ds, "SamplesPerPixel", 1) or 1) == 3
+        if not colour:
+            expected, affine = dicom_expected(ds)
     except Exception:
         return  # pydicom cannot decode it here (no handler, not an image)
+    if colour:
+        return compare_colour_dicom(path, ds, workdir, ledger)
     # One file alone in a folder: Voxflow reads a file's whole series.
     folder = workdir / path.stem
     folder.mkdir()
@@ -188,7 +244,8 @@ def test_every_dicom_pydicom_decodes_is_read_the_same(tmp_path):
         compare_dicom(path, tmp_path, ledger)
     ledger.report()
     assert not ledger.different, ledger.different
-    assert len(ledger.same) >= 11, ledger.same
+    # 11 greyscale files, and the 8 colour ones pydicom decodes without Pillow.
+    assert len(ledger.same) >= 19, ledger.same
     for name, why in ledger.refused:
         assert why and path_named(name, why), (name, why)
 
