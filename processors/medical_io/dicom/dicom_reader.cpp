@@ -563,6 +563,17 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
                                                static_cast<std::uint64_t>(g.dimensions.y)});
   const auto total = io::checkedProduct({*sliceVoxels, static_cast<std::uint64_t>(g.dimensions.z), outSize});
   if (!total) throw std::runtime_error(path.string() + ": the series' size overflows");
+  // Native pixel data shorter than its header says is refused before the
+  // volume is allocated (a 12-byte file claiming 65535 x 65535 colour pixels
+  // would otherwise take 12 GB first), in the words the copy would use.
+  const std::uint64_t storedSlice = *sliceVoxels * static_cast<std::uint64_t>(p.format.bitsAllocated / 8) *
+                                    (p.colour ? storedSamplesPerPixel(*p.colour) : 1);
+  for (const fs::path& file : s.files) {
+    const auto span = scanned.pixelDataOf(file);
+    if (span && !span->encapsulated && span->length < storedSlice)
+      throw std::runtime_error(file.string() + ": holds " + std::to_string(span->length) +
+                               " bytes of pixels, its header says " + std::to_string(storedSlice));
+  }
   io::checkAllocation(path, *total, "the series (" + std::to_string(g.dimensions.x) + "x" +
                                         std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
   std::vector<std::byte> voxels = io::voxelBuffer(*total);

@@ -108,10 +108,17 @@ DicomSegGrid segmentationGrid(const std::vector<DicomSegFrame>& frames, const st
   // As dicom_geometry.cpp allows slices: 5 % of the step, at least 0.1 mm
   // (positions are often rounded to 0.1 mm).
   const double tolerance = std::max(0.05 * step, 0.1);
+  // A file of two frames far apart with a tiny step would claim a grid of
+  // millions of empty slices from a few bytes: the grid may have at most
+  // 16 slices per frame (a real SEG covers its segments' extent; a tumour of
+  // 3 frames spans a few slices, not the whole CT), and 2048 in any case.
   const double count = std::round((high - low) / step) + 1.0;
-  if (!(count <= 100000.0))
-    throw std::runtime_error(where + ": the frames span " + mm(high - low) + " in steps of " + mm(step) +
-                             ": more than 100000 slices");
+  const double most = std::max(2048.0, 16.0 * static_cast<double>(frames.size()));
+  if (!(count <= most))
+    throw std::runtime_error(where + ": the frames span " + mm(high - low) + " in steps of " + mm(step) + ": " +
+                             (std::isfinite(count) ? std::to_string(static_cast<long long>(count)) : "too many") +
+                             " slices for " + std::to_string(frames.size()) + " frames (at most " +
+                             std::to_string(static_cast<long long>(most)) + ")");
   DicomSegGrid g;
   g.sliceOfFrame.resize(frames.size());
   const glm::dvec3 origin = frames[lowest].slice.position;
@@ -283,20 +290,27 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
   const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
   std::optional<io::DicomPixelDataSpan> span;
   if (auto problem = io::dicomElementProblem(seg.file, &span)) throw std::runtime_error(*problem);
-  // The frames' pixels, one byte each (0/1 or the fractional value).
+  // The frames' pixels, one byte each (0/1 or the fractional value). The
+  // pixel data's length is checked before anything is allocated for it.
   const auto allPixels = io::checkedProduct({framePixels, seg.frames});
   if (!allPixels) throw std::runtime_error(where + ": the frames' size overflows");
-  io::checkAllocation(seg.file, 2 * *allPixels, "the " + std::to_string(seg.frames) + " segmentation frames");
-  std::vector<unsigned char> values(*allPixels);
-  options.report(0.0f, "reading " + seg.file.filename().string());
   if (!seg.fractional) {
     if (!span || span->encapsulated)
       throw std::runtime_error(where + ": 1-bit pixel data that is compressed or was not found; Voxflow reads it native");
     if (span->bigEndian) throw std::runtime_error(where + ": 1-bit pixel data in big endian; Voxflow reads it little endian");
-    const std::uint64_t bytes = (*allPixels + 7) / 8;
-    if (span->length < bytes)
+    if (span->length < (*allPixels + 7) / 8)
       throw std::runtime_error(where + ": holds " + std::to_string(span->length) + " bytes of pixels, its " +
-                               std::to_string(seg.frames) + " frames of 1 bit need " + std::to_string(bytes));
+                               std::to_string(seg.frames) + " frames of 1 bit need " +
+                               std::to_string((*allPixels + 7) / 8));
+  } else if (span && !span->encapsulated && span->length < *allPixels) {
+    throw std::runtime_error(where + ": holds " + std::to_string(span->length) + " bytes of pixels, its header says " +
+                             std::to_string(*allPixels) + " (" + std::to_string(seg.frames) + " frames)");
+  }
+  io::checkAllocation(seg.file, 2 * *allPixels, "the " + std::to_string(seg.frames) + " segmentation frames");
+  std::vector<unsigned char> values(*allPixels);
+  options.report(0.0f, "reading " + seg.file.filename().string());
+  if (!seg.fractional) {
+    const std::uint64_t bytes = (*allPixels + 7) / 8;
     std::vector<char> packed(static_cast<std::size_t>(bytes));
     std::ifstream in(seg.file, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(span->offset));
@@ -309,9 +323,6 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
     format.bitsAllocated = format.bitsStored = 8;
     std::vector<char> stored;
     if (span && !span->encapsulated) {
-      if (span->length < *allPixels)
-        throw std::runtime_error(where + ": holds " + std::to_string(span->length) + " bytes of pixels, its header says " +
-                                 std::to_string(*allPixels) + " (" + std::to_string(seg.frames) + " frames)");
       stored.resize(values.size());
       std::ifstream in(seg.file, std::ios::binary);
       in.seekg(static_cast<std::streamoff>(span->offset));

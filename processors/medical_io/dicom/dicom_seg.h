@@ -32,7 +32,10 @@
 //    of overlapping segments would need the same and is not read yet.)
 //  - Refused too: a frame without a position or a segment, a segment number
 //    the Segment Sequence does not list or lists twice, encapsulated or big
-//    endian 1-bit data, pixel data shorter than the frames need.
+//    endian 1-bit data, pixel data shorter than the frames need (before
+//    anything is allocated for them), and a grid of more than 16 slices per
+//    frame (at least 2048 are allowed): two frames far apart with a tiny
+//    Spacing Between Slices would otherwise claim gigabytes of background.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
