@@ -37,6 +37,7 @@ struct TestSeg {
   std::string orientation = "1\\0\\0\\0\\1\\0";
   std::string pixelSpacing = "0.75\\0.5";  // between rows \ between columns (y \ x)
   std::optional<std::string> spacingBetweenSlices;
+  bool rle = false;  // fractional frames RLE Lossless compressed (GDCM's codec), not native
   std::vector<TestSegment> segments;
   std::vector<TestSegFrame> frames;
 };
@@ -117,8 +118,26 @@ inline bool writeSeg(const TestSeg& m, const std::filesystem::path& path) {
   gdcm::DataElement pixelData(gdcm::Tag(0x7FE0, 0x0010));
   pixelData.SetVR(gdcm::VR::OB);
   pixelData.SetByteValue(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-  d.Replace(pixelData);
-  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  if (m.rle && m.fractional) {
+    gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
+    image->SetNumberOfDimensions(3);
+    image->SetDimension(0, static_cast<unsigned>(m.columns));
+    image->SetDimension(1, static_cast<unsigned>(m.rows));
+    image->SetDimension(2, static_cast<unsigned>(m.frames.size()));
+    image->SetPixelFormat(gdcm::PixelFormat(1, 8, 8, 7, 0));
+    image->SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    image->SetDataElement(pixelData);
+    gdcm::ImageChangeTransferSyntax change;
+    change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+    change.SetInput(*image);
+    if (!change.Change()) return false;
+    d.Replace(change.GetOutput().GetDataElement());
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+  } else {
+    d.Replace(pixelData);
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  }
   w.SetFileName(path.string().c_str());
   return w.Write();
 }

@@ -167,6 +167,27 @@ TEST_F(DicomSegFile, FractionalFramesKeepPixelsOfAtLeastHalfTheMaximum) {
   EXPECT_EQ(v.distinctValues(), (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
+TEST_F(DicomSegFile, CompressedFractionalFramesAndSegmentNumbersPast255) {
+  TestSeg m;
+  m.fractional = true;
+  m.rle = true;
+  m.maxFractional = 100;
+  m.segments = {TestSegment{300, "Vessel", kRed, "", "", ""}, TestSegment{7, "Bone", kWhite, "", "", ""}};
+  m.frames = {TestSegFrame{300, {0, 0, 0}, std::nullopt, mask([](int i, int j) { return i == j; }, 50)},
+              TestSegFrame{7, {0, 0, 1.5}, std::nullopt, mask([](int i, int) { return i == 3; }, 49)},
+              TestSegFrame{7, {0, 0, 1.5}, std::nullopt, mask([](int i, int) { return i == 0; }, 100)}};
+  const fs::path p = save(m);
+  const nlohmann::json j = describeVolumeFile(p);
+  EXPECT_EQ(j["voxel_type"], "uint16") << "segment 300 does not fit uint8";
+  EXPECT_EQ(j["dimensions"], nlohmann::json({4, 3, 2}));
+  const VolumeSequence seq = loadVolumeFile(p);
+  const Volume& v = *seq.step(0);
+  EXPECT_EQ(v.valueAt(2, 2, 0), 300) << "50 of 100: half";
+  EXPECT_EQ(v.valueAt(3, 0, 1), 0) << "49 of 100: less than half";
+  EXPECT_EQ(v.valueAt(0, 1, 1), 7);
+  EXPECT_EQ(v.labels()->find(300)->name, "Vessel");
+}
+
 TEST_F(DicomSegFile, SpacingBetweenSlicesSetsTheGridAndGapsAreBackground) {
   TestSeg m = threeSegments();
   m.spacingBetweenSlices = "1";  // the source CT's: frames 2 mm apart leave empty slices between
