@@ -29,7 +29,7 @@ target_link_libraries(voxflow_fuzz_readers PUBLIC nlohmann_json::nlohmann_json g
 # name:extension:source (- for none). The readers are chosen by the file name the input is
 # written under; glTF, workspaces and composites have targets of their own.
 set(VOXFLOW_FUZZ_TARGETS "nifti:.nii:fuzz_reader" "niftigz:.nii.gz:fuzz_reader" "dicom:.dcm:fuzz_reader"
-    "metaimage:.mha:fuzz_reader" "voreen:.dat:fuzz_reader" "raw:.json:fuzz_reader"
+    "metaimage:.mha:fuzz_reader" "nrrd:.nrrd:fuzz_reader" "voreen:.dat:fuzz_reader" "raw:.json:fuzz_reader"
     "gltf:-:fuzz_gltf" "workspace:-:fuzz_workspace" "composite:-:fuzz_composite")
 add_custom_target(fuzz_targets)  # all of them: scripts/run-fuzz.sh builds this
 foreach(entry IN LISTS VOXFLOW_FUZZ_TARGETS)

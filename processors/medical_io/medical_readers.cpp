@@ -3,6 +3,7 @@
 #include "medical_io/dicom/dicom_reader.h"
 #include "medical_io/metaimage_reader.h"
 #include "medical_io/nifti_reader.h"
+#include "medical_io/nrrd/nrrd_reader.h"
 #include "medical_io/raw_file_reader.h"
 #include "medical_io/voreen_dat_reader.h"
 
@@ -12,6 +13,7 @@ std::vector<std::unique_ptr<VolumeReader>> makeMedicalReaders() {
   std::vector<std::unique_ptr<VolumeReader>> r;
   r.push_back(std::make_unique<NiftiReader>());
   r.push_back(std::make_unique<DicomReader>());
+  r.push_back(std::make_unique<NrrdReader>());
   r.push_back(std::make_unique<MetaImageReader>());
   r.push_back(std::make_unique<VoreenDatReader>());
   r.push_back(std::make_unique<RawFileReader>());

@@ -15,7 +15,7 @@ void registerMedicalIo(ModuleRegistry& m) {
 
 const ModuleEntry& medicalIoModule() {
   static const ModuleEntry entry{kPluginAbiVersion, kCxxAbiTag, "medical_io",
-                                 "volume readers: NIfTI, DICOM, MetaImage, Voreen .dat, raw", 1, nullptr,
+                                 "volume readers: NIfTI, DICOM, NRRD (and Slicer .seg.nrrd), MetaImage, Voreen .dat, raw", 1, nullptr,
                                  &registerMedicalIo};
   return entry;
 }

@@ -16,10 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "medical_io/integer_narrowing.h"
+#include "medical_io/label_tables/label_map_table.h"
+#include "medical_io/label_tables/label_table_file.h"
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/gzip_reader.h"
 #include "voxflow/io/model_to_world.h"
+#include "voxflow/io/regular_file.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
 
@@ -35,6 +39,8 @@ constexpr std::size_t kHeader1 = 348, kHeader2 = 540;
 // deflate cannot compress better than about 1032:1; a .nii.gz whose header
 // claims more than that is lying, and saying so beats inflating it first.
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
+// NIFTI_INTENT_LABEL: the values are labels (nifti1.h).
+constexpr int kIntentLabel = 1002;
 
 struct StoredType {
   short code;
@@ -97,6 +103,8 @@ struct Fields {
   std::array<double, 6> quatern{};  // b, c, d, qoffset x, y, z
   double srow[3][4] = {};
   std::string descrip;
+  int intentCode = 0;
+  std::string auxFile;
 };
 
 Fields fieldsOf1(const HeaderFields& f, const unsigned char* h) {
@@ -109,6 +117,8 @@ Fields fieldsOf1(const HeaderFields& f, const unsigned char* h) {
   x.inter = f.get<float>(116);
   x.units = h[123];
   x.descrip.assign(reinterpret_cast<const char*>(h + 148), strnlen(reinterpret_cast<const char*>(h + 148), 80));
+  x.intentCode = f.get<short>(68);
+  x.auxFile.assign(reinterpret_cast<const char*>(h + 228), strnlen(reinterpret_cast<const char*>(h + 228), 24));
   x.qformCode = f.get<short>(252);
   x.sformCode = f.get<short>(254);
   for (int i = 0; i < 6; ++i) x.quatern[i] = f.get<float>(256 + 4 * i);
@@ -126,12 +136,14 @@ Fields fieldsOf2(const HeaderFields& f, const unsigned char* h) {
   x.slope = f.get<double>(176);
   x.inter = f.get<double>(184);
   x.descrip.assign(reinterpret_cast<const char*>(h + 240), strnlen(reinterpret_cast<const char*>(h + 240), 80));
+  x.auxFile.assign(reinterpret_cast<const char*>(h + 320), strnlen(reinterpret_cast<const char*>(h + 320), 24));
   x.qformCode = f.get<std::int32_t>(344);
   x.sformCode = f.get<std::int32_t>(348);
   for (int i = 0; i < 6; ++i) x.quatern[i] = f.get<double>(352 + 8 * i);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) x.srow[r][c] = f.get<double>(400 + 32 * r + 8 * c);
   x.units = f.get<std::int32_t>(500);
+  x.intentCode = f.get<std::int32_t>(504);
   return x;
 }
 
@@ -287,6 +299,10 @@ ParsedHeader interpret(const std::filesystem::path& path, const Fields& x, Parse
   std::string d = x.descrip;
   while (!d.empty() && (d.back() == ' ' || d.back() == '\n')) d.pop_back();
   info.description = d;
+  info.labelMap = x.intentCode == kIntentLabel;
+  std::string aux = x.auxFile;
+  while (!aux.empty() && (aux.back() == ' ' || aux.back() == '\n')) aux.pop_back();
+  info.auxFile = aux;
   return p;
 }
 
@@ -499,6 +515,40 @@ std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p, std::
   return out;
 }
 
+// The colour table a label map's aux_file names, when it is a plain file
+// name of a file beside the header: aux_file often holds other things (FSL
+// writes a colour map's name there), so a name that is no file there is
+// not an error; a file that is there but no table is one (readLabelTableFile).
+std::optional<std::filesystem::path> colourTableBeside(const std::filesystem::path& header, const std::string& aux) {
+  if (aux.empty() || aux.find('/') != std::string::npos || aux.find('\\') != std::string::npos || aux == "." ||
+      aux == "..")
+    return std::nullopt;
+  const std::filesystem::path candidate = header.parent_path() / aux;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(candidate, ec)) return std::nullopt;
+  return candidate;
+}
+
+// A label map's voxels as integers: uint8, int16 and uint16 as they are;
+// what was read as float32 (int32, uint32, int64, float, scaled) narrowed to
+// uint16 or int16 when every value of every step is a whole number that
+// fits (integer_narrowing.h), else refused: a label's value is its name.
+VoxelType labelVoxels(const std::filesystem::path& where, const NiftiHeaderInfo& h,
+                      std::vector<std::vector<std::byte>>& steps) {
+  if (h.voxelType != VoxelType::Float32) return h.voxelType;
+  StoredValueRange range;
+  for (const auto& s : steps) scanStoredValues<float>(s, range);
+  const auto to = narrowTypeFor(range);
+  if (!to)
+    fail(where, "is a label map (intent_code 1002) but its " + h.storedType + " values" +
+                    (range.whole ? " run from " + std::to_string(range.lo) + " to " + std::to_string(range.hi) +
+                                       ", beyond int16 and uint16"
+                                 : " are not all whole numbers") +
+                    "; labels must be whole numbers of at most 16 bits");
+  for (auto& s : steps) narrowInPlace<float>(s, *to);
+  return *to;
+}
+
 }  // namespace
 
 NiftiHeaderInfo readNiftiHeader(const std::filesystem::path& path) { return openAndParse(path).p.info; }
@@ -518,7 +568,7 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
 
   io::checkAllocation(where, outputBytes(p), claimText(p).substr(std::string("header says ").size()) + " as " +
                                                  std::string(voxelTypeName(h.voxelType)));
-  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<std::vector<std::byte>> buffers;
   std::vector<double> times;
   const std::uint64_t stepBytes = p.voxelsPerStep * voxelSize(h.voxelType);
   // A step of compressed data up to 16x the file's size is believed (medical
@@ -539,11 +589,29 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
       fail(where, claimText(p) + " but the file holds only " + io::formatByteCount(have) + " of voxels" +
                       (in.truncated() ? " (the gzip stream is cut off)" : ""));
     }
-    auto volume = std::make_shared<Volume>(h.dimensions, h.voxelType, std::move(voxels), h.spacing);
-    if (h.orientation != "none") volume->setModelToWorld(glm::mat4(indexToModelToWorld(h.indexToLps, h.dimensions)));
-    steps.push_back(std::move(volume));
+    buffers.push_back(std::move(voxels));
     times.push_back(t * h.timeStep);
     options.report(static_cast<float>(t + 1) / static_cast<float>(h.timesteps), "reading " + path.filename().string());
+  }
+  const VoxelType type = h.labelMap ? labelVoxels(where, h, buffers) : h.voxelType;
+  std::vector<std::shared_ptr<Volume>> steps;
+  for (auto& voxels : buffers) {
+    auto volume = std::make_shared<Volume>(h.dimensions, type, std::move(voxels), h.spacing);
+    if (h.orientation != "none") volume->setModelToWorld(glm::mat4(indexToModelToWorld(h.indexToLps, h.dimensions)));
+    steps.push_back(std::move(volume));
+  }
+  if (h.labelMap) {
+    // Names and colours from the aux_file's table where there is one; the
+    // values present without a name get "Label N".
+    const auto tableFile = colourTableBeside(where, h.auxFile);
+    const LabelTable named = tableFile ? readLabelTableFile(*tableFile) : LabelTable();
+    std::vector<std::uint32_t> present;
+    for (const auto& v : steps) {
+      const auto values = v->distinctValues();
+      present.insert(present.end(), values.begin(), values.end());
+    }
+    const auto table = std::make_shared<const LabelTable>(labelMapTable(present, named, type));
+    for (const auto& v : steps) v->setLabels(table);
   }
   applyPlacement(steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
@@ -581,6 +649,18 @@ nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const Vo
   j["stored_type"] = h.storedType;
   if (h.scaled) j["scaling"] = {{"slope", h.sclSlope}, {"inter", h.sclInter}};
   if (!h.description.empty()) j["description"] = h.description;
+  if (!h.auxFile.empty()) j["aux_file"] = h.auxFile;
+  if (h.labelMap) {
+    j["intent"] = "label";
+    if (const auto table = colourTableBeside(o.layout.header, h.auxFile)) {
+      j["label_table"] = table->string();
+      j["label_table_format"] = labelTableFormatName(
+          labelTableFormatOf(*table, readRegularFile(*table, "label table", std::size_t{16} << 20)));
+    }
+    // Wide stored types become 16-bit labels only when the values fit: that
+    // takes the voxels.
+    if (h.voxelType == VoxelType::Float32) j["voxel_type"] = voxelTypeName(readNifti(path).step(0)->voxelType());
+  }
   j["orientation"] = h.orientation;
   if (h.orientation != "none") {
     j["model_to_world"] = matrixJson(indexToModelToWorld(h.indexToLps, h.dimensions));

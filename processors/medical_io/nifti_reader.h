@@ -43,6 +43,16 @@
 //    A matrix that is not finite or places nothing (determinant 0, e.g. an
 //    all-zero sform) is passed over for the next. With neither, the volume
 //    keeps Volume's default placement.
+//  - Label maps: intent_code 1002 (NIFTI_INTENT_LABEL) makes every step a
+//    label map (voxflow/data/label_table.h). Values that the rules above
+//    make float32 (int32, uint32, int64, float, scaled) become uint16 or
+//    int16 when every value is a whole number that fits, else an error: a
+//    label's value is its name and must not be rounded. Names and colours
+//    come from the colour table that aux_file names when that file lies
+//    beside the header (label_tables/label_table_file.h: Slicer .ctbl or
+//    .csv, ITK-SNAP, FreeSurfer LUT); values it does not name, or all
+//    without one, are "Label N" in a default colour. describe() reads the
+//    voxels of such a wide label map to say its voxel type.
 //  - Memory: what the header claims is checked against the allocation limit
 //    (size_limits.h) before anything is allocated; types that are converted
 //    are converted chunk by chunk, never held in both types at once; a
@@ -75,6 +85,8 @@ struct NiftiHeaderInfo {
   bool compressed = false;      // gzip
   std::uint64_t dataOffset = 0; // vox_offset as used
   std::string description;      // descrip, trimmed
+  bool labelMap = false;        // intent_code 1002 (NIFTI_INTENT_LABEL)
+  std::string auxFile;          // aux_file, trimmed
   std::string orientation = "none";  // where indexToLps comes from: "sform", "qform" or "none"
   glm::dmat4 indexToLps{1.0};        // voxel index (i, j, k) -> LPS mm
 };

@@ -5,7 +5,7 @@ python3 - "$TMP/out" <<'PY' || failures=$((failures + 1))
 import json, sys
 j = json.load(open(sys.argv[1]))
 names = [f["name"] for f in j]
-for want in ("nifti", "dicom", "raw"):
+for want in ("nifti", "dicom", "nrrd", "raw"):
     assert want in names, names
 for f in j:
     assert set(f) == {"name", "module", "extensions", "folders", "reads"}, f

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "medical_io/tests/unit/read_with_module.h"
+#include "medical_io/tests/unit/test_file_bytes.h"
 #include "temp_dir_test.h"
 #include <nifti/nifti1.h>
 
@@ -87,47 +88,9 @@ std::string niftiBytes(const NiftiSpec& s, const std::string& voxels) {
   return out + voxels;
 }
 
-template <typename T>
-std::string pack(const std::vector<T>& values, bool bigEndian = false) {
-  std::string out;
-  for (T v : values) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    if (bigEndian) std::reverse(b, b + sizeof(T));
-    out.append(reinterpret_cast<const char*>(b), sizeof(T));
-  }
-  return out;
-}
-
-std::uint32_t crc32(const std::string& data) {
-  std::uint32_t table[256];
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[i] = c;
-  }
-  std::uint32_t crc = 0xFFFFFFFFu;
-  for (unsigned char ch : data) crc = table[(crc ^ ch) & 0xFF] ^ (crc >> 8);
-  return crc ^ 0xFFFFFFFFu;
-}
-
-// A valid gzip file made of "stored" (uncompressed) deflate blocks: enough
-// for zlib to exercise the reader's .gz path without linking zlib here.
-std::string gzipStored(const std::string& data) {
-  std::string out("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03", 10);
-  std::size_t pos = 0;
-  do {
-    const std::size_t len = std::min<std::size_t>(65535, data.size() - pos);
-    const bool last = pos + len == data.size();
-    out.push_back(last ? 1 : 0);
-    const std::uint16_t l = static_cast<std::uint16_t>(len), nl = static_cast<std::uint16_t>(~l);
-    out += pack(std::vector<std::uint16_t>{l, nl});
-    out.append(data, pos, len);
-    pos += len;
-  } while (pos < data.size());
-  out += pack(std::vector<std::uint32_t>{crc32(data), static_cast<std::uint32_t>(data.size())});
-  return out;
-}
+using test::crc32;
+using test::gzipStored;
+using test::pack;
 
 class NiftiFiles : public voxflow::test::TempDirTest {
  protected:

@@ -1,0 +1,15 @@
+#include "medical_io/label_tables/label_map_table.h"
+
+namespace voxflow {
+
+LabelTable labelMapTable(const std::vector<std::uint32_t>& present, const LabelTable& named, VoxelType type) {
+  const std::uint32_t largest = type == VoxelType::UInt8 ? 255u : type == VoxelType::Int16 ? 32767u : 65535u;
+  std::vector<Label> labels;
+  for (const Label& l : named.labels())
+    if (l.value <= largest) labels.push_back(l);
+  for (const Label& l : LabelTable::covering(present, named).labels())
+    if (!named.find(l.value)) labels.push_back(l);
+  return LabelTable(std::move(labels));
+}
+
+}  // namespace voxflow

@@ -1,0 +1,249 @@
+#include "medical_io/nrrd/nrrd_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "medical_io/nrrd/nrrd_header.h"
+#include "medical_io/nrrd/nrrd_layout.h"
+#include "medical_io/nrrd/nrrd_voxels.h"
+#include "medical_io/nrrd/slicer_segmentation.h"
+#include "voxflow/io/model_to_world.h"
+#include "voxflow/io/voxel_buffer.h"
+
+namespace voxflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const fs::path& path, const std::string& what) {
+  throw std::runtime_error(path.string() + ": " + what);
+}
+
+bool hasSegmentFields(const NrrdHeader& h) {
+  return std::any_of(h.keyValues.begin(), h.keyValues.end(), [](const auto& kv) {
+    const std::string& k = kv.first;
+    return k.size() > 8 && k.rfind("Segment", 0) == 0 && std::isdigit(static_cast<unsigned char>(k[7]));
+  });
+}
+
+// Everything known before the voxels are read.
+struct Parsed {
+  NrrdHeader header;
+  bool segmentation = false;
+  NrrdLayout layout;
+  std::vector<SlicerSegment> segments;
+  int layers = 1;  // of a segmentation
+};
+
+Parsed parse(const fs::path& path) {
+  Parsed p;
+  p.header = readNrrdHeader(path);
+  p.segmentation = hasSegmentFields(p.header);
+  p.layout = nrrdLayout(path, p.header, p.segmentation);
+  if (p.segmentation) {
+    if (p.layout.hasFirstAxis) p.layers = p.layout.firstAxis;
+    p.segments = readSlicerSegments(path, p.header, p.layers);
+  }
+  return p;
+}
+
+// The layer chosen by `series` ("0", "1", ...), or nullopt for none.
+std::optional<int> chosenLayer(const fs::path& path, const Parsed& p, const std::string& series) {
+  if (series.empty()) return std::nullopt;
+  const bool digits = series.size() < 9 && std::all_of(series.begin(), series.end(),
+                                                       [](unsigned char c) { return std::isdigit(c); });
+  if (!digits || std::stoi(series) >= p.layers)
+    fail(path, "layer '" + series + "' is not one of the " + std::to_string(p.layers) +
+                   " layers of this segmentation (choose by index):" + layerListText(p.segments, p.layers));
+  return std::stoi(series);
+}
+
+// Layer `k` of `layers` interleaved label maps (elements of `size` bytes).
+std::vector<std::byte> layerOf(const std::vector<std::byte>& all, int layers, int k, std::size_t size) {
+  const std::size_t n = all.size() / size / static_cast<std::size_t>(layers);
+  std::vector<std::byte> out = io::voxelBuffer(n * size);
+  for (std::size_t i = 0; i < n; ++i)
+    std::memcpy(out.data() + i * size, all.data() + (i * static_cast<std::size_t>(layers) + k) * size, size);
+  return out;
+}
+
+std::uint32_t valueAt(const std::byte* p, VoxelType t) {
+  if (t == VoxelType::UInt8) return static_cast<std::uint8_t>(*p);
+  std::uint16_t v;
+  std::memcpy(&v, p, 2);
+  return v;  // int16: the bit pattern, only compared with 0 and written back
+}
+
+// The layers merged into one label map, or nullopt when a voxel is set in
+// two of them (*overlap says where).
+std::optional<std::vector<std::byte>> merged(const std::vector<std::byte>& all, int layers, VoxelType t,
+                                             glm::ivec3 dims, std::string* overlap) {
+  const std::size_t size = voxelSize(t);
+  const std::size_t n = all.size() / size / static_cast<std::size_t>(layers);
+  std::vector<std::byte> out = io::voxelBuffer(n * size);
+  for (std::size_t i = 0; i < n; ++i) {
+    int from = -1;
+    for (int k = 0; k < layers; ++k) {
+      const std::byte* v = all.data() + (i * static_cast<std::size_t>(layers) + k) * size;
+      if (valueAt(v, t) == 0) continue;
+      if (from >= 0) {
+        const std::size_t x = i % dims.x, y = i / dims.x % dims.y, z = i / dims.x / dims.y;
+        *overlap = "voxel (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) +
+                   ") is set in layers " + std::to_string(from) + " and " + std::to_string(k);
+        return std::nullopt;
+      }
+      from = k;
+      std::memcpy(out.data() + i * size, v, size);
+    }
+  }
+  return out;
+}
+
+struct Loaded {
+  Parsed parsed;
+  VolumeSequence sequence;
+  VoxelType type;
+  std::string layerMode;  // a segmentation's: "single", "merged" or "layer N"
+};
+
+Loaded load(const fs::path& path, const VolumeReadOptions& options) {
+  Parsed p = parse(path);
+  const NrrdHeader& h = p.header;
+  const NrrdLayout& l = p.layout;
+  const auto layer = p.segmentation && p.layers > 1 ? chosenLayer(path, p, options.series) : std::nullopt;
+  if (p.segmentation && p.layers > 1 && !layer) {
+    // Merging needs each value to name one segment across all layers.
+    for (std::size_t i = 0; i < p.segments.size(); ++i)
+      for (std::size_t j = i + 1; j < p.segments.size(); ++j)
+        if (p.segments[i].label.value == p.segments[j].label.value)
+          fail(path, "holds " + std::to_string(p.layers) + " layers of segments that share label values ('" +
+                         p.segments[i].label.name + "' and '" + p.segments[j].label.name + "' are both " +
+                         std::to_string(p.segments[i].label.value) +
+                         "); choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series'):" +
+                         layerListText(p.segments, p.layers));
+  }
+  auto parts = readNrrdVoxels(path, h, static_cast<std::size_t>(l.timesteps));
+  const VoxelType type = convertNrrdVoxels(path, h, parts);
+  if (p.segmentation && type == VoxelType::Float32)
+    fail(path, "is a segmentation (it names segments) but its voxels are " + h.type + ", not integers");
+  std::string mode = "single";
+  if (p.segmentation && p.layers > 1) {
+    for (auto& part : parts) {
+      if (layer) {
+        part = layerOf(part, p.layers, *layer, voxelSize(type));
+        mode = "layer " + std::to_string(*layer);
+      } else {
+        std::string overlap;
+        auto one = merged(part, p.layers, type, l.dims, &overlap);
+        if (!one)
+          fail(path, "holds " + std::to_string(p.layers) + " layers of overlapping segments (" + overlap +
+                         "); choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series'):" +
+                         layerListText(p.segments, p.layers));
+        part = std::move(*one);
+        mode = "merged";
+      }
+    }
+  }
+  std::shared_ptr<const LabelTable> table;
+  if (p.segmentation) table = std::make_shared<const LabelTable>(segmentTable(p.segments, layer.value_or(-1)));
+  const int channels = p.segmentation ? 1 : l.firstAxis;
+  std::vector<std::shared_ptr<Volume>> steps;
+  for (auto& part : parts) {
+    auto v = std::make_shared<Volume>(l.dims, type, channels, std::move(part), l.spacing);
+    if (l.indexToLps) v->setModelToWorld(glm::mat4(indexToModelToWorld(*l.indexToLps, l.dims)));
+    if (table) {
+      try {
+        v->setLabels(table);
+      } catch (const std::invalid_argument& e) {
+        fail(path, std::string("its segments do not fit its voxels: ") + e.what());
+      }
+    }
+    steps.push_back(std::move(v));
+  }
+  std::vector<double> times = l.times.empty() ? std::vector<double>{0.0} : l.times;
+  applyPlacement(steps, options);
+  options.report(1.0f, "read " + path.filename().string());
+  return {std::move(p), VolumeSequence::withSharedDataRange(std::move(steps), std::move(times)), type, mode};
+}
+
+bool typeDependsOnValues(const std::string& type) {
+  return type == "int32" || type == "uint32" || type == "int64" || type == "uint64";
+}
+
+}  // namespace
+
+const VolumeReaderInfo& NrrdReader::info() const {
+  static const VolumeReaderInfo kInfo{
+      "nrrd", {".nrrd", ".nhdr", ".seg.nrrd"},
+      "NRRD (.nrrd, .nhdr + data file), raw or gzip, 3D, 4D channels or time; space directions/origin; "
+      "3D Slicer segmentations (.seg.nrrd) with their segments and layers",
+      false};
+  return kInfo;
+}
+
+bool NrrdReader::recognizes(std::span<const unsigned char> head) const {
+  return hasNrrdMagic(std::string(reinterpret_cast<const char*>(head.data()), std::min<std::size_t>(head.size(), 8)));
+}
+
+nlohmann::json NrrdReader::describe(const fs::path& path, const VolumeReadOptions& options) const {
+  // Header only, unless the type or a segmentation's layers depend on the
+  // voxels (nrrd_reader.h): then they are read.
+  std::optional<Loaded> loaded;
+  Parsed parsedOnly;
+  {
+    Parsed p = parse(path);
+    const bool needsVoxels = typeDependsOnValues(p.header.type) ||
+                             (p.segmentation && p.layers > 1 && options.series.empty());
+    if (needsVoxels) loaded = load(path, options);
+    else parsedOnly = std::move(p);
+  }
+  const Parsed& p = loaded ? loaded->parsed : parsedOnly;
+  const NrrdHeader& h = p.header;
+  const NrrdLayout& l = p.layout;
+  nlohmann::json j;
+  j["format"] = "nrrd";
+  j["encoding"] = h.gzip ? "gzip" : "raw";
+  j["compressed"] = h.gzip;
+  if (h.detached) j["data_file"] = h.dataFile.string();
+  j["dimensions"] = {l.dims.x, l.dims.y, l.dims.z};
+  j["timesteps"] = l.timesteps;
+  j["channels"] = p.segmentation ? 1 : l.firstAxis;
+  j["spacing"] = {l.spacing.x, l.spacing.y, l.spacing.z};
+  j["stored_type"] = h.type;
+  if (loaded) {
+    j["voxel_type"] = voxelTypeName(loaded->type);
+  } else {
+    static const std::map<std::string, VoxelType> kKept{{"uint8", VoxelType::UInt8},   {"int8", VoxelType::Int16},
+                                                        {"int16", VoxelType::Int16},   {"uint16", VoxelType::UInt16},
+                                                        {"float", VoxelType::Float32}, {"double", VoxelType::Float32}};
+    j["voxel_type"] = voxelTypeName(kKept.at(h.type));
+  }
+  j["big_endian"] = h.bigEndian;
+  if (!h.space.empty()) j["space"] = h.space;
+  if (!h.kinds.empty()) j["kinds"] = h.kinds;
+  if (!h.content.empty()) j["content"] = h.content;
+  if (l.indexToLps) {
+    j["model_to_world"] = matrixJson(indexToModelToWorld(*l.indexToLps, l.dims));
+    j["coordinates"] = l.coordinates;
+  }
+  if (!l.times.empty()) j["times"] = l.times;
+  if (p.segmentation) {
+    j["segmentation"] = "3D Slicer";
+    j["segments"] = segmentsJson(p.segments);
+    j["layers"] = p.layers;
+    if (loaded) j["layer"] = loaded->layerMode;
+    else j["layer"] = p.layers == 1 ? std::string("single") : "layer " + options.series;
+  }
+  return j;
+}
+
+VolumeSequence NrrdReader::read(const fs::path& path, const VolumeReadOptions& options) const {
+  return load(path, options).sequence;
+}
+
+}  // namespace voxflow
