@@ -621,7 +621,7 @@ const VolumeReaderInfo& NiftiReader::info() const {
   static const VolumeReaderInfo kInfo{
       "nifti", {".nii", ".nii.gz", ".hdr", ".img", ".hdr.gz", ".img.gz"},
       "NIfTI-1 and NIfTI-2 (.nii, .nii.gz, .hdr/.img pairs), 3D or 4D (a time series), every common datatype, "
-      "scl_slope/inter, sform/qform",
+      "scl_slope/inter, sform/qform; label maps (intent_code 1002) named by the colour table in aux_file",
       false};
   return kInfo;
 }

@@ -7,7 +7,8 @@ LabelTable labelMapTable(const std::vector<std::uint32_t>& present, const LabelT
   std::vector<Label> labels;
   for (const Label& l : named.labels())
     if (l.value <= largest) labels.push_back(l);
-  for (const Label& l : LabelTable::covering(present, named).labels())
+  const LabelTable covered = LabelTable::covering(present, named);
+  for (const Label& l : covered.labels())
     if (!named.find(l.value)) labels.push_back(l);
   return LabelTable(std::move(labels));
 }

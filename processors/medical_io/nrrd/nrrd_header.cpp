@@ -226,6 +226,9 @@ class HeaderParser {
       if (fields.contains(name)) fail("the field '" + name + "' is given twice");
       fields[name] = trim(text.substr(field + 2));
       fieldLines[name] = lineNumber;
+      // "data file: LIST" is followed by file names, not fields: say so here.
+      if (name == "data file" && fields[name].rfind("LIST", 0) == 0)
+        fail("'data file: LIST' names several data files; only one data file is read");
     }
     const std::uint64_t headerBytes = bytes;
     const auto get = [&](const std::string& name) -> std::optional<std::string> {

@@ -79,7 +79,9 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
       if (text.empty()) return fallback;
       long long v = 0;
       const auto w = words(text);
-      if (w.size() != 1 || std::from_chars(w[0].data(), w[0].data() + w[0].size(), v).ptr != w[0].data() + w[0].size())
+      const auto r = w.size() == 1 ? std::from_chars(w[0].data(), w[0].data() + w[0].size(), v)
+                                   : std::from_chars_result{text.data(), std::errc::invalid_argument};
+      if (r.ec != std::errc() || r.ptr != w[0].data() + w[0].size())
         fail(n, field + " is '" + text.substr(0, 40) + "', not a whole number");
       return v;
     };
@@ -103,7 +105,7 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
       for (std::size_t i = 0; i < c.size(); ++i) {
         double v = 0;
         const auto r = std::from_chars(c[i].data(), c[i].data() + c[i].size(), v);
-        if (r.ptr != c[i].data() + c[i].size() || !(v >= 0.0 && v <= 1.0))
+        if (r.ec != std::errc() || r.ptr != c[i].data() + c[i].size() || !(v >= 0.0 && v <= 1.0))
           fail(n, "Color is '" + color.substr(0, 60) + "'; each component must be a number in 0..1");
         s.label.color[static_cast<int>(i)] = static_cast<float>(v);
       }
@@ -111,7 +113,8 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
     if (const std::string extent = get("Extent"); !extent.empty()) {
       for (const auto& w : words(extent)) {
         int v = 0;
-        if (std::from_chars(w.data(), w.data() + w.size(), v).ptr != w.data() + w.size())
+        const auto r = std::from_chars(w.data(), w.data() + w.size(), v);
+        if (r.ec != std::errc() || r.ptr != w.data() + w.size())
           fail(n, "Extent is '" + extent.substr(0, 60) + "', not 6 whole numbers");
         s.extent.push_back(v);
       }

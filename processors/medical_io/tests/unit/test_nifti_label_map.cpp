@@ -46,7 +46,8 @@ TEST_F(NiftiLabelMaps, AuxFileColourTableNamesTheLabels) {
   write("organs.ctbl", "0 background 0 0 0 0\n1 liver 221 130 101 255\n3 kidney 185 102 83 255\n");
   const auto path =
       write("organs.nii", labelNifti(DT_UINT8, 8, "organs.ctbl", pack(std::vector<std::uint8_t>{0, 1, 3, 4})));
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   ASSERT_TRUE(v.isLabelMap());
   EXPECT_EQ(v.labels()->find(1)->name, "liver");
   EXPECT_EQ(v.labels()->find(4)->name, "Label 4");  // present, not in the table
@@ -62,7 +63,8 @@ TEST_F(NiftiLabelMaps, AuxFileColourTableNamesTheLabels) {
 TEST_F(NiftiLabelMaps, Int32LabelsBecomeUInt16AndWithoutATableAreCovered) {
   const auto path = write("int32.nii", labelNifti(DT_INT32, 32, "not-a-file.lut",
                                                   pack(std::vector<std::int32_t>{0, 2, 1000, 2})));
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.voxelType(), VoxelType::UInt16);
   EXPECT_EQ(v.valueAt(0, 1, 0), 1000);
   ASSERT_TRUE(v.isLabelMap());
@@ -87,7 +89,8 @@ TEST_F(NiftiLabelMaps, LabelsThatAreNotSmallWholeNumbersAreRefused) {
   // Not a label intent: the same int32 file is intensities, float32 as before.
   const auto plain = write("plain.nii", labelNifti(DT_INT32, 32, "", pack(std::vector<std::int32_t>{0, 1, 70000, -1}),
                                                    NIFTI_INTENT_NONE));
-  const Volume& v = *loadVolumeFile(plain).step(0);
+  const auto vHeld = loadVolumeFile(plain).step(0);
+  const Volume& v = *vHeld;
   EXPECT_FALSE(v.isLabelMap());
   EXPECT_EQ(v.voxelType(), VoxelType::Float32);
 }

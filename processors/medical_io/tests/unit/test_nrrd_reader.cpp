@@ -84,7 +84,8 @@ TEST_F(NrrdFiles, ObliqueLpsDirectionsKeepTheirRotation) {
                                               ",0) (-" + std::to_string(s) + "," + std::to_string(s) +
                                               ",0) (0,0,1)\nspace origin: (1,2,3)\nencoding: raw\n\n" +
                                               std::string(8, '\x01'));
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_NEAR(v.spacing().x, 2.0f, 1e-5);
   EXPECT_NEAR(v.spacing().y, 2.0f, 1e-5);
   const glm::vec4 lps = v.modelToWorld() * glm::vec4(0.75f, 0.25f, 0.25f, 1.0f);  // voxel (1, 0, 0)
@@ -99,7 +100,8 @@ TEST_F(NrrdFiles, DetachedHeaderWithBigEndianInt16AndSkips) {
   const auto path = write("detached.nhdr", "NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nendian: big\n"
                                            "encoding: raw\nspacings: 1.5 2 NaN\nline skip: 2\nbyte skip: 2\n"
                                            "data file: data.raw\n");
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.voxelType(), VoxelType::Int16);
   for (std::size_t i = 0; i < values.size(); ++i)
     EXPECT_EQ(v.valueAt(static_cast<int>(i % 2), static_cast<int>(i / 2 % 2), static_cast<int>(i / 4)), values[i]);
@@ -114,7 +116,8 @@ TEST_F(NrrdFiles, ByteSkipMinusOneReadsTheLastBytes) {
   write("tail.raw", "some preamble of any length" + pack(std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6, 7, 8}));
   const auto path = write("tail.nhdr", "NRRD0004\ntype: uint16\ndimension: 3\nsizes: 2 2 2\nendian: little\n"
                                        "encoding: raw\nbyte skip: -1\ndata file: tail.raw\n");
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.voxelType(), VoxelType::UInt16);
   EXPECT_EQ(v.valueAt(0, 0, 0), 1);
   EXPECT_EQ(v.valueAt(1, 1, 1), 8);
@@ -124,14 +127,16 @@ TEST_F(NrrdFiles, GzipAttachedFloatAndDoubleBecomeFloat32) {
   const std::vector<float> f{0.5f, -1.25f, 3.0f, 1e6f, 0, 0, 0, 7};
   const auto a = write("f.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nendian: little\n"
                                  "encoding: gzip\n\n" + gzipStored(pack(f)));
-  const Volume& vf = *loadVolumeFile(a).step(0);
+  const auto vfHeld = loadVolumeFile(a).step(0);
+  const Volume& vf = *vfHeld;
   EXPECT_EQ(vf.voxelType(), VoxelType::Float32);
   EXPECT_FLOAT_EQ(static_cast<float>(vf.valueAt(1, 0, 0)), -1.25f);
   EXPECT_TRUE(describeVolumeFile(a)["compressed"].get<bool>());
   const std::vector<double> d{0.5, -1.25, 3.0, 1e6, 0, 0, 0, 7};
   const auto b = write("d.nrrd", "NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nendian: big\n"
                                  "encoding: gz\n\n" + gzipStored(pack(d, true)));
-  const Volume& vd = *loadVolumeFile(b).step(0);
+  const auto vdHeld = loadVolumeFile(b).step(0);
+  const Volume& vd = *vdHeld;
   EXPECT_EQ(vd.voxelType(), VoxelType::Float32);
   EXPECT_FLOAT_EQ(static_cast<float>(vd.valueAt(1, 1, 1)), 7.0f);
   EXPECT_FLOAT_EQ(static_cast<float>(vd.valueAt(1, 1, 0)), 1e6f);
@@ -159,7 +164,8 @@ TEST_F(NrrdFiles, WideIntegersAreNarrowedOnlyWhenEveryValueFits) {
   EXPECT_NE(e.find("from 0 to 70000"), std::string::npos) << e;
   const auto i8 = write("i8.nrrd", "NRRD0004\ntype: signed char\ndimension: 3\nsizes: 2 1 1\nencoding: raw\n\n" +
                                        pack(std::vector<std::int8_t>{-128, 127}));
-  const Volume& v8 = *loadVolumeFile(i8).step(0);
+  const auto v8Held = loadVolumeFile(i8).step(0);
+  const Volume& v8 = *v8Held;
   EXPECT_EQ(v8.voxelType(), VoxelType::Int16);
   EXPECT_EQ(v8.valueAt(0, 0, 0), -128);
 }
@@ -170,7 +176,8 @@ TEST_F(NrrdFiles, AFirstListAxisIsChannelsInterleaved) {
                                       "space directions: none (1,0,0) (0,1,0) (0,0,1)\nkinds: RGB-color domain "
                                       "domain domain\nencoding: raw\n\n" +
                                           pack(std::vector<std::uint8_t>{1, 2, 3, 10, 20, 30}));
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.channels(), 3);
   EXPECT_EQ(v.dimensions(), glm::ivec3(2, 1, 1));
   EXPECT_EQ(v.valueAt(0, 0, 0, 2), 3);

@@ -59,7 +59,8 @@ TEST_F(SegFiles, ThreeSegmentsBecomeALabelMapWithTheirTable) {
                         segment(0, "liver", 1, 0, "0.866667 0.509804 0.396078", kLiverTags) +
                             segment(1, "vessels", 2, 0, "0 0.592157 0.807843") + segment(2, "tumour", 3, 0, "1 1 0"),
                         voxels);
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   ASSERT_TRUE(v.isLabelMap());
   EXPECT_EQ(v.dimensions(), glm::ivec3(4, 3, 2));
   const LabelTable& t = *v.labels();
@@ -95,7 +96,8 @@ TEST_F(SegFiles, OverlappingLayersAreChosenOrRefusedWithTheList) {
   EXPECT_NE(e.find("1: tumour (1)"), std::string::npos) << e;
   VolumeReadOptions second;
   second.series = "1";
-  const Volume& v = *loadVolumeFile(path, second).step(0);
+  const auto vHeld = loadVolumeFile(path, second).step(0);
+  const Volume& v = *vHeld;
   ASSERT_TRUE(v.isLabelMap());
   EXPECT_EQ(v.labels()->size(), 1u);
   EXPECT_EQ(v.labels()->find(1)->name, "tumour");
@@ -125,7 +127,8 @@ TEST_F(SegFiles, LayersThatDoNotOverlapAreMerged) {
   voxels[2 * 7 + 1] = 2;  // voxel 7, layer 1: tumour
   const auto path =
       seg("apart.seg.nrrd", 2, segment(0, "liver", 1, 0, "1 0 0") + segment(1, "tumour", 2, 1, "0 1 0"), voxels);
-  const Volume& v = *loadVolumeFile(path).step(0);
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.valueAt(0, 0, 0), 1);
   EXPECT_EQ(v.valueAt(3, 1, 0), 2);
   ASSERT_EQ(v.labels()->size(), 2u);
@@ -146,7 +149,8 @@ TEST_F(SegFiles, OldFilesWithoutLabelValuesHaveOneLayerPerSegment) {
   EXPECT_NE(errorOf(path).find("0: a (1)"), std::string::npos);
   VolumeReadOptions b;
   b.series = "1";
-  const Volume& v = *loadVolumeFile(path, b).step(0);
+  const auto vHeld = loadVolumeFile(path, b).step(0);
+  const Volume& v = *vHeld;
   EXPECT_EQ(v.labels()->find(1)->name, "b");
   EXPECT_EQ(v.valueAt(3, 0, 0), 1);
 }
