@@ -8,7 +8,7 @@ source "$(dirname "$0")/lib.sh"
   head -c 1000 /dev/zero; } >"$TMP/cut.nrrd"
 refused 1 100 20 "truncated raw NRRD data" -- "$VOXFLOW" info "$TMP/cut.nrrd"
 contains "$TMP/err" "cut.nrrd: header says 64x64x64 uint16 (524.3 kB of voxels from byte" "the message gives the claim"
-contains "$TMP/err" "holds only 1000 bytes of voxels" "the message gives what the file holds"
+contains "$TMP/err" "but the file holds only 1.0 kB of voxels" "the message gives what the file holds"
 
 # A terabyte of uint8 claimed by a small gzip file: refused before inflating.
 { printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 10000 10000 10000\nencoding: gzip\n\n'

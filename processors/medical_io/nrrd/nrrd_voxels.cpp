@@ -93,8 +93,9 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
   if (parts == 0 || total % parts != 0) throw std::logic_error("readNrrdVoxels: parts do not divide the data");
   const std::uint64_t partBytes = total / parts;
   // int8 becomes int16 in a second buffer; everything else converts in place.
+  // Checked after what the file can hold, which says more about a lying header.
   const std::uint64_t peak = h.type == "int8" ? total * 3 : total;
-  io::checkAllocation(headerPath, peak, nrrdShapeText(h) + " voxels");
+  const auto checkMemory = [&] { io::checkAllocation(headerPath, peak, nrrdShapeText(h) + " voxels"); };
 
   std::uint64_t start = h.lineSkip > 0 ? afterLines(headerPath, h) : h.dataOffset;
   std::vector<std::vector<std::byte>> out;
@@ -115,6 +116,7 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
       fail(headerPath, claim(h, total, start) + " but " +
                            (h.detached ? h.dataFile.filename().string() : std::string("the file")) + " holds only " +
                            io::formatByteCount(size > start ? size - start : 0) + " of voxels");
+    checkMemory();
     std::istream& in = file.stream();
     in.seekg(static_cast<std::streamoff>(start));
     for (std::size_t p = 0; p < parts; ++p) {
@@ -130,6 +132,7 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
     if (wanted > compressedBytes * kMaxDeflateRatio + 65536)
       fail(headerPath, claim(h, total, start) + " but " + io::formatByteCount(compressedBytes) +
                            " of gzip data cannot hold that much (lying header)");
+    checkMemory();
     if (in.skip(static_cast<std::size_t>(h.byteSkip)) < static_cast<std::uint64_t>(h.byteSkip))
       fail(headerPath, "'byte skip: " + std::to_string(h.byteSkip) + "' is more than the gzip data holds");
     for (std::size_t p = 0; p < parts; ++p) {
