@@ -19,8 +19,9 @@
 //  - Types uint8, int16, uint16, float as they are; int8 as int16 (exact);
 //    int32, uint32, int64, uint64 as uint16 or int16 when every value fits,
 //    else refused (large integers would change as float32); double as
-//    float32 (as the NIfTI reader does). For those value-dependent types
-//    describe() reads the voxels too, to say the type it will give.
+//    float32 (as the NIfTI reader does). For those value-dependent types,
+//    and for a multi-layer segmentation read without a chosen layer (merged
+//    only when its layers do not overlap), describe() reads the voxels too.
 //  - Geometry: `space directions` (each axis's step, the spacing in its
 //    length) and `space origin` are the index-to-space affine of the voxel
 //    centres; RAS and LAS are turned into Voxflow's LPS (x and y, or y,

@@ -112,6 +112,18 @@ TEST_F(NrrdFiles, DetachedHeaderWithBigEndianInt16AndSkips) {
   EXPECT_FALSE(j.contains("coordinates"));  // no space: Volume's default placement
 }
 
+TEST_F(NrrdFiles, DetachedGzipDataFile) {
+  write("data.raw.gz", gzipStored(pack(std::vector<std::uint16_t>{9, 8, 7, 6, 5, 4, 3, 2})));
+  const auto path = write("gz.nhdr", "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 2 2 2\nendian: little\n"
+                                     "encoding: gzip\ndata file: data.raw.gz\n");
+  const auto held = loadVolumeFile(path).step(0);
+  EXPECT_EQ(held->valueAt(0, 0, 0), 9);
+  EXPECT_EQ(held->valueAt(1, 1, 1), 2);
+  const auto missing = write("missing.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+                                             "data file: nowhere.raw\n");
+  EXPECT_NE(errorOf(missing).find("nowhere.raw"), std::string::npos);
+}
+
 TEST_F(NrrdFiles, ByteSkipMinusOneReadsTheLastBytes) {
   write("tail.raw", "some preamble of any length" + pack(std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6, 7, 8}));
   const auto path = write("tail.nhdr", "NRRD0004\ntype: uint16\ndimension: 3\nsizes: 2 2 2\nendian: little\n"
