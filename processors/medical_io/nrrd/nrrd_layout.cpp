@@ -1,6 +1,8 @@
 #include "medical_io/nrrd/nrrd_layout.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <set>
 #include <stdexcept>
 
@@ -19,6 +21,25 @@ namespace {
 bool isDomainKind(const std::string& k) { return k == "domain" || k == "space" || k == "time"; }
 bool saysNothing(const std::string& k) { return k.empty() || k == "???" || k == "none"; }
 bool isValueKind(const std::string& k) { return !isDomainKind(k) && !saysNothing(k); }
+
+// A sequence's frame times: its "axis N index values" when the index type
+// is numeric and there is one number per frame, else 0, 1, 2, ...
+std::vector<double> frameTimes(const NrrdHeader& h, int axis, int frames) {
+  std::vector<double> times;
+  const std::string prefix = "axis " + std::to_string(axis) + " index ";
+  const auto values = h.keyValue(prefix + "values");
+  if (h.keyValue(prefix + "type") == "numeric" && values) {
+    std::istringstream in(*values);
+    double v = 0;
+    while (in >> v) times.push_back(v);
+    const bool increasing = std::is_sorted(times.begin(), times.end()) &&
+                            std::adjacent_find(times.begin(), times.end()) == times.end();
+    if (!in.eof() || static_cast<int>(times.size()) != frames || !increasing) times.clear();
+  }
+  if (times.empty())
+    for (int t = 0; t < frames; ++t) times.push_back(t);
+  return times;
+}
 
 std::string kindOf(const NrrdHeader& h, int axis) {
   return h.kinds.empty() ? std::string() : h.kinds[static_cast<std::size_t>(axis)];
@@ -63,15 +84,30 @@ NrrdLayout nrrdLayout(const std::filesystem::path& path, const NrrdHeader& h, bo
                    "'; values per voxel (channels) must be the first (fastest) axis, time the last");
 
   NrrdLayout out;
+  // A Slicer sequence names its frame axis in key/values; a first list axis
+  // of frames must not be taken for channels.
+  const bool sequenceFirst = d == 4 && h.keyValue("axis 0 index type").has_value();
+  const bool sequenceLast = d == 4 && h.keyValue("axis 3 index type").has_value();
+  if ((sequenceFirst && !first) || (sequenceLast && !last))
+    fail(path, "names axis " + std::string(sequenceFirst ? "0" : "3") +
+                   " as a sequence's frames ('index type') but that axis has a space direction");
+  if (sequenceFirst && segmentation) fail(path, "is a sequence of segmentations; one segmentation per file is read");
   for (int c = 0; c < 3; ++c) out.dims[c] = static_cast<int>(h.sizes[static_cast<std::size_t>(spatial[c])]);
-  if (first) {
+  if (sequenceFirst) {
+    out.framesFirst = true;
+    out.timesteps = static_cast<int>(h.sizes[0]);
+    out.times = frameTimes(h, 0, out.timesteps);
+  } else if (first) {
     out.hasFirstAxis = true;
     out.firstAxis = static_cast<int>(h.sizes[0]);
     if (!segmentation && out.firstAxis > Volume::kMaxChannels)
       fail(path, "has " + std::to_string(out.firstAxis) + " values per voxel (its first axis); at most " +
                      std::to_string(Volume::kMaxChannels) + " channels are read");
   }
-  if (last) {
+  if (last && sequenceLast) {
+    out.timesteps = static_cast<int>(h.sizes[3]);
+    out.times = frameTimes(h, 3, out.timesteps);
+  } else if (last) {
     out.timesteps = static_cast<int>(h.sizes[3]);
     const double step = h.spacings.size() == 4 && std::isfinite(h.spacings[3]) && h.spacings[3] > 0 ? h.spacings[3] : 1.0;
     const double start = h.axisMins.size() == 4 && std::isfinite(h.axisMins[3]) ? h.axisMins[3] : 0.0;

@@ -18,7 +18,11 @@ struct NrrdLayout {
   glm::vec3 spacing{1.0f};
   int firstAxis = 1;   // size of a non-spatial first axis (channels or segmentation layers), else 1
   bool hasFirstAxis = false;
-  int timesteps = 1;   // size of a time last axis, else 1
+  int timesteps = 1;   // size of a time axis, else 1
+  // 3D Slicer's volume sequences (.seq.nrrd) put the frames on the first
+  // axis (kind list, named by the key "axis 0 index type"): the steps are
+  // then interleaved voxel by voxel, not one after another.
+  bool framesFirst = false;
   std::vector<double> times;
   std::optional<glm::dmat4> indexToLps;  // voxel index (i, j, k) -> LPS mm
   std::string coordinates;               // "LPS", or the file's own space when it has no patient meaning

@@ -13,6 +13,7 @@
 #include "medical_io/nrrd/nrrd_voxels.h"
 #include "medical_io/nrrd/slicer_segmentation.h"
 #include "voxflow/io/model_to_world.h"
+#include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
 
 namespace voxflow {
@@ -127,8 +128,16 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
                          "); choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series'):" +
                          layerListText(p.segments, p.layers));
   }
-  auto parts = readNrrdVoxels(path, h, static_cast<std::size_t>(l.timesteps));
+  if (l.framesFirst)  // the interleaved frames and the steps made of them
+    io::checkAllocation(path, 2 * h.voxelCount() * h.typeSize, nrrdShapeText(h) + " voxels and their frames");
+  auto parts = readNrrdVoxels(path, h, l.framesFirst ? 1 : static_cast<std::size_t>(l.timesteps));
   const VoxelType type = convertNrrdVoxels(path, h, parts);
+  if (l.framesFirst) {
+    // Frame t of every voxel is element t of each run of `timesteps`.
+    std::vector<std::vector<std::byte>> frames;
+    for (int t = 0; t < l.timesteps; ++t) frames.push_back(layerOf(parts[0], l.timesteps, t, voxelSize(type)));
+    parts = std::move(frames);
+  }
   if (p.segmentation && type == VoxelType::Float32)
     fail(path, "is a segmentation (it names segments) but its voxels are " + h.type + ", not integers");
   std::string mode = "single";

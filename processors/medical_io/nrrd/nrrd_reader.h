@@ -36,6 +36,10 @@
 //    direction (kind time or domain) is the time steps of a sequence, at
 //    times axis-min + t * spacing (0, 1, 2, ... without them). Without
 //    space directions the kinds decide; with neither, a 4D file is refused.
+//    3D Slicer's volume sequences (.seq.nrrd) name their frame axis with
+//    the key "axis 0 index type" (or axis 3): that axis is time steps, at
+//    the numeric "index values" where there is one per frame, even when it
+//    is the first axis of kind list (it is then de-interleaved).
 //  - Segmentations: see slicer_segmentation.h for layers; the result is a
 //    label map with the segments' table.
 //  - Not read, each a clear error: dimension other than 3 and 4, 4D with

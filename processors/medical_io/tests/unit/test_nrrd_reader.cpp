@@ -217,6 +217,24 @@ TEST_F(NrrdFiles, ALastTimeAxisIsASequence) {
   EXPECT_NE(errorOf(unclear).find("neither 'space directions' nor 'kinds'"), std::string::npos);
 }
 
+TEST_F(NrrdFiles, ASlicerSequenceWithFramesFirstIsTimeNotChannels) {
+  // 3 frames of a 2x1x1 grid, frame fastest: voxel 0 is 1, 2, 3 over time, voxel 1 is 10, 20, 30.
+  const auto path = write("cine.seq.nrrd", "NRRD0004\ntype: uint8\ndimension: 4\nsizes: 3 2 1 1\nspace: LPS\n"
+                                           "space directions: none (1,0,0) (0,1,0) (0,0,1)\nkinds: list domain domain "
+                                           "domain\nencoding: raw\naxis 0 index type:=numeric\n"
+                                           "axis 0 index values:=0 0.5 1.25\n\n" +
+                                               pack(std::vector<std::uint8_t>{1, 2, 3, 10, 20, 30}));
+  const VolumeSequence seq = loadVolumeFile(path);
+  ASSERT_EQ(seq.size(), 3u);
+  EXPECT_EQ(seq.step(0)->channels(), 1);
+  EXPECT_EQ(seq.step(1)->valueAt(0, 0, 0), 2);
+  EXPECT_EQ(seq.step(2)->valueAt(1, 0, 0), 30);
+  EXPECT_DOUBLE_EQ(seq.time(2), 1.25);
+  const auto j = describeVolumeFile(path, {}, false);
+  EXPECT_EQ(j["timesteps"], 3);
+  EXPECT_EQ(j["channels"], 1);
+}
+
 TEST_F(NrrdFiles, WhatIsNotReadIsRefusedByName) {
   const std::string base = "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\n";
   EXPECT_NE(errorOf(write("bz.nrrd", base + "encoding: bzip2\n\n" + std::string(8, 'x'))).find(
