@@ -53,9 +53,9 @@ Parsed parse(const fs::path& path) {
   return p;
 }
 
-// The layer chosen by `series` ("0", "1", ...), or nullopt for none.
-std::optional<int> chosenLayer(const fs::path& path, const Parsed& p, const std::string& series) {
-  if (series.empty()) return std::nullopt;
+// The layer chosen by `series` ("0", "1", ...), or -1 for none.
+int chosenLayer(const fs::path& path, const Parsed& p, const std::string& series) {
+  if (series.empty()) return -1;
   const bool digits = series.size() < 9 && std::all_of(series.begin(), series.end(),
                                                        [](unsigned char c) { return std::isdigit(c); });
   if (!digits || std::stoi(series) >= p.layers)
@@ -116,8 +116,8 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   Parsed p = parse(path);
   const NrrdHeader& h = p.header;
   const NrrdLayout& l = p.layout;
-  const auto layer = p.segmentation && p.layers > 1 ? chosenLayer(path, p, options.series) : std::nullopt;
-  if (p.segmentation && p.layers > 1 && !layer) {
+  const int layer = p.segmentation && p.layers > 1 ? chosenLayer(path, p, options.series) : -1;
+  if (p.segmentation && p.layers > 1 && layer < 0) {
     // Merging needs each value to name one segment across all layers.
     for (std::size_t i = 0; i < p.segments.size(); ++i)
       for (std::size_t j = i + 1; j < p.segments.size(); ++j)
@@ -143,9 +143,9 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   std::string mode = "single";
   if (p.segmentation && p.layers > 1) {
     for (auto& part : parts) {
-      if (layer) {
-        part = layerOf(part, p.layers, *layer, voxelSize(type));
-        mode = "layer " + std::to_string(*layer);
+      if (layer >= 0) {
+        part = layerOf(part, p.layers, layer, voxelSize(type));
+        mode = "layer " + std::to_string(layer);
       } else {
         std::string overlap;
         auto one = merged(part, p.layers, type, l.dims, &overlap);
@@ -159,7 +159,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
     }
   }
   std::shared_ptr<const LabelTable> table;
-  if (p.segmentation) table = std::make_shared<const LabelTable>(segmentTable(p.segments, layer.value_or(-1)));
+  if (p.segmentation) table = std::make_shared<const LabelTable>(segmentTable(p.segments, layer));
   const int channels = p.segmentation ? 1 : l.firstAxis;
   std::vector<std::shared_ptr<Volume>> steps;
   for (auto& part : parts) {
