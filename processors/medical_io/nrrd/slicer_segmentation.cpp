@@ -67,7 +67,10 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
   for (const auto& [n, f] : byIndex) oldFormat = oldFormat && !f.contains("LabelValue") && !f.contains("Layer");
   std::vector<SlicerSegment> out;
   int position = 0;
-  for (const auto& [n, f] : byIndex) {
+  for (const auto& entry : byIndex) {
+    // Plain names, not a structured binding: the lambdas below capture them.
+    const int n = entry.first;
+    const auto& f = entry.second;
     SlicerSegment s;
     s.index = n;
     const auto get = [&](const std::string& field) {
