@@ -45,9 +45,8 @@ foreach(entry IN LISTS VOXFLOW_FUZZ_TARGETS)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   add_dependencies(fuzz_targets fuzz_${name})
   add_test(NAME fuzz.${name}
-           COMMAND bash -c "rm -rf corpus-${name} && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}' corpus-${name} && \
-                    UBSAN_OPTIONS=halt_on_error=1 '$<TARGET_FILE:fuzz_${name}>' -max_total_time=${VOXFLOW_FUZZ_SECONDS} \
-                    -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 corpus-${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh $<TARGET_FILE:fuzz_${name}>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${name} ${VOXFLOW_FUZZ_SECONDS}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 120)
 endforeach()

@@ -127,7 +127,7 @@ names = [(l["value"], l["name"]) for l in j["labels"]]
 assert names == [(1, "Liver"), (2, "Spleen"), (3, "Kidney")], names
 red, green, white = (l["color"] for l in j["labels"])
 assert abs(red[0] - 1) < 0.005 and red[1] < 0.005 and green[1] > 0.995 and min(white[:3]) > 0.995, j["labels"]
-assert j["segments"][0]["terminology"] == "1^SCT^Liver", j["segments"]
+assert j["segments"][0]["terminology"] == "SCT^1^Liver", j["segments"]
 print("ok: the grid from the positions, the labels' names and colours")
 PY
 expect 1 "a SEG frame between the slices" -- "$VOXFLOW" info --quiet --header-only "$TMP/offgrid/offgrid.dcm"

@@ -87,7 +87,7 @@ expect 0 "processors says which file a type came from" -- "$V" processors
 contains "$TMP/out" "\"file\": \"$XDG_DATA_HOME/voxflow/plugins/libsdk_volume_probe.so\"" "the type's file is recorded"
 # Development mode: with the old copy still in the user folder, a fresh
 # build named by --plugin wins (and the skipped copy is named).
-sed -i 's/"Volume Operation",/"Volume Operation FRESH",/' "$TMP/scaffold-volume/sdk_volume_probe.cpp"
+sed -i 's/"Volume Operation",/"Volume Operation FRESH",/' "$TMP/scaffold-volume/src/sdk_volume_probe.cpp"
 expect 0 "rebuild the volume scaffold after an edit" -- cmake --build "$TMP/scaffold-volume/build" -j2
 expect 0 "processors --plugin with an installed copy in the user folder" -- "$V" processors --plugin "$PLUGIN_SO"
 contains "$TMP/out" '"Volume Operation FRESH"' "the fresh build's type is the one registered"

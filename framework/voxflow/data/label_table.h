@@ -27,7 +27,7 @@ struct Label {
   std::string name;
   glm::vec4 color{1.0f};
   bool visible = true;
-  // Coded terminology where the file gives one (Slicer's
+  // Coded terminology where the file gives one, "scheme^code^meaning" (Slicer's
   // "SCT^12738006^Brain" style, a DICOM SEG's property type); empty if none.
   std::string terminology;
   // Overlapping segments (Slicer's layers): which layer of a multi-layer

@@ -211,6 +211,11 @@ void cineFrames(const fs::path& file, const gdcm::DataSet& ds, DicomSlice image,
 
 }  // namespace
 
+// What the reader keeps per frame before reading pixels (its DicomFrame or
+// DicomFrameStep, rescale and time), generously: bounds the frame table
+// against the allocation limit.
+constexpr std::uint64_t kFrameTableBytes = 512;
+
 DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   io::prepareGdcm();
   // From the file, not memory: only the header is read, and a multi-frame
@@ -228,6 +233,17 @@ DicomMultiFrame scanMultiFrame(const std::filesystem::path& file) {
   if (!(frames >= 1.0 && frames <= 1e7 && frames == std::floor(frames)))
     throw std::runtime_error(file.string() + ": Number of Frames is not a count of frames");
   h.frames = static_cast<std::size_t>(frames);
+  // Every frame takes at least one byte of the file (native pixels, or an
+  // item of encapsulated ones), and each costs the reader a few hundred
+  // bytes of frame table before any pixel is read: a 2 kB file claiming
+  // ten million frames would allocate gigabytes in that table alone.
+  std::error_code sizeError;
+  const auto fileBytes = std::filesystem::file_size(file, sizeError);
+  if (!sizeError && h.frames > fileBytes)
+    throw std::runtime_error(file.string() + ": Number of Frames (" + std::to_string(h.frames) +
+                             ") is more than the file's " + std::to_string(fileBytes) +
+                             " bytes can hold (each frame takes at least one)");
+  io::checkAllocation(file, static_cast<std::uint64_t>(h.frames) * kFrameTableBytes, "the table of frames");
   h.columns = static_cast<int>(numberOf(ds, kColumns, gdcm::VR::US).value_or(0.0));
   h.rows = static_cast<int>(numberOf(ds, kRows, gdcm::VR::US).value_or(0.0));
   if (h.columns <= 0 || h.rows <= 0) throw std::runtime_error(file.string() + ": no image size (Rows/Columns)");

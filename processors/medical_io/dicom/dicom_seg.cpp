@@ -67,7 +67,7 @@ glm::vec4 colourOf(const DicomSegment& s) {
 }
 
 std::string codeOf(const gdcm::DataSet& item) {
-  return textOf(item, kCodeValue) + "^" + textOf(item, kCodingScheme) + "^" + textOf(item, kCodeMeaning);
+  return textOf(item, kCodingScheme) + "^" + textOf(item, kCodeValue) + "^" + textOf(item, kCodeMeaning);
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ struct DicomSegment {
   unsigned number = 0;
   std::string label;
   std::optional<glm::uvec3> cielab;  // DICOM-scaled, where the file recommends a colour
-  std::string terminology;           // "code value^scheme^meaning", or empty
+  std::string terminology;           // "scheme^code value^meaning" (as Slicer writes it), or empty
 };
 
 // One frame's place: its position and orientation (DicomSlice's fields).

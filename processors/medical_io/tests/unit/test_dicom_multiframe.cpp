@@ -12,6 +12,8 @@
 #include <iterator>
 #include <string>
 
+#include <gdcmReader.h>
+#include <gdcmWriter.h>
 #include <gtest/gtest.h>
 
 #include "medical_io/tests/unit/read_with_module.h"
@@ -476,6 +478,30 @@ TEST_F(DicomMultiFrameFile, NativePixelDataShorterThanTheHeaderSaysIsRefusedNami
   const std::string e = errorOf(claimed);
   EXPECT_NE(e.find("claims.dcm"), std::string::npos) << e;
   EXPECT_NE(e.find("holds 24 bytes of pixels, its header says 32"), std::string::npos) << e;
+}
+
+TEST_F(DicomMultiFrameFile, AFrameCountTheFileCannotHoldIsRefusedBeforeTheFrameTableIsBuilt) {
+  // A fuzzer's find: a small cine claiming ten million frames made the
+  // header scan build a frame table of gigabytes before any pixel was read.
+  const fs::path p = save(cine(2), "claims-frames.dcm");
+  gdcm::Reader reader;
+  reader.SetFileName(p.c_str());
+  ASSERT_TRUE(reader.Read());
+  test::putText(reader.GetFile().GetDataSet(), 0x0028, 0x0008, gdcm::VR::IS, "9999999");
+  gdcm::Writer writer;
+  writer.SetFile(reader.GetFile());
+  writer.SetFileName(p.c_str());
+  ASSERT_TRUE(writer.Write());
+  for (bool withPixels : {false, true}) {
+    std::string e = "<no error>";
+    try {
+      describeVolumeFile(p, {}, withPixels);
+    } catch (const std::exception& ex) {
+      e = ex.what();
+    }
+    EXPECT_NE(e.find("claims-frames.dcm: Number of Frames (9999999) is more than the file's"), std::string::npos)
+        << e;
+  }
 }
 
 // The layout rules on frames alone.

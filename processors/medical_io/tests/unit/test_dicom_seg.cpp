@@ -115,8 +115,8 @@ TEST_F(DicomSegFile, ThreeSegmentsBecomeALabelMapOnTheGridOfTheirPositions) {
   // The header alone lists the segments, terminology included.
   const nlohmann::json header = describeVolumeFile(p, {}, false);
   ASSERT_EQ(header["segments"].size(), 3u);
-  EXPECT_EQ(header["segments"][0]["terminology"], "10200004^SCT^Liver");
-  EXPECT_EQ(header["segments"][2]["terminology"], "108369006^SCT^Neoplasm");
+  EXPECT_EQ(header["segments"][0]["terminology"], "SCT^10200004^Liver");
+  EXPECT_EQ(header["segments"][2]["terminology"], "SCT^108369006^Neoplasm");
   EXPECT_EQ(header["dimensions"], j["dimensions"]);
 
   const VolumeSequence seq = loadVolumeFile(p);
@@ -124,7 +124,7 @@ TEST_F(DicomSegFile, ThreeSegmentsBecomeALabelMapOnTheGridOfTheirPositions) {
   const Volume& v = *seq.step(0);
   ASSERT_TRUE(v.isLabelMap());
   EXPECT_EQ(v.labels()->find(2)->name, "Spleen");
-  EXPECT_EQ(v.labels()->find(2)->terminology, "78961009^SCT^Spleen");
+  EXPECT_EQ(v.labels()->find(2)->terminology, "SCT^78961009^Spleen");
   // Every voxel: slice 0 (z 10) liver in the top-left 2 x 2 and tumour at
   // (3, 2); slice 1 spleen on the right half; slice 2 (z 14) background;
   // slice 3 tumour on the last row.
