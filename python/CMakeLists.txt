@@ -30,6 +30,7 @@ target_link_libraries(voxflow_python PUBLIC voxflow::processors voxflow::ports p
 file(GLOB VOXFLOW_PYTHON_MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/module/*.cpp)
 pybind11_add_module(voxflow_python_module MODULE ${VOXFLOW_PYTHON_MODULE_SOURCES})
 target_link_libraries(voxflow_python_module PRIVATE voxflow_python PNG::PNG)
+target_compile_definitions(voxflow_python_module PRIVATE VOXFLOW_VERSION="${PROJECT_VERSION}")
 set_target_properties(voxflow_python_module PROPERTIES
   OUTPUT_NAME _voxflow
   LIBRARY_OUTPUT_DIRECTORY ${VOXFLOW_PYTHON_PACKAGE_DIR}
@@ -49,8 +50,19 @@ foreach(f IN LISTS VOXFLOW_PYTHON_FILES)
 endforeach()
 add_custom_target(voxflow_python_files DEPENDS ${copied})
 add_dependencies(voxflow_python_module voxflow_python_files)
+
+# Type stubs of the extension (_voxflow.pyi, py.typed), generated from the
+# built module (tools/make_stubs.py) so they always describe it; mypy
+# checks them in tests/python/test_stubs.py.
+set(VOXFLOW_PYTHON_STUBS ${VOXFLOW_PYTHON_PACKAGE_DIR}/_voxflow.pyi)
+add_custom_command(OUTPUT ${VOXFLOW_PYTHON_STUBS} ${VOXFLOW_PYTHON_PACKAGE_DIR}/py.typed
+                   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py ${VOXFLOW_PYTHON_PACKAGE_DIR}
+                   DEPENDS voxflow_python_module ${copied} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
+                   COMMENT "Generating the voxflow type stubs")
+add_custom_target(voxflow_python_stubs ALL DEPENDS ${VOXFLOW_PYTHON_STUBS})
+
 # `ninja python` builds everything `import voxflow` needs.
-add_custom_target(python DEPENDS voxflow_python_module)
+add_custom_target(python DEPENDS voxflow_python_module voxflow_python_stubs)
 
 file(GLOB VOXFLOW_PYTHON_EMBED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed/*.cpp)
 add_library(voxflow_python_embed STATIC ${VOXFLOW_PYTHON_EMBED_SOURCES})
@@ -62,4 +74,5 @@ target_compile_definitions(voxflow_python_embed PRIVATE
 add_dependencies(voxflow_python_embed voxflow_python_module)
 
 install(TARGETS voxflow_python_module LIBRARY DESTINATION ${VOXFLOW_PYTHON_INSTALL_DIR}/voxflow)
-install(FILES ${VOXFLOW_PYTHON_FILES} DESTINATION ${VOXFLOW_PYTHON_INSTALL_DIR}/voxflow)
+install(FILES ${VOXFLOW_PYTHON_FILES} ${VOXFLOW_PYTHON_STUBS} ${VOXFLOW_PYTHON_PACKAGE_DIR}/py.typed
+        DESTINATION ${VOXFLOW_PYTHON_INSTALL_DIR}/voxflow)

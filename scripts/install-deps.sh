@@ -17,6 +17,7 @@ packages=(
   python3-nbconvert python3-nbclient python3-ipykernel
   ffmpeg  # voxflow animate --format mp4|webm|gif (and ffprobe for its tests)
   python3-nibabel python3-pydicom  # peers: tests/python/test_peers.py reads their test data with both
+  python3-mypy  # tests/python/test_stubs.py type-checks the generated voxflow .pyi stubs
   libopenmpi-dev openmpi-bin  # mpirun voxflow render --distributed (optional: found at configure time, then built)
 )
 

@@ -2,11 +2,15 @@
 #include "core/data_arrays.h"
 
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "core/python_arguments.h"
+#include "core/volume_geometry.h"
+#include "voxflow/data/volume_checks.h"
 #include "voxflow/io/size_limits.h"
 
 namespace py = pybind11;
@@ -123,15 +127,84 @@ std::shared_ptr<Image> imageFromArrays(py::handle colorObj, py::handle depthObj)
 py::array voxelArray(const std::shared_ptr<const Volume>& volume) {
   const glm::ivec3 d = volume->dimensions();
   const py::ssize_t s = static_cast<py::ssize_t>(voxelSize(volume->voxelType()));
-  return readOnly(py::array(dtypeOf(volume->voxelType()), {py::ssize_t(d.z), py::ssize_t(d.y), py::ssize_t(d.x)},
-                            {s * d.x * d.y, s * d.x, s}, volume->bytes().data(), keepAlive(volume)));
+  const py::ssize_t c = volume->channels();
+  if (c == 1)
+    return readOnly(py::array(dtypeOf(volume->voxelType()), {py::ssize_t(d.z), py::ssize_t(d.y), py::ssize_t(d.x)},
+                              {s * d.x * d.y, s * d.x, s}, volume->bytes().data(), keepAlive(volume)));
+  return readOnly(py::array(dtypeOf(volume->voxelType()),
+                            {py::ssize_t(d.z), py::ssize_t(d.y), py::ssize_t(d.x), c},
+                            {s * c * d.x * d.y, s * c * d.x, s * c, s}, volume->bytes().data(), keepAlive(volume)));
 }
 
-std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, glm::vec3 spacing,
-                                        const std::optional<glm::mat4>& modelToWorld) {
+Placement placementFrom(py::handle spacing, py::handle modelToWorld, py::handle origin, py::handle direction,
+                        py::handle unset) {
+  Placement p;
+  if (!spacing.is(unset)) {
+    if (spacing.is_none())
+      throw py::type_error("spacing must be 3 numbers (mm per voxel along x, y, z), got None; leave it out to take "
+                           "the spacing model_to_world implies (1 mm without one)");
+    p.spacing = vec3Argument(spacing, "spacing", "mm per voxel along x, y, z");
+    const glm::dvec3 s = *p.spacing;
+    if (!(s.x > 0 && s.y > 0 && s.z > 0) || !std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z))
+      throw py::value_error("spacing must be positive and finite (mm per voxel along x, y, z), got " + vectorText(s));
+  }
+  if (!modelToWorld.is_none()) {
+    if (!origin.is_none() || !direction.is_none())
+      throw py::value_error("give model_to_world or origin/direction, not both: the matrix already holds them");
+    p.modelToWorld = matrixFrom(modelToWorld);
+    if (auto why = whyNotPlacement(*p.modelToWorld)) throw py::value_error(*why);
+  }
+  if (!origin.is_none()) p.origin = vec3Argument(origin, "origin", "the world position of voxel (0, 0, 0)'s centre, mm");
+  if (!direction.is_none()) {
+    p.direction = mat3Argument(direction, "direction");
+    for (int a = 0; a < 3; ++a) {
+      const double length = glm::length((*p.direction)[a]);
+      if (std::fabs(length - 1.0) > 1e-3)
+        throw py::value_error("direction's column " + std::to_string(a) + " " + vectorText((*p.direction)[a]) +
+                              " is not a unit vector (length " + std::to_string(length) +
+                              "): columns are directions; the spacing gives the lengths");
+    }
+    if (std::fabs(glm::determinant(*p.direction)) < 1e-6)
+      throw py::value_error("direction is degenerate (its columns do not span 3-D space)");
+  }
+  return p;
+}
+
+namespace {
+
+// The spacing and model-to-world of a grid of `dims` voxels placed by `p`.
+std::pair<glm::vec3, std::optional<glm::mat4>> resolve(const Placement& p, glm::ivec3 dims) {
+  if (p.modelToWorld) {
+    if (p.spacing) {
+      if (auto why = whySpacingDisagrees(glm::vec3(*p.spacing), *p.modelToWorld, dims)) throw py::value_error(*why);
+      return {glm::vec3(*p.spacing), p.modelToWorld};
+    }
+    return {glm::vec3(geometryOf(*p.modelToWorld, dims).spacing), p.modelToWorld};
+  }
+  const glm::dvec3 spacing = p.spacing.value_or(glm::dvec3(1.0));
+  if (!p.origin && !p.direction) return {glm::vec3(spacing), std::nullopt};
+  VolumeGeometry g;
+  g.spacing = spacing;
+  g.direction = p.direction.value_or(glm::dmat3(1.0));
+  // Without an origin the centre goes to the world origin, as by default.
+  g.origin = p.origin.value_or(-(g.direction * (spacing * (glm::dvec3(dims) - 1.0) * 0.5)));
+  const glm::mat4 m = modelToWorldOf(g, dims);
+  if (auto why = whyNotPlacement(m)) throw py::value_error(*why);
+  return {glm::vec3(spacing), m};
+}
+
+}  // namespace
+
+std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, const Placement& placement) {
   py::array array = asArray(arrayObj, "a volume");
-  if (array.ndim() != 3)
-    throw py::value_error("a volume must be a 3-D array (z, y, x), got shape " + shapeText(array));
+  if (array.ndim() != 3 && array.ndim() != 4)
+    throw py::value_error("a volume must be a 3-D array (z, y, x), got shape " + shapeText(array) +
+                          " (or 4-D (z, y, x, channel) for 1 to " + std::to_string(Volume::kMaxChannels) +
+                          " channels)");
+  const py::ssize_t channels = array.ndim() == 4 ? array.shape(3) : 1;
+  if (channels < 1 || channels > Volume::kMaxChannels)
+    throw py::value_error("a 4-D volume array is (z, y, x, channel) with 1 to " + std::to_string(Volume::kMaxChannels) +
+                          " channels, got shape " + shapeText(array));
   auto type = voxelTypeOf(array.dtype());
   if (!type)
     throw py::type_error("dtype " + std::string(py::str(array.dtype())) +
@@ -146,7 +219,8 @@ std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, glm::vec3 spacing,
                         static_cast<int>(array.shape(0)));
   if (dims.x == 0 || dims.y == 0 || dims.z == 0)
     throw py::value_error("a volume must not be empty, got shape " + shapeText(array));
-  const std::size_t size = voxelSize(*type);
+  const auto [spacing, modelToWorld] = resolve(placement, dims);
+  const std::size_t size = voxelSize(*type) * static_cast<std::size_t>(channels);
   std::size_t bytes = 0;
   if (__builtin_mul_overflow(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y),
                              static_cast<std::size_t>(dims.z) * size, &bytes))
@@ -155,17 +229,21 @@ std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, glm::vec3 spacing,
   std::vector<std::byte> voxels(bytes);
   // The one copy: numpy writes straight into the volume's storage, whatever
   // the source's strides or byte order.
-  const py::ssize_t s = static_cast<py::ssize_t>(size);
-  py::array target(dtypeOf(*type), {array.shape(0), array.shape(1), array.shape(2)},
-                   {s * dims.x * dims.y, s * dims.x, s}, voxels.data(), py::str(""));
+  const py::ssize_t s = static_cast<py::ssize_t>(voxelSize(*type));
+  std::vector<py::ssize_t> shape{array.shape(0), array.shape(1), array.shape(2)};
+  std::vector<py::ssize_t> strides{s * channels * dims.x * dims.y, s * channels * dims.x, s * channels};
+  if (array.ndim() == 4) {
+    shape.push_back(channels);
+    strides.push_back(s);
+  }
+  py::array target(dtypeOf(*type), shape, strides, voxels.data(), py::str(""));
   py::module_::import("numpy").attr("copyto")(target, array, py::arg("casting") = "equiv");
-  auto volume = std::make_shared<Volume>(dims, *type, std::move(voxels), spacing);
+  auto volume = std::make_shared<Volume>(dims, *type, static_cast<int>(channels), std::move(voxels), spacing);
   if (modelToWorld) volume->setModelToWorld(*modelToWorld);
   return volume;
 }
 
-std::shared_ptr<const VolumeSequence> sequenceFrom(py::handle steps, glm::vec3 spacing,
-                                                   const std::optional<glm::mat4>& modelToWorld, py::handle times) {
+std::shared_ptr<const VolumeSequence> sequenceFrom(py::handle steps, const Placement& placement, py::handle times) {
   std::vector<std::shared_ptr<Volume>> volumes;
   for (auto step : steps) {
     if (py::isinstance<PyVolume>(step)) {
@@ -173,11 +251,12 @@ std::shared_ptr<const VolumeSequence> sequenceFrom(py::handle steps, glm::vec3 s
       // give them the shared range, so it copies them (arrays are cheaper).
       const Volume& v = *step.cast<const PyVolume&>().volume;
       std::vector<std::byte> copy(v.bytes().begin(), v.bytes().end());
-      auto c = std::make_shared<Volume>(v.dimensions(), v.voxelType(), std::move(copy), v.spacing());
+      auto c = std::make_shared<Volume>(v.dimensions(), v.voxelType(), v.channels(), std::move(copy), v.spacing());
       c->setModelToWorld(v.modelToWorld());
+      if (v.labels()) c->setLabels(v.labels());
       volumes.push_back(std::move(c));
     } else {
-      volumes.push_back(volumeFromArray(step, spacing, modelToWorld));
+      volumes.push_back(volumeFromArray(step, placement));
     }
   }
   if (volumes.empty()) throw py::value_error("a volume sequence needs at least one step");
@@ -185,7 +264,8 @@ std::shared_ptr<const VolumeSequence> sequenceFrom(py::handle steps, glm::vec3 s
   if (times.is_none()) {
     for (std::size_t i = 0; i < volumes.size(); ++i) t.push_back(static_cast<double>(i));
   } else {
-    for (auto x : times) t.push_back(x.cast<double>());
+    std::size_t i = 0;
+    for (auto x : times) t.push_back(numberArgument(x, "times[" + std::to_string(i++) + "]"));
   }
   try {
     return std::make_shared<VolumeSequence>(VolumeSequence::withSharedDataRange(std::move(volumes), std::move(t)));

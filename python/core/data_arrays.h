@@ -43,18 +43,38 @@ pybind11::array depthArray(const std::shared_ptr<const Image>& image);
 // type_error saying what shape or dtype was expected.
 std::shared_ptr<Image> imageFromArrays(pybind11::handle color, pybind11::handle depth);
 
-// Z x Y x X (x fastest, as stored) view of the voxels.
+// Z x Y x X (x fastest, as stored) view of the voxels; Z x Y x X x C for
+// a volume of C > 1 channels (interleaved, as stored).
 pybind11::array voxelArray(const std::shared_ptr<const Volume>& volume);
-// A 3-D uint8/int16/uint16/float32 array (any strides) copied once into a
-// Volume. Throws pybind11::type_error / value_error.
-std::shared_ptr<Volume> volumeFromArray(pybind11::handle array, glm::vec3 spacing,
-                                        const std::optional<glm::mat4>& modelToWorld);
+
+// Where a volume made from an array goes, as the keyword arguments of
+// Volume(), VolumeSequence() and set_volume() give it: spacing and a
+// model_to_world matrix, or spacing with origin and direction (see
+// volume_geometry.h), each optional. Left out: the spacing the matrix
+// implies (else 1 mm), the default placement (centred at the origin).
+struct Placement {
+  std::optional<glm::dvec3> spacing;
+  std::optional<glm::mat4> modelToWorld;
+  std::optional<glm::dvec3> origin;
+  std::optional<glm::dmat3> direction;
+};
+// Parses and checks those arguments (`unset` is the object spacing's
+// default is: left out). Throws pybind11::type_error / value_error naming
+// the argument: spacing=None, a matrix that places nothing, both a matrix
+// and origin/direction.
+Placement placementFrom(pybind11::handle spacing, pybind11::handle modelToWorld, pybind11::handle origin,
+                        pybind11::handle direction, pybind11::handle unset);
+
+// A 3-D (z, y, x) or 4-D (z, y, x, channel) uint8/int16/uint16/float32
+// array (any strides) copied once into a Volume placed by `placement`
+// (spacing checked against its matrix). Throws pybind11::type_error /
+// value_error.
+std::shared_ptr<Volume> volumeFromArray(pybind11::handle array, const Placement& placement = {});
 
 // Steps from arrays or voxflow.Volume objects; every step gets the shared
 // data range of the series (as readers make time series). Times default to
-// 0, 1, 2...
-std::shared_ptr<const VolumeSequence> sequenceFrom(pybind11::handle steps, glm::vec3 spacing,
-                                                   const std::optional<glm::mat4>& modelToWorld,
+// 0, 1, 2... `placement` places the arrays (Volumes keep their own).
+std::shared_ptr<const VolumeSequence> sequenceFrom(pybind11::handle steps, const Placement& placement,
                                                    pybind11::handle times);
 
 // glm <-> numpy (4x4, row = math row).

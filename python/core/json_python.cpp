@@ -1,5 +1,7 @@
 #include "core/json_python.h"
 
+#include <charconv>
+#include <cmath>
 #include <string>
 
 namespace py = pybind11;
@@ -33,22 +35,36 @@ nlohmann::json toJson(py::handle value) {
                        " as a property value (use numbers, strings, lists, dicts or voxflow types)");
 }
 
-py::object fromJson(const nlohmann::json& value) {
+double shortestDouble(float f) {
+  char buf[64];
+  const auto written = std::to_chars(buf, buf + sizeof buf, f);  // shortest text that reads back as f
+  double d = static_cast<double>(f);
+  std::from_chars(buf, written.ptr, d);
+  return d;
+}
+
+py::object fromJson(const nlohmann::json& value, bool float32) {
   switch (value.type()) {
     case nlohmann::json::value_t::null: return py::none();
     case nlohmann::json::value_t::boolean: return py::bool_(value.get<bool>());
     case nlohmann::json::value_t::number_integer: return py::int_(value.get<long long>());
     case nlohmann::json::value_t::number_unsigned: return py::int_(value.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float: return py::float_(value.get<double>());
+    case nlohmann::json::value_t::number_float: {
+      const double d = value.get<double>();
+      const float f = static_cast<float>(d);
+      // Only a value the property could hold: a double that is no float32 stays as it is.
+      if (float32 && std::isfinite(d) && static_cast<double>(f) == d) return py::float_(shortestDouble(f));
+      return py::float_(d);
+    }
     case nlohmann::json::value_t::string: return py::str(value.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list out;
-      for (const auto& v : value) out.append(fromJson(v));
+      for (const auto& v : value) out.append(fromJson(v, float32));
       return out;
     }
     case nlohmann::json::value_t::object: {
       py::dict out;
-      for (const auto& [k, v] : value.items()) out[py::str(k)] = fromJson(v);
+      for (const auto& [k, v] : value.items()) out[py::str(k)] = fromJson(v, float32);
       return out;
     }
     default: return py::none();

@@ -12,7 +12,12 @@ namespace voxflow::python {
 // arrays and scalars, and any object with a to_json() method (Camera,
 // TransferFunction). Throws pybind11::type_error naming what did not convert.
 nlohmann::json toJson(pybind11::handle value);
-// Objects become dicts, arrays lists.
-pybind11::object fromJson(const nlohmann::json& value);
+// Objects become dicts, arrays lists. With `float32`, the JSON holds values
+// of float32 properties widened to double (0.2f is 0.20000000298023224):
+// each number exactly a float32 becomes the shortest decimal that reads
+// back as that float32 (0.2), so what Python reads equals what it wrote.
+pybind11::object fromJson(const nlohmann::json& value, bool float32 = false);
+// The double closest to the shortest decimal of `f` (0.2f -> 0.2).
+double shortestDouble(float f);
 
 }  // namespace voxflow::python

@@ -18,6 +18,9 @@ class PropertyValueError : public std::runtime_error {
 };
 
 pybind11::object propertyValue(const Property& property);
+// Whether the property's numbers are float32 (float, vecN, color, camera,
+// transfer_function): read back as their shortest decimals (json_python.h).
+bool holdsFloat32(const Property& property);
 // Throws PropertyValueError (refused) or pybind11::type_error (not convertible).
 void setPropertyValue(Property& property, pybind11::handle value);
 // "source.phantom" (or the bare id outside a network).

@@ -250,10 +250,10 @@ void PythonProcessor::setOutput(const std::string& name, py::handle value) {
     if (py::isinstance<py::array>(value)) return p->setData(imageFromArrays(value, py::none()));
   } else if (auto* p = dynamic_cast<VolumeOutport*>(out)) {
     if (py::isinstance<PyVolume>(value)) return p->setData(value.cast<const PyVolume&>().volume);
-    if (py::isinstance<py::array>(value)) return p->setData(volumeFromArray(value, glm::vec3(1.0f), std::nullopt));
+    if (py::isinstance<py::array>(value)) return p->setData(volumeFromArray(value));
   } else if (auto* p = dynamic_cast<VolumeSequenceOutport*>(out)) {
     if (py::isinstance<PySequence>(value)) return p->setData(value.cast<const PySequence&>().sequence);
-    if (py::isinstance<py::list>(value)) return p->setData(sequenceFrom(value, glm::vec3(1.0f), std::nullopt, py::none()));
+    if (py::isinstance<py::list>(value)) return p->setData(sequenceFrom(value, {}, py::none()));
   }
   throw py::type_error("a " + typeName(value) + " cannot go on " + what + ": give a voxflow." +
                        std::string(out->dataType()) + " or a numpy array");

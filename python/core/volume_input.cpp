@@ -27,6 +27,7 @@ std::optional<std::string> VolumeInput::notReadyReason() const {
 void VolumeInput::process(EvaluationContext&) {
   sequenceOut_.setData(sequence_);
   const int last = static_cast<int>(sequence_->size()) - 1;
+  timestep_.setDataRange(0, last);  // the steps there are: what net.time is checked against
   volumeOut_.setData(sequence_->step(static_cast<std::size_t>(std::clamp(timestep_.get(), 0, last))));
 }
 

@@ -5,6 +5,9 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "core/data_arrays.h"
+#include "core/label_values.h"
+#include "core/python_arguments.h"
+#include "core/volume_geometry.h"
 #include "module/bindings.h"
 #include "voxflow/data/voxel_type.h"
 
@@ -36,18 +39,66 @@ py::bytes pngBytes(const Image& image) {
   raise(errors().voxflow, "cannot encode PNG: " + why);
 }
 
-glm::vec3 vec3From(py::handle h, const char* what) {
-  auto v = h.cast<std::vector<float>>();
-  if (v.size() != 3) throw py::value_error(std::string(what) + " needs 3 numbers (x, y, z)");
-  return {v[0], v[1], v[2]};
+py::tuple tuple3(glm::dvec3 v) { return py::make_tuple(v.x, v.y, v.z); }
+
+py::array mat3Array(const glm::dmat3& m) {
+  py::array_t<double> out({3, 3});
+  auto r = out.mutable_unchecked<2>();
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r(row, col) = m[col][row];
+  return out;
 }
 
-std::optional<glm::mat4> optionalMatrix(py::handle h) {
-  if (h.is_none()) return std::nullopt;
-  return matrixFrom(h);
+std::string dimsText(glm::ivec3 d) {
+  return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
 }
 
-py::tuple tuple3(glm::vec3 v) { return py::make_tuple(v.x, v.y, v.z); }
+std::string volumeRepr(const Volume& v) {
+  const VolumeGeometry g = geometryOf(v.modelToWorld(), v.dimensions());
+  std::string s = "<voxflow.Volume " + dimsText(v.dimensions()) + " " + std::string(voxelTypeName(v.voxelType()));
+  if (v.channels() > 1) s += " x " + std::to_string(v.channels()) + " channels";
+  s += ", spacing " + vectorText(g.spacing) + " mm, origin " + vectorText(g.origin) + " mm, " +
+       orientationCode(g.direction);
+  if (v.isLabelMap()) s += ", label map of " + std::to_string(v.labels()->size()) + " labels";
+  return s + ">";
+}
+
+void applyExtras(Volume& v, py::handle dataRange, py::handle labels) {
+  if (!dataRange.is_none()) {
+    if (py::isinstance<py::str>(dataRange) || !py::hasattr(dataRange, "__len__") || py::len(dataRange) != 2)
+      throw py::type_error("data_range must be (low, high), got " + pythonRepr(dataRange));
+    v.setDataRange({numberArgument(dataRange[py::int_(0)], "data_range[0]"),
+                    numberArgument(dataRange[py::int_(1)], "data_range[1]")});
+  }
+  if (!labels.is_none()) v.setLabels(labelsFromPython(labels));
+}
+
+// A slice of a sequence: the same steps (shared, not copied) and times.
+PySequence sliceOf(const VolumeSequence& seq, const py::slice& slice) {
+  py::ssize_t start = 0, stop = 0, step = 0, count = 0;
+  if (!slice.compute(static_cast<py::ssize_t>(seq.size()), &start, &stop, &step, &count)) throw py::error_already_set();
+  if (count == 0) throw py::index_error("an empty slice of a VolumeSequence: a sequence has at least one step");
+  std::vector<std::shared_ptr<const Volume>> steps;
+  std::vector<double> times;
+  for (py::ssize_t i = 0, at = start; i < count; ++i, at += step) {
+    steps.push_back(seq.step(static_cast<std::size_t>(at)));
+    times.push_back(seq.time(static_cast<std::size_t>(at)));
+  }
+  return PySequence{std::make_shared<VolumeSequence>(std::move(steps), std::move(times))};
+}
+
+std::size_t stepIndex(const VolumeSequence& seq, py::handle index) {
+  if (py::isinstance<py::bool_>(index) || !PyIndex_Check(index.ptr()))
+    throw py::type_error("VolumeSequence indices must be integers or slices, not " + pythonTypeName(index));
+  const long long n = static_cast<long long>(seq.size());
+  long long i = integerArgument(index, "the index");
+  if (i < 0) i += n;
+  if (i < 0 || i >= n)
+    throw py::index_error("step " + std::to_string(integerArgument(index, "the index")) + " of a VolumeSequence of " +
+                          std::to_string(n) + " steps (valid: 0.." + std::to_string(n - 1) + ", or -" +
+                          std::to_string(n) + "..-1 from the end)");
+  return static_cast<std::size_t>(i);
+}
 
 }  // namespace
 
@@ -91,62 +142,153 @@ is straight alpha (as .color gives it), float is premultiplied (as
         return "<voxflow.Image " + std::to_string(i.image->width()) + "x" + std::to_string(i.image->height()) + ">";
       });
 
-  py::class_<PyVolume>(m, "Volume", R"(A scalar volume on a regular grid.
+  // What spacing= defaults to: "left out", told apart from an explicit None.
+  py::object unset = py::module_::import("builtins").attr("object")();
+  m.attr("_UNSET") = unset;
+  auto spacingArg = [&] { return py::arg_v("spacing", unset, "(from model_to_world, else 1 mm)"); };
 
-Volume(array, spacing=(1, 1, 1), model_to_world=None, data_range=None):
-array is 3-D (z, y, x) of uint8, int16, uint16 or float32, copied once.
-model_to_world (4 x 4) maps the unit cube onto the world; by default the
-volume is centred at the origin with its physical size (shape * spacing).)")
-      .def(py::init([](py::handle array, py::handle spacing, py::handle modelToWorld, py::handle dataRange) {
-             auto v = volumeFromArray(array, vec3From(spacing, "spacing"), optionalMatrix(modelToWorld));
-             if (!dataRange.is_none()) {
-               auto r = dataRange.cast<std::pair<double, double>>();
-               v->setDataRange({r.first, r.second});
-             }
+  py::class_<PyVolume>(m, "Volume", R"(A volume on a regular grid: scalar, or up to 8 interleaved channels.
+
+Volume(array, spacing=..., model_to_world=None, data_range=None, origin=None,
+       direction=None, labels=None)
+
+array: (z, y, x), or (z, y, x, channel), of uint8, int16, uint16 or float32,
+copied once; voxel (i, j, k) is array[k, j, i].
+
+Geometry (world millimetres; patient LPS where a reader placed the volume:
++x left, +y posterior, +z superior). The centre of voxel (i, j, k) is
+
+    origin + direction @ (spacing * (i, j, k))
+
+origin is the centre of the first voxel, not a corner: the grid reaches
+half a voxel beyond its outer voxel centres. direction's columns are the
+unit directions of the i, j and k axes, and orientation names where they
+point ("LPS": +x, +y, +z). index_to_world is the same as one 4 x 4 matrix
+from (i, j, k, 1), nibabel's "affine" but in LPS. model_to_world is
+Voxflow's own form (architecture.md): it maps the unit cube [0, 1]^3 over the
+grid's whole extent onto the world, so voxel centres are at
+((i + 0.5) / nx, (j + 0.5) / ny, (k + 0.5) / nz) in it and its corners are
+the outer faces of the outer voxels.
+
+Give spacing with model_to_world, with origin and direction, or alone (the
+volume centred at the world origin). Left out, spacing is what
+model_to_world implies (1 mm without one); given with it, the two must agree.
+labels (a list of {"value", "name", "color", ...} or {value: name}) makes an
+integer volume a label map.)")
+      .def(py::init([unset](py::handle array, py::handle spacing, py::handle modelToWorld, py::handle dataRange,
+                            py::handle origin, py::handle direction, py::handle labels) {
+             auto v = volumeFromArray(array, placementFrom(spacing, modelToWorld, origin, direction, unset));
+             applyExtras(*v, dataRange, labels);
              return PyVolume{std::move(v)};
            }),
-           py::arg("array"), py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0), py::arg("model_to_world") = py::none(),
-           py::arg("data_range") = py::none())
+           py::arg("array"), spacingArg(), py::arg("model_to_world") = py::none(),
+           py::arg("data_range") = py::none(), py::arg("origin") = py::none(), py::arg("direction") = py::none(),
+           py::arg("labels") = py::none())
+      .def_static("like", [](const PyVolume& reference, py::handle array, py::handle dataRange, py::handle labels) {
+        const Volume& ref = *reference.volume;
+        Placement p;
+        p.spacing = glm::dvec3(ref.spacing());
+        p.modelToWorld = ref.modelToWorld();
+        py::array a = py::isinstance<py::array>(array) ? py::reinterpret_borrow<py::array>(array) : py::array();
+        if (a && a.ndim() >= 3) {
+          const glm::ivec3 d = ref.dimensions();
+          if (a.shape(0) != d.z || a.shape(1) != d.y || a.shape(2) != d.x)
+            throw py::value_error("Volume.like: the array's grid " + std::string(py::str(a.attr("shape"))) +
+                                  " is not the reference's (z, y, x) = (" + std::to_string(d.z) + ", " +
+                                  std::to_string(d.y) + ", " + std::to_string(d.x) + ")");
+        }
+        auto v = volumeFromArray(array, p);
+        applyExtras(*v, dataRange, labels);
+        return PyVolume{std::move(v)};
+      }, py::arg("reference"), py::arg("array"), py::arg("data_range") = py::none(), py::arg("labels") = py::none(),
+         "A new volume of `array` (the reference's grid, any voxel type) placed exactly as `reference`: same "
+         "spacing, origin and direction. Labels are not copied: pass labels= for a label map.")
       .def_property_readonly("array", [](const PyVolume& v) { return voxelArray(v.volume); },
-                             "The voxels, z x y x x (a read-only view)")
+                             "The voxels, z x y x x (x channel when there are several; a read-only view)")
       .def_property_readonly("shape", [](const PyVolume& v) {
         auto d = v.volume->dimensions();
         return py::make_tuple(d.z, d.y, d.x);
-      })
+      }, "(z, y, x): the grid, as array.shape (without the channel axis)")
       .def_property_readonly("dtype", [](const PyVolume& v) { return std::string(voxelTypeName(v.volume->voxelType())); })
-      .def_property_readonly("spacing", [](const PyVolume& v) { return tuple3(v.volume->spacing()); })
-      .def_property_readonly("model_to_world", [](const PyVolume& v) { return matrixArray(v.volume->modelToWorld()); })
+      .def_property_readonly("channels", [](const PyVolume& v) { return v.volume->channels(); },
+                             "Values per voxel: 1 for scalar data, 3 for a colour DICOM, up to 8")
+      .def_property_readonly("spacing", [](const PyVolume& v) {
+        // From the placement, so that origin + direction @ (spacing * index) holds (Volume's own
+        // spacing is checked against it for volumes made here; a file's header may disagree).
+        return tuple3(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).spacing);
+      }, "(x, y, z): mm between neighbouring voxel centres along i, j, k (as placed)")
+      .def_property_readonly("origin", [](const PyVolume& v) {
+        return tuple3(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).origin);
+      }, "(x, y, z): the world position of the centre of voxel (0, 0, 0), mm (not the grid's corner)")
+      .def_property_readonly("direction", [](const PyVolume& v) {
+        return mat3Array(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).direction);
+      }, "3 x 3: column a is the unit world direction of voxel axis a (i = x, j = y, k = z)")
+      .def_property_readonly("orientation", [](const PyVolume& v) {
+        return orientationCode(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).direction);
+      }, "Where the i, j, k axes point, one letter each: L/R (+x/-x), P/A (+y/-y), S/I (+z/-z); 'LPS' for identity")
+      .def_property_readonly("model_to_world", [](const PyVolume& v) { return matrixArray(v.volume->modelToWorld()); },
+                             "4 x 4: the unit cube over the grid's extent -> world (see the class doc)")
+      .def_property_readonly("index_to_world", [](const PyVolume& v) {
+        const glm::dmat4 m = indexToWorld(v.volume->modelToWorld(), v.volume->dimensions());
+        py::array_t<double> out({4, 4});
+        auto r = out.mutable_unchecked<2>();
+        for (int row = 0; row < 4; ++row)
+          for (int col = 0; col < 4; ++col) r(row, col) = m[col][row];
+        return out;
+      }, "4 x 4: voxel index (i, j, k, 1) -> world position of that voxel's centre (mm)")
       .def_property_readonly("value_range", [](const PyVolume& v) {
         return py::make_tuple(v.volume->valueRange().x, v.volume->valueRange().y);
       }, "The smallest and largest stored value")
       .def_property_readonly("data_range", [](const PyVolume& v) {
         return py::make_tuple(v.volume->dataRange().x, v.volume->dataRange().y);
       }, "The range mapped onto [0, 1] for transfer functions")
-      .def("__repr__", [](const PyVolume& v) {
-        auto d = v.volume->dimensions();
-        return "<voxflow.Volume " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
-               std::string(voxelTypeName(v.volume->voxelType())) + ">";
-      });
+      .def_property_readonly("labels", [](const PyVolume& v) -> py::object {
+        if (!v.volume->isLabelMap()) return py::none();
+        return labelsToPython(*v.volume->labels());
+      }, "A label map's table: [{'value', 'name', 'color' (r, g, b, a in 0..1), 'visible', 'terminology', "
+         "'layer'}], sorted by value; None for intensity data")
+      .def_property_readonly("is_label_map", [](const PyVolume& v) { return v.volume->isLabelMap(); })
+      .def("__repr__", [](const PyVolume& v) { return volumeRepr(*v.volume); });
 
-  py::class_<PySequence>(m, "VolumeSequence", R"(Time steps of a volume sharing one grid.
+  py::class_<PySequence>(m, "VolumeSequence", R"(Time steps of a volume sharing one grid: a Python sequence of Volumes.
 
-VolumeSequence(steps, times=None, spacing=(1, 1, 1), model_to_world=None):
-steps are 3-D arrays (copied once each) or Volumes (copied); every step gets
-the shared data range of the series, as for a 4-D file.)")
-      .def(py::init([](py::handle steps, py::handle times, py::handle spacing, py::handle modelToWorld) {
-             return PySequence{sequenceFrom(steps, vec3From(spacing, "spacing"), optionalMatrix(modelToWorld), times)};
+VolumeSequence(steps, times=None, spacing=..., model_to_world=None,
+               origin=None, direction=None): steps are arrays (copied once
+each, placed as for Volume) or Volumes (copied, keeping their placement);
+every step gets the shared data range of the series, as for a 4-D file.
+len(), seq[i] (negative from the end), seq[a:b] (a VolumeSequence of the
+same steps, not copied) and iteration work as for a list.)")
+      .def(py::init([unset](py::handle steps, py::handle times, py::handle spacing, py::handle modelToWorld,
+                            py::handle origin, py::handle direction) {
+             if (py::isinstance<py::str>(steps) || !py::hasattr(steps, "__iter__"))
+               throw py::type_error("steps must be a list of 3-D arrays or Volumes, got " + pythonTypeName(steps));
+             return PySequence{sequenceFrom(steps, placementFrom(spacing, modelToWorld, origin, direction, unset), times)};
            }),
-           py::arg("steps"), py::arg("times") = py::none(), py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0),
-           py::arg("model_to_world") = py::none())
+           py::arg("steps"), py::arg("times") = py::none(), spacingArg(), py::arg("model_to_world") = py::none(),
+           py::arg("origin") = py::none(), py::arg("direction") = py::none())
       .def("__len__", [](const PySequence& s) { return s.sequence->size(); })
-      .def("__getitem__", [](const PySequence& s, std::size_t i) {
-        if (i >= s.sequence->size()) throw py::index_error("no step " + std::to_string(i));
-        return PyVolume{s.sequence->step(i)};
+      .def("__getitem__", [](const PySequence& s, py::handle index) -> py::object {
+        if (py::isinstance<py::slice>(index)) return py::cast(sliceOf(*s.sequence, py::reinterpret_borrow<py::slice>(index)));
+        return py::cast(PyVolume{s.sequence->step(stepIndex(*s.sequence, index))});
+      }, py::arg("index"))
+      .def("__iter__", [](const PySequence& s) {
+        py::list steps;
+        for (const auto& v : s.sequence->steps()) steps.append(py::cast(PyVolume{v}));
+        return py::iter(steps);
       })
       .def_property_readonly("times", [](const PySequence& s) {
         std::vector<double> t;
         for (std::size_t i = 0; i < s.sequence->size(); ++i) t.push_back(s.sequence->time(i));
         return t;
+      }, "Each step's time stamp (seconds where the file says; else 0, 1, 2, ...)")
+      .def("__repr__", [](const PySequence& s) {
+        const auto& seq = *s.sequence;
+        const Volume& first = *seq.step(0);
+        char range[64];
+        std::snprintf(range, sizeof range, "%.6g .. %.6g", seq.time(0), seq.time(seq.size() - 1));
+        return "<voxflow.VolumeSequence " + std::to_string(seq.size()) + (seq.size() == 1 ? " step" : " steps") +
+               " of " + dimsText(first.dimensions()) + " " + std::string(voxelTypeName(first.voxelType())) +
+               ", times " + range + ">";
       });
 }
 

@@ -1,5 +1,8 @@
 // voxflow.Network (also what voxflow.load returns) and the processor handles
 // it gives out: building, wiring, properties, evaluation and rendering.
+#include <algorithm>
+#include <unordered_set>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -7,9 +10,13 @@
 #include "core/data_arrays.h"
 #include "core/json_python.h"
 #include "core/property_values.h"
+#include "core/python_arguments.h"
 #include "core/python_processor.h"
 #include "core/volume_input.h"
 #include "module/bindings.h"
+#include "module/handle_help.h"
+#include "module/suggestions.h"
+#include "voxflow/data/image_size_limit.h"
 #include "voxflow/composite/composite.h"
 #include "voxflow/composite/composite_processor.h"
 #include "voxflow/graph/evaluator.h"
@@ -57,9 +64,13 @@ Property& propertyOf(const ProcessorHandle& h, const std::string& name, bool att
   Processor& p = h.get();
   if (Property* prop = p.property(name)) return *prop;
   std::string known;
-  for (auto* q : p.properties()) known += (known.empty() ? "" : ", ") + q->id();
-  const std::string msg = p.info().type + " '" + p.id() + "' has no property '" + name + "' (it has: " +
-                          (known.empty() ? "none" : known) + ")";
+  std::vector<std::string> ids;
+  for (auto* q : p.properties()) {
+    known += (known.empty() ? "" : ", ") + q->id();
+    ids.push_back(q->id());
+  }
+  const std::string msg = p.info().type + " '" + p.id() + "' has no property '" + name + "'" + didYouMean(name, ids) +
+                          " (it has: " + (known.empty() ? "none" : known) + ")";
   if (attribute) throw py::attribute_error(msg);
   throw py::key_error(msg);
 }
@@ -70,6 +81,64 @@ py::object outputOf(Outport& out) {
   if (auto* p = dynamic_cast<VolumeSequenceOutport*>(&out))
     return p->data() ? py::cast(PySequence{p->data()}) : py::none();
   return py::none();
+}
+
+// The processors `target` reads from, producers first, `target` last (as
+// Evaluator::order, from one processor instead of the sinks).
+std::vector<Processor*> upstreamOf(Processor& target) {
+  std::vector<Processor*> order;
+  std::unordered_set<const Processor*> visited;
+  std::vector<std::pair<Processor*, bool>> stack{{&target, false}};
+  while (!stack.empty()) {
+    const auto [p, producersDone] = stack.back();
+    stack.pop_back();
+    if (producersDone) {
+      order.push_back(p);
+      continue;
+    }
+    if (!visited.insert(p).second) continue;
+    stack.emplace_back(p, true);
+    for (auto in = p->inports().rbegin(); in != p->inports().rend(); ++in)
+      for (auto out = (*in)->connections().rbegin(); out != (*in)->connections().rend(); ++out)
+        stack.emplace_back((*out)->owner(), false);
+  }
+  return order;
+}
+
+// Brings `target` up to date. A processor some sink needs is evaluated with
+// the whole network (the sinks' render sizes reach it); one no sink needs
+// (a lone VolumeSource, whose output Python wants) runs with its upstream,
+// as does any with `upstreamOnly` (what checking the time needs: the steps a
+// series has, not a picture).
+void pull(PyNetwork& n, Processor& target, bool upstreamOnly = false) {
+  const auto order = Evaluator(*n.network).order();
+  const bool underSink = !upstreamOnly && std::find(order.begin(), order.end(), &target) != order.end();
+  py::gil_scoped_release release;  // Python processors take it back while they run
+  try {
+    n.session->withContext(true, [&](EvaluationContext& ctx) {
+      if (underSink) {
+        Evaluator(*n.network).evaluate(ctx);
+        return;
+      }
+      for (Processor* p : upstreamOf(target)) {
+        p->updateDerived();
+        if (p->needsRun()) p->run(ctx);
+      }
+    });
+  } catch (const gl::Unavailable& e) {
+    py::gil_scoped_acquire gil;
+    raise(errors().render, e.what());
+  }
+}
+
+// Why `target` has nothing on `port` after a pull: its status and that of
+// every processor upstream that is not ready.
+std::string whyNoOutput(Processor& target, const std::string& port) {
+  std::string s = target.id() + "." + port + " has no data: " + target.info().type + " '" + target.id() + "': " +
+                  target.status().toString();
+  for (Processor* p : upstreamOf(target))
+    if (p != &target && !p->status().isReady()) s += "\n  " + p->id() + " (" + p->info().type + "): " + p->status().toString();
+  return s;
 }
 
 std::vector<Processor*> evaluate(PyNetwork& n) {
@@ -97,7 +166,9 @@ std::string explainFailure(Network& net, const Canvas& canvas) {
   return s;
 }
 
-PyImage render(PyNetwork& n, const std::string& canvasId, std::optional<std::pair<int, int>> size, bool floatColor) {
+PyImage render(PyNetwork& n, const std::string& canvasId, py::handle sizeObj, bool floatColor) {
+  std::optional<std::pair<int, int>> size;
+  if (!sizeObj.is_none()) size = imageSizeArgument(sizeObj, kMaxImageSide);
   auto* canvas = dynamic_cast<Canvas*>(n.network->find(canvasId));
   if (!canvas) {
     std::string canvases;
@@ -112,12 +183,7 @@ PyImage render(PyNetwork& n, const std::string& canvasId, std::optional<std::pai
     py::gil_scoped_release release;
     lock.lock();
   }
-  if (size) {
-    if (size->first < 1 || size->second < 1 || size->first > 8192 || size->second > 8192)
-      throw py::value_error("size must be (width, height) in 1..8192, got (" + std::to_string(size->first) + ", " +
-                            std::to_string(size->second) + ")");
-    canvas->setSize({size->first, size->second});
-  }
+  if (size) canvas->setSize({size->first, size->second});
   try {
     evaluate(n);
   } catch (const gl::Unavailable& e) {
@@ -126,6 +192,43 @@ PyImage render(PyNetwork& n, const std::string& canvasId, std::optional<std::pai
   auto image = canvas->image();
   if (!image) raise(errors().render, explainFailure(*n.network, *canvas));
   return PyImage{image, floatColor};
+}
+
+// Refuses a time step outside the steps there are. A time target knows them
+// when its processor has run on its current data (its slider range:
+// VolumeSource, TimeStepSelector), so that processor and what it reads are
+// brought up to date first (nothing runs when nothing changed).
+void checkTime(PyNetwork& n, long long step) {
+  const auto targets = n.network->timeProperties();
+  if (targets.empty()) return;  // setTime says why
+  for (Property* t : targets) {
+    // The top-level processor that has it (its own, or a composite's that exposes it).
+    for (auto& p : n.network->processors()) {
+      const auto& props = p->properties();
+      if (std::find(props.begin(), props.end(), t) == props.end()) continue;
+      try {
+        pull(n, *p, true);
+      } catch (const std::exception&) {
+        // It cannot run now (no GL, a file that does not read): the range
+        // it has is all there is to check against.
+      }
+      break;
+    }
+  }
+  for (Property* t : targets) {
+    auto* ip = dynamic_cast<IntProperty*>(t);
+    if (!ip) continue;
+    const long long lo = ip->sliderMin(), hi = ip->sliderMax();
+    if (step < lo || step > hi) {
+      const std::string where = propertyPath(*ip);
+      const std::string msg = ip->hasDataRange()
+          ? "time " + std::to_string(step) + " is not a step of the series: " + where + " has " +
+                std::to_string(hi - lo + 1) + " steps (" + std::to_string(lo) + ".." + std::to_string(hi) + ")"
+          : "time " + std::to_string(step) + " is outside " + where + "'s range " + std::to_string(lo) + ".." +
+                std::to_string(hi);
+      raise(errors().property, msg);
+    }
+  }
 }
 
 py::object animationOf(const PyNetwork& n) {
@@ -149,8 +252,7 @@ void setAnimation(PyNetwork& n, py::handle value) {
   n.animation = std::move(anim);
 }
 
-PyImage renderFrame(PyNetwork& n, int frame, const std::string& canvasId, std::optional<std::pair<int, int>> size,
-                    bool floatColor) {
+PyImage renderFrame(PyNetwork& n, int frame, const std::string& canvasId, py::handle size, bool floatColor) {
   if (!n.animation) raise(errors().render, "the network has no animation (set ws.animation first)");
   if (frame < 0) throw py::value_error("frame must be >= 0, got " + std::to_string(frame));
   try {
@@ -172,7 +274,46 @@ std::shared_ptr<PyNetwork> load(const std::shared_ptr<Session>& session, const s
   net->network = std::move(loaded.network);
   net->animation = std::move(loaded.animation);
   net->path = file;
+  session->track(net);
   return net;
+}
+
+// Refuses a port path that names nothing, with the nearest names: the
+// processor ids, or that processor's ports of the right direction.
+void checkPortPath(const Network& net, const std::string& path, bool outport) {
+  const char* kind = outport ? "outport" : "inport";
+  if (outport ? net.findOutport(path) != nullptr : net.findInport(path) != nullptr) return;
+  const auto parts = splitPath(path);
+  if (!parts) raise(errors().network, std::string("a ") + kind + " is PROCESSOR.PORT, got '" + path + "'");
+  Processor* p = net.find(parts->first);
+  if (!p) {
+    std::vector<std::string> ids;
+    for (auto& q : net.processors()) ids.push_back(q->id());
+    raise(errors().network, "no processor '" + parts->first + "' for " + kind + " '" + path + "'" +
+                                didYouMean(parts->first, ids) + " (the network has: " + idList(net) + ")");
+  }
+  std::vector<std::string> names;
+  if (outport)
+    for (auto* o : p->outports()) names.push_back(o->name());
+  else
+    for (auto* i : p->inports()) names.push_back(i->name());
+  std::string list;
+  for (auto& x : names) list += (list.empty() ? "" : ", ") + x;
+  raise(errors().network, p->info().type + " '" + p->id() + "' has no " + kind + " '" + parts->second + "'" +
+                              didYouMean(parts->second, names) + " (its " + kind + "s: " + (list.empty() ? "none" : list) +
+                              ")");
+}
+
+// A property's value; a camera or transfer function comes bound to the
+// property, so that changing it in place (rc.camera.eye = ...) sets it.
+py::object boundValue(const ProcessorHandle& h, const std::string& name, bool attribute) {
+  Property& property = propertyOf(h, name, attribute);
+  py::object value = propertyValue(property);
+  if (py::hasattr(value, "_bind")) {
+    value.attr("_bind")(py::cpp_function([h, name](py::handle v) { setPropertyValue(propertyOf(h, name, true), v); }),
+                        propertyPath(property));
+  }
+  return value;
 }
 
 py::dict describeHandle(const ProcessorHandle& h) {
@@ -181,7 +322,7 @@ py::dict describeHandle(const ProcessorHandle& h) {
   d["id"] = p.id();
   d["type"] = p.info().type;
   py::list props;
-  for (auto* q : p.properties()) props.append(fromJson(q->describe()));
+  for (auto* q : p.properties()) props.append(fromJson(q->describe(), holdsFloat32(*q)));
   d["properties"] = props;
   return d;
 }
@@ -189,6 +330,7 @@ py::dict describeHandle(const ProcessorHandle& h) {
 }  // namespace
 
 void bindNetwork(py::module_& m, const std::shared_ptr<Session>& session) {
+  py::object unset = m.attr("_UNSET");  // spacing left out (bind_data.cpp)
   py::class_<ProcessorHandle>(m, "ProcessorHandle", R"(A processor of a network, by id.
 
 Properties read and write as attributes or items (h.mode = "mip",
@@ -237,62 +379,83 @@ h["mode"]); a refused value raises PropertyError with the property's message.)")
       .def("reset", [](const ProcessorHandle& h, const std::string& name) { propertyOf(h, name, false).resetToDefault(); },
            py::arg("property"), "Sets a property back to its default")
       .def("output", [](const ProcessorHandle& h, const std::string& port) {
-        Outport* out = h.get().outport(port);
-        if (!out) throw py::key_error(h.get().info().type + " '" + h.id + "' has no outport '" + port + "'");
-        return outputOf(*out);
-      }, py::arg("port"), "The data on an outport after evaluation (Image, Volume, VolumeSequence or None)")
-      .def("set_volume", [](const ProcessorHandle& h, py::handle data, py::handle spacing, py::handle modelToWorld,
-                            py::handle times) {
+        Processor& p = h.get();
+        Outport* out = p.outport(port);
+        if (!out) {
+          std::vector<std::string> names;
+          for (auto* o : p.outports()) names.push_back(o->name());
+          std::string list;
+          for (auto& x : names) list += (list.empty() ? "" : ", ") + x;
+          throw py::key_error(p.info().type + " '" + h.id + "' has no outport '" + port + "'" + didYouMean(port, names) +
+                              " (its outports: " + (list.empty() ? "none" : list) + ")");
+        }
+        pull(*h.net, p);
+        py::object data = outputOf(*out);
+        if (data.is_none() || !p.status().isReady()) raise(errors().voxflow, whyNoOutput(p, port));
+        return data;
+      }, py::arg("port"), R"(The data on an outport (Image, Volume or VolumeSequence), brought up to date first:
+what it depends on is evaluated (only what changed). Raises VoxflowError saying why when the processor
+cannot produce it (not ready, an error upstream).)")
+      .def("set_volume", [unset](const ProcessorHandle& h, py::handle data, py::handle spacing,
+                                 py::handle modelToWorld, py::handle times, py::handle origin, py::handle direction) {
         auto* input = dynamic_cast<VolumeInput*>(&h.get());
         if (!input) throw py::type_error("set_volume needs a VolumeInput, '" + h.id + "' is a " + h.get().info().type);
-        std::optional<glm::mat4> m2w;
-        if (!modelToWorld.is_none()) m2w = matrixFrom(modelToWorld);
-        auto sp = spacing.cast<std::vector<float>>();
-        if (sp.size() != 3) throw py::value_error("spacing needs 3 numbers (x, y, z)");
-        const glm::vec3 s(sp[0], sp[1], sp[2]);
-        if (py::isinstance<PySequence>(data)) {
-          input->setSequence(data.cast<const PySequence&>().sequence);
-        } else if (py::isinstance<PyVolume>(data)) {
-          auto v = data.cast<const PyVolume&>().volume;
-          input->setSequence(std::make_shared<VolumeSequence>(std::vector<std::shared_ptr<const Volume>>{v},
-                                                              std::vector<double>{0.0}));
+        const Placement placement = placementFrom(spacing, modelToWorld, origin, direction, unset);
+        const bool placed = placement.spacing || placement.modelToWorld || placement.origin || placement.direction;
+        auto single = [](std::shared_ptr<const Volume> v) {
+          return std::make_shared<VolumeSequence>(std::vector<std::shared_ptr<const Volume>>{std::move(v)},
+                                                  std::vector<double>{0.0});
+        };
+        if (py::isinstance<PySequence>(data) || py::isinstance<PyVolume>(data)) {
+          // These carry their own placement: another one given here would be ignored, so it is refused.
+          if (placed || !times.is_none())
+            throw py::value_error("set_volume: a voxflow." + pythonTypeName(data) +
+                                  " is placed already; spacing, model_to_world, origin, direction and times are for "
+                                  "arrays (make the Volume with them instead)");
+          input->setSequence(py::isinstance<PySequence>(data) ? data.cast<const PySequence&>().sequence
+                                                              : single(data.cast<const PyVolume&>().volume));
         } else if (py::isinstance<py::list>(data) || py::isinstance<py::tuple>(data)) {
-          input->setSequence(sequenceFrom(data, s, m2w, times));
+          input->setSequence(sequenceFrom(data, placement, times));
         } else {
-          std::shared_ptr<const Volume> v = volumeFromArray(data, s, m2w);
-          input->setSequence(std::make_shared<VolumeSequence>(std::vector<std::shared_ptr<const Volume>>{v},
-                                                              std::vector<double>{0.0}));
+          input->setSequence(single(volumeFromArray(data, placement)));
         }
-      }, py::arg("data"), py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0), py::arg("model_to_world") = py::none(),
-         py::arg("times") = py::none(),
-         "Gives a VolumeInput its data: a Volume, a VolumeSequence, a 3-D array or a list of them (a time series)")
-      .def("__getitem__", [](const ProcessorHandle& h, const std::string& name) {
-        return propertyValue(propertyOf(h, name, false));
-      })
+      }, py::arg("data"), py::arg_v("spacing", unset, "(from model_to_world, else 1 mm)"),
+         py::arg("model_to_world") = py::none(), py::arg("times") = py::none(), py::arg("origin") = py::none(),
+         py::arg("direction") = py::none(),
+         "Gives a VolumeInput its data: a Volume, a VolumeSequence, a 3-D array or a list of them (a time series); "
+         "arrays are placed by spacing, model_to_world or origin/direction as for voxflow.Volume")
+      .def("__getitem__", [](const ProcessorHandle& h, const std::string& name) { return boundValue(h, name, false); })
       .def("__setitem__", [](const ProcessorHandle& h, const std::string& name, py::handle v) {
         setPropertyValue(propertyOf(h, name, false), v);
       })
-      .def("__getattr__", [](const ProcessorHandle& h, const std::string& name) {
-        return propertyValue(propertyOf(h, name, true));
-      })
+      .def("__getattr__", [](const ProcessorHandle& h, const std::string& name) { return boundValue(h, name, true); })
       .def("__setattr__", [](const ProcessorHandle& h, const std::string& name, py::handle v) {
         setPropertyValue(propertyOf(h, name, true), v);
       })
       .def("__dir__", [](const ProcessorHandle& h) {
         std::vector<std::string> out{"id", "type", "properties", "inports", "outports", "status", "error",
-                                     "run_count", "instance", "describe", "reset", "output", "set_volume"};
+                                     "run_count", "instance", "describe", "reset", "output", "set_volume",
+                                     "inner", "missing"};
         for (auto* q : h.get().properties()) out.push_back(q->id());
         return out;
       })
+      .def("_help", [](const ProcessorHandle& h) { return handleHelp(h.get()); },
+           "The text help() shows for this processor: its ports and properties")
       .def("__repr__", [](const ProcessorHandle& h) {
-        return "<voxflow processor '" + h.id + "' (" + h.get().info().type + ")>";
+        Processor* p = h.net->network->find(h.id);
+        if (!p) return "<voxflow processor '" + h.id + "' (removed)>";
+        return "<voxflow processor '" + h.id + "' (" + p->info().type + "), " + p->status().toString() + ">";
       });
 
   py::class_<PyNetwork, std::shared_ptr<PyNetwork>>(m, "Network", R"(A network of processors (a workspace).
 
 Build one (Network(), add, connect) or load one (voxflow.load). Refused
 changes raise NetworkError with the network's message.)")
-      .def(py::init([session] { return std::make_shared<PyNetwork>(session); }))
+      .def(py::init([session] {
+        auto net = std::make_shared<PyNetwork>(session);
+        session->track(net);
+        return net;
+      }))
       .def_property_readonly("path", [](const PyNetwork& n) -> std::optional<std::string> {
         if (n.path.empty()) return std::nullopt;
         return n.path.string();
@@ -301,8 +464,12 @@ changes raise NetworkError with the network's message.)")
         auto proc = n->session->registry.create(type);
         if (!proc) {
           std::string known;
-          for (auto* e : n->session->registry.all()) known += (known.empty() ? "" : ", ") + e->info->type;
-          raise(errors().network, "unknown processor type '" + type + "' (known: " + known + ")");
+          std::vector<std::string> types;
+          for (auto* e : n->session->registry.all()) {
+            known += (known.empty() ? "" : ", ") + e->info->type;
+            types.push_back(e->info->type);
+          }
+          raise(errors().network, "unknown processor type '" + type + "'" + didYouMean(type, types) + " (known: " + known + ")");
         }
         Processor& p = n->network->add(std::move(proc), id);
         return ProcessorHandle{n, p.id()};
@@ -314,11 +481,13 @@ changes raise NetworkError with the network's message.)")
               if (auto* i = dynamic_cast<IntProperty*>(p)) return i->get();
             return std::nullopt;
           },
-          [](PyNetwork& n, int step) {
-            n.session->withContext(false, [&](EvaluationContext&) { n.network->setTime(step); });
+          [](PyNetwork& n, py::handle stepObj) {
+            const long long step = integerArgument(stepObj, "time (a step index)");
+            checkTime(n, step);
+            n.session->withContext(false, [&](EvaluationContext&) { n.network->setTime(static_cast<int>(step)); });
           },
           "The network's time step: what the editor's slider moves (every time target is set); None when "
-          "nothing drives time")
+          "nothing drives time. A step beyond the steps the series has is refused (PropertyError).")
       .def_property(
           "time_targets",
           [](const PyNetwork& n) {
@@ -354,7 +523,11 @@ changes raise NetworkError with the network's message.)")
         if (!n.network->find(id)) raise(errors().network, "no processor '" + id + "' (the network has: " + idList(*n.network) + ")");
         n.session->withContext(false, [&](EvaluationContext&) { n.network->remove(id); });
       }, py::arg("id"))
-      .def("connect", [](PyNetwork& n, const std::string& from, const std::string& to) { n.network->connect(from, to); },
+      .def("connect", [](PyNetwork& n, const std::string& from, const std::string& to) {
+        checkPortPath(*n.network, from, true);
+        checkPortPath(*n.network, to, false);
+        n.network->connect(from, to);
+      },
            py::arg("from_port"), py::arg("to_port"), "connect('source.volume', 'raycaster.volume')")
       .def("disconnect", [](PyNetwork& n, const std::string& from, const std::string& to) {
         Outport* o = n.network->findOutport(from);
@@ -380,8 +553,12 @@ changes raise NetworkError with the network's message.)")
         return out;
       }, "The processors' ids")
       .def("__getitem__", [](std::shared_ptr<PyNetwork> n, const std::string& id) {
-        if (!n->network->find(id))
-          throw py::key_error("no processor '" + id + "' (the network has: " + idList(*n->network) + ")");
+        if (!n->network->find(id)) {
+          std::vector<std::string> ids;
+          for (auto& p : n->network->processors()) ids.push_back(p->id());
+          throw py::key_error("no processor '" + id + "'" + didYouMean(id, ids) + " (the network has: " +
+                              idList(*n->network) + ")");
+        }
         return ProcessorHandle{n, id};
       })
       .def("__contains__", [](const PyNetwork& n, const std::string& id) { return n.network->find(id) != nullptr; })
@@ -424,6 +601,7 @@ the network (WorkspaceError naming every problem); None removes it. See docs/ani
     auto net = std::make_shared<PyNetwork>(session);
     net->network = std::move(loaded.network);
     net->animation = std::move(loaded.animation);
+    session->track(net);
     return net;
   }, py::arg("text"), "Loads a workspace from JSON text");
 }

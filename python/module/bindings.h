@@ -40,14 +40,20 @@ struct VOXFLOW_PYTHON_LOCAL ProcessorHandle {
 
 // The Python exception classes (voxflow.VoxflowError and its subclasses).
 struct VOXFLOW_PYTHON_LOCAL Errors {
-  pybind11::object voxflow, network, workspace, property, render;
+  pybind11::object voxflow, network, workspace, property, render, read;
+  pybind11::object warning;  // voxflow.VoxflowWarning
 };
 const Errors& errors();
 
 void bindErrors(pybind11::module_& m);
 void bindData(pybind11::module_& m);
+void bindReading(pybind11::module_& m, const std::shared_ptr<Session>& session);
 void bindNetwork(pybind11::module_& m, const std::shared_ptr<Session>& session);
 void bindProcessors(pybind11::module_& m, const std::shared_ptr<Session>& session);
+
+// voxflow.register(cls): a new type, or a type registered again (replaced,
+// its processors in open networks re-created, with a VoxflowWarning).
+void registerPythonClass(Session& session, pybind11::handle cls);
 
 [[noreturn]] void raise(const pybind11::object& type, const std::string& message);
 

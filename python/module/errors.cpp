@@ -1,7 +1,8 @@
 // The module's exceptions. C++ refusals map onto them with their message
 // unchanged: NetworkError (a refused connect/add), PropertyError (a refused
 // value; also a ValueError), WorkspaceError (a file that does not load),
-// RenderError (a canvas without an image).
+// RenderError (a canvas without an image), ReadError (a volume file that
+// does not read).
 #include "core/property_values.h"
 #include "module/bindings.h"
 
@@ -35,6 +36,10 @@ void bindErrors(py::module_& m) {
       PyErr_NewExceptionWithDoc("voxflow.PropertyError", "A property refused a value.", bases.ptr(), nullptr));
   m.attr("PropertyError") = gErrors->property;
   gErrors->render = make("RenderError", gErrors->voxflow, "A canvas got no image (the message says why).");
+  gErrors->read = make("ReadError", gErrors->voxflow,
+                       "A volume file or folder does not read (the message names it and says why).");
+  gErrors->warning = make("VoxflowWarning", PyExc_UserWarning,
+                          "Something voxflow did that you may not expect (a processor type registered again).");
 
   py::register_exception_translator([](std::exception_ptr p) {
     try {

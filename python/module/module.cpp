@@ -11,6 +11,7 @@ namespace py = pybind11;
 PYBIND11_MODULE(_voxflow, m) {
   using namespace voxflow::python;
   m.doc() = "Voxflow: dataflow volume visualization (workspaces, networks, numpy data, Python processors)";
+  m.attr("__version__") = VOXFLOW_VERSION;
   // numpy's C API now, while importing holds the GIL alone: pybind11 sets it
   // up on first use behind a static guard, and two threads rendering at once
   // deadlocked there (one in the guard waiting for the GIL, the other holding
@@ -21,6 +22,7 @@ PYBIND11_MODULE(_voxflow, m) {
   m.attr("_session") = session;
   bindErrors(m);
   bindData(m);
+  bindReading(m, session);
   bindNetwork(m, session);
   bindProcessors(m, session);
 }

@@ -23,6 +23,18 @@ Session::~Session() {
     for (auto& c : pythonClasses) c.release();
 }
 
+void Session::track(const std::shared_ptr<PyNetwork>& network) {
+  std::erase_if(networks_, [](const auto& w) { return w.expired(); });
+  networks_.push_back(network);
+}
+
+std::vector<std::shared_ptr<PyNetwork>> Session::openNetworks() {
+  std::vector<std::shared_ptr<PyNetwork>> out;
+  for (const auto& w : networks_)
+    if (auto n = w.lock()) out.push_back(std::move(n));
+  return out;
+}
+
 void Session::ensureContext() {
   if (context_) return;
   context_ = gl::createHeadlessContext();  // throws gl::Unavailable with the reasons

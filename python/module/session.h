@@ -4,12 +4,15 @@
 // (made on the first render) and the volumes' GPU copies. The module holds
 // one, and every Network holds it too, so it outlives the last network and
 // their GL objects are freed while the context still exists.
+#include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include <pybind11/pybind11.h>
 
+#include "core/python_processor.h"
 #include "core/visibility.h"
 #include "voxflow/graph/evaluation_context.h"
 #include "voxflow/gl/context.h"
@@ -19,6 +22,17 @@
 #include "voxflow/plugin/processor_registry.h"
 
 namespace voxflow::python {
+
+struct PyNetwork;
+
+// A processor type written in Python, as the registry knows it: the
+// registry keeps `info` (a stable address) and makes processors of `type`,
+// so registering the class again (a notebook re-running its cell) swaps
+// `type` and updates `info` instead of being refused as a duplicate.
+struct VOXFLOW_PYTHON_LOCAL PythonTypeSlot {
+  ProcessorInfo info;
+  std::shared_ptr<PythonProcessorType> type;
+};
 
 class VOXFLOW_PYTHON_LOCAL Session {
  public:
@@ -31,6 +45,14 @@ class VOXFLOW_PYTHON_LOCAL Session {
   // The Python classes registered so far, for programs that embed Python
   // (--python FILE) and copy them into their own registry.
   std::vector<pybind11::object> pythonClasses;
+  // The Python types by name (see PythonTypeSlot).
+  std::map<std::string, std::shared_ptr<PythonTypeSlot>, std::less<>> pythonTypes;
+
+  // The networks Python holds (built or loaded), so that a Python type
+  // registered again is re-created in them. Weak: a network lives as long
+  // as Python holds it.
+  void track(const std::shared_ptr<PyNetwork>& network);
+  std::vector<std::shared_ptr<PyNetwork>> openNetworks();
 
   // Runs `work` with the GL context current on this thread (making it on
   // first use) and everything else locked out. Call without the GIL.
@@ -51,6 +73,7 @@ class VOXFLOW_PYTHON_LOCAL Session {
 
  private:
   void ensureContext();
+  std::vector<std::weak_ptr<PyNetwork>> networks_;
   std::mutex mutex_;
   // Declared before the textures: they are freed first, with it current.
   std::unique_ptr<gl::Context> context_;

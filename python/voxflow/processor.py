@@ -165,7 +165,10 @@ class Processor:
         # Only reached for names that are not normal attributes: properties.
         native = self.__dict__.get("_native")
         if native is not None and native.has_property(name):
-            return native.get(name)
+            value = native.get(name)
+            if hasattr(value, "_bind"):  # a camera or transfer function: changing it in place sets the property
+                value._bind(lambda v: native.set(name, v), f"{native.id}.{name}")
+            return value
         raise AttributeError(f"{type(self).__name__} has no attribute or property '{name}'")
 
     def __setattr__(self, name, value):
@@ -178,7 +181,10 @@ class Processor:
 
 def register(cls):
     """Registers a voxflow.Processor subclass as a processor type (usable as a
-    class decorator). Raises NetworkError when the type name is taken."""
+    class decorator). Registering a type again (a notebook re-running the
+    cell) replaces the old class, re-creates its processors in open networks
+    and warns (voxflow.VoxflowWarning); a name a C++ module or plugin took
+    raises NetworkError."""
     if not (isinstance(cls, type) and issubclass(cls, Processor)):
         raise TypeError(f"voxflow.register expects a voxflow.Processor subclass, got {cls!r}")
     _voxflow._register_class(cls)

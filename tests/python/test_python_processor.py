@@ -71,9 +71,18 @@ def test_failures_become_the_processor_status(fail, message):
     assert net["gain"].error is None
 
 
-def test_bad_declarations_and_duplicates_are_refused():
-    with pytest.raises(voxflow.NetworkError, match="TestGain"):
+def test_bad_declarations_are_refused_and_duplicates_replace_with_a_warning():
+    # Registering a type again (a notebook re-running its cell) replaces it
+    # (tests/python/test_reregister.py); a C++ type's name stays refused.
+    with pytest.warns(voxflow.VoxflowWarning, match="processor type 'TestGain' registered again"):
         voxflow.register(cli_processors.TestGain)
+
+    class Canvas(voxflow.Processor):
+        def process(self):
+            pass
+
+    with pytest.raises(voxflow.NetworkError, match="'Canvas' is already registered"):
+        voxflow.register(Canvas)
 
     class BadPort(voxflow.Processor):
         inports = [voxflow.Inport("x", "Mesh")]

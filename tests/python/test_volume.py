@@ -32,7 +32,8 @@ def test_volume_round_trips_through_a_network(dtype):
     info = np.iinfo(dtype) if np.issubdtype(dtype, np.integer) else None
     lo, hi = (info.min, info.max) if info else (-1000.0, 1000.0)
     array = rng.uniform(lo, hi, size=(5, 6, 7)).astype(dtype)
-    m2w = np.array([[2.0, 0, 0, -3], [0, 3.0, 0, 4], [0, 0, 4.0, 5], [0, 0, 0, 1]])
+    # Axes of shape * spacing (7 x 0.5, 6 x 0.25, 5 x 2 mm): a matrix that agrees with the spacing.
+    m2w = np.array([[3.5, 0, 0, -3], [0, 1.5, 0, 4], [0, 0, 10.0, 5], [0, 0, 0, 1]])
     vol = voxflow.Volume(array, spacing=(0.5, 0.25, 2.0), model_to_world=m2w)
     assert vol.shape == (5, 6, 7) and vol.dtype == np.dtype(dtype).name
     assert not np.shares_memory(vol.array, array)  # copied once, into the volume
