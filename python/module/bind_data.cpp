@@ -4,7 +4,10 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
+
 #include "core/data_arrays.h"
+#include "core/json_python.h"
 #include "core/label_values.h"
 #include "core/python_arguments.h"
 #include "core/volume_geometry.h"
@@ -39,13 +42,20 @@ py::bytes pngBytes(const Image& image) {
   raise(errors().voxflow, "cannot encode PNG: " + why);
 }
 
-py::tuple tuple3(glm::dvec3 v) { return py::make_tuple(v.x, v.y, v.z); }
+// A volume's placement is a float32 matrix: what is derived from it (origin,
+// spacing, direction) holds float32 precision, shown as the shortest
+// decimal of that float32 (0.859375, not 0.8593749791687296), as property
+// values are (json_python.h).
+double f32(double d) { return std::isfinite(d) ? shortestDouble(static_cast<float>(d)) : d; }
 
-py::array mat3Array(const glm::dmat3& m) {
-  py::array_t<double> out({3, 3});
+py::tuple tuple3(glm::dvec3 v) { return py::make_tuple(f32(v.x), f32(v.y), f32(v.z)); }
+
+template <int N, class M>
+py::array squareArray(const M& m) {
+  py::array_t<double> out({N, N});
   auto r = out.mutable_unchecked<2>();
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col) r(row, col) = m[col][row];
+  for (int row = 0; row < N; ++row)
+    for (int col = 0; col < N; ++col) r(row, col) = f32(m[col][row]);
   return out;
 }
 
@@ -221,20 +231,15 @@ integer volume a label map.)")
         return tuple3(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).origin);
       }, "(x, y, z): the world position of the centre of voxel (0, 0, 0), mm (not the grid's corner)")
       .def_property_readonly("direction", [](const PyVolume& v) {
-        return mat3Array(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).direction);
+        return squareArray<3>(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).direction);
       }, "3 x 3: column a is the unit world direction of voxel axis a (i = x, j = y, k = z)")
       .def_property_readonly("orientation", [](const PyVolume& v) {
         return orientationCode(geometryOf(v.volume->modelToWorld(), v.volume->dimensions()).direction);
       }, "Where the i, j, k axes point, one letter each: L/R (+x/-x), P/A (+y/-y), S/I (+z/-z); 'LPS' for identity")
-      .def_property_readonly("model_to_world", [](const PyVolume& v) { return matrixArray(v.volume->modelToWorld()); },
+      .def_property_readonly("model_to_world", [](const PyVolume& v) { return squareArray<4>(v.volume->modelToWorld()); },
                              "4 x 4: the unit cube over the grid's extent -> world (see the class doc)")
       .def_property_readonly("index_to_world", [](const PyVolume& v) {
-        const glm::dmat4 m = indexToWorld(v.volume->modelToWorld(), v.volume->dimensions());
-        py::array_t<double> out({4, 4});
-        auto r = out.mutable_unchecked<2>();
-        for (int row = 0; row < 4; ++row)
-          for (int col = 0; col < 4; ++col) r(row, col) = m[col][row];
-        return out;
+        return squareArray<4>(indexToWorld(v.volume->modelToWorld(), v.volume->dimensions()));
       }, "4 x 4: voxel index (i, j, k, 1) -> world position of that voxel's centre (mm)")
       .def_property_readonly("value_range", [](const PyVolume& v) {
         return py::make_tuple(v.volume->valueRange().x, v.volume->valueRange().y);

@@ -45,7 +45,7 @@ std::string handleHelp(const Processor& p) {
   for (const Property* q : p.properties()) {
     const nlohmann::json d = q->describe();
     const bool f32 = holdsFloat32(*q);
-    out += "    " + q->id() + " (" + std::string(q->typeName()) + ") = " + valueText(q->toJson(), f32);
+    out += "    " + q->id() + " (" + std::string(q->typeName()) + ") = " + py::repr(propertyValue(*q)).cast<std::string>();
     if (!q->isDefault()) out += ", default " + valueText(d["default"], f32);
     out += "\n        " + q->displayName();
     if (d.contains("unit") && d["unit"].is_string() && !d["unit"].get<std::string>().empty())
