@@ -563,8 +563,25 @@ changes raise NetworkError with the network's message.)")
       })
       .def("__contains__", [](const PyNetwork& n, const std::string& id) { return n.network->find(id) != nullptr; })
       .def("__len__", [](const PyNetwork& n) { return n.network->processors().size(); })
-      .def("evaluate", [](PyNetwork& n) { return ids(evaluate(n)); },
-           "Runs what the sinks need and changed; returns the ids that ran")
+      .def("evaluate", [](PyNetwork& n) {
+        const bool hasSink = std::any_of(n.network->processors().begin(), n.network->processors().end(),
+                                         [](const auto& p) { return p->isSink(); });
+        if (!hasSink && !n.network->processors().empty() &&
+            PyErr_WarnEx(errors().warning.ptr(),
+                         "the network has no sink (Canvas, writer): evaluate() runs what sinks need, so nothing "
+                         "runs; handle.output(port) runs what that port needs",
+                         1) < 0)
+          throw py::error_already_set();
+        return ids(evaluate(n));
+      }, "Runs what the sinks (canvases, writers) need and what changed; returns the ids that ran. Without a "
+         "sink nothing runs (a VoxflowWarning says so): output(port) brings one port up to date.")
+      .def("__repr__", [](const PyNetwork& n) {
+        const auto count = n.network->processors().size();
+        std::string s = "<voxflow.Network of " + std::to_string(count) + (count == 1 ? " processor" : " processors");
+        if (count) s += ": " + idList(*n.network);
+        if (!n.path.empty()) s += " (" + n.path.string() + ")";
+        return s + ">";
+      })
       .def("render", &render, py::arg("canvas"), py::arg("size") = py::none(), py::arg("float_color") = false,
            R"(Evaluates and returns the canvas's Image. size=(width, height) sets the canvas's size first;
 float_color=True makes .color float32 premultiplied instead of uint8 straight alpha.)")

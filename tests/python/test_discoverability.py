@@ -56,6 +56,11 @@ def test_reprs_say_what_things_are(rc):
     assert repr(rc) == "<voxflow processor 'rc' (RayCaster), not ready: " + rc.status.split(": ", 1)[1] + ">"
     vol = voxflow.Volume(np.zeros((4, 3, 2), np.uint8), spacing=(1, 2, 3))
     assert repr(vol).startswith("<voxflow.Volume 2x3x4 uint8, spacing (1, 2, 3) mm, origin (-0.5, -2, -4.5) mm, LPS")
+    assert repr(rc.__class__) == "<class 'voxflow._voxflow.ProcessorHandle'>"
+    net = voxflow.Network()
+    net.add("VolumeSource", "source")
+    net.add("Canvas", "canvas")
+    assert repr(net) == "<voxflow.Network of 2 processors: source, canvas>"
     seq = voxflow.VolumeSequence([np.zeros((2, 2, 2), np.uint8)] * 3, times=[0, 0.5, 1])
     assert repr(seq) == "<voxflow.VolumeSequence 3 steps of 2x2x2 uint8, times 0 .. 1>"
 

@@ -11,7 +11,8 @@ def test_a_lone_volume_source_gives_its_volume():
     net = voxflow.Network()
     src = net.add("VolumeSource", "source")
     src.phantom_size = 16
-    assert net.evaluate() == []  # no sink: evaluation runs nothing...
+    with pytest.warns(voxflow.VoxflowWarning, match=r"no sink .*output\(port\) runs what that port needs"):
+        assert net.evaluate() == []  # no sink: evaluation runs nothing...
     vol = src.output("volume")   # ...but output() pulls what it needs
     assert isinstance(vol, voxflow.Volume) and vol.shape == (16, 16, 16)
     assert src.run_count == 1
