@@ -44,6 +44,8 @@ def test_floats_read_back_as_written(net):
     if colour:
         rc[colour] = (0.1, 0.2, 0.3, 0.4)
         assert rc[colour] == (0.1, 0.2, 0.3, 0.4)
+        with pytest.raises(TypeError):
+            rc[colour][0] = 1.0  # a colour reads as a tuple: changing it in place raises
     # describe() and processors() give defaults and ranges the same way.
     for d in rc.describe()["properties"]:
         for key in ("default", "min", "max"):
@@ -69,6 +71,20 @@ def test_in_place_changes_of_a_camera_set_the_property(net):
     assert rc.camera.fov == 20.0  # a copy is not bound
     with pytest.raises(AttributeError, match="no field 'eyes'"):
         rc.camera.eyes = (1, 2, 3)
+
+
+def test_a_python_processors_camera_is_bound_too():
+    @voxflow.register
+    class Viewer(voxflow.Processor):
+        outports = [voxflow.Outport("volume", "Volume")]
+        properties = [voxflow.CameraProperty("view", "View")]
+
+        def process(self):
+            return np.zeros((2, 2, 2), np.uint8)
+
+    h = voxflow.Network().add("Viewer", "viewer")
+    h.instance.view.fov = 12.5  # through the processor's own object
+    assert h.view.fov == 12.5
 
 
 def test_in_place_changes_of_a_transfer_function_set_the_property(net):
