@@ -1,6 +1,5 @@
 #include "core/json_python.h"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -33,14 +32,6 @@ nlohmann::json toJson(py::handle value) {
   }
   throw py::type_error("cannot use a " + std::string(py::str(py::type::of(value).attr("__name__"))) +
                        " as a property value (use numbers, strings, lists, dicts or voxflow types)");
-}
-
-double shortestDouble(float f) {
-  char buf[64];
-  const auto written = std::to_chars(buf, buf + sizeof buf, f);  // shortest text that reads back as f
-  double d = static_cast<double>(f);
-  std::from_chars(buf, written.ptr, d);
-  return d;
 }
 
 py::object fromJson(const nlohmann::json& value, bool float32) {

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
+#include "voxflow/properties/shortest_float.h"  // shortestDouble
+
 namespace voxflow::python {
 
 // None, bool, int, float, str, lists/tuples, dicts with string keys, numpy
@@ -13,11 +15,11 @@ namespace voxflow::python {
 // TransferFunction). Throws pybind11::type_error naming what did not convert.
 nlohmann::json toJson(pybind11::handle value);
 // Objects become dicts, arrays lists. With `float32`, the JSON holds values
-// of float32 properties widened to double (0.2f is 0.20000000298023224):
-// each number exactly a float32 becomes the shortest decimal that reads
-// back as that float32 (0.2), so what Python reads equals what it wrote.
+// of float32 properties: the framework's write them as their shortest
+// decimals already, but a plugin's property type may widen them to double
+// as nlohmann does (0.2f is 0.20000000298023224); each number exactly a
+// float32 becomes the shortest decimal that reads back as that float32
+// (0.2), so what Python reads equals what it wrote either way.
 pybind11::object fromJson(const nlohmann::json& value, bool float32 = false);
-// The double closest to the shortest decimal of `f` (0.2f -> 0.2).
-double shortestDouble(float f);
 
 }  // namespace voxflow::python

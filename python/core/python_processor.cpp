@@ -141,6 +141,7 @@ std::unique_ptr<Property> makeProperty(const nlohmann::json& s) {
                           "transfer_function)");
   }
   if (s.contains("description") && s["description"].is_string()) p->setDescription(s["description"].get<std::string>());
+  if (s.contains("unit") && s["unit"].is_string()) p->setUnit(s["unit"].get<std::string>());
   return p;
 }
 

@@ -31,7 +31,6 @@ py::dict describeType(const RegisteredProcessor& entry) {
       pd["name"] = p->name();
       pd["data_type"] = std::string(p->dataType());
       pd["description"] = p->description();
-      pd["unit"] = p->unit();
       out.append(pd);
     }
     return out;

@@ -45,21 +45,23 @@ class Outport:
 
 
 class _Property:
+    """id, name (default: the id), default, description, unit ("mm", "px",
+    "s": shown by help() and `voxflow processors`)."""
     kind = None
 
-    def __init__(self, id, name=None, default=None, description=""):
-        self.id, self.name, self.default, self.description = id, name or id, default, description
+    def __init__(self, id, name=None, default=None, description="", unit=""):
+        self.id, self.name, self.default, self.description, self.unit = id, name or id, default, description, unit
 
     def spec(self):
-        s = {"kind": self.kind, "id": self.id, "name": self.name, "description": self.description}
+        s = {"kind": self.kind, "id": self.id, "name": self.name, "description": self.description, "unit": self.unit}
         if self.default is not None:
             s["default"] = self.default
         return s
 
 
 class _Ranged(_Property):
-    def __init__(self, id, name, default, min, max, description=""):
-        super().__init__(id, name, default, description)
+    def __init__(self, id, name, default, min, max, description="", unit=""):
+        super().__init__(id, name, default, description, unit)
         self.min, self.max = min, max
 
     def spec(self):
@@ -94,8 +96,8 @@ class OptionProperty(_Property):
     """options: ids, or (id, label) pairs; default: one of the ids (else the first)."""
     kind = "option"
 
-    def __init__(self, id, name, options, default=None, description=""):
-        super().__init__(id, name, default, description)
+    def __init__(self, id, name, options, default=None, description="", unit=""):
+        super().__init__(id, name, default, description, unit)
         self.options = [list(o) if isinstance(o, (tuple, list)) else o for o in options]
 
     def spec(self):

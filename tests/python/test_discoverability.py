@@ -28,6 +28,8 @@ def test_help_of_a_handle_lists_its_ports_and_properties(rc):
             assert p["description"] in text
         if "options" in p:
             assert "one of: " + " ".join(f"'{o['id']}'" for o in p["options"][:1]) in text
+        if p.get("unit"):
+            assert f"{p['display_name']}, in {p['unit']}" in text, pid
     ranged = next(p for p in desc.values() if "min" in p and p["type"] == "float")
     assert f"range {ranged['min']!r} .. {ranged['max']!r}" in text
     # The class keeps its own documentation.
@@ -40,7 +42,8 @@ def test_help_of_a_python_processor_has_its_docstring_and_declarations():
         """Adds a constant to every voxel."""
         inports = [voxflow.Inport("volume", "Volume", "The data to shift")]
         outports = [voxflow.Outport("volume", "Volume")]
-        properties = [voxflow.FloatProperty("offset", "Offset", 0.5, -10.0, 10.0, description="Added to each value")]
+        properties = [voxflow.FloatProperty("offset", "Offset", 0.5, -10.0, 10.0, description="Added to each value",
+                                            unit="HU")]
 
         def process(self):
             return self.input("volume")
@@ -49,7 +52,8 @@ def test_help_of_a_python_processor_has_its_docstring_and_declarations():
     doc = h.__doc__
     assert "Adds a constant to every voxel." in doc
     assert "volume (Volume): The data to shift" in doc
-    assert "offset (float) = 0.5" in doc and "range -10.0 .. 10.0" in doc and "Added to each value" in doc
+    assert "offset (float) = 0.5" in doc and "Offset, in HU; range -10.0 .. 10.0" in doc and "Added to each value" in doc
+    assert h.describe()["properties"][0]["unit"] == "HU"
 
 
 def test_reprs_say_what_things_are(rc):
