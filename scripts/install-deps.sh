@@ -18,6 +18,7 @@ packages=(
   ffmpeg  # voxflow animate --format mp4|webm|gif (and ffprobe for its tests)
   python3-nibabel python3-pydicom  # peers: tests/python/test_peers.py reads their test data with both
   python3-pil  # pydicom decodes JPEG (baseline) through Pillow: the colour DICOM peer check
+  python3-mypy  # tests/python/test_stubs.py type-checks the generated voxflow .pyi stubs
   libopenmpi-dev openmpi-bin  # mpirun voxflow render --distributed (optional: found at configure time, then built)
 )
 

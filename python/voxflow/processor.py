@@ -45,21 +45,23 @@ class Outport:
 
 
 class _Property:
+    """id, name (default: the id), default, description, unit ("mm", "px",
+    "s": shown by help() and `voxflow processors`)."""
     kind = None
 
-    def __init__(self, id, name=None, default=None, description=""):
-        self.id, self.name, self.default, self.description = id, name or id, default, description
+    def __init__(self, id, name=None, default=None, description="", unit=""):
+        self.id, self.name, self.default, self.description, self.unit = id, name or id, default, description, unit
 
     def spec(self):
-        s = {"kind": self.kind, "id": self.id, "name": self.name, "description": self.description}
+        s = {"kind": self.kind, "id": self.id, "name": self.name, "description": self.description, "unit": self.unit}
         if self.default is not None:
             s["default"] = self.default
         return s
 
 
 class _Ranged(_Property):
-    def __init__(self, id, name, default, min, max, description=""):
-        super().__init__(id, name, default, description)
+    def __init__(self, id, name, default, min, max, description="", unit=""):
+        super().__init__(id, name, default, description, unit)
         self.min, self.max = min, max
 
     def spec(self):
@@ -94,8 +96,8 @@ class OptionProperty(_Property):
     """options: ids, or (id, label) pairs; default: one of the ids (else the first)."""
     kind = "option"
 
-    def __init__(self, id, name, options, default=None, description=""):
-        super().__init__(id, name, default, description)
+    def __init__(self, id, name, options, default=None, description="", unit=""):
+        super().__init__(id, name, default, description, unit)
         self.options = [list(o) if isinstance(o, (tuple, list)) else o for o in options]
 
     def spec(self):
@@ -165,7 +167,10 @@ class Processor:
         # Only reached for names that are not normal attributes: properties.
         native = self.__dict__.get("_native")
         if native is not None and native.has_property(name):
-            return native.get(name)
+            value = native.get(name)
+            if hasattr(value, "_bind"):  # a camera or transfer function: changing it in place sets the property
+                value._bind(lambda v: native.set(name, v), f"{native.id}.{name}")
+            return value
         raise AttributeError(f"{type(self).__name__} has no attribute or property '{name}'")
 
     def __setattr__(self, name, value):
@@ -178,7 +183,10 @@ class Processor:
 
 def register(cls):
     """Registers a voxflow.Processor subclass as a processor type (usable as a
-    class decorator). Raises NetworkError when the type name is taken."""
+    class decorator). Registering a type again (a notebook re-running the
+    cell) replaces the old class, re-creates its processors in open networks
+    and warns (voxflow.VoxflowWarning); a name a C++ module or plugin took
+    raises NetworkError."""
     if not (isinstance(cls, type) and issubclass(cls, Processor)):
         raise TypeError(f"voxflow.register expects a voxflow.Processor subclass, got {cls!r}")
     _voxflow._register_class(cls)
