@@ -7,4 +7,5 @@ target_link_libraries(voxflow_distributed PUBLIC voxflow::core MPI::MPI_CXX)
 
 add_executable(sortlast_mpi_check tests/sortlast_mpi_check.cpp)
 target_link_libraries(sortlast_mpi_check PRIVATE voxflow_distributed)
+target_include_directories(sortlast_mpi_check PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # sortlast_test_layers.h
 # Its test (mpi.sortlast_compositing) is registered in tests/CMakeLists.txt.

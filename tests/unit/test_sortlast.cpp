@@ -9,8 +9,11 @@
 #include "voxflow/sortlast/composite_schedule.h"
 #include "voxflow/sortlast/kd_partition.h"
 #include "voxflow/sortlast/visibility_order.h"
+#include "sortlast_test_layers.h"
 
 using namespace voxflow::sortlast;
+using voxflow::sortlast::test::largestDifference;
+using voxflow::sortlast::test::randomLayers;
 
 namespace {
 
@@ -126,42 +129,12 @@ TEST(SortLastVisibility, OrderMatchesRaysCastFromTwentySixDirections) {
 
 namespace {
 
-// Random layers: each rank paints a random rectangle (some paint nothing).
-std::vector<Layer> randomLayers(int n, glm::ivec2 size, CompositeOp op, std::mt19937& random) {
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  std::vector<Layer> layers;
-  for (int r = 0; r < n; ++r) {
-    Layer l(size, op);
-    if (r % 4 != 3) {  // every fourth rank sees nothing
-      const glm::ivec2 a(random() % size.x, random() % size.y), b(random() % size.x, random() % size.y);
-      for (int y = std::min(a.y, b.y); y <= std::max(a.y, b.y); ++y)
-        for (int x = std::min(a.x, b.x); x <= std::max(a.x, b.x); ++x) {
-          const float alpha = 0.2f + 0.7f * u(random);
-          l.color[l.at(x, y)] = glm::vec4(u(random) * alpha, u(random) * alpha, u(random) * alpha, alpha);
-          l.key[l.at(x, y)] = u(random);
-        }
-    }
-    layers.push_back(std::move(l));
-  }
-  return layers;
-}
-
 // Every pixel composited through all layers in `order`, one after another.
 Layer reference(const std::vector<Layer>& layers, const std::vector<int>& order, CompositeOp op) {
   Layer out(layers[0].size, op);
   Rect all{glm::ivec2(0), out.size};
   for (int r : order) combine(out, cut(layers[r], all), op, false);
   return out;
-}
-
-float largestDifference(const Layer& a, const Layer& b) {
-  float d = 0.0f;
-  for (std::size_t i = 0; i < a.color.size(); ++i) {
-    const glm::vec4 e = glm::abs(a.color[i] - b.color[i]);
-    d = std::max({d, e.r, e.g, e.b, e.a});
-    if (std::isfinite(a.key[i]) || std::isfinite(b.key[i])) d = std::max(d, std::abs(a.key[i] - b.key[i]));
-  }
-  return d;
 }
 
 }  // namespace

@@ -16,42 +16,13 @@
 #include <string>
 
 #include "distributed/mpi_compositor.h"
+#include "sortlast_test_layers.h"
 #include "voxflow/sortlast/visibility_order.h"
 
 using namespace voxflow;
 using namespace voxflow::sortlast;
 
 namespace {
-
-std::vector<Layer> layersFor(int n, glm::ivec2 size, CompositeOp op, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  std::vector<Layer> layers;
-  for (int r = 0; r < n; ++r) {
-    Layer l(size, op);
-    if (r % 3 != 2) {  // every third rank sees nothing
-      const glm::ivec2 a(random() % size.x, random() % size.y), b(random() % size.x, random() % size.y);
-      for (int y = std::min(a.y, b.y); y <= std::max(a.y, b.y); ++y)
-        for (int x = std::min(a.x, b.x); x <= std::max(a.x, b.x); ++x) {
-          const float alpha = 0.2f + 0.7f * u(random);
-          l.color[l.at(x, y)] = glm::vec4(u(random) * alpha, u(random) * alpha, u(random) * alpha, alpha);
-          l.key[l.at(x, y)] = u(random);
-        }
-    }
-    layers.push_back(std::move(l));
-  }
-  return layers;
-}
-
-float difference(const Layer& a, const Layer& b) {
-  float d = 0.0f;
-  for (std::size_t i = 0; i < a.color.size(); ++i) {
-    const glm::vec4 e = glm::abs(a.color[i] - b.color[i]);
-    d = std::max({d, e.r, e.g, e.b, e.a});
-    if (a.key[i] != b.key[i]) d = std::max(d, std::abs(a.key[i] - b.key[i]));
-  }
-  return d;
-}
 
 int bench(glm::ivec2 size, int me, int n) {
   const KdPartition p = partitionVolume({256, 256, 256}, n);
@@ -103,15 +74,16 @@ int main(int argc, char** argv) {
   for (CompositeOp op : {CompositeOp::Over, CompositeOp::Max, CompositeOp::Min, CompositeOp::NearestDepth})
     for (const glm::vec3& eye : eyes)
       for (bool swap : {false, true}) {
-        const auto layers = layersFor(n, size, op, seed++);
+        std::mt19937 random(seed++);
+        const auto layers = test::randomLayers(n, size, op, random, 3);  // every third rank sees nothing
         const std::vector<int> order = frontToBack(p, eye);
         const CompositePlan plan = swap ? planBinarySwap(p, eye, size) : planDirectSend(n, size, order);
         const Layer got = distributed::compositeOverMpi(plan, layers[me], op, MPI_COMM_WORLD);
         if (me != 0) continue;
         Layer inOrder(size, op);
         for (int r : order) combine(inOrder, cut(layers[r], Rect{glm::ivec2(0), size}), op, false);
-        const float vsPlan = difference(got, runPlan(plan, layers, op));
-        const float vsOrder = difference(got, inOrder);
+        const float vsPlan = test::largestDifference(got, runPlan(plan, layers, op));
+        const float vsOrder = test::largestDifference(got, inOrder);
         // The same plan in one process does the same arithmetic in the same order.
         if (vsPlan != 0.0f || vsOrder > 1e-5f) {
           std::printf("FAIL: %d ranks, op %d, %s, eye (%g, %g, %g): differs from runPlan by %g, from in-order by %g\n",
