@@ -38,6 +38,8 @@ voxflow_standard_module(phantoms)
 voxflow_standard_module(volume)
 voxflow_standard_module(perception)
 voxflow_standard_module(geometry LINK ${TINYGLTF_LIBRARY} INCLUDE ${TINYGLTF_INCLUDE_DIR})
+# Label maps; uses the geometry module's surface nets (same library).
+voxflow_standard_module(labels)
 voxflow_standard_module(medical_io LINK gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB
                         INCLUDE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 

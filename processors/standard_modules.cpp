@@ -7,8 +7,9 @@
 namespace voxflow {
 
 std::span<const ModuleEntry* const> standardModules() {
-  static const std::array<const ModuleEntry*, 6> modules{&baseModule(),       &phantomsModule(), &volumeModule(),
-                                                         &perceptionModule(), &geometryModule(), &medicalIoModule()};
+  static const std::array<const ModuleEntry*, 7> modules{&baseModule(),       &phantomsModule(), &volumeModule(),
+                                                         &perceptionModule(), &geometryModule(), &medicalIoModule(),
+                                                         &labelsModule()};
   return modules;  // a table, not state
 }
 

@@ -12,6 +12,8 @@
 //               GeometryRenderer
 //   medical_io  the volume readers: NIfTI (nifticlib), DICOM (GDCM), MetaImage,
 //               Voreen .dat, raw
+//   labels      label maps: LabelRenderer, LabelSliceOverlay, LabelToMesh,
+//               LabelStatistics; the LabelStatistics port kind
 //
 // Applications register them with registerStandardModules(loader, modules):
 // each goes through PluginLoader::registerModule, the path a plugin takes.
@@ -30,6 +32,7 @@ const ModuleEntry& volumeModule();      // volume/module.cpp
 const ModuleEntry& perceptionModule();  // perception/module.cpp
 const ModuleEntry& geometryModule();    // geometry/module.cpp
 const ModuleEntry& medicalIoModule();   // medical_io/module.cpp
+const ModuleEntry& labelsModule();      // labels/module.cpp
 
 // In the order they must be registered (each after the modules it needs).
 std::span<const ModuleEntry* const> standardModules();

@@ -26,7 +26,7 @@ endfunction()
 
 # Unit tests need no GL context; GL tests make a headless EGL context on
 # Mesa llvmpipe and are labelled `gl` so they can be run apart (ctest -L gl).
-set(VOXFLOW_MODULES base phantoms volume perception geometry medical_io)
+set(VOXFLOW_MODULES base phantoms volume perception geometry medical_io labels)
 voxflow_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 # The editor's undo history is plain C++ (no window): its budget is a unit test.
 target_sources(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor/undo_stack.cpp)

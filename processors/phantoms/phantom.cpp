@@ -2,6 +2,7 @@
 
 #include "phantoms/golf_ball.h"
 #include "phantoms/heart.h"
+#include "phantoms/heart_labels.h"
 #include "phantoms/vessels.h"
 
 namespace voxflow {
@@ -11,24 +12,26 @@ std::string_view phantomName(Phantom p) {
     case Phantom::GolfBall: return "golfball";
     case Phantom::Heart: return "heart";
     case Phantom::Vessels: return "vessels";
+    case Phantom::HeartLabels: return "heart-labels";
   }
   return "unknown";
 }
 
 std::optional<Phantom> phantomFromName(std::string_view name) {
-  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels}) {
+  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels, Phantom::HeartLabels}) {
     if (phantomName(p) == name) return p;
   }
   return std::nullopt;
 }
 
-std::string_view phantomNames() { return "golfball, heart, vessels"; }
+std::string_view phantomNames() { return "golfball, heart, vessels, heart-labels"; }
 
 VolumeSequence makePhantom(Phantom p, int size) {
   switch (p) {
     case Phantom::GolfBall: return makeGolfBall(size);
     case Phantom::Heart: return makeHeart(size);
     case Phantom::Vessels: return makeVessels(size);
+    case Phantom::HeartLabels: return makeHeartLabels(size);
   }
   return makeVessels(size);
 }

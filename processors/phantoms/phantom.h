@@ -9,15 +9,16 @@
 
 namespace voxflow {
 
-enum class Phantom { GolfBall, Heart, Vessels };
+enum class Phantom { GolfBall, Heart, Vessels, HeartLabels };
 
-// "golfball", "heart", "vessels".
+// "golfball", "heart", "vessels", "heart-labels".
 std::string_view phantomName(Phantom p);
 std::optional<Phantom> phantomFromName(std::string_view name);
-// The names joined for messages: "golfball, heart, vessels".
+// The names joined for messages: "golfball, heart, vessels, heart-labels".
 std::string_view phantomNames();
 
-// A `size`^3 uint8 phantom with its default geometry (vessels: one step).
+// A `size`^3 uint8 phantom with its default geometry (vessels: one step;
+// heart-labels: label maps, one per heart step).
 // Throws std::invalid_argument for size < 8.
 VolumeSequence makePhantom(Phantom p, int size = 128);
 

@@ -90,8 +90,10 @@ TEST(Plugins, AStandardModuleListsWhatItAddsUnderItsName) {
   registerStandardModules(loader, modules);
   std::vector<std::string> names;
   for (const auto& m : modules.modules()) names.push_back(m.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"base", "phantoms", "volume", "perception", "geometry", "medical_io"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"base", "phantoms", "volume", "perception", "geometry", "medical_io",
+                                               "labels"}));
   EXPECT_EQ(modules.processors().find("RayCaster")->origin, "volume");
+  EXPECT_EQ(modules.processors().find("LabelRenderer")->origin, "labels");
   EXPECT_EQ(modules.processors().find("MotionEdges")->origin, "perception");
   EXPECT_EQ(modules.processors().find("MeshSource")->origin, "geometry");
   EXPECT_TRUE(modules.processors().find("Canvas")->builtIn);

@@ -10,7 +10,8 @@
 //   volume (Volume)            the step chosen by `timestep`
 // Properties:
 //   source        phantom | file | raw
-//   phantom       golfball | heart | vessels      (source = phantom)
+//   phantom       golfball | heart | vessels | heart-labels (the heart's
+//                 tissues as a label map)     (source = phantom)
 //   phantom_size  grid size of the phantom (n^3)
 //   file          the file or folder to read       (source = file or raw)
 //   dicom_series  which series of a DICOM folder: its index in `voxflow info`'s
@@ -83,7 +84,8 @@ class VolumeSource : public Processor {
   OptionProperty source_{"source", "Source", {{"phantom", "Built-in phantom"}, {"file", "File"}, {"raw", "Raw file"}},
                          "phantom"};
   OptionProperty phantom_{"phantom", "Phantom",
-                          {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"}},
+                          {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"},
+                           {"heart-labels", "Beating heart, tissues as labels"}},
                           "golfball"};
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
   FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .mhd .mha .dat .json .raw"};

@@ -1,0 +1,151 @@
+#include "labels/label_renderer/label_renderer.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "volume/raycaster/raycaster.h"
+#include "voxflow/gl/shader_file.h"
+#include "voxflow/gl/shader_sources.h"
+#include "voxflow/gl/volume_textures.h"
+
+namespace voxflow::generated {
+std::span<const voxflow::gl::ShaderFile> standardProcessorShaders();
+}
+
+namespace voxflow {
+namespace {
+
+constexpr glm::ivec2 kDefaultSize{512, 512};
+constexpr int kStylesPerRow = 256;
+
+// The factor from the label texture's sampled value to the stored value
+// (gl/volume_textures.h: uint8 s = v/255, uint16 v/65535, int16 v/32767).
+float rawToLabel(VoxelType type) {
+  switch (type) {
+    case VoxelType::UInt8: return 255.0f;
+    case VoxelType::UInt16: return 65535.0f;
+    case VoxelType::Int16: return 32767.0f;
+    case VoxelType::Float32: break;
+  }
+  throw std::runtime_error("a float volume cannot be a label map");
+}
+
+}  // namespace
+
+const ProcessorInfo LabelRenderer::processorInfo{
+    "LabelRenderer", "Label Renderer", "Rendering",
+    "Renders a label map (segmentation) crisply: each pixel the table colour of the label its ray enters first, "
+    "with per-label visibility, opacity and highlight, never a blend of label values; colour and depth as the "
+    "RayCaster's."};
+
+LabelRenderer::LabelRenderer() : Processor(processorInfo) {
+  addPort(volumeIn_);
+  addPort(imageOut_);
+  for (Property* p : std::initializer_list<Property*>{&camera_, &labelSettings_, &shading_, &contextOpacity_,
+                                                      &earlyTermination_})
+    addProperty(*p);
+  labelSettings_.setDescription(
+      "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}, {\"label\": 7, "
+      "\"opacity\": 0.5, \"highlight\": true}]; keys: label (value or name), visible, opacity, highlight, color");
+}
+
+LabelRenderer::~LabelRenderer() = default;
+
+void LabelRenderer::initializeResources(EvaluationContext& ctx) {
+  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
+    throw std::runtime_error(
+        "LabelRenderer needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`)");
+  if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
+  const std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
+  program_ = gl::Program();
+  program_ = gl::buildProgram(gl::ShaderSources(generated::standardProcessorShaders()), gl::kFullscreenVertexShader,
+                              "labels/label_renderer/label_renderer.frag", defines);
+}
+
+void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
+  const std::string where = "LabelRenderer 'label_settings'";
+  const bool sameVolume = stylesVolume_.lock() == volume;
+  if (sameVolume && styleTexture_ && stylesSettings_ == labelSettings_.get() &&
+      stylesContext_ == contextOpacity_.get())
+    return;
+  if (!sameVolume) present_ = LabelStyles::presentLabels(*volume, where);
+  styles_ = LabelStyles(present_, labelSettings_.get(), where);
+  // One texel per value up to the largest: rgb colour, a the opacity drawn.
+  const int rows = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
+  std::vector<glm::vec4> texels(static_cast<std::size_t>(rows) * kStylesPerRow, glm::vec4(0.0f));
+  for (const LabelStyle& s : styles_.styles())
+    texels[s.value] = glm::vec4(s.color, styles_.effectiveOpacity(s, contextOpacity_.get()));
+  if (!styleTexture_ || styleTexture_.size().y != rows) {
+    styleTexture_ = gl::Texture::create2D(GL_RGBA32F, {kStylesPerRow, rows});
+    styleTexture_.setFilter(GL_NEAREST, GL_NEAREST);
+    styleTexture_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  styleTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(texels));
+  stylesVolume_ = volume;
+  stylesSettings_ = labelSettings_.get();
+  stylesContext_ = contextOpacity_.get();
+}
+
+void LabelRenderer::process(EvaluationContext& ctx) {
+  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
+    throw std::runtime_error("LabelRenderer needs an OpenGL context (none was given)");
+  const std::shared_ptr<const Volume> volume = volumeIn_.data();
+  if (!volume) throw std::runtime_error("no volume");
+  if (!volume->isLabelMap())
+    throw std::runtime_error(
+        "LabelRenderer: the volume is not a label map (no label table); use a RayCaster for intensities");
+  const float toLabel = rawToLabel(volume->voxelType());
+  updateStyles(volume);
+
+  glm::ivec2 size = imageOut_.requestedSize();
+  if (size.x <= 0 || size.y <= 0) size = kDefaultSize;
+  // 32-bit float colour: a table colour reaches the image exactly.
+  if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y, GL_RGBA32F);
+
+  const Camera camera = camera_.get();
+  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
+  const float tanHalf = std::tan(glm::radians(camera.fovY) * 0.5f);
+  const glm::vec3 forward = camera.forward();
+  const glm::vec3 right = camera.right();
+  const glm::vec3 up = glm::cross(right, forward);
+  const glm::mat4 modelToWorld = volume->modelToWorld();
+  // The RayCaster's depth range, so that both renderers' depths compare.
+  const glm::vec2 range = RayCaster::depthRange(camera, modelToWorld);
+
+  const gl::Texture& texture = ctx.volumeTextures->get(volume);
+  const gl::Program& p = program_;
+  texture.bind(0);
+  styleTexture_.bind(1);
+  p.setSampler("labels", 0);
+  p.setSampler("styles", 1);
+  p.setUniform("rawToLabel", toLabel);
+  p.setUniform("maxValue", static_cast<int>(styles_.maxValue()));
+  p.setUniform("dims", volume->dimensions());
+  p.setUniform("normalToWorld", glm::inverseTranspose(glm::mat3(modelToWorld)));
+  p.setUniform("eye", camera.eye);
+  p.setUniform("camForward", forward);
+  p.setUniform("camRight", right);
+  p.setUniform("camUp", up);
+  p.setUniform("tanHalfFov", glm::vec2(tanHalf * aspect, tanHalf));
+  p.setUniform("nearFarPlane", glm::vec2(camera.nearPlane, camera.farPlane));
+  p.setUniform("worldToModel", glm::inverse(modelToWorld));
+  p.setUniform("depthRange", range);
+  p.setUniform("earlyTermination", earlyTermination_.get());
+
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  target_->clear(glm::vec4(0.0f), 1.0f);
+  target_->bind();
+  pass_->draw(p);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  auto image = std::make_shared<Image>(target_->readImage());
+  image->setDepthRange(range);
+  imageOut_.setData(std::move(image));
+}
+
+}  // namespace voxflow

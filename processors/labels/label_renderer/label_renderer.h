@@ -1,0 +1,101 @@
+#pragma once
+// LabelRenderer: renders a label map (a segmentation) crisply in the
+// RayCaster's world: each pixel shows the label of the voxels its ray
+// crosses, in the label's table colour, never a blend of two labels' values
+// (the label values are categories: label 1 next to 3 is not 2).
+//
+// Inports:
+//   volume (Volume)  a label map (Volume::labels() set); anything else is the
+//                    error status
+// Outports:
+//   image (Image)    premultiplied RGBA + linear normalised depth, as the
+//                    RayCaster's (the same camera, depth range and size
+//                    rules), so that it composites with the RayCaster, the
+//                    GeometryRenderer and the depth techniques downstream.
+//                    Background: colour (0,0,0,0), depth exactly 1.
+//
+// Properties:
+//   camera           CameraProperty, default Camera{} (the RayCaster's); the
+//                    canvas's mouse drives its trackball
+//   label_settings   string, a JSON list of per-label overrides (visible,
+//                    opacity, highlight, color): labels/label_styles.h
+//   shading          option phong | none, default phong: headlight Phong of
+//                    the voxel face the ray enters by (crisp voxels look like
+//                    voxels). With none, every covered pixel is exactly the
+//                    table colour (times opacity over what is behind it).
+//   context_opacity  float 0..1, default 0.15: while any label is
+//                    highlighted, the others are drawn at this fraction of
+//                    their opacity, so the highlighted ones show through them
+//   early_termination float 0.5..1, default 0.99: a ray stops when its
+//                    accumulated opacity reaches this
+//
+// Algorithm: the ray is built exactly as the RayCaster builds it (camera
+// frame, slab test against the unit cube, near and far plane; the depth
+// range is RayCaster::depthRange) and walks the voxel grid cell by cell
+// (Amanatides and Woo's traversal), so it visits every voxel it crosses and
+// no sample falls between two voxels: the picture has no "wood grain" and
+// no label is missed however thin. Each time the ray enters a run of voxels
+// of a new label whose opacity is above 0, that label's colour is composited
+// front to back with its opacity (a label is a surface, not a fog: its
+// opacity does not depend on how far the ray travels through it). The depth
+// is where the first drawn label is entered.
+//
+// The label colours live in a small 2D texture (256 values per row), read
+// with texelFetch; a change of label_settings re-uploads only that. Needs an
+// OpenGL 4.5 context; without one the status is the error "LabelRenderer
+// needs an OpenGL context ...".
+#include <memory>
+
+#include "voxflow/gl/fullscreen_pass.h"
+#include "voxflow/gl/program.h"
+#include "voxflow/gl/render_target.h"
+#include "voxflow/gl/texture.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/ports/image_port.h"
+#include "voxflow/ports/volume_port.h"
+#include "voxflow/properties/camera_property.h"
+#include "voxflow/properties/numeric_property.h"
+#include "voxflow/properties/option_property.h"
+#include "voxflow/properties/string_property.h"
+#include "labels/label_styles.h"
+
+namespace voxflow {
+
+class LabelRenderer : public Processor {
+ public:
+  static const ProcessorInfo processorInfo;
+  LabelRenderer();
+  ~LabelRenderer() override;
+
+  // The styles the last picture used (for tests and the legend).
+  const LabelStyles& styles() const { return styles_; }
+
+ protected:
+  void initializeResources(EvaluationContext& ctx) override;
+  void process(EvaluationContext& ctx) override;
+
+ private:
+  void updateStyles(const std::shared_ptr<const Volume>& volume);
+
+  VolumeInport volumeIn_{"volume", "The label map to render"};
+  ImageOutport imageOut_{"image", "Premultiplied colour and linear depth"};
+  CameraProperty camera_{"camera", "Camera", Camera{}};
+  StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
+  OptionProperty shading_{"shading", "Shading", {{"phong", "Phong (voxel faces)"}, {"none", "None (table colours)"}},
+                          "phong", InvalidationLevel::InvalidResources};
+  FloatProperty contextOpacity_{"context_opacity", "Opacity of the others while highlighting", 0.15f, 0.0f, 1.0f};
+  FloatProperty earlyTermination_{"early_termination", "Early ray termination opacity", 0.99f, 0.5f, 1.0f};
+
+  std::unique_ptr<gl::FullscreenPass> pass_;
+  gl::Program program_;
+  std::unique_ptr<gl::RenderTarget> target_;
+  gl::Texture styleTexture_;
+  // What styleTexture_ holds: for this volume, settings and context opacity.
+  std::weak_ptr<const Volume> stylesVolume_;
+  std::string stylesSettings_;
+  float stylesContext_ = -1.0f;
+  LabelTable present_;  // the volume's labels (LabelStyles::presentLabels)
+  LabelStyles styles_;
+};
+
+}  // namespace voxflow

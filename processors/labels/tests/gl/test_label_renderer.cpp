@@ -1,0 +1,208 @@
+// LabelRenderer pictures measured against what they show: with shading off
+// every pixel is exactly a table colour or the background, also where two
+// labels meet and from an oblique view (a RayCaster would blend 1 and 3
+// into a 2 there); hiding a label removes its colour from the picture and
+// shows what it hid; opacity and highlight scale exactly; the first hit's
+// depth is the RayCaster's convention; a volume without labels is refused.
+#include <gmock/gmock.h>
+
+#include <map>
+#include <set>
+
+#include "base/canvas/canvas.h"
+#include "labels/label_renderer/label_renderer.h"
+#include "labels/tests/label_volumes.h"
+#include "phantoms/heart_labels.h"
+#include "volume/raycaster/raycaster.h"
+#include "voxflow/gl/egl_context.h"
+#include "voxflow/gl/volume_textures.h"
+#include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/network.h"
+
+namespace voxflow::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+const glm::vec3 kRed(0.9f, 0.1f, 0.1f), kBlue(0.1f, 0.2f, 0.9f);
+
+// A 16^3 block of 1 mm voxels in a 32^3 grid (world -8..8 mm on each axis):
+// label 1 on its -x half, label 3 on its +x half.
+std::shared_ptr<Volume> twoHalves() {
+  return labelMap(glm::ivec3(32), glm::vec3(1.0f), {namedLabel(1, "left", kRed), namedLabel(3, "right", kBlue)},
+                  [](int x, int y, int z) {
+                    const bool in = x >= 8 && x < 24 && y >= 8 && y < 24 && z >= 8 && z < 24;
+                    return !in ? 0 : x < 16 ? 1 : 3;
+                  });
+}
+
+Camera lookingFrom(glm::vec3 eye) {
+  Camera c;
+  c.eye = eye;
+  c.center = glm::vec3(0.0f);
+  c.fovY = 12.0f;
+  c.farPlane = 2000.0f;
+  return c;
+}
+
+class LabelRendererGl : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    context_ = gl::createHeadlessContext();
+    ctx_.gl = context_.get();
+    ctx_.volumeTextures = &textures_;
+  }
+  void TearDown() override {
+    net_.reset();
+    textures_.clear();
+  }
+  void build(std::shared_ptr<const Volume> volume, int size) {
+    net_ = std::make_unique<Network>();
+    net_->add(std::make_unique<GivenLabels>(std::move(volume)), "source");
+    renderer_ = static_cast<LabelRenderer*>(&net_->add(std::make_unique<LabelRenderer>(), "labels"));
+    auto& canvas = static_cast<Canvas&>(net_->add(std::make_unique<Canvas>(), "canvas"));
+    net_->connect("source.volume", "labels.volume");
+    net_->connect("labels.image", "canvas.image");
+    canvas.setSize({size, size});
+    evaluator_ = std::make_unique<Evaluator>(*net_);
+    set("shading", "none");
+  }
+  void set(const std::string& id, const nlohmann::json& value) {
+    auto err = renderer_->property(id)->fromJson(value);
+    ASSERT_FALSE(err.has_value()) << id << ": " << *err;
+  }
+  const Image& render() {
+    evaluator_->evaluate(ctx_);
+    EXPECT_TRUE(renderer_->status().isReady()) << renderer_->status().toString();
+    static const Image kNone;
+    const auto* out = static_cast<ImageOutport*>(renderer_->outport("image"));
+    return out->data() ? *out->data() : kNone;
+  }
+  // Pixels per colour; fails on any pixel that is neither the background
+  // nor exactly one of `colours` (opaque).
+  std::map<int, int> countColours(const Image& image, const std::vector<glm::vec3>& colours) {
+    std::map<int, int> counts;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const glm::vec4 c = image.color(x, y);
+        if (c == glm::vec4(0.0f)) {
+          EXPECT_EQ(image.depth(x, y), 1.0f) << x << "," << y;
+          ++counts[-1];
+          continue;
+        }
+        int which = -1;
+        for (std::size_t i = 0; i < colours.size(); ++i)
+          if (c == glm::vec4(colours[i], 1.0f)) which = static_cast<int>(i);
+        EXPECT_GE(which, 0) << "pixel " << x << "," << y << " is (" << c.r << ", " << c.g << ", " << c.b << ", "
+                            << c.a << "), no table colour";
+        if (which < 0) return counts;
+        EXPECT_LT(image.depth(x, y), 1.0f);
+        ++counts[which];
+      }
+    return counts;
+  }
+
+  std::unique_ptr<gl::Context> context_;
+  gl::VolumeTextures textures_;
+  EvaluationContext ctx_;
+  std::unique_ptr<Network> net_;
+  std::unique_ptr<Evaluator> evaluator_;
+  LabelRenderer* renderer_ = nullptr;
+};
+
+TEST_F(LabelRendererGl, EveryPixelIsATableColourOrBackgroundAlsoWhereLabelsMeet) {
+  build(twoHalves(), 64);
+  for (const glm::vec3 eye : {glm::vec3(0, 0, 200), glm::vec3(120, 90, 150), glm::vec3(-60, -150, -110)}) {
+    set("camera", lookingFrom(eye));
+    const auto counts = countColours(render(), {kRed, kBlue});
+    EXPECT_GT(counts.count(0) ? counts.at(0) : 0, 200) << "red half, eye " << eye.x;
+    EXPECT_GT(counts.count(1) ? counts.at(1) : 0, 200) << "blue half, eye " << eye.x;
+    EXPECT_GT(counts.count(-1) ? counts.at(-1) : 0, 500) << "background around the block";
+  }
+  // From the front, the left half of the block is red and the right blue.
+  set("camera", lookingFrom({0, 0, 200}));
+  const Image& image = render();
+  EXPECT_EQ(image.color(24, 32), glm::vec4(kRed, 1.0f));
+  EXPECT_EQ(image.color(40, 32), glm::vec4(kBlue, 1.0f));
+}
+
+TEST_F(LabelRendererGl, FirstHitDepthIsTheRayCastersConvention) {
+  build(twoHalves(), 63);  // odd: a pixel centre on the axis
+  const Camera camera = lookingFrom({0, 0, 200});
+  set("camera", camera);
+  const Image& image = render();
+  const glm::vec2 range = RayCaster::depthRange(camera, twoHalves()->modelToWorld());
+  EXPECT_EQ(image.depthRange(), range);
+  // The block's front face is at z = 8 mm: 192 mm from the eye on the axis.
+  EXPECT_NEAR(image.worldDepth(image.depth(31, 31)), 192.0f, 1e-3f);
+}
+
+TEST_F(LabelRendererGl, HidingALabelRemovesItsColourAndShowsWhatItHid) {
+  const auto heart = makeHeartLabels(48).step(0);
+  const LabelTable& table = *heart->labels();
+  std::vector<glm::vec3> colours;
+  for (const Label& l : table.labels()) colours.push_back(glm::vec3(l.color));
+  auto index = [&](const char* name) {
+    for (std::size_t i = 0; i < table.size(); ++i)
+      if (table.labels()[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  build(heart, 96);
+  set("camera", lookingFrom({0, 0, 1800}));  // the 360 mm torso from the front
+  auto counts = countColours(render(), colours);
+  EXPECT_GT(counts[index("body")], 1000) << "the torso hides everything inside";
+  EXPECT_EQ(counts[index("myocardium")], 0);
+
+  set("label_settings", R"([{"label": "body", "visible": false}])");
+  counts = countColours(render(), colours);
+  EXPECT_EQ(counts[index("body")], 0) << "hidden";
+  EXPECT_GT(counts[index("myocardium")], 50) << "the heart shows once the body is hidden";
+  EXPECT_GT(counts[index("lung")], 50);
+
+  set("label_settings", R"([{"label": "body", "visible": false}, {"label": "myocardium", "visible": false}])");
+  counts = countColours(render(), colours);
+  EXPECT_EQ(counts[index("myocardium")], 0) << "hidden";
+  EXPECT_GT(counts[index("blood")], 50) << "the ventricles' blood shows without their walls";
+}
+
+TEST_F(LabelRendererGl, OpacityAndHighlightScaleTheLabelsExactly) {
+  build(twoHalves(), 64);
+  set("camera", lookingFrom({0, 0, 200}));
+  set("label_settings", R"([{"label": 3, "opacity": 0.5}])");
+  const Image& image = render();
+  EXPECT_EQ(image.color(40, 32), glm::vec4(kBlue * 0.5f, 0.5f)) << "nothing behind the right half";
+  EXPECT_EQ(image.color(24, 32), glm::vec4(kRed, 1.0f));
+  // Highlighting the left half dims the right to context_opacity.
+  set("label_settings", R"([{"label": "left", "highlight": true}])");
+  set("context_opacity", 0.25);
+  const Image& highlighted = render();
+  EXPECT_EQ(highlighted.color(24, 32), glm::vec4(kRed, 1.0f));
+  EXPECT_EQ(highlighted.color(40, 32), glm::vec4(kBlue * 0.25f, 0.25f));
+}
+
+TEST_F(LabelRendererGl, ShadingKeepsEachLabelsHueAndAVolumeWithoutLabelsIsRefused) {
+  build(twoHalves(), 64);
+  set("shading", "phong");
+  set("camera", lookingFrom({120, 90, 150}));
+  const Image& image = render();
+  std::set<std::pair<float, float>> shades;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      if (image.depth(x, y) < 1.0f) shades.insert({image.color(x, y).r, image.color(x, y).b});
+  EXPECT_GE(shades.size(), 4u) << "faces facing the light differently are lit differently";
+
+  net_ = std::make_unique<Network>();
+  net_->add(std::make_unique<GivenLabels>(
+                std::make_shared<Volume>(glm::ivec3(4), VoxelType::UInt8, std::vector<std::byte>(64))),
+            "source");
+  auto& renderer = net_->add(std::make_unique<LabelRenderer>(), "labels");
+  auto& canvas = net_->add(std::make_unique<Canvas>(), "canvas");
+  net_->connect("source.volume", "labels.volume");
+  net_->connect("labels.image", "canvas.image");
+  (void)canvas;
+  Evaluator(*net_).evaluate(ctx_);
+  EXPECT_THAT(renderer.status().toString(), HasSubstr("not a label map"));
+}
+
+}  // namespace
+}  // namespace voxflow::test

@@ -1,0 +1,61 @@
+#pragma once
+// Label maps of known geometry for the labels module's tests (a sphere, a
+// box, neighbouring boxes), built voxel by voxel, and a processor that hands
+// one out.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "voxflow/data/volume.h"
+#include "voxflow/graph/processor.h"
+#include "voxflow/ports/volume_port.h"
+
+namespace voxflow::test {
+
+inline Label namedLabel(std::uint32_t value, const char* name, glm::vec3 rgb) {
+  Label l;
+  l.value = value;
+  l.name = name;
+  l.color = glm::vec4(rgb, 1.0f);
+  return l;
+}
+
+// A uint8 label map of `dims` whose voxel (x, y, z) holds f(x, y, z), with `table`.
+template <class F>
+std::shared_ptr<Volume> labelMap(glm::ivec3 dims, glm::vec3 spacing, std::vector<Label> table, F f) {
+  std::vector<std::byte> bytes(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+  std::size_t i = 0;
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x) bytes[i++] = static_cast<std::byte>(f(x, y, z));
+  auto v = std::make_shared<Volume>(dims, VoxelType::UInt8, std::move(bytes), spacing);
+  v->setLabels(std::make_shared<const LabelTable>(std::move(table)));
+  return v;
+}
+
+// Label 1 where the voxel centre lies within `radius` voxels of the grid's centre.
+inline std::shared_ptr<Volume> labelSphere(int n, float radius, glm::vec3 spacing = glm::vec3(1.0f)) {
+  const glm::vec3 c(0.5f * (n - 1));
+  return labelMap(glm::ivec3(n), spacing, {namedLabel(1, "sphere", {0.9f, 0.2f, 0.1f})}, [&](int x, int y, int z) {
+    return glm::length(glm::vec3(x, y, z) - c) <= radius ? 1 : 0;
+  });
+}
+
+// Emits a fixed volume.
+class GivenLabels : public Processor {
+ public:
+  static inline const ProcessorInfo processorInfo{"GivenLabels", "Given labels", "Test", "Emits a given volume."};
+  explicit GivenLabels(std::shared_ptr<const Volume> v) : Processor(processorInfo), volume(std::move(v)) {
+    addPort(out);
+  }
+  std::shared_ptr<const Volume> volume;
+  VolumeOutport out{"volume"};
+
+ protected:
+  void process(EvaluationContext&) override { out.setData(volume); }
+};
+
+}  // namespace voxflow::test
