@@ -31,6 +31,39 @@ vec4 styleOf(int value) {
   return value < 0 || value > maxValue ? vec4(0.0) : texelFetch(styles, ivec2(value & 255, value >> 8), 0);
 }
 
+#if defined(SHADING_PHONG)
+// 1 where voxel p (index space) holds `value`, 0 elsewhere and outside.
+float inside(ivec3 p, int value) {
+  bool within = all(greaterThanEqual(p, ivec3(0))) && all(lessThan(p, dims));
+  return within && labelAt(p) == value ? 1.0 : 0.0;
+}
+
+// The outward normal (world) of the label `value` at voxel v: minus the
+// Sobel gradient of its indicator over the 3x3x3 voxels around v, so that
+// a gently curved organ is lit smoothly rather than terrace by terrace (a
+// face normal would light a terrace's thin side faces only by the ambient
+// term, dark lines across the surface). Where the indicator has no
+// gradient that faces the viewer (a one-voxel-thin label, a corner), the
+// face the ray entered by: faceNormal.
+vec3 labelNormal(ivec3 v, int value, vec3 faceNormal, vec3 dir) {
+  vec3 g = vec3(0.0);
+  for (int c = -1; c <= 1; ++c) {
+    for (int b = -1; b <= 1; ++b) {
+      float w = (c == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0);
+      g.x += w * (inside(v + ivec3(1, b, c), value) - inside(v + ivec3(-1, b, c), value));
+      g.y += w * (inside(v + ivec3(b, 1, c), value) - inside(v + ivec3(b, -1, c), value));
+      g.z += w * (inside(v + ivec3(b, c, 1), value) - inside(v + ivec3(b, c, -1), value));
+    }
+  }
+  // Index gradient -> model gradient (x dims) -> world (inverse transpose).
+  vec3 n = normalToWorld * (-g * vec3(dims));
+  float len = length(n);
+  if (len < 1e-6) return faceNormal;
+  n /= len;
+  return dot(n, -dir) > 0.05 ? n : faceNormal;
+}
+#endif
+
 float normalizedDepth(float t) {
   return clamp((t - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
 }
@@ -91,6 +124,9 @@ void main() {
           m[axis] = -float(stepDir[axis]);
           n = normalize(normalToWorld * m);
         }
+#if defined(SHADING_PHONG)
+        n = labelNormal(v, value, n, dir);
+#endif
         vec3 c = shadeSurface(s.rgb, n, L, H);
         acc += (1.0 - acc.a) * vec4(c * s.a, s.a);
         if (tHit < 0.0) tHit = t;

@@ -19,9 +19,13 @@
 //                    canvas's mouse drives its trackball
 //   label_settings   string, a JSON list of per-label overrides (visible,
 //                    opacity, highlight, color): labels/label_styles.h
-//   shading          option phong | none, default phong: headlight Phong of
-//                    the voxel face the ray enters by (crisp voxels look like
-//                    voxels). With none, every covered pixel is exactly the
+//   shading          option phong | none, default phong: headlight Phong
+//                    (the RayCaster's) with the normal of the label's voxels
+//                    around the hit (the Sobel gradient of "is this label"
+//                    over 3x3x3 voxels: smooth light on curved organs, the
+//                    colour itself still the voxel's label), or the entered
+//                    voxel face where that gradient does not face the
+//                    viewer. With none, every covered pixel is exactly the
 //                    table colour (times opacity over what is behind it).
 //   context_opacity  float 0..1, default 0.15: while any label is
 //                    highlighted, the others are drawn at this fraction of
