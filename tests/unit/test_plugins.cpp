@@ -41,8 +41,8 @@ TEST(Plugins, TheExamplePluginLoadsAtRunTimeAndItsProcessorWorks) {
   auto& inv = net.add(std::move(proc), "invert");
   auto& canvas = net.add(registry.create("Canvas"), "canvas");
   EXPECT_NO_THROW(net.connect(*inv.outport("image"), *canvas.inport("image")));
-  // Six standard modules, then the plugin's.
-  ASSERT_EQ(registryModules.modules().size(), 7u);
+  // Seven standard modules, then the plugin's.
+  ASSERT_EQ(registryModules.modules().size(), 8u);
   EXPECT_EQ(registryModules.modules().back().name, "example");
   EXPECT_EQ(registryModules.modules().back().file.filename(), "libvoxflow-example-plugin.so");
 }
