@@ -33,19 +33,51 @@ float rawToLabel(VoxelType type) {
   throw std::runtime_error("a float volume cannot be a label map");
 }
 
+// Per voxel, the share of its 3x3x3 neighbourhood (Gaussian weights, sigma
+// one voxel; beyond the volume counts as another label) that holds its own
+// label, as bytes: the smooth surface's occupancies (label_renderer.frag).
+std::vector<std::uint8_t> ownLabelConfidence(const Volume& volume) {
+  const glm::ivec3 n = volume.dimensions();
+  std::vector<std::uint32_t> labels(volume.voxelCount());
+  std::size_t i = 0;
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x) labels[i++] = static_cast<std::uint32_t>(volume.valueAt(x, y, z));
+  float weights[27];
+  float total = 0.0f;
+  for (int k = 0; k < 27; ++k) {
+    const int dx = k % 3 - 1, dy = (k / 3) % 3 - 1, dz = k / 9 - 1;
+    total += weights[k] = std::exp(-0.5f * static_cast<float>(dx * dx + dy * dy + dz * dz));
+  }
+  std::vector<std::uint8_t> out(labels.size());
+  i = 0;
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x, ++i) {
+        float same = 0.0f;
+        for (int k = 0; k < 27; ++k) {
+          const int qx = x + k % 3 - 1, qy = y + (k / 3) % 3 - 1, qz = z + k / 9 - 1;
+          if (qx < 0 || qy < 0 || qz < 0 || qx >= n.x || qy >= n.y || qz >= n.z) continue;
+          if (labels[(static_cast<std::size_t>(qz) * n.y + qy) * n.x + qx] == labels[i]) same += weights[k];
+        }
+        out[i] = static_cast<std::uint8_t>(std::lround(255.0f * same / total));
+      }
+  return out;
+}
+
 }  // namespace
 
 const ProcessorInfo LabelRenderer::processorInfo{
     "LabelRenderer", "Label Renderer", "Rendering",
-    "Renders a label map (segmentation) crisply: each pixel the table colour of the label its ray enters first, "
-    "with per-label visibility, opacity and highlight, never a blend of label values; colour and depth as the "
-    "RayCaster's."};
+    "Renders a label map (segmentation), crisp (voxels) or smooth (a sub-voxel surface per label): each pixel the "
+    "table colour of the label its ray enters first, with per-label visibility, opacity and highlight, never a blend "
+    "of label values; colour and depth as the RayCaster's."};
 
 LabelRenderer::LabelRenderer() : Processor(processorInfo) {
   addPort(volumeIn_);
   addPort(imageOut_);
-  for (Property* p : std::initializer_list<Property*>{&camera_, &labelSettings_, &shading_, &contextOpacity_,
-                                                      &earlyTermination_})
+  for (Property* p : std::initializer_list<Property*>{&camera_, &labelSettings_, &shading_, &surface_,
+                                                      &samplingRate_, &contextOpacity_, &earlyTermination_})
     addProperty(*p);
   labelSettings_.setDescription(
       "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}, {\"label\": 7, "
@@ -59,7 +91,8 @@ void LabelRenderer::initializeResources(EvaluationContext& ctx) {
     throw std::runtime_error(
         "LabelRenderer needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`)");
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
-  const std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
+  std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
+  if (surface_.is("smooth")) defines.push_back("SMOOTH");
   program_ = gl::Program();
   program_ = gl::buildProgram(gl::ShaderSources(generated::standardProcessorShaders()), gl::kFullscreenVertexShader,
                               "labels/label_renderer/label_renderer.frag", defines);
@@ -115,8 +148,23 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   // The RayCaster's depth range, so that both renderers' depths compare.
   const glm::vec2 range = RayCaster::depthRange(camera, modelToWorld);
 
-  const gl::Texture& texture = ctx.volumeTextures->get(volume);
   const gl::Program& p = program_;
+  if (surface_.is("smooth")) {
+    // Made once per volume and kept with its texture (shared by every
+    // LabelRenderer that shows it smooth).
+    const gl::Texture& confidence =
+        ctx.volumeTextures->derived(volume, "labels/label_renderer/confidence", [&](const gl::Texture&) {
+          gl::Texture t = gl::Texture::create3D(GL_R8, volume->dimensions());
+          t.setFilter(GL_NEAREST, GL_NEAREST);
+          t.setWrap(GL_CLAMP_TO_EDGE);
+          t.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(ownLabelConfidence(*volume)));
+          return t;
+        });
+    confidence.bind(2);
+    p.setSampler("confidence", 2);
+  }
+  // The label texture last: a derived texture made above may evict others (the budget).
+  const gl::Texture& texture = ctx.volumeTextures->get(volume);
   texture.bind(0);
   styleTexture_.bind(1);
   p.setSampler("labels", 0);
@@ -134,6 +182,7 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   p.setUniform("worldToModel", glm::inverse(modelToWorld));
   p.setUniform("depthRange", range);
   p.setUniform("earlyTermination", earlyTermination_.get());
+  p.setUniform("stepLength", RayCaster::stepLength(modelToWorld, volume->dimensions(), samplingRate_.get()));
 
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);

@@ -1,7 +1,8 @@
 // labels/label_renderer/label_renderer.frag: one ray per pixel through a
 // label map, voxel by voxel (label_renderer.h). Drawn by a FullscreenPass.
 // Defines: SHADING_PHONG or SHADING_NONE (shadeSurface, from the
-// RayCaster's shading.glsl, so both renderers light alike).
+// RayCaster's shading.glsl, so both renderers light alike); SMOOTH for the
+// sub-voxel surfaces (label_renderer.h, "surface").
 #include "volume/raycaster/shading.glsl"
 
 in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
@@ -24,6 +25,13 @@ uniform vec2 nearFarPlane;
 uniform mat4 worldToModel;
 uniform vec2 depthRange;    // world distances of depth 0 and depth 1
 uniform float earlyTermination;
+uniform float stepLength;  // SMOOTH: world distance between samples
+#if defined(SMOOTH)
+// Per voxel, how much of its 3x3x3 Gaussian neighbourhood holds its own
+// label (1 deep inside a label, about 0.73 beside a flat boundary, less at
+// edges and corners): the smoothed indicator of the voxel's own label.
+uniform sampler3D confidence;
+#endif
 
 int labelAt(ivec3 v) { return int(texelFetch(labels, v, 0).r * rawToLabel + 0.5); }
 
@@ -64,6 +72,67 @@ vec3 labelNormal(ivec3 v, int value, vec3 faceNormal, vec3 dir) {
 }
 #endif
 
+#if defined(SMOOTH)
+// The smoothed occupancy of label `value` at voxel q: its own label's
+// confidence c where q holds `value`, else 1 - c (the part of q's
+// neighbourhood that is not q's label); 0 beyond the volume. Between two
+// labels the occupancies sum to 1, so their boundary is where each is 0.5.
+float occupancyOfVoxel(ivec3 q, int value) {
+  bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
+  if (!within) return 0.0;
+  float c = texelFetch(confidence, q, 0).r;
+  return labelAt(q) == value ? c : 1.0 - c;
+}
+
+float trilinearWeight(int c, vec3 f) {
+  return ((c & 1) != 0 ? f.x : 1.0 - f.x) * ((c & 2) != 0 ? f.y : 1.0 - f.y) * ((c & 4) != 0 ? f.z : 1.0 - f.z);
+}
+
+// The label that wins at u (voxel index coordinates, voxel centre i at i):
+// among the labels of the 8 voxels around u, the one whose occupancy,
+// interpolated trilinearly, is the largest. Beyond the volume is a label of
+// its own (-1, drawn as nothing, confidence 1), so a label at the border is
+// closed. Labels are never blended: only where
+// the winner changes is interpolated, and that is a smooth surface through
+// the smoothed occupancies rather than a cube face.
+int winnerAt(vec3 u) {
+  vec3 b = floor(u);
+  vec3 f = u - b;
+  ivec3 i0 = ivec3(b);
+  int l[8];
+  float w[8];
+  float c[8];
+  for (int k = 0; k < 8; ++k) {
+    ivec3 q = i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+    bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
+    l[k] = within ? labelAt(q) : -1;
+    c[k] = within ? texelFetch(confidence, q, 0).r : 1.0;
+    w[k] = trilinearWeight(k, f);
+  }
+  int best = -1;
+  float bestOccupancy = -1.0;
+  for (int i = 0; i < 8; ++i) {
+    float occupancy = 0.0;
+    for (int j = 0; j < 8; ++j) occupancy += w[j] * (l[j] == l[i] ? c[j] : 1.0 - c[j]);
+    if (occupancy > bestOccupancy) {
+      bestOccupancy = occupancy;
+      best = l[i];
+    }
+  }
+  return best;
+}
+
+// The trilinear occupancy of `value` at u.
+float occupancyAt(vec3 u, int value) {
+  vec3 b = floor(u);
+  vec3 f = u - b;
+  ivec3 i0 = ivec3(b);
+  float sum = 0.0;
+  for (int k = 0; k < 8; ++k) sum += trilinearWeight(k, f) * occupancyOfVoxel(i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1), value);
+  return sum;
+}
+#endif
+
 float normalizedDepth(float t) {
   return clamp((t - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
 }
@@ -91,6 +160,57 @@ void main() {
   outDepth = 1.0;
   if (!(tExit > tEnter)) return;
 
+  vec3 L = normalize(-camForward + 0.35 * camUp - 0.25 * camRight);
+  vec3 H = normalize(L - dir);
+  vec4 acc = vec4(0.0);
+  float tHit = -1.0;
+#if defined(SMOOTH)
+  // Samples every stepLength from half a step in; where the winning label
+  // changes to one that is drawn, the change is found by bisection between
+  // the two samples (8 halvings: 1/256 of a step) and the label composited
+  // there, lit by the gradient of its occupancy.
+  vec3 fdims = vec3(dims);
+  int current = -1;
+  float span = tExit - tEnter;
+  int steps = int(ceil(span / stepLength));
+  float tPrev = tEnter;
+  for (int i = 0; i < steps; ++i) {
+    float t = min(tEnter + (float(i) + 0.5) * stepLength, tExit);
+    vec3 u = (o + t * d) * fdims - 0.5;
+    int value = winnerAt(u);
+    if (value != current) {
+      vec4 s = styleOf(value);
+      if (s.a > 0.0) {
+        float lo = tPrev, hi = t;
+        for (int k = 0; k < 8; ++k) {
+          float mid = 0.5 * (lo + hi);
+          bool reached = winnerAt((o + mid * d) * fdims - 0.5) == value;
+          lo = reached ? lo : mid;
+          hi = reached ? mid : hi;
+        }
+        float tSurface = hi;  // tEnter where the ray enters the cube inside the label
+        vec3 n = -dir;
+#if defined(SHADING_PHONG)
+        vec3 us = (o + tSurface * d) * fdims - 0.5;
+        vec3 g = vec3(occupancyAt(us + vec3(0.5, 0, 0), value) - occupancyAt(us - vec3(0.5, 0, 0), value),
+                      occupancyAt(us + vec3(0, 0.5, 0), value) - occupancyAt(us - vec3(0, 0.5, 0), value),
+                      occupancyAt(us + vec3(0, 0, 0.5), value) - occupancyAt(us - vec3(0, 0, 0.5), value));
+        vec3 m = normalToWorld * (-g * fdims);
+        if (length(m) > 1e-6) {
+          m = normalize(m);
+          n = dot(m, -dir) >= 0.0 ? m : -m;  // the side the ray comes from
+        }
+#endif
+        vec3 c = shadeSurface(s.rgb, n, L, H);
+        acc += (1.0 - acc.a) * vec4(c * s.a, s.a);
+        if (tHit < 0.0) tHit = tSurface;
+        if (acc.a >= earlyTermination) break;
+      }
+      current = value;
+    }
+    tPrev = t;
+  }
+#else
   // Voxel coordinates u = model * dims along the ray: u(t) = uo + t * du.
   vec3 fdims = vec3(dims);
   vec3 uo = o * fdims;
@@ -105,10 +225,6 @@ void main() {
   // none (the ray starts at the near plane, inside the volume).
   int axis = tCube >= tMin ? (tLow.x >= tLow.y && tLow.x >= tLow.z ? 0 : tLow.y >= tLow.z ? 1 : 2) : -1;
 
-  vec3 L = normalize(-camForward + 0.35 * camUp - 0.25 * camRight);
-  vec3 H = normalize(L - dir);
-  vec4 acc = vec4(0.0);
-  float tHit = -1.0;
   int current = -1;
   float t = tEnter;
   int maxSteps = dims.x + dims.y + dims.z + 3;
@@ -152,6 +268,7 @@ void main() {
     }
     if (t >= tExit || any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, dims))) break;
   }
+#endif
   outColor = acc;
   outDepth = tHit >= 0.0 ? normalizedDepth(tHit) : 1.0;
 }

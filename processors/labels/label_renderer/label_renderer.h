@@ -1,8 +1,9 @@
 #pragma once
-// LabelRenderer: renders a label map (a segmentation) crisply in the
-// RayCaster's world: each pixel shows the label of the voxels its ray
-// crosses, in the label's table colour, never a blend of two labels' values
-// (the label values are categories: label 1 next to 3 is not 2).
+// LabelRenderer: renders a label map (a segmentation) in the RayCaster's
+// world: each pixel shows the label of the voxels its ray crosses, in the
+// label's table colour, never a blend of two labels' values (the label
+// values are categories: label 1 next to 3 is not 2). Crisp (the voxels as
+// they are) or smooth (a sub-voxel surface per label, with normals).
 //
 // Inports:
 //   volume (Volume)  a label map (Volume::labels() set); anything else is the
@@ -27,6 +28,19 @@
 //                    voxel face where that gradient does not face the
 //                    viewer. With none, every covered pixel is exactly the
 //                    table colour (times opacity over what is behind it).
+//   surface          option crisp | smooth, default crisp. crisp: the voxel
+//                    walk below. smooth: the ray samples every
+//                    1/sampling_rate of the smallest voxel side; at each
+//                    sample the label that wins is the one with the largest
+//                    trilinear weight among the 8 voxels around it (its
+//                    interpolated indicator), so the boundary between
+//                    labels is the smooth surface where the winner changes,
+//                    found by bisection between samples, and lit by the
+//                    gradient of the label's indicator. Still no blended
+//                    label: only where each label ends is interpolated.
+//                    A label thinner than a step can be missed. Rebuilds
+//                    the shader.
+//   sampling_rate    float 0.5..8, default 2 (smooth only): samples per voxel
 //   context_opacity  float 0..1, default 0.15: while any label is
 //                    highlighted, the others are drawn at this fraction of
 //                    their opacity, so the highlighted ones show through them
@@ -87,6 +101,9 @@ class LabelRenderer : public Processor {
   StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
   OptionProperty shading_{"shading", "Shading", {{"phong", "Phong (voxel faces)"}, {"none", "None (table colours)"}},
                           "phong", InvalidationLevel::InvalidResources};
+  OptionProperty surface_{"surface", "Surface", {{"crisp", "Crisp (voxels)"}, {"smooth", "Smooth (sub-voxel)"}},
+                          "crisp", InvalidationLevel::InvalidResources};
+  FloatProperty samplingRate_{"sampling_rate", "Sampling rate (smooth; samples per voxel)", 2.0f, 0.5f, 8.0f};
   FloatProperty contextOpacity_{"context_opacity", "Opacity of the others while highlighting", 0.15f, 0.0f, 1.0f};
   FloatProperty earlyTermination_{"early_termination", "Early ray termination opacity", 0.99f, 0.5f, 1.0f};
 

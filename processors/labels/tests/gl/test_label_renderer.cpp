@@ -6,6 +6,7 @@
 // depth is the RayCaster's convention; a volume without labels is refused.
 #include <gmock/gmock.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -202,6 +203,55 @@ TEST_F(LabelRendererGl, ShadingKeepsEachLabelsHueAndAVolumeWithoutLabelsIsRefuse
   (void)canvas;
   Evaluator(*net_).evaluate(ctx_);
   EXPECT_THAT(renderer.status().toString(), HasSubstr("not a label map"));
+}
+
+// The silhouette's radius (pixels) from the image centre in `n` directions:
+// where the covered pixels end.
+std::vector<double> silhouetteRadii(const Image& image, int n) {
+  std::vector<double> radii;
+  const glm::dvec2 c(0.5 * image.width(), 0.5 * image.height());
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * 3.14159265358979 * (k + 0.5) / n;
+    double r = 0.0;
+    for (; r < 0.5 * image.width(); r += 0.25) {
+      const glm::ivec2 p(glm::floor(c + r * glm::dvec2(std::cos(a), std::sin(a))));
+      if (image.depth(p.x, p.y) == 1.0f) break;
+    }
+    radii.push_back(r);
+  }
+  return radii;
+}
+
+double spread(const std::vector<double>& v) {
+  double mean = 0.0, sq = 0.0;
+  for (double x : v) mean += x / v.size();
+  for (double x : v) sq += (x - mean) * (x - mean) / v.size();
+  return std::sqrt(sq);
+}
+
+TEST_F(LabelRendererGl, SmoothSurfacesAreRoundAndStillOnlyTableColours) {
+  // A sphere of radius 7 voxels seen at about 14 pixels per voxel.
+  const auto sphere = labelSphere(20, 7.0f);
+  build(sphere, 256);
+  set("camera", lookingFrom({30, 20, 120}));
+  const std::vector<glm::vec3> colours{glm::vec3(sphere->labels()->labels()[0].color)};
+  set("surface", "crisp");
+  const Image crisp = render();
+  set("surface", "smooth");
+  const Image smooth = render();
+  countColours(smooth, colours);  // fails on any pixel that is no table colour or background
+  const auto crispRadii = silhouetteRadii(crisp, 90), smoothRadii = silhouetteRadii(smooth, 90);
+  // Measured on llvmpipe: about 0.93 px against 1.69 px (a perfect circle
+  // on this pixel grid and probe step would still spread about 0.3 px).
+  EXPECT_LT(spread(smoothRadii), 0.65 * spread(crispRadii))
+      << "smooth spread " << spread(smoothRadii) << " px, crisp " << spread(crispRadii) << " px";
+  // Two labels meeting stay two colours, smooth or not, from an oblique view.
+  build(twoHalves(), 64);
+  set("surface", "smooth");
+  set("camera", lookingFrom({120, 90, 150}));
+  const auto counts = countColours(render(), {kRed, kBlue});
+  EXPECT_GT(counts.count(0) ? counts.at(0) : 0, 200);
+  EXPECT_GT(counts.count(1) ? counts.at(1) : 0, 200);
 }
 
 }  // namespace
