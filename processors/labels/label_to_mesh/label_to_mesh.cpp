@@ -1,6 +1,9 @@
 #include "labels/label_to_mesh/label_to_mesh.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 
 namespace voxflow {
@@ -20,23 +23,44 @@ LabelToMesh::LabelToMesh() : Processor(processorInfo) {
       "name), visible, opacity, color");
 }
 
-void LabelToMesh::process(EvaluationContext&) {
+LabelToMesh::~LabelToMesh() = default;
+
+void LabelToMesh::dropUnfinishedWork() { surfaces_.cancel(); }
+
+void LabelToMesh::process(EvaluationContext& ctx) {
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   const std::string where = "LabelToMesh 'label_settings'";
   if (!volume->isLabelMap())
     throw std::runtime_error("LabelToMesh: the volume is not a label map (no label table); "
                              "use an IsoSurfaceExtractor for intensities");
-  if (surfacesVolume_.lock() != volume || surfacesSmoothing_ != smoothing_.get()) {
-    present_ = LabelStyles::presentLabels(*volume, where);
-    // Every label; the settings pick and recolour below.
-    surfaces_ = labelSurfaces(*volume, present_, smoothing_.get());
-    surfacesVolume_ = volume;
-    surfacesSmoothing_ = smoothing_.get();
-    ++extractions_;
+  const float sigma = smoothing_.get();
+  const auto answer = surfaces_.get(
+      ctx, {nlohmann::json{{"smoothing", sigma}}.dump(), volume},
+      [&] {
+        return Extraction::Work([volume, sigma, where](BackgroundProgress* progress) {
+          auto out = std::make_shared<Surfaces>();
+          out->labels = LabelStyles::presentLabels(*volume, where);
+          std::size_t done = 0;
+          const std::size_t count = std::max<std::size_t>(out->labels.size(), 1);
+          // Every label; the settings pick and recolour below. A cancel
+          // throws from report().
+          auto cancelled = [&] {
+            if (progress) progress->report(static_cast<float>(done++) / static_cast<float>(count), "label surfaces");
+            return false;
+          };
+          out->parts = labelSurfaces(*volume, out->labels, sigma, cancelled);
+          return std::shared_ptr<const Surfaces>(std::move(out));
+        });
+      },
+      "label surfaces");
+  if (!answer.result) {
+    continueLater(answer.fraction, answer.what);
+    return;
   }
-  auto mesh = std::make_shared<Mesh>(labelMesh(surfaces_, LabelStyles(present_, labelSettings_.get(), where)));
-  meshOut_.setData(std::move(mesh));
+  if (answer.fresh) ++extractions_;
+  const Surfaces& surfaces = **answer.result;
+  meshOut_.setData(std::make_shared<Mesh>(labelMesh(surfaces.parts, LabelStyles(surfaces.labels, labelSettings_.get(), where))));
 }
 
 }  // namespace voxflow

@@ -16,11 +16,18 @@
 //                    base colour (the highlight is the renderers' business)
 //
 // The surfaces are made in one pass over the volume plus one pass over each
-// label's bounding box (label_surfaces.h). A change of label_settings that
-// only recolours does not re-extract: the surfaces are kept per volume and
-// smoothing, and only the visible labels' parts are copied out.
-#include <map>
+// label's bounding box (label_surfaces.h). A change of label_settings does
+// not re-extract: the surfaces of all labels are kept per volume and
+// smoothing, and only the visible labels' parts are copied out, recoloured.
+//
+// Under a deadline (the editor's frame budget) the extraction runs on a
+// thread (async_computation.h, as the IsoSurfaceExtractor's): the status is
+// "working" with the label being done, the outport keeps the previous mesh,
+// and a change of the volume or the smoothing cancels the work under way.
 #include <memory>
+#include <vector>
+
+#include "voxflow/graph/async_computation.h"
 
 #include "voxflow/graph/processor.h"
 #include "voxflow/ports/mesh_port.h"
@@ -37,10 +44,13 @@ class LabelToMesh : public Processor {
   static const ProcessorInfo processorInfo;
   LabelToMesh();
 
+  ~LabelToMesh() override;  // cancels an extraction under way and waits for its thread
+
   int extractionCount() const { return extractions_; }
 
  protected:
   void process(EvaluationContext& ctx) override;
+  void dropUnfinishedWork() override;
 
  private:
   VolumeInport volumeIn_{"volume", "The label map"};
@@ -48,12 +58,14 @@ class LabelToMesh : public Processor {
   FloatProperty smoothing_{"smoothing", "Smoothing (Gaussian sigma, voxels)", 1.0f, 0.0f, 4.0f};
   StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
 
-  // Every label's surface (all labels, in table colours) for this volume
-  // and smoothing.
-  std::weak_ptr<const Volume> surfacesVolume_;
-  float surfacesSmoothing_ = -1.0f;
-  LabelTable present_;
-  std::vector<LabelSurface> surfaces_;
+  // Every label's surface (in table colours) for the volume and smoothing,
+  // and an extraction under way; with the table they were made for.
+  struct Surfaces {
+    LabelTable labels;
+    std::vector<LabelSurface> parts;
+  };
+  using Extraction = AsyncComputation<std::shared_ptr<const Surfaces>>;
+  Extraction surfaces_;
   int extractions_ = 0;
 };
 

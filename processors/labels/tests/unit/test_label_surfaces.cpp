@@ -6,7 +6,9 @@
 // have no part, and the mesh goes through MeshWriter's glTF part by part.
 #include <gmock/gmock.h>
 
+#include <chrono>
 #include <map>
+#include <thread>
 #include <utility>
 
 #include "geometry/mesh_source/gltf_reader.h"
@@ -171,6 +173,32 @@ TEST_F(LabelToMeshFiles, ThroughMeshWriterEachLabelIsAPrimitiveInItsColour) {
   Evaluator(plain).evaluate(ctx);
   EXPECT_NE(m.status().toString().find("not a label map"), std::string::npos) << m.status().toString();
   (void)w;
+}
+
+TEST(LabelToMeshDeadline, UnderADeadlineTheSurfacesAreMadeOnAThreadAndAreTheSame) {
+  const auto v = threeLabels();
+  Network net;
+  net.add(std::make_unique<GivenLabels>(v), "source");
+  auto& toMesh = static_cast<LabelToMesh&>(net.add(std::make_unique<LabelToMesh>(), "mesh"));
+  net.connect("source.volume", "mesh.volume");
+  EvaluationContext full;
+  net.find("source")->run(full);
+  EvaluationContext ctx;
+  ctx.deadline = std::chrono::steady_clock::now();  // already past
+  toMesh.run(ctx);
+  EXPECT_TRUE(toMesh.status().isWorking()) << toMesh.status().toString();
+  EXPECT_FALSE(toMesh.outport("mesh")->hasData()) << "nothing until the thread is done";
+  for (int runs = 0; toMesh.hasUnfinishedWork() && runs < 5000; ++runs) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    toMesh.run(ctx);
+  }
+  ASSERT_TRUE(toMesh.status().isReady()) << toMesh.status().toString();
+  const auto mesh = std::static_pointer_cast<const Mesh>(toMesh.outport("mesh")->anyData());
+  ASSERT_TRUE(mesh);
+  const auto direct = labelSurfaces(*v, LabelStyles::presentLabels(*v, "x"), 1.0f);
+  ASSERT_EQ(mesh->parts().size(), direct.size());
+  for (std::size_t i = 0; i < direct.size(); ++i) EXPECT_EQ(mesh->parts()[i].indices, direct[i].part.indices);
+  EXPECT_EQ(toMesh.extractionCount(), 1);
 }
 
 }  // namespace
