@@ -13,7 +13,7 @@
 //   medical_io  the volume readers: NIfTI (nifticlib), DICOM (GDCM), MetaImage,
 //               Voreen .dat, raw
 //   labels      label maps: LabelRenderer, LabelSliceOverlay, LabelToMesh,
-//               LabelStatistics; the LabelStatistics port kind
+//               LabelStatistics, LabelLegend; the LabelStatistics port kind
 //
 // Applications register them with registerStandardModules(loader, modules):
 // each goes through PluginLoader::registerModule, the path a plugin takes.

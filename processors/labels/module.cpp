@@ -2,7 +2,9 @@
 // rendered as what they are, categories with names and colours. A crisp
 // label renderer for the RayCaster's world, a slice overlay for slice views
 // and mosaics, smooth per-label surfaces (meshes for the geometry module's
-// renderer and glTF writer) and per-label statistics (docs/segmentations.md).
+// renderer and glTF writer), per-label statistics and a legend of the labels'
+// names and colours (docs/segmentations.md).
+#include "labels/label_legend/label_legend.h"
 #include "labels/label_renderer/label_renderer.h"
 #include "labels/label_slice_overlay/label_slice_overlay.h"
 #include "labels/label_statistics/label_statistics.h"
@@ -19,11 +21,13 @@ void registerLabels(ModuleRegistry& m) {
   m.addProcessor<LabelSliceOverlay>();
   m.addProcessor<LabelToMesh>();
   m.addProcessor<LabelStatistics>();
+  m.addProcessor<LabelLegend>();
 }
 
-// LabelToMesh uses the geometry module's surface nets and mesh port; the
-// renderer the volume module's ray set-up and slice layout.
-const char* const kRequires[] = {"base", "volume", "geometry", nullptr};
+// LabelToMesh uses the geometry module's surface nets and mesh port, the
+// renderer the volume module's ray set-up and slice layout, the legend the
+// perception module's 2D drawing.
+const char* const kRequires[] = {"base", "volume", "perception", "geometry", nullptr};
 
 }  // namespace
 
