@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -203,6 +204,26 @@ TEST_F(LabelRendererGl, ShadingKeepsEachLabelsHueAndAVolumeWithoutLabelsIsRefuse
   (void)canvas;
   Evaluator(*net_).evaluate(ctx_);
   EXPECT_THAT(renderer.status().toString(), HasSubstr("not a label map"));
+}
+
+TEST_F(LabelRendererGl, SixteenBitLabelsBeyond255KeepTheirOwnColours) {
+  // uint16 values 7 and 300 (the second row of the colour table): both
+  // halves in their colours, exactly.
+  std::vector<std::uint16_t> values(static_cast<std::size_t>(32) * 32 * 32, 0);
+  for (int z = 8; z < 24; ++z)
+    for (int y = 8; y < 24; ++y)
+      for (int x = 8; x < 24; ++x) values[(static_cast<std::size_t>(z) * 32 + y) * 32 + x] = x < 16 ? 7 : 300;
+  std::vector<std::byte> bytes(values.size() * 2);
+  std::memcpy(bytes.data(), values.data(), bytes.size());
+  auto v = std::make_shared<Volume>(glm::ivec3(32), VoxelType::UInt16, std::move(bytes));
+  v->setLabels(std::make_shared<const LabelTable>(
+      std::vector<Label>{namedLabel(7, "seven", kRed), namedLabel(300, "three hundred", kBlue)}));
+  build(v, 64);
+  set("camera", lookingFrom({0, 0, 200}));
+  const Image& image = render();
+  EXPECT_EQ(image.color(24, 32), glm::vec4(kRed, 1.0f));
+  EXPECT_EQ(image.color(40, 32), glm::vec4(kBlue, 1.0f));
+  countColours(image, {kRed, kBlue});
 }
 
 // The silhouette's radius (pixels) from the image centre in `n` directions:
