@@ -33,15 +33,20 @@ AutoOpacity::AutoOpacity()
       percentile_("opacity_percentile", "Transparent share (percentile mode)", 0.9f, 0.0f, 1.0f),
       roiMin_("opacity_roi_min", "Threshold region from", glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(1.0f)),
       roiMax_("opacity_roi_max", "Threshold region to", glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f)) {
-  mode_.setDescription(
-      "auto: opaque from Otsu's two-class threshold of the whole series' histogram on, transparent below, "
-      "colours from the transfer function; auto_bright: the same split once more within the upper class (the "
-      "blood pool of a bright-blood MR cine); every time step shares the threshold");
-  percentile_.setDescription("In percentile mode, the share of the series' voxels that stays transparent");
-  roiMin_.setDescription("The region of interest whose voxels (of every step) make the automatic threshold's "
-                         "histogram: a box in the volume's [0,1]^3 from this corner (draw it with Ctrl + left drag "
-                         "on a slice's canvas)");
-  roiMax_.setDescription("The region of interest's opposite corner (default: the whole volume)");
+  mode_.document(
+      "transfer_function: the function's own opacity; auto: opaque from Otsu's two-class threshold of the whole "
+      "series' histogram on, transparent below, colours still from the transfer function; auto_bright: the same split "
+      "once more within the upper class (the blood pool of a bright-blood MR cine); percentile: the threshold below "
+      "which opacity_percentile of the voxels lie. Every time step shares the threshold; in a RayCaster's iso mode it "
+      "is also the iso value.");
+  percentile_.document("In percentile mode, the share of the series' voxels that stays transparent.",
+                       "fraction of the voxels (0..1)");
+  roiMin_.document(
+      "The region of interest whose voxels (of every step) make the automatic threshold's histogram: a box in the "
+      "volume's [0,1]^3 from this corner (draw it with Ctrl + left drag on a slice's canvas).",
+      "fraction of the volume's extent (0..1)");
+  roiMax_.document("The region of interest's opposite corner (default: the whole volume).",
+                   "fraction of the volume's extent (0..1)");
   const auto automatic = mode_.isOneOf({"auto", "auto_bright", "percentile"});
   percentile_.showWhen(mode_.isOneOf({"percentile"}));
   roiMin_.showWhen(automatic);

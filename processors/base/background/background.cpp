@@ -14,6 +14,13 @@ Background::Background() : Processor(processorInfo) {
   addProperty(mode_);
   addProperty(color_);
   addProperty(color2_);
+  mode_.document(
+      "color: one plain colour behind the whole image; gradient: a vertical ramp from `color` in the top row to "
+      "`color2` in the bottom row. Either way the input is put over it and keeps its depth.");
+  color_.document(
+      "The plain background, or the top row of the gradient (straight RGBA; an alpha below 1 leaves the background "
+      "itself translucent where the input is empty).");
+  color2_.document("The bottom row of the gradient (straight RGBA); rows between mix linearly. Unused in color mode.");
 }
 
 glm::vec4 Background::backgroundAt(int y, int height) const {

@@ -9,6 +9,10 @@ const ProcessorInfo Canvas::processorInfo{
 Canvas::Canvas() : Processor(processorInfo) {
   addPort(imageIn_);
   addProperty(size_);
+  size_.document(
+      "Width and height of the picture: what the canvas asks of everything upstream (renderers draw at this size) "
+      "and the size of the <id>.png that `voxflow render` writes.",
+      "px");
 }
 
 // Nothing to compute: the image is read from the inport when shown. Running

@@ -54,7 +54,19 @@ Compositor::Compositor() : Processor(processorInfo) {
   addProperty(coverage_);
   addProperty(background_);
   addProperty(tolerance_);
-  background_.setDescription("Straight RGBA; compared with premultiplied pixels. (0,0,0,0) is a transparent background.");
+  mode_.document(
+      "blend: a over b (premultiplied), the nearer depth; mask: a's covered pixels unchanged and b only where a "
+      "shows the background (see coverage); depth_test: per pixel the nearer image over the farther (a wins ties).");
+  coverage_.document(
+      "What \"a shows the background\" means for mask: background_color: no component of a's pixel differs from "
+      "background_color by more than tolerance; alpha: a's alpha is at most tolerance. Unused by blend and depth_test.");
+  background_.document(
+      "The colour of a's background for mask (straight RGBA, compared with a's premultiplied pixels); the default "
+      "(0,0,0,0) is a renderer's transparent background.");
+  tolerance_.document(
+      "How far a pixel may lie from the background (its largest component difference, or its alpha in the alpha "
+      "test) and still count as background for mask; raise it for noisy or anti-aliased edges.",
+      "fraction of full intensity (0..1)");
 }
 
 void Compositor::process(EvaluationContext&) {

@@ -44,6 +44,15 @@ ImageMosaic::ImageMosaic() : Processor(processorInfo) {
   addProperty(columns_);
   addProperty(spacing_);
   addProperty(background_);
+  columns_.document(
+      "Cells per row, in connection order left to right; the rows follow from the number of inputs. 0 picks "
+      "ceil(sqrt(inputs)), a near-square grid. More columns make smaller cells, and each input is asked for its "
+      "cell's size.");
+  spacing_.document("The gap between neighbouring cells, in the background colour; it comes off the cells' size.",
+                    "px");
+  background_.document(
+      "Colour of the gaps, of empty cells and of the margins of an input scaled to fit its cell (straight RGBA; the "
+      "default is transparent, so the mosaic composes over other images).");
 }
 
 MosaicLayout ImageMosaic::layout(glm::ivec2 size) const {

@@ -36,7 +36,24 @@ GeometryRenderer::GeometryRenderer() : Processor(processorInfo) {
   addPort(imageOut_);
   for (Property* p : std::initializer_list<Property*>{&camera_, &shading_, &lightDirection_, &opacity_, &cutColor_})
     addProperty(*p);
-  lightDirection_.setDescription("Towards the light, in camera space (x right, y up, z towards the viewer)");
+  camera_.document(
+      "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes. Link it to "
+      "the RayCaster's camera so that meshes and volume compose by depth; mouse drags turn (left), pan (right, or "
+      "shift + left) and zoom (wheel, middle) it.");
+  shading_.document(
+      "tone: Gooch cool-to-warm (surfaces facing the light warm, facing away cool), as medical illustrations shade "
+      "organs; phong: lit by the light; none: flat colours. The formulas are the RayCaster's, so an isosurface and a "
+      "mesh look alike.");
+  lightDirection_.document(
+      "Towards the light, in camera space (x right, y up, z towards the viewer), so the light moves with the "
+      "camera; its length does not matter.");
+  opacity_.document(
+      "Multiplies every part's own opacity: below 1 the meshes are blended over the opaque ones and leave the depth "
+      "to them, so they never hide a volume behind them.",
+      "opacity (0..1)");
+  cutColor_.document(
+      "The colour of the faces a clip plane cuts into closed meshes (drawn unlit): its alpha mixes from the part's own "
+      "colour darkened (alpha 0, the default) to this colour's rgb (alpha 1).");
 }
 
 GeometryRenderer::~GeometryRenderer() = default;

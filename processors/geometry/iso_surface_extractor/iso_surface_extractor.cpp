@@ -43,6 +43,28 @@ IsoSurfaceExtractor::IsoSurfaceExtractor() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&mode_, &isoValue_, &label_, &labelTolerance_, &smoothing_,
                                                       &color_, &name_})
     addProperty(*p);
+  mode_.document(
+      "iso: the surface where the normalised value equals iso_value, the higher values inside; label: the boundary of "
+      "the voxels whose stored value lies within label_tolerance of label (a segmented volume).");
+  isoValue_.document(
+      "The iso mode's level: the volume's data range mapped to [0,1], as the RayCaster's iso_value, so that mesh and "
+      "ray-cast isosurface agree.",
+      "fraction of the data range (0..1)");
+  label_.document(
+      "The label mode's value as stored in the volume (a segmentation's label number, a phantom tissue's intensity).",
+      "stored value");
+  labelTolerance_.document(
+      "Label mode: voxels whose stored value lies at most this far from label belong to it (0.5 picks one integer "
+      "label exactly).",
+      "stored value");
+  smoothing_.document(
+      "Label mode: passes of a 3x3x3 box filter over the label's voxels before extraction, which round the voxel "
+      "staircase off (and shrink thin parts); 0 none.",
+      "passes");
+  color_.document(
+      "The surface's base colour (straight RGBA; its alpha is its opacity in a GeometryRenderer); changing it only "
+      "recolours, nothing is extracted again.");
+  name_.document("The surface's part name, which a MeshWriter writes into the glTF file; changing it extracts nothing.");
 }
 
 std::string IsoSurfaceExtractor::extractionKey() const {

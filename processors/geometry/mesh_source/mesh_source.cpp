@@ -17,6 +17,14 @@ MeshSource::MeshSource() : Processor(processorInfo) {
   addProperty(file_);
   addProperty(colorOverride_);
   addProperty(color_);
+  file_.document(
+      "The glTF 2.0 file to read (.gltf with external or embedded buffers, or .glb); it is read again only when this "
+      "changes.");
+  colorOverride_.document("Gives every part `color` instead of the file's base colours (a uniformly shaded context "
+                          "organ); nothing is read again.");
+  color_.document(
+      "The colour of every part while color_override is on (straight RGBA; its alpha is the opacity in a "
+      "GeometryRenderer).");
 }
 
 void MeshSource::process(EvaluationContext& ctx) {

@@ -14,6 +14,10 @@ const ProcessorInfo MeshWriter::processorInfo{
 MeshWriter::MeshWriter() : Processor(processorInfo) {
   addPort(meshIn_);
   addProperty(file_);
+  file_.document(
+      "Where to write the mesh: .glb (binary) or .gltf (its buffer embedded), replaced atomically on every change of "
+      "the mesh or the file; nothing is written while it is empty, and only where writing is allowed (the CLI's "
+      "--out folder, a file chosen in the editor).");
 }
 
 void MeshWriter::process(EvaluationContext& ctx) {

@@ -27,7 +27,34 @@ DepthCrosshair::DepthCrosshair() : Processor(processorInfo) {
   addProperty(customGradient_);
   addProperty(background_);
   addProperty(backgroundColor_);
-  position_.setDescription("normalised [0,1]^2, (0,0) top-left; --set crosshair.position=X,Y");
+  position_.document(
+      "Where the cursor is, in normalised image coordinates: (0,0) the top-left corner, (1,1) the bottom-right, so a "
+      "workspace shows the same spot at any size. A mouse move over the image sets it; headless: --set "
+      "crosshair.position=X,Y.",
+      "fraction of the image (0..1)");
+  thickness_.document("Width of the horizontal and the vertical line, centred on the cursor pixel.", "px");
+  mapping_.document(
+      "absolute: the gradient position is the depth itself, so a colour always means the same depth; relative: the "
+      "distinct depths under the lines share the gradient, nearest first, so that even close depths differ clearly "
+      "(valid for this cursor position only).");
+  tolerance_.document(
+      "Depths closer than this count as one distinct depth (one vessel's surface): the groups of the relative "
+      "mapping and of the legend's list.",
+      "fraction of the depth range (0..1)");
+  spread_.document(
+      "Relative mapping: the part of its colour interval a distinct depth's own extent uses: 0 gives one colour per "
+      "depth, 1 the whole interval (the far side of one vessel then meets the next one's colour).",
+      "fraction of the interval (0..1)");
+  gradient_.document(
+      "The colour ramp, the nearest depth at its start: red-black (bright red near, black far), rainbow (red, green, "
+      "yellow, blue) or custom_gradient.");
+  customGradient_.document(
+      "The ramp while gradient is custom: position 0 for the nearest depth, 1 for the farthest; its alpha is not "
+      "used (the lines are opaque).");
+  background_.document(
+      "Cross-hair pixels where nothing was hit (depth 1): keep leaves them as they are, mark paints them "
+      "background_color.");
+  backgroundColor_.document("The colour of the marked background pixels of the lines (straight RGBA).");
 }
 
 int DepthCrosshair::pixelOf(float normalized, int extent) {

@@ -44,6 +44,16 @@ DepthLegend::DepthLegend() : Processor(processorInfo) {
   addProperty(profile_);
   addProperty(maxBands_);
   addProperty(panelOpacity_);
+  enabled_.document("Off passes the image on as it is.");
+  corner_.document("The image corner the legend panel is drawn in.");
+  textScale_.document("Size of the legend: text 13 px high at 1, twice that at 2, and the panel with it.");
+  profile_.document(
+      "Plots the depth along the cross-hair's horizontal line (row: x is the image column, down is farther, points "
+      "in the cross-hair's colours) or its vertical line (column); off: no plot.");
+  maxBands_.document("At most this many distinct depths are listed, nearest first; the rest are counted "
+                     "(\"+ 3 more\").");
+  panelOpacity_.document("Opacity of the dark panel behind the legend; 0 draws the text straight on the image.",
+                         "opacity (0..1)");
 }
 
 std::vector<std::string> DepthLegend::textLines(const CrosshairDepths& d, int maxBands) {

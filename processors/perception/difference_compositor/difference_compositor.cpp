@@ -68,6 +68,23 @@ DifferenceCompositor::DifferenceCompositor() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&currentColor_, &succeedingColor_, &intersection_, &coverage_,
                                                       &background_, &tolerance_})
     addProperty(*p);
+  currentColor_.document(
+      "Pixels covered in current only (what is there at t and gone at t+1) show their brightness times this colour "
+      "(straight RGBA; its alpha multiplies theirs).");
+  succeedingColor_.document(
+      "Pixels covered in succeeding only (what arrives at t+1) show their brightness times this colour (straight "
+      "RGBA; its alpha multiplies theirs).");
+  intersection_.document("Pixels covered in both images show the current or the succeeding image's pixel as it is.");
+  coverage_.document(
+      "What \"covered\" means: background_color: some component differs from background_color by more than "
+      "tolerance; alpha: alpha above tolerance (renderings over transparent).");
+  background_.document(
+      "The images' background (straight RGBA, compared with their premultiplied pixels); the default (0,0,0,0) is a "
+      "renderer's transparent background.");
+  tolerance_.document(
+      "How far a pixel may lie from the background (its largest component difference, or its alpha in the alpha "
+      "test) and still count as not covered.",
+      "fraction of full intensity (0..1)");
 }
 
 void DifferenceCompositor::process(EvaluationContext&) {

@@ -215,12 +215,29 @@ EdgeDetect::EdgeDetect() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_,
                                                       &smoothing_, &minLength_})
     addProperty(*p);
-  smoothing_.setDescription(
-      "Blur the channel by a Gaussian of this standard deviation (px) before finding edges: noise of a real scan "
-      "stops making edges (a blurred step reads less, so lower the threshold)");
-  minLength_.setDescription("Drop edge fragments (8-connected edge pixels) with fewer pixels than this");
-  threshold_.setDescription("Only edges whose normalised gradient length is at least this show (a unit step reads 0.5).");
-  thickness_.setDescription("Width of the drawn edge in pixels (a dilation of the detected edge).");
+  kernel_.document(
+      "The derivative filter: sobel (the usual), scharr (closer to the same response in every direction) or prewitt "
+      "(unweighted); each is scaled so that a unit step reads 0.5, so a threshold means the same with any of them.");
+  channel_.document(
+      "What the edges are found in: luminance (the colour as seen over black), alpha (the silhouette of what was "
+      "rendered) or depth (jumps in distance, also inside a silhouette).");
+  threshold_.document(
+      "Only edges whose normalised gradient length is at least this show (a unit step reads 0.5); higher keeps only "
+      "strong edges.",
+      "gradient length (unit step = 0.5)");
+  color_.document("The colour of the drawn edges (straight RGBA; its alpha is their opacity), over transparent.");
+  thickness_.document("Width of the drawn edge (a dilation of the detected edge, anti-aliased at its rim).", "px");
+  thin_.document(
+      "On: keeps one pixel across each edge (the object's own outermost pixel) before the thickness is applied, so "
+      "the width is exactly thickness; off: every pixel above the threshold is edge (soft edges give wide bands).");
+  smoothing_.document(
+      "Blur the channel by a Gaussian of this standard deviation before finding edges: noise of a real scan stops "
+      "making edges (a blurred step reads less, so lower the threshold); 0 is off.",
+      "px");
+  minLength_.document(
+      "Drop edge fragments (8-connected edge pixels) with fewer pixels than this: what noise leaves is short, a real "
+      "boundary long; 0 keeps all.",
+      "px");
 }
 
 void EdgeDetect::process(EvaluationContext&) {

@@ -76,8 +76,53 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
                                                       &falloffSucceeding_, &compose_, &coverage_, &background_,
                                                       &tolerance_})
     addProperty(*p);
-  coldRamp_.setDescription("Colours of the preceding steps' edges: position 0 = t-1, 1 = t-N");
-  warmRamp_.setDescription("Colours of the succeeding steps' edges: position 0 = t+1, 1 = t+M");
+  preceding_.document(
+      "N: how many earlier steps (t-1 .. t-N) add their edges in the cold colours; 0 none. A change rebuilds the "
+      "inside.",
+      "steps");
+  succeeding_.document(
+      "M: how many later steps (t+1 .. t+M) add their edges in the warm colours; 0 none. A change rebuilds the "
+      "inside.",
+      "steps");
+  renderer_.document(
+      "How every step is drawn: raycaster renders it in 3D (mode, camera, ... apply), slice draws one slice of it "
+      "(axis, slice, position, ... apply), with the same transfer function and opacity.");
+  kernel_.document("The derivative filter of every step's edges, as EdgeDetect's kernel (sobel, scharr, prewitt).");
+  channel_.document(
+      "What every step's edges are found in: luminance, alpha (the silhouette, the paper's edges) or depth; as "
+      "EdgeDetect's channel.");
+  threshold_.document("Only edges of at least this normalised gradient length show (a unit step reads 0.5).",
+                      "gradient length (unit step = 0.5)");
+  smoothing_.document(
+      "Gaussian blur of each step's rendering before its edges are found (noisy scans); 0 is off. As EdgeDetect's "
+      "smoothing.",
+      "px");
+  minLength_.document("Edge fragments with fewer pixels than this are dropped (noise); 0 keeps all.", "px");
+  coldRamp_.document(
+      "Colours of the preceding steps' edges: position 0 = t-1, 1 = t-N, the steps between evenly spaced; a key's "
+      "alpha is the edges' opacity.");
+  warmRamp_.document(
+      "Colours of the succeeding steps' edges: position 0 = t+1, 1 = t+M, the steps between evenly spaced; a key's "
+      "alpha is the edges' opacity.");
+  thickness_.document("The edge width of t-1 and t+1; steps farther back get thinner by thickness_falloff.", "px");
+  falloff_.document(
+      "Each step farther from t multiplies the edge width by this (t-k: thickness * falloff^(k-1), at least 1 px), "
+      "so older steps are thinner; 1 keeps every width.",
+      "factor per step");
+  falloffSucceeding_.document(
+      "Thins the succeeding steps' edges by the falloff too; off, every succeeding edge is thickness wide.");
+  compose_.document(
+      "mask: the current rendering unchanged, the edges only where it shows the background (coverage); blend: the "
+      "edges drawn over the rendering.");
+  coverage_.document(
+      "For mask, what \"shows the background\" means: background_color: no component differs from background_color "
+      "by more than tolerance; alpha: alpha at most tolerance.");
+  background_.document(
+      "The background of the current rendering for mask (straight RGBA, compared with premultiplied pixels); the "
+      "default (0,0,0,0) is the renderers' transparent background.");
+  tolerance_.document(
+      "How far a pixel of the current rendering may lie from the background and still let edges show through (mask).",
+      "fraction of full intensity (0..1)");
 }
 
 MotionEdges::~MotionEdges() = default;

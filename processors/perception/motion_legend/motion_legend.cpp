@@ -34,6 +34,39 @@ MotionLegend::MotionLegend() : Processor(processorInfo) {
            &thickness_, &falloff_, &falloffSucceeding_, &currentColor_, &succeedingColor_, &intersection_,
            &textColor_, &panelColor_})
     addProperty(*p);
+  enabled_.document("Off passes the image through unchanged.");
+  content_.document(
+      "edges: a row per time offset (t-N .. t+M) with its colour and thickness; difference: the current-only, "
+      "succeeding-only and intersection colours of a difference image; both: all rows.");
+  position_.document("The image corner the key is drawn in, 8 px (times scale) from the edges.");
+  scale_.document("Size of the key: text 13 px high at 1, twice that at 2, and the panel with it.");
+  title_.document(
+      "Text above the key; {t} in it becomes the current step (\"current step t = {t}\"); empty: no title.");
+  current_.document(
+      "The step that {t} in the title shows: link it from MotionEdges.current or a TimeStepSelector's current, or let "
+      "step_from follow the network's time.");
+  stepFrom_.document(
+      "current: the title shows current as set or linked; time: current follows the network's time (what Play and "
+      "the time slider drive) before every evaluation, so no link is needed (one into current is overridden).");
+  preceding_.document("How many preceding steps the key lists; link it from MotionEdges' preceding so that the key "
+                      "says what the image shows.",
+                      "steps");
+  succeeding_.document("How many succeeding steps the key lists; link it from MotionEdges' succeeding.", "steps");
+  coldRamp_.document("The preceding steps' colours, as MotionEdges' cold_ramp (position 0 = t-1, 1 = t-N).");
+  warmRamp_.document("The succeeding steps' colours, as MotionEdges' warm_ramp (position 0 = t+1, 1 = t+M).");
+  thickness_.document("Line width of the t-1 and t+1 swatches, as MotionEdges' thickness.", "px");
+  falloff_.document("Each step farther from t multiplies its swatch's width by this, as MotionEdges' "
+                    "thickness_falloff.",
+                    "factor per step");
+  falloffSucceeding_.document("The succeeding steps' swatches thin with the falloff too, as in MotionEdges.");
+  currentColor_.document("The current-only colour listed, as DifferenceCompositor's current_color.");
+  succeedingColor_.document("The succeeding-only colour listed, as DifferenceCompositor's succeeding_color.");
+  intersection_.document("Which image the key says the intersection shows, as DifferenceCompositor's "
+                         "intersection_shows.");
+  textColor_.document("Colour of the title and the labels (straight RGBA).");
+  panelColor_.document(
+      "Colour of the panel behind the key (straight RGBA; the default translucent black lets the image show "
+      "through).");
 }
 
 void MotionLegend::updateDerived() {

@@ -71,6 +71,16 @@ Silhouette::Silhouette() : Processor(processorInfo) {
   addPort(out_);
   for (Property* p : std::initializer_list<Property*>{&color_, &thickness_, &depthThreshold_, &creaseThreshold_})
     addProperty(*p);
+  color_.document("The outline's colour (straight RGBA; its alpha is the outline's opacity), over transparent.");
+  thickness_.document("Width of the outline (a dilation of the edge pixels, anti-aliased at its rim).", "px");
+  depthThreshold_.document(
+      "A covered pixel next to one farther away than this (world depth) is outline too: occluding contours inside "
+      "the picture; lower finds smaller steps in depth.",
+      "mm");
+  creaseThreshold_.document(
+      "Also outline where the surface kinks: the second difference of the world depth across a pixel exceeds this; "
+      "0 is off.",
+      "mm");
 }
 
 void Silhouette::process(EvaluationContext&) {

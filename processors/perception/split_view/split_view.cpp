@@ -58,9 +58,28 @@ SplitView::SplitView(std::unique_ptr<Processor> sideRenderer) : CompositeProcess
     if (auto* p = dynamic_cast<BoolProperty*>(net.findProperty(on))) p->setDefaultValue(true);
   sideCamera_.setDerived();
   sideClipPlane_.setDerived();
-  cursor_.setDescription("normalised [0,1]^2 in the front view, (0,0) top-left; --set split.cursor=X,Y");
-  sideCamera_.setDescription("derived from camera: what the side view shows");
-  sideClipPlane_.setDescription("derived from camera and cursor: the cut of the side view");
+  cursor_.document(
+      "Where the cut is, in normalised front-view coordinates ((0,0) top-left, (1,1) bottom-right): the side view "
+      "shows what lies behind the vertical plane through the eye and this point, and the horizontal line runs "
+      "through its row. A mouse move over the front half sets it; headless: --set split.cursor=X,Y.",
+      "fraction of the front view (0..1)");
+  camera_.document(
+      "The front camera: link it both ways to the front renderer's camera. The side camera follows it; mouse drags "
+      "over the side half turn it too.");
+  sideCamera_.document(
+      "Derived (read-only, never saved): camera turned 90 degrees about its up axis through its centre, the eye on "
+      "the front view's right; what the side view shows.");
+  sideClipPlane_.document(
+      "Derived (read-only, never saved) from camera and cursor: the cutting plane as a normal (x, y, z) pointing to "
+      "the kept part and w = n . eye; the side view removes samples with dot(n, p) < w.",
+      "mm (offset w)");
+  crosshair_.document(
+      "Draws a plain cross-hair through the cursor in the front view; off when a DepthCrosshair upstream draws one. "
+      "The horizontal line through the side view is drawn either way.");
+  lineColor_.document("Colour of the cross-hair and of its continuation through the side view (straight RGBA).");
+  lineThickness_.document("Width of those lines.", "px");
+  separatorWidth_.document("A dark gap between the two views, drawn over their edge pixels; 0 draws none.", "px");
+  background_.document("What the side view is composited over (straight RGBA; default opaque black).");
 }
 
 Camera SplitView::sideCamera(const Camera& front) {

@@ -14,6 +14,13 @@ ClippingPlane::ClippingPlane() : Processor(processorInfo) {
   addProperty(enabled_);
   addProperty(point_);
   addProperty(normal_);
+  enabled_.document(
+      "Off: no plane is passed on, so the renderers draw uncut (a RayCaster falls back to its own clip properties).");
+  point_.document("A point of the plane in world coordinates.", "mm");
+  normal_.document(
+      "The plane's normal in world coordinates (normalised here; its length does not matter): what lies on the side "
+      "it points to is kept, the other side is cut away from the volume and the meshes alike. A zero normal is an "
+      "error.");
 }
 
 void ClippingPlane::process(EvaluationContext&) {

@@ -68,9 +68,52 @@ RayCaster::RayCaster() : Processor(processorInfo) {
            &planeHighlightColor_, &skipEmptySpace_})
     addProperty(*p);
   for (Property* p : autoOpacity_.properties()) addProperty(*p);
-  clipPlane_.setDescription("World normal (xyz) and offset (w, mm): samples with dot(normalize(n), p) < w are removed");
-  planeHighlight_.setDescription("Draw visible samples within thickness/2 of the clip plane opaque in the highlight colour");
-  skipEmptySpace_.setDescription(
+  mode_.document(
+      "dvr: front-to-back compositing of the transfer function's colours, depth where the opacity reaches "
+      "dvr_depth_threshold; mip: the largest value along each ray through the transfer function, depth of that "
+      "maximum; iso: an opaque shaded surface at iso_value, depth of the hit.");
+  transferFunction_.document(
+      "Maps the normalised value (the volume's data range to [0,1]) to colour and opacity. dvr: a key's alpha is the "
+      "opacity of a slab one voxel thick, corrected for the step so that the picture does not change with "
+      "sampling_rate; mip: the colour of the maximum, so the function is the window; iso: the surface colour at "
+      "iso_value.");
+  samplingRate_.document(
+      "Samples along each ray per (smallest) voxel side: higher is smoother and slower; dvr's opacity is corrected "
+      "for it, so the brightness stays the same.",
+      "samples per voxel");
+  isoValue_.document(
+      "The normalised value of the iso mode's surface: rays stop at the first sample at or above it. An automatic "
+      "opacity mode replaces it by its threshold.",
+      "fraction of the data range (0..1)");
+  shading_.document(
+      "Lighting of dvr and iso from the gradient (mip is never shaded): phong: a headlight; tone: Gooch "
+      "cool-to-warm, surfaces facing the light warm and facing away cool, plus a highlight; none: unlit colours.");
+  camera_.document(
+      "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes. Mouse drags "
+      "over the picture turn (left), pan (right, or shift + left) and zoom (wheel, middle) it; link it to other "
+      "renderers' cameras for views that move together.");
+  dvrDepthThreshold_.document(
+      "dvr: a pixel's depth is where the accumulated opacity along its ray first reaches this; a ray that never does "
+      "has depth 1 (background), so depth-based processors downstream ignore faint material.",
+      "opacity (0..1)");
+  earlyTermination_.document(
+      "dvr: a ray stops once its accumulated opacity reaches this; lower is faster but drops what lies behind "
+      "nearly opaque material.",
+      "opacity (0..1)");
+  clipEnabled_.document(
+      "Removes the samples on the negative side of clip_plane. A ClippingPlane on the clip inport replaces both "
+      "while connected.");
+  clipPlane_.document(
+      "The clip plane as a world normal (x, y, z) and an offset w along it: samples p with dot(normalize(n), p) < w "
+      "are removed (with clip_enabled) and the highlight slab lies around it.",
+      "mm (offset w)");
+  planeHighlight_.document(
+      "Draws visible material within plane_highlight_thickness / 2 of the clip plane opaque in "
+      "plane_highlight_color, so that a cut shows its face (a vessel cut by the plane gets a red cut face); works "
+      "with or without clipping.");
+  planeHighlightThickness_.document("The width of the highlighted slab around the clip plane.", "mm");
+  planeHighlightColor_.document("The colour of the highlighted slab; drawn opaque (its alpha is not used).");
+  skipEmptySpace_.document(
       "Leap over bricks that cannot change the picture (transparent, below the iso value, below the ray's maximum); "
       "the picture stays the same, only faster");
 }

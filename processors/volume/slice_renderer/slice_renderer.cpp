@@ -151,6 +151,29 @@ SliceRenderer::SliceRenderer() : Processor(processorInfo) {
        std::initializer_list<Property*>{&axis_, &slice_, &position_, &tf_, &interpolation_, &keepAspect_, &region_})
     addProperty(*p);
   for (Property* p : autoOpacity_.properties()) addProperty(*p);
+  axis_.document(
+      "The grid axis the slice is perpendicular to: axial is constant z (x right, y up), coronal constant y (x right, "
+      "z up), sagittal constant x (y right, z up). The phantoms have y as the head axis, so their axial slice is the "
+      "front view.");
+  slice_.document(
+      "The slice's index along the axis (clamped to the grid); -1 uses position instead, which keeps the same "
+      "relative place for volumes of any size.");
+  position_.document("Where the slice lies along its axis while slice is -1: 0 the first slice, 1 the last "
+                     "(index floor(position * n)).",
+                     "fraction of the extent (0..1)");
+  tf_.document(
+      "Maps the normalised value (the volume's data range to [0,1]) to colour and opacity: a pixel is the colour "
+      "premultiplied by its alpha, and only pixels with alpha above 0 get the slice's depth.");
+  interpolation_.document(
+      "linear: each pixel mixes the four nearest voxels of the slice (smooth when enlarged); nearest: the nearest "
+      "voxel's value (blocky, values exactly as stored).");
+  keepAspect_.document(
+      "On: the slice keeps its physical shape (the voxel spacing) and is centred with transparent margins; off: it is "
+      "stretched to fill the image.");
+  region_.document(
+      "The part of the slice to show, as (u0, v0, u1, v1) in the slice's own axes (u to the right, v up; axial: x "
+      "and y), enlarged to fit the image, e.g. the heart alone.",
+      "fraction of the slice (0..1)");
 }
 
 void SliceRenderer::process(EvaluationContext&) {

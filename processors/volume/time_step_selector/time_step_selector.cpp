@@ -15,7 +15,16 @@ TimeStepSelector::TimeStepSelector() : Processor(processorInfo) {
   addProperty(current_);
   addProperty(offset_);
   addProperty(boundary_);
-  current_.setDescription("Link this across selectors so one current time moves them all.");
+  current_.document(
+      "The current time step; the step passed on is current + offset. Link it across selectors so that one current "
+      "time moves them all; it is the network's time unless the workspace names another.");
+  offset_.document(
+      "Added to current: negative picks a preceding step, positive a succeeding one (what lies outside the series "
+      "follows boundary).",
+      "steps");
+  boundary_.document(
+      "What current + offset outside the series means: clamp takes the first or last step, wrap counts on modulo the "
+      "number of steps (cyclic data such as a heart beat).");
   current_.setTimeOffer(Property::TimeOffer::Yes);  // the network's time, unless the workspace names another
 }
 

@@ -40,6 +40,46 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
   for (Property* p : std::initializer_list<Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
                                                       &rawHeaderOffset_, &rawTimesteps_})
     p->showWhen(source_.isOneOf({"raw"}));
+  source_.document(
+      "Where the volumes come from: phantom makes a built-in phantom of known geometry in memory; file reads a file "
+      "or folder through the volume readers (`voxflow formats` lists them); raw reads a headerless file described by "
+      "the raw_* properties. Choosing a file turns a phantom source into a file source.");
+  phantom_.document(
+      "Which phantom: golfball (a dimpled ball rolling across the volume, 7 steps), heart (two beating ventricles in "
+      "a torso with lungs, liver and spine, 8 steps) or vessels (a branching vessel tree, one step).");
+  phantomSize_.document(
+      "Voxels along each axis of the phantom's cubic grid; its size in mm stays the same, so a larger grid is finer "
+      "and slower to make and to render (n^3 bytes a step).",
+      "voxels");
+  file_.document(
+      "The file or folder to read (a DICOM series is a folder); it is read again only when this or another property "
+      "that decides what is read changes. Choosing one makes a phantom source a file source.");
+  dicomSeries_.document(
+      "Which series of a DICOM folder that holds several: its index in `voxflow info`'s list or its series UID. "
+      "Empty reads the only series; a folder with several is then an error that lists them.");
+  placement_.document(
+      "centred: the file's orientation and spacing kept, the volume's centre moved to the world origin, where the "
+      "default cameras look; file: where the file puts it (patient coordinates, LPS mm), so that volumes of one "
+      "scan line up. A raw file has no placement of its own and is centred either way.");
+  rawDimensions_.document("Voxels along x, y and z of each step of the raw file (x varies fastest in the file).",
+                          "voxels");
+  rawVoxelType_.document(
+      "How the raw file stores a voxel: 8-bit unsigned, 16-bit signed or unsigned, or 32-bit float; the transfer "
+      "functions see the values mapped from their range to [0,1].");
+  rawSpacing_.document(
+      "The size of a raw voxel along x, y and z: the volume's extent is dimensions times spacing, which gives its "
+      "shape in every view.",
+      "mm");
+  rawBigEndian_.document("The raw file stores multi-byte voxels most significant byte first (no effect on uint8).");
+  rawHeaderOffset_.document("Bytes to skip at the start of the raw file before the first voxel.", "bytes");
+  rawTimesteps_.document(
+      "How many volumes of raw_dimensions the raw file holds one after another: the time steps of the sequence. A "
+      "file shorter than that is an error.",
+      "steps");
+  timestep_.document(
+      "Which step the volume outport carries (clamped to the steps there are); the sequence outport always has every "
+      "step and its consumers do not re-run when this changes. It is the network's time only where no "
+      "TimeStepSelector or MotionEdges is.");
 }
 
 struct VolumeSource::Request {
