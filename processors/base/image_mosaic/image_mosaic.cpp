@@ -46,7 +46,7 @@ ImageMosaic::ImageMosaic() : Processor(processorInfo) {
   addProperty(background_);
   columns_.document(
       "Cells per row, in connection order left to right; the rows follow from the number of inputs. 0 picks "
-      "ceil(sqrt(inputs)), a near-square grid. More columns make smaller cells, and each input is asked for its "
+      "ceil(sqrt(inputs)), a near-square grid. More columns make narrower cells; each input is asked for its "
       "cell's size.");
   spacing_.document("The gap between neighbouring cells, in the background colour; it comes off the cells' size.",
                     "px");
