@@ -59,7 +59,8 @@ Compositor::Compositor() : Processor(processorInfo) {
       "shows the background (see coverage); depth_test: per pixel the nearer image over the farther (a wins ties).");
   coverage_.document(
       "What \"a shows the background\" means for mask: background_color: no component of a's pixel differs from "
-      "background_color by more than tolerance; alpha: a's alpha is at most tolerance. Unused by blend and depth_test.");
+      "background_color by more than tolerance; alpha: a's alpha is at most tolerance. Unused by blend and "
+      "depth_test.");
   background_.document(
       "The colour of a's background for mask (straight RGBA, compared with a's premultiplied pixels); the default "
       "(0,0,0,0) is a renderer's transparent background.");

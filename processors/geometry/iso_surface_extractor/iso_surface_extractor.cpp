@@ -64,7 +64,8 @@ IsoSurfaceExtractor::IsoSurfaceExtractor() : Processor(processorInfo) {
   color_.document(
       "The surface's base colour (straight RGBA; its alpha is its opacity in a GeometryRenderer); changing it only "
       "recolours, nothing is extracted again.");
-  name_.document("The surface's part name, which a MeshWriter writes into the glTF file; changing it extracts nothing.");
+  name_.document(
+      "The surface's part name, which a MeshWriter writes into the glTF file; changing it extracts nothing.");
 }
 
 std::string IsoSurfaceExtractor::extractionKey() const {
