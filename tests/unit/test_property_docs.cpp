@@ -27,9 +27,6 @@ int forEachStandardProperty(F&& f) {
   registerStandardModules(loader, modules);
   int count = 0;
   for (const RegisteredProcessor* entry : modules.processors().all()) {
-    // The labels module documents its own properties; it is another
-    // helper's work, merged later (the lead removes this skip at the merge).
-    if (entry->origin == "labels") continue;
     const std::unique_ptr<Processor> processor = entry->create();
     if (!processor) {
       ADD_FAILURE() << entry->info->type << " could not be created";

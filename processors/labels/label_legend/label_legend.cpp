@@ -20,6 +20,16 @@ LabelLegend::LabelLegend() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&labelSettings_, &presentOnly_, &position_, &scale_, &title_,
                                                       &textColor_, &panelColor_})
     addProperty(*p);
+  labelSettings_.document(
+      "The same JSON list as the renderer's label_settings (link them): hidden labels leave the key, a changed colour "
+      "is the swatch's colour, so the key always names what the picture shows.");
+  presentOnly_.document("On: only labels with at least one voxel in the label map are listed; off: every label of "
+                        "its table.");
+  position_.document("The corner of the picture the key is drawn in.");
+  scale_.document("Text size: each glyph pixel drawn as scale x scale pixels.", "x (glyph pixels)");
+  title_.document("A line above the swatches (e.g. the series or the step); empty: none.");
+  textColor_.document("Colour of the names and the title (straight RGBA).");
+  panelColor_.document("Colour of the panel behind the key (straight RGBA; alpha 0: no panel).");
 }
 
 void LabelLegend::process(EvaluationContext&) {

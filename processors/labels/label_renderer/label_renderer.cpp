@@ -82,6 +82,22 @@ LabelRenderer::LabelRenderer() : Processor(processorInfo) {
   labelSettings_.setDescription(
       "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}, {\"label\": 7, "
       "\"opacity\": 0.5, \"highlight\": true}]; keys: label (value or name), visible, opacity, highlight, color");
+  camera_.document(
+      "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes; the "
+      "RayCaster's conventions, so the two can be linked and show the same place. Mouse drags turn, pan and zoom.");
+  shading_.document("phong: surfaces lit from the viewer, normals from each label's 3x3x3 neighbourhood; none: flat "
+                    "table colours (every pixel is a table colour or the background).");
+  surface_.document("crisp: each voxel drawn as its label (blocks, values exactly as stored); smooth: a sub-voxel "
+                    "surface between labels from their smoothed occupancy, still in table colours only.");
+  samplingRate_.document("smooth surface: samples along a ray per voxel before the surface is refined by bisection; "
+                         "more finds thinner structures and costs time.",
+                         "samples per voxel");
+  contextOpacity_.document("While any label is highlighted, the opacity every other visible label is drawn with "
+                           "(focus and context).",
+                           "opacity (0..1)");
+  earlyTermination_.document("A ray stops once its accumulated opacity reaches this; lower is faster but drops what "
+                             "lies behind nearly opaque labels.",
+                             "opacity (0..1)");
 }
 
 LabelRenderer::~LabelRenderer() = default;

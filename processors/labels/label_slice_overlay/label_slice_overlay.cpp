@@ -104,6 +104,22 @@ LabelSliceOverlay::LabelSliceOverlay() : Processor(processorInfo) {
   labelSettings_.setDescription(
       "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}]; keys: label (value or "
       "name), visible, opacity, highlight, color");
+  // As the SliceRenderer's properties of the same ids, so the two can be linked.
+  axis_.document("The grid axis the slice is perpendicular to: axial is constant z (x right, y up), coronal constant "
+                 "y (x right, z up), sagittal constant x (y right, z up); link it to the SliceRenderer's.");
+  slice_.document("The slice's index along the axis (clamped to the grid); -1 uses position instead.");
+  position_.document("Where the slice lies along its axis while slice is -1: 0 the first slice, 1 the last.",
+                     "fraction of the extent (0..1)");
+  keepAspect_.document("On: the slice keeps its physical shape (the voxel spacing), centred with transparent "
+                       "margins; off: stretched to fill the image.");
+  region_.document("The part of the slice to show, as (u0, v0, u1, v1) in the slice's own axes (u to the right, v "
+                   "up), enlarged to fit the image.",
+                   "fraction of the slice (0..1)");
+  fillOpacity_.document("Opacity of each label's fill over the picture beneath (0: outlines only).", "opacity (0..1)");
+  outlineWidth_.document("Width of the opaque outline drawn just inside each label's boundary (0: none).", "px");
+  contextOpacity_.document("While any label is highlighted, the fill opacity of every other label (its outline "
+                           "stays).",
+                           "opacity (0..1)");
 }
 
 void LabelSliceOverlay::process(EvaluationContext&) {

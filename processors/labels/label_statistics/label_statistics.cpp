@@ -18,6 +18,8 @@ LabelStatistics::LabelStatistics() : Processor(processorInfo) {
   addPort(volumeIn_);
   addPort(statisticsOut_);
   addProperty(file_);
+  file_.document("Also written here, atomically and only where the output policy allows: .csv (one row per label) "
+                 "or .json (the table); empty: the table goes only to the outport.");
 }
 
 void LabelStatistics::process(EvaluationContext& ctx) {

@@ -18,6 +18,10 @@ LabelToMesh::LabelToMesh() : Processor(processorInfo) {
   addPort(meshOut_);
   addProperty(smoothing_);
   addProperty(labelSettings_);
+  smoothing_.document("Gaussian sigma applied to each label's mask before its surface is extracted at half "
+                      "occupancy: 0 gives blocky voxel faces, about 1 an organ-like surface that keeps the label's "
+                      "volume.",
+                      "voxels");
   labelSettings_.setDescription(
       "JSON list of per-label changes, e.g. [{\"label\": \"body\", \"visible\": false}]; keys: label (value or "
       "name), visible, opacity, color");
