@@ -1,6 +1,8 @@
 #include "volume/time_step_selector/time_step_selector.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace voxflow {
 
@@ -37,10 +39,18 @@ int TimeStepSelector::resolveStep(int current, int offset, int count, bool wrap)
 
 void TimeStepSelector::process(EvaluationContext&) {
   const auto sequence = in_.data();
-  selected_ = resolveStep(current_.get(), offset_.get(), static_cast<int>(sequence->size()), boundary_.is("wrap"));
+  const int count = static_cast<int>(sequence->size());
   // The slider spans the steps there are (a drag over the declared 0..4095
   // would jump thousands of steps, wrapped out of sight).
-  current_.setDataRange(0, std::max(0, static_cast<int>(sequence->size()) - 1));
+  current_.setDataRange(0, std::max(0, count - 1));
+  // `current` is the step a legend names: a current beyond the series
+  // would be shown wrapped or clamped while the legend printed the number
+  // given. Only current + offset (the neighbours) follows boundary.
+  if (current_.get() < 0 || current_.get() >= count) {
+    throw std::runtime_error("current step " + std::to_string(current_.get()) + " is not a step of this series (0.." +
+                             std::to_string(count - 1) + "): set current between 0 and " + std::to_string(count - 1));
+  }
+  selected_ = resolveStep(current_.get(), offset_.get(), static_cast<int>(sequence->size()), boundary_.is("wrap"));
   out_.setData(sequence->step(static_cast<std::size_t>(selected_)));
 }
 

@@ -100,6 +100,27 @@ TEST(TimeStepSelector, BoundaryAtTheEnds) {
   EXPECT_EQ(source.loadCount(), 1);  // the sequence is made once
 }
 
+TEST(TimeStepSelector, ACurrentStepTheSeriesDoesNotHaveIsAnErrorNotAWrappedStep) {
+  // A legend names `current`: 99 on a 7-step series must not render step 1
+  // under a legend saying 99, whatever the boundary of the neighbours.
+  Selectors s;
+  for (const char* boundary : {"clamp", "wrap"}) {
+    set(s.net, "now.boundary", boundary);
+    set(s.net, "now.current", 99);
+    s.evaluator.evaluate(s.ctx);
+    EXPECT_FALSE(s.now.status().isReady()) << boundary;
+    EXPECT_NE(s.now.status().toString().find("current step 99 is not a step of this series (0..6)"),
+              std::string::npos)
+        << s.now.status().toString();
+    EXPECT_EQ(s.canvas.image(), nullptr) << boundary;
+  }
+  set(s.net, "now.current", 6);
+  s.evaluator.evaluate(s.ctx);
+  EXPECT_TRUE(s.now.status().isReady()) << s.now.status().toString();
+  EXPECT_EQ(s.now.selectedStep(), 6);
+  EXPECT_NE(s.canvas.image(), nullptr);
+}
+
 // --- the motion-edge pattern on slices ---------------------------------------
 
 namespace {
