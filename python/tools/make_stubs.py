@@ -72,23 +72,6 @@ def clean_type(text):
     return t
 
 
-def split_params(text):
-    parts, depth, current = [], 0, ""
-    for ch in text:
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        if ch == "," and depth == 0:
-            parts.append(current.strip())
-            current = ""
-        else:
-            current += ch
-    if current.strip():
-        parts.append(current.strip())
-    return parts
-
-
 def signatures(func):
     """(parameters, return type) of each signature in a pybind11 docstring."""
     doc = inspect.getdoc(getattr(func, "__wrapped__", func)) or ""
@@ -99,7 +82,7 @@ def signatures(func):
 
 def stub_params(params, method):
     out = []
-    for i, p in enumerate(split_params(params)):
+    for i, p in enumerate(split_parameters(params)):
         if method and i == 0 and p.startswith("self"):
             out.append("self")
             continue
@@ -203,6 +186,8 @@ def main():
     package = pathlib.Path(sys.argv[1]).resolve()
     sys.path.insert(0, str(package.parent))
     import voxflow  # noqa: F401  (installs the package's additions on the classes)
+    global split_parameters
+    from voxflow._arguments import split_parameters  # one reading of pybind11's signatures
     from voxflow import _voxflow
 
     text = generate(_voxflow)

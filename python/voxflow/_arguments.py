@@ -13,24 +13,32 @@ import re
 _SIGNATURE = re.compile(r"^\s*\d+\.\s*[\w.]*\((.*)\)(?:\s*->.*)?$", re.M)
 
 
+def split_parameters(text):
+    """A signature's parameter text split at its top-level commas (not those
+    inside brackets: "size: tuple[int, int]" stays one). Also used by
+    tools/make_stubs.py."""
+    parts, depth, current = [], 0, ""
+    for ch in text:
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        if ch == "," and depth == 0:
+            parts.append(current.strip())
+            current = ""
+        else:
+            current += ch
+    if current.strip():
+        parts.append(current.strip())
+    return parts
+
+
 def _parameters(message):
     """The parameter lists ("name: type = default", self left out) of each
     signature in pybind11's message."""
     found = []
     for params in _SIGNATURE.findall(message):
-        parts, depth, current = [], 0, ""
-        for ch in params:
-            if ch in "([{":
-                depth += 1
-            elif ch in ")]}":
-                depth -= 1
-            if ch == "," and depth == 0:
-                parts.append(current.strip())
-                current = ""
-            else:
-                current += ch
-        if current.strip():
-            parts.append(current.strip())
+        parts = split_parameters(params)
         found.append([_readable(p) for p in parts if not p.startswith("self:") and p != "self"])
     return found
 

@@ -71,6 +71,34 @@ inline gdcm::DataSet oneElement(std::uint16_t g, std::uint16_t e, gdcm::VR::VRTy
   return d;
 }
 
+// Puts native pixel data into `file`, or, with `rle`, the same frames
+// compressed by GDCM's own RLE codec (the encapsulated pixel data replaces
+// the native one), and sets the data set's transfer syntax to match.
+inline bool putPixels(gdcm::File& file, const gdcm::DataElement& pixelData, glm::ivec3 dims,
+                      const gdcm::PixelFormat& format, bool rle) {
+  gdcm::DataSet& d = file.GetDataSet();
+  if (!rle) {
+    d.Replace(pixelData);
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    return true;
+  }
+  // The filter keeps a reference-counted pointer to its input: a heap image.
+  gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
+  image->SetNumberOfDimensions(3);
+  for (unsigned i = 0; i < 3; ++i) image->SetDimension(i, static_cast<unsigned>(dims[static_cast<int>(i)]));
+  image->SetPixelFormat(format);
+  image->SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  image->SetDataElement(pixelData);
+  gdcm::ImageChangeTransferSyntax change;
+  change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+  change.SetInput(*image);
+  if (!change.Change()) return false;
+  d.Replace(change.GetOutput().GetDataElement());
+  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+  return true;
+}
+
 struct TestFrame {
   glm::dvec3 position{0.0};
   std::optional<int> temporalIndex;     // Frame Content: Temporal Position Index
@@ -190,29 +218,9 @@ inline bool writeMultiFrame(const TestMultiFrame& m, const std::filesystem::path
   gdcm::DataElement pixelData(gdcm::Tag(0x7FE0, 0x0010));
   pixelData.SetVR(gdcm::VR::OW);
   pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), static_cast<std::uint32_t>(pixels.size() * 2));
-  if (m.rle) {
-    // GDCM's own codec compresses the frames; the encapsulated pixel data
-    // replaces the native one.
-    // (The filter keeps a reference-counted pointer to its input: a heap image.)
-    gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
-    image->SetNumberOfDimensions(3);
-    image->SetDimension(0, static_cast<unsigned>(m.columns));
-    image->SetDimension(1, static_cast<unsigned>(m.rows));
-    image->SetDimension(2, static_cast<unsigned>(m.frames.size()));
-    image->SetPixelFormat(gdcm::PixelFormat(1, 16, 12, 11, 1));
-    image->SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-    image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    image->SetDataElement(pixelData);
-    gdcm::ImageChangeTransferSyntax change;
-    change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
-    change.SetInput(*image);
-    if (!change.Change()) return false;
-    d.Replace(change.GetOutput().GetDataElement());
-    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::RLELossless);
-  } else {
-    d.Replace(pixelData);
-    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-  }
+  if (!putPixels(file, pixelData, {m.columns, m.rows, static_cast<int>(m.frames.size())},
+                 gdcm::PixelFormat(1, 16, 12, 11, 1), m.rle))
+    return false;
   w.SetFileName(path.string().c_str());
   return w.Write();
 }

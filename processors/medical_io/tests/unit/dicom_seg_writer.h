@@ -118,26 +118,9 @@ inline bool writeSeg(const TestSeg& m, const std::filesystem::path& path) {
   gdcm::DataElement pixelData(gdcm::Tag(0x7FE0, 0x0010));
   pixelData.SetVR(gdcm::VR::OB);
   pixelData.SetByteValue(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-  if (m.rle && m.fractional) {
-    gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
-    image->SetNumberOfDimensions(3);
-    image->SetDimension(0, static_cast<unsigned>(m.columns));
-    image->SetDimension(1, static_cast<unsigned>(m.rows));
-    image->SetDimension(2, static_cast<unsigned>(m.frames.size()));
-    image->SetPixelFormat(gdcm::PixelFormat(1, 8, 8, 7, 0));
-    image->SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-    image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    image->SetDataElement(pixelData);
-    gdcm::ImageChangeTransferSyntax change;
-    change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
-    change.SetInput(*image);
-    if (!change.Change()) return false;
-    d.Replace(change.GetOutput().GetDataElement());
-    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::RLELossless);
-  } else {
-    d.Replace(pixelData);
-    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-  }
+  if (!putPixels(file, pixelData, {m.columns, m.rows, static_cast<int>(m.frames.size())},
+                 gdcm::PixelFormat(1, 8, 8, 7, 0), m.rle && m.fractional))
+    return false;
   w.SetFileName(path.string().c_str());
   return w.Write();
 }
