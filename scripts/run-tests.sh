@@ -11,7 +11,12 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 bash scripts/fetch-data.sh || echo "run-tests: could not fetch the real data; tests that need it will be skipped"
-(cd build && ctest --output-on-failure -j"$(nproc)" "$@")
+# A test that fails is run once more before it counts as failed: the
+# editor's real-input tests drive a window with xdotool and wait for it on a
+# loaded machine, and LeakSanitizer's stop-the-world at exit can itself
+# crash ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
+# error") while a GL driver thread is exiting. A real failure fails twice.
+(cd build && ctest --output-on-failure -j"$(nproc)" --repeat until-pass:2 "$@")
 # The reader fuzz targets: a clang build of the readers alone, a few seconds
 # each on the seed corpora (fuzz/corpus); VOXFLOW_SKIP_FUZZ=1 skips them.
 if [ -z "${VOXFLOW_SKIP_FUZZ:-}" ] && [ $# -eq 0 ]; then bash scripts/run-fuzz.sh; fi
@@ -31,4 +36,4 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Tells the robustness catalogue to scale its memory and time bounds.
 export VOXFLOW_SANITIZED=1
 # Labels: fuzz seeds join automatically once fuzz/ registers tests labelled `fuzz`.
-(cd build-asan && ctest --output-on-failure -j"$(nproc)" -L '^(unit|cli|robustness|fuzz)$' "$@")
+(cd build-asan && ctest --output-on-failure -j"$(nproc)" --repeat until-pass:2 -L '^(unit|cli|robustness|fuzz)$' "$@")

@@ -58,7 +58,7 @@ void Embedding::runFile(const std::filesystem::path& file, ProcessorRegistry& re
     for (auto cls : classes) {
       auto type = PythonProcessorType::fromClass(cls);
       if (!impl_->registered.insert(type->info().type).second) continue;
-      registry.setOrigin("python:" + file.filename().string());
+      registry.setOrigin("python:" + file.filename().string(), std::filesystem::absolute(file));
       PythonProcessorType::registerInto(type, registry);
     }
   } catch (py::error_already_set& e) {

@@ -72,6 +72,23 @@ void recreateIn(Network& net, const std::string& prefix, const PythonTypeSlot& s
   }
 }
 
+// The file a Python class was defined in, so a saved workspace can name
+// the --python file its processors need; empty for a class typed into an
+// interpreter or a notebook cell (no file that another process could run).
+std::filesystem::path sourceFileOf(py::handle cls) {
+  try {
+    py::object file = py::module_::import("inspect").attr("getsourcefile")(cls);
+    if (file.is_none()) return {};
+    std::filesystem::path path = py::str(file).cast<std::string>();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return {};
+    if (path.string().find("ipykernel") != std::string::npos) return {};  // a notebook cell's temporary file
+    return std::filesystem::absolute(path);
+  } catch (const py::error_already_set&) {
+    return {};
+  }
+}
+
 }  // namespace
 
 void registerPythonClass(Session& session, py::handle cls) {
@@ -80,7 +97,7 @@ void registerPythonClass(Session& session, py::handle cls) {
   auto known = session.pythonTypes.find(name);
   if (known == session.pythonTypes.end()) {
     auto slot = std::make_shared<PythonTypeSlot>(PythonTypeSlot{type->info(), type});
-    session.registry.setOrigin("python");
+    session.registry.setOrigin("python", sourceFileOf(cls));
     if (!session.registry.add(slot->info, [slot] { return std::make_unique<PythonProcessor>(slot->type); })) {
       const auto* entry = session.registry.find(name);
       raise(errors().network, "a processor type '" + name + "' is already registered" +

@@ -2,6 +2,12 @@
 # MeshSource; a missing, truncated or unsupported glTF makes `voxflow render`
 # exit 1 with the MeshSource's reason; fig5-heart-context renders.
 source "$(dirname "$0")/lib.sh"
+# Under AddressSanitizer, LeakSanitizer's check at exit crashes itself in
+# about one render of four here ("Tracer caught signal 11" while reading the
+# main thread's dynamic TLS, entry 14 pointing at 0x2aa2: a stale slot, not
+# Voxflow's memory), so these renders are checked for memory errors only.
+# Leaks on the same code paths stay checked by the other CLI tests.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 cat >"$TMP/write.json" <<JSON
 {"format": "voxflow-workspace", "version": 1,
  "processors": [

@@ -125,9 +125,16 @@ def test_saved_by_type_name_and_rendered_by_the_cli(tmp_path):
     saved = json.loads(ws.read_text())
     assert [p["type"] for p in saved["processors"]] == ["TestPattern", "TestGain", "Canvas"]
     assert voxflow.load(ws)["gain"].gain == 0.75  # loads here, where the types are registered
-    # The CLI knows the types only with --python.
+    # The workspace names the file each Python processor comes from
+    # (relative to the workspace's folder), and the CLI, which knows the
+    # types only with --python, says which --python it needs.
+    by_type = {p["type"]: p for p in saved["processors"]}
+    recorded = (tmp_path / by_type["TestGain"]["python"]).resolve()
+    assert recorded == (HERE / "cli_processors.py").resolve()
+    assert "python" not in by_type["Canvas"]
     bad = run_voxflow("validate", ws, check=False)
     assert bad.returncode == 1 and "TestGain" in bad.stdout + bad.stderr
+    assert "run with --python " + str(HERE.resolve() / "cli_processors.py") in bad.stdout + bad.stderr
     run_voxflow("validate", ws, "--python", HERE / "cli_processors.py")
     listed = json.loads(run_voxflow("processors", "--python", HERE / "cli_processors.py").stdout)
     assert any(t["type"] == "TestGain" and t["origin"] == "python:cli_processors.py" for t in listed)

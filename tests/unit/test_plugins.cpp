@@ -237,3 +237,73 @@ TEST(Plugins, EveryFileIsRecordedWithItsOutcome) {
   EXPECT_NE(loader.records()[2].reason.find("does not exist"), std::string::npos);
   EXPECT_NE(loader.records()[2].reason.find("/nonexistent/libnothing.so"), std::string::npos);
 }
+
+// Two plugins' structs named alike ("Thing"), of different layouts: each
+// module's processors register their ports' types, so the second module is
+// refused naming both, where its ports would otherwise have connected to the
+// first's (same name) and read its data as the wrong struct.
+namespace clash_a {
+struct Thing {
+  int count;
+};
+}  // namespace clash_a
+namespace clash_b {
+struct Thing {
+  double values[4];
+};
+}  // namespace clash_b
+template <>
+struct voxflow::DataTraits<clash_a::Thing> {
+  static std::string_view name() { return "Thing"; }
+  static glm::vec3 color() { return glm::vec3(1.0f); }
+};
+template <>
+struct voxflow::DataTraits<clash_b::Thing> {
+  static std::string_view name() { return "Thing"; }
+  static glm::vec3 color() { return glm::vec3(1.0f); }
+};
+
+namespace {
+
+template <class T>
+class ThingSource : public Processor {
+ public:
+  static inline const ProcessorInfo processorInfo{std::is_same_v<T, clash_a::Thing> ? "ThingSourceA" : "ThingSourceB",
+                                                  "Thing source", "Test", "Makes a Thing"};
+  ThingSource() : Processor(processorInfo) { addPort(out_); }
+  void process(EvaluationContext&) override {}
+
+ private:
+  DataOutport<T> out_{"thing"};
+};
+
+}  // namespace
+
+TEST(Plugins, PortTypesNamedAlikeInTwoModulesAreRefusedWhenTheyAreDifferentStructs) {
+  ModuleRegistry modules;
+  modules.beginModule({"plugin_a", "", 1, {}, "liba.so", false});
+  modules.addProcessor<ThingSource<clash_a::Thing>>();
+  modules.endModule();
+  ASSERT_NE(modules.portKinds().find("Thing"), nullptr);
+  EXPECT_EQ(modules.portKinds().find("Thing")->module, "plugin_a");
+  EXPECT_EQ(modules.portKinds().find("Thing")->size, sizeof(clash_a::Thing));
+  modules.beginModule({"plugin_b", "", 1, {}, "libb.so", false});
+  try {
+    modules.addProcessor<ThingSource<clash_b::Thing>>();
+    ADD_FAILURE() << "the clash was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("'Thing' of module 'plugin_b'"), std::string::npos) << message;
+    EXPECT_NE(message.find("module 'plugin_a'"), std::string::npos) << message;
+  }
+  modules.abandonModule();
+  EXPECT_EQ(modules.portKinds().find("Thing")->module, "plugin_a");  // the first stays
+  // The standard modules register their types through their processors too,
+  // and keep the descriptions their addPortKind gives.
+  ModuleRegistry standard;
+  PluginLoader loader;
+  registerStandardModules(loader, standard);
+  ASSERT_NE(standard.portKinds().find("Volume"), nullptr);
+  EXPECT_EQ(standard.portKinds().find("Volume")->module, "base");
+  EXPECT_FALSE(standard.portKinds().find("Volume")->description.empty());
+}

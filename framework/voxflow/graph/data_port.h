@@ -10,6 +10,7 @@
 // Each data type names itself through DataTraits<T> (see ports/): the name
 // checks connections, the colour marks the port in the editor.
 #include <memory>
+#include <typeinfo>
 
 #include <glm/glm.hpp>
 
@@ -27,6 +28,8 @@ class DataOutport : public Outport {
       : Outport(std::move(name), std::move(description)) {}
   std::string_view dataType() const override { return DataTraits<T>::name(); }
   glm::vec3 dataColor() const override { return DataTraits<T>::color(); }
+  const std::type_info* dataTypeInfo() const override { return &typeid(T); }
+  std::size_t dataTypeSize() const override { return sizeof(T); }
 
   void setData(std::shared_ptr<const T> data) { setAnyData(std::move(data)); }
   std::shared_ptr<const T> data() const { return std::static_pointer_cast<const T>(anyData()); }
@@ -40,6 +43,8 @@ class DataInport : public Inport {
       : Inport(std::move(name), std::move(description), optional, kind) {}
   std::string_view dataType() const override { return DataTraits<T>::name(); }
   glm::vec3 dataColor() const override { return DataTraits<T>::color(); }
+  const std::type_info* dataTypeInfo() const override { return &typeid(T); }
+  std::size_t dataTypeSize() const override { return sizeof(T); }
 
   // The data of the first connection, or null.
   std::shared_ptr<const T> data() const {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,6 +33,12 @@ class Port {
   virtual std::string_view dataType() const = 0;
   // The colour of the data type, for the editor.
   virtual glm::vec3 dataColor() const { return glm::vec3(0.7f); }
+  // The C++ type behind dataType() and its size, for typed ports (a
+  // composite's relay has none): what tells two structs that two plugins
+  // named alike apart (ModuleRegistry registers every port's type with its
+  // module, and PortKindRegistry refuses a clash naming both modules).
+  virtual const std::type_info* dataTypeInfo() const { return nullptr; }
+  virtual std::size_t dataTypeSize() const { return 0; }
   // "raycaster.image"
   std::string path() const;
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "voxflow/graph/processor.h"
+
 namespace voxflow {
 
 void ModuleRegistry::beginModule(RegisteredModule module) {
@@ -35,6 +37,15 @@ void ModuleRegistry::abandonModule() {
   widgets_.removeModule(name);
   modules_.pop_back();
   endModule();
+}
+
+void ModuleRegistry::addPortKindsOf(const Processor& processor) {
+  auto add = [&](const Port& port) {
+    if (const std::type_info* type = port.dataTypeInfo())
+      portKinds_.add(PortKind{std::string(port.dataType()), type->name(), port.dataTypeSize(), {}, current()});
+  };
+  for (const Inport* in : processor.inports()) add(*in);
+  for (const Outport* out : processor.outports()) add(*out);
 }
 
 const RegisteredModule* ModuleRegistry::findModule(std::string_view name) const {

@@ -48,9 +48,14 @@ class ModuleRegistry {
   const PropertyWidgetRegistry& propertyWidgets() const { return widgets_; }
 
   // --- What a module's registration function calls ---------------------
+  // Also registers the data types of its ports with this module (as
+  // addPortKind does), so a port type named like another module's but of
+  // another C++ type or size is refused here, naming both modules, instead
+  // of connecting to it.
   template <class P>
   void addProcessor() {
     processors_.add<P>();
+    addPortKindsOf(P());
   }
   void addVolumeReader(std::unique_ptr<VolumeReader> reader) { volumeReaders_.add(std::move(reader), current()); }
   // A data type that travels through ports (DataTraits<T>::name()). A name
@@ -87,6 +92,7 @@ class ModuleRegistry {
 
  private:
   const std::string& current() const { return processors_.origin(); }
+  void addPortKindsOf(const Processor& processor);
 
   ProcessorRegistry processors_;
   VolumeReaderRegistry volumeReaders_;

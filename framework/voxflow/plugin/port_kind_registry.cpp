@@ -7,7 +7,15 @@ namespace voxflow {
 
 void PortKindRegistry::add(PortKind kind) {
   if (const PortKind* existing = find(kind.name)) {
-    if (existing->cxxType == kind.cxxType && existing->size == kind.size) return;
+    if (existing->cxxType == kind.cxxType && existing->size == kind.size) {
+      // The same type again: a port met it first, the module's own
+      // addPortKind may bring its description.
+      if (existing->description.empty() && !kind.description.empty()) {
+        auto it = std::find_if(kinds_.begin(), kinds_.end(), [&](const PortKind& k) { return k.name == kind.name; });
+        it->description = std::move(kind.description);
+      }
+      return;
+    }
     throw std::runtime_error("port data type '" + kind.name + "' of module '" + kind.module +
                              "' is already registered by module '" + existing->module +
                              "' for another C++ type (" + existing->cxxType + ", " + std::to_string(existing->size) +

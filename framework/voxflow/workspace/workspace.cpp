@@ -43,6 +43,18 @@ std::string at(std::string_view pointer, std::string_view context) {
 
 std::string processorContext(const std::string& id) { return "processor '" + id + "'"; }
 
+// A file the workspace names, relative to the workspace's folder where it
+// has one (so the two can move together), and back.
+std::string pathForJson(const std::filesystem::path& file, const SerializeContext& ctx) {
+  if (ctx.baseDir.empty() || file.is_relative()) return file.generic_string();
+  return file.lexically_relative(std::filesystem::absolute(ctx.baseDir)).generic_string();
+}
+std::string pathFromJson(const std::string& text, const SerializeContext& ctx) {
+  const std::filesystem::path p(text);
+  if (ctx.baseDir.empty() || p.is_absolute()) return p.generic_string();
+  return (std::filesystem::absolute(ctx.baseDir) / p).lexically_normal().generic_string();
+}
+
 void loadProperties(Processor& proc, const json& props, const std::string& pointer, const SerializeContext& ctx,
                     Problems& problems) {
   if (!props.is_object()) {
@@ -97,10 +109,14 @@ void loadProcessors(const json& list, const ojson* ordered, Network& net, const 
       std::string hint;
       if (entry.contains("plugin") && entry["plugin"].is_string())
         hint = "it was saved from plugin '" + entry["plugin"].get<std::string>() + "'; ";
+      std::string how = "is the plugin that provides it loaded? use --plugin FILE or VOXFLOW_PLUGIN_PATH";
+      if (entry.contains("python") && entry["python"].is_string())
+        how = "it is a Python processor: run with --python " + pathFromJson(entry["python"].get<std::string>(), ctx);
+      else if (hint.find("'python") != std::string::npos)
+        how = "it is a Python processor: run with --python FILE.py, the file that registers it";
       problems.add(at(pointer + "/type", processorContext(idText)),
-                   "unknown processor type '" + typeText + "' (" + hint +
-                       "is the plugin that provides it loaded? use --plugin FILE or VOXFLOW_PLUGIN_PATH); "
-                       "kept as a placeholder, so saving loses nothing");
+                   "unknown processor type '" + typeText + "' (" + hint + how +
+                       "); kept as a placeholder, so saving loses nothing");
       const bool haveOrdered = ordered && ordered->is_array() && i < ordered->size();
       try {
         net.add(std::make_unique<MissingProcessor>(haveOrdered ? (*ordered)[i] : ojson::parse(entry.dump())), idText);
@@ -498,6 +514,8 @@ void networkToJson(const Network& net, const ProcessorRegistry& registry, const 
       if (auto v = registry.moduleVersions().find(reg->origin); v != registry.moduleVersions().end())
         used[reg->origin] = v->second.version;
       if (!reg->builtIn) entry["plugin"] = reg->origin;
+      // A Python processor's file: what another process needs with --python.
+      if (reg->origin.starts_with("python") && !reg->file.empty()) entry["python"] = pathForJson(reg->file, ctx);
     }
     if (const auto* c = dynamic_cast<const Composite*>(p.get()); c && c->savesInside())
       entry["composite"] = compositeDefinitionToJson(*c, registry, ctx, used);
