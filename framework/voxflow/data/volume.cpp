@@ -31,10 +31,12 @@ T load(const std::byte* p) {
 template <typename T>
 glm::dvec2 rangeOf(std::span<const std::byte> bytes);
 
-// The range of every `channels`-th value from `first` (a strided copy into a
-// dense buffer, then the vectorised loop of rangeOf).
+// The range of every `channels`-th value from `first` (one channel: all of
+// them, in place; several: a strided copy into a dense buffer, then the
+// vectorised loop of rangeOf).
 template <typename T>
 glm::dvec2 channelRangeOf(std::span<const std::byte> bytes, int channels, int first) {
+  if (channels == 1) return rangeOf<T>(bytes);
   const std::size_t n = bytes.size() / sizeof(T) / static_cast<std::size_t>(channels);
   std::vector<std::byte> dense(n * sizeof(T));
   for (std::size_t i = 0; i < n; ++i)
@@ -119,24 +121,18 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, int channels, std::vector<std::b
                                 " needs " + std::to_string(expected) + " bytes, got " +
                                 std::to_string(voxels_.size()));
   }
-  switch (type_) {
-    case VoxelType::UInt8: range_ = rangeOf<std::uint8_t>(voxels_); break;
-    case VoxelType::Int16: range_ = rangeOf<std::int16_t>(voxels_); break;
-    case VoxelType::UInt16: range_ = rangeOf<std::uint16_t>(voxels_); break;
-    case VoxelType::Float32: range_ = rangeOf<float>(voxels_); break;
-  }
-  if (channels_ == 1) {
-    channelRanges_ = {range_};
-  } else {
-    for (int c = 0; c < channels_; ++c) {
-      switch (type_) {
-        case VoxelType::UInt8: channelRanges_.push_back(channelRangeOf<std::uint8_t>(voxels_, channels_, c)); break;
-        case VoxelType::Int16: channelRanges_.push_back(channelRangeOf<std::int16_t>(voxels_, channels_, c)); break;
-        case VoxelType::UInt16: channelRanges_.push_back(channelRangeOf<std::uint16_t>(voxels_, channels_, c)); break;
-        case VoxelType::Float32: channelRanges_.push_back(channelRangeOf<float>(voxels_, channels_, c)); break;
-      }
+  // Each channel's range, and the volume's as their union (one pass over
+  // the voxels either way).
+  for (int c = 0; c < channels_; ++c) {
+    switch (type_) {
+      case VoxelType::UInt8: channelRanges_.push_back(channelRangeOf<std::uint8_t>(voxels_, channels_, c)); break;
+      case VoxelType::Int16: channelRanges_.push_back(channelRangeOf<std::int16_t>(voxels_, channels_, c)); break;
+      case VoxelType::UInt16: channelRanges_.push_back(channelRangeOf<std::uint16_t>(voxels_, channels_, c)); break;
+      case VoxelType::Float32: channelRanges_.push_back(channelRangeOf<float>(voxels_, channels_, c)); break;
     }
   }
+  range_ = channelRanges_.front();
+  for (const glm::dvec2& r : channelRanges_) range_ = {std::min(range_.x, r.x), std::max(range_.y, r.y)};
   dataRange_ = range_;
   // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
   const glm::vec3 extent = worldExtent();
