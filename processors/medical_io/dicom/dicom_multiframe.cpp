@@ -31,19 +31,16 @@ namespace {
 namespace fs = std::filesystem;
 using Tag = gdcm::Tag;
 
-const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kSamples(0x0028, 0x0002),
-    kBitsAllocated(0x0028, 0x0100), kBitsStored(0x0028, 0x0101),
-    kPixelRepresentation(0x0028, 0x0103),
-    kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kPixelSpacing(0x0028, 0x0030),
-    kSliceThickness(0x0018, 0x0050), kIntercept(0x0028, 0x1052), kSlope(0x0028, 0x1053),
-    kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065), kGridFrameOffsets(0x3004, 0x000C),
+using namespace dicom_tags;  // the shared ones (dicom_elements.h)
+const Tag kBitsStored(0x0028, 0x0101), kPixelRepresentation(0x0028, 0x0103), kIntercept(0x0028, 0x1052),
+    kSlope(0x0028, 0x1053), kFrameTime(0x0018, 0x1063), kFrameTimeVector(0x0018, 0x1065),
+    kGridFrameOffsets(0x3004, 0x000C),
     // Functional groups (PS3.3 C.7.6.16).
-    kPerFrame(0x5200, 0x9230), kShared(0x5200, 0x9229), kPlanePosition(0x0020, 0x9113),
-    kPlaneOrientation(0x0020, 0x9116), kPixelMeasures(0x0028, 0x9110), kValueTransformation(0x0028, 0x9145),
-    kFrameContent(0x0020, 0x9111), kTemporalPositionIndex(0x0020, 0x9128), kDimensionIndexValues(0x0020, 0x9157),
-    kDimensionIndex(0x0020, 0x9222), kDimensionIndexPointer(0x0020, 0x9165), kCardiacSync(0x0018, 0x9118),
-    kTriggerDelay(0x0020, 0x9153), kTemporalPosition(0x0020, 0x9310), kTimeOffset(0x0020, 0x930D),
-    kPixelData(0x7fe0, 0x0010), kPhotometric(0x0028, 0x0004), kPlanarConfiguration(0x0028, 0x0006);
+    kValueTransformation(0x0028, 0x9145), kFrameContent(0x0020, 0x9111), kTemporalPositionIndex(0x0020, 0x9128),
+    kDimensionIndexValues(0x0020, 0x9157), kDimensionIndex(0x0020, 0x9222),
+    kDimensionIndexPointer(0x0020, 0x9165), kCardiacSync(0x0018, 0x9118), kTriggerDelay(0x0020, 0x9153),
+    kTemporalPosition(0x0020, 0x9310), kTimeOffset(0x0020, 0x930D), kPhotometric(0x0028, 0x0004),
+    kPlanarConfiguration(0x0028, 0x0006);
 
 // Dimensions whose index is a time step: what a Dimension Index Pointer
 // names in cardiac and dynamic enhanced files.

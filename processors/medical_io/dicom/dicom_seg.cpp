@@ -28,11 +28,8 @@ namespace {
 namespace fs = std::filesystem;
 using gdcm::Tag;
 
-const Tag kFrames(0x0028, 0x0008), kRows(0x0028, 0x0010), kColumns(0x0028, 0x0011), kSamples(0x0028, 0x0002),
-    kBitsAllocated(0x0028, 0x0100), kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037),
-    kPixelSpacing(0x0028, 0x0030), kSliceThickness(0x0018, 0x0050), kSpacingBetweenSlices(0x0018, 0x0088),
-    kPerFrame(0x5200, 0x9230), kShared(0x5200, 0x9229), kPlanePosition(0x0020, 0x9113),
-    kPlaneOrientation(0x0020, 0x9116), kPixelMeasures(0x0028, 0x9110), kPixelData(0x7fe0, 0x0010),
+using namespace dicom_tags;  // the shared ones (dicom_elements.h)
+const Tag kSpacingBetweenSlices(0x0018, 0x0088),
     // The Segmentation module (PS3.3 C.8.20.2).
     kSegmentationType(0x0062, 0x0001), kSegmentSequence(0x0062, 0x0002), kSegmentNumber(0x0062, 0x0004),
     kSegmentLabel(0x0062, 0x0005), kCieLab(0x0062, 0x000D), kPropertyType(0x0062, 0x000F),
