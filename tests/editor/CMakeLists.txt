@@ -5,7 +5,7 @@ add_executable(voxflow_image_compare image_compare.cpp)
 target_link_libraries(voxflow_image_compare PRIVATE voxflow::core)
 
 file(GLOB editor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sh)
-list(FILTER editor_tests EXCLUDE REGEX "/lib\\.sh$")
+list(FILTER editor_tests EXCLUDE REGEX "/(lib|x_input)\\.sh$")
 foreach(script IN LISTS editor_tests)
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME editor.${name}

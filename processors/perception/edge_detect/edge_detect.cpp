@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "voxflow/image/image_rules.h"
 
@@ -132,6 +134,17 @@ Gradients gradients(const Image& img, const EdgeSettings& s) {
 
 }  // namespace
 
+glm::ivec4 regionPixels(glm::vec4 r, int w, int h) {
+  if (!(r.x < r.z) || !(r.y < r.w))
+    throw std::runtime_error("the edge region (" + std::to_string(r.x) + ", " + std::to_string(r.y) + ", " +
+                             std::to_string(r.z) + ", " + std::to_string(r.w) +
+                             ") is empty: x0 must be less than x1 and y0 less than y1 (the whole image is 0, 0, 1, 1)");
+  // Pixel x is inside when its centre (x + 0.5) / w lies in [x0, x1].
+  auto first = [](float f, int n) { return std::clamp(static_cast<int>(std::ceil(f * n - 0.5f)), 0, n); };
+  auto end = [](float f, int n) { return std::clamp(static_cast<int>(std::floor(f * n - 0.5f)) + 1, 0, n); };
+  return {first(r.x, w), first(r.y, h), end(r.z, w), end(r.w, h)};
+}
+
 std::vector<float> gradientMagnitude(const Image& image, const EdgeSettings& settings) {
   return gradients(image, settings).mag;
 }
@@ -172,6 +185,11 @@ Image detectEdges(const Image& img, const EdgeSettings& s) {
       edges.push_back({x, y});
     }
   if (s.minLength > 1) edges = dropShortFragments(edges, w, h, s.minLength);
+  const glm::ivec4 keep = regionPixels(s.region, w, h);
+  auto inRegion = [&](int x, int y) { return x >= keep.x && y >= keep.y && x < keep.z && y < keep.w; };
+  if (!isWholeImage(s.region))
+    edges.erase(std::remove_if(edges.begin(), edges.end(), [&](glm::ivec2 e) { return !inRegion(e.x, e.y); }),
+                edges.end());
   // The depth an edge carries: the nearest around it.
   auto nearDepth = [&](int x, int y) {
     float d = 1.0f;
@@ -191,7 +209,7 @@ Image detectEdges(const Image& img, const EdgeSettings& s) {
     for (int j = -reach; j <= reach; ++j)
       for (int i = -reach; i <= reach; ++i) {
         const int x = e.x + i, y = e.y + j;
-        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        if (!inRegion(x, y)) continue;
         const float c = std::clamp(half + 0.5f - std::sqrt(float(i * i + j * j)), 0.0f, 1.0f);
         if (c <= 0.0f) continue;
         const std::size_t k = static_cast<std::size_t>(y) * w + x;
@@ -213,7 +231,7 @@ EdgeDetect::EdgeDetect() : Processor(processorInfo) {
   addPort(in_);
   addPort(out_);
   for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &color_, &thickness_, &thin_,
-                                                      &smoothing_, &minLength_})
+                                                      &smoothing_, &minLength_, &region_})
     addProperty(*p);
   kernel_.document(
       "The derivative filter: sobel (the usual), scharr (closer to the same response in every direction) or prewitt "
@@ -238,6 +256,10 @@ EdgeDetect::EdgeDetect() : Processor(processorInfo) {
       "Drop edge fragments (8-connected edge pixels) with fewer pixels than this: what noise leaves is short, a real "
       "boundary long; 0 keeps all.",
       "px");
+  region_.document(
+      "Edges are kept only inside this rectangle (a region of interest, e.g. around the heart, so the chest wall's "
+      "edges stay off the picture); (0, 0, 1, 1) is the whole image.",
+      "fraction of the image, from its top-left corner");
 }
 
 void EdgeDetect::process(EvaluationContext&) {
@@ -254,6 +276,7 @@ void EdgeDetect::process(EvaluationContext&) {
   s.thin = thin_.get();
   s.smoothing = smoothing_.get();
   s.minLength = minLength_.get();
+  s.region = region_.get();
   out_.setData(std::make_shared<const Image>(detectEdges(*in_.data(), s)));
 }
 

@@ -20,6 +20,11 @@
 // 3b. With `min_length` > 0, edge fragments (8-connected sets of edge
 //    pixels) of fewer pixels are dropped: what noise leaves after smoothing
 //    is short, a real boundary long (off by default).
+// 3c. Edge pixels outside `region` (a rectangle in fractions of the image,
+//    from its top-left corner) are dropped, and nothing is drawn outside
+//    it: a region of interest around the heart keeps the chest wall's and
+//    the fat's edges off the still. Fragments are measured before the cut,
+//    so a long boundary crossing the region's border keeps its inner part.
 // 4. The edge pixels are dilated to `thickness` pixels: a pixel's coverage
 //    is clamp(thickness/2 + 0.5 - d, 0, 1), d its distance to the nearest
 //    edge pixel (thickness 1 = the edge pixels alone; 3 = three pixels wide).
@@ -33,7 +38,9 @@
 // Properties: kernel (sobel|scharr|prewitt), channel (luminance|alpha|depth),
 //   threshold (0..4, default 0.1), color (default white), thickness (px,
 //   1..32, default 1), thin (bool, default true), smoothing (Gaussian sigma
-//   in px, 0..8, default 0 = none), min_length (px, 0..4096, default 0 = keep all).
+//   in px, 0..8, default 0 = none), min_length (px, 0..4096, default 0 = keep all),
+//   region (x0, y0, x1, y1 in fractions of the image, top-left origin;
+//   default the whole image; an empty one is refused).
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/color_property.h"
 #include "voxflow/properties/numeric_property.h"
@@ -54,7 +61,15 @@ struct EdgeSettings {
   bool thin = true;
   float smoothing = 0.0f;  // Gaussian sigma (px) of the channel; 0: none
   int minLength = 0;       // smallest fragment kept (edge pixels); 0: all
+  glm::vec4 region{0.0f, 0.0f, 1.0f, 1.0f};  // (x0, y0, x1, y1), fractions of the image, top-left origin
 };
+
+// The pixels of a `width` x `height` image whose centres lie in `region`
+// (as EdgeSettings::region): (first x, first y, last x + 1, last y + 1).
+// Throws when the region is empty (x0 >= x1 or y0 >= y1), naming it.
+glm::ivec4 regionPixels(glm::vec4 region, int width, int height);
+// Whether `region` is the whole image (no cut).
+inline bool isWholeImage(glm::vec4 region) { return region == glm::vec4(0.0f, 0.0f, 1.0f, 1.0f); }
 
 // The normalised gradient length of the chosen channel at every pixel (row-major).
 std::vector<float> gradientMagnitude(const Image& image, const EdgeSettings& settings);
@@ -81,6 +96,8 @@ class EdgeDetect : public Processor {
   BoolProperty thin_{"thin", "Thin to one pixel first", true};
   FloatProperty smoothing_{"smoothing", "Pre-filter: Gaussian sigma (px)", 0.0f, 0.0f, 8.0f};
   IntProperty minLength_{"min_length", "Shortest edge fragment kept (px)", 0, 0, 4096};
+  Vec4Property region_{"region", "Region (x0, y0, x1, y1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f),
+                       glm::vec4(1.0f)};
 };
 
 }  // namespace voxflow

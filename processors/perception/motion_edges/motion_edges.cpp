@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "base/compositor/compositor.h"
+#include "perception/draw/draw.h"
+#include "voxflow/graph/event.h"
 #include "perception/edge_detect/edge_detect.h"
 #include "volume/raycaster/raycaster.h"
 #include "volume/slice_renderer/slice_renderer.h"
@@ -72,7 +74,7 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
         std::end(kSharedRendererProperties))
       exposeInnerProperty("slice_0." + p->id());
   for (Property* p : std::initializer_list<Property*>{&kernel_, &channel_, &threshold_, &smoothing_, &minLength_,
-                                                      &coldRamp_, &warmRamp_, &thickness_, &falloff_,
+                                                      &edgeRegion_, &coldRamp_, &warmRamp_, &thickness_, &falloff_,
                                                       &falloffSucceeding_, &compose_, &coverage_, &background_,
                                                       &tolerance_})
     addProperty(*p);
@@ -98,6 +100,10 @@ MotionEdges::MotionEdges() : CompositeProcessor(processorInfo) {
       "smoothing.",
       "px");
   minLength_.document("Edge fragments with fewer pixels than this are dropped (noise); 0 keeps all.", "px");
+  edgeRegion_.document(
+      "Edges only inside this rectangle, a region of interest (e.g. the heart, not the chest wall); drawn with Ctrl + "
+      "left drag on the canvas, cleared with Ctrl + click, shown as a thin grey frame. (0, 0, 1, 1): everywhere.",
+      "fraction of the image, from its top-left corner");
   coldRamp_.document(
       "Colours of the preceding steps' edges: position 0 = t-1, 1 = t-N, the steps between evenly spaced; a key's "
       "alpha is the edges' opacity.");
@@ -189,6 +195,7 @@ void MotionEdges::applyEdgeLook() {
     for (const Property* p :
          std::initializer_list<const Property*>{&kernel_, &channel_, &threshold_, &smoothing_, &minLength_})
       net.findProperty(e + p->id())->copyValueFrom(*p);
+    net.findProperty(e + "region")->copyValueFrom(edgeRegion_);
     typedProperty<ColorProperty>(net, e + "color")
         .set(motion::offsetColor(o, n, m, coldRamp_.get(), warmRamp_.get()));
     typedProperty<FloatProperty>(net, e + "thickness")
@@ -226,12 +233,55 @@ void MotionEdges::process(EvaluationContext& ctx) {
   if (builds_ == 0 || modified({&preceding_, &succeeding_, &renderer_})) {
     buildBranches();
   } else {
-    if (modified({&kernel_, &channel_, &threshold_, &smoothing_, &minLength_, &coldRamp_, &warmRamp_, &thickness_,
-                  &falloff_, &falloffSucceeding_}))
+    if (modified({&kernel_, &channel_, &threshold_, &smoothing_, &minLength_, &edgeRegion_, &coldRamp_, &warmRamp_,
+                  &thickness_, &falloff_, &falloffSucceeding_}))
       applyEdgeLook();
     if (modified({&compose_, &coverage_, &background_, &tolerance_})) applyComposition();
   }
   CompositeProcessor::process(ctx);
+  frameEdgeRegion();
+}
+
+void MotionEdges::frameEdgeRegion() {
+  // The frame goes on the finished picture, once: an output still waiting
+  // for its inside is the one already framed.
+  Outport* out = outport("image");
+  const auto data = out->anyData();
+  if (!data || data == framedImage_ || isWholeImage(edgeRegion_.get()) || offsets_.empty()) return;
+  auto framed = std::make_shared<Image>(*std::static_pointer_cast<const Image>(data));
+  const glm::ivec4 r = regionPixels(edgeRegion_.get(), framed->width(), framed->height());
+  // One pixel outside the kept pixels where there is room, so the frame
+  // covers no edge.
+  const glm::ivec2 lo = glm::max(glm::ivec2(r.x, r.y) - 1, glm::ivec2(0));
+  const glm::ivec2 hi = glm::min(glm::ivec2(r.z, r.w) + 1, glm::ivec2(framed->width(), framed->height()));
+  strokeRect(*framed, lo, hi - lo, glm::vec4(0.55f, 0.55f, 0.55f, 1.0f));
+  framedImage_ = framed;
+  out->setAnyData(framedImage_);
+}
+
+void MotionEdges::handleEvent(Event& event) {
+  // Ctrl + left drag draws the edge region, from the press to the mouse;
+  // a Ctrl + click (under two pixels) clears it. Anything else goes to the
+  // exposed properties (the camera's trackball).
+  auto* mouse = dynamic_cast<MouseEvent*>(&event);
+  if (!mouse) return CompositeProcessor::handleEvent(event);
+  using A = MouseEvent::Action;
+  const glm::vec2 at = glm::clamp(mouse->normalizedPosition(), glm::vec2(0.0f), glm::vec2(1.0f));
+  if (mouse->action() == A::Press && mouse->button() == MouseButton::Left && (mouse->modifiers() & Control) != 0) {
+    drawingRegion_ = true;
+    regionStart_ = at;
+  }
+  if (!drawingRegion_) return CompositeProcessor::handleEvent(event);
+  const glm::vec2 lo = glm::min(regionStart_, at), hi = glm::max(regionStart_, at);
+  const glm::vec2 pixels = (hi - lo) * glm::vec2(glm::max(mouse->viewSize(), glm::ivec2(1)));
+  const bool click = pixels.x < 2.0f || pixels.y < 2.0f;
+  if ((mouse->action() == A::Move || mouse->action() == A::Release) && !click)
+    edgeRegion_.set(glm::vec4(lo, hi));
+  if (mouse->action() == A::Release) {
+    if (click) edgeRegion_.set(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    drawingRegion_ = false;
+  }
+  event.markHandled();
 }
 
 }  // namespace voxflow

@@ -53,6 +53,11 @@
 //                              slice_0's (SliceRenderer; it takes
 //                              transfer_function and opacity from render_0)
 //   kernel, channel, threshold, smoothing, min_length   the EdgeDetects'
+//   edge_region   the EdgeDetects' region: edges only inside this rectangle
+//                 (fractions of the image, top-left origin). Ctrl + left
+//                 drag on the canvas draws it, Ctrl + click clears it; the
+//                 picture shows it as a thin grey frame, so a still says
+//                 where edges were looked for.
 //   cold_ramp, warm_ramp       colour ramps (motion_colors.h)
 //   thickness (px of t±1), thickness_falloff (per step, preceding),
 //   falloff_succeeding (bool)
@@ -84,11 +89,13 @@ class MotionEdges : public CompositeProcessor {
 
  protected:
   void process(EvaluationContext& ctx) override;
+  void handleEvent(Event& event) override;
 
  private:
   void buildBranches();
   void applyEdgeLook();
   void applyComposition();
+  void frameEdgeRegion();
   Processor& currentRenderer() const;
 
   IntProperty preceding_{"preceding", "Preceding steps (N)", 3, 0, 8};
@@ -102,6 +109,8 @@ class MotionEdges : public CompositeProcessor {
   FloatProperty threshold_{"threshold", "Edge threshold (gradient length)", 0.1f, 0.0f, 4.0f};
   FloatProperty smoothing_{"smoothing", "Edge pre-filter: Gaussian sigma (px)", 0.0f, 0.0f, 8.0f};
   IntProperty minLength_{"min_length", "Shortest edge fragment kept (px)", 0, 0, 4096};
+  Vec4Property edgeRegion_{"edge_region", "Edge region (x0, y0, x1, y1)", {0.0f, 0.0f, 1.0f, 1.0f},
+                           glm::vec4(0.0f), glm::vec4(1.0f)};
   TransferFunctionProperty coldRamp_{"cold_ramp", "Cold ramp (preceding)", motion::defaultColdRamp()};
   TransferFunctionProperty warmRamp_{"warm_ramp", "Warm ramp (succeeding)", motion::defaultWarmRamp()};
   FloatProperty thickness_{"thickness", "Edge thickness of t±1 (px)", 3.0f, 1.0f, 32.0f};
@@ -118,6 +127,9 @@ class MotionEdges : public CompositeProcessor {
 
   std::vector<int> offsets_;  // of the built branches, in composition order
   int builds_ = 0;
+  bool drawingRegion_ = false;
+  glm::vec2 regionStart_{0.0f};                 // where the Ctrl drag began, fractions of the view
+  std::shared_ptr<const void> framedImage_;     // the last output that got the region's frame
 };
 
 }  // namespace voxflow

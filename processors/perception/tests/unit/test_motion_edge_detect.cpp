@@ -194,3 +194,53 @@ TEST(EdgeDetect, ProcessorReadsItsProperties) {
   EXPECT_GT(full, 2 * 3 * 15);  // ~3 px wide around a radius-15 circle
   EXPECT_TRUE(edge.property("kernel")->fromJson("laplace").has_value());  // not an option
 }
+
+TEST(EdgeDetect, TheRegionKeepsOnlyTheEdgesInsideIt) {
+  const glm::vec2 c(64.0f, 64.0f);
+  const float r = 40.0f;
+  EdgeSettings s;
+  s.thickness = 3.0f;
+  const Image all = detectEdges(disc(128, c, r), s);
+  s.region = {0.0f, 0.0f, 0.5f, 1.0f};  // the left half
+  const Image left = detectEdges(disc(128, c, r), s);
+  int inside = 0, outside = 0, allLeft = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      if (all.color(x, y).a > 0.0f && x < 64) ++allLeft;
+      if (left.color(x, y).a <= 0.0f) continue;
+      ++(x < 64 ? inside : outside);
+      EXPECT_EQ(left.color(x, y), all.color(x, y)) << x << "," << y;  // inside, unchanged
+    }
+  EXPECT_EQ(outside, 0);  // not even the dilation crosses the border
+  EXPECT_EQ(inside, allLeft);
+  EXPECT_GT(inside, 200);
+}
+
+TEST(EdgeDetect, FragmentsAreMeasuredBeforeTheRegionCutsThem) {
+  // The rim of a radius-30 disc is one fragment of ~190 pixels; a region
+  // holding a sixth of it keeps that part although it alone is shorter
+  // than the shortest fragment kept.
+  EdgeSettings s;
+  s.minLength = 100;
+  s.region = {0.0f, 0.0f, 1.0f, 0.3f};
+  const Image top = detectEdges(disc(128, {64, 64}, 30), s);
+  int kept = 0;
+  for (const auto& px : top.colors()) kept += px.a > 0.0f;
+  EXPECT_GT(kept, 10);
+  EXPECT_LT(kept, 100);
+}
+
+TEST(EdgeDetect, AnEmptyRegionIsRefusedNamingIt) {
+  EdgeSettings s;
+  s.region = {0.6f, 0.0f, 0.4f, 1.0f};
+  try {
+    detectEdges(disc(32, {16, 16}, 8), s);
+    FAIL() << "an empty region was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("edge region"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x0 must be less than x1"), std::string::npos) << e.what();
+  }
+  // Pixel centres decide: the region (0.25, 0.25, 0.75, 0.75) of 8 x 8 is pixels 2..5.
+  EXPECT_EQ(regionPixels({0.25f, 0.25f, 0.75f, 0.75f}, 8, 8), glm::ivec4(2, 2, 6, 6));
+  EXPECT_EQ(regionPixels({0.0f, 0.0f, 1.0f, 1.0f}, 8, 4), glm::ivec4(0, 0, 8, 4));
+}

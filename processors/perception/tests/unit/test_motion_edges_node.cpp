@@ -8,6 +8,7 @@
 #include "volume/slice_renderer/slice_renderer.h"
 #include "perception/tests/unit/test_motion_helpers.h"
 #include "voxflow/graph/evaluator.h"
+#include "voxflow/graph/event.h"
 
 using namespace voxflow;
 using namespace voxflow::motion_test;
@@ -104,4 +105,79 @@ TEST(MotionEdgesNode, RebuildsOnlyForStructureAndReportsInternalFailures) {
   ev.evaluate(ctx);
   EXPECT_FALSE(motion.outport("image")->hasData());
   EXPECT_NE(motion.status().toString().find("OpenGL"), std::string::npos) << motion.status().toString();
+}
+
+TEST(MotionEdgesNode, ACtrlDragOnTheCanvasDrawsTheEdgeRegionAndACtrlClickClearsIt) {
+  Network net;
+  add<VolumeSource>(net, "source");
+  set(net, "source.phantom_size", 64);
+  auto& motion = add<MotionEdges>(net, "motion");
+  auto& canvas = add<Canvas>(net, "canvas");
+  net.connect("source.sequence", "motion.sequence");
+  net.connect("motion.image", "canvas.image");
+  canvas.setSize({160, 160});
+  set(net, "motion.renderer", "slice");
+  set(net, "motion.position", 0.4);
+  set(net, "motion.transfer_function", kTf);
+  set(net, "motion.current", 2);
+  Evaluator ev(net);
+  EvaluationContext ctx;
+  ev.evaluate(ctx);
+  ASSERT_TRUE(canvas.image()) << motion.status().toString();
+  auto isEdge = [](glm::vec4 px) { return px.b > px.r + 0.2f || px.g > px.b + 0.3f; };
+  const Image whole = *canvas.image();
+  // The box 40..119 (x) by 60..99 (y): a strip through the heart's middle.
+  const glm::ivec4 box(40, 60, 120, 100);
+  auto inBox = [&](int x, int y) { return x >= box.x && y >= box.y && x < box.z && y < box.w; };
+  int outsideBefore = 0;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 160; ++x) outsideBefore += !inBox(x, y) && isEdge(whole.color(x, y));
+  ASSERT_GT(outsideBefore, 50);  // so the cut below can be seen
+
+  const unsigned ctrl = Control;
+  MouseEvent press(MouseEvent::Action::Press, {40, 60}, {160, 160}, MouseButton::Left, ctrl);
+  MouseEvent drag(MouseEvent::Action::Move, {90, 80}, {160, 160}, MouseButton::Left, ctrl);
+  MouseEvent release(MouseEvent::Action::Release, {120, 100}, {160, 160}, MouseButton::Left, ctrl);
+  for (MouseEvent* e : {&press, &drag, &release}) {
+    canvas.propagateEvent(*e);
+    EXPECT_TRUE(e->isHandled());
+  }
+  const auto region = static_cast<Vec4Property*>(motion.property("edge_region"))->get();
+  EXPECT_EQ(region, glm::vec4(0.25f, 0.375f, 0.75f, 0.625f));
+  ev.evaluate(ctx);
+  const Image cut = *canvas.image();
+  EXPECT_EQ(motion.buildCount(), 1);  // the region is edge look, not structure
+  int inside = 0, outside = 0, frame = 0;
+  const glm::vec4 grey(0.55f, 0.55f, 0.55f, 1.0f);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 160; ++x) {
+      const glm::vec4 px = cut.color(x, y);
+      const bool onFrame = (x == box.x - 1 || x == box.z) ? (y >= box.y - 1 && y <= box.w)
+                           : (y == box.y - 1 || y == box.w) && x >= box.x - 1 && x <= box.z;
+      if (onFrame) {
+        frame += px == grey;
+        continue;
+      }
+      if (!isEdge(px)) continue;
+      ++(inBox(x, y) ? inside : outside);
+      EXPECT_TRUE(inBox(x, y)) << x << "," << y;
+    }
+  EXPECT_EQ(outside, 0);
+  EXPECT_GT(inside, 50);
+  EXPECT_EQ(frame, 2 * (box.z - box.x + 2) + 2 * (box.w - box.y));  // the whole frame, one pixel outside the box
+
+  // A Ctrl click clears it: the picture is the uncut one again.
+  MouseEvent click(MouseEvent::Action::Press, {70, 70}, {160, 160}, MouseButton::Left, ctrl);
+  MouseEvent up(MouseEvent::Action::Release, {70, 70}, {160, 160}, MouseButton::Left, ctrl);
+  canvas.propagateEvent(click);
+  canvas.propagateEvent(up);
+  ev.evaluate(ctx);
+  EXPECT_EQ(canvas.image()->colors(), whole.colors());
+
+  // Without Ctrl a drag is the camera's (the slice renderer's is unaffected).
+  MouseEvent plain(MouseEvent::Action::Press, {40, 60}, {160, 160}, MouseButton::Left);
+  MouseEvent plainUp(MouseEvent::Action::Release, {120, 100}, {160, 160}, MouseButton::Left);
+  canvas.propagateEvent(plain);
+  canvas.propagateEvent(plainUp);
+  EXPECT_EQ(static_cast<Vec4Property*>(motion.property("edge_region"))->get(), glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
 }
