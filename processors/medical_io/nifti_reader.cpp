@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "medical_io/integer_narrowing.h"
-#include "medical_io/label_tables/label_map_table.h"
-#include "medical_io/label_tables/label_table_file.h"
+#include "voxflow/io/label_tables/label_map_table.h"
+#include "voxflow/io/label_tables/label_table_file.h"
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/gzip_reader.h"
@@ -613,7 +613,7 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
     const auto table = std::make_shared<const LabelTable>(labelMapTable(present, named, type));
     for (const auto& v : steps) v->setLabels(table);
   }
-  applyPlacement(steps, options);
+  applyReadOptions(path, steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

@@ -150,7 +150,7 @@ VolumeSequence VoreenDatReader::read(const std::filesystem::path& path, const Vo
     steps.push_back(std::const_pointer_cast<Volume>(s.step(0)));
     times.push_back(t < h.description.times.size() ? h.description.times[t] : static_cast<double>(t));
   }
-  applyPlacement(steps, options);
+  applyReadOptions(path, steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

@@ -69,7 +69,7 @@ voxflow::VolumeSequence VoxtextReader::read(const std::filesystem::path& path,
   if (in >> extra) throw std::runtime_error(path.string() + ": more values than the dimensions hold");
   auto volume = std::make_shared<voxflow::Volume>(h.dims, voxflow::VoxelType::Float32, std::move(bytes), h.spacing);
   std::vector<std::shared_ptr<voxflow::Volume>> steps{volume};
-  voxflow::applyPlacement(steps, options);
+  voxflow::applyReadOptions(path, steps, options);
   return voxflow::VolumeSequence::withSharedDataRange(steps, {0.0});
 }
 

@@ -1,5 +1,4 @@
 #include "voxflow/io/model_to_world.h"
-#include "voxflow/io/volume_reader.h"
 
 namespace voxflow {
 
@@ -24,11 +23,6 @@ glm::dmat4 centredAtOrigin(const glm::dmat4& modelToWorld) {
   const glm::dvec3 centre = glm::dvec3(modelToWorld * glm::dvec4(0.5, 0.5, 0.5, 1.0));
   m[3] -= glm::dvec4(centre, 0.0);
   return m;
-}
-
-void applyPlacement(const std::vector<std::shared_ptr<Volume>>& steps, const VolumeReadOptions& options) {
-  if (!options.centred) return;
-  for (const auto& v : steps) v->setModelToWorld(glm::mat4(centredAtOrigin(glm::dmat4(v->modelToWorld()))));
 }
 
 }  // namespace voxflow

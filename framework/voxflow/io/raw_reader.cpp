@@ -19,13 +19,13 @@ namespace voxflow {
 
 namespace {
 
-void placeSteps(const std::vector<std::shared_ptr<Volume>>& steps, const RawVolumeDescription& d,
-                const VolumeReadOptions& options) {
+void placeSteps(const std::filesystem::path& path, const std::vector<std::shared_ptr<Volume>>& steps,
+                const RawVolumeDescription& d, const VolumeReadOptions& options) {
   if (d.indexToWorld) {
     const glm::mat4 m(indexToModelToWorld(*d.indexToWorld, d.dims));
     for (const auto& v : steps) v->setModelToWorld(m);
   }
-  applyPlacement(steps, options);
+  applyReadOptions(path, steps, options);
 }
 
 }  // namespace
@@ -51,7 +51,7 @@ VolumeSequence rawVolumeFromBytes(const std::filesystem::path& path, const RawVo
     steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
     times.push_back(t < static_cast<int>(d.times.size()) ? d.times[t] : t);
   }
-  placeSteps(steps, d, options);
+  placeSteps(path, steps, d, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 
@@ -106,7 +106,7 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
     steps.push_back(std::make_shared<Volume>(d.dims, d.voxelType, std::move(voxels), d.spacing));
     times.push_back(t < static_cast<int>(d.times.size()) ? d.times[t] : t);
   }
-  placeSteps(steps, d, options);
+  placeSteps(path, steps, d, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

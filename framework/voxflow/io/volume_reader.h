@@ -27,6 +27,11 @@ struct VolumeReadOptions {
   // Keep the file's orientation but move each volume's centre to the world
   // origin (where default cameras look); false: the file's own placement.
   bool centred = false;
+  // A label table to attach (VolumeSource's label_table): every step
+  // becomes a label map with its names and colours, values it does not
+  // name get "Label N" (labelMapTable); it replaces a table the file has.
+  // Float and multi-channel volumes are refused. Null: the file's own.
+  std::shared_ptr<const LabelTable> labelTable;
   // Progress of a long read: fraction in [0,1] and what is being read.
   std::function<void(float, std::string_view)> progress;
 
@@ -36,8 +41,11 @@ struct VolumeReadOptions {
 };
 
 // What every reader does to its steps before making the sequence: applies
-// `centred`. (Here, so a reader never copies voxels to re-place them.)
-void applyPlacement(const std::vector<std::shared_ptr<Volume>>& steps, const VolumeReadOptions& options);
+// `centred` and attaches `labelTable`. (Here, so a reader never copies
+// voxels to re-place or relabel them.) Throws std::runtime_error naming
+// `path` when the table cannot be attached.
+void applyReadOptions(const std::filesystem::path& path, const std::vector<std::shared_ptr<Volume>>& steps,
+                      const VolumeReadOptions& options);
 
 struct VolumeReaderInfo {
   std::string name;                     // "nifti", "dicom", ...: what `info` says as "format"

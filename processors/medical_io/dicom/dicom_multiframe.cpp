@@ -363,7 +363,7 @@ VolumeSequence readMultiFrame(const DicomMultiFrame& h, const VolumeReadOptions&
     times.push_back(step.time);
   }
   options.report(1.0f, "read " + std::to_string(h.frames) + " frames");
-  applyPlacement(steps, options);
+  applyReadOptions(h.file, steps, options);
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }
 

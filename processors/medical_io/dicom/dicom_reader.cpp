@@ -619,7 +619,7 @@ VolumeSequence DicomReader::read(const std::filesystem::path& path, const Volume
   auto volume = std::make_shared<Volume>(g.dimensions, p.output, static_cast<int>(channels), std::move(voxels),
                                          glm::vec3(g.spacing));
   volume->setModelToWorld(glm::mat4(g.modelToWorld));
-  applyPlacement({volume}, options);
+  applyReadOptions(path, {volume}, options);
   return VolumeSequence::withSharedDataRange({volume}, {0.0});
 }
 

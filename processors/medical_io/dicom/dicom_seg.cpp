@@ -388,7 +388,7 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
   volume->setLabels(std::make_shared<const LabelTable>(std::move(labels)));
   options.report(1.0f, "read " + std::to_string(seg.frames) + " frames of " + std::to_string(seg.segments.size()) +
                            " segments");
-  applyPlacement({volume}, options);
+  applyReadOptions(seg.file, {volume}, options);
   return VolumeSequence::withSharedDataRange({volume}, {0.0});
 }
 

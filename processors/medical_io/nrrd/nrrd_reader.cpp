@@ -175,7 +175,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
     steps.push_back(std::move(v));
   }
   std::vector<double> times = l.times.empty() ? std::vector<double>{0.0} : l.times;
-  applyPlacement(steps, options);
+  applyReadOptions(path, steps, options);
   options.report(1.0f, "read " + path.filename().string());
   return {std::move(p), VolumeSequence::withSharedDataRange(std::move(steps), std::move(times)), type, mode};
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "voxflow/io/label_tables/label_table_file.h"
 #include "voxflow/io/raw_reader.h"
 #include "voxflow/io/volume_file.h"
 #include "voxflow/workspace/input_policy.h"
@@ -21,7 +22,7 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
   for (Property* p : std::initializer_list<Property*>{&source_, &phantom_, &phantomSize_, &file_, &rawDimensions_,
                                                       &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
                                                       &rawHeaderOffset_, &rawTimesteps_, &timestep_, &dicomSeries_,
-                                                      &placement_})
+                                                      &placement_, &labelTable_})
     addProperty(*p);
   timestep_.setTimeOffer(Property::TimeOffer::OnlyIfNoOther);  // selectors downstream pick steps themselves
   // The editor's file dialog offers what the application's readers read
@@ -37,6 +38,7 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
   phantomSize_.showWhen(source_.isOneOf({"phantom"}));
   dicomSeries_.showWhen(source_.isOneOf({"file"}));
   placement_.showWhen(source_.isOneOf({"file", "raw"}));
+  labelTable_.showWhen(source_.isOneOf({"file", "raw"}));
   for (Property* p : std::initializer_list<Property*>{&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_,
                                                       &rawHeaderOffset_, &rawTimesteps_})
     p->showWhen(source_.isOneOf({"raw"}));
@@ -62,6 +64,11 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
       "centred: the file's orientation and spacing kept, the volume's centre moved to the world origin, where the "
       "default cameras look; file: where the file puts it (patient coordinates, LPS mm), so that volumes of one "
       "scan line up. A raw file has no placement of its own and is centred either way.");
+  labelTable_.document(
+      "A label-table file (Slicer .ctbl or .csv, ITK-SNAP label description, FreeSurfer LUT) that makes the volume a "
+      "label map: its values are then categories with these names and colours (values it does not name get \"Label "
+      "N\"), replacing a table the file has. Refused for float or multi-channel volumes and for a table that names "
+      "none of the volume's labels. Empty: the file's own table, if any.");
   rawDimensions_.document("Voxels along x, y and z of each step of the raw file (x varies fastest in the file).",
                           "voxels");
   rawVoxelType_.document(
@@ -86,7 +93,7 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
 struct VolumeSource::Request {
   std::string source, phantom;
   int phantomSize = 0;
-  std::filesystem::path file;
+  std::filesystem::path file, labelTable;
   const VolumeReaderRegistry* readers = nullptr;
   VolumeReadOptions options;  // series, placement (progress set by the reader's caller)
   RawVolumeDescription raw;
@@ -106,7 +113,7 @@ std::string VolumeSource::sourceKey() const {
     add({&phantom_, &phantomSize_});
     return key;
   }
-  key += "|" + file_.get().string();
+  key += "|" + file_.get().string() + "|" + labelTable_.get().string();
   add({&placement_});
   if (source_.is("file")) add({&dicomSeries_});
   else add({&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_});
@@ -120,6 +127,7 @@ VolumeSource::Request VolumeSource::request() const {
   r.phantomSize = phantomSize_.get();
   if (source_.is("phantom")) return r;
   r.file = file_.get();
+  r.labelTable = labelTable_.get();
   r.readers = readers_;
   r.options.series = dicomSeries_.get();
   r.options.centred = placement_.is("centred");
@@ -149,13 +157,15 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(const Request& r,
     if (progress) progress(f, what);
   };
   report(0.0f, "reading " + r.file.filename().string());
+  VolumeReadOptions options = r.options;
+  if (!r.labelTable.empty())
+    options.labelTable = std::make_shared<const LabelTable>(readLabelTableFile(r.labelTable));
   std::shared_ptr<const VolumeSequence> result;
   if (r.source == "file") {
-    VolumeReadOptions options = r.options;
     options.progress = progress;
     result = std::make_shared<VolumeSequence>(loadVolumeFile(*r.readers, r.file, options));
   } else {
-    result = std::make_shared<VolumeSequence>(readRawVolume(r.file, r.raw));
+    result = std::make_shared<VolumeSequence>(readRawVolume(r.file, r.raw, options));
   }
   report(1.0f, "read " + r.file.filename().string());
   return result;
@@ -164,6 +174,7 @@ std::shared_ptr<const VolumeSequence> VolumeSource::load(const Request& r,
 void VolumeSource::process(EvaluationContext& ctx) {
   const Request r = request();
   if (r.source != "phantom" && !r.file.empty()) checkInputPath(ctx, r.file);
+  if (r.source != "phantom" && !r.labelTable.empty()) checkInputPath(ctx, r.labelTable);
   const std::string what =
       r.source == "phantom" ? "making the " + r.phantom + " phantom" : "reading " + r.file.filename().string();
   const auto answer = reading_.get(

@@ -16,6 +16,10 @@
 //   file          the file or folder to read       (source = file or raw)
 //   dicom_series  which series of a DICOM folder: its index in `voxflow info`'s
 //                 list or its UID; empty for the only one (source = file)
+//   label_table   a label-table file (Slicer .ctbl/.csv, ITK-SNAP, FreeSurfer
+//                 LUT) that makes the volume a label map with its names and
+//                 colours, replacing the file's own table; empty: none
+//                 (source = file or raw)
 //   placement     centred: the file's orientation kept, its centre moved to
 //                 the world origin, where the default cameras look;
 //                 file: where the file puts it (patient coordinates, LPS mm)
@@ -90,6 +94,7 @@ class VolumeSource : public Processor {
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
   FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .mhd .mha .dat .json .raw"};
   StringProperty dicomSeries_{"dicom_series", "DICOM series (index or UID)", ""};
+  FilePathProperty labelTable_{"label_table", "Label table", {}, ".ctbl .txt .csv .lut"};
   OptionProperty placement_{"placement", "Placement",
                             {{"centred", "Centred at the origin"}, {"file", "As in the file (patient mm)"}},
                             "centred"};

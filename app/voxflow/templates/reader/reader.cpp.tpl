@@ -68,7 +68,7 @@ voxflow::VolumeSequence @NAME@::read(const std::filesystem::path& path, const vo
   if (in >> extra) throw std::runtime_error(path.string() + ": more values than the dimensions hold");
   auto volume = std::make_shared<voxflow::Volume>(h.dims, voxflow::VoxelType::Float32, std::move(bytes), h.spacing);
   std::vector<std::shared_ptr<voxflow::Volume>> steps{volume};
-  voxflow::applyPlacement(steps, options);  // `placement`: centred or as in the file
+  voxflow::applyReadOptions(path, steps, options);  // `placement` (centred or as in the file), a label table
   return voxflow::VolumeSequence::withSharedDataRange(steps, {0.0});
 }
 

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "medical_io/label_tables/label_map_table.h"
-#include "medical_io/label_tables/label_table_file.h"
+#include "voxflow/io/label_tables/label_map_table.h"
+#include "voxflow/io/label_tables/label_table_file.h"
 #include "temp_dir_test.h"
 
 namespace voxflow {

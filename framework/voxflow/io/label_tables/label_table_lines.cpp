@@ -1,4 +1,4 @@
-#include "medical_io/label_tables/label_table_lines.h"
+#include "voxflow/io/label_tables/label_table_lines.h"
 
 #include <cctype>
 #include <charconv>

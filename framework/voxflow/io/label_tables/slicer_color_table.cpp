@@ -3,7 +3,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "medical_io/label_tables/label_table_lines.h"
+#include "voxflow/io/label_tables/label_table_lines.h"
 
 namespace voxflow::label_tables {
 namespace {

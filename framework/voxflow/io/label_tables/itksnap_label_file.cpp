@@ -1,7 +1,7 @@
 // ITK-SNAP's label description files (label_table_file.h):
 //   IDX  R  G  B  A  VIS  MSH  "LABEL"
 // with R, G, B in 0..255, A (opacity) in 0..1 and VIS, MSH 0 or 1.
-#include "medical_io/label_tables/label_table_lines.h"
+#include "voxflow/io/label_tables/label_table_lines.h"
 
 namespace voxflow::label_tables {
 

@@ -2,7 +2,7 @@
 // tables of annotations; label_table_file.h): "value name r g b t", t the
 // transparency, so the opacity is (255 - t) / 255; an optional seventh
 // number is a tissue type.
-#include "medical_io/label_tables/label_table_lines.h"
+#include "voxflow/io/label_tables/label_table_lines.h"
 
 namespace voxflow::label_tables {
 

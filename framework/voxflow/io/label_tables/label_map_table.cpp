@@ -1,4 +1,4 @@
-#include "medical_io/label_tables/label_map_table.h"
+#include "voxflow/io/label_tables/label_map_table.h"
 
 namespace voxflow {
 

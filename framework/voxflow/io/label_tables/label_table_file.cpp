@@ -1,9 +1,9 @@
-#include "medical_io/label_tables/label_table_file.h"
+#include "voxflow/io/label_tables/label_table_file.h"
 
 #include <cctype>
 #include <stdexcept>
 
-#include "medical_io/label_tables/label_table_lines.h"
+#include "voxflow/io/label_tables/label_table_lines.h"
 #include "voxflow/io/regular_file.h"
 
 namespace voxflow {
