@@ -5,13 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <stdexcept>
 #include <vector>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
+#include "volume/ray_setup.h"
 #include "voxflow/data/empty_space.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/shader_file.h"
@@ -37,15 +35,7 @@ constexpr float kGradientReferencePerVoxel = 0.02f;
 gl::ShaderSources shaderSources() { return gl::ShaderSources(generated::standardProcessorShaders()); }
 
 glm::mat3 linearPart(const glm::mat4& m) { return glm::mat3(m); }
-
-// Central differences in voxel steps (f(i+1) - f(i-1) per axis) to the world
-// gradient: the model gradient is dims * the index gradient, and a gradient
-// transforms by the inverse transpose of model-to-world.
-glm::mat3 gradientToWorldMatrix(const glm::mat4& modelToWorld, glm::ivec3 dims) {
-  glm::mat3 scale(0.0f);
-  for (int i = 0; i < 3; ++i) scale[i][i] = 0.5f * static_cast<float>(dims[i]);
-  return glm::inverseTranspose(linearPart(modelToWorld)) * scale;
-}
+using ray_setup::gradientToWorldMatrix;
 
 }  // namespace
 
@@ -128,23 +118,11 @@ void RayCaster::requireGl(const EvaluationContext& ctx) {
 }
 
 glm::vec2 RayCaster::depthRange(const Camera& camera, const glm::mat4& modelToWorld) {
-  const glm::vec3 centre = glm::vec3(modelToWorld * glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-  const glm::mat3 a = linearPart(modelToWorld);
-  float radius = 0.0f;
-  for (const glm::vec3 diagonal : {glm::vec3(1, 1, 1), glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)})
-    radius = std::max(radius, 0.5f * glm::length(a * diagonal));
-  const float distance = glm::length(camera.eye - centre);
-  const float nearDistance = std::max(distance - radius, camera.nearPlane);
-  float farDistance = distance + radius;
-  if (!(farDistance > nearDistance)) farDistance = nearDistance + std::max(2.0f * radius, 1.0f);
-  return {nearDistance, farDistance};
+  return ray_setup::depthRange(camera, modelToWorld);
 }
 
 float RayCaster::stepLength(const glm::mat4& modelToWorld, glm::ivec3 dims, float samplingRate) {
-  const glm::mat3 a = linearPart(modelToWorld);
-  float voxel = std::numeric_limits<float>::max();
-  for (int i = 0; i < 3; ++i) voxel = std::min(voxel, glm::length(a[i]) / static_cast<float>(std::max(dims[i], 1)));
-  return voxel / std::max(samplingRate, 1e-3f);
+  return ray_setup::stepLength(modelToWorld, dims, samplingRate);
 }
 
 void RayCaster::initializeResources(EvaluationContext& ctx) {
@@ -406,13 +384,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (programSkips_) updateEmptySpace(ctx, volume);
 
   const Camera camera = camera_.get();
-  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
-  const float tanHalf = std::tan(glm::radians(camera.fovY) * 0.5f);
-  const glm::vec3 forward = camera.forward();
-  const glm::vec3 right = camera.right();
-  const glm::vec3 up = glm::cross(right, forward);
   const glm::mat4 modelToWorld = volume->modelToWorld();
-  const glm::mat4 worldToModel = glm::inverse(modelToWorld);
   const glm::ivec3 dims = volume->dimensions();
   glm::vec2 range = depthRange(camera, modelToWorld);
   if (geometry) range = bindGeometry(*geometry, range);
@@ -465,15 +437,8 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));
   p.setUniform("voxelModel", 1.0f / glm::vec3(dims));
   p.setUniform("gradientToWorld", gradientToWorld);
-  p.setUniform("eye", camera.eye);
-  p.setUniform("camForward", forward);
-  p.setUniform("camRight", right);
-  p.setUniform("camUp", up);
-  p.setUniform("tanHalfFov", glm::vec2(tanHalf * aspect, tanHalf));
-  p.setUniform("nearFarPlane", glm::vec2(camera.nearPlane, camera.farPlane));
-  p.setUniform("worldToModel", worldToModel);
+  ray_setup::setCameraUniforms(p, camera, size, modelToWorld, range);
   p.setUniform("stepLength", step);
-  p.setUniform("depthRange", range);
   p.setUniform("depthThreshold", dvrDepthThreshold_.get());
   p.setUniform("earlyTermination", earlyTermination_.get());
   p.setUniform("isoRaw", isoRaw);

@@ -14,6 +14,7 @@
 // linear in the distance from the eye, 0 at depthRange.x, 1 at depthRange.y,
 // exactly 1 where the ray hits nothing.
 #include "shading.glsl"
+#include "../ray_setup.glsl"
 
 in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
 layout(location = 0) out vec4 outColor;
@@ -41,17 +42,8 @@ uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world grad
 // rgb: colour; a: sqrt(opacity), for DVR already corrected for the step.
 uniform sampler2D transferFunction;
 
-// Camera: pixel ray = normalize(forward + x * tanHalfFov.x * right + y * tanHalfFov.y * up)
-// for the pixel's x, y in [-1,1] (Camera::rayDirection).
-uniform vec3 eye;
-uniform vec3 camForward;
-uniform vec3 camRight;
-uniform vec3 camUp;
-uniform vec2 tanHalfFov;    // (tan(fov/2) * aspect, tan(fov/2))
-uniform vec2 nearFarPlane;  // the camera's near and far plane distances
-uniform mat4 worldToModel;
+// The camera and the pixel's ray through the cube: volume/ray_setup.glsl.
 uniform float stepLength;   // world units between samples
-uniform vec2 depthRange;    // world distances of depth 0 and depth 1
 
 uniform float depthThreshold;    // DVR
 uniform float earlyTermination;  // DVR
@@ -120,19 +112,6 @@ vec4 brickDistances(vec3 p) {
 #endif
 
 
-// A fixed pseudo-random number in [0,1) per pixel (PCG hash).
-float pixelJitter(uvec2 pixel) {
-  uint v = pixel.x * 1973u + pixel.y * 9277u + 26699u;
-  v = v * 747796405u + 2891336453u;
-  v = ((v >> ((v >> 28u) + 4u)) ^ v) * 277803737u;
-  v = (v >> 22u) ^ v;
-  return float(v >> 8u) * (1.0 / 16777216.0);
-}
-
-float normalizedDepth(float t) {
-  return clamp((t - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 0.99999994);
-}
-
 #if defined(MODE_ISO)
 float valueAt(vec3 p) {
   return texture(volume, p).r * volumeToValue.x + volumeToValue.y;
@@ -159,24 +138,15 @@ vec3 worldGradient(vec3 p) {
 #endif
 
 void main() {
-  vec2 ndc = texCoord * 2.0 - 1.0;
-  vec3 dir = normalize(camForward + ndc.x * tanHalfFov.x * camRight + ndc.y * tanHalfFov.y * camUp);
-  float cosAngle = dot(dir, camForward);
-  float tMin = nearFarPlane.x / cosAngle;
-  float tMax = nearFarPlane.y / cosAngle;
-
-  // Slab test against the unit cube in model space; t stays the world
+  // The ray through the unit cube in model space; t stays the world
   // distance along `dir` because the model ray is not renormalised.
-  vec3 o = (worldToModel * vec4(eye, 1.0)).xyz;
-  vec3 d = mat3(worldToModel) * dir;
-  vec3 dSafe = mix(d, vec3(1e-20), lessThan(abs(d), vec3(1e-20)));
-  vec3 inv = 1.0 / dSafe;
-  vec3 ta = -o * inv;
-  vec3 tb = (1.0 - o) * inv;
-  vec3 tLow = min(ta, tb);
-  vec3 tHigh = max(ta, tb);
-  float tEnter = max(max(tLow.x, tLow.y), max(tLow.z, tMin));
-  float tExit = min(min(tHigh.x, tHigh.y), min(tHigh.z, tMax));
+  CubeRay ray = cubeRay(texCoord);
+  vec3 dir = ray.dir;
+  vec3 o = ray.o;
+  vec3 d = ray.d;
+  vec3 inv = ray.inv;
+  float tEnter = ray.tEnter;
+  float tExit = ray.tExit;
   bool enteredAtPlane = false;
 
 #if defined(CLIP) || defined(HIGHLIGHT)
@@ -261,8 +231,7 @@ void main() {
 #define LEAP(n) { i += n; TRIP_START(i) }
 #endif
 
-  // Headlight from above-left of the eye.
-  vec3 L = normalize(-camForward + 0.35 * camUp - 0.25 * camRight);
+  vec3 L = headlightDirection();
   vec3 H = normalize(L - dir);
 
 #if defined(MODE_DVR)

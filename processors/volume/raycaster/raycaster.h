@@ -115,7 +115,8 @@
 // Depth: the image's depthRange() = (near, far) are the distances from the
 // eye to the front and back of the volume's bounding sphere (near at least
 // the camera's near plane); depth = (distance - near) / (far - near), and
-// below 1 for every hit.
+// below 1 for every hit. This set-up is volume/ray_setup.h and
+// volume/ray_setup.glsl, shared with the MultiChannelRayCaster.
 //
 // GPU resources: the volume's texture comes from ctx.volumeTextures (one
 // upload per volume, shared). From it a compute shader derives, once per
@@ -169,7 +170,7 @@
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
-// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included), raycaster/pack_volume.glsl
+// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included), ray_setup.glsl (included: the eye ray), raycaster/pack_volume.glsl
 // (the compute shader that packs the volume).
 #include <cstdint>
 #include <map>
@@ -225,7 +226,8 @@ class RayCaster : public Processor {
   // last picture, the key that MIP pictures of regions composite by.
   const std::vector<float>& regionKeys() const { return regionKeys_; }
 
-  // The pieces of a ray's setup shared by the shader and the tests.
+  // The pieces of a ray's setup shared by the shader and the tests (they
+  // are ray_setup.h's, which the MultiChannelRayCaster uses too).
   // (near, far) distances from `camera`'s eye to the bounding sphere of
   // `modelToWorld`'s unit cube, near >= camera.nearPlane, far > near.
   static glm::vec2 depthRange(const Camera& camera, const glm::mat4& modelToWorld);
