@@ -170,8 +170,9 @@
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
 // MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
-// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included), ray_setup.glsl (included: the eye ray), raycaster/pack_volume.glsl
-// (the compute shader that packs the volume).
+// HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included),
+// ray_setup.glsl (included: the eye ray), raycaster/pack_volume.glsl (the
+// compute shader that packs the volume).
 #include <cstdint>
 #include <map>
 #include <vector>
