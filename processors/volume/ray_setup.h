@@ -16,6 +16,11 @@
 
 namespace voxflow::ray_setup {
 
+// Gradient magnitude (normalised value per smallest voxel side) at which
+// gradient shading is fully on; flatter regions fade to unshaded, where a
+// gradient has no direction worth lighting.
+constexpr float kGradientReferencePerVoxel = 0.02f;
+
 // (near, far) distances from `camera`'s eye to the bounding sphere of
 // `modelToWorld`'s unit cube, near >= camera.nearPlane, far > near.
 glm::vec2 depthRange(const Camera& camera, const glm::mat4& modelToWorld);

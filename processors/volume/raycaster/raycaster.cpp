@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "volume/ray_setup.h"
+#include "volume/transfer_table.h"
 #include "voxflow/data/empty_space.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/shader_file.h"
@@ -23,14 +24,10 @@ std::span<const voxflow::gl::ShaderFile> standardProcessorShaders();
 namespace voxflow {
 namespace {
 
-// Entries of the transfer function table, read with GL_NEAREST (one texel
-// per lookup, the cheapest fetch on llvmpipe): 4096 entries put each value
-// within 1/8190 of its entry.
-constexpr int kTransferTableSize = 4096;
+// The transfer function's table: volume/transfer_table.h.
+using transfer_table::kTransferTableSize;
 constexpr glm::ivec2 kDefaultSize{512, 512};
-// Gradient magnitude (normalised value per smallest voxel side) at which the
-// shading is fully on; flatter regions fade to unshaded.
-constexpr float kGradientReferencePerVoxel = 0.02f;
+using ray_setup::kGradientReferencePerVoxel;
 
 gl::ShaderSources shaderSources() { return gl::ShaderSources(generated::standardProcessorShaders()); }
 
@@ -206,9 +203,6 @@ void RayCaster::updateTransferTexture(float samplingRate, const TransferFunction
       (!dvr || samplingRate == transferSamplingRate_))
     return;
   tableFunction_ = tf;
-  auto entry = [&](int i) {
-    return glm::clamp(tf.evaluate(static_cast<float>(i) / (kTransferTableSize - 1)), 0.0f, 1.0f);
-  };
   const GLenum format = dvr ? GL_RGBA8 : GL_RGBA32F;
   if (!transferTexture_ || transferTexture_.internalFormat() != format) {
     transferTexture_ = gl::Texture::create2D(format, {kTransferTableSize, 1});
@@ -216,30 +210,14 @@ void RayCaster::updateTransferTexture(float samplingRate, const TransferFunction
     transferTexture_.setWrap(GL_CLAMP_TO_EDGE);
   }
   if (dvr) {
-    // Read once per sample: 8 bits a channel, the cheapest fetch. The
-    // opacity per step is 1 - (1 - a)^(step / voxel), step / voxel = 1 / rate,
-    // stored as its square root so that the small per-step opacities keep
-    // their precision in 8 bits (the shader squares it).
-    std::vector<std::uint8_t> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
-    auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    for (int i = 0; i < kTransferTableSize; ++i) {
-      const glm::vec4 c = entry(i);
-      const float alpha = c.a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - c.a, 1.0f / samplingRate);
-      texels[4 * i + 0] = byte(c.r);
-      texels[4 * i + 1] = byte(c.g);
-      texels[4 * i + 2] = byte(c.b);
-      texels[4 * i + 3] = byte(std::sqrt(alpha));
-    }
+    // Read once per sample: 8 bits a channel, opacity per step (transfer_table.h).
+    const std::vector<std::uint8_t> texels = transfer_table::compositingTexels(tf, samplingRate);
     transferTexture_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
     tableAlpha_.resize(kTransferTableSize);
     for (int i = 0; i < kTransferTableSize; ++i) tableAlpha_[static_cast<std::size_t>(i)] = texels[4 * i + 3];
   } else {
     // MIP and ISO read it once per pixel: full precision, opacity as it is.
-    std::vector<float> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
-    for (int i = 0; i < kTransferTableSize; ++i) {
-      const glm::vec4 c = entry(i);
-      for (int k = 0; k < 4; ++k) texels[4 * i + k] = c[k];
-    }
+    const std::vector<float> texels = transfer_table::exactTexels(tf);
     transferTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   }
   transferSamplingRate_ = samplingRate;
@@ -396,8 +374,8 @@ void RayCaster::process(EvaluationContext& ctx) {
   const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
   const glm::vec2 rawToValue =
       packed && !rgba8 ? glm::vec2(1.0f, 0.0f) : glm::vec2(mapping.scale, mapping.offset);
-  constexpr float tableScale = (kTransferTableSize - 1.0f) / kTransferTableSize;
-  constexpr float tableOffset = 0.5f / kTransferTableSize;
+  constexpr float tableScale = transfer_table::kTableScale;
+  constexpr float tableOffset = transfer_table::kTableOffset;
   const glm::vec2 rawToTf(rawToValue.x * tableScale, rawToValue.y * tableScale + tableOffset);
   const float iso = iso_;
   float isoRaw = 0.0f;
