@@ -1,5 +1,6 @@
 #include "voxflow/gl/volume_textures.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -44,21 +45,50 @@ GLenum VolumeTextures::internalFormat(VoxelType type) {
   return GL_R8;
 }
 
-ValueMapping VolumeTextures::valueMapping(const Volume& volume) {
+namespace {
+
+// s -> (v - range.x) / width with v = s * k (see valueMapping).
+ValueMapping mappingOf(glm::dvec2 range, VoxelType type) {
   // v = s * k, normalised n = (v - min) / (max - min) = s * k/(max-min) - min/(max-min).
-  const glm::dvec2 range = volume.dataRange();
   const double width = range.y - range.x;
   if (!(width > 0.0)) return {0.0f, 0.0f};  // constant volume: 0, as normalizedAt
-  const double k = sampleDivisor(volume.voxelType());
+  const double k = sampleDivisor(type);
   return {static_cast<float>(k / width), static_cast<float>(-range.x / width)};
+}
+
+}  // namespace
+
+GLenum VolumeTextures::internalFormat(VoxelType type, int channels) {
+  const bool rg = channels == 2;
+  switch (type) {
+    case VoxelType::UInt8: return rg ? GL_RG8 : GL_RGBA8;
+    case VoxelType::Int16: return rg ? GL_RG16_SNORM : GL_RGBA16_SNORM;
+    case VoxelType::UInt16: return rg ? GL_RG16 : GL_RGBA16;
+    case VoxelType::Float32: return rg ? GL_RG32F : GL_RGBA32F;
+  }
+  return rg ? GL_RG8 : GL_RGBA8;
+}
+
+ValueMapping VolumeTextures::valueMapping(const Volume& volume) {
+  return mappingOf(volume.dataRange(), volume.voxelType());
+}
+
+ChannelMapping VolumeTextures::channelMapping(const Volume& volume) {
+  ChannelMapping m;
+  for (int c = 0; c < std::min(volume.channels(), kMaxTextureChannels); ++c) {
+    const ValueMapping one = mappingOf(volume.channelRange(c), volume.voxelType());
+    m.scale[c] = one.scale;
+    m.offset[c] = one.offset;
+  }
+  return m;
 }
 
 std::size_t VolumeTextures::bytesPerTexel(GLenum internalFormat) {
   switch (internalFormat) {
     case GL_R8: return 1;
-    case GL_R16: case GL_R16_SNORM: case GL_R16F: return 2;
-    case GL_R32F: case GL_RGBA8: return 4;
-    case GL_RGBA16: case GL_RGBA16F: return 8;
+    case GL_R16: case GL_R16_SNORM: case GL_R16F: case GL_RG8: return 2;
+    case GL_R32F: case GL_RGBA8: case GL_RG16: case GL_RG16_SNORM: return 4;
+    case GL_RGBA16: case GL_RGBA16_SNORM: case GL_RGBA16F: case GL_RG32F: return 8;
     case GL_RGBA32F: return 16;
     default: return 4;
   }
@@ -116,34 +146,64 @@ const BrickRanges& VolumeTextures::brickRanges(const std::shared_ptr<const Volum
   return *e.brickRanges;
 }
 
-const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) {
-  if (!volume) throw std::invalid_argument("VolumeTextures::get: no volume");
-  // Dropping the dead entries first also makes the address a safe key: a
-  // live entry's address belongs to a live Volume, so to this one.
-  releaseExpired();
-  if (auto it = entries_.find(volume.get()); it != entries_.end()) return touch(it->second).texture;
+namespace {
 
-  // Beyond the implementation's 3D texture size the upload would fail with
-  // a bare GL error: say which sizes disagree instead.
+// Beyond the implementation's 3D texture size the upload would fail with
+// a bare GL error: say which sizes disagree instead.
+void checkTextureSize(const Volume& volume) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-  const glm::ivec3 d = volume->dimensions();
+  const glm::ivec3 d = volume.dimensions();
   if (maxSize > 0 && (d.x > maxSize || d.y > maxSize || d.z > maxSize)) {
     throw std::runtime_error("the volume is " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" +
                              std::to_string(d.z) + " voxels, larger than this GL implementation's 3D texture limit of " +
                              std::to_string(maxSize) + " per side");
   }
+}
+
+}  // namespace
+
+const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) {
+  if (!volume) throw std::invalid_argument("VolumeTextures::get: no volume");
   // One value per texel: a colour or multi-channel volume would be read
-  // as a scalar volume three times as long. Refuse rather than draw that.
+  // as a scalar volume three times as long. Refuse rather than draw that
+  // (before the cache: a multi-channel entry is getChannels()' texture).
   if (volume->channels() != 1) {
     throw std::runtime_error("the volume has " + std::to_string(volume->channels()) +
-                             " channels; this renderer draws one-channel volumes (use a multi-channel renderer, or "
-                             "pick one channel first)");
+                             " channels; this renderer draws one-channel volumes (use a multi-channel renderer such "
+                             "as MultiChannelRayCaster for 2 to 4 channels, or pick one channel first)");
   }
+  // Dropping the dead entries first also makes the address a safe key: a
+  // live entry's address belongs to a live Volume, so to this one.
+  releaseExpired();
+  if (auto it = entries_.find(volume.get()); it != entries_.end()) return touch(it->second).texture;
+  checkTextureSize(*volume);
+  return upload(volume, internalFormat(volume->voxelType()), GL_RED);
+}
+
+const Texture& VolumeTextures::getChannels(const std::shared_ptr<const Volume>& volume) {
+  if (!volume) throw std::invalid_argument("VolumeTextures::getChannels: no volume");
+  const int channels = volume->channels();
+  if (channels < 2 || channels > kMaxTextureChannels) {
+    throw std::runtime_error("the volume has " + std::to_string(channels) + " channel" + (channels == 1 ? "" : "s") +
+                             "; a multi-channel texture holds 2 to " + std::to_string(kMaxTextureChannels) +
+                             (channels == 1 ? " (a one-channel volume takes the scalar path)"
+                                            : " (pick at most 4 channels first)"));
+  }
+  releaseExpired();
+  if (auto it = entries_.find(volume.get()); it != entries_.end()) return touch(it->second).texture;
+  checkTextureSize(*volume);
+  const GLenum format = channels == 2 ? GL_RG : channels == 3 ? GL_RGB : GL_RGBA;
+  return upload(volume, internalFormat(volume->voxelType(), channels), format);
+}
+
+const Texture& VolumeTextures::upload(const std::shared_ptr<const Volume>& volume, GLenum internal, GLenum format) {
   const VoxelType type = volume->voxelType();
-  makeRoom(volume->bytes().size(), volume.get());
-  Texture texture = Texture::create3D(internalFormat(type), volume->dimensions());
-  texture.upload(GL_RED, uploadType(type), volume->bytes());
+  const glm::ivec3 dims = volume->dimensions();
+  const std::size_t bytes = volume->voxelCount() * bytesPerTexel(internal);
+  makeRoom(bytes, volume.get());
+  Texture texture = Texture::create3D(internal, dims);
+  texture.upload(format, uploadType(type), volume->bytes());
   // A label map's values are categories: blending label 1 and 3 would
   // invent a 2 at their boundary, so it samples the nearest voxel.
   const GLenum filter = volume->isLabelMap() ? GL_NEAREST : GL_LINEAR;
@@ -153,7 +213,7 @@ const Texture& VolumeTextures::get(const std::shared_ptr<const Volume>& volume) 
   Entry& e = entries_[volume.get()];
   e.volume = volume;
   e.texture = std::move(texture);
-  e.bytes = volume->bytes().size();
+  e.bytes = bytes;
   return touch(e).texture;
 }
 

@@ -36,6 +36,20 @@
 //   float normalized = texture(volume, p).r * valueScale + valueOffset;
 // All textures filter linearly (label maps: nearest) and clamp to the edge; texture coordinates
 // are the volume's model space ([0,1]^3, voxel centres at (i+0.5)/dims).
+//
+// Multi-channel volumes (Volume::channels() 2..4) have an entry point of
+// their own, getChannels(), so that a renderer of scalars can never read a
+// colour volume's interleaved values as one long scalar volume: get()
+// refuses them. Their texture keeps all channels of a voxel in one texel,
+// in the same kinds of format as above: 2 channels GL_RG8 / GL_RG16 /
+// GL_RG16_SNORM / GL_RG32F, 3 and 4 channels the GL_RGBA ones (a
+// 3-channel volume's alpha reads 1 and carries nothing; RGB formats are
+// padded to four components by the GL implementations anyway). The texels
+// hold the voxels exactly, as the single-channel ones do: each channel is
+// normalised by its own range (Volume::channelRange, not the union
+// dataRange) in the shader through channelMapping(), rather than at upload,
+// where 8-bit channels would have to be requantised:
+//   vec4 normalized = texture(volume, p) * channelScale + channelOffset;
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -57,6 +71,14 @@ struct ValueMapping {
   float apply(float sampled) const { return sampled * scale + offset; }
 };
 
+// ValueMapping per channel of a multi-channel texture (component c: channel
+// c; unused components map to 0).
+struct ChannelMapping {
+  glm::vec4 scale{0.0f};
+  glm::vec4 offset{0.0f};
+  glm::vec4 apply(glm::vec4 sampled) const { return sampled * scale + offset; }
+};
+
 class VolumeTextures {
  public:
   VolumeTextures() = default;
@@ -72,6 +94,13 @@ class VolumeTextures {
   // releaseExpired() drops it, until a later call for another volume evicts
   // it (the budget), or clear(): use it before asking for another volume.
   const Texture& get(const std::shared_ptr<const Volume>& volume);
+
+  // The texture of a volume of 2 to 4 channels (see the header comment),
+  // uploaded on the first call, cached, budgeted and valid as get()'s.
+  // Throws std::runtime_error for a volume of 1 or more than 4 channels
+  // (naming its count), and what get() throws otherwise.
+  const Texture& getChannels(const std::shared_ptr<const Volume>& volume);
+  static constexpr int kMaxTextureChannels = 4;
 
   // The volume's brick value ranges, computed on the first call and kept
   // with its texture (uploads the texture if needed).
@@ -90,6 +119,11 @@ class VolumeTextures {
   // Maps the texture's sampled value to `volume`'s normalised value.
   static ValueMapping valueMapping(const Volume& volume);
   static GLenum internalFormat(VoxelType type);
+  // Maps getChannels()' sampled components to each channel's normalised
+  // value: channelRange(c) to [0,1] (a constant channel: 0).
+  static ChannelMapping channelMapping(const Volume& volume);
+  // getChannels()' format for `channels` (2..4) of `type`.
+  static GLenum internalFormat(VoxelType type, int channels);
 
   // Frees the textures of volumes that no longer exist; returns how many.
   std::size_t releaseExpired();
@@ -126,6 +160,9 @@ class VolumeTextures {
     std::map<std::string, Texture, std::less<>> derived;
     std::unique_ptr<BrickRanges> brickRanges;
   };
+  // Makes and keeps the entry of `volume`: a texture of `internalFormat`
+  // filled from its voxels given as `format` (GL_RED, GL_RG, ...).
+  const Texture& upload(const std::shared_ptr<const Volume>& volume, GLenum internalFormat, GLenum format);
   // Evicts least recently used entries other than `keep` until `incoming`
   // more bytes fit the budget (or nothing else is left).
   void makeRoom(std::size_t incoming, const Volume* keep);
