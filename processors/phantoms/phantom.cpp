@@ -1,5 +1,6 @@
 #include "phantoms/phantom.h"
 
+#include "phantoms/channel_spheres.h"
 #include "phantoms/golf_ball.h"
 #include "phantoms/heart.h"
 #include "phantoms/heart_labels.h"
@@ -13,18 +14,19 @@ std::string_view phantomName(Phantom p) {
     case Phantom::Heart: return "heart";
     case Phantom::Vessels: return "vessels";
     case Phantom::HeartLabels: return "heart-labels";
+    case Phantom::Channels: return "channels";
   }
   return "unknown";
 }
 
 std::optional<Phantom> phantomFromName(std::string_view name) {
-  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels, Phantom::HeartLabels}) {
+  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels, Phantom::HeartLabels, Phantom::Channels}) {
     if (phantomName(p) == name) return p;
   }
   return std::nullopt;
 }
 
-std::string_view phantomNames() { return "golfball, heart, vessels, heart-labels"; }
+std::string_view phantomNames() { return "golfball, heart, vessels, heart-labels, channels"; }
 
 VolumeSequence makePhantom(Phantom p, int size) {
   switch (p) {
@@ -32,6 +34,7 @@ VolumeSequence makePhantom(Phantom p, int size) {
     case Phantom::Heart: return makeHeart(size);
     case Phantom::Vessels: return makeVessels(size);
     case Phantom::HeartLabels: return makeHeartLabels(size);
+    case Phantom::Channels: return makeChannelSpheres(size);
   }
   return makeVessels(size);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The synthetic phantoms by name, for the PhantomSource processor, the CLI
 // and workspaces. Each phantom's geometry (what is where, per time step) is
-// in its own header: golf_ball.h, heart.h, vessels.h.
+// in its own header: golf_ball.h, heart.h, vessels.h, channel_spheres.h.
 #include <optional>
 #include <string_view>
 
@@ -9,16 +9,17 @@
 
 namespace voxflow {
 
-enum class Phantom { GolfBall, Heart, Vessels, HeartLabels };
+enum class Phantom { GolfBall, Heart, Vessels, HeartLabels, Channels };
 
-// "golfball", "heart", "vessels", "heart-labels".
+// "golfball", "heart", "vessels", "heart-labels", "channels".
 std::string_view phantomName(Phantom p);
 std::optional<Phantom> phantomFromName(std::string_view name);
-// The names joined for messages: "golfball, heart, vessels, heart-labels".
+// The names joined for messages: "golfball, heart, vessels, heart-labels, channels".
 std::string_view phantomNames();
 
 // A `size`^3 uint8 phantom with its default geometry (vessels: one step;
-// heart-labels: label maps, one per heart step).
+// heart-labels: label maps, one per heart step; channels: three channels,
+// one step).
 // Throws std::invalid_argument for size < 8.
 VolumeSequence makePhantom(Phantom p, int size = 128);
 

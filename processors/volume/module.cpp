@@ -5,6 +5,7 @@
 #include "voxflow/plugin/module_registry.h"
 #include "voxflow/ports/clip_plane_port.h"
 #include "volume/clipping_plane/clipping_plane.h"
+#include "volume/multichannel_raycaster/multichannel_raycaster.h"
 #include "volume/raycaster/raycaster.h"
 #include "volume/slice_renderer/slice_renderer.h"
 #include "volume/time_step_selector/time_step_selector.h"
@@ -21,6 +22,7 @@ void registerVolume(ModuleRegistry& m) {
   m.processors().add(VolumeSource::processorInfo, [readers] { return std::make_unique<VolumeSource>(readers); });
   m.addProcessor<TimeStepSelector>();
   m.addProcessor<RayCaster>();
+  m.addProcessor<MultiChannelRayCaster>();
   m.addProcessor<SliceRenderer>();
   m.addProcessor<ClippingPlane>();
 }

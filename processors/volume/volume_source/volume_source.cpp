@@ -46,8 +46,9 @@ VolumeSource::VolumeSource(const VolumeReaderRegistry* readers) : Processor(proc
       "the raw_* properties. Choosing a file turns a phantom source into a file source.");
   phantom_.document(
       "Which phantom: golfball (a dimpled ball rolling across the volume, 7 steps), heart (two beating ventricles in "
-      "a torso with lungs, liver and spine, 8 steps), vessels (a branching vessel tree, one step) or heart-labels "
-      "(the heart's tissues as a label map with names and colours, the same steps and grid as heart).");
+      "a torso with lungs, liver and spine, 8 steps), vessels (a branching vessel tree, one step), heart-labels "
+      "(the heart's tissues as a label map with names and colours, the same steps and grid as heart) or channels "
+      "(three spheres, one per channel of a three-channel volume, for the MultiChannelRayCaster).");
   phantomSize_.document(
       "Voxels along each axis of the phantom's cubic grid; its size in mm stays the same, so a larger grid is finer "
       "and slower to make and to render (n^3 bytes a step).",

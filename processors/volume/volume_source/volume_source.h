@@ -11,7 +11,8 @@
 // Properties:
 //   source        phantom | file | raw
 //   phantom       golfball | heart | vessels | heart-labels (the heart's
-//                 tissues as a label map)     (source = phantom)
+//                 tissues as a label map) | channels (three spheres in
+//                 three channels)     (source = phantom)
 //   phantom_size  grid size of the phantom (n^3)
 //   file          the file or folder to read       (source = file or raw)
 //   dicom_series  which series of a DICOM folder: its index in `voxflow info`'s
@@ -85,7 +86,8 @@ class VolumeSource : public Processor {
                          "phantom"};
   OptionProperty phantom_{"phantom", "Phantom",
                           {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"},
-                           {"heart-labels", "Beating heart, tissues as labels"}},
+                           {"heart-labels", "Beating heart, tissues as labels"},
+                           {"channels", "Three spheres, one per channel"}},
                           "golfball"};
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};
   FilePathProperty file_{"file", "File", {}, ".nii .nii.gz .dcm .mhd .mha .dat .json .raw"};
