@@ -3,7 +3,8 @@
 # what commit a43d58c (the last before the change; the two cine workspaces, added beside it, by the issue-21 branch before the merge) rendered at 128x128 on
 # Mesa llvmpipe (workspace_pictures/make_pictures.sh); the two DICOM MR
 # workspaces by the issue-20 branch before the merge (its mean slice gap
-# moves their slices by up to 0.19 of a slice). Identical on the machine that
+# moves their slices by up to 0.19 of a slice); multichannel-spheres by the
+# issue-23 multi-channel branch that added it. Identical on the machine that
 # made them; compare_pictures.py allows 1 of 255 per channel so that another
 # CPU's llvmpipe code generation cannot fail the check, and prints how many
 # pixels differ at all. A workspace whose real data is not fetched is
