@@ -39,3 +39,7 @@ if(VOXFLOW_BUILD_VTK_PEER)
     message(WARNING "VOXFLOW_BUILD_VTK_PEER is on but VTK 9 was not found (apt-get install libvtk9-dev): no bench_vtk_peer")
   endif()
 endif()
+
+# Four channels (MultiChannelRayCaster) against one (RayCaster), same volume size and picture.
+add_executable(bench_multichannel bench_multichannel.cpp)
+target_link_libraries(bench_multichannel PRIVATE voxflow::processors voxflow::ports)
