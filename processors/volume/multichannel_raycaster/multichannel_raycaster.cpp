@@ -1,5 +1,6 @@
 #include "volume/multichannel_raycaster/multichannel_raycaster.h"
 
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <string>
