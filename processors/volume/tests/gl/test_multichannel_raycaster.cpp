@@ -7,7 +7,8 @@
 //    out as a one-channel volume, colour and depth; over of one channel
 //    equals the RayCaster's unshaded DVR of it (same rays, samples, tables);
 //  - each channel is classified over its own range (the dim channel's
-//    sphere passes a step at 90% of its range);
+//    sphere passes a step at 90% of its range), and int16, uint16 and
+//    float32 channels give the picture of the same values as bytes;
 //  - a fully transparent function removes its channel's colour;
 //  - 1 and 5 channels are refused with messages; the functions of channels
 //    the input lacks are hidden.
@@ -48,6 +49,28 @@ std::shared_ptr<const Volume> pickChannels(const Volume& v, const std::vector<in
 }
 
 std::shared_ptr<const Volume> spheres() { return makeChannelSpheres(kSize).step(0); }
+
+// The uint8 volume `v` stored as `type`, each value a * v + b (all channels).
+std::shared_ptr<const Volume> asType(const Volume& v, VoxelType type, float a, float b) {
+  const std::size_t n = v.voxelCount() * static_cast<std::size_t>(v.channels());
+  const auto* src = reinterpret_cast<const std::uint8_t*>(v.bytes().data());
+  std::vector<std::byte> bytes(n * voxelSize(type));
+  for (std::size_t i = 0; i < n; ++i) {
+    const float value = a * static_cast<float>(src[i]) + b;
+    if (type == VoxelType::Int16) {
+      const auto x = static_cast<std::int16_t>(std::lround(value));
+      std::memcpy(&bytes[i * 2], &x, 2);
+    } else if (type == VoxelType::UInt16) {
+      const auto x = static_cast<std::uint16_t>(std::lround(value));
+      std::memcpy(&bytes[i * 2], &x, 2);
+    } else {
+      std::memcpy(&bytes[i * 4], &value, 4);
+    }
+  }
+  auto out = std::make_shared<Volume>(v.dimensions(), type, v.channels(), std::move(bytes), v.spacing());
+  out->setModelToWorld(v.modelToWorld());
+  return out;
+}
 
 nlohmann::json transparent() {
   return nlohmann::json::array({{{"pos", 0.0}, {"color", {0.0, 0.0, 0.0, 0.0}}}});
@@ -394,6 +417,45 @@ TEST_F(MultiChannel, TwoAndFourChannelVolumesRender) {
   EXPECT_EQ(left.passed, left.pixels);
   EXPECT_EQ(right.passed, right.pixels);
   EXPECT_GT(left.pixels, 100);
+}
+
+TEST_F(MultiChannel, SixteenBitAndFloatChannelsLookAsTheBytesDo) {
+  // The same spheres scaled and shifted into int16 (negative values: the
+  // SNORM texture), uint16 and float32: each channel normalised by its own
+  // range, the pictures are one picture. The 16-bit ones are held to the
+  // float one within 1/255; the uint8 one within 5/255, because llvmpipe
+  // filters 8-bit textures in 8 bits (weights and result), which the steep
+  // transfer functions here magnify.
+  const auto bytes = spheres();
+  buildMulti(asType(*bytes, VoxelType::Float32, 0.01f, -1.0f));
+  set(multi_, "shading", "none");
+  set(multi_, "transfer_function_0", step(kRed, 0.3f, 0.15f));
+  set(multi_, "transfer_function_1", step(kGreen, 0.3f, 0.15f));
+  set(multi_, "transfer_function_2", step(kBlue, 0.3f, 0.15f));
+  auto reference = renderMulti();
+  ASSERT_TRUE(reference);
+  EXPECT_EQ(textures_.getChannels(multiSource_->volume).internalFormat(), static_cast<GLenum>(GL_RGBA32F));
+  struct Case {
+    std::shared_ptr<const Volume> volume;
+    GLenum format;
+    double tolerance;
+  };
+  for (const Case& c : {Case{asType(*bytes, VoxelType::Int16, 100.0f, -12000.0f), GL_RGBA16_SNORM, 1.0 / 255.0},
+                        Case{asType(*bytes, VoxelType::UInt16, 200.0f, 7.0f), GL_RGBA16, 1.0 / 255.0},
+                        Case{bytes, GL_RGBA8, 5.0 / 255.0}}) {
+    multiSource_->setVolume(c.volume);
+    auto image = renderMulti();
+    ASSERT_TRUE(image);
+    EXPECT_EQ(textures_.getChannels(c.volume).internalFormat(), c.format);
+    double worst = 0.0;
+    for (int y = 0; y < kImage; ++y)
+      for (int x = 0; x < kImage; ++x)
+        for (int k = 0; k < 4; ++k)
+          worst = std::max(worst, double(std::abs(image->color(x, y)[k] - reference->color(x, y)[k])));
+    const std::string type(voxelTypeName(c.volume->voxelType()));
+    EXPECT_LE(worst, c.tolerance) << type;
+    std::printf("%s channels vs float32: worst %.3f/255\n", type.c_str(), worst * 255.0);
+  }
 }
 
 TEST_F(MultiChannel, OneAndFiveChannelsAreRefusedWithAMessage) {
