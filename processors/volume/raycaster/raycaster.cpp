@@ -5,13 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <stdexcept>
 #include <vector>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
+#include "volume/ray_setup.h"
+#include "volume/transfer_table.h"
 #include "voxflow/data/empty_space.h"
 #include "voxflow/gl/errors.h"
 #include "voxflow/gl/shader_file.h"
@@ -25,27 +24,15 @@ std::span<const voxflow::gl::ShaderFile> standardProcessorShaders();
 namespace voxflow {
 namespace {
 
-// Entries of the transfer function table, read with GL_NEAREST (one texel
-// per lookup, the cheapest fetch on llvmpipe): 4096 entries put each value
-// within 1/8190 of its entry.
-constexpr int kTransferTableSize = 4096;
+// The transfer function's table: volume/transfer_table.h.
+using transfer_table::kTransferTableSize;
 constexpr glm::ivec2 kDefaultSize{512, 512};
-// Gradient magnitude (normalised value per smallest voxel side) at which the
-// shading is fully on; flatter regions fade to unshaded.
-constexpr float kGradientReferencePerVoxel = 0.02f;
+using ray_setup::kGradientReferencePerVoxel;
 
 gl::ShaderSources shaderSources() { return gl::ShaderSources(generated::standardProcessorShaders()); }
 
 glm::mat3 linearPart(const glm::mat4& m) { return glm::mat3(m); }
-
-// Central differences in voxel steps (f(i+1) - f(i-1) per axis) to the world
-// gradient: the model gradient is dims * the index gradient, and a gradient
-// transforms by the inverse transpose of model-to-world.
-glm::mat3 gradientToWorldMatrix(const glm::mat4& modelToWorld, glm::ivec3 dims) {
-  glm::mat3 scale(0.0f);
-  for (int i = 0; i < 3; ++i) scale[i][i] = 0.5f * static_cast<float>(dims[i]);
-  return glm::inverseTranspose(linearPart(modelToWorld)) * scale;
-}
+using ray_setup::gradientToWorldMatrix;
 
 }  // namespace
 
@@ -128,23 +115,11 @@ void RayCaster::requireGl(const EvaluationContext& ctx) {
 }
 
 glm::vec2 RayCaster::depthRange(const Camera& camera, const glm::mat4& modelToWorld) {
-  const glm::vec3 centre = glm::vec3(modelToWorld * glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-  const glm::mat3 a = linearPart(modelToWorld);
-  float radius = 0.0f;
-  for (const glm::vec3 diagonal : {glm::vec3(1, 1, 1), glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)})
-    radius = std::max(radius, 0.5f * glm::length(a * diagonal));
-  const float distance = glm::length(camera.eye - centre);
-  const float nearDistance = std::max(distance - radius, camera.nearPlane);
-  float farDistance = distance + radius;
-  if (!(farDistance > nearDistance)) farDistance = nearDistance + std::max(2.0f * radius, 1.0f);
-  return {nearDistance, farDistance};
+  return ray_setup::depthRange(camera, modelToWorld);
 }
 
 float RayCaster::stepLength(const glm::mat4& modelToWorld, glm::ivec3 dims, float samplingRate) {
-  const glm::mat3 a = linearPart(modelToWorld);
-  float voxel = std::numeric_limits<float>::max();
-  for (int i = 0; i < 3; ++i) voxel = std::min(voxel, glm::length(a[i]) / static_cast<float>(std::max(dims[i], 1)));
-  return voxel / std::max(samplingRate, 1e-3f);
+  return ray_setup::stepLength(modelToWorld, dims, samplingRate);
 }
 
 void RayCaster::initializeResources(EvaluationContext& ctx) {
@@ -228,9 +203,6 @@ void RayCaster::updateTransferTexture(float samplingRate, const TransferFunction
       (!dvr || samplingRate == transferSamplingRate_))
     return;
   tableFunction_ = tf;
-  auto entry = [&](int i) {
-    return glm::clamp(tf.evaluate(static_cast<float>(i) / (kTransferTableSize - 1)), 0.0f, 1.0f);
-  };
   const GLenum format = dvr ? GL_RGBA8 : GL_RGBA32F;
   if (!transferTexture_ || transferTexture_.internalFormat() != format) {
     transferTexture_ = gl::Texture::create2D(format, {kTransferTableSize, 1});
@@ -238,30 +210,14 @@ void RayCaster::updateTransferTexture(float samplingRate, const TransferFunction
     transferTexture_.setWrap(GL_CLAMP_TO_EDGE);
   }
   if (dvr) {
-    // Read once per sample: 8 bits a channel, the cheapest fetch. The
-    // opacity per step is 1 - (1 - a)^(step / voxel), step / voxel = 1 / rate,
-    // stored as its square root so that the small per-step opacities keep
-    // their precision in 8 bits (the shader squares it).
-    std::vector<std::uint8_t> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
-    auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    for (int i = 0; i < kTransferTableSize; ++i) {
-      const glm::vec4 c = entry(i);
-      const float alpha = c.a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - c.a, 1.0f / samplingRate);
-      texels[4 * i + 0] = byte(c.r);
-      texels[4 * i + 1] = byte(c.g);
-      texels[4 * i + 2] = byte(c.b);
-      texels[4 * i + 3] = byte(std::sqrt(alpha));
-    }
+    // Read once per sample: 8 bits a channel, opacity per step (transfer_table.h).
+    const std::vector<std::uint8_t> texels = transfer_table::compositingTexels(tf, samplingRate);
     transferTexture_.upload(GL_RGBA, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(texels));
     tableAlpha_.resize(kTransferTableSize);
     for (int i = 0; i < kTransferTableSize; ++i) tableAlpha_[static_cast<std::size_t>(i)] = texels[4 * i + 3];
   } else {
     // MIP and ISO read it once per pixel: full precision, opacity as it is.
-    std::vector<float> texels(static_cast<std::size_t>(kTransferTableSize) * 4);
-    for (int i = 0; i < kTransferTableSize; ++i) {
-      const glm::vec4 c = entry(i);
-      for (int k = 0; k < 4; ++k) texels[4 * i + k] = c[k];
-    }
+    const std::vector<float> texels = transfer_table::exactTexels(tf);
     transferTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   }
   transferSamplingRate_ = samplingRate;
@@ -406,13 +362,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (programSkips_) updateEmptySpace(ctx, volume);
 
   const Camera camera = camera_.get();
-  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
-  const float tanHalf = std::tan(glm::radians(camera.fovY) * 0.5f);
-  const glm::vec3 forward = camera.forward();
-  const glm::vec3 right = camera.right();
-  const glm::vec3 up = glm::cross(right, forward);
   const glm::mat4 modelToWorld = volume->modelToWorld();
-  const glm::mat4 worldToModel = glm::inverse(modelToWorld);
   const glm::ivec3 dims = volume->dimensions();
   glm::vec2 range = depthRange(camera, modelToWorld);
   if (geometry) range = bindGeometry(*geometry, range);
@@ -424,8 +374,8 @@ void RayCaster::process(EvaluationContext& ctx) {
   const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
   const glm::vec2 rawToValue =
       packed && !rgba8 ? glm::vec2(1.0f, 0.0f) : glm::vec2(mapping.scale, mapping.offset);
-  constexpr float tableScale = (kTransferTableSize - 1.0f) / kTransferTableSize;
-  constexpr float tableOffset = 0.5f / kTransferTableSize;
+  constexpr float tableScale = transfer_table::kTableScale;
+  constexpr float tableOffset = transfer_table::kTableOffset;
   const glm::vec2 rawToTf(rawToValue.x * tableScale, rawToValue.y * tableScale + tableOffset);
   const float iso = iso_;
   float isoRaw = 0.0f;
@@ -465,15 +415,8 @@ void RayCaster::process(EvaluationContext& ctx) {
   p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));
   p.setUniform("voxelModel", 1.0f / glm::vec3(dims));
   p.setUniform("gradientToWorld", gradientToWorld);
-  p.setUniform("eye", camera.eye);
-  p.setUniform("camForward", forward);
-  p.setUniform("camRight", right);
-  p.setUniform("camUp", up);
-  p.setUniform("tanHalfFov", glm::vec2(tanHalf * aspect, tanHalf));
-  p.setUniform("nearFarPlane", glm::vec2(camera.nearPlane, camera.farPlane));
-  p.setUniform("worldToModel", worldToModel);
+  ray_setup::setCameraUniforms(p, camera, size, modelToWorld, range);
   p.setUniform("stepLength", step);
-  p.setUniform("depthRange", range);
   p.setUniform("depthThreshold", dvrDepthThreshold_.get());
   p.setUniform("earlyTermination", earlyTermination_.get());
   p.setUniform("isoRaw", isoRaw);
