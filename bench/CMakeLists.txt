@@ -43,3 +43,6 @@ endif()
 # Four channels (MultiChannelRayCaster) against one (RayCaster), same volume size and picture.
 add_executable(bench_multichannel bench_multichannel.cpp)
 target_link_libraries(bench_multichannel PRIVATE voxflow::processors voxflow::ports)
+# A segmentation's rendering against the intensity DVR, all labels' surfaces against one.
+add_executable(bench_labels bench_labels.cpp)
+target_link_libraries(bench_labels PRIVATE voxflow::processors voxflow::ports)

@@ -26,17 +26,13 @@
 #include <string>
 #include <vector>
 
-#include "base/canvas/canvas.h"
 #include "phantoms/phantom.h"
 #include "volume/multichannel_raycaster/multichannel_raycaster.h"
 #include "volume/raycaster/raycaster.h"
 #include "voxflow/gl/egl_context.h"
 #include "voxflow/gl/volume_textures.h"
-#include "voxflow/graph/evaluator.h"
-#include "voxflow/graph/network.h"
-#include "voxflow/graph/processor.h"
-#include "voxflow/ports/volume_port.h"
 
+#include "bench_pipeline.h"
 #include "bench_timing.h"
 
 using namespace voxflow;
@@ -44,25 +40,8 @@ using namespace voxflow;
 namespace {
 
 using bench::measure;
+using bench::Pipeline;
 using bench::Timing;
-
-// Hands a given volume to the renderer, so the bench decides which Volume
-// (and texture) is drawn.
-class FixedVolume : public Processor {
- public:
-  static const ProcessorInfo processorInfo;
-  explicit FixedVolume(std::shared_ptr<const Volume> v) : Processor(processorInfo), volume_(std::move(v)) {
-    addPort(out_);
-  }
-
- protected:
-  void process(EvaluationContext&) override { out_.setData(volume_); }
-
- private:
-  std::shared_ptr<const Volume> volume_;
-  VolumeOutport out_{"volume"};
-};
-const ProcessorInfo FixedVolume::processorInfo{"FixedVolume", "Fixed volume", "Bench", "a given volume"};
 
 // `channels` interleaved copies of the one-channel `v`.
 std::shared_ptr<const Volume> copies(const Volume& v, int channels) {
@@ -75,42 +54,6 @@ std::shared_ptr<const Volume> copies(const Volume& v, int channels) {
   out->setModelToWorld(v.modelToWorld());
   return out;
 }
-
-// volume -> renderer -> canvas.
-struct Pipeline {
-  std::unique_ptr<Network> network;
-  Processor* renderer = nullptr;
-  std::unique_ptr<Evaluator> evaluator;
-
-  Pipeline(std::shared_ptr<const Volume> volume, std::unique_ptr<Processor> r, glm::ivec2 size)
-      : network(std::make_unique<Network>()) {
-    network->add(std::make_unique<FixedVolume>(std::move(volume)), "source");
-    renderer = &network->add(std::move(r), "renderer");
-    auto* canvas = static_cast<Canvas*>(&network->add(std::make_unique<Canvas>(), "canvas"));
-    network->connect("source.volume", "renderer.volume");
-    network->connect("renderer.image", "canvas.image");
-    canvas->setSize(size);
-    evaluator = std::make_unique<Evaluator>(*network);
-  }
-  void set(const std::string& prop, const nlohmann::json& value) {
-    Property* p = renderer->property(prop);
-    if (p == nullptr) {
-      std::fprintf(stderr, "%s has no property %s\n", renderer->info().type.c_str(), prop.c_str());
-      std::exit(1);
-    }
-    if (auto err = p->fromJson(value)) {
-      std::fprintf(stderr, "%s: %s\n", prop.c_str(), err->c_str());
-      std::exit(1);
-    }
-  }
-  void frame(EvaluationContext& ctx) {
-    evaluator->evaluate(ctx);
-    if (!renderer->status().isReady()) {
-      std::fprintf(stderr, "%s: %s\n", renderer->info().type.c_str(), renderer->status().toString().c_str());
-      std::exit(1);
-    }
-  }
-};
 
 }  // namespace
 

@@ -45,6 +45,7 @@ EXTRA_BENCHES=(
   "bench/python_render.sh --tsv @TSV@"
   "bench_geometry --rounds 3"
   "bench_multichannel --rounds 3 --tsv @TSV@"
+  "bench_labels --rounds 3 --tsv @TSV@"
   "bench/reader_load.sh"
   "bench_reader_load --rounds 5"
   "bench/reader_peers.sh --tsv @TSV@"
