@@ -28,8 +28,8 @@ endfunction()
 # Mesa llvmpipe and are labelled `gl` so they can be run apart (ctest -L gl).
 set(VOXFLOW_MODULES base phantoms volume perception geometry medical_io labels)
 voxflow_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-# The editor's undo history is plain C++ (no window): its budget is a unit test.
-target_sources(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor/undo_stack.cpp)
+# The editor's undo history and histograms are plain C++ (no window): unit tests.
+target_sources(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor/undo_stack.cpp ${PROJECT_SOURCE_DIR}/app/editor/histogram.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
 foreach(module IN LISTS VOXFLOW_MODULES)
   voxflow_add_tests(${module}_unit_tests unit ${PROJECT_SOURCE_DIR}/processors/${module}/tests/unit)

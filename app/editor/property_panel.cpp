@@ -393,7 +393,7 @@ void PropertyPanel::visit(TransferFunctionProperty& p) {
     changed();
   }
   std::shared_ptr<const Volume> volume = p.owner() ? inputVolume(*p.owner()) : nullptr;
-  if (tfEditor_.draw(p, histogram_.get(volume))) changed();
+  if (tfEditor_.draw(p, histogram_.get(volume, p.channel()))) changed();
 }
 
 void PropertyPanel::visitOther(Property& p) {

@@ -28,6 +28,14 @@ class TransferFunctionProperty : public ValueProperty<TransferFunction> {
   std::optional<float> mark() const { return mark_; }
   const std::string& markLabel() const { return markLabel_; }
 
+  // The channel of a multi-channel volume this function classifies (the
+  // MultiChannelRayCaster's transfer_function_c is channel c), over that
+  // channel's own range: the editor draws that channel's histogram under
+  // it. 0 for the functions of one-channel renderers. Declared with the
+  // property, never saved.
+  void setChannel(int channel) { channel_ = channel; }
+  int channel() const { return channel_; }
+
  protected:
   nlohmann::json valueToJson(const TransferFunction& v, const SerializeContext&) const override { return v; }
   std::optional<std::string> valueFromJson(const nlohmann::json& j, const SerializeContext&,
@@ -36,6 +44,7 @@ class TransferFunctionProperty : public ValueProperty<TransferFunction> {
  private:
   std::optional<float> mark_;
   std::string markLabel_;
+  int channel_ = 0;
 };
 
 }  // namespace voxflow

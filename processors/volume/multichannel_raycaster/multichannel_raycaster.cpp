@@ -51,7 +51,10 @@ MultiChannelRayCaster::MultiChannelRayCaster()
   addPort(volumeIn_);
   addPort(imageOut_);
   addProperty(combine_);
-  for (TransferFunctionProperty& tf : transferFunctions_) addProperty(tf);
+  for (std::size_t c = 0; c < transferFunctions_.size(); ++c) {
+    transferFunctions_[c].setChannel(static_cast<int>(c));  // the editor draws channel c's histogram under it
+    addProperty(transferFunctions_[c]);
+  }
   for (Property* p : std::initializer_list<Property*>{&samplingRate_, &shading_, &camera_, &depthThreshold_,
                                                       &earlyTermination_})
     addProperty(*p);
