@@ -247,7 +247,12 @@ Scanned scanSeries(const fs::path& path) {
   Scanned out;
   std::vector<fs::path> files;
   std::vector<std::pair<fs::path, std::string>> damaged;
-  const std::vector<fs::path> all = filesIn(dir);
+  std::vector<fs::path> all = filesIn(dir);
+  // A file named without a folder ("x.dcm", read from its own folder): its
+  // neighbours are named the same way ("y.dcm", not "./y.dcm"), so the scan
+  // finds the file by the name it was given.
+  if (!folder && !path.has_parent_path())
+    for (auto& f : all) f = f.filename();
   std::vector<std::optional<std::string>> problems(all.size());
   std::vector<std::optional<io::DicomPixelDataSpan>> spans(all.size());
   io::forEachItem(
