@@ -43,22 +43,9 @@ using bench::Pipeline;
 using bench::Timing;
 
 int main(int argc, char** argv) {
-  int rounds = 5, volumeSize = 256, imageSide = 512;
-  std::string tsvPath;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) volumeSize = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--image") && i + 1 < argc) imageSide = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--tsv") && i + 1 < argc) tsvPath = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: %s [--rounds N] [--size S] [--image PIXELS] [--tsv FILE]\n", argv[0]);
-      return 2;
-    }
-  }
-  if (rounds < 1 || volumeSize < 16 || imageSide < 1) {
-    std::fprintf(stderr, "%s: rounds must be at least 1, size at least 16, image at least 1\n", argv[0]);
-    return 2;
-  }
+  const bench::Options o = bench::parseOptions(argc, argv, 16);
+  const int rounds = o.rounds, volumeSize = o.volumeSize, imageSide = o.imageSide;
+  const std::string& tsvPath = o.tsvPath;
   const glm::ivec2 imageSize{imageSide, imageSide};
   std::unique_ptr<gl::Context> context = gl::createHeadlessContext();
   std::printf("GL: %s\n", context->description().c_str());

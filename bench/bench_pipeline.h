@@ -1,10 +1,11 @@
 #pragma once
-// The pipeline the rendering benchmarks time: a given volume -> a renderer
+// The pipeline the rendering benchmarks time (and the options they take): a given volume -> a renderer
 // -> a canvas of a given size, with property setting and a frame that
 // exits with the renderer's status when it fails (a benchmark of an error
 // measures nothing).
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -69,5 +70,32 @@ struct Pipeline {
     }
   }
 };
+
+// The options every rendering bench takes: --rounds N, --size S (the
+// volume's n^3), --image PIXELS (a square picture), --tsv FILE. Exits 2 with
+// the usage on anything else or on a value out of range.
+struct Options {
+  int rounds = 5, volumeSize = 256, imageSide = 512;
+  std::string tsvPath;
+};
+inline Options parseOptions(int argc, char** argv, int smallestVolume) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) o.rounds = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) o.volumeSize = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--image") && i + 1 < argc) o.imageSide = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tsv") && i + 1 < argc) o.tsvPath = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: %s [--rounds N] [--size S] [--image PIXELS] [--tsv FILE]\n", argv[0]);
+      std::exit(2);
+    }
+  }
+  if (o.rounds < 1 || o.volumeSize < smallestVolume || o.imageSide < 1) {
+    std::fprintf(stderr, "%s: rounds must be at least 1, size at least %d, image at least 1\n", argv[0],
+                 smallestVolume);
+    std::exit(2);
+  }
+  return o;
+}
 
 }  // namespace voxflow::bench
