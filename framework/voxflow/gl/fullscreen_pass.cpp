@@ -1,6 +1,9 @@
 #include "voxflow/gl/fullscreen_pass.h"
 
+#include "voxflow/data/image.h"
+#include "voxflow/gl/gl.h"
 #include "voxflow/gl/program.h"
+#include "voxflow/gl/render_target.h"
 
 namespace voxflow::gl {
 
@@ -28,6 +31,20 @@ void FullscreenPass::draw() const {
 void FullscreenPass::draw(const Program& program) const {
   program.use();
   draw();
+}
+
+Image FullscreenPass::drawImage(RenderTarget& target, const Program& program, glm::vec2 depthRange) const {
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  target.clear(glm::vec4(0.0f), 1.0f);
+  target.bind();
+  draw(program);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  Image image = target.readImage();
+  image.setDepthRange(depthRange);
+  return image;
 }
 
 }  // namespace voxflow::gl

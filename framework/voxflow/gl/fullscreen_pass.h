@@ -13,11 +13,18 @@
 // turns the rows over, so texCoord.y = 1 ends up in the top row of the Image.
 #include <string_view>
 
+#include <glm/glm.hpp>
+
 #include "voxflow/gl/vertex_array.h"
+
+namespace voxflow {
+class Image;
+}
 
 namespace voxflow::gl {
 
 class Program;
+class RenderTarget;
 
 inline constexpr std::string_view kFullscreenVertexShader = "voxflow/fullscreen.vert";
 // The text of that file.
@@ -31,6 +38,10 @@ class FullscreenPass {
   void draw() const;
   // Uses `program` (vertex stage: kFullscreenVertexShader) and draws.
   void draw(const Program& program) const;
+  // A ray caster's whole frame: `target` cleared to transparent and far
+  // depth, drawn into once with blending, depth test, scissor and culling
+  // off, read back as an Image whose depth runs over `depthRange`.
+  Image drawImage(RenderTarget& target, const Program& program, glm::vec2 depthRange) const;
 
  private:
   VertexArray empty_;

@@ -206,17 +206,7 @@ void MultiChannelRayCaster::process(EvaluationContext& ctx) {
   p.setUniform("depthThreshold", depthThreshold_.get());
   p.setUniform("earlyTermination", earlyTermination_.get());
 
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-  target_->clear(glm::vec4(0.0f), 1.0f);
-  target_->bind();
-  pass_->draw(p);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  auto image = std::make_shared<Image>(target_->readImage());
-  image->setDepthRange(range);
-  imageOut_.setData(std::move(image));
+  imageOut_.setData(std::make_shared<const Image>(pass_->drawImage(*target_, p, range)));
 }
 
 }  // namespace voxflow
