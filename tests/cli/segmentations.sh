@@ -76,7 +76,7 @@ PY
 
 expect 1 "overlapping layers without a choice are refused" -- "$VOXFLOW" info "$TMP/overlap.seg.nrrd"
 contains "$TMP/err" "overlapping segments (voxel (2, 0, 0) is set in layers 0 and 1)" "the message says where they overlap"
-contains "$TMP/err" "1: tumour (2)" "the message lists each layer's segments"
+contains "$TMP/err" "layer 1: 2 tumour" "the message lists each layer's segments"
 expect 0 "info --series 1 reads the second layer" -- "$VOXFLOW" info --series 1 "$TMP/overlap.seg.nrrd"
 "$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
 import json, sys

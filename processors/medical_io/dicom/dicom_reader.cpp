@@ -321,6 +321,12 @@ std::string seriesLine(std::size_t i, const DicomSeries& s) {
          (s.frames > s.files.size() ? ", " + std::to_string(s.frames) + " frames" : "") + ")";
 }
 
+// Where the one series read is a SEG, the series option chooses its layer
+// (dicom_seg.h), not the series: the layer choice for readDicomSegmentation,
+// "" for none, or nullopt where the option chooses a series.
+std::optional<std::string> segmentationLayerChoice(const fs::path& path, const Scanned& scanned,
+                                                   const std::string& choice);
+
 std::size_t chooseSeries(const fs::path& path, const std::vector<DicomSeries>& series, const std::string& choice) {
   std::string list;
   for (std::size_t i = 0; i < series.size(); ++i) list += "\n  " + seriesLine(i, series[i]);
@@ -478,6 +484,17 @@ std::vector<DicomSlice> slicesOf(const Scan& scan, const DicomSeries& s) {
   return slices;
 }
 
+std::optional<std::string> segmentationLayerChoice(const fs::path& path, const Scanned& scanned,
+                                                   const std::string& choice) {
+  if (scanned.series.size() != 1) return std::nullopt;
+  const DicomSeries& s = scanned.series.front();
+  const auto multi = multiFrameFile(path, *scanned.scan, s);
+  if (!multi || scanned.scan->text(*multi, kSopClass) != kSegmentationStorageUid) return std::nullopt;
+  // The series' own UID chose this series before SEGs had layers: it still
+  // names no layer.
+  return choice == s.uid ? std::string() : choice;
+}
+
 }  // namespace
 
 std::vector<DicomSeries> scanDicomSeries(const std::filesystem::path& path) { return scanSeries(path).series; }
@@ -511,8 +528,10 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
   }
   // The top-level geometry is the chosen series', or the first one's when
   // several are there and none is chosen (`series_index` says which).
-  const std::size_t chosen =
-      options.series.empty() && scanned.series.size() > 1 ? 0 : chooseSeries(path, scanned.series, options.series);
+  const std::optional<std::string> layerChoice = segmentationLayerChoice(path, scanned, options.series);
+  const std::size_t chosen = layerChoice || (options.series.empty() && scanned.series.size() > 1)
+                                 ? 0
+                                 : chooseSeries(path, scanned.series, options.series);
   const DicomSeries& s = scanned.series[chosen];
   nlohmann::json j;
   j["format"] = "dicom";
@@ -522,7 +541,7 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
   j["modality"] = s.modality;
   if (const auto multi = multiFrameFile(path, *scanned.scan, s)) {
     if (scanned.scan->text(*multi, kSopClass) == kSegmentationStorageUid)
-      j.update(describeDicomSegmentation(scanDicomSegmentation(*multi)));
+      j.update(describeDicomSegmentation(scanDicomSegmentation(*multi), layerChoice, options));
     else
       j.update(describeMultiFrame(scanMultiFrame(*multi)));
     j["multiframe_file"] = multi->string();
@@ -551,11 +570,12 @@ nlohmann::json DicomReader::describe(const std::filesystem::path& path, const Vo
 
 VolumeSequence DicomReader::read(const std::filesystem::path& path, const VolumeReadOptions& options) const {
   const Scanned scanned = scanSeries(path);
-  const DicomSeries& s = scanned.series[chooseSeries(path, scanned.series, options.series)];
+  const std::optional<std::string> layerChoice = segmentationLayerChoice(path, scanned, options.series);
+  const DicomSeries& s = scanned.series[layerChoice ? 0 : chooseSeries(path, scanned.series, options.series)];
   const Scan& scan = *scanned.scan;
   if (const auto multi = multiFrameFile(path, scan, s)) {
     if (scan.text(*multi, kSopClass) == kSegmentationStorageUid)
-      return readDicomSegmentation(scanDicomSegmentation(*multi), options);
+      return readDicomSegmentation(scanDicomSegmentation(*multi), options, layerChoice);
     return readMultiFrame(scanMultiFrame(*multi), options);
   }
   const PixelInfo p = pixelInfo(path, scan, s);

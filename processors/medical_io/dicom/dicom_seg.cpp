@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 #include <gdcmReader.h>
@@ -16,6 +17,7 @@
 #include "medical_io/dicom/dicom_elements.h"
 #include "medical_io/dicom/dicom_gdcm.h"
 #include "medical_io/dicom/dicom_prescan.h"
+#include "medical_io/segmentation/segment_layers.h"
 #include "voxflow/data/label_table.h"
 #include "voxflow/io/regular_file.h"
 #include "voxflow/io/model_to_world.h"
@@ -250,40 +252,8 @@ DicomSegmentation scanDicomSegmentation(const std::filesystem::path& file) {
   return seg;
 }
 
-nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg) {
-  const DicomSegGrid& g = seg.grid;
-  nlohmann::json j;
-  j["segmentation"] = seg.fractional ? "FRACTIONAL" : "BINARY";
-  if (seg.fractional) {
-    j["fractional_type"] = seg.fractionalType;
-    j["maximum_fractional_value"] = seg.maxFractional;
-  }
-  j["frames"] = seg.frames;
-  j["dimensions"] = {g.dimensions.x, g.dimensions.y, g.dimensions.z};
-  j["timesteps"] = 1;
-  j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
-  unsigned highest = 0;
-  for (const auto& s : seg.segments) highest = std::max(highest, s.number);
-  j["voxel_type"] = highest <= 255 ? "uint8" : "uint16";
-  j["stored_type"] = seg.fractional ? "uint8" : "bit";
-  j["channels"] = 1;
-  nlohmann::json segments = nlohmann::json::array();
-  for (const auto& s : seg.segments) {
-    const glm::vec4 c = colourOf(s);
-    segments.push_back({{"number", s.number},
-                        {"label", s.label},
-                        {"color", {c.r, c.g, c.b, c.a}},
-                        {"terminology", s.terminology}});
-  }
-  j["segments"] = segments;
-  j["model_to_world"] = matrixJson(g.modelToWorld);
-  j["coordinates"] = "LPS";
-  return j;
-}
-
-VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeReadOptions& options) {
+std::vector<unsigned char> readSegmentationFrames(const DicomSegmentation& seg, const VolumeReadOptions& options) {
   const std::string where = seg.file.string();
-  const DicomSegGrid& g = seg.grid;
   const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
   std::optional<io::DicomPixelDataSpan> span;
   if (auto problem = io::dicomElementProblem(seg.file, &span)) throw std::runtime_error(*problem);
@@ -328,13 +298,153 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
     } else {
       stored = decodeDicomPixels(seg.file, format, seg.columns, seg.rows, seg.frames, span);
     }
-    // In its segment where at least half of Maximum Fractional Value.
-    for (std::size_t i = 0; i < values.size(); ++i)
-      values[i] = 2u * static_cast<unsigned char>(stored[i]) >= seg.maxFractional ? 1 : 0;
+    if (stored.size() < values.size())
+      throw std::runtime_error(where + ": its pixel data decodes to fewer bytes than its " +
+                               std::to_string(seg.frames) + " frames need");
+    std::memcpy(values.data(), stored.data(), values.size());
   }
+  return values;
+}
+
+DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options) {
+  DicomSegLayers out;
+  out.values = readSegmentationFrames(seg, options);
+  std::vector<const DicomSegment*> sorted;
+  for (const auto& s : seg.segments) sorted.push_back(&s);
+  std::sort(sorted.begin(), sorted.end(), [](const DicomSegment* a, const DicomSegment* b) { return a->number < b->number; });
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    const DicomSegment& s = *sorted[k];
+    Label l;
+    l.value = s.number;
+    l.name = s.label.empty() ? "Segment " + std::to_string(s.number) : s.label;
+    l.color = colourOf(s);
+    l.terminology = s.terminology;
+    out.labels.push_back(std::move(l));
+    out.ordinal[s.number] = k;
+  }
+  // Which segments overlap: both non-zero at a voxel (a fractional one's
+  // least value counts, so a layer's segments never share a voxel whatever
+  // threshold makes the label map). Slice by slice; each pixel remembers
+  // the first segment set there and, only where segments meet, the others,
+  // so that every overlapping pair is found in one pass over the frames.
+  const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
+  std::map<int, std::vector<std::size_t>> framesOfSlice;
+  for (std::size_t f = 0; f < seg.frames; ++f) framesOfSlice[seg.grid.sliceOfFrame[f]].push_back(f);
+  std::set<std::pair<std::size_t, std::size_t>> overlapping;  // ordinals, (higher, lower)
+  std::vector<std::uint32_t> first(framePixels);              // ordinal + 1; 0: none yet
+  for (const auto& [z, frames] : framesOfSlice) {
+    std::fill(first.begin(), first.end(), 0u);
+    std::map<std::size_t, std::vector<std::size_t>> others;  // pixel -> further segments there
+    for (const std::size_t f : frames) {
+      const std::size_t mine = out.ordinal.at(seg.frameInfo[f].segment);
+      const unsigned char* v = out.values.data() + f * framePixels;
+      for (std::size_t i = 0; i < framePixels; ++i) {
+        if (!v[i]) continue;
+        if (first[i] == 0) {
+          first[i] = static_cast<std::uint32_t>(mine + 1);
+          continue;
+        }
+        if (first[i] - 1 == mine) continue;
+        std::vector<std::size_t>& more = others[i];
+        std::vector<std::size_t> there = more;
+        there.push_back(first[i] - 1);
+        for (const std::size_t o : there) {
+          if (o == mine) continue;
+          const bool fresh = overlapping.emplace(std::max(o, mine), std::min(o, mine)).second;
+          if (fresh && out.overlap.empty())
+            out.overlap = segmentName(*sorted[std::min(o, mine)]) + " and " + segmentName(*sorted[std::max(o, mine)]) +
+                          " overlap at voxel " + std::to_string(i % static_cast<std::size_t>(seg.columns)) + ", " +
+                          std::to_string(i / static_cast<std::size_t>(seg.columns)) + ", " + std::to_string(z) +
+                          " (" + seg.frameInfo[f].slice.name + ")";
+        }
+        if (std::find(more.begin(), more.end(), mine) == more.end()) more.push_back(mine);
+      }
+    }
+  }
+  const std::vector<int> layerOf = firstFitLayers(sorted.size(), [&](std::size_t i, std::size_t j) {
+    return overlapping.contains({std::max(i, j), std::min(i, j)});
+  });
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    out.labels[k].layer = layerOf[k];
+    out.count = std::max(out.count, layerOf[k] + 1);
+  }
+  return out;
+}
+
+namespace {
+
+// The layer to read: 0 for a SEG of one layer, else the one chosen (see
+// dicom_seg.h); refused, listing the layers, without a choice.
+int chosenLayer(const DicomSegmentation& seg, const DicomSegLayers& layers, const std::optional<std::string>& choice) {
+  const std::string where = seg.file.string();
+  const std::string list = segmentLayerList(layers.labels, layers.count);
+  if (layers.count == 1) {
+    if (choice && !choice->empty() && *choice != "0") chooseSegmentLayer(seg.file, *choice, layers.labels, 1);
+    return 0;
+  }
+  const std::string why = where + ": " + layers.overlap + "; a label map holds one segment per voxel, so its " +
+                          std::to_string(seg.segments.size()) + " segments are read in " +
+                          std::to_string(layers.count) + " layers of segments that do not overlap, one at a time; ";
+  if (!choice)
+    throw std::runtime_error(why + "name the SEG file itself (its folder holds several series, and --series chooses "
+                             "one of them) and " + kChooseLayerHint + ": " + list);
+  if (choice->empty()) throw std::runtime_error(why + kChooseLayerHint + ": " + list);
+  return chooseSegmentLayer(seg.file, *choice, layers.labels, layers.count);
+}
+
+}  // namespace
+
+nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std::optional<std::string>& layerChoice,
+                                         const VolumeReadOptions& options) {
+  const DicomSegLayers layers = dicomSegmentationLayers(seg, options);
+  const int layer = chosenLayer(seg, layers, layerChoice);
+  const DicomSegGrid& g = seg.grid;
+  nlohmann::json j;
+  j["segmentation"] = seg.fractional ? "FRACTIONAL" : "BINARY";
+  if (seg.fractional) {
+    j["fractional_type"] = seg.fractionalType;
+    j["maximum_fractional_value"] = seg.maxFractional;
+  }
+  j["frames"] = seg.frames;
+  j["dimensions"] = {g.dimensions.x, g.dimensions.y, g.dimensions.z};
+  j["timesteps"] = 1;
+  j["spacing"] = {g.spacing.x, g.spacing.y, g.spacing.z};
+  unsigned highest = 0;
+  for (const auto& s : seg.segments) highest = std::max(highest, s.number);
+  j["voxel_type"] = highest <= 255 ? "uint8" : "uint16";
+  j["stored_type"] = seg.fractional ? "uint8" : "bit";
+  j["channels"] = 1;
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& s : seg.segments) {
+    const glm::vec4 c = colourOf(s);
+    segments.push_back({{"number", s.number},
+                        {"label", s.label},
+                        {"color", {c.r, c.g, c.b, c.a}},
+                        {"terminology", s.terminology},
+                        {"layer", layers.labels[layers.ordinal.at(s.number)].layer}});
+  }
+  j["segments"] = segments;
+  j["layers"] = layers.count;
+  j["layer"] = layers.count == 1 ? std::string("single") : "layer " + std::to_string(layer);
+  j["model_to_world"] = matrixJson(g.modelToWorld);
+  j["coordinates"] = "LPS";
+  return j;
+}
+
+
+VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeReadOptions& options,
+                                     const std::optional<std::string>& layerChoice) {
+  const std::string where = seg.file.string();
+  const DicomSegGrid& g = seg.grid;
+  const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
+  const DicomSegLayers layers = dicomSegmentationLayers(seg, options);
+  const int layer = chosenLayer(seg, layers, layerChoice);
+  const std::vector<Label> labels = labelsOfLayer(layers.labels, layer);
 
   unsigned highest = 0;
   for (const auto& s : seg.segments) highest = std::max(highest, s.number);
+  // The type is the whole SEG's, whichever layer is read, so that every
+  // layer of one file reads as the same kind of volume.
   const VoxelType type = highest <= 255 ? VoxelType::UInt8 : VoxelType::UInt16;
   const std::size_t size = voxelSize(type);
   const auto total = io::checkedProduct({framePixels, static_cast<std::uint64_t>(g.dimensions.z), size});
@@ -342,52 +452,32 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
   io::checkAllocation(seg.file, *total, "the label map (" + std::to_string(g.dimensions.x) + "x" +
                                             std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
   std::vector<std::byte> voxels = io::voxelBuffer(*total);
-  std::map<unsigned, const DicomSegment*> byNumber;
-  for (const auto& s : seg.segments) byNumber[s.number] = &s;
   for (std::size_t f = 0; f < seg.frames; ++f) {
     const unsigned number = seg.frameInfo[f].segment;
+    if (layers.labels[layers.ordinal.at(number)].layer != layer) continue;
     const std::size_t z = static_cast<std::size_t>(g.sliceOfFrame[f]);
+    const unsigned char* v = layers.values.data() + f * framePixels;
     for (std::size_t i = 0; i < framePixels; ++i) {
-      if (!values[f * framePixels + i]) continue;
+      // Binary: set; fractional: at least half of Maximum Fractional Value.
+      // The layer's segments do not overlap, so no voxel is written twice
+      // with different segments.
+      const bool in = seg.fractional ? 2u * v[i] >= seg.maxFractional : v[i] != 0;
+      if (!in) continue;
       std::byte* voxel = voxels.data() + (z * framePixels + i) * size;
-      unsigned held = 0;
-      if (size == 1) held = static_cast<unsigned>(*voxel);
-      else {
-        std::uint16_t v;
-        std::memcpy(&v, voxel, 2);
-        held = v;
-      }
-      if (held != 0 && held != number)
-        throw std::runtime_error(where + ": " + segmentName(*byNumber.at(held)) + " and " +
-                                 segmentName(*byNumber.at(number)) + " overlap (voxel " +
-                                 std::to_string(i % static_cast<std::size_t>(seg.columns)) + ", " +
-                                 std::to_string(i / static_cast<std::size_t>(seg.columns)) + ", " + std::to_string(z) +
-                                 ", " + seg.frameInfo[f].slice.name +
-                                 "); a label map holds one segment per voxel and overlapping segments are not read");
       if (size == 1) *voxel = static_cast<std::byte>(number);
       else {
-        const auto v = static_cast<std::uint16_t>(number);
-        std::memcpy(voxel, &v, 2);
+        const auto value = static_cast<std::uint16_t>(number);
+        std::memcpy(voxel, &value, 2);
       }
     }
     options.report(static_cast<float>(f + 1) / static_cast<float>(seg.frames),
                    "placing " + seg.frameInfo[f].slice.name);
   }
-  std::vector<Label> labels;
-  for (const auto& s : seg.segments) {
-    Label l;
-    l.value = s.number;
-    l.name = s.label.empty() ? "Segment " + std::to_string(s.number) : s.label;
-    l.color = colourOf(s);
-    l.terminology = s.terminology;
-    labels.push_back(std::move(l));
-  }
-  std::sort(labels.begin(), labels.end(), [](const Label& a, const Label& b) { return a.value < b.value; });
   auto volume = std::make_shared<Volume>(g.dimensions, type, std::move(voxels), glm::vec3(g.spacing));
   volume->setModelToWorld(glm::mat4(g.modelToWorld));
-  volume->setLabels(std::make_shared<const LabelTable>(std::move(labels)));
-  options.report(1.0f, "read " + std::to_string(seg.frames) + " frames of " + std::to_string(seg.segments.size()) +
-                           " segments");
+  volume->setLabels(std::make_shared<const LabelTable>(labels));
+  options.report(1.0f, "read " + std::to_string(seg.frames) + " frames of " + std::to_string(labels.size()) +
+                           " segments" + (layers.count > 1 ? " (layer " + std::to_string(layer) + ")" : ""));
   applyReadOptions(seg.file, {volume}, options);
   return VolumeSequence::withSharedDataRange({volume}, {0.0});
 }

@@ -26,10 +26,21 @@
 //    smallest distance between the frames' positions; slices no frame
 //    covers are 0 (background). A frame off that grid (between its slices,
 //    or shifted in its plane) is refused naming it.
-//  - Overlapping segments are refused, naming both and a voxel they share:
-//    a label map holds one value per voxel, and keeping either would
-//    silently drop the other. (Slicer's layers are the NRRD reader's; a SEG
-//    of overlapping segments would need the same and is not read yet.)
+//  - Overlapping segments (two segments set at one voxel; for fractional
+//    ones, both non-zero there, whatever the threshold) are grouped into
+//    layers by segment_layers.h's first fit, in Segment Number order: a
+//    layer is a set of segments none of which overlap each other. A SEG of
+//    one layer reads as one label map of all its segments (Label::layer 0).
+//    One of several layers is refused, listing the layers ("layer 0: 1
+//    Liver, 3 Tumour; layer 1: 2 Spleen") and naming an overlap, unless a
+//    layer is chosen: VolumeReadOptions::series N (`voxflow info --series
+//    N`, VolumeSource 'dicom_series') reads layer N's segments as the label
+//    map, their Label::layer N; a label map holds one value per voxel, and
+//    keeping either of two overlapping segments would silently drop the
+//    other. The series option chooses the layer where the SEG is the only
+//    series read (the file named, or a folder of it alone); in a folder of
+//    several series it chooses the series, and a multi-layer SEG there is
+//    refused saying to name the file.
 //  - Refused too: a frame without a position or a segment, a segment number
 //    the Segment Sequence does not list or lists twice, encapsulated or big
 //    endian 1-bit data, pixel data shorter than the frames need (before
@@ -38,6 +49,7 @@
 //    Spacing Between Slices would otherwise claim gigabytes of background.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +58,7 @@
 #include <nlohmann/json.hpp>
 
 #include "medical_io/dicom/dicom_geometry.h"
+#include "voxflow/data/label_table.h"
 #include "voxflow/io/volume_reader.h"
 
 namespace voxflow {
@@ -92,10 +105,27 @@ struct DicomSegmentation {
 // The SEG file's header (up to its pixel data). Throws naming the file.
 DicomSegmentation scanDicomSegmentation(const std::filesystem::path& file);
 
-// The keys `voxflow info` shows, header only: dimensions, geometry,
-// segments [{number, label, color, terminology}].
-nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg);
+// The segments grouped into layers; the frames' pixels are read for it.
+struct DicomSegLayers {
+  std::vector<Label> labels;               // by Segment Number, each with its layer
+  std::map<unsigned, std::size_t> ordinal;  // Segment Number -> index in `labels`
+  int count = 1;                            // of layers
+  std::string overlap;                      // the first overlap found, for messages; empty for none
+  std::vector<unsigned char> values;        // the frames' pixels: 0/1, or the fractional values
+};
+DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options);
 
-VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeReadOptions& options);
+// `layerChoice`: the layer the caller's series option names ("" for none),
+// or nullopt where that option chose a series instead (see above).
+
+// The keys `voxflow info` shows: dimensions, geometry, segments [{number,
+// label, color, terminology, layer}], layers (their count) and layer
+// ("single" or "layer N"). Reads the pixels to find the layers; refuses a
+// multi-layer SEG without a chosen layer as the read does.
+nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std::optional<std::string>& layerChoice,
+                                         const VolumeReadOptions& options);
+
+VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeReadOptions& options,
+                                     const std::optional<std::string>& layerChoice);
 
 }  // namespace voxflow

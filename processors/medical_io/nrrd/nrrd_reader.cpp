@@ -12,6 +12,7 @@
 #include "medical_io/nrrd/nrrd_layout.h"
 #include "medical_io/nrrd/nrrd_voxels.h"
 #include "medical_io/nrrd/slicer_segmentation.h"
+#include "medical_io/segmentation/segment_layers.h"
 #include "voxflow/io/model_to_world.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
@@ -53,15 +54,10 @@ Parsed parse(const fs::path& path) {
   return p;
 }
 
-// The layer chosen by `series` ("0", "1", ...), or -1 for none.
-int chosenLayer(const fs::path& path, const Parsed& p, const std::string& series) {
-  if (series.empty()) return -1;
-  const bool digits = series.size() < 9 && std::all_of(series.begin(), series.end(),
-                                                       [](unsigned char c) { return std::isdigit(c); });
-  if (!digits || std::stoi(series) >= p.layers)
-    fail(path, "layer '" + series + "' is not one of the " + std::to_string(p.layers) +
-                   " layers of this segmentation (choose by index):" + layerListText(p.segments, p.layers));
-  return std::stoi(series);
+std::vector<Label> segmentLabels(const Parsed& p) {
+  std::vector<Label> labels;
+  for (const auto& s : p.segments) labels.push_back(s.label);
+  return labels;
 }
 
 // Layer `k` of `layers` interleaved label maps (elements of `size` bytes).
@@ -116,7 +112,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   Parsed p = parse(path);
   const NrrdHeader& h = p.header;
   const NrrdLayout& l = p.layout;
-  const int layer = p.segmentation && p.layers > 1 ? chosenLayer(path, p, options.series) : -1;
+  const int layer = p.segmentation && p.layers > 1 ? chooseSegmentLayer(path, options.series, segmentLabels(p), p.layers) : -1;
   if (p.segmentation && p.layers > 1 && layer < 0) {
     // Merging needs each value to name one segment across all layers.
     for (std::size_t i = 0; i < p.segments.size(); ++i)
@@ -125,8 +121,8 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
           fail(path, "holds " + std::to_string(p.layers) + " layers of segments that share label values ('" +
                          p.segments[i].label.name + "' and '" + p.segments[j].label.name + "' are both " +
                          std::to_string(p.segments[i].label.value) +
-                         "); choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series'):" +
-                         layerListText(p.segments, p.layers));
+                         "); " + kChooseLayerHint + ": " +
+                         segmentLayerList(segmentLabels(p), p.layers));
   }
   if (l.framesFirst)  // the interleaved frames and the steps made of them
     io::checkAllocation(path, 2 * h.voxelCount() * h.typeSize, nrrdShapeText(h) + " voxels and their frames");
@@ -151,8 +147,8 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
         auto one = merged(part, p.layers, type, l.dims, &overlap);
         if (!one)
           fail(path, "holds " + std::to_string(p.layers) + " layers of overlapping segments (" + overlap +
-                         "); choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series'):" +
-                         layerListText(p.segments, p.layers));
+                         "); " + kChooseLayerHint + ": " +
+                         segmentLayerList(segmentLabels(p), p.layers));
         part = std::move(*one);
         mode = "merged";
       }

@@ -146,21 +146,6 @@ LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer) {
   return LabelTable(std::move(labels));
 }
 
-std::string layerListText(const std::vector<SlicerSegment>& segments, int layers) {
-  std::string out;
-  for (int l = 0; l < layers; ++l) {
-    out += "\n  " + std::to_string(l) + ":";
-    bool any = false;
-    for (const auto& s : segments) {
-      if (s.label.layer != l) continue;
-      out += std::string(any ? ", " : " ") + s.label.name + " (" + std::to_string(s.label.value) + ")";
-      any = true;
-    }
-    if (!any) out += " no segments";
-  }
-  return out;
-}
-
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& s : segments) {

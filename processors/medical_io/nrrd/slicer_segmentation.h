@@ -17,7 +17,7 @@
 //  - otherwise one layer, chosen by VolumeReadOptions.series ("0", "1",
 //    ...; `voxflow info --series`), with the segments of that layer; with no
 //    choice the read is refused with a message listing each layer and its
-//    segments (as DICOM does for a folder of several series). A segment is
+//    segments (segment_layers.h, shared with the DICOM SEG reader). A segment is
 //    never dropped without the user having chosen its layer away.
 #include <cstdint>
 #include <filesystem>
@@ -48,9 +48,6 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
 
 // The label table of the segments in `layer` (all of them when layer < 0).
 LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer);
-
-// "0: liver (1), vessels (2)\n  1: tumour (1)": the layers and their segments.
-std::string layerListText(const std::vector<SlicerSegment>& segments, int layers);
 
 // The segments for `voxflow info`.
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments);

@@ -4,7 +4,8 @@
 // positions (gaps filled with background), the label table's names,
 // colours (CIELab to sRGB, tested on known colours) and terminology, every
 // voxel; and the refusals: overlapping segments, frames off the grid, mixed
-// orientations, a frame of an unlisted segment.
+// orientations, a frame of an unlisted segment; overlapping segments in
+// layers (segment_layers.h): refused without a choice, each layer read.
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "medical_io/dicom/dicom_cielab.h"
 #include "medical_io/dicom/dicom_seg.h"
+#include "medical_io/segmentation/segment_layers.h"
 #include "medical_io/tests/unit/dicom_seg_writer.h"
 #include "medical_io/tests/unit/read_with_module.h"
 #include "temp_dir_test.h"
@@ -67,9 +69,9 @@ class DicomSegFile : public test::TempDirTest {
     EXPECT_TRUE(test::writeSeg(m, p)) << p;
     return p;
   }
-  std::string errorOf(const fs::path& p) {
+  std::string errorOf(const fs::path& p, const VolumeReadOptions& options = {}) {
     try {
-      loadVolumeFile(p);
+      loadVolumeFile(p, options);
     } catch (const std::exception& e) {
       return e.what();
     }
@@ -208,7 +210,166 @@ TEST_F(DicomSegFile, OverlappingSegmentsAreRefusedNamingBoth) {
   const fs::path p = save(m, "overlap.dcm");
   const std::string e = errorOf(p);
   EXPECT_NE(e.find("overlap.dcm"), std::string::npos) << e;
-  EXPECT_NE(e.find("segment 1 (\"Liver\") and segment 2 (\"Spleen\") overlap (voxel 1, 1, 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("segment 1 (\"Liver\") and segment 2 (\"Spleen\") overlap at voxel 1, 1, 0 (frame 5)"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("layer 0: 1 Liver, 3 Tumour; layer 1: 2 Spleen"), std::string::npos) << e;
+}
+
+// Liver (1) and tumour (2) overlap on slice 0 (column 1); spleen (3) meets
+// neither: first fit puts 1 and 3 in layer 0 and 2 in layer 1.
+TestSeg overlappingTumour() {
+  TestSeg m;
+  m.segments = {TestSegment{1, "liver", kRed, "", "", ""}, TestSegment{2, "tumour", kGreen, "", "", ""},
+                TestSegment{3, "spleen", kWhite, "", "", ""}};
+  m.frames = {TestSegFrame{1, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i < 2; })},
+              TestSegFrame{2, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 1; })},
+              TestSegFrame{2, {0, 0, 1}, std::nullopt, mask([](int i, int) { return i == 3; })},
+              TestSegFrame{3, {0, 0, 0}, std::nullopt, mask([](int i, int j) { return i == 3 && j == 0; })},
+              TestSegFrame{3, {0, 0, 1}, std::nullopt, mask([](int i, int) { return i == 0; })}};
+  return m;
+}
+
+TEST_F(DicomSegFile, OverlappingSegmentsAreGroupedIntoLayersAndOneIsRefusedWithoutAChoice) {
+  const fs::path p = save(overlappingTumour(), "layers.dcm");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find("layers.dcm: segment 1 (\"liver\") and segment 2 (\"tumour\") overlap at voxel 1, 0, 0 (frame 2)"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("read in 2 layers"), std::string::npos) << e;
+  EXPECT_NE(e.find("--series N"), std::string::npos) << e;
+  EXPECT_NE(e.find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos) << e;
+  // `voxflow info` refuses it the same way, naming the layers.
+  try {
+    describeVolumeFile(p, {}, false);
+    ADD_FAILURE() << "info on a SEG of two layers without a choice";
+  } catch (const std::exception& x) {
+    EXPECT_NE(std::string(x.what()).find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos) << x.what();
+  }
+  VolumeReadOptions third;
+  third.series = "2";
+  try {
+    loadVolumeFile(p, third);
+    ADD_FAILURE() << "layer 2 of 2";
+  } catch (const std::exception& x) {
+    EXPECT_NE(std::string(x.what()).find("layers.dcm: layer '2' is not one of the 2 layers"), std::string::npos)
+        << x.what();
+  }
+}
+
+TEST_F(DicomSegFile, EachLayerReadsAsALabelMapOfItsSegments) {
+  const fs::path p = save(overlappingTumour(), "layers.dcm");
+  VolumeReadOptions options;
+  options.series = "0";
+  {
+    const VolumeSequence seq = loadVolumeFile(p, options);
+    const Volume& v = *seq.step(0);
+    ASSERT_TRUE(v.isLabelMap());
+    EXPECT_EQ(v.dimensions(), glm::ivec3(4, 3, 2));
+    ASSERT_EQ(v.labels()->size(), 2u);
+    EXPECT_EQ(v.labels()->find(1)->name, "liver");
+    EXPECT_EQ(v.labels()->find(1)->layer, 0);
+    EXPECT_EQ(v.labels()->find(3)->name, "spleen");
+    EXPECT_EQ(v.labels()->find(3)->layer, 0);
+    EXPECT_EQ(v.labels()->find(2), nullptr);
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+          int want = 0;
+          if (k == 0) want = i < 2 ? 1 : (i == 3 && j == 0) ? 3 : 0;
+          if (k == 1) want = i == 0 ? 3 : 0;
+          ASSERT_EQ(v.valueAt(i, j, k), want) << "layer 0 at " << i << "," << j << "," << k;
+        }
+  }
+  options.series = "1";
+  {
+    const VolumeSequence seq = loadVolumeFile(p, options);
+    const Volume& v = *seq.step(0);
+    ASSERT_TRUE(v.isLabelMap());
+    ASSERT_EQ(v.labels()->size(), 1u);
+    EXPECT_EQ(v.labels()->find(2)->name, "tumour");
+    EXPECT_EQ(v.labels()->find(2)->layer, 1);
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+          const int want = (k == 0 && i == 1) || (k == 1 && i == 3) ? 2 : 0;
+          ASSERT_EQ(v.valueAt(i, j, k), want) << "layer 1 at " << i << "," << j << "," << k;
+        }
+  }
+  // `voxflow info --series 1`: the layers, each segment's, and the labels read.
+  const nlohmann::json j = describeVolumeFile(p, options);
+  EXPECT_EQ(j["layers"], 2) << j.dump();
+  EXPECT_EQ(j["layer"], "layer 1");
+  ASSERT_EQ(j["segments"].size(), 3u);
+  EXPECT_EQ(j["segments"][0]["layer"], 0);
+  EXPECT_EQ(j["segments"][1]["layer"], 1);
+  EXPECT_EQ(j["segments"][2]["layer"], 0);
+  ASSERT_EQ(j["labels"].size(), 1u) << j.dump();
+  EXPECT_EQ(j["labels"][0]["name"], "tumour");
+}
+
+TEST_F(DicomSegFile, ASegOfOneLayerSaysSoAndRefusesOtherLayers) {
+  const fs::path p = save(threeSegments());
+  const nlohmann::json j = describeVolumeFile(p, {}, false);
+  EXPECT_EQ(j["layers"], 1);
+  EXPECT_EQ(j["layer"], "single");
+  VolumeReadOptions options;
+  options.series = "0";
+  EXPECT_EQ(loadVolumeFile(p, options).step(0)->labels()->size(), 3u);
+  options.series = "1";
+  EXPECT_NE(errorOf(p, options).find("layer '1' is not one of the 1 layer"), std::string::npos) << errorOf(p, options);
+}
+
+TEST_F(DicomSegFile, FractionalSegmentsOverlapWhereBothAreNonZero) {
+  TestSeg m;
+  m.fractional = true;
+  m.maxFractional = 255;
+  m.segments = {TestSegment{1, "Lesion", kRed, "", "", ""}, TestSegment{2, "Edema", kGreen, "", "", ""}};
+  // Pixel column 0: lesion 200, edema 10 (below half, yet non-zero: an overlap).
+  m.frames = {TestSegFrame{1, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 0; }, 200)},
+              TestSegFrame{2, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 0; }, 10)},
+              TestSegFrame{2, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 2; }, 255)}};
+  const fs::path p = save(m, "fractional.dcm");
+  EXPECT_NE(errorOf(p).find("layer 0: 1 Lesion; layer 1: 2 Edema"), std::string::npos) << errorOf(p);
+  VolumeReadOptions options;
+  options.series = "1";
+  const VolumeSequence seq = loadVolumeFile(p, options);
+  const Volume& v = *seq.step(0);
+  EXPECT_EQ(v.valueAt(0, 0, 0), 0) << "10 of 255 is below half";
+  EXPECT_EQ(v.valueAt(2, 0, 0), 2);
+  options.series = "0";
+  EXPECT_EQ(loadVolumeFile(p, options).step(0)->valueAt(0, 1, 0), 1);
+}
+
+TEST_F(DicomSegFile, ThreeSegmentsOnOneVoxelMakeThreeLayers) {
+  TestSeg m;
+  m.segments = {TestSegment{1, "a", kRed, "", "", ""}, TestSegment{2, "b", kGreen, "", "", ""},
+                TestSegment{3, "c", kWhite, "", "", ""}};
+  for (unsigned s = 1; s <= 3; ++s)
+    m.frames.push_back(TestSegFrame{s, {0, 0, 0}, std::nullopt, mask([](int i, int j) { return i == 0 && j == 0; })});
+  const fs::path p = save(m, "three.dcm");
+  EXPECT_NE(errorOf(p).find("layer 0: 1 a; layer 1: 2 b; layer 2: 3 c"), std::string::npos) << errorOf(p);
+}
+
+TEST(SegmentLayers, FirstFitInTheOrderGiven) {
+  // 0-1 and 1-2 overlap: 0 and 2 share layer 0; 3 overlaps 0 and 1: layer 2.
+  const auto overlap = [](std::size_t i, std::size_t j) {
+    const std::pair<std::size_t, std::size_t> p{i, j};
+    return p == std::pair<std::size_t, std::size_t>{1, 0} || p == std::pair<std::size_t, std::size_t>{2, 1} ||
+           p == std::pair<std::size_t, std::size_t>{3, 0} || p == std::pair<std::size_t, std::size_t>{3, 1};
+  };
+  EXPECT_EQ(firstFitLayers(4, overlap), (std::vector<int>{0, 1, 0, 2}));
+  EXPECT_TRUE(firstFitLayers(0, overlap).empty());
+  std::vector<Label> labels(3);
+  labels[0].value = 1, labels[0].name = "liver", labels[0].layer = 0;
+  labels[1].value = 2, labels[1].name = "tumour", labels[1].layer = 1;
+  labels[2].value = 3, labels[2].name = "spleen", labels[2].layer = 0;
+  EXPECT_EQ(segmentLayerList(labels, 3), "layer 0: 1 liver, 3 spleen; layer 1: 2 tumour; layer 2: no segments");
+  EXPECT_EQ(chooseSegmentLayer("x.dcm", "", labels, 2), -1);
+  EXPECT_EQ(chooseSegmentLayer("x.dcm", "1", labels, 2), 1);
+  EXPECT_THROW(chooseSegmentLayer("x.dcm", "one", labels, 2), std::runtime_error);
+  EXPECT_EQ(labelsOfLayer(labels, 0).size(), 2u);
+  EXPECT_EQ(labelsOfLayer(labels, -1).size(), 3u);
 }
 
 TEST_F(DicomSegFile, FramesOffTheGridAreRefusedNamingTheFrame) {

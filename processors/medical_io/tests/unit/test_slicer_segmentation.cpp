@@ -92,8 +92,7 @@ TEST_F(SegFiles, OverlappingLayersAreChosenOrRefusedWithTheList) {
       seg("overlap.seg.nrrd", 2, segment(0, "liver", 1, 0, "1 0 0") + segment(1, "tumour", 1, 1, "0 1 0"), voxels);
   const std::string e = errorOf(path);
   EXPECT_NE(e.find("2 layers of segments that share label values"), std::string::npos) << e;
-  EXPECT_NE(e.find("0: liver (1)"), std::string::npos) << e;
-  EXPECT_NE(e.find("1: tumour (1)"), std::string::npos) << e;
+  EXPECT_NE(e.find("layer 0: 1 liver; layer 1: 1 tumour"), std::string::npos) << e;
   VolumeReadOptions second;
   second.series = "1";
   const auto vHeld = loadVolumeFile(path, second).step(0);
@@ -146,7 +145,7 @@ TEST_F(SegFiles, OldFilesWithoutLabelValuesHaveOneLayerPerSegment) {
                           "Segment0_Name:=a\nSegment0_Color:=1 0 0\nSegment1_Name:=b\nSegment1_Color:=0 0 1\n\n" +
                               voxels);
   // Both are value 1, one per layer: no merge, a choice.
-  EXPECT_NE(errorOf(path).find("0: a (1)"), std::string::npos);
+  EXPECT_NE(errorOf(path).find("layer 0: 1 a; layer 1: 1 b"), std::string::npos);
   VolumeReadOptions b;
   b.series = "1";
   const auto vHeld = loadVolumeFile(path, b).step(0);
