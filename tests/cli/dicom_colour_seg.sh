@@ -5,7 +5,8 @@
 # one say "channels": 3 with the samples' range; a SEG of three segments
 # says its grid (from the frames' positions, a gap included), the labels'
 # names and colours; a SEG frame off the grid and a colour file with a wrong
-# sample count are refused naming the file.
+# sample count are refused naming the file; a SEG of overlapping segments is
+# refused listing its layers, and --series N reads layer N.
 source "$(dirname "$0")/lib.sh"
 PY=""
 for p in python3 /usr/bin/python3; do
@@ -16,7 +17,7 @@ if [ -z "$PY" ]; then
   finish
   exit 0
 fi
-mkdir "$TMP/rgb" "$TMP/ybr" "$TMP/seg" "$TMP/offgrid" "$TMP/wrong"
+mkdir "$TMP/rgb" "$TMP/ybr" "$TMP/seg" "$TMP/offgrid" "$TMP/wrong" "$TMP/layers"
 "$PY" - "$TMP" <<'PY' || failures=$((failures + 1))
 import sys
 import numpy as np
@@ -54,7 +55,7 @@ colour(f"{tmp}/rgb/rgb.dcm", "RGB", 1, 3, list(range(10, 18)) + list(range(100, 
 colour(f"{tmp}/ybr/ybr.dcm", "YBR_FULL", 0, 3, [255, 128, 128, 0, 128, 128, 76, 85, 255] * 2 + [128] * 6)
 colour(f"{tmp}/wrong/two_samples.dcm", "RGB", 0, 2, [1] * 16)
 
-def seg(path, positions, spacing=None):
+def seg(path, positions, spacing=None, overlap=False):
     ds = base("1.2.840.10008.5.1.4.1.1.66.4", "SEG")
     ds.SamplesPerPixel, ds.PhotometricInterpretation = 1, "MONOCHROME2"
     ds.Rows, ds.Columns = 3, 4
@@ -92,6 +93,8 @@ def seg(path, positions, spacing=None):
         frames.append(f)
         m = np.zeros((3, 4), np.uint8)
         m[:, number - 1] = 1  # segment n fills column n - 1: no overlaps
+        if overlap and number == 2:
+            m[:, 0] = 1  # ... unless the spleen covers the liver's column too
         masks.append(m)
     ds.PerFrameFunctionalGroupsSequence = Sequence(frames)
     ds.NumberOfFrames = len(frames)
@@ -101,6 +104,8 @@ def seg(path, positions, spacing=None):
 # z 20, 22 and 26 mm: a gap at 24.
 seg(f"{tmp}/seg/seg.dcm", [(1, 20), (2, 22), (3, 26), (1, 26)])
 seg(f"{tmp}/offgrid/offgrid.dcm", [(1, 20), (2, 22), (3, 23)], spacing=2)
+# Spleen overlaps liver at z 20: two layers, kidney in the liver's.
+seg(f"{tmp}/layers/layers.dcm", [(1, 20), (2, 20), (3, 20), (2, 22)], overlap=True)
 PY
 
 expect 0 "info on an RGB file of planar configuration 1" -- "$VOXFLOW" info --quiet "$TMP/rgb/rgb.dcm"
@@ -132,4 +137,22 @@ print("ok: the grid from the positions, the labels' names and colours")
 PY
 expect 1 "a SEG frame between the slices" -- "$VOXFLOW" info --quiet --header-only "$TMP/offgrid/offgrid.dcm"
 contains "$TMP/err" "offgrid.dcm: frame 3 lies 1 mm off the grid of slices 2 mm apart" "the message names the file and the frame"
+
+expect 1 "a SEG of overlapping segments without a layer" -- "$VOXFLOW" info --quiet "$TMP/layers/layers.dcm"
+contains "$TMP/err" 'layers.dcm: segment 1 ("Liver") and segment 2 ("Spleen") overlap at voxel 0, 0, 0 (frame 2)' "the message names the file and an overlap"
+contains "$TMP/err" "layer 0: 1 Liver, 3 Kidney; layer 1: 2 Spleen" "the message lists the layers"
+contains "$TMP/err" "--series N" "the message says how to choose"
+expect 0 "info --series 1 reads the SEG's second layer" -- "$VOXFLOW" info --quiet --series 1 "$TMP/layers/layers.dcm"
+"$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["layers"] == 2 and j["layer"] == "layer 1" and j["dimensions"] == [4, 3, 2], j
+assert [s["layer"] for s in j["segments"]] == [0, 1, 0], j["segments"]
+assert [(l["value"], l["name"]) for l in j["labels"]] == [(2, "Spleen")], j["labels"]
+assert j["min"] == 0 and j["max"] == 2, j
+print("ok: one layer of an overlapping SEG")
+PY
+expect 0 "info --series 0 reads the SEG's first layer" -- "$VOXFLOW" info --quiet --series 0 "$TMP/layers/layers.dcm"
+"$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); assert [(l["value"], l["name"]) for l in j["labels"]] == [(1, "Liver"), (3, "Kidney")], j' \
+  "$TMP/out" && echo "ok: liver and kidney in layer 0" || failures=$((failures + 1))
 finish
