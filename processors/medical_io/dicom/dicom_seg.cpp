@@ -252,6 +252,9 @@ DicomSegmentation scanDicomSegmentation(const std::filesystem::path& file) {
   return seg;
 }
 
+namespace {
+
+// The frames' pixels, checked against the header before they are allocated.
 std::vector<unsigned char> readSegmentationFrames(const DicomSegmentation& seg, const VolumeReadOptions& options) {
   const std::string where = seg.file.string();
   const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
@@ -306,12 +309,15 @@ std::vector<unsigned char> readSegmentationFrames(const DicomSegmentation& seg, 
   return values;
 }
 
+}  // namespace
+
 DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options) {
   DicomSegLayers out;
   out.values = readSegmentationFrames(seg, options);
   std::vector<const DicomSegment*> sorted;
   for (const auto& s : seg.segments) sorted.push_back(&s);
-  std::sort(sorted.begin(), sorted.end(), [](const DicomSegment* a, const DicomSegment* b) { return a->number < b->number; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const DicomSegment* a, const DicomSegment* b) { return a->number < b->number; });
   for (std::size_t k = 0; k < sorted.size(); ++k) {
     const DicomSegment& s = *sorted[k];
     Label l;

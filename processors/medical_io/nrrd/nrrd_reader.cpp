@@ -112,7 +112,8 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   Parsed p = parse(path);
   const NrrdHeader& h = p.header;
   const NrrdLayout& l = p.layout;
-  const int layer = p.segmentation && p.layers > 1 ? chooseSegmentLayer(path, options.series, segmentLabels(p), p.layers) : -1;
+  const int layer =
+      p.segmentation && p.layers > 1 ? chooseSegmentLayer(path, options.series, segmentLabels(p), p.layers) : -1;
   if (p.segmentation && p.layers > 1 && layer < 0) {
     // Merging needs each value to name one segment across all layers.
     for (std::size_t i = 0; i < p.segments.size(); ++i)
@@ -121,8 +122,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
           fail(path, "holds " + std::to_string(p.layers) + " layers of segments that share label values ('" +
                          p.segments[i].label.name + "' and '" + p.segments[j].label.name + "' are both " +
                          std::to_string(p.segments[i].label.value) +
-                         "); " + kChooseLayerHint + ": " +
-                         segmentLayerList(segmentLabels(p), p.layers));
+                         "); " + kChooseLayerHint + ": " + segmentLayerList(segmentLabels(p), p.layers));
   }
   if (l.framesFirst)  // the interleaved frames and the steps made of them
     io::checkAllocation(path, 2 * h.voxelCount() * h.typeSize, nrrdShapeText(h) + " voxels and their frames");
@@ -147,8 +147,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
         auto one = merged(part, p.layers, type, l.dims, &overlap);
         if (!one)
           fail(path, "holds " + std::to_string(p.layers) + " layers of overlapping segments (" + overlap +
-                         "); " + kChooseLayerHint + ": " +
-                         segmentLayerList(segmentLabels(p), p.layers));
+                         "); " + kChooseLayerHint + ": " + segmentLayerList(segmentLabels(p), p.layers));
         part = std::move(*one);
         mode = "merged";
       }

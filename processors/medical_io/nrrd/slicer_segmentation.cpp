@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "medical_io/segmentation/segment_layers.h"
+
 namespace voxflow {
 namespace {
 
@@ -141,9 +143,8 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
 
 LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer) {
   std::vector<Label> labels;
-  for (const auto& s : segments)
-    if (layer < 0 || s.label.layer == layer) labels.push_back(s.label);
-  return LabelTable(std::move(labels));
+  for (const auto& s : segments) labels.push_back(s.label);
+  return LabelTable(labelsOfLayer(labels, layer));
 }
 
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments) {

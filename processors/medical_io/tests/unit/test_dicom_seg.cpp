@@ -244,7 +244,8 @@ TEST_F(DicomSegFile, OverlappingSegmentsAreGroupedIntoLayersAndOneIsRefusedWitho
     describeVolumeFile(p, {}, false);
     ADD_FAILURE() << "info on a SEG of two layers without a choice";
   } catch (const std::exception& x) {
-    EXPECT_NE(std::string(x.what()).find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos) << x.what();
+    EXPECT_NE(std::string(x.what()).find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos)
+        << x.what();
   }
   VolumeReadOptions third;
   third.series = "2";
