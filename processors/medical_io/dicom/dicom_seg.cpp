@@ -311,9 +311,9 @@ std::vector<unsigned char> readSegmentationFrames(const DicomSegmentation& seg, 
 
 }  // namespace
 
-DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options) {
+DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options,
+                                       bool withValues) {
   DicomSegLayers out;
-  out.values = readSegmentationFrames(seg, options);
   std::vector<const DicomSegment*> sorted;
   for (const auto& s : seg.segments) sorted.push_back(&s);
   std::sort(sorted.begin(), sorted.end(),
@@ -335,7 +335,18 @@ DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const Volum
   // so that every overlapping pair is found in one pass over the frames.
   const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
   std::map<int, std::vector<std::size_t>> framesOfSlice;
-  for (std::size_t f = 0; f < seg.frames; ++f) framesOfSlice[seg.grid.sliceOfFrame[f]].push_back(f);
+  std::map<int, unsigned> segmentOfSlice;  // a slice's first segment
+  bool shared = false;                     // a slice holds frames of two segments: overlap is possible
+  for (std::size_t f = 0; f < seg.frames; ++f) {
+    const int z = seg.grid.sliceOfFrame[f];
+    framesOfSlice[z].push_back(f);
+    shared = shared || segmentOfSlice.emplace(z, seg.frameInfo[f].segment).first->second != seg.frameInfo[f].segment;
+  }
+  // Without such a slice the header alone says one layer (`voxflow info
+  // --header-only` of a SEG of one segment reads no pixels).
+  if (!shared && !withValues) return out;
+  out.values = readSegmentationFrames(seg, options);
+  if (!shared) return out;
   std::set<std::pair<std::size_t, std::size_t>> overlapping;  // ordinals, (higher, lower)
   std::vector<std::uint32_t> first(framePixels);              // ordinal + 1; 0: none yet
   for (const auto& [z, frames] : framesOfSlice) {
@@ -402,7 +413,7 @@ int chosenLayer(const DicomSegmentation& seg, const DicomSegLayers& layers, cons
 
 nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std::optional<std::string>& layerChoice,
                                          const VolumeReadOptions& options) {
-  const DicomSegLayers layers = dicomSegmentationLayers(seg, options);
+  const DicomSegLayers layers = dicomSegmentationLayers(seg, options, false);
   const int layer = chosenLayer(seg, layers, layerChoice);
   const DicomSegGrid& g = seg.grid;
   nlohmann::json j;
@@ -443,7 +454,7 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
   const std::string where = seg.file.string();
   const DicomSegGrid& g = seg.grid;
   const std::size_t framePixels = static_cast<std::size_t>(seg.columns) * static_cast<std::size_t>(seg.rows);
-  const DicomSegLayers layers = dicomSegmentationLayers(seg, options);
+  const DicomSegLayers layers = dicomSegmentationLayers(seg, options, true);
   const int layer = chosenLayer(seg, layers, layerChoice);
   const std::vector<Label> labels = labelsOfLayer(layers.labels, layer);
 

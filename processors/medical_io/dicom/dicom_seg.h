@@ -105,23 +105,26 @@ struct DicomSegmentation {
 // The SEG file's header (up to its pixel data). Throws naming the file.
 DicomSegmentation scanDicomSegmentation(const std::filesystem::path& file);
 
-// The segments grouped into layers; the frames' pixels are read for it.
+// The segments grouped into layers. The frames' pixels are read for it
+// where frames of two segments share a slice, and always `withValues`.
 struct DicomSegLayers {
   std::vector<Label> labels;               // by Segment Number, each with its layer
   std::map<unsigned, std::size_t> ordinal;  // Segment Number -> index in `labels`
   int count = 1;                            // of layers
   std::string overlap;                      // the first overlap found, for messages; empty for none
-  std::vector<unsigned char> values;        // the frames' pixels: 0/1, or the fractional values
+  std::vector<unsigned char> values;        // the frames' pixels (0/1, or fractional values), where read
 };
-DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options);
+DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const VolumeReadOptions& options,
+                                       bool withValues);
 
 // `layerChoice`: the layer the caller's series option names ("" for none),
 // or nullopt where that option chose a series instead (see above).
 
 // The keys `voxflow info` shows: dimensions, geometry, segments [{number,
 // label, color, terminology, layer}], layers (their count) and layer
-// ("single" or "layer N"). Reads the pixels to find the layers; refuses a
-// multi-layer SEG without a chosen layer as the read does.
+// ("single" or "layer N"). Reads the pixels where segments may overlap (see
+// dicomSegmentationLayers); refuses a multi-layer SEG without a chosen layer
+// as the read does.
 nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std::optional<std::string>& layerChoice,
                                          const VolumeReadOptions& options);
 
