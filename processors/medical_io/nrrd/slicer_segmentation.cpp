@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "medical_io/segmentation/segment_layers.h"
+
 namespace voxflow {
 namespace {
 
@@ -141,24 +143,8 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
 
 LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer) {
   std::vector<Label> labels;
-  for (const auto& s : segments)
-    if (layer < 0 || s.label.layer == layer) labels.push_back(s.label);
-  return LabelTable(std::move(labels));
-}
-
-std::string layerListText(const std::vector<SlicerSegment>& segments, int layers) {
-  std::string out;
-  for (int l = 0; l < layers; ++l) {
-    out += "\n  " + std::to_string(l) + ":";
-    bool any = false;
-    for (const auto& s : segments) {
-      if (s.label.layer != l) continue;
-      out += std::string(any ? ", " : " ") + s.label.name + " (" + std::to_string(s.label.value) + ")";
-      any = true;
-    }
-    if (!any) out += " no segments";
-  }
-  return out;
+  for (const auto& s : segments) labels.push_back(s.label);
+  return LabelTable(labelsOfLayer(labels, layer));
 }
 
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments) {
