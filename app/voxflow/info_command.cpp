@@ -8,12 +8,14 @@
 
 #include "cli.h"
 #include "common/app_setup.h"
+#include "voxflow/io/label_tables/label_table_file.h"
 #include "voxflow/io/volume_file.h"
 
 namespace voxflow::cli {
 namespace {
 
-const char* kHelp = R"(usage: voxflow info FILE_OR_FOLDER [--series INDEX|UID] [--header-only] [--quiet] [--plugin F]...
+const char* kHelp = R"(usage: voxflow info FILE_OR_FOLDER [--series INDEX|UID] [--label-table FILE] [--header-only] [--quiet]
+                    [--plugin F]...
 
 Prints JSON describing a volume file, or the DICOM series in a folder:
 file, format, dimensions, timesteps, spacing (mm), world_extent (mm),
@@ -23,6 +25,9 @@ keys (DICOM: series [{index, uid, description, modality, number, size}],
 series_index, series_uid). `voxflow formats` lists what can be read.
 
   --series S      the DICOM series to describe (index or UID; default: the first)
+  --label-table F read the volume as a label map with this table (Slicer .ctbl/.csv,
+                  ITK-SNAP, FreeSurfer LUT), as VolumeSource's label_table: `labels`
+                  then lists its names and colours (needs the voxels: not with --header-only)
   --header-only   read headers only: no min/max (no voxel data is read)
   --quiet         no progress bar (it is only drawn when stderr is a terminal)
 )";
@@ -55,6 +60,7 @@ class ProgressBar {
 int infoCommand(const std::vector<std::string>& args) {
   bool quiet = false, headerOnly = false;
   VolumeReadOptions options;
+  std::filesystem::path labelTable;
   std::vector<std::string> rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--quiet" || args[i] == "-q") quiet = true;
@@ -64,6 +70,9 @@ int infoCommand(const std::vector<std::string>& args) {
       options.series = args[++i];
     } else if (args[i].rfind("--series=", 0) == 0) {
       options.series = args[i].substr(9);
+    } else if (args[i] == "--label-table") {
+      if (i + 1 >= args.size()) throw UsageError("option --label-table needs a label-table file");
+      labelTable = args[++i];
     } else {
       rest.push_back(args[i]);
     }
@@ -74,6 +83,9 @@ int infoCommand(const std::vector<std::string>& args) {
     return kOk;
   }
   if (parsed.positional.size() != 1) throw UsageError("expects exactly one FILE or FOLDER");
+  if (!labelTable.empty() && headerOnly)
+    throw UsageError("--label-table needs the voxels (the values present): drop --header-only");
+  if (!labelTable.empty()) options.labelTable = std::make_shared<const LabelTable>(readLabelTableFile(labelTable));
   // The readers come from the modules, so a plugin's format is described too.
   AppSetup setup;
   setUpApplication(setup, parsed.plugins);

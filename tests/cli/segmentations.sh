@@ -55,6 +55,10 @@ affine = np.eye(4)
 for c in range(3): affine[:3, c] = dirs[c]
 affine[:3, 3] = origin
 nib.save(nib.Nifti1Image(data, affine), f"{out}/plain.nii")
+# A label map saved without its table: uint8 values 0, 1, 3 in a plain NRRD.
+ids = np.array([0, 1, 3, 1] * 6, dtype=np.uint8)
+open(f"{out}/untabled.nrrd", "wb").write(b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 4\nencoding: raw\n\n" +
+                                         ids.tobytes())
 PY
 
 expect 0 "info on a .seg.nrrd with three segments" -- "$VOXFLOW" info "$TMP/three.seg.nrrd"
@@ -126,6 +130,19 @@ assert all(abs(a - b) < 1e-6 for a, b in zip(n["spacing"], f["spacing"])), (n["s
 print("ok: NRRD geometry matches the hand computation and the NIfTI of the same affine")
 PY
 
+expect 0 "info --label-table on a label map saved without its table" -- "$VOXFLOW" info "$TMP/untabled.nrrd" --label-table "$TMP/labels.ctbl"
+"$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+j = json.load(open(sys.argv[1]))
+names = {l["value"]: l["name"] for l in j["labels"]}
+assert names.get(1) == "grey" and names.get(3) == "white", j["labels"]
+assert [round(c * 255) for c in next(l for l in j["labels"] if l["value"] == 3)["color"][:3]] == [250, 250, 250], j["labels"]
+print("ok: the table's names and colours for the values present")
+PY
+expect 0 "info without the table reads intensities" -- "$VOXFLOW" info "$TMP/untabled.nrrd"
+"$PY" -c 'import json, sys; j = json.load(open(sys.argv[1])); assert "labels" not in j, j' "$TMP/out" || failures=$((failures + 1))
+expect 2 "--label-table with --header-only is a usage error" -- "$VOXFLOW" info "$TMP/untabled.nrrd" --label-table "$TMP/labels.ctbl" --header-only
+contains "$TMP/err" "drop --header-only" "the usage error says how to fix it"
 expect 0 "formats" -- "$VOXFLOW" formats
 contains "$TMP/out" '"name": "nrrd"' "formats lists the NRRD reader"
 finish
