@@ -13,6 +13,7 @@
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/color_property.h"
 #include "voxflow/properties/file_path_property.h"
+#include "voxflow/properties/label_settings_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
 #include "voxflow/ports/volume_port.h"
@@ -394,6 +395,14 @@ void PropertyPanel::visit(TransferFunctionProperty& p) {
   }
   std::shared_ptr<const Volume> volume = p.owner() ? inputVolume(*p.owner()) : nullptr;
   if (tfEditor_.draw(p, histogram_.get(volume))) changed();
+}
+
+void PropertyPanel::visit(LabelSettingsProperty& p) {
+  label(p);
+  // Without its input the processor's last labels are not the input's.
+  const bool hasInput = p.owner() && p.owner()->status().kind() != ProcessorStatus::Kind::NotReady;
+  const std::string path = p.owner() ? p.owner()->id() + "." + p.id() : p.id();
+  if (labelSettings_.draw(p, path, hasInput)) changed();
 }
 
 void PropertyPanel::visitOther(Property& p) {

@@ -7,6 +7,7 @@
 //   huge ranges); ivec/vec -> drag fields; option -> combo; string -> text;
 //   path -> text + file picker; color -> colour picker; camera -> its
 //   numbers and Reset; transfer_function -> TransferFunctionEditor;
+//   label_settings -> LabelSettingsWidget (a row per label of the input);
 //   plugin types -> their JSON, edited through fromJson.
 //
 // Right-click a label to reset the property to its default. A property
@@ -29,6 +30,7 @@
 #include "document.h"
 #include "file_dialog.h"
 #include "histogram.h"
+#include "label_settings_widget.h"
 #include "log.h"
 #include "transfer_function_editor.h"
 #include "voxflow/workspace/output_policy.h"
@@ -70,6 +72,7 @@ class PropertyPanel : public PropertyVisitor {
   void visit(ColorProperty&) override;
   void visit(CameraProperty&) override;
   void visit(TransferFunctionProperty&) override;
+  void visit(LabelSettingsProperty&) override;
   void visitOther(Property&) override;
 
  private:
@@ -94,6 +97,7 @@ class PropertyPanel : public PropertyVisitor {
   std::vector<std::string> cutLabels_;
   const PropertyWidgetRegistry& widgets_;
   TransferFunctionEditor tfEditor_;
+  LabelSettingsWidget labelSettings_;
   HistogramCache histogram_;
   std::map<std::string, std::string> textBuffers_;
   Processor* current_ = nullptr;

@@ -1,11 +1,7 @@
 #include "labels/label_styles.h"
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 namespace voxflow {
 namespace {
@@ -14,66 +10,40 @@ namespace {
   throw std::runtime_error(where + ": " + what);
 }
 
-float unitNumber(const nlohmann::json& j, const std::string& where, const std::string& what) {
-  if (!j.is_number()) fail(where, what + " must be a number in 0..1, got " + j.dump());
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < 0.0 || v > 1.0) fail(where, what + " must lie in 0..1, got " + j.dump());
-  return static_cast<float>(v);
-}
-
-bool boolean(const nlohmann::json& j, const std::string& where, const std::string& what) {
-  if (!j.is_boolean()) fail(where, what + " must be true or false, got " + j.dump());
-  return j.get<bool>();
-}
-
 }  // namespace
 
-LabelStyles::LabelStyles(const LabelTable& table, const std::string& settings, const std::string& where) {
+LabelStyles::LabelStyles(const LabelTable& table, const LabelSettings& settings, const std::string& where) {
   for (const Label& l : table.labels())
     styles_.push_back({l.value, l.name, glm::vec3(l.color), l.visible, 1.0f, false});
-  const bool blank = std::all_of(settings.begin(), settings.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
-  if (blank) return;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(settings);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(where, std::string("not JSON: ") + e.what());
-  }
-  if (!j.is_array()) fail(where, "expected a JSON array of {\"label\": value or name, ...}, got " + j.dump());
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    const nlohmann::json& entry = j[i];
-    const std::string at = where + " entry " + std::to_string(i);
-    if (!entry.is_object() || !entry.contains("label")) fail(at, "expected an object with \"label\", got " + entry.dump());
-    const nlohmann::json& key = entry["label"];
-    LabelStyle* style = nullptr;
-    if (key.is_number_unsigned()) {
-      const auto value = key.get<std::uint64_t>();
-      for (LabelStyle& s : styles_)
-        if (s.value == value) style = &s;
-    } else if (key.is_string()) {
-      for (LabelStyle& s : styles_)
-        if (s.name == key.get<std::string>()) style = &s;
-    } else {
-      fail(at, "\"label\" must be a label value (an integer >= 0) or a name, got " + key.dump());
+  // Which entry set each label, so that a second one (by name where the
+  // first gave the value) is refused rather than one silently winning.
+  std::vector<std::size_t> setBy(styles_.size(), std::string::npos);
+  const auto& entries = settings.entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const LabelOverride& entry = entries[i];
+    const std::string at = where + " entry " + std::to_string(i) + " (label " + entry.labelText() + ")";
+    std::size_t found = std::string::npos;
+    for (std::size_t k = 0; k < styles_.size(); ++k) {
+      if (!entry.names(table.labels()[k])) continue;
+      if (found != std::string::npos)
+        fail(at, "the name is shared by labels " + std::to_string(styles_[found].value) + " and " +
+                     std::to_string(styles_[k].value) + ": give the value instead");
+      found = k;
     }
-    if (!style) {
+    if (found == std::string::npos) {
       std::string known;
       for (const LabelStyle& s : styles_) known += (known.empty() ? "" : ", ") + std::to_string(s.value) + " " + s.name;
-      fail(at, "the volume has no label " + key.dump() + " (its labels: " + (known.empty() ? "none" : known) + ")");
+      fail(at, "the volume has no label " + entry.labelText() + " (its labels: " + (known.empty() ? "none" : known) + ")");
     }
-    for (const auto& [name, value] : entry.items()) {
-      if (name == "label") continue;
-      if (name == "visible") style->visible = boolean(value, at, "\"visible\"");
-      else if (name == "highlight") style->highlight = boolean(value, at, "\"highlight\"");
-      else if (name == "opacity") style->opacity = unitNumber(value, at, "\"opacity\"");
-      else if (name == "color") {
-        if (!value.is_array() || (value.size() != 3 && value.size() != 4))
-          fail(at, "\"color\" must be [r, g, b] in 0..1, got " + value.dump());
-        for (int c = 0; c < 3; ++c) style->color[c] = unitNumber(value[static_cast<std::size_t>(c)], at, "\"color\"");
-      } else {
-        fail(at, "unknown key \"" + name + "\" (known: label, visible, opacity, highlight, color)");
-      }
-    }
+    if (setBy[found] != std::string::npos)
+      fail(at, "label " + std::to_string(styles_[found].value) + " is also set by entry " + std::to_string(setBy[found]) +
+                   "; give each label one entry");
+    setBy[found] = i;
+    LabelStyle& style = styles_[found];
+    if (entry.visible) style.visible = *entry.visible;
+    if (entry.opacity) style.opacity = *entry.opacity;
+    if (entry.highlight) style.highlight = *entry.highlight;
+    if (entry.color) style.color = *entry.color;
   }
 }
 

@@ -1,22 +1,11 @@
 #pragma once
 // How each label of a label map is drawn: its table entry (name, colour,
-// visible) with the overrides of a processor's `label_settings` property.
-//
-// One property holds the settings of every label, because a property per
-// label cannot be declared once (labels come with the data). It is a
-// StringProperty with a JSON array, one object per label to change:
-//
-//   [{"label": "myocardium", "highlight": true},
-//    {"label": 2, "visible": false},
-//    {"label": 6, "opacity": 0.5, "color": [1, 0, 0]}]
-//
-// "label" is the value or the name in the volume's label table; the other
-// keys are optional: visible (bool), opacity (0..1), highlight (bool),
-// color ([r, g, b] or [r, g, b, a] in 0..1; a is ignored, opacity is
-// separate). An empty string or [] keeps the table as it is. A label that
-// the table does not have, an unknown key or a value of the wrong kind is an
-// error naming the property and the entry: a typo must not silently leave
-// a label as it was.
+// visible) with the changes of a processor's `label_settings` property
+// (voxflow/properties/label_settings_property.h, which parses and checks the
+// list). Here the list meets the table: every entry must name a label the
+// volume has, by value or by a name only one of its labels has, and no two
+// entries the same label; anything else is an error naming the property and
+// the entry, so a typo never leaves a label silently as it was.
 //
 // Values present in the volume that the table does not name get
 // LabelTable::covering's "Label N" in LabelTable::defaultColor(N) (so they
@@ -30,6 +19,7 @@
 #include <glm/glm.hpp>
 
 #include "voxflow/data/volume.h"
+#include "voxflow/properties/label_settings_property.h"
 
 namespace voxflow {
 
@@ -47,8 +37,8 @@ class LabelStyles {
   LabelStyles() = default;
   // The styles of `table`'s labels with `settings` applied (see above).
   // `where` names the property in messages ("LabelRenderer 'label_settings'").
-  // Throws std::runtime_error for settings that do not parse or fit.
-  LabelStyles(const LabelTable& table, const std::string& settings, const std::string& where);
+  // Throws std::runtime_error for settings that do not fit the table.
+  LabelStyles(const LabelTable& table, const LabelSettings& settings, const std::string& where);
 
   // The table of a label map with a label for every value it holds as
   // well (see above).

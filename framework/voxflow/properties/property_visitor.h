@@ -16,6 +16,7 @@ class FilePathProperty;
 class ColorProperty;
 class CameraProperty;
 class TransferFunctionProperty;
+class LabelSettingsProperty;
 
 class PropertyVisitor {
  public:
@@ -35,6 +36,9 @@ class PropertyVisitor {
   virtual void visit(CameraProperty&) = 0;
   virtual void visit(TransferFunctionProperty&) = 0;
   virtual void visitOther(Property&) {}
+  // Last, after visitOther, so that the slots before it keep their places
+  // for plugins built before it was added (their properties call visitOther).
+  virtual void visit(LabelSettingsProperty&) = 0;
 };
 
 }  // namespace voxflow

@@ -21,7 +21,7 @@ LabelLegend::LabelLegend() : Processor(processorInfo) {
                                                       &textColor_, &panelColor_})
     addProperty(*p);
   labelSettings_.document(
-      "The same JSON list as the renderer's label_settings (link them): hidden labels leave the key, a changed colour "
+      "The same per-label changes as the renderer's label_settings (link them): hidden labels leave the key, a changed colour "
       "is the swatch's colour, so the key always names what the picture shows.");
   presentOnly_.document("On: only labels with at least one voxel in the label map are listed; off: every label of "
                         "its table.");
@@ -37,12 +37,13 @@ void LabelLegend::process(EvaluationContext&) {
   const std::shared_ptr<const Volume> labels = labelsIn_.data();
   if (!in || !labels) throw std::runtime_error("no image or no label map");
   const std::string where = "LabelLegend 'label_settings'";
-  if (presentVolume_.lock() != labels) {
-    present_ = LabelStyles::presentLabels(*labels, where);
+  if (presentVolume_.lock() != labels || !present_) {
+    present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*labels, where));
     stored_ = labels->distinctValues();
     presentVolume_ = labels;
+    labelSettings_.setAvailable(present_);
   }
-  const LabelStyles styles(present_, labelSettings_.get(), where);
+  const LabelStyles styles(*present_, labelSettings_.get(), where);
   std::vector<const LabelStyle*> rows;
   for (const LabelStyle& s : styles.styles()) {
     if (!s.visible || s.opacity <= 0.0f) continue;

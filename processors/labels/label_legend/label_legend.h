@@ -7,7 +7,7 @@
 // Inports:  image (Image), labels (Volume: the label map shown)
 // Outport:  image (Image; depth passed through)
 // Properties:
-//   label_settings  the JSON list of labels/label_styles.h: give it the
+//   label_settings  per-label changes (label_settings_property.h): give it the
 //                   renderer's (link them) so that a hidden label is left out
 //                   and a recoloured one shows its colour
 //   present_only    bool, default true: only the labels the volume holds
@@ -49,7 +49,7 @@ class LabelLegend : public Processor {
   ImageInport imageIn_{"image", "The picture to annotate"};
   VolumeInport labelsIn_{"labels", "The label map the picture shows"};
   ImageOutport imageOut_{"image", "The picture with the key"};
-  StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
+  LabelSettingsProperty labelSettings_{"label_settings", "Label settings"};
   BoolProperty presentOnly_{"present_only", "Only labels present in the volume", true};
   OptionProperty position_{"position", "Position",
                            {{"top_left", "Top left"}, {"top_right", "Top right"},
@@ -61,7 +61,7 @@ class LabelLegend : public Processor {
   ColorProperty panelColor_{"panel_color", "Panel colour", glm::vec4(0.0f, 0.0f, 0.0f, 0.6f)};
 
   std::weak_ptr<const Volume> presentVolume_;
-  LabelTable present_;
+  std::shared_ptr<const LabelTable> present_;
   std::vector<std::uint32_t> stored_;  // the values the volume holds
   glm::ivec4 panel_{0};
 };

@@ -79,9 +79,6 @@ LabelRenderer::LabelRenderer() : Processor(processorInfo) {
   for (Property* p : std::initializer_list<Property*>{&camera_, &labelSettings_, &shading_, &surface_,
                                                       &samplingRate_, &contextOpacity_, &earlyTermination_})
     addProperty(*p);
-  labelSettings_.setDescription(
-      "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}, {\"label\": 7, "
-      "\"opacity\": 0.5, \"highlight\": true}]; keys: label (value or name), visible, opacity, highlight, color");
   camera_.document(
       "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes; the "
       "RayCaster's conventions, so the two can be linked and show the same place. Mouse drags turn, pan and zoom.");
@@ -120,8 +117,11 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
   if (sameVolume && styleTexture_ && stylesSettings_ == labelSettings_.get() &&
       stylesContext_ == contextOpacity_.get())
     return;
-  if (!sameVolume) present_ = LabelStyles::presentLabels(*volume, where);
-  styles_ = LabelStyles(present_, labelSettings_.get(), where);
+  if (!sameVolume || !present_) {
+    present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*volume, where));
+    labelSettings_.setAvailable(present_);
+  }
+  styles_ = LabelStyles(*present_, labelSettings_.get(), where);
   // One texel per value up to the largest: rgb colour, a the opacity drawn.
   const int rows = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
   std::vector<glm::vec4> texels(static_cast<std::size_t>(rows) * kStylesPerRow, glm::vec4(0.0f));

@@ -18,8 +18,9 @@
 // Properties:
 //   camera           CameraProperty, default Camera{} (the RayCaster's); the
 //                    canvas's mouse drives its trackball
-//   label_settings   string, a JSON list of per-label overrides (visible,
-//                    opacity, highlight, color): labels/label_styles.h
+//   label_settings   per-label visible, opacity, highlight and colour
+//                    (voxflow/properties/label_settings_property.h); lists
+//                    the volume's labels for the editor
 //   shading          option phong | none, default phong: headlight Phong
 //                    (the RayCaster's) with the normal of the label's voxels
 //                    around the hit (the Sobel gradient of "is this label"
@@ -74,7 +75,6 @@
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
-#include "voxflow/properties/string_property.h"
 #include "labels/label_styles.h"
 
 namespace voxflow {
@@ -98,7 +98,7 @@ class LabelRenderer : public Processor {
   VolumeInport volumeIn_{"volume", "The label map to render"};
   ImageOutport imageOut_{"image", "Premultiplied colour and linear depth"};
   CameraProperty camera_{"camera", "Camera", Camera{}};
-  StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
+  LabelSettingsProperty labelSettings_{"label_settings", "Label settings"};
   OptionProperty shading_{"shading", "Shading", {{"phong", "Phong (voxel faces)"}, {"none", "None (table colours)"}},
                           "phong", InvalidationLevel::InvalidResources};
   OptionProperty surface_{"surface", "Surface", {{"crisp", "Crisp (voxels)"}, {"smooth", "Smooth (sub-voxel)"}},
@@ -113,9 +113,9 @@ class LabelRenderer : public Processor {
   gl::Texture styleTexture_;
   // What styleTexture_ holds: for this volume, settings and context opacity.
   std::weak_ptr<const Volume> stylesVolume_;
-  std::string stylesSettings_;
+  LabelSettings stylesSettings_;
   float stylesContext_ = -1.0f;
-  LabelTable present_;  // the volume's labels (LabelStyles::presentLabels)
+  std::shared_ptr<const LabelTable> present_;  // the volume's labels (LabelStyles::presentLabels)
   LabelStyles styles_;
 };
 

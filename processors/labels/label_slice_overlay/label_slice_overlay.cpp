@@ -101,9 +101,6 @@ LabelSliceOverlay::LabelSliceOverlay() : Processor(processorInfo) {
                                                       &fillOpacity_, &outlineWidth_, &labelSettings_,
                                                       &contextOpacity_})
     addProperty(*p);
-  labelSettings_.setDescription(
-      "JSON list of per-label changes, e.g. [{\"label\": \"lung\", \"visible\": false}]; keys: label (value or "
-      "name), visible, opacity, highlight, color");
   // As the SliceRenderer's properties of the same ids, so the two can be linked.
   axis_.document("The grid axis the slice is perpendicular to: axial is constant z (x right, y up), coronal constant "
                  "y (x right, z up), sagittal constant x (y right, z up); link it to the SliceRenderer's.");
@@ -126,11 +123,12 @@ void LabelSliceOverlay::process(EvaluationContext&) {
   const std::shared_ptr<const Volume> labels = labelsIn_.data();
   if (!labels) throw std::runtime_error("no label map");
   const std::string where = "LabelSliceOverlay 'label_settings'";
-  if (presentVolume_.lock() != labels) {
-    present_ = LabelStyles::presentLabels(*labels, where);
+  if (presentVolume_.lock() != labels || !present_) {
+    present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*labels, where));
     presentVolume_ = labels;
+    labelSettings_.setAvailable(present_);
   }
-  const LabelStyles styles(present_, labelSettings_.get(), where);
+  const LabelStyles styles(*present_, labelSettings_.get(), where);
   SliceSettings s;
   s.axis = axis_.is("coronal") ? SliceSettings::Axis::Coronal
            : axis_.is("sagittal") ? SliceSettings::Axis::Sagittal

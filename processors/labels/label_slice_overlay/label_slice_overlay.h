@@ -26,7 +26,7 @@
 //                  distance (Euclidean, in pixels) of a pixel of another
 //                  label, of background or of the slice's edge are its
 //                  outline; 0: none
-//   label_settings string, the JSON list of labels/label_styles.h (hidden
+//   label_settings per-label changes (label_settings_property.h; hidden
 //                  labels are neither filled nor outlined; opacity scales
 //                  fill and outline)
 //   context_opacity float 0..1, default 0.15: while a label is
@@ -42,7 +42,6 @@
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
-#include "voxflow/properties/string_property.h"
 #include "labels/label_styles.h"
 #include "volume/slice_renderer/slice_renderer.h"
 
@@ -83,11 +82,11 @@ class LabelSliceOverlay : public Processor {
   Vec4Property region_{"region", "Region (u0, v0, u1, v1)", {0.0f, 0.0f, 1.0f, 1.0f}, glm::vec4(0.0f), glm::vec4(1.0f)};
   FloatProperty fillOpacity_{"fill_opacity", "Fill opacity", 0.35f, 0.0f, 1.0f};
   IntProperty outlineWidth_{"outline_width", "Outline width (pixels)", 1, 0, 16};
-  StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
+  LabelSettingsProperty labelSettings_{"label_settings", "Label settings"};
   FloatProperty contextOpacity_{"context_opacity", "Opacity of the others while highlighting", 0.15f, 0.0f, 1.0f};
 
   std::weak_ptr<const Volume> presentVolume_;
-  LabelTable present_;
+  std::shared_ptr<const LabelTable> present_;
 };
 
 }  // namespace voxflow

@@ -18,13 +18,13 @@ LabelToMesh::LabelToMesh() : Processor(processorInfo) {
   addPort(meshOut_);
   addProperty(smoothing_);
   addProperty(labelSettings_);
+  labelSettings_.document("Per-label changes, e.g. [{\"label\": \"body\", \"visible\": false}]: a hidden label gets no "
+                          "mesh part, colour and opacity become its part's base colour (highlight is for the "
+                          "renderers); label is the value or the name.");
   smoothing_.document("Gaussian sigma applied to each label's mask before its surface is extracted at half "
                       "occupancy: 0 gives blocky voxel faces, about 1 an organ-like surface that keeps the label's "
                       "volume.",
                       "voxels");
-  labelSettings_.setDescription(
-      "JSON list of per-label changes, e.g. [{\"label\": \"body\", \"visible\": false}]; keys: label (value or "
-      "name), visible, opacity, color");
 }
 
 LabelToMesh::~LabelToMesh() = default;
@@ -64,6 +64,8 @@ void LabelToMesh::process(EvaluationContext& ctx) {
   }
   if (answer.fresh) ++extractions_;
   const Surfaces& surfaces = **answer.result;
+  // The table the surfaces were made for, kept alive by them.
+  labelSettings_.setAvailable(std::shared_ptr<const LabelTable>(*answer.result, &surfaces.labels));
   meshOut_.setData(std::make_shared<Mesh>(labelMesh(surfaces.parts, LabelStyles(surfaces.labels, labelSettings_.get(), where))));
 }
 

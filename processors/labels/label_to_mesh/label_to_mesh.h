@@ -11,7 +11,7 @@
 // Properties:
 //   smoothing        float 0..4, default 1: sigma of the Gaussian on each
 //                    label's mask, in voxels (0: the voxel staircase)
-//   label_settings   string, the JSON list of labels/label_styles.h: a hidden
+//   label_settings   per-label changes (label_settings_property.h): a hidden
 //                    label gets no part; colour and opacity become the part's
 //                    base colour (the highlight is the renderers' business)
 //
@@ -33,7 +33,6 @@
 #include "voxflow/ports/mesh_port.h"
 #include "voxflow/ports/volume_port.h"
 #include "voxflow/properties/numeric_property.h"
-#include "voxflow/properties/string_property.h"
 #include "labels/label_styles.h"
 #include "labels/label_to_mesh/label_surfaces.h"
 
@@ -56,7 +55,7 @@ class LabelToMesh : public Processor {
   VolumeInport volumeIn_{"volume", "The label map"};
   MeshOutport meshOut_{"mesh", "One part per label, in world mm"};
   FloatProperty smoothing_{"smoothing", "Smoothing (Gaussian sigma, voxels)", 1.0f, 0.0f, 4.0f};
-  StringProperty labelSettings_{"label_settings", "Label settings (JSON list)", ""};
+  LabelSettingsProperty labelSettings_{"label_settings", "Label settings"};
 
   // Every label's surface (in table colours) for the volume and smoothing,
   // and an extraction under way; with the table they were made for.

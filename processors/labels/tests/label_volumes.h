@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,6 +14,7 @@
 #include "voxflow/data/volume.h"
 #include "voxflow/graph/processor.h"
 #include "voxflow/ports/volume_port.h"
+#include "voxflow/properties/label_settings_property.h"
 
 namespace voxflow::test {
 
@@ -21,6 +24,14 @@ inline Label namedLabel(std::uint32_t value, const char* name, glm::vec3 rgb) {
   l.name = name;
   l.color = glm::vec4(rgb, 1.0f);
   return l;
+}
+
+// The label settings a JSON list (text) gives; a list the property refuses
+// fails the test that wrote it.
+inline LabelSettings labelSettings(const std::string& json) {
+  LabelSettings s;
+  if (auto err = LabelSettings::fromJson(nlohmann::json::parse(json), s)) throw std::invalid_argument(*err);
+  return s;
 }
 
 // A uint8 label map of `dims` whose voxel (x, y, z) holds f(x, y, z), with `table`.

@@ -31,7 +31,7 @@ void expectNear(glm::vec4 a, glm::vec4 b, const std::string& where) {
 TEST(LabelSliceOverlay, FillAndOutlineOverTheView) {
   const auto v = box();
   const Image under(20, 10, kGrey, 0.25f);
-  const LabelStyles styles(*v->labels(), "", "x");
+  const LabelStyles styles(*v->labels(), LabelSettings{}, "x");
   for (const int width : {0, 1, 2}) {
     const Image out = overlayLabels(*v, styles, SliceSettings{}, {0.4f, width, 0.15f}, &under, {0, 0});
     ASSERT_EQ(out.size(), glm::ivec2(20, 10));
@@ -54,13 +54,13 @@ TEST(LabelSliceOverlay, HiddenLabelsLeaveTheViewAndNeighboursKeepTheirColours) {
   const auto v = labelMap({8, 4, 1}, glm::vec3(1.0f), {namedLabel(1, "a", {1, 0, 0}), namedLabel(3, "b", {0, 0, 1})},
                           [](int x, int, int) { return x < 4 ? 1 : 3; });
   const Image under(8, 4, kGrey);
-  const Image hidden = overlayLabels(*v, LabelStyles(*v->labels(), R"([{"label": 1, "visible": false},
-                                     {"label": 3, "visible": false}])", "x"),
+  const Image hidden = overlayLabels(*v, LabelStyles(*v->labels(), labelSettings(R"([{"label": 1, "visible": false},
+                                     {"label": 3, "visible": false}])"), "x"),
                                      SliceSettings{}, {0.4f, 1, 0.15f}, &under, {0, 0});
   EXPECT_EQ(hidden.colors(), under.colors());
   // Enlarged four times (32 x 16 pixels): every pixel is the view, label 1
   // or label 3 over it, opaque or filled; never a colour between 1 and 3.
-  const Image big = overlayLabels(*v, LabelStyles(*v->labels(), "", "x"), SliceSettings{}, {0.4f, 1, 0.15f}, nullptr,
+  const Image big = overlayLabels(*v, LabelStyles(*v->labels(), LabelSettings{}, "x"), SliceSettings{}, {0.4f, 1, 0.15f}, nullptr,
                                   {32, 16});
   ASSERT_EQ(big.size(), glm::ivec2(32, 16));
   for (int y = 0; y < 16; ++y)

@@ -1,7 +1,8 @@
-// label_settings: labels are found by value or name, every key changes what
-// it names, and anything that does not fit (a label the table lacks, an
-// unknown key, an opacity out of range, broken JSON) is an error that names
-// the property and the entry rather than a silently ignored setting.
+// label_settings meet the table: labels are found by value or name, every
+// key changes what it names, and an entry that does not fit the table (a
+// label it lacks, a name two labels share, a label set twice) is an error
+// naming the property and the entry rather than a silently ignored setting.
+// How the list itself is read and checked: tests/unit/test_label_settings_property.cpp.
 #include <gmock/gmock.h>
 
 #include "labels/label_styles.h"
@@ -17,9 +18,9 @@ LabelTable table() {
                      namedLabel(7, "myocardium", {0, 0, 1})});
 }
 
-std::string errorOf(const std::string& settings) {
+std::string errorOf(const std::string& settings, const LabelTable& t = table()) {
   try {
-    LabelStyles(table(), settings, "X 'label_settings'");
+    LabelStyles(t, labelSettings(settings), "X 'label_settings'");
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -27,8 +28,8 @@ std::string errorOf(const std::string& settings) {
 }
 
 TEST(LabelStyles, EmptySettingsKeepTheTable) {
-  for (const char* s : {"", "  ", "[]"}) {
-    const LabelStyles styles(table(), s, "x");
+  for (const char* s : {R"("")", R"("  ")", "[]"}) {
+    const LabelStyles styles(table(), labelSettings(s), "x");
     ASSERT_EQ(styles.styles().size(), 3u);
     EXPECT_EQ(styles.find(2)->name, "lung");
     EXPECT_EQ(styles.find(2)->color, glm::vec3(0, 1, 0));
@@ -42,8 +43,8 @@ TEST(LabelStyles, EmptySettingsKeepTheTable) {
 
 TEST(LabelStyles, SettingsByValueAndByName) {
   const LabelStyles styles(table(),
-                           R"([{"label": 2, "visible": false}, {"label": "myocardium", "opacity": 0.5,
-                               "highlight": true, "color": [0.25, 0.5, 0.75]}])",
+                           labelSettings(R"([{"label": 2, "visible": false}, {"label": "myocardium", "opacity": 0.5,
+                                             "highlight": true, "color": [0.25, 0.5, 0.75]}])"),
                            "x");
   EXPECT_FALSE(styles.find(2)->visible);
   EXPECT_EQ(styles.find(7)->opacity, 0.5f);
@@ -58,18 +59,20 @@ TEST(LabelStyles, SettingsByValueAndByName) {
   EXPECT_EQ(styles.effectiveOpacity(*styles.find(2), 0.2f), 0.0f);
 }
 
-TEST(LabelStyles, WhatDoesNotFitIsAnErrorNamingTheEntry) {
+TEST(LabelStyles, WhatDoesNotFitTheTableIsAnErrorNamingTheEntry) {
   EXPECT_THAT(errorOf(R"([{"label": "spleen", "visible": false}])"),
-              AllOf(HasSubstr("X 'label_settings' entry 0"), HasSubstr("no label \"spleen\""), HasSubstr("2 lung")));
-  EXPECT_THAT(errorOf(R"([{"label": 1}, {"label": 9}])"), AllOf(HasSubstr("entry 1"), HasSubstr("no label 9")));
-  EXPECT_THAT(errorOf(R"([{"label": 1, "visibel": false}])"), HasSubstr("unknown key \"visibel\""));
-  EXPECT_THAT(errorOf(R"([{"label": 1, "opacity": 1.5}])"), HasSubstr("\"opacity\" must lie in 0..1"));
-  EXPECT_THAT(errorOf(R"([{"label": 1, "visible": 0}])"), HasSubstr("\"visible\" must be true or false"));
-  EXPECT_THAT(errorOf(R"([{"label": 1, "color": [1, 0]}])"), HasSubstr("\"color\" must be [r, g, b]"));
-  EXPECT_THAT(errorOf(R"([{"label": -1}])"), HasSubstr("must be a label value"));
-  EXPECT_THAT(errorOf(R"([{"visible": false}])"), HasSubstr("expected an object with \"label\""));
-  EXPECT_THAT(errorOf(R"({"label": 1})"), HasSubstr("expected a JSON array"));
-  EXPECT_THAT(errorOf("[{"), AllOf(HasSubstr("X 'label_settings'"), HasSubstr("not JSON")));
+              AllOf(HasSubstr("X 'label_settings' entry 0 (label \"spleen\")"), HasSubstr("no label \"spleen\""),
+                    HasSubstr("2 lung")));
+  EXPECT_THAT(errorOf(R"([{"label": 1, "visible": false}, {"label": 9, "visible": false}])"),
+              AllOf(HasSubstr("entry 1 (label 9)"), HasSubstr("no label 9")));
+  // One label set twice, by its name and by its value: neither may win quietly.
+  EXPECT_THAT(errorOf(R"([{"label": "lung", "visible": false}, {"label": 2, "visible": true}])"),
+              AllOf(HasSubstr("entry 1 (label 2)"), HasSubstr("also set by entry 0")));
+  // A name that two labels share names neither.
+  const LabelTable twins({namedLabel(1, "vessel", {1, 0, 0}), namedLabel(4, "vessel", {0, 1, 0})});
+  EXPECT_THAT(errorOf(R"([{"label": "vessel", "opacity": 0.5}])", twins),
+              AllOf(HasSubstr("shared by labels 1 and 4"), HasSubstr("give the value")));
+  EXPECT_EQ(errorOf(R"([{"label": 4, "opacity": 0.5}])", twins), "");
 }
 
 TEST(LabelStyles, PresentLabelsCoverTheTableAndEveryValueStored) {

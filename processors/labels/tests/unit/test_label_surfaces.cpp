@@ -122,8 +122,8 @@ TEST(LabelSurfaces, EveryLabelIsAClosedPartOfItsOwnEvenAtTheBorder) {
   EXPECT_LT(slab.max.x, inner.min.x);
 
   // Hidden and recoloured through the settings.
-  const LabelStyles styles(*v->labels(), R"([{"label": "inner", "visible": false}, {"label": 3, "opacity": 0.5}])",
-                           "x");
+  const LabelStyles styles(*v->labels(),
+                           labelSettings(R"([{"label": "inner", "visible": false}, {"label": 3, "opacity": 0.5}])"), "x");
   const Mesh mesh = labelMesh(surfaces, styles);
   ASSERT_EQ(mesh.parts().size(), 2u);
   EXPECT_EQ(mesh.parts()[0].name, "slab");
