@@ -51,7 +51,7 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled(hasInput ? "The labels are listed once the processor has run on a label map."
                                  : "No label map yet: connect one to the processor's input to list its labels here.");
-    if (!settings.empty()) ImGui::TextDisabled("Saved changes: %s", settings.toJson().dump().c_str());
+    if (!settings.empty()) ImGui::TextDisabled("Changes to the table: %s", settings.toJson().dump().c_str());
     ImGui::PopTextWrapPos();
   } else if (labels->empty()) {
     ImGui::TextDisabled("The label map holds no labels (background only).");
@@ -64,10 +64,13 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
                                   ImGuiTableFlags_SizingFixedFit | (scroll ? ImGuiTableFlags_ScrollY : 0);
     if (ImGui::BeginTable("labels", 4, flags, outer)) {
       const float width = ImGui::GetContentRegionAvail().x;
+      // Every fixed column has its width from the first frame: one left to
+      // fit its contents moves the others a frame later, under the pointer.
       ImGui::TableSetupScrollFreeze(0, 1);
       ImGui::TableSetupColumn("##colour", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFrameHeight());
       ImGui::TableSetupColumn("Label", ImGuiTableColumnFlags_WidthStretch);
-      ImGui::TableSetupColumn("Shown", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("Shown", ImGuiTableColumnFlags_WidthFixed,
+                              std::max(ImGui::CalcTextSize("Shown").x, ImGui::GetFrameHeight()));
       ImGui::TableSetupColumn("Opacity", ImGuiTableColumnFlags_WidthFixed, std::max(60.0f, width * 0.3f));
       ImGui::TableHeadersRow();
       ImGuiListClipper clipper;
@@ -112,7 +115,11 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
           }
           if (ImGui::BeginPopupContextItem("label_menu")) {
             if (ImGui::MenuItem("Back to the table (colour, shown, opacity 1)", nullptr, false, o != nullptr))
-              edit(l, [](LabelOverride& e) { e = LabelOverride{e.label}; });
+              edit(l, [](LabelOverride& e) {
+                LabelOverride table;  // changes nothing: the entry goes
+                table.label = e.label;
+                e = table;
+              });
             ImGui::EndPopup();
           }
           ImGui::SameLine();

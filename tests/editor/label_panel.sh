@@ -27,6 +27,19 @@ MYOCARDIUM="128 174 230"
 BLOOD="216 30 30"
 CRISP_VIEW="--region 0 0 400 400"  # the mosaic's first cell of 1200 x 400
 count() { "$COMPARE" --count "$1" $2 $CRISP_VIEW; }
+# steady NAME: waits until the named widget is drawn in the same place twice
+# in a row (a panel that just appeared may still be laid out), then prints
+# its centre.
+steady() {
+  local last="" now
+  for _ in $(seq 50); do
+    now=$(centre "$1")
+    [ -n "$now" ] && [ "$now" = "$last" ] && { echo "$now"; return 0; }
+    last=$now
+    sleep 0.2
+  done
+  echo "$last"
+}
 
 source "$(dirname "$0")/x_input.sh"
 start_x_server
@@ -39,9 +52,9 @@ wait_for "'crisp' in m['nodes'] and m['status'].get('canvas') == 'ready' and 'ca
 # Export the canvas through its button and the dialog (into the editor's folder).
 export_canvas() {
   rm -f "$TMP/canvas.png"
-  read -r x y <<<"$(centre canvas-export:canvas)"
+  read -r x y <<<"$(steady canvas-export:canvas)"
   click "$x" "$y"
-  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(centre dialog:Export)"; click "$x" "$y"; }
+  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
   for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
   mv "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
 }
@@ -52,7 +65,7 @@ read -r x y <<<"$(point nodes crisp)"
 click "$x" "$y"
 box="label-visible:crisp.label_settings:7"
 wait_for "m['selected'] == 'crisp' and '$box' in m['targets'] and 'label-opacity:crisp.label_settings:2' in m['targets']" &&
-  { read -r x y <<<"$(centre "$box")"; click "$x" "$y"; }
+  { read -r x y <<<"$(steady "$box")"; click "$x" "$y"; }
 wait_for "m['dirty']"
 sleep 0.5
 wait_for "m['status'].get('crisp') == 'ready' and m['status'].get('canvas') == 'ready'" 120

@@ -38,6 +38,9 @@ void LabelLegend::process(EvaluationContext&) {
   if (!in || !labels) throw std::runtime_error("no image or no label map");
   const std::string where = "LabelLegend 'label_settings'";
   if (presentVolume_.lock() != labels || !present_) {
+    // Forgotten first: a volume that is no label map lists no labels.
+    present_.reset();
+    labelSettings_.setAvailable(nullptr);
     present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*labels, where));
     stored_ = labels->distinctValues();
     presentVolume_ = labels;

@@ -118,6 +118,9 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
       stylesContext_ == contextOpacity_.get())
     return;
   if (!sameVolume || !present_) {
+    // Forgotten first: a volume that is no label map lists no labels.
+    present_.reset();
+    labelSettings_.setAvailable(nullptr);
     present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*volume, where));
     labelSettings_.setAvailable(present_);
   }

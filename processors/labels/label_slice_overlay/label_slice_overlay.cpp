@@ -124,6 +124,9 @@ void LabelSliceOverlay::process(EvaluationContext&) {
   if (!labels) throw std::runtime_error("no label map");
   const std::string where = "LabelSliceOverlay 'label_settings'";
   if (presentVolume_.lock() != labels || !present_) {
+    // Forgotten first: a volume that is no label map lists no labels.
+    present_.reset();
+    labelSettings_.setAvailable(nullptr);
     present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*labels, where));
     presentVolume_ = labels;
     labelSettings_.setAvailable(present_);

@@ -35,9 +35,11 @@ void LabelToMesh::process(EvaluationContext& ctx) {
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   const std::string where = "LabelToMesh 'label_settings'";
-  if (!volume->isLabelMap())
+  if (!volume->isLabelMap()) {
+    labelSettings_.setAvailable(nullptr);  // no labels to list
     throw std::runtime_error("LabelToMesh: the volume is not a label map (no label table); "
                              "use an IsoSurfaceExtractor for intensities");
+  }
   const float sigma = smoothing_.get();
   const auto answer = surfaces_.get(
       ctx, {nlohmann::json{{"smoothing", sigma}}.dump(), volume},

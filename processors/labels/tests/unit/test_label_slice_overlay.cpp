@@ -109,11 +109,17 @@ TEST(LabelSliceOverlay, InANetworkOverTheImageItIsGiven) {
   ASSERT_TRUE(sink.image);
   EXPECT_EQ(sink.image->color(5, 2), glm::vec4(kBoxColour, 1.0f));  // outline corner
   EXPECT_EQ(sink.image->color(0, 0), kGrey);
+  // The labels the editor lists: the label map's, every value it holds.
+  const auto* settings = dynamic_cast<const LabelSettingsProperty*>(overlay.property("label_settings"));
+  ASSERT_TRUE(settings && settings->available());
+  EXPECT_EQ(*settings->available(), LabelStyles::presentLabels(*box(), "x"));
   // A settings typo is the error status, naming the property.
   ASSERT_FALSE(overlay.property("label_settings")->fromJson(R"([{"label": "bx"}])").has_value());
   Evaluator(net).evaluate(ctx);
   EXPECT_NE(overlay.status().toString().find("LabelSliceOverlay 'label_settings'"), std::string::npos)
       << overlay.status().toString();
+  // Still listed, so that the editor shows the labels there are beside the typo.
+  EXPECT_TRUE(settings->available());
 }
 
 }  // namespace

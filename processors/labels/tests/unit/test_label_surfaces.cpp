@@ -155,6 +155,10 @@ TEST_F(LabelToMeshFiles, ThroughMeshWriterEachLabelIsAPrimitiveInItsColour) {
   EXPECT_EQ(glm::vec3(read.parts()[0].baseColor), glm::vec3(1, 0, 0));
   EXPECT_EQ(glm::vec3(read.parts()[2].baseColor), glm::vec3(0, 0, 1));
   EXPECT_EQ(toMesh.extractionCount(), 1);
+  // The labels the editor lists are those the surfaces were made for.
+  const auto* settings = dynamic_cast<const LabelSettingsProperty*>(toMesh.property("label_settings"));
+  ASSERT_TRUE(settings && settings->available());
+  EXPECT_EQ(settings->available()->size(), 3u);
 
   // Hiding a label only picks parts: no new extraction.
   ASSERT_FALSE(toMesh.property("label_settings")->fromJson(R"([{"label": 2, "visible": false}])").has_value());
@@ -172,6 +176,7 @@ TEST_F(LabelToMeshFiles, ThroughMeshWriterEachLabelIsAPrimitiveInItsColour) {
   plain.connect("mesh.mesh", "writer.mesh");
   Evaluator(plain).evaluate(ctx);
   EXPECT_NE(m.status().toString().find("not a label map"), std::string::npos) << m.status().toString();
+  EXPECT_FALSE(dynamic_cast<const LabelSettingsProperty*>(m.property("label_settings"))->available());
   (void)w;
 }
 
