@@ -1,8 +1,8 @@
 # The property panel's per-label rows (label_settings_widget.h) with real X
-# input (xdotool through x_input.sh, as real_input.sh): open workspaces/labels-heart.json (a
-# copy), select the crisp LabelRenderer, untick the myocardium's visibility
-# box with a click where the editor reports it, export the canvas, save with
-# Ctrl+S and quit. Checks: the saved workspace has the one new entry
+# input (xdotool through x_input.sh, as real_input.sh): open
+# workspaces/labels-heart.json (a copy), select the crisp LabelRenderer,
+# untick the myocardium's visibility box with a click where the editor
+# reports it, export the canvas, save with Ctrl+S and quit. Checks: the saved workspace has the one new entry
 # {"label": 7, "visible": false} after the two it had, in the renderer and
 # (linked) in its legend, and nowhere else; in the crisp view (the canvas's
 # left third) the myocardium's colour is gone, measured as pixels of its hue
