@@ -67,9 +67,9 @@ assert all(abs(a - b) <= tol for a, b in zip(r, want)), (r, want)
 ' "$TMP/edges.json" "$cx0" "$cy0" "$cx1" "$cy1" "$ax" "$ay" "$bx" "$by"
 
 rm -f "$TMP/canvas.png"
-read -r x y <<<"$(centre canvas-export:canvas)"
+read -r x y <<<"$(steady canvas-export:canvas)"
 click "$x" "$y"
-wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(centre dialog:Export)"; click "$x" "$y"; }
+wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
 for _ in $(seq 300); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done
 check "the editor's picture has edges only inside the region, framed in grey" "$PY" -c '
 import json, sys

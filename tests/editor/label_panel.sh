@@ -27,19 +27,6 @@ MYOCARDIUM="128 174 230"
 BLOOD="216 30 30"
 CRISP_VIEW="--region 0 0 400 400"  # the mosaic's first cell of 1200 x 400
 count() { "$COMPARE" --count "$1" $2 $CRISP_VIEW; }
-# steady NAME: waits until the named widget is drawn in the same place twice
-# in a row (a panel that just appeared may still be laid out), then prints
-# its centre.
-steady() {
-  local last="" now
-  for _ in $(seq 50); do
-    now=$(centre "$1")
-    [ -n "$now" ] && [ "$now" = "$last" ] && { echo "$now"; return 0; }
-    last=$now
-    sleep 0.2
-  done
-  echo "$last"
-}
 
 source "$(dirname "$0")/x_input.sh"
 start_x_server

@@ -52,6 +52,20 @@ wait_for() {
   return 1
 }
 centre() { map "' '.join(str(int(v)) for v in ((m['targets']['$1'][0]+m['targets']['$1'][2])/2, (m['targets']['$1'][1]+m['targets']['$1'][3])/2))"; }
+# steady NAME: waits until the named widget is drawn in the same place twice
+# in a row, then prints its centre: a window or panel that just appeared is
+# laid out over a frame or two (a dialog is centred once its size is known),
+# and a click at where it was first drawn misses.
+steady() {
+  local last="" now
+  for _ in $(seq 50); do
+    now=$(centre "$1")
+    [ -n "$now" ] && [ "$now" = "$last" ] && { echo "$now"; return 0; }
+    last=$now
+    sleep 0.2
+  done
+  echo "$last"
+}
 point() { map "' '.join(str(int(v)) for v in m['$1']['$2'])"; }
 window() { xdotool search --sync --name "Voxflow editor" | head -1; }
 move() { xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.06; }
