@@ -13,8 +13,8 @@
 // (defaults: 5 rounds, 256^3, 512 x 512. --tsv appends "extra" lines for
 // scripts/bench.sh.) Rendering: both Phong-shaded along -z with a narrow
 // field of view, the RayCaster at its default sampling rate with its
-// empty-space skipping (as a user gets it); also LabelRenderer smooth for
-// reference. Rounds are interleaved; the best wall time of each case is
+// empty-space skipping (as a user gets it) and without it (the voxel walk
+// has none); also LabelRenderer smooth for reference. Rounds are interleaved; the best wall time of each case is
 // kept with its process CPU time. Surfaces: labelSurfaces() (no GL) with
 // the default smoothing (sigma 1 voxel) for the whole table, and for each
 // label alone; the ratio is against the most expensive single label.
@@ -69,6 +69,14 @@ int main(int argc, char** argv) {
   dvr.set("mode", "dvr");
   dvr.set("shading", "phong");
   dvr.set("transfer_function", "phantom");
+  // The same without empty-space skipping, which the LabelRenderer lacks:
+  // what the voxel walk is up against sample for sample.
+  Pipeline dvrEverySample(intensity, std::make_unique<RayCaster>(), imageSize);
+  dvrEverySample.set("camera", cam);
+  dvrEverySample.set("mode", "dvr");
+  dvrEverySample.set("shading", "phong");
+  dvrEverySample.set("transfer_function", "phantom");
+  dvrEverySample.set("skip_empty_space", false);
   Pipeline crisp(labels, std::make_unique<LabelRenderer>(), imageSize);
   crisp.set("camera", cam);
   crisp.set("surface", "crisp");
@@ -82,6 +90,7 @@ int main(int argc, char** argv) {
   };
   std::vector<Case> cases{{"RayCaster DVR phong", &dvr, {}},
                           {"LabelRenderer crisp phong", &crisp, {}},
+                          {"RayCaster DVR phong, no skipping", &dvrEverySample, {}},
                           {"LabelRenderer smooth phong", &smooth, {}}};
   for (Case& c : cases) c.pipeline->frame(ctx);  // programs built, volumes uploaded (not timed)
   for (int r = 0; r < rounds; ++r) {
