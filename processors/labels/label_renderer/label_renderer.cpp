@@ -20,6 +20,39 @@ namespace {
 
 constexpr glm::ivec2 kDefaultSize{512, 512};
 constexpr int kStylesPerRow = 256;
+// The side of an empty-space brick in voxels (label_renderer.frag's kBrick).
+constexpr int kBrick = 8;
+
+template <class T>
+void markDrawnBricks(const Volume& volume, const std::vector<glm::vec4>& styles, std::vector<std::uint8_t>& bricks,
+                     glm::ivec3 nb) {
+  const glm::ivec3 n = volume.dimensions();
+  const T* v = reinterpret_cast<const T*>(volume.bytes().data());
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y) {
+      const std::size_t row = (static_cast<std::size_t>(z) * n.y + y) * n.x;
+      const std::size_t brickRow = (static_cast<std::size_t>(z / kBrick) * nb.y + y / kBrick) * nb.x;
+      for (int x = 0; x < n.x; ++x) {
+        const long value = static_cast<long>(v[row + x]);
+        if (value >= 0 && value < static_cast<long>(styles.size()) && styles[static_cast<std::size_t>(value)].a > 0.0f)
+          bricks[brickRow + x / kBrick] = 255;
+      }
+    }
+}
+
+// Per brick of kBrick^3 voxels: 255 where a voxel of it has a label that is
+// drawn (opacity above 0 in `styles`, indexed by value), else 0. The crisp
+// walk leaps over the bricks of 0: they add nothing to any ray.
+std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<glm::vec4>& styles, glm::ivec3 nb) {
+  std::vector<std::uint8_t> bricks(static_cast<std::size_t>(nb.x) * nb.y * nb.z, 0);
+  switch (volume.voxelType()) {
+    case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, styles, bricks, nb); break;
+    case VoxelType::UInt16: markDrawnBricks<std::uint16_t>(volume, styles, bricks, nb); break;
+    case VoxelType::Int16: markDrawnBricks<std::int16_t>(volume, styles, bricks, nb); break;
+    case VoxelType::Float32: throw std::runtime_error("a float volume cannot be a label map");
+  }
+  return bricks;
+}
 
 // The factor from the label texture's sampled value to the stored value
 // (gl/volume_textures.h: uint8 s = v/255, uint16 v/65535, int16 v/32767).
@@ -77,7 +110,8 @@ LabelRenderer::LabelRenderer() : Processor(processorInfo) {
   addPort(volumeIn_);
   addPort(imageOut_);
   for (Property* p : std::initializer_list<Property*>{&camera_, &labelSettings_, &shading_, &surface_,
-                                                      &samplingRate_, &contextOpacity_, &earlyTermination_})
+                                                      &samplingRate_, &contextOpacity_, &earlyTermination_,
+                                                      &skipEmptySpace_})
     addProperty(*p);
   camera_.document(
       "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes; the "
@@ -95,6 +129,10 @@ LabelRenderer::LabelRenderer() : Processor(processorInfo) {
   earlyTermination_.document("A ray stops once its accumulated opacity reaches this; lower is faster but drops what "
                              "lies behind nearly opaque labels.",
                              "opacity (0..1)");
+  skipEmptySpace_.document(
+      "crisp: rays leap over bricks of 8x8x8 voxels that hold no label drawn (air, hidden labels) instead of walking "
+      "them voxel by voxel; the picture is the same. Off: every voxel is visited (for comparison).");
+  skipEmptySpace_.showWhen(surface_.isOneOf({"crisp"}));
 }
 
 LabelRenderer::~LabelRenderer() = default;
@@ -106,6 +144,7 @@ void LabelRenderer::initializeResources(EvaluationContext& ctx) {
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
   std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
   if (surface_.is("smooth")) defines.push_back("SMOOTH");
+  else if (skipEmptySpace_.get()) defines.push_back("SKIP");
   program_ = gl::Program();
   program_ = gl::buildProgram(gl::ShaderSources(generated::standardProcessorShaders()), gl::kFullscreenVertexShader,
                               "labels/label_renderer/label_renderer.frag", defines);
@@ -136,6 +175,14 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
     styleTexture_.setWrap(GL_CLAMP_TO_EDGE);
   }
   styleTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(texels));
+  // The bricks that hold a label drawn, with these styles.
+  const glm::ivec3 nb = (volume->dimensions() + (kBrick - 1)) / kBrick;
+  if (!occupancy_ || occupancy_.size() != nb) {
+    occupancy_ = gl::Texture::create3D(GL_R8, nb);
+    occupancy_.setFilter(GL_NEAREST, GL_NEAREST);
+    occupancy_.setWrap(GL_CLAMP_TO_EDGE);
+  }
+  occupancy_.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(drawnBricks(*volume, texels, nb)));
   stylesVolume_ = volume;
   stylesSettings_ = labelSettings_.get();
   stylesContext_ = contextOpacity_.get();
@@ -188,6 +235,10 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   styleTexture_.bind(1);
   p.setSampler("labels", 0);
   p.setSampler("styles", 1);
+  if (surface_.is("crisp") && skipEmptySpace_.get()) {
+    occupancy_.bind(3);
+    p.setSampler("occupancy", 3);
+  }
   p.setUniform("rawToLabel", toLabel);
   p.setUniform("maxValue", static_cast<int>(styles_.maxValue()));
   p.setUniform("dims", volume->dimensions());

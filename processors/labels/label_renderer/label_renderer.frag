@@ -32,6 +32,12 @@ uniform float stepLength;  // SMOOTH: world distance between samples
 // edges and corners): the smoothed indicator of the voxel's own label.
 uniform sampler3D confidence;
 #endif
+#if defined(SKIP)
+// Crisp: per brick of kBrick^3 voxels, 1 where a voxel of it has a label
+// drawn (label_renderer.cpp's drawnBricks), 0 where the walk may leap.
+uniform sampler3D occupancy;
+const int kBrick = 8;
+#endif
 
 int labelAt(ivec3 v) { return int(texelFetch(labels, v, 0).r * rawToLabel + 0.5); }
 
@@ -229,6 +235,26 @@ void main() {
   float t = tEnter;
   int maxSteps = dims.x + dims.y + dims.z + 3;
   for (int i = 0; i < maxSteps; ++i) {
+#if defined(SKIP)
+    ivec3 b = v / kBrick;
+    if (texelFetch(occupancy, b, 0).r == 0.0) {
+      // Nothing drawn in this brick: on to the voxel just past its exit face,
+      // entered by that face, as the walk would have got there.
+      vec3 lo = vec3(b * kBrick), hi = min(vec3((b + 1) * kBrick), fdims);
+      vec3 tFar = max((lo - uo) / du, (hi - uo) / du);
+      float tOut = min(tFar.x, min(tFar.y, tFar.z));
+      if (tOut >= tExit) break;
+      axis = tFar.x <= tFar.y && tFar.x <= tFar.z ? 0 : (tFar.y <= tFar.z ? 1 : 2);
+      ivec3 w = clamp(ivec3(floor(uo + tOut * du)), ivec3(lo), ivec3(hi) - 1);
+      w[axis] = stepDir[axis] > 0 ? int(hi[axis]) : int(lo[axis]) - 1;
+      v = w;
+      t = tOut;
+      tNext = (vec3(v) + vec3(greaterThan(du, vec3(0.0))) - uo) / du;
+      current = -1;  // what lay behind was not drawn
+      if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, dims))) break;
+      continue;
+    }
+#endif
     int value = labelAt(v);
     if (value != current) {
       current = value;

@@ -72,6 +72,7 @@
 #include "voxflow/graph/processor.h"
 #include "voxflow/ports/image_port.h"
 #include "voxflow/ports/volume_port.h"
+#include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
@@ -106,11 +107,17 @@ class LabelRenderer : public Processor {
   FloatProperty samplingRate_{"sampling_rate", "Sampling rate (smooth; samples per voxel)", 2.0f, 0.5f, 8.0f};
   FloatProperty contextOpacity_{"context_opacity", "Opacity of the others while highlighting", 0.15f, 0.0f, 1.0f};
   FloatProperty earlyTermination_{"early_termination", "Early ray termination opacity", 0.99f, 0.5f, 1.0f};
+  BoolProperty skipEmptySpace_{"skip_empty_space", "Skip empty space (crisp)", true,
+                               InvalidationLevel::InvalidResources};
 
   std::unique_ptr<gl::FullscreenPass> pass_;
   gl::Program program_;
   std::unique_ptr<gl::RenderTarget> target_;
   gl::Texture styleTexture_;
+  // Crisp with skip_empty_space: per brick of kBrick^3 voxels, whether any
+  // voxel in it has a label drawn (made with the styles, from the same
+  // volume and settings).
+  gl::Texture occupancy_;
   // What styleTexture_ holds: for this volume, settings and context opacity.
   std::weak_ptr<const Volume> stylesVolume_;
   LabelSettings stylesSettings_;

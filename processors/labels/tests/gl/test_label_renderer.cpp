@@ -277,3 +277,38 @@ TEST_F(LabelRendererGl, SmoothSurfacesAreRoundAndStillOnlyTableColours) {
 
 }  // namespace
 }  // namespace voxflow::test
+
+namespace voxflow::test {
+namespace {
+
+TEST_F(LabelRendererGl, SkippingEmptyBricksKeepsThePicture) {
+  // The heart phantom's tissues (body hidden, so rays cross air, hidden
+  // body and lungs before the organs), from three directions, flat and lit:
+  // the walk that leaps over bricks with nothing drawn gives the walk's
+  // picture, but for rays that graze a voxel edge.
+  const auto heart = makeHeartLabels(64).step(0);
+  build(heart, 96);
+  set("label_settings", nlohmann::json::array({{{"label", "body"}, {"visible", false}}}));
+  for (const char* shading : {"none", "phong"})
+    for (glm::vec3 eye : {glm::vec3(0, 0, 600), glm::vec3(-400, 250, 380), glm::vec3(300, -500, -200)}) {
+      set("shading", shading);
+      set("camera", lookingFrom(eye));
+      set("skip_empty_space", false);
+      const Image walked = render();
+      set("skip_empty_space", true);
+      const Image& leapt = render();
+      int differ = 0, drawn = 0;
+      for (std::size_t i = 0; i < walked.colors().size(); ++i) {
+        drawn += walked.colors()[i].a > 0.0f;
+        differ += walked.colors()[i] != leapt.colors()[i] ||
+                  std::abs(walked.depths()[i] - leapt.depths()[i]) > 1e-5f;
+      }
+      EXPECT_GT(drawn, 1000) << shading;  // the organs are in view
+      // A grazing ray may enter a label one voxel earlier or later (2 of
+      // about 4000 drawn pixels here): at most one in 500.
+      EXPECT_LE(differ, drawn / 500) << shading << " from " << eye.x << "," << eye.y << "," << eye.z;
+    }
+}
+
+}  // namespace
+}  // namespace voxflow::test
