@@ -47,6 +47,11 @@
 //                    their opacity, so the highlighted ones show through them
 //   early_termination float 0.5..1, default 0.99: a ray stops when its
 //                    accumulated opacity reaches this
+//   skip_empty_space bool, default true (crisp only): the walk leaps over
+//                    bricks of 8^3 voxels that hold no label drawn (a byte
+//                    per brick, made with the styles), to the voxel past the
+//                    brick's exit face; the walk's picture but for rays that
+//                    graze a voxel edge
 //
 // Algorithm: the ray is built exactly as the RayCaster builds it (camera
 // frame, slab test against the unit cube, near and far plane; the depth
