@@ -66,11 +66,7 @@ tol = 1.5 / (x1 - x0)  # a pixel of the shown canvas, and rounding
 assert all(abs(a - b) <= tol for a, b in zip(r, want)), (r, want)
 ' "$TMP/edges.json" "$cx0" "$cy0" "$cx1" "$cy1" "$ax" "$ay" "$bx" "$by"
 
-rm -f "$TMP/canvas.png"
-read -r x y <<<"$(steady canvas-export:canvas)"
-click "$x" "$y"
-wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
-for _ in $(seq 300); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done
+export_canvas region.png
 check "the editor's picture has edges only inside the region, framed in grey" "$PY" -c '
 import json, sys
 from PIL import Image
@@ -100,10 +96,10 @@ assert inside > 30, ("too few edges inside", inside)
 perimeter = 2 * (x1 - x0 + 2) + 2 * (y1 - y0)
 assert frame == perimeter, ("frame pixels", frame, perimeter)
 print("inside", inside, "frame", frame)
-' "$TMP/edges.json" "$TMP/canvas.png"
+' "$TMP/edges.json" "$TMP/region.png"
 if "$VOXFLOW" render "$TMP/edges.json" --out "$TMP/render" >"$TMP/render.log" 2>&1; then
   check "voxflow render of the saved workspace gives the editor's picture" \
-    "$COMPARE" "$TMP/render/canvas.png" "$TMP/canvas.png"
+    "$COMPARE" "$TMP/render/canvas.png" "$TMP/region.png"
 else
   echo "FAIL: voxflow render of the saved workspace"
   tail -5 "$TMP/render.log"

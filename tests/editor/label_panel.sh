@@ -36,15 +36,6 @@ WIN=$(window)
 wait_for "'crisp' in m['nodes'] and m['status'].get('canvas') == 'ready' and 'canvas-export:canvas' in m['targets']" 120 ||
   { tail "$TMP/log"; finish; }
 
-# Export the canvas through its button and the dialog (into the editor's folder).
-export_canvas() {
-  rm -f "$TMP/canvas.png"
-  read -r x y <<<"$(steady canvas-export:canvas)"
-  click "$x" "$y"
-  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
-  for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
-  mv "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
-}
 export_canvas before.png
 check "the canvas was exported before the change" test -s "$TMP/before.png"
 

@@ -55,15 +55,6 @@ done
 contains "$TMP/log" "connected background.image -> canvas.image" "the wires were drawn port to port"
 wait_for "m['status'].get('canvas') == 'ready' and 'canvas-export:canvas' in m['targets']" 60
 
-# Export the phantom's picture through the canvas's button and the dialog.
-export_canvas() {
-  rm -f "$TMP/canvas.png"
-  read -r x y <<<"$(steady canvas-export:canvas)"
-  click "$x" "$y"
-  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
-  for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
-  cp "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
-}
 export_canvas phantom.png
 check "the phantom's picture was exported" test -s "$TMP/phantom.png"
 

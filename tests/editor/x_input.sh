@@ -97,3 +97,14 @@ keys() {
   done
 }
 type_text() { xdotool type --delay 15 "$1"; sleep 0.1; }
+
+# export_canvas NAME: exports the canvas "canvas" through its button and the
+# Export dialog (into the editor's folder, $TMP) and keeps it as $TMP/NAME.
+export_canvas() {
+  rm -f "$TMP/canvas.png"
+  read -r x y <<<"$(steady canvas-export:canvas)"
+  click "$x" "$y"
+  wait_for "'dialog:Export' in m['targets']" && { read -r x y <<<"$(steady dialog:Export)"; click "$x" "$y"; }
+  for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
+  cp "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
+}
