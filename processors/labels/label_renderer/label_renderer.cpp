@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "volume/ray_setup.h"
 #include "volume/raycaster/raycaster.h"
 #include "voxflow/gl/shader_file.h"
 #include "voxflow/gl/shader_sources.h"
@@ -24,7 +25,7 @@ constexpr int kStylesPerRow = 256;
 constexpr int kBrick = 8;
 
 template <class T>
-void markDrawnBricks(const Volume& volume, const std::vector<glm::vec4>& styles, std::vector<std::uint8_t>& bricks,
+void markDrawnBricks(const Volume& volume, const std::vector<bool>& drawn, std::vector<std::uint8_t>& bricks,
                      glm::ivec3 nb) {
   const glm::ivec3 n = volume.dimensions();
   const T* v = reinterpret_cast<const T*>(volume.bytes().data());
@@ -34,21 +35,21 @@ void markDrawnBricks(const Volume& volume, const std::vector<glm::vec4>& styles,
       const std::size_t brickRow = (static_cast<std::size_t>(z / kBrick) * nb.y + y / kBrick) * nb.x;
       for (int x = 0; x < n.x; ++x) {
         const long value = static_cast<long>(v[row + x]);
-        if (value >= 0 && value < static_cast<long>(styles.size()) && styles[static_cast<std::size_t>(value)].a > 0.0f)
+        if (value >= 0 && value < static_cast<long>(drawn.size()) && drawn[static_cast<std::size_t>(value)])
           bricks[brickRow + x / kBrick] = 255;
       }
     }
 }
 
 // Per brick of kBrick^3 voxels: 255 where a voxel of it has a label that is
-// drawn (opacity above 0 in `styles`, indexed by value), else 0. The crisp
-// walk leaps over the bricks of 0: they add nothing to any ray.
-std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<glm::vec4>& styles, glm::ivec3 nb) {
+// drawn (`drawn`, indexed by value), else 0. The crisp walk leaps over the
+// bricks of 0: they add nothing to any ray.
+std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<bool>& drawn, glm::ivec3 nb) {
   std::vector<std::uint8_t> bricks(static_cast<std::size_t>(nb.x) * nb.y * nb.z, 0);
   switch (volume.voxelType()) {
-    case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, styles, bricks, nb); break;
-    case VoxelType::UInt16: markDrawnBricks<std::uint16_t>(volume, styles, bricks, nb); break;
-    case VoxelType::Int16: markDrawnBricks<std::int16_t>(volume, styles, bricks, nb); break;
+    case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, drawn, bricks, nb); break;
+    case VoxelType::UInt16: markDrawnBricks<std::uint16_t>(volume, drawn, bricks, nb); break;
+    case VoxelType::Int16: markDrawnBricks<std::int16_t>(volume, drawn, bricks, nb); break;
     case VoxelType::Float32: throw std::runtime_error("a float volume cannot be a label map");
   }
   return bricks;
@@ -175,17 +176,26 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
     styleTexture_.setWrap(GL_CLAMP_TO_EDGE);
   }
   styleTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(texels));
-  // The bricks that hold a label drawn, with these styles.
+  drawn_.assign(texels.size(), false);
+  for (std::size_t v = 0; v < texels.size(); ++v) drawn_[v] = texels[v].a > 0.0f;
+  stylesVolume_ = volume;
+  stylesSettings_ = labelSettings_.get();
+  stylesContext_ = contextOpacity_.get();
+}
+
+void LabelRenderer::updateOccupancy(const std::shared_ptr<const Volume>& volume) {
+  // Which labels are drawn decides the bricks, not their colours or
+  // opacities: an opacity slider dragged re-scans nothing.
+  if (occupancy_ && occupancyVolume_.lock() == volume && occupancyDrawn_ == drawn_) return;
   const glm::ivec3 nb = (volume->dimensions() + (kBrick - 1)) / kBrick;
   if (!occupancy_ || occupancy_.size() != nb) {
     occupancy_ = gl::Texture::create3D(GL_R8, nb);
     occupancy_.setFilter(GL_NEAREST, GL_NEAREST);
     occupancy_.setWrap(GL_CLAMP_TO_EDGE);
   }
-  occupancy_.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(drawnBricks(*volume, texels, nb)));
-  stylesVolume_ = volume;
-  stylesSettings_ = labelSettings_.get();
-  stylesContext_ = contextOpacity_.get();
+  occupancy_.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(drawnBricks(*volume, drawn_, nb)));
+  occupancyVolume_ = volume;
+  occupancyDrawn_ = drawn_;
 }
 
 void LabelRenderer::process(EvaluationContext& ctx) {
@@ -198,6 +208,8 @@ void LabelRenderer::process(EvaluationContext& ctx) {
         "LabelRenderer: the volume is not a label map (no label table); use a RayCaster for intensities");
   const float toLabel = rawToLabel(volume->voxelType());
   updateStyles(volume);
+  const bool skipping = surface_.is("crisp") && skipEmptySpace_.get();
+  if (skipping) updateOccupancy(volume);  // before any texture is bound for the draw
 
   glm::ivec2 size = imageOut_.requestedSize();
   if (size.x <= 0 || size.y <= 0) size = kDefaultSize;
@@ -205,11 +217,6 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   if (!target_ || target_->size() != size) target_ = std::make_unique<gl::RenderTarget>(size.x, size.y, GL_RGBA32F);
 
   const Camera camera = camera_.get();
-  const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
-  const float tanHalf = std::tan(glm::radians(camera.fovY) * 0.5f);
-  const glm::vec3 forward = camera.forward();
-  const glm::vec3 right = camera.right();
-  const glm::vec3 up = glm::cross(right, forward);
   const glm::mat4 modelToWorld = volume->modelToWorld();
   // The RayCaster's depth range, so that both renderers' depths compare.
   const glm::vec2 range = RayCaster::depthRange(camera, modelToWorld);
@@ -235,7 +242,7 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   styleTexture_.bind(1);
   p.setSampler("labels", 0);
   p.setSampler("styles", 1);
-  if (surface_.is("crisp") && skipEmptySpace_.get()) {
+  if (skipping) {
     occupancy_.bind(3);
     p.setSampler("occupancy", 3);
   }
@@ -243,14 +250,8 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   p.setUniform("maxValue", static_cast<int>(styles_.maxValue()));
   p.setUniform("dims", volume->dimensions());
   p.setUniform("normalToWorld", glm::inverseTranspose(glm::mat3(modelToWorld)));
-  p.setUniform("eye", camera.eye);
-  p.setUniform("camForward", forward);
-  p.setUniform("camRight", right);
-  p.setUniform("camUp", up);
-  p.setUniform("tanHalfFov", glm::vec2(tanHalf * aspect, tanHalf));
-  p.setUniform("nearFarPlane", glm::vec2(camera.nearPlane, camera.farPlane));
-  p.setUniform("worldToModel", glm::inverse(modelToWorld));
-  p.setUniform("depthRange", range);
+  // The RayCaster's eye rays (ray_setup.h), so both renderers' pixels see the same rays.
+  ray_setup::setCameraUniforms(p, camera, size, modelToWorld, range);
   p.setUniform("earlyTermination", earlyTermination_.get());
   p.setUniform("stepLength", RayCaster::stepLength(modelToWorld, volume->dimensions(), samplingRate_.get()));
 

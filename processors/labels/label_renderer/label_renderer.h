@@ -100,6 +100,7 @@ class LabelRenderer : public Processor {
 
  private:
   void updateStyles(const std::shared_ptr<const Volume>& volume);
+  void updateOccupancy(const std::shared_ptr<const Volume>& volume);
 
   VolumeInport volumeIn_{"volume", "The label map to render"};
   ImageOutport imageOut_{"image", "Premultiplied colour and linear depth"};
@@ -119,10 +120,13 @@ class LabelRenderer : public Processor {
   gl::Program program_;
   std::unique_ptr<gl::RenderTarget> target_;
   gl::Texture styleTexture_;
-  // Crisp with skip_empty_space: per brick of kBrick^3 voxels, whether any
-  // voxel in it has a label drawn (made with the styles, from the same
-  // volume and settings).
+  // Crisp with skip_empty_space: per brick of 8^3 voxels, whether any
+  // voxel in it has a label drawn; made for occupancyVolume_ with the
+  // labels drawn then (occupancyDrawn_, by value).
   gl::Texture occupancy_;
+  std::weak_ptr<const Volume> occupancyVolume_;
+  std::vector<bool> occupancyDrawn_;
+  std::vector<bool> drawn_;  // by value: whether the styles draw it (opacity above 0)
   // What styleTexture_ holds: for this volume, settings and context opacity.
   std::weak_ptr<const Volume> stylesVolume_;
   LabelSettings stylesSettings_;
