@@ -124,35 +124,36 @@ class MultiChannel : public ::testing::Test {
     ctx_.volumeTextures = &textures_;
   }
   void TearDown() override {
-    multiNet_.reset();
-    singleNet_.reset();
+    multiPipe_.net.reset();  // GL objects go while the context is current
+    singlePipe_.net.reset();
     textures_.clear();
   }
 
-  // volume -> MultiChannelRayCaster -> canvas.
+  // volume -> R -> canvas (kImage^2), the camera and rate every test shares.
+  struct Pipeline {
+    std::unique_ptr<Network> net;
+    GivenVolume* source = nullptr;
+    Canvas* canvas = nullptr;
+  };
+  template <class R>
+  R* build(Pipeline& pipe, std::shared_ptr<const Volume> volume) {
+    pipe.net = std::make_unique<Network>();
+    pipe.source = static_cast<GivenVolume*>(&pipe.net->add(std::make_unique<GivenVolume>(std::move(volume)), "source"));
+    auto* renderer = static_cast<R*>(&pipe.net->add(std::make_unique<R>(), "renderer"));
+    pipe.canvas = static_cast<Canvas*>(&pipe.net->add(std::make_unique<Canvas>(), "canvas"));
+    pipe.net->connect("source.volume", "renderer.volume");
+    pipe.net->connect("renderer.image", "canvas.image");
+    pipe.canvas->setSize({kImage, kImage});
+    set(renderer, "camera", axialCamera(2000.0f, kView));
+    set(renderer, "sampling_rate", 1.5f);
+    return renderer;
+  }
   void buildMulti(std::shared_ptr<const Volume> volume) {
-    multiNet_ = std::make_unique<Network>();
-    multiSource_ = static_cast<GivenVolume*>(&multiNet_->add(std::make_unique<GivenVolume>(std::move(volume)), "source"));
-    multi_ = static_cast<MultiChannelRayCaster*>(&multiNet_->add(std::make_unique<MultiChannelRayCaster>(), "mc"));
-    multiCanvas_ = static_cast<Canvas*>(&multiNet_->add(std::make_unique<Canvas>(), "canvas"));
-    multiNet_->connect("source.volume", "mc.volume");
-    multiNet_->connect("mc.image", "canvas.image");
-    multiCanvas_->setSize({kImage, kImage});
-    set(multi_, "camera", axialCamera(2000.0f, kView));
-    set(multi_, "sampling_rate", 1.5f);
+    multi_ = build<MultiChannelRayCaster>(multiPipe_, std::move(volume));
+    multiSource_ = multiPipe_.source;
   }
-  // volume -> RayCaster -> canvas, the same camera and rate.
-  void buildSingle(std::shared_ptr<const Volume> volume) {
-    singleNet_ = std::make_unique<Network>();
-    singleNet_->add(std::make_unique<GivenVolume>(std::move(volume)), "source");
-    single_ = static_cast<RayCaster*>(&singleNet_->add(std::make_unique<RayCaster>(), "rc"));
-    singleCanvas_ = static_cast<Canvas*>(&singleNet_->add(std::make_unique<Canvas>(), "canvas"));
-    singleNet_->connect("source.volume", "rc.volume");
-    singleNet_->connect("rc.image", "canvas.image");
-    singleCanvas_->setSize({kImage, kImage});
-    set(single_, "camera", axialCamera(2000.0f, kView));
-    set(single_, "sampling_rate", 1.5f);
-  }
+  // The RayCaster on the same camera and rate, for comparisons.
+  void buildSingle(std::shared_ptr<const Volume> volume) { single_ = build<RayCaster>(singlePipe_, std::move(volume)); }
   void set(Processor* p, const std::string& id, const nlohmann::json& value) {
     Property* prop = p->property(id);
     ASSERT_NE(prop, nullptr) << id;
@@ -163,20 +164,15 @@ class MultiChannel : public ::testing::Test {
   void onlyChannel(int c, const nlohmann::json& tf, int channels = 3) {
     for (int k = 0; k < channels; ++k) set(multi_, "transfer_function_" + std::to_string(k), k == c ? tf : transparent());
   }
-  std::shared_ptr<const Image> renderMulti() {
-    Evaluator(*multiNet_).evaluate(ctx_);
-    EXPECT_TRUE(multi_->status().isReady()) << multi_->status().toString();
-    auto image = multiCanvas_->image();
+  std::shared_ptr<const Image> render(const Pipeline& pipe, const Processor* renderer) {
+    Evaluator(*pipe.net).evaluate(ctx_);
+    EXPECT_TRUE(renderer->status().isReady()) << renderer->status().toString();
+    auto image = pipe.canvas->image();
     EXPECT_NE(image, nullptr);
     return image;
   }
-  std::shared_ptr<const Image> renderSingle() {
-    Evaluator(*singleNet_).evaluate(ctx_);
-    EXPECT_TRUE(single_->status().isReady()) << single_->status().toString();
-    auto image = singleCanvas_->image();
-    EXPECT_NE(image, nullptr);
-    return image;
-  }
+  std::shared_ptr<const Image> renderMulti() { return render(multiPipe_, multi_); }
+  std::shared_ptr<const Image> renderSingle() { return render(singlePipe_, single_); }
 
   // Pixels whose cover passes `where`, and how many of them pass `test`.
   struct Tally {
@@ -225,12 +221,10 @@ class MultiChannel : public ::testing::Test {
   std::unique_ptr<gl::Context> context_;
   gl::VolumeTextures textures_;
   EvaluationContext ctx_;
-  std::unique_ptr<Network> multiNet_, singleNet_;
+  Pipeline multiPipe_, singlePipe_;
   GivenVolume* multiSource_ = nullptr;
   MultiChannelRayCaster* multi_ = nullptr;
   RayCaster* single_ = nullptr;
-  Canvas* multiCanvas_ = nullptr;
-  Canvas* singleCanvas_ = nullptr;
 };
 
 TEST_F(MultiChannel, OverMakesSphereZeroRedSphereOneGreenAndTheirOverlapYellowish) {
@@ -461,14 +455,14 @@ TEST_F(MultiChannel, SixteenBitAndFloatChannelsLookAsTheBytesDo) {
 TEST_F(MultiChannel, OneAndFiveChannelsAreRefusedWithAMessage) {
   const auto volume = spheres();
   buildMulti(pickChannels(*volume, {0}));
-  Evaluator(*multiNet_).evaluate(ctx_);
+  Evaluator(*multiPipe_.net).evaluate(ctx_);
   EXPECT_TRUE(multi_->status().isError());
   EXPECT_THAT(multi_->status().reason(), HasSubstr("1 channel"));
   EXPECT_THAT(multi_->status().reason(), HasSubstr("use the RayCaster"));
-  EXPECT_EQ(multiCanvas_->image(), nullptr);
+  EXPECT_EQ(multiPipe_.canvas->image(), nullptr);
 
   multiSource_->setVolume(pickChannels(*volume, {0, 1, 2, 0, 1}));
-  Evaluator(*multiNet_).evaluate(ctx_);
+  Evaluator(*multiPipe_.net).evaluate(ctx_);
   EXPECT_TRUE(multi_->status().isError());
   EXPECT_THAT(multi_->status().reason(), HasSubstr("5 channels"));
   EXPECT_THAT(multi_->status().reason(), HasSubstr("2 to 4"));
