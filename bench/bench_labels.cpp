@@ -13,8 +13,8 @@
 // (defaults: 5 rounds, 256^3, 512 x 512. --tsv appends "extra" lines for
 // scripts/bench.sh.) Rendering: both Phong-shaded along -z with a narrow
 // field of view, the RayCaster at its default sampling rate with its
-// empty-space skipping (as a user gets it) and without it (the voxel walk
-// has none); also LabelRenderer smooth for reference. Rounds are interleaved; the best wall time of each case is
+// empty-space skipping (as a user gets it) and without it, the crisp walk
+// with its own; also LabelRenderer smooth for reference. Rounds are interleaved; the best wall time of each case is
 // kept with its process CPU time. Surfaces: labelSurfaces() (no GL) with
 // the default smoothing (sigma 1 voxel) for the whole table, and for each
 // label alone; the ratio is against the most expensive single label.
@@ -64,19 +64,18 @@ int main(int argc, char** argv) {
   cam.eye = {0.0f, 0.0f, half + half / std::tan(glm::radians(cam.fovY * 0.5f))};
   cam.farPlane = 20000.0f;
 
-  Pipeline dvr(intensity, std::make_unique<RayCaster>(), imageSize);
-  dvr.set("camera", cam);
-  dvr.set("mode", "dvr");
-  dvr.set("shading", "phong");
-  dvr.set("transfer_function", "phantom");
-  // The same without empty-space skipping, which the LabelRenderer lacks:
-  // what the voxel walk is up against sample for sample.
-  Pipeline dvrEverySample(intensity, std::make_unique<RayCaster>(), imageSize);
-  dvrEverySample.set("camera", cam);
-  dvrEverySample.set("mode", "dvr");
-  dvrEverySample.set("shading", "phong");
-  dvrEverySample.set("transfer_function", "phantom");
-  dvrEverySample.set("skip_empty_space", false);
+  auto dvrPipeline = [&](bool skipEmptySpace) {
+    Pipeline p(intensity, std::make_unique<RayCaster>(), imageSize);
+    p.set("camera", cam);
+    p.set("mode", "dvr");
+    p.set("shading", "phong");
+    p.set("transfer_function", "phantom");
+    p.set("skip_empty_space", skipEmptySpace);
+    return p;
+  };
+  Pipeline dvr = dvrPipeline(true);
+  // Every sample taken: what a walk without skipping is up against.
+  Pipeline dvrEverySample = dvrPipeline(false);
   Pipeline crisp(labels, std::make_unique<LabelRenderer>(), imageSize);
   crisp.set("camera", cam);
   crisp.set("surface", "crisp");
