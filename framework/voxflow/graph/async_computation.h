@@ -13,7 +13,8 @@
 //   - else, under a deadline (the editor), the work starts on a
 //     BackgroundTask and get() returns no result until it is done: the
 //     processor says so with continueLater(fraction, what) and returns,
-//     its outports keeping what they had. A later get() with another key
+//     its outports keeping what they had (always so in the evaluation
+//     that starts it). A later get() with another key
 //     supersedes it: the work under way is cancelled and the new one starts.
 // The work gets only what the key's preparation copied (settings, shared
 // immutable input), never the processor, a property or GL. An exception of
@@ -52,13 +53,18 @@ class AsyncComputation {
              const std::string& defaultWhat) {
     if (running_ && !same(running_->key, key)) running_.reset();  // superseded: cancelled, its thread gone
     if (!running_ && held_ && same(heldKey_, key)) return {&*held_, false};
+    bool justStarted = false;
     if (!running_) {
       Work work = prepare();
       if (!ctx.deadline) return adopt(key, work(nullptr));
       running_ = std::make_unique<Running>(key, std::move(work));
+      justStarted = true;
     }
     if (!ctx.deadline) running_->task.wait();  // no deadline: this evaluation finishes it
-    if (!running_->task.done()) {
+    // The evaluation that starts the work never adopts it, however fast the
+    // thread is: "working" is then always seen once, and what a frame shows
+    // does not depend on a race with the thread.
+    if (justStarted || !running_->task.done()) {
       const std::string what = running_->task.what();
       return {nullptr, false, running_->task.fraction(), what.empty() ? defaultWhat : what};
     }
