@@ -16,7 +16,9 @@
 // phong, MIP / max. The RayCaster runs without empty-space skipping, which
 // the multi-channel ray caster does not have, so both take every sample.
 // Rounds are interleaved (one frame of every case per round) and the best
-// (lowest) wall time of each case is kept, with its process CPU time.
+// (lowest) wall time of each case is kept, with its process CPU time. Last,
+// the lit frame after a transfer function edit, which makes the
+// multi-channel caster's packed gradient again (no target).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -142,5 +144,25 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("target (issue 23): 4 channels at most 2.5x one channel\n");
+
+  // A transfer function edit while lit: the frame makes the channels'
+  // weighted gradient again (one compute pass over the volume) before it
+  // draws. Reported, no target.
+  select(pairs[0]);
+  // Two functions that differ only in a key's colour, so both pictures take
+  // the same work.
+  const nlohmann::json phantom = multi.renderer->property("transfer_function_0")->toJson();
+  nlohmann::json recoloured = phantom;
+  recoloured.back()["color"][0] = recoloured.back()["color"][0].get<float>() * 0.5f;
+  const auto& caster = static_cast<const MultiChannelRayCaster&>(*multi.renderer);
+  const int packsBefore = caster.gradientPackCount();
+  Timing edited;
+  for (int r = 0; r < rounds; ++r) {
+    multi.set("transfer_function_0", r % 2 == 0 ? recoloured : phantom);
+    measure(edited, [&] { multi.frame(ctx); });
+  }
+  std::printf("over phong, the frame after a transfer function edit (%d gradients made in %d frames): %.1f ms "
+              "wall, %.1f ms cpu\n",
+              caster.gradientPackCount() - packsBefore, rounds, edited.wallMs, edited.cpuMs);
   return 0;
 }

@@ -4,7 +4,7 @@
 # Mesa llvmpipe (workspace_pictures/make_pictures.sh); the two DICOM MR
 # workspaces by the issue-20 branch before the merge (its mean slice gap
 # moves their slices by up to 0.19 of a slice); multichannel-spheres by the
-# issue-23 multi-channel branch that added it. Identical on the machine that
+# commit that lit it from a packed gradient (issue 23). Identical on the machine that
 # made them; compare_pictures.py allows 1 of 255 per channel so that another
 # CPU's llvmpipe code generation cannot fail the check, and prints how many
 # pixels differ at all. A workspace whose real data is not fetched is

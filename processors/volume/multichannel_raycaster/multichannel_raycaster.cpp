@@ -1,13 +1,16 @@
 #include "volume/multichannel_raycaster/multichannel_raycaster.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "volume/gradient_pack.h"
 #include "volume/ray_setup.h"
 #include "volume/transfer_table.h"
+#include "voxflow/gl/errors.h"
 #include "voxflow/gl/shader_file.h"
 #include "voxflow/gl/shader_sources.h"
 #include "voxflow/gl/volume_textures.h"
@@ -82,7 +85,8 @@ MultiChannelRayCaster::MultiChannelRayCaster()
       "for it, so the brightness stays the same.",
       "samples per voxel");
   shading_.document(
-      "Lighting of over and sum (max is never shaded), each channel by its own gradient: phong: a headlight; tone: "
+      "Lighting of over and sum (max is never shaded), by the channels' gradients each weighted by its opacity: "
+      "phong: a headlight; tone: "
       "Gooch cool-to-warm; none: unlit colours.");
   camera_.document(
       "The view: eye, centre and up in world mm, vertical field of view in degrees, near and far planes. Mouse drags "
@@ -136,6 +140,10 @@ void MultiChannelRayCaster::initializeResources(EvaluationContext& ctx) {
                               "volume/multichannel_raycaster/multichannel_raycaster.frag", defines);
   ++programBuilds_;
   transferTable_ = gl::Texture();  // its encoding depends on combine
+  // The packing is built for the channel count, and an edited shader file
+  // in VOXFLOW_SHADER_DIR is picked up by the next packing.
+  packProgram_ = gl::Program();
+  litGradient_ = gl::Texture();
 }
 
 void MultiChannelRayCaster::updateTransferTable(float samplingRate) {
@@ -143,6 +151,7 @@ void MultiChannelRayCaster::updateTransferTable(float samplingRate) {
   bool modified = false;
   for (const TransferFunctionProperty& tf : transferFunctions_) modified = modified || tf.isModified();
   if (transferTable_ && !modified && (exact || samplingRate == tableSamplingRate_)) return;
+  if (!transferTable_ || modified) litGradient_ = gl::Texture();  // its weights change with the functions
   const glm::ivec2 size{kTransferTableSize, kMaxChannels};
   if (exact) {
     std::vector<float> texels;
@@ -164,6 +173,41 @@ void MultiChannelRayCaster::updateTransferTable(float samplingRate) {
   transferTable_.setFilter(GL_NEAREST, GL_NEAREST);
   transferTable_.setWrap(GL_CLAMP_TO_EDGE);
   tableSamplingRate_ = samplingRate;
+}
+
+const gl::Texture& MultiChannelRayCaster::litGradient(const std::shared_ptr<const Volume>& volume,
+                                                       const gl::Texture& channels, const gl::ChannelMapping& mapping,
+                                                       glm::vec4 tfScale, glm::vec4 tfOffset) {
+  if (litGradient_ && litGradientVolume_.lock() == volume) return litGradient_;
+  litGradient_ = gl::Texture();
+  // The weights are the functions' opacities as the keys give them (a slab
+  // one voxel thick), whatever the sampling rate: the lighting does not
+  // change with the step.
+  std::vector<float> texels;
+  glm::vec4 shown(0.0f);
+  for (int c = 0; c < kMaxChannels; ++c) {
+    const std::vector<float> row = transfer_table::exactTexels(transferFunctions_[static_cast<std::size_t>(c)].get());
+    for (std::size_t i = 3; i < row.size(); i += 4) shown[c] = std::max(shown[c], row[i] > 0.0f ? 1.0f : 0.0f);
+    texels.insert(texels.end(), row.begin(), row.end());
+  }
+  gl::Texture functions = gl::Texture::create2D(GL_RGBA32F, {kTransferTableSize, kMaxChannels});
+  functions.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
+  functions.setFilter(GL_NEAREST, GL_NEAREST);
+  functions.setWrap(GL_CLAMP_TO_EDGE);
+
+  if (!packProgram_)
+    packProgram_ = gradient_pack::buildProgram(shaderSources(), gradient_pack::Format::Rgba8, programChannels_);
+  functions.bind(1);
+  packProgram_.setSampler("exactFunctions", 1);
+  packProgram_.setUniform("channelScale", mapping.scale);
+  packProgram_.setUniform("channelToTfScale", tfScale);
+  packProgram_.setUniform("channelToTfOffset", tfOffset);
+  packProgram_.setUniform("channelShown", shown);
+  litGradient_ = gradient_pack::pack(packProgram_, gradient_pack::Format::Rgba8, channels, volume->dimensions(),
+                                     volume->modelToWorld(), 1.0f, 0.0f, "MultiChannelRayCaster");
+  litGradientVolume_ = volume;
+  ++gradientPacks_;
+  return litGradient_;
 }
 
 void MultiChannelRayCaster::process(EvaluationContext& ctx) {
@@ -190,19 +234,18 @@ void MultiChannelRayCaster::process(EvaluationContext& ctx) {
   const glm::vec4 tfOffset = mapping.offset * transfer_table::kTableScale + transfer_table::kTableOffset;
 
   const gl::Program& p = program_;
+  if (!combine_.is("max") && !shading_.is("none")) {
+    litGradient(volume, texture, mapping, tfScale, tfOffset).bind(2);  // made first: making it binds units 0 and 1
+    p.setSampler("litGradient", 2);
+  }
   texture.bind(0);
   transferTable_.bind(1);
   p.setSampler("volume", 0);
   p.setSampler("transferFunctions", 1);
   p.setUniform("channelToTfScale", tfScale);
   p.setUniform("channelToTfOffset", tfOffset);
-  p.setUniform("channelToValueScale", mapping.scale);
   ray_setup::setCameraUniforms(p, camera, size, modelToWorld, range);
   p.setUniform("stepLength", step);
-  p.setUniform("voxelModel", 1.0f / glm::vec3(dims));
-  p.setUniform("gradientToWorld", ray_setup::gradientToWorldMatrix(modelToWorld, dims));
-  p.setUniform("gradientReference",
-               ray_setup::kGradientReferencePerVoxel / ray_setup::stepLength(modelToWorld, dims, 1.0f));
   p.setUniform("depthThreshold", depthThreshold_.get());
   p.setUniform("earlyTermination", earlyTermination_.get());
 

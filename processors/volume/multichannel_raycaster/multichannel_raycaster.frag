@@ -4,7 +4,10 @@
 // mode computes). Drawn by a FullscreenPass.
 //
 // Defines: one of COMBINE_OVER, COMBINE_SUM, COMBINE_MAX; one of
-// SHADING_PHONG, SHADING_TONE, SHADING_NONE; CHANNELS = 2, 3 or 4. The
+// SHADING_PHONG, SHADING_TONE, SHADING_NONE; CHANNELS = 2, 3 or 4.
+// Lit (over, sum), a sample's combined colour is shaded once, by the
+// channels' opacity-weighted gradient packed per voxel (gradient_pack.h):
+// one more fetch a sample. The
 // per-channel loops run to CHANNELS, a constant, so they unroll and an
 // absent channel costs nothing (llvmpipe executes both sides of a branch).
 //
@@ -20,18 +23,18 @@ layout(location = 1) out float outDepth;
 // The volume's channels, component c = channel c, as stored (VolumeTextures::getChannels).
 uniform sampler3D volume;
 // Sampled component -> that channel's transfer table x (its own value
-// range to [0,1], then the table's layout), and -> its normalised value.
+// range to [0,1], then the table's layout).
 uniform vec4 channelToTfScale;
 uniform vec4 channelToTfOffset;
-uniform vec4 channelToValueScale;
 // Row c (y = (c + 0.5) / 4) is channel c's function: rgb colour, a = sqrt of
 // the opacity per step (over, sum) or the opacity as it is (max).
 uniform sampler2D transferFunctions;
 
+// rgb = the channels' weighted world gradient direction times its
+// confidence, * 0.5 + 0.5 (raycaster/pack_volume.glsl); lit variants only.
+uniform sampler3D litGradient;
+
 uniform float stepLength;      // world units between samples
-uniform vec3 voxelModel;       // one voxel in model units (1 / dims)
-uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world gradient
-uniform float gradientReference;  // world gradient magnitude of full shading
 uniform float depthThreshold;
 uniform float earlyTermination;
 
@@ -84,21 +87,12 @@ void main() {
 #else
   vec3 L = headlightDirection();
   vec3 H = normalize(L - ray.dir);
-  vec3 vx = vec3(voxelModel.x, 0.0, 0.0);
-  vec3 vy = vec3(0.0, voxelModel.y, 0.0);
-  vec3 vz = vec3(0.0, 0.0, voxelModel.z);
   vec4 acc = vec4(0.0);
   int depthIndex = -1;
   for (int i = 0; i < last && acc.a < earlyTermination; i += kUnroll) {
     p = p0 + float(i) * dp;
     for (int k = 0; k < kUnroll; ++k) {
       vec4 s = texture(volume, p);
-#if !defined(SHADING_NONE)
-      // Every channel's central differences at once: six fetches a sample.
-      vec4 gx = texture(volume, p + vx) - texture(volume, p - vx);
-      vec4 gy = texture(volume, p + vy) - texture(volume, p - vy);
-      vec4 gz = texture(volume, p + vz) - texture(volume, p - vz);
-#endif
 #if defined(COMBINE_OVER)
       vec3 weighted = vec3(0.0);
       float opacitySum = 0.0;
@@ -110,13 +104,6 @@ void main() {
         vec4 t = classify(c, s[c]);
         float a = t.a * t.a;
         vec3 rgb = t.rgb;
-#if !defined(SHADING_NONE)
-        // n * confidence, as pack_volume.glsl hands shadeSample the RayCaster's.
-        vec3 g = gradientToWorld * (vec3(gx[c], gy[c], gz[c]) * channelToValueScale[c]);
-        float gLength = length(g);
-        vec3 n = gLength > 0.0 ? g * (min(gLength / gradientReference, 1.0) / gLength) : vec3(0.0);
-        rgb = shadeSample(rgb, n, L, H);
-#endif
 #if defined(COMBINE_OVER)
         weighted += rgb * a;
         opacitySum += a;
@@ -125,11 +112,24 @@ void main() {
         emitted += vec4(rgb * a, a);
 #endif
       }
+      // The combined colour (not premultiplied) and opacity of the sample.
 #if defined(COMBINE_OVER)
       float alpha = 1.0 - transparency;
-      vec4 sampleColor = opacitySum > 0.0 ? vec4(weighted * (alpha / opacitySum), alpha) : vec4(0.0);
+      vec3 color = opacitySum > 0.0 ? weighted / opacitySum : vec3(0.0);
 #else
-      vec4 sampleColor = min(emitted, vec4(1.0));
+      float alpha = emitted.a;
+      vec3 color = alpha > 0.0 ? emitted.rgb / alpha : vec3(0.0);
+#endif
+#if !defined(SHADING_NONE)
+      // Shading is linear in the colour but for the highlight, so lighting
+      // the combined colour once equals lighting each channel's by the same
+      // normal, the highlight weighted by the opacity.
+      color = shadeSample(color, texture(litGradient, p).rgb * 2.0 - 1.0, L, H);
+#endif
+#if defined(COMBINE_OVER)
+      vec4 sampleColor = vec4(color * alpha, alpha);
+#else
+      vec4 sampleColor = min(vec4(color * alpha, alpha), vec4(1.0));
 #endif
       sampleColor = i + k < last ? sampleColor : vec4(0.0);
       acc += (1.0 - acc.a) * sampleColor;

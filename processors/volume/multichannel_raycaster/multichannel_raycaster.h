@@ -52,10 +52,10 @@
 //   sampling_rate        float 0.1..16, default 2: samples per voxel along
 //                        the ray (step = smallest voxel side / rate).
 //   shading              option phong | tone | none, default phong (over and
-//                        sum; max is never shaded): each channel's colour is
-//                        lit by its own gradient (central differences of that
-//                        channel, the RayCaster's shading.glsl), before the
-//                        channels combine. Rebuilds the shader.
+//                        sum; max is never shaded): each sample's combined
+//                        colour is lit (the RayCaster's shading.glsl) by one
+//                        normal: the channels' gradients, each weighted by
+//                        its channel's opacity there. Rebuilds the shader.
 //   camera               CameraProperty, default Camera{} (as the RayCaster's;
 //                        mouse events drive its trackball).
 //   depth_threshold      float 0..1, default 0.5: over/sum: the depth of a
@@ -74,11 +74,21 @@
 // GPU resources: the volume's multi-channel texture from ctx.volumeTextures
 // (VolumeTextures::getChannels: RG or RGBA, the voxels exact, one upload per
 // volume shared with every other renderer of it); the per-channel value
-// mapping is applied in the shader. Shading takes six more fetches of that
-// texture per sample (every channel's gradient at once) rather than a packed
-// gradient texture per channel: four derived textures would cost four times
-// the volume's memory. Not done here (the RayCaster has them): empty-space
-// skipping, clipping, geometry input and banded rendering under a deadline.
+// mapping is applied in the shader. Lit, one more texture, made by the
+// RayCaster's packing (gradient_pack.h, pack_volume.glsl with CHANNELS): per
+// voxel the sum of the channels' (Sobel) gradients, each weighted by its
+// channel's opacity at the voxel, as a direction times a confidence, RGBA8:
+// one fetch a sample, made again when the volume or a function changes (not
+// the camera, the sampling rate or combine). One visible channel is thus lit
+// exactly as the RayCaster lights it. Why not each channel by its own
+// gradient: that was six more fetches a sample (central differences of
+// every channel) and four shadings, 6.5x the one-channel frame
+// (docs/performance.md), and packed per channel it would be four textures;
+// and a surface should get one normal, not one per channel that makes it.
+// Lighting is linear in the colour but for the highlight, so where the
+// channels' gradients agree this is what per-channel lighting gives. Not done here (the
+// RayCaster has them): empty-space skipping, clipping, geometry input and
+// banded rendering under a deadline.
 //
 // Needs an OpenGL 4.5 context (ctx.gl); without one the status is the error
 // "MultiChannelRayCaster needs an OpenGL context ...". Render-state changes
@@ -104,6 +114,10 @@
 #include "voxflow/properties/option_property.h"
 #include "voxflow/properties/transfer_function_property.h"
 
+namespace voxflow::gl {
+struct ChannelMapping;
+}
+
 namespace voxflow {
 
 class MultiChannelRayCaster : public Processor {
@@ -115,6 +129,9 @@ class MultiChannelRayCaster : public Processor {
 
   // How many programs were built (for tests: a combine change builds one).
   int programBuildCount() const { return programBuilds_; }
+  // How many times the lit gradient was made (for tests: a transfer
+  // function edit makes it again, a camera or sampling rate change does not).
+  int gradientPackCount() const { return gradientPacks_; }
 
  protected:
   void initializeResources(EvaluationContext& ctx) override;
@@ -125,6 +142,10 @@ class MultiChannelRayCaster : public Processor {
   // The input's channel count, or the error that says why it cannot be drawn.
   static int checkedChannels(const Volume& volume);
   void updateTransferTable(float samplingRate);
+  // The packed, opacity-weighted gradient of the channels (lit over and
+  // sum), made again for another volume or other functions.
+  const gl::Texture& litGradient(const std::shared_ptr<const Volume>& volume, const gl::Texture& channels,
+                                 const gl::ChannelMapping& mapping, glm::vec4 tfScale, glm::vec4 tfOffset);
 
   VolumeInport volumeIn_{"volume", "The volume of 2 to 4 channels to render"};
   ImageOutport imageOut_{"image", "Premultiplied colour and linear depth"};
@@ -153,6 +174,12 @@ class MultiChannelRayCaster : public Processor {
   // and sum, RGBA32F as the functions give them for max.
   gl::Texture transferTable_;
   float tableSamplingRate_ = 0.0f;
+  // Lit: the channels' weighted gradient (made by packProgram_) for
+  // litGradientVolume_.
+  gl::Program packProgram_;
+  gl::Texture litGradient_;
+  std::weak_ptr<const Volume> litGradientVolume_;
+  int gradientPacks_ = 0;
 };
 
 }  // namespace voxflow

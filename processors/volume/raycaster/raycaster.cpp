@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "volume/gradient_pack.h"
 #include "volume/ray_setup.h"
 #include "volume/transfer_table.h"
 #include "voxflow/data/empty_space.h"
@@ -27,7 +28,6 @@ namespace {
 // The transfer function's table: volume/transfer_table.h.
 using transfer_table::kTransferTableSize;
 constexpr glm::ivec2 kDefaultSize{512, 512};
-using ray_setup::kGradientReferencePerVoxel;
 
 gl::ShaderSources shaderSources() { return gl::ShaderSources(generated::standardProcessorShaders()); }
 
@@ -157,38 +157,13 @@ const gl::Texture& RayCaster::packedTexture(EvaluationContext& ctx, const std::s
   // Shared through the volume texture cache: every RayCaster on this volume
   // (a split view's two, a motion composite's seven) uses one copy.
   return ctx.volumeTextures->derived(volume, "volume/raycaster/packed", [&](const gl::Texture& source) {
-    gl::discardPendingErrors();  // the check below blames only the packing
     const bool rgba8 = isPackedAsRgba8(*volume);
+    const auto format = rgba8 ? gradient_pack::Format::Rgba8 : gradient_pack::Format::Rgba16;
     gl::Program& program = rgba8 ? packProgram8_ : packProgram16_;
-    if (!program)
-      program = gl::buildComputeProgram(shaderSources(), "volume/raycaster/pack_volume.glsl",
-                                        {rgba8 ? "PACK_RGBA8" : "PACK_RGBA16"});
-    const glm::ivec3 dims = volume->dimensions();
-    const GLenum format = rgba8 ? GL_RGBA8 : GL_RGBA16;
-    gl::Texture packed = gl::Texture::create3D(format, dims);
-    packed.setFilter(GL_LINEAR, GL_LINEAR);
-    packed.setWrap(GL_CLAMP_TO_EDGE);
-
+    if (!program) program = gradient_pack::buildProgram(shaderSources(), format);
     const gl::ValueMapping mapping = gl::VolumeTextures::valueMapping(*volume);
-    const glm::mat4 m = volume->modelToWorld();
-    const glm::mat3 gradientToWorld = gradientToWorldMatrix(m, dims);
-    const float voxel = stepLength(m, dims, 1.0f);
-    source.bind(0);
-    program.setSampler("volume", 0);
-    program.setUniform("valueScale", mapping.scale);
-    program.setUniform("valueOffset", mapping.offset);
-    program.setUniform("dims", dims);
-    program.setUniform("gradientToWorld", gradientToWorld);
-    program.setUniform("gradientReference", kGradientReferencePerVoxel / voxel);
-    program.setUniform("packedImage", 0);
-    glBindImageTexture(0, packed.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
-    program.use();
-    constexpr int kSlicesPerGroup = 16;  // kChunk in pack_volume.glsl
-    glDispatchCompute(static_cast<GLuint>((dims.x + 7) / 8), static_cast<GLuint>((dims.y + 7) / 8),
-                      static_cast<GLuint>((dims.z + kSlicesPerGroup - 1) / kSlicesPerGroup));
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
-    gl::throwOnError("RayCaster: deriving the packed volume texture");
+    gl::Texture packed = gradient_pack::pack(program, format, source, volume->dimensions(), volume->modelToWorld(),
+                                             mapping.scale, mapping.offset, "RayCaster");
     ++packs_;
     return packed;
   });

@@ -341,6 +341,60 @@ TEST_F(MultiChannel, OverOfOneChannelIsTheRayCastersUnshadedDvrOfIt) {
   EXPECT_GT(visible, 150);
 }
 
+// Lit, one visible channel: the other channels' functions are transparent,
+// so their gradients weigh nothing and the packed normal is the channel's
+// own, taken as the RayCaster takes it: the same picture.
+TEST_F(MultiChannel, LitOverOfOneChannelIsTheRayCastersPhongDvrOfIt) {
+  const auto volume = spheres();
+  const nlohmann::json tf = step({0.9f, 0.6f, 0.3f}, 0.4f, 0.2f);
+  buildMulti(volume);
+  onlyChannel(1, tf);
+  auto multi = renderMulti();
+  buildSingle(pickChannels(*volume, {1}));
+  set(single_, "mode", "dvr");
+  set(single_, "skip_empty_space", false);
+  set(single_, "transfer_function", tf);
+  auto single = renderSingle();
+  ASSERT_TRUE(multi && single);
+  double worst = 0.0, sum = 0.0;
+  int visible = 0;
+  for (int y = 0; y < kImage; ++y)
+    for (int x = 0; x < kImage; ++x) {
+      if (single->color(x, y).a <= 0.5f) continue;
+      ++visible;
+      for (int k = 0; k < 3; ++k) {
+        const double d = std::abs(multi->color(x, y)[k] - single->color(x, y)[k]);
+        worst = std::max(worst, d);
+        sum += d;
+      }
+    }
+  std::printf("lit over vs RayCaster phong: worst %.1f/255, mean %.2f/255 over %d pixels\n", worst * 255.0,
+              sum / (3.0 * visible) * 255.0, visible);
+  EXPECT_LE(worst, 1.0 / 255.0);
+  EXPECT_GT(visible, 150);
+}
+
+TEST_F(MultiChannel, AFunctionEditMakesTheLitGradientAgainACameraOrRateChangeDoesNot) {
+  const auto volume = spheres();
+  buildMulti(volume);
+  auto first = renderMulti();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(multi_->gradientPackCount(), 1);
+  set(multi_, "sampling_rate", 2.5f);
+  set(multi_, "camera", axialCamera(2500.0f, kView));
+  renderMulti();
+  EXPECT_EQ(multi_->gradientPackCount(), 1);
+  set(multi_, "combine", "sum");
+  renderMulti();
+  EXPECT_EQ(multi_->gradientPackCount(), 2) << "a combine change rebuilds the programs, and the packing with them";
+  set(multi_, "transfer_function_1", transparent());
+  renderMulti();
+  EXPECT_EQ(multi_->gradientPackCount(), 3);
+  set(multi_, "shading", "none");
+  renderMulti();
+  EXPECT_EQ(multi_->gradientPackCount(), 3) << "unlit needs no gradient";
+}
+
 TEST_F(MultiChannel, EachChannelIsClassifiedOverItsOwnRange) {
   // Channel 1 peaks at 120 of the volume's 0..255: over its own range its
   // sphere's inside is 1.0, so a step at 0.9 shows it; over the union range
