@@ -74,9 +74,11 @@ class SortLastComposite : public Processor {
     const auto image = in_.data();
     if (!image) throw std::runtime_error("no image");
     const auto* mode = static_cast<const OptionProperty*>(raycaster_->property("mode"));
-    const sortlast::CompositeOp op = mode->is("iso")   ? sortlast::CompositeOp::NearestDepth
-                                     : mode->is("mip") ? sortlast::CompositeOp::Max
-                                                       : sortlast::CompositeOp::Over;
+    // MIP by the ray's maximum, MinIP by the maximum of the negated values
+    // (RayCaster::regionKeys), the others by depth.
+    const sortlast::CompositeOp op = mode->is("iso")         ? sortlast::CompositeOp::NearestDepth
+                                     : raycaster_->hasRegionKeys() ? sortlast::CompositeOp::Max
+                                                                   : sortlast::CompositeOp::Over;
     const Camera camera = static_cast<const CameraProperty*>(raycaster_->property("camera"))->get();
     const glm::vec3 eyeModel = glm::vec3(glm::inverse(frame_->modelToWorld) * glm::vec4(camera.eye, 1.0f));
     const glm::vec3 eyeVoxel = eyeModel * glm::vec3(frame_->partition.dims);

@@ -11,8 +11,8 @@
 // the ranks' pictures over MPI (binary swap, in visibility order from the
 // camera), so that on rank 0 the processors after the ray caster (cross-hair,
 // edges, legends) see the picture of the whole volume; rank 0 writes the PNGs.
-// DVR by "over", isosurfaces by depth, MIP by the ray's maximum
-// (RayCaster::regionKeys).
+// DVR by "over", isosurfaces by depth, MIP by the ray's maximum and MinIP
+// by its minimum (RayCaster::regionKeys).
 #include <optional>
 #include <string>
 

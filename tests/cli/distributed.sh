@@ -1,5 +1,5 @@
 # `mpirun -np N voxflow render --distributed`: the picture of 2, 3 and 4
-# ranks against the single-process render (MIP identical, DVR and
+# ranks against the single-process render (MIP and MinIP identical, DVR and
 # isosurface within 2/255), and the seam without ghost layers (so the check
 # can fail). Skipped (77) without mpirun, in a voxflow built without MPI and
 # under AddressSanitizer.
@@ -60,6 +60,57 @@ for n in 2 3 4; do
   expect 0 "MIP over $n ranks" -- mpi -np "$n" "$VOXFLOW" render "$SRC/workspaces/mip.json" --distributed --out "$TMP/mip$n" --size 40x40
   if within 0 "$TMP/mip1/canvas.png" "$TMP/mip$n/canvas.png"; then echo "ok: $n ranks: MIP identical"
   else echo "FAIL: $n ranks: the MIP differs"; failures=$((failures + 1)); fi
+done
+# MinIP composites by the ray's minimum. Air around a phantom would make
+# every minimum 0, so the volume is written here: bright tissue (200) with
+# a darker tube (110) along z crossing the first cut (x = 24 of 48) and a
+# dark sphere (60) in one half, and one voxel of 0 in a corner (the data
+# range 0..200): through the white ramp the tissue shows at alpha 255, the
+# tube at 140, the sphere at 76.
+python3 - "$TMP/dark.nrrd" <<'PYEOF'
+import sys
+n = 48
+voxels = bytearray([200]) * (n * n * n)
+for z in range(n):
+    for y in range(n):
+        for x in range(n):
+            tube = (x - 24) ** 2 + (y - 30) ** 2 < 25
+            sphere = (x - 12) ** 2 + (y - 14) ** 2 + (z - 24) ** 2 < 49
+            if tube or sphere:
+                voxels[(z * n + y) * n + x] = 110 if tube else 60
+voxels[0] = 0
+header = ("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nencoding: raw\n"
+          "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n\n") % (n, n, n)
+open(sys.argv[1], "wb").write(header.encode() + bytes(voxels))
+PYEOF
+cat >"$TMP/minip.json" <<JSON
+{"format": "voxflow-workspace", "version": 2,
+ "processors": [
+  {"id": "source", "type": "VolumeSource", "properties": {"source": "file", "file": "$TMP/dark.nrrd"}},
+  {"id": "raycaster", "type": "RayCaster", "properties": {"mode": "minip",
+     "transfer_function": [{"pos": 0, "color": [1, 1, 1, 0]}, {"pos": 1, "color": [1, 1, 1, 1]}],
+     "camera": {"eye": [40, 60, 300], "center": [0, 0, 0], "up": [0, 1, 0], "fov": 20}}},
+  {"id": "canvas", "type": "Canvas", "properties": {"size": [40, 40]}}],
+ "connections": [["source.volume", "raycaster.volume"], ["raycaster.image", "canvas.image"]]}
+JSON
+expect 0 "single-process MinIP" -- "$VOXFLOW" render "$TMP/minip.json" --out "$TMP/minip1"
+python3 - "$SRC/tests/cli" "$TMP/minip1/canvas.png" <<'PYEOF' && echo "ok: the MinIP shows the tissue, the tube and the sphere" || failures=$((failures + 1))
+import sys
+sys.path.insert(0, sys.argv[1])
+from png_pixels import read_png
+alphas = [px[3] for row in read_png(sys.argv[2]) for px in row]
+tissue = sum(1 for a in alphas if a >= 253)
+tube = sum(1 for a in alphas if 136 <= a <= 144)
+sphere = sum(1 for a in alphas if 72 <= a <= 80)
+print(f"  MinIP: {tissue} tissue, {tube} tube, {sphere} sphere pixels")
+if tissue < 100 or tube < 10 or sphere < 10:
+    print("FAIL: the MinIP does not show the tissue, the tube and the sphere")
+    sys.exit(1)
+PYEOF
+for n in 2 3; do
+  expect 0 "MinIP over $n ranks" -- mpi -np "$n" "$VOXFLOW" render "$TMP/minip.json" --distributed --out "$TMP/minip$n"
+  if within 0 "$TMP/minip1/canvas.png" "$TMP/minip$n/canvas.png"; then echo "ok: $n ranks: MinIP identical"
+  else echo "FAIL: $n ranks: the MinIP differs"; failures=$((failures + 1)); fi
 done
 expect 2 "--ghost without --distributed" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --ghost 1 --out "$TMP/x"
 finish

@@ -58,7 +58,8 @@ RayCaster::RayCaster() : Processor(processorInfo) {
   mode_.document(
       "dvr: front-to-back compositing of the transfer function's colours, depth where the opacity reaches "
       "dvr_depth_threshold; mip: the largest value along each ray through the transfer function, depth of that "
-      "maximum; iso: an opaque shaded surface at iso_value, depth of the hit.");
+      "maximum; minip: the smallest value (airways in lung CT), likewise; iso: an opaque shaded surface at "
+      "iso_value, depth of the hit.");
   transferFunction_.document(
       "Maps the normalised value (the volume's data range to [0,1]) to colour and opacity. dvr: a key's alpha is the "
       "opacity of a slab one voxel thick, corrected for the step so that the picture does not change with "
@@ -126,7 +127,10 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   requireGl(ctx);
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
   std::vector<std::string> defines;
-  defines.push_back(mode_.is("mip") ? "MODE_MIP" : mode_.is("iso") ? "MODE_ISO" : "MODE_DVR");
+  defines.push_back(mode_.is("mip")     ? "MODE_MIP"
+                    : mode_.is("minip") ? "MODE_MINIP"
+                    : mode_.is("iso")   ? "MODE_ISO"
+                                        : "MODE_DVR");
   defines.push_back(shading_.is("tone") ? "SHADING_TONE" : shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG");
   programClips_ = clipEnabled_.get() || clipIn_.data() != nullptr;
   programGeometry_ = geometryIn_.data() != nullptr;
@@ -135,7 +139,8 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   programPacked_ = mode_.is("dvr") && !shading_.is("none");
   // A MIP highlight shows the first visible sample in the slab, whatever the
   // maximum: no brick may be skipped for it.
-  programSkips_ = skipEmptySpace_.get() && !(mode_.is("mip") && planeHighlight_.get());
+  // MinIP takes every sample (raycaster.h, MINIP).
+  programSkips_ = skipEmptySpace_.get() && !(mode_.is("mip") && planeHighlight_.get()) && !mode_.is("minip");
   if (programPacked_) defines.push_back("PACKED");
   if (programSkips_) defines.push_back("SKIP");
   if (programClips_) defines.push_back("CLIP");
@@ -303,6 +308,8 @@ bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
   return false;
 }
 
+bool RayCaster::hasRegionKeys() const { return mode_.is("mip") || mode_.is("minip"); }
+
 void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox) {
   if (modelBox == region_) return;
   region_ = modelBox;
@@ -417,7 +424,7 @@ void RayCaster::process(EvaluationContext& ctx) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
-  const bool keyed = region_ && mode_.is("mip");
+  const bool keyed = region_ && hasRegionKeys();
   if (keyed) {
     // One draw into the target's colour and depth and the key (a region's
     // picture is one part of a sort-last frame: never in bands).

@@ -1,7 +1,7 @@
 // raycaster/raycaster.frag: one ray per pixel through the volume (see
 // raycaster.h for what each mode computes). Drawn by a FullscreenPass.
 //
-// Defines: exactly one of MODE_DVR, MODE_MIP, MODE_ISO; one of SHADING_PHONG,
+// Defines: exactly one of MODE_DVR, MODE_MIP, MODE_MINIP, MODE_ISO; one of SHADING_PHONG,
 // SHADING_TONE, SHADING_NONE; optionally PACKED (DVR with shading: samples
 // come from the packed value + gradient texture, else from the volume's own
 // texture), SKIP (empty-space skipping), CLIP, HIGHLIGHT, GEOMETRY and
@@ -19,9 +19,18 @@
 in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outDepth;
+#if defined(MODE_MINIP)
+// The minimum intensity projection is the maximum one of the negated
+// values: one loop for both, and sort-last composites both by the maximum.
+#define MODE_MIP
+const float kExtremumSign = -1.0;
+#else
+const float kExtremumSign = 1.0;
+#endif
 #if defined(REGION) && defined(MODE_MIP)
-// Sort-last MIP: the ray's maximum (raw), the key the ranks composite by;
-// minus infinity where this region took no sample.
+// Sort-last MIP: the ray's maximum (raw; MinIP: of the negated raw values),
+// the key the ranks composite by; minus infinity where this region took no
+// sample.
 layout(location = 2) out float outKey;
 #endif
 
@@ -284,12 +293,12 @@ void main() {
     }
 #endif
     for (int k = 0; k < kUnroll; ++k) {
-      float a = texture(volume, p).r;
+      float a = kExtremumSign * texture(volume, p).r;
       bool greater = a > m && i + k < last;
       m = greater ? a : m;
       maxIndex = greater ? i + k : maxIndex;
 #if defined(HIGHLIGHT)
-      float visible = texture(transferFunction, vec2(a * rawToTf.x + rawToTf.y, 0.5)).a;
+      float visible = texture(transferFunction, vec2(kExtremumSign * a * rawToTf.x + rawToTf.y, 0.5)).a;
       bool cut = cutIndex < 0 && i + k < last && abs(planeDistance) < highlightHalfThickness && visible > 0.0;
       cutIndex = cut ? i + k : cutIndex;
       planeDistance += planeStep;
@@ -297,7 +306,7 @@ void main() {
       p += dp;
     }
   }
-  vec4 c = maxIndex >= 0 ? texture(transferFunction, vec2(m * rawToTf.x + rawToTf.y, 0.5)) : vec4(0.0);
+  vec4 c = maxIndex >= 0 ? texture(transferFunction, vec2(kExtremumSign * m * rawToTf.x + rawToTf.y, 0.5)) : vec4(0.0);
   float alpha = c.a;
   outColor = vec4(c.rgb * alpha, alpha);
   outDepth = alpha > 0.0 ? normalizedDepth(tEnter + (float(maxIndex) + 0.5) * stepLength) : 1.0;

@@ -1,7 +1,7 @@
 #pragma once
 // RayCaster: renders a volume by casting one ray per pixel through it, as
-// direct volume rendering (DVR), maximum intensity projection (MIP) or a
-// shaded isosurface, with colour AND depth, so that the depth techniques
+// direct volume rendering (DVR), maximum or minimum intensity projection
+// (MIP, MinIP) or a shaded isosurface, with colour AND depth, so that the depth techniques
 // downstream (edges, compositing, cross-hair) can read where things are.
 //
 // Inports:
@@ -26,7 +26,7 @@
 //                       transparent: colour (0,0,0,0), depth exactly 1.
 //
 // Properties (ids are a contract: workspaces and other processors use them):
-//   mode                 option dvr | mip | iso, default dvr. Changing it
+//   mode                 option dvr | mip | minip | iso, default dvr. Changing it
 //                        rebuilds the shader (a #define variant).
 //   transfer_function    TransferFunctionProperty, default preset "phantom".
 //                        Maps the normalised value (the volume's value range
@@ -94,6 +94,12 @@
 //        structures opaque. Depth = depth of the (first) maximum; alpha 0
 //        (TF(m) transparent) gives depth 1. With plane_highlight, the first
 //        visible sample in the highlight slab wins: highlight colour, its depth.
+//   MINIP as MIP with the minimum (the first along the ray): airways and
+//        other dark structures in bright tissue (lung CT, usually with a
+//        clip plane or a thin region). Computed as the MIP of the negated
+//        values, one loop for both. Every sample is taken (no empty-space
+//        skipping: a brick transparent under the function may hold the
+//        minimum that makes the pixel transparent).
 //   ISO  first sample at or above iso_value, refined by bisection between
 //        it and the sample before (8 halvings) on the original texture;
 //        shaded from a Sobel-style gradient (central differences smoothed
@@ -101,7 +107,7 @@
 //        hit. A ray that starts inside the surface (camera inside, or a clip
 //        plane through the object) hits at its start: a cap, lit as facing
 //        the viewer (or by the clip plane's normal).
-// MIP and ISO samples lie at t = entry + (i + 0.5) * step (one sample per
+// MIP, MinIP and ISO samples lie at t = entry + (i + 0.5) * step (one sample per
 // voxel from an axis-aligned face falls on voxel centres).
 //
 // Geometry: the volume's model space is the unit cube, placed in the world
@@ -169,7 +175,7 @@
 // is the same either way, so the picture equals the one-draw render.
 //
 // Shader files: raycaster/raycaster.frag (the ray march, with the defines
-// MODE_DVR|MODE_MIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
+// MODE_DVR|MODE_MIP|MODE_MINIP|MODE_ISO, SHADING_PHONG|SHADING_TONE|SHADING_NONE, CLIP,
 // HIGHLIGHT, GEOMETRY, REGION), raycaster/shading.glsl (included),
 // ray_setup.glsl (included: the eye ray), raycaster/pack_volume.glsl (the
 // compute shader that packs the volume).
@@ -224,8 +230,12 @@ class RayCaster : public Processor {
   void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox);
   // With a region in MIP mode: each pixel's maximum (raw sample units, rows
   // top to bottom, minus infinity where the region took no sample) of the
-  // last picture, the key that MIP pictures of regions composite by.
+  // last picture, the key that MIP pictures of regions composite by. In
+  // MinIP mode the maximum of the negated raw values (minus the minimum),
+  // so that MinIP pictures composite by the same maximum.
   const std::vector<float>& regionKeys() const { return regionKeys_; }
+  // Whether the mode gives regionKeys (mip, minip).
+  bool hasRegionKeys() const;
 
   // The pieces of a ray's setup shared by the shader and the tests (they
   // are ray_setup.h's, which the MultiChannelRayCaster uses too).
@@ -259,7 +269,7 @@ class RayCaster : public Processor {
 
   OptionProperty mode_{"mode", "Mode",
                        {{"dvr", "Direct volume rendering"}, {"mip", "Maximum intensity projection"},
-                        {"iso", "Isosurface"}},
+                        {"minip", "Minimum intensity projection"}, {"iso", "Isosurface"}},
                        "dvr", InvalidationLevel::InvalidResources};
   TransferFunctionProperty transferFunction_{"transfer_function", "Transfer function",
                                              TransferFunction::preset("phantom")};
