@@ -19,6 +19,13 @@
 
 namespace voxflow::cli {
 
+std::optional<Compositing> compositingFromName(std::string_view name) {
+  if (name == "binary-swap") return Compositing::BinarySwap;
+  if (name == "radix-k") return Compositing::RadixK;
+  if (name == "direct-send") return Compositing::DirectSend;
+  return std::nullopt;
+}
+
 #if defined(VOXFLOW_WITH_MPI)
 namespace {
 
@@ -62,7 +69,7 @@ class KeepBrick : public Processor {
 class SortLastComposite : public Processor {
  public:
   static inline const ProcessorInfo processorInfo{"SortLastComposite", "Sort-last composite", "Distributed",
-                                                  "Composites the ranks' pictures over MPI (binary swap)."};
+                                                  "Composites the ranks' pictures over MPI (binary swap, radix-k or direct send)."};
   SortLastComposite(DistributedRender setup, RayCaster* raycaster, std::shared_ptr<Frame> frame)
       : Processor(processorInfo), setup_(setup), raycaster_(raycaster), frame_(std::move(frame)) {
     addPort(in_);
@@ -82,7 +89,10 @@ class SortLastComposite : public Processor {
     const Camera camera = static_cast<const CameraProperty*>(raycaster_->property("camera"))->get();
     const glm::vec3 eyeModel = glm::vec3(glm::inverse(frame_->modelToWorld) * glm::vec4(camera.eye, 1.0f));
     const glm::vec3 eyeVoxel = eyeModel * glm::vec3(frame_->partition.dims);
-    const auto plan = sortlast::planBinarySwap(frame_->partition, eyeVoxel, image->size());
+    const auto plan = setup_.compositing == Compositing::RadixK ? sortlast::planRadixK(frame_->partition, eyeVoxel, image->size())
+                      : setup_.compositing == Compositing::DirectSend
+                          ? sortlast::planDirectSend(setup_.ranks, image->size(), sortlast::frontToBack(frame_->partition, eyeVoxel))
+                          : sortlast::planBinarySwap(frame_->partition, eyeVoxel, image->size());
     sortlast::Layer layer(image->size(), op);
     layer.color = image->colors();
     // MIP composites by the ray's maximum, the others by depth.

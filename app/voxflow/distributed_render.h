@@ -8,13 +8,15 @@
 // KeepBrick splits the volume among the ranks (sortlast/kd_partition.h),
 // keeps this rank's brick and ghost layers (a reader that reads the whole)
 // and sets the RayCaster's region to the brick; SortLastComposite composites
-// the ranks' pictures over MPI (binary swap, in visibility order from the
+// the ranks' pictures over MPI (binary swap, radix-k or direct send:
+// --compositing; in visibility order from the
 // camera), so that on rank 0 the processors after the ray caster (cross-hair,
 // edges, legends) see the picture of the whole volume; rank 0 writes the PNGs.
 // DVR by "over", isosurfaces by depth, MIP by the ray's maximum and MinIP
 // by its minimum (RayCaster::regionKeys).
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace voxflow {
 class Network;
@@ -22,10 +24,16 @@ class Network;
 
 namespace voxflow::cli {
 
+// The compositing schedule (sortlast/composite_schedule.h).
+enum class Compositing { BinarySwap, RadixK, DirectSend };
+// "binary-swap", "radix-k", "direct-send"; nullopt for anything else.
+std::optional<Compositing> compositingFromName(std::string_view name);
+
 struct DistributedRender {
   int rank = 0;
   int ranks = 1;
   int ghost = 2;  // sortlast::kGhostForGradients
+  Compositing compositing = Compositing::BinarySwap;
 };
 
 // Whether this voxflow was built with MPI.

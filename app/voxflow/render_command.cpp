@@ -38,13 +38,17 @@ printing each path. DIR defaults to the current folder and is created if needed.
                          the pictures are composited; rank 0 writes the PNGs
                          (a voxflow built with MPI; docs/scale.md)
   --ghost N              with --distributed: ghost layers around each brick (default 2)
+  --compositing M        with --distributed: how the ranks composite: binary-swap
+                         (default), radix-k (two levels of the k-d tree a round:
+                         half the rounds) or direct-send (one round, N (N - 1)
+                         messages)
 )";
 
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
   auto options = parseOptions(args, {"--plugin", "--python", "--out", "--size", "--set", "--frame", "--ghost",
-                                     "--inputs-within"},
+                                     "--compositing", "--inputs-within"},
                               {"--distributed"});
   if (options.help) {
     std::cout << kHelp;
@@ -62,6 +66,11 @@ int renderCommand(const std::vector<std::string>& args) {
     if (r.ec != std::errc() || r.ptr != ghostText->data() + ghostText->size() || ghost < 0 || ghost > 8)
       throw UsageError("--ghost expects a number of voxel layers from 0 to 8, got '" + *ghostText + "'");
   }
+  const auto compositingText = options.value("--compositing");
+  if (compositingText && !distributed) throw UsageError("--compositing goes with --distributed");
+  const auto compositing = compositingText ? compositingFromName(*compositingText) : Compositing::BinarySwap;
+  if (!compositing)
+    throw UsageError("--compositing expects binary-swap, radix-k or direct-send, got '" + *compositingText + "'");
   std::optional<int> frame;
   if (auto it = options.values.find("--frame"); it != options.values.end()) {
     int n = -1;
@@ -101,7 +110,7 @@ int renderCommand(const std::vector<std::string>& args) {
   // Progress on a terminal only, redrawn in place; nothing in a pipe or a log.
   job.showProgress = isatty(STDERR_FILENO) && !mpi;
   if (mpi) {
-    const DistributedRender setup{mpi->rank(), mpi->ranks(), ghost};
+    const DistributedRender setup{mpi->rank(), mpi->ranks(), ghost, *compositing};
     job.rewire = [setup](Network& net) { return rewireForSortLast(net, setup); };
     job.writeOutputs = mpi->rank() == 0;
   }

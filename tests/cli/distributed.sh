@@ -42,6 +42,13 @@ for n in 2 3 4; do
   if within 2 "$TMP/one/canvas.png" "$TMP/dvr$n/canvas.png"; then echo "ok: $n ranks: DVR within 2/255"
   else echo "FAIL: $n ranks: DVR differs by more than 2/255"; failures=$((failures + 1)); fi
 done
+# The other schedules: radix-k (4 ranks: one round of four) and direct send.
+for m in radix-k direct-send; do
+  expect 0 "DVR over 4 ranks, $m" -- mpi -np 4 "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --compositing "$m" --out "$TMP/dvr-$m" "${DVR[@]}"
+  if within 2 "$TMP/one/canvas.png" "$TMP/dvr-$m/canvas.png"; then echo "ok: 4 ranks, $m: DVR within 2/255"
+  else echo "FAIL: 4 ranks, $m: DVR differs by more than 2/255"; failures=$((failures + 1)); fi
+done
+expect 2 "an unknown --compositing" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --compositing ring --out "$TMP/x"
 # The seam: at 64x64 pixels the first cut (x = 80 of 160 voxels) crosses lit heart.
 SEAM=(--size 64x64 --set raycaster.early_termination=1)
 expect 0 "single-process DVR at 64x64" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --out "$TMP/one64" "${SEAM[@]}"
@@ -61,6 +68,9 @@ for n in 2 3 4; do
   if within 0 "$TMP/mip1/canvas.png" "$TMP/mip$n/canvas.png"; then echo "ok: $n ranks: MIP identical"
   else echo "FAIL: $n ranks: the MIP differs"; failures=$((failures + 1)); fi
 done
+expect 0 "MIP over 3 ranks, radix-k" -- mpi -np 3 "$VOXFLOW" render "$SRC/workspaces/mip.json" --distributed --compositing radix-k --out "$TMP/mip-radix" --size 40x40
+if within 0 "$TMP/mip1/canvas.png" "$TMP/mip-radix/canvas.png"; then echo "ok: 3 ranks, radix-k: MIP identical"
+else echo "FAIL: 3 ranks, radix-k: the MIP differs"; failures=$((failures + 1)); fi
 # MinIP composites by the ray's minimum. Air around a phantom would make
 # every minimum 0, so the volume is written here: bright tissue (200) with
 # a darker tube (110) along z crossing the first cut (x = 24 of 48) and a

@@ -139,7 +139,7 @@ Layer reference(const std::vector<Layer>& layers, const std::vector<int>& order,
 
 }  // namespace
 
-TEST(SortLastCompositing, DirectSendAndBinarySwapEqualCompositingInOrder) {
+TEST(SortLastCompositing, DirectSendBinarySwapAndRadixKEqualCompositingInOrder) {
   const glm::ivec2 size(23, 17);  // odd, so the halves are uneven
   std::mt19937 random(11);
   const auto dirs = directions26();
@@ -154,8 +154,22 @@ TEST(SortLastCompositing, DirectSendAndBinarySwapEqualCompositingInOrder) {
         SCOPED_TRACE("op " + std::to_string(static_cast<int>(op)) + ", " + std::to_string(n) + " ranks");
         EXPECT_LT(largestDifference(runPlan(planDirectSend(n, size, order), layers, op), expected), 1e-5f);
         EXPECT_LT(largestDifference(runPlan(planBinarySwap(p, eye, size), layers, op), expected), 1e-5f);
+        EXPECT_LT(largestDifference(runPlan(planRadixK(p, eye, size), layers, op), expected), 1e-5f);
       }
     }
+}
+
+TEST(SortLastCompositing, RadixKTakesHalfTheRoundsOfBinarySwapAndEndsWithAPartEach) {
+  for (int n : {4, 8, 16}) {
+    const KdPartition p = partitionVolume({32, 32, 32}, n);
+    const glm::vec3 eye(16, -80, 16);
+    const CompositePlan swap = planBinarySwap(p, eye, {64, 48});
+    const CompositePlan radix = planRadixK(p, eye, {64, 48});
+    EXPECT_EQ(radix.rounds.size(), (swap.rounds.size() + 1) / 2) << n << " ranks";
+    long long pixels = 0;
+    for (const Rect& r : radix.finalRegion) pixels += static_cast<long long>((r.hi - r.lo).x) * (r.hi - r.lo).y;
+    EXPECT_EQ(pixels, 64 * 48) << n << " ranks: the final parts tile the image";
+  }
 }
 
 TEST(SortLastCompositing, OverInTheWrongOrderIsNotTheSamePicture) {

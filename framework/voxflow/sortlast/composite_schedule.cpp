@@ -1,6 +1,7 @@
 #include "voxflow/sortlast/composite_schedule.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -67,6 +68,103 @@ struct SwapBuilder {
   }
 };
 
+// Radix-k with k = 4 where the tree allows: a node with two binary levels
+// below it merges its four grandchild groups in one round (each rank of a
+// quadruple owns a quarter of what the four hold and gets it from the three
+// others), a node with an odd number of levels below it swaps as binary
+// swap does. Rounds are numbered from the bottom: a merge comes after every
+// merge below it.
+struct RadixBuilder {
+  const KdPartition& p;
+  glm::vec3 eye;
+  CompositePlan& plan;
+  std::vector<Rect> held;
+  int leafDepth;
+  bool folds;
+
+  struct Groups {
+    std::vector<int> ranks;  // in position order
+    std::size_t nextRound = 0;
+  };
+
+  std::vector<Transfer>& round(std::size_t r) {
+    if (plan.rounds.size() <= r) plan.rounds.resize(r + 1);
+    return plan.rounds[r];
+  }
+
+  Groups visit(int index) {
+    const KdNode& n = p.nodes[index];
+    const std::size_t afterFolds = folds ? 1 : 0;
+    if (n.isLeaf()) return {{n.rank}, afterFolds};
+    const KdNode& l = p.nodes[n.left];
+    const KdNode& r = p.nodes[n.right];
+    if (folds && l.isLeaf() && r.isLeaf() && n.depth == leafDepth) {
+      round(0).push_back({r.rank, l.rank, fullImage(plan.size), !leftInFront(n, eye)});
+      held[r.rank] = Rect{};
+      return {{l.rank}, afterFolds};
+    }
+    const int levelsBelow = leafDepth - n.depth;
+    if (levelsBelow % 2 == 1) return swap(n);
+    // Four groups in position order (left-left, left-right, right-left,
+    // right-right) and their order front to back.
+    const std::array<int, 4> nodes{l.left, l.right, r.left, r.right};
+    std::array<Groups, 4> g;
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) {
+      g[k] = visit(nodes[k]);
+      at = std::max(at, g[k].nextRound);
+    }
+    const bool leftFirst = leftInFront(n, eye);
+    const std::array<int, 2> inLeft = leftInFront(l, eye) ? std::array<int, 2>{0, 1} : std::array<int, 2>{1, 0};
+    const std::array<int, 2> inRight = leftInFront(r, eye) ? std::array<int, 2>{2, 3} : std::array<int, 2>{3, 2};
+    std::array<int, 4> order{};
+    const auto& first = leftFirst ? inLeft : inRight;
+    const auto& second = leftFirst ? inRight : inLeft;
+    order = {first[0], first[1], second[0], second[1]};
+    std::array<int, 4> position{};
+    for (int k = 0; k < 4; ++k) position[order[k]] = k;
+    for (std::size_t i = 0; i < g[0].ranks.size(); ++i) {
+      std::array<int, 4> q{};
+      for (int k = 0; k < 4; ++k) {
+        if (g[k].ranks.size() != g[0].ranks.size())
+          throw std::logic_error("radix-k: the k-d tree's quarters hold groups of different sizes");
+        q[k] = g[k].ranks[i];
+      }
+      const auto [top, bottom] = halve(held[q[0]]);
+      const auto [p0, p1] = halve(top);
+      const auto [p2, p3] = halve(bottom);
+      const std::array<Rect, 4> part{p0, p1, p2, p3};
+      for (int owner = 0; owner < 4; ++owner) {
+        // As direct send: those in front nearest first, then those behind,
+        // so that what the owner holds is always a run of neighbours.
+        for (int k = position[owner] - 1; k >= 0; --k) round(at).push_back({q[order[k]], q[owner], part[owner], true});
+        for (int k = position[owner] + 1; k < 4; ++k) round(at).push_back({q[order[k]], q[owner], part[owner], false});
+      }
+      for (int k = 0; k < 4; ++k) held[q[k]] = part[k];
+    }
+    Groups out{{}, at + 1};
+    for (const Groups& each : g) out.ranks.insert(out.ranks.end(), each.ranks.begin(), each.ranks.end());
+    return out;
+  }
+
+  Groups swap(const KdNode& n) {
+    Groups a = visit(n.left), b = visit(n.right);
+    if (a.ranks.size() != b.ranks.size())
+      throw std::logic_error("radix-k: the k-d tree's halves hold groups of different sizes");
+    const bool leftFront = leftInFront(n, eye);
+    const std::size_t at = std::max(a.nextRound, b.nextRound);
+    for (std::size_t i = 0; i < a.ranks.size(); ++i) {
+      const auto [keepA, keepB] = halve(held[a.ranks[i]]);
+      held[a.ranks[i]] = keepA;
+      held[b.ranks[i]] = keepB;
+      round(at).push_back({b.ranks[i], a.ranks[i], keepA, !leftFront});
+      round(at).push_back({a.ranks[i], b.ranks[i], keepB, leftFront});
+    }
+    a.ranks.insert(a.ranks.end(), b.ranks.begin(), b.ranks.end());
+    return {a.ranks, at + 1};
+  }
+};
+
 }  // namespace
 
 Rect intersect(const Rect& a, const Rect& b) {
@@ -110,6 +208,19 @@ CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::i
   const bool folds = (1 << leafDepth) != n;
   plan.rounds.resize((folds ? 1 : 0) + leafDepth);
   SwapBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds};
+  b.visit(0);
+  plan.finalRegion = b.held;
+  return plan;
+}
+
+CompositePlan planRadixK(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
+  const int n = partition.rankCount();
+  CompositePlan plan;
+  plan.size = size;
+  plan.ranks = n;
+  const int leafDepth = floorLog2(n);
+  const bool folds = (1 << leafDepth) != n;
+  RadixBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds};
   b.visit(0);
   plan.finalRegion = b.held;
   return plan;

@@ -16,6 +16,12 @@
 //                 composited over the whole subtree. With N not a power of
 //                 two the deepest sibling pairs first fold into one rank
 //                 (the k-d tree's leaves are at two depths at most).
+//   radix-k       binary swap with k = 4 where the tree allows: two levels
+//                 of the k-d tree merge in one round, each rank of a group
+//                 of four owning a quarter of what the four hold and getting
+//                 it from the other three (an odd level swaps in two). Half
+//                 the rounds of binary swap (so half the latencies) for 1.5x
+//                 its messages; the same bytes, each rank ending with 1/N.
 #include <cstddef>
 #include <vector>
 
@@ -48,6 +54,7 @@ struct CompositePlan {
 // `order` is the ranks front to back (visibility_order.h).
 CompositePlan planDirectSend(int ranks, glm::ivec2 size, const std::vector<int>& order);
 CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size);
+CompositePlan planRadixK(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size);
 
 struct Traffic {
   std::vector<std::size_t> bytesSent;    // per rank, gather included

@@ -1,12 +1,14 @@
-// mpirun -np N sortlast_mpi_check [--bench WxH]: composites layers over MPI
-// with direct send and binary swap, for every mode and several views, and
+// mpirun -np N sortlast_mpi_check [--bench WxH [SCHEDULE]]: composites
+// layers over MPI with direct send, binary swap and radix-k, for every mode
+// and several views, and
 // checks on rank 0 that the picture is the one the same plan gives in one
 // process (runPlan) and the one compositing every pixel in order gives.
 // Every rank makes every rank's layer from one seed, so rank 0 knows them
 // all. Exit 0 when all agree; 1 with what differs.
 //
-// --bench WxH: times one binary-swap "over" composite of full layers at that
-// size and prints rank 0's seconds, each rank's bytes and messages (JSON).
+// --bench WxH [binary-swap|radix-k|direct-send]: times one "over" composite
+// of full layers at that size by that schedule (default binary-swap) and
+// prints rank 0's seconds, each rank's bytes and messages (JSON).
 #include <mpi.h>
 
 #include <algorithm>
@@ -24,7 +26,14 @@ using namespace voxflow::sortlast;
 
 namespace {
 
-int bench(glm::ivec2 size, int me, int n) {
+const char* const kSchedules[] = {"direct send", "binary swap", "radix-k"};
+
+CompositePlan planFor(int schedule, const KdPartition& p, glm::vec3 eye, glm::ivec2 size) {
+  if (schedule == 0) return planDirectSend(p.rankCount(), size, frontToBack(p, eye));
+  return schedule == 1 ? planBinarySwap(p, eye, size) : planRadixK(p, eye, size);
+}
+
+int bench(glm::ivec2 size, int me, int n, int schedule) {
   const KdPartition p = partitionVolume({256, 256, 256}, n);
   const glm::vec3 eye(128, -600, 128);
   Layer layer(size, CompositeOp::Over);
@@ -32,7 +41,7 @@ int bench(glm::ivec2 size, int me, int n) {
     layer.color[i] = glm::vec4(0.1f, 0.1f, 0.1f, 0.25f);
     layer.key[i] = 0.5f;
   }
-  const CompositePlan plan = planBinarySwap(p, eye, size);
+  const CompositePlan plan = planFor(schedule, p, eye, size);
   distributed::MpiTraffic t;
   MPI_Barrier(MPI_COMM_WORLD);
   distributed::compositeOverMpi(plan, layer, CompositeOp::Over, MPI_COMM_WORLD, &t);
@@ -40,8 +49,10 @@ int bench(glm::ivec2 size, int me, int n) {
   std::vector<unsigned long long> all(n);
   MPI_Gather(&bytes, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
   if (me == 0) {
-    std::printf("{\"ranks\": %d, \"size\": [%d, %d], \"seconds\": %.6f, \"image_bytes\": %zu, \"bytes_sent\": [", n,
-                size.x, size.y, t.seconds, static_cast<std::size_t>(size.x) * size.y * kBytesPerPixel);
+    std::printf("{\"schedule\": \"%s\", \"ranks\": %d, \"rounds\": %zu, \"size\": [%d, %d], \"seconds\": %.6f, "
+                "\"image_bytes\": %zu, \"bytes_sent\": [",
+                kSchedules[schedule], n, plan.rounds.size(), size.x, size.y, t.seconds,
+                static_cast<std::size_t>(size.x) * size.y * kBytesPerPixel);
     for (int r = 0; r < n; ++r) std::printf("%s%llu", r ? ", " : "", all[r]);
     std::printf("]}\n");
   }
@@ -56,14 +67,16 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   int failures = 0;
-  if (argc == 3 && std::strcmp(argv[1], "--bench") == 0) {
+  if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--bench") == 0) {
     int w = 0, h = 0;
-    if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1) {
-      if (me == 0) std::fprintf(stderr, "--bench expects WxH\n");
+    const std::string name = argc == 4 ? argv[3] : "binary-swap";
+    const int schedule = name == "direct-send" ? 0 : name == "binary-swap" ? 1 : name == "radix-k" ? 2 : -1;
+    if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || schedule < 0) {
+      if (me == 0) std::fprintf(stderr, "--bench expects WxH [binary-swap|radix-k|direct-send]\n");
       MPI_Finalize();
       return 2;
     }
-    bench({w, h}, me, n);
+    bench({w, h}, me, n, schedule);
     MPI_Finalize();
     return 0;
   }
@@ -73,11 +86,11 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   for (CompositeOp op : {CompositeOp::Over, CompositeOp::Max, CompositeOp::Min, CompositeOp::NearestDepth})
     for (const glm::vec3& eye : eyes)
-      for (bool swap : {false, true}) {
+      for (int schedule : {0, 1, 2}) {
         std::mt19937 random(seed++);
         const auto layers = test::randomLayers(n, size, op, random, 3);  // every third rank sees nothing
         const std::vector<int> order = frontToBack(p, eye);
-        const CompositePlan plan = swap ? planBinarySwap(p, eye, size) : planDirectSend(n, size, order);
+        const CompositePlan plan = planFor(schedule, p, eye, size);
         const Layer got = distributed::compositeOverMpi(plan, layers[me], op, MPI_COMM_WORLD);
         if (me != 0) continue;
         Layer inOrder(size, op);
@@ -87,7 +100,7 @@ int main(int argc, char** argv) {
         // The same plan in one process does the same arithmetic in the same order.
         if (vsPlan != 0.0f || vsOrder > 1e-5f) {
           std::printf("FAIL: %d ranks, op %d, %s, eye (%g, %g, %g): differs from runPlan by %g, from in-order by %g\n",
-                      n, static_cast<int>(op), swap ? "binary swap" : "direct send", eye.x, eye.y, eye.z, vsPlan,
+                      n, static_cast<int>(op), kSchedules[schedule], eye.x, eye.y, eye.z, vsPlan,
                       vsOrder);
           ++failures;
         }
