@@ -18,6 +18,22 @@ void check(int code, const char* what) {
 // Pieces can exceed 2^31 floats only for pictures far beyond kMaxImageSide.
 int count(std::size_t n) { return static_cast<int>(n); }
 
+// Every pixel of `layer` outside `keep` made empty.
+void clearOutside(Layer& layer, const Rect& keep, sortlast::CompositeOp op) {
+  const float empty = sortlast::emptyKey(op);
+  for (int y = 0; y < layer.size.y; ++y) {
+    const bool rowKept = !keep.empty() && y >= keep.lo.y && y < keep.hi.y;
+    const int from = rowKept ? keep.lo.x : layer.size.x, to = rowKept ? keep.hi.x : layer.size.x;
+    const std::size_t row = layer.at(0, y);
+    for (int x = 0; x < layer.size.x; ++x) {
+      if (x == from) x = to;
+      if (x >= layer.size.x) break;
+      layer.color[row + x] = glm::vec4(0.0f);
+      layer.key[row + x] = empty;
+    }
+  }
+}
+
 }  // namespace
 
 Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlast::CompositeOp op, MPI_Comm comm,
@@ -80,10 +96,16 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     }
   }
 
-  // The gather: every rank's final part to the root.
+  // The gather: every rank's final part to the root. The root's own layer
+  // becomes the result, its final part already in place and the rest made
+  // empty: no new picture-sized buffer, whose first touch (page faults) cost
+  // more than the compositing itself (docs/performance.md).
   ++tag;
   Layer result;
-  if (me == plan.root) result = Layer(plan.size, op);
+  if (me == plan.root) {
+    result = std::move(layer);
+    clearOutside(result, plan.finalRegion[me], op);
+  }
   std::vector<MPI_Request> requests;
   std::vector<Piece> incoming(size);
   Piece outgoing;
@@ -92,7 +114,7 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     rects[r] = sortlast::intersect(visible[r], plan.finalRegion[r]);
     if (rects[r].empty()) continue;
     if (r == me && me == plan.root) {
-      sortlast::combine(result, sortlast::cut(layer, rects[r]), op, true);
+      // in place already
     } else if (r == me) {
       outgoing = sortlast::cut(layer, rects[r]);
       requests.emplace_back();

@@ -172,6 +172,34 @@ TEST(SortLastCompositing, RadixKTakesHalfTheRoundsOfBinarySwapAndEndsWithAPartEa
   }
 }
 
+TEST(SortLastCompositing, TheVisibleRectangleIsTheBoundsOfEveryNonEmptyPixel) {
+  std::mt19937 random(3);
+  for (int trial = 0; trial < 300; ++trial) {
+    const glm::ivec2 size(1 + static_cast<int>(random() % 40), 1 + static_cast<int>(random() % 30));
+    Layer layer(size, CompositeOp::Over);
+    // A few blobs, lines and single pixels (or nothing), anywhere.
+    const int marks = static_cast<int>(random() % 5);
+    for (int m = 0; m < marks; ++m) {
+      const glm::ivec2 a(static_cast<int>(random() % size.x), static_cast<int>(random() % size.y));
+      const glm::ivec2 b = glm::min(size, a + glm::ivec2(1 + static_cast<int>(random() % 6), 1 + static_cast<int>(random() % 6)));
+      for (int y = a.y; y < b.y; ++y)
+        for (int x = a.x; x < b.x; ++x) layer.color[layer.at(x, y)] = glm::vec4(0.1f, 0.0f, 0.0f, 0.1f);
+    }
+    const Rect region{glm::ivec2(static_cast<int>(random() % size.x), static_cast<int>(random() % size.y)), size};
+    Rect expected{glm::ivec2(1 << 30), glm::ivec2(-(1 << 30))};
+    for (int y = region.lo.y; y < region.hi.y; ++y)
+      for (int x = region.lo.x; x < region.hi.x; ++x)
+        if (!isEmptyPixel(layer, layer.at(x, y), CompositeOp::Over)) {
+          expected.lo = glm::min(expected.lo, glm::ivec2(x, y));
+          expected.hi = glm::max(expected.hi, glm::ivec2(x + 1, y + 1));
+        }
+    if (expected.empty()) expected = Rect{};
+    const Rect got = visibleRect(layer, region, CompositeOp::Over);
+    ASSERT_EQ(got.lo, expected.lo) << "trial " << trial;
+    ASSERT_EQ(got.hi, expected.hi) << "trial " << trial;
+  }
+}
+
 TEST(SortLastCompositing, OverInTheWrongOrderIsNotTheSamePicture) {
   // The check above can fail: "over" is not commutative.
   Layer a({8, 8}, CompositeOp::Over), b = a;

@@ -9,6 +9,12 @@
 // --bench WxH [binary-swap|radix-k|direct-send]: times one "over" composite
 // of full layers at that size by that schedule (default binary-swap) and
 // prints rank 0's seconds, each rank's bytes and messages (JSON).
+//
+// --pingpong (2 ranks or more; ranks 0 and 1 take part): the per-message
+// cost of this machine's MPI transport, measured: for messages of 8 bytes
+// to 8 MiB, the best of 20 round trips halved; the latency is the 8-byte
+// message's time, the bandwidth the slope between the two largest (JSON). The figures the
+// model for many nodes in docs/scale.md starts from.
 #include <mpi.h>
 
 #include <algorithm>
@@ -16,6 +22,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "distributed/mpi_compositor.h"
 #include "sortlast_test_layers.h"
@@ -59,6 +66,40 @@ int bench(glm::ivec2 size, int me, int n, int schedule) {
   return 0;
 }
 
+int pingpong(int me) {
+  std::vector<char> buffer(8u << 20);
+  std::vector<double> sizes, times;
+  for (std::size_t bytes = 8; bytes <= buffer.size(); bytes *= 4) {
+    double best = 1e30;
+    for (int trip = 0; trip < 20; ++trip) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      const double start = MPI_Wtime();
+      const int count = static_cast<int>(bytes);
+      if (me == 0) {
+        MPI_Send(buffer.data(), count, MPI_BYTE, 1, 7, MPI_COMM_WORLD);
+        MPI_Recv(buffer.data(), count, MPI_BYTE, 1, 7, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      } else if (me == 1) {
+        MPI_Recv(buffer.data(), count, MPI_BYTE, 0, 7, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Send(buffer.data(), count, MPI_BYTE, 0, 7, MPI_COMM_WORLD);
+      }
+      best = std::min(best, (MPI_Wtime() - start) / 2.0);
+    }
+    sizes.push_back(static_cast<double>(bytes));
+    times.push_back(best);
+  }
+  if (me != 0) return 0;
+  // t = a + b * bytes: a from the smallest message, b from the largest two
+  // (a least-squares line is pulled by the large ones and gives a noisy a).
+  const std::size_t last = sizes.size() - 1;
+  const double a = times.front();
+  const double b = (times[last] - times[last - 1]) / (sizes[last] - sizes[last - 1]);
+  std::printf("{\"latency_us\": %.3f, \"bandwidth_gb_s\": %.3f, \"one_way\": [", a * 1e6, 1e-9 / b);
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    std::printf("%s[%.0f, %.3f]", i ? ", " : "", sizes[i], times[i] * 1e6);
+  std::printf("]}\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,6 +108,16 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   int failures = 0;
+  if (argc == 2 && std::strcmp(argv[1], "--pingpong") == 0) {
+    if (n < 2) {
+      std::fprintf(stderr, "--pingpong needs at least 2 ranks\n");
+      MPI_Finalize();
+      return 2;
+    }
+    pingpong(me);
+    MPI_Finalize();
+    return 0;
+  }
   if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--bench") == 0) {
     int w = 0, h = 0;
     const std::string name = argc == 4 ? argv[3] : "binary-swap";
