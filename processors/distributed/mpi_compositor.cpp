@@ -1,5 +1,6 @@
 #include "distributed/mpi_compositor.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,52 @@ void check(int code, const char* what) {
 
 // Pieces can exceed 2^31 floats only for pictures far beyond kMaxImageSide.
 int count(std::size_t n) { return static_cast<int>(n); }
+
+// An MPI type for the pixels of `rect` in a picture of `size` pixels of
+// `floats` floats each (the colours: 4, the keys: 1), rows top to bottom:
+// a rectangle of the layer sent from or received into the layer itself.
+class RectType {
+ public:
+  RectType(const Rect& rect, glm::ivec2 size, int floats) {
+    const int sizes[2] = {size.y, size.x * floats};
+    const int part[2] = {rect.hi.y - rect.lo.y, (rect.hi.x - rect.lo.x) * floats};
+    const int starts[2] = {rect.lo.y, rect.lo.x * floats};
+    check(MPI_Type_create_subarray(2, sizes, part, starts, MPI_ORDER_C, MPI_FLOAT, &type_), "Type_create_subarray");
+    check(MPI_Type_commit(&type_), "Type_commit");
+  }
+  ~RectType() { MPI_Type_free(&type_); }
+  RectType(const RectType&) = delete;
+  RectType& operator=(const RectType&) = delete;
+  MPI_Datatype get() const { return type_; }
+
+ private:
+  MPI_Datatype type_ = MPI_DATATYPE_NULL;
+};
+
+// A rectangle of a layer as one message straight from the layer: its
+// colours, then its keys (the order of a Piece's data, compositing.h), as a
+// struct of the two rectangles at their addresses (sent from MPI_BOTTOM).
+class LayerRectType {
+ public:
+  LayerRectType(const Layer& layer, const Rect& rect)
+      : colors_(rect, layer.size, 4), keys_(rect, layer.size, 1) {
+    MPI_Aint addresses[2];
+    check(MPI_Get_address(&layer.color[0].r, &addresses[0]), "Get_address");
+    check(MPI_Get_address(layer.key.data(), &addresses[1]), "Get_address");
+    const int lengths[2] = {1, 1};
+    MPI_Datatype types[2] = {colors_.get(), keys_.get()};
+    check(MPI_Type_create_struct(2, lengths, addresses, types, &type_), "Type_create_struct");
+    check(MPI_Type_commit(&type_), "Type_commit");
+  }
+  ~LayerRectType() { MPI_Type_free(&type_); }
+  LayerRectType(const LayerRectType&) = delete;
+  LayerRectType& operator=(const LayerRectType&) = delete;
+  MPI_Datatype get() const { return type_; }
+
+ private:
+  RectType colors_, keys_;
+  MPI_Datatype type_ = MPI_DATATYPE_NULL;
+};
 
 // Every pixel of `layer` outside `keep` made empty.
 void clearOutside(Layer& layer, const Rect& keep, sortlast::CompositeOp op) {
@@ -59,39 +106,48 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
   std::vector<Rect> visible(size);
   for (int r = 0; r < size; ++r) visible[r] = Rect{{all[4 * r], all[4 * r + 1]}, {all[4 * r + 2], all[4 * r + 3]}};
 
+  // What a rank receives in a round, one buffer used again every round:
+  // fresh memory is dear to touch (docs/performance.md).
+  std::vector<float> received;
   int tag = 0;
   for (const auto& round : plan.rounds) {
     ++tag;
     std::vector<MPI_Request> requests;
-    std::vector<Piece> outgoing, incoming(round.size());
+    std::vector<std::unique_ptr<LayerRectType>> outgoing;
     std::vector<Rect> rects(round.size());
+    std::vector<std::size_t> offsets(round.size(), 0);
+    std::size_t floats = 0;
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      rects[i] = sortlast::intersect(visible[round[i].from], round[i].region);
+      if (round[i].to == me && !rects[i].empty()) {
+        offsets[i] = floats;
+        floats += static_cast<std::size_t>(rects[i].pixels()) * 5;
+      }
+    }
+    if (received.size() < floats) received.resize(floats);
     for (std::size_t i = 0; i < round.size(); ++i) {
       const auto& tr = round[i];
-      rects[i] = sortlast::intersect(visible[tr.from], tr.region);
       if (rects[i].empty()) continue;
       if (tr.from == me) {
-        // Moving a Piece keeps its buffer where it is, so a pending send stays valid.
-        outgoing.push_back(sortlast::cut(layer, rects[i]));
+        // Straight from the layer, which nothing changes until every
+        // transfer of the round is done.
+        outgoing.push_back(std::make_unique<LayerRectType>(layer, rects[i]));
         requests.emplace_back();
-        check(MPI_Isend(outgoing.back().data.data(), count(outgoing.back().data.size()), MPI_FLOAT, tr.to, tag, comm,
-                        &requests.back()),
-              "Isend");
-        t.bytesSent += outgoing.back().bytes();
+        check(MPI_Isend(MPI_BOTTOM, 1, outgoing.back()->get(), tr.to, tag, comm, &requests.back()), "Isend");
+        t.bytesSent += static_cast<std::size_t>(rects[i].pixels()) * sortlast::kBytesPerPixel;
         ++t.messages;
       }
       if (tr.to == me) {
-        incoming[i].rect = rects[i];
-        incoming[i].data.resize(static_cast<std::size_t>(rects[i].pixels()) * 5);
         requests.emplace_back();
-        check(MPI_Irecv(incoming[i].data.data(), count(incoming[i].data.size()), MPI_FLOAT, tr.from, tag, comm,
-                        &requests.back()),
+        check(MPI_Irecv(received.data() + offsets[i], count(static_cast<std::size_t>(rects[i].pixels()) * 5), MPI_FLOAT,
+                        tr.from, tag, comm, &requests.back()),
               "Irecv");
       }
     }
     check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
     for (std::size_t i = 0; i < round.size(); ++i) {
       if (rects[i].empty()) continue;
-      if (round[i].to == me) sortlast::combine(layer, incoming[i], op, round[i].senderInFront);
+      if (round[i].to == me) sortlast::combine(layer, rects[i], received.data() + offsets[i], op, round[i].senderInFront);
       visible[round[i].to] = sortlast::unite(visible[round[i].to], rects[i]);
     }
   }
@@ -106,36 +162,32 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     result = std::move(layer);
     clearOutside(result, plan.finalRegion[me], op);
   }
+  // Each final part goes straight from the sender's layer into the root's
+  // result (where the result is empty, so the copy is the composite): two
+  // messages a part, its colours and its keys, described by MPI types, so
+  // nothing is cut or combined.
   std::vector<MPI_Request> requests;
-  std::vector<Piece> incoming(size);
-  Piece outgoing;
-  std::vector<Rect> rects(size);
+  std::vector<std::unique_ptr<RectType>> types;
   for (int r = 0; r < size; ++r) {
-    rects[r] = sortlast::intersect(visible[r], plan.finalRegion[r]);
-    if (rects[r].empty()) continue;
-    if (r == me && me == plan.root) {
-      // in place already
-    } else if (r == me) {
-      outgoing = sortlast::cut(layer, rects[r]);
-      requests.emplace_back();
-      check(MPI_Isend(outgoing.data.data(), count(outgoing.data.size()), MPI_FLOAT, plan.root, tag, comm,
-                      &requests.back()),
-            "Isend");
-      t.bytesSent += outgoing.bytes();
+    const Rect part = sortlast::intersect(visible[r], plan.finalRegion[r]);
+    if (part.empty() || r == plan.root) continue;  // the root's own part is in place
+    types.push_back(std::make_unique<RectType>(part, plan.size, 4));
+    types.push_back(std::make_unique<RectType>(part, plan.size, 1));
+    const RectType& colors = *types[types.size() - 2];
+    const RectType& keys = *types.back();
+    if (r == me) {
+      requests.resize(requests.size() + 2);
+      check(MPI_Isend(&layer.color[0].r, 1, colors.get(), plan.root, tag, comm, &requests[requests.size() - 2]), "Isend");
+      check(MPI_Isend(layer.key.data(), 1, keys.get(), plan.root, tag + 1, comm, &requests.back()), "Isend");
+      t.bytesSent += static_cast<std::size_t>(part.pixels()) * sortlast::kBytesPerPixel;
       ++t.messages;
     } else if (me == plan.root) {
-      incoming[r].rect = rects[r];
-      incoming[r].data.resize(static_cast<std::size_t>(rects[r].pixels()) * 5);
-      requests.emplace_back();
-      check(MPI_Irecv(incoming[r].data.data(), count(incoming[r].data.size()), MPI_FLOAT, r, tag, comm,
-                      &requests.back()),
-            "Irecv");
+      requests.resize(requests.size() + 2);
+      check(MPI_Irecv(&result.color[0].r, 1, colors.get(), r, tag, comm, &requests[requests.size() - 2]), "Irecv");
+      check(MPI_Irecv(result.key.data(), 1, keys.get(), r, tag + 1, comm, &requests.back()), "Irecv");
     }
   }
   check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
-  if (me == plan.root)
-    for (int r = 0; r < size; ++r)
-      if (r != me && !rects[r].empty()) sortlast::combine(result, incoming[r], op, true);
   t.seconds = MPI_Wtime() - start;
   return result;
 }

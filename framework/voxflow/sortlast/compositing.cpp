@@ -1,10 +1,13 @@
 #include "voxflow/sortlast/compositing.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace voxflow::sortlast {
 namespace {
+
+static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "a layer's colours are rows of 4 floats a pixel");
 
 // One pixel: the front one and the back one, in that order. A template, so
 // that the mode is chosen once per piece, not once per pixel.
@@ -23,17 +26,17 @@ void combinePixel(glm::vec4& color, float& key, glm::vec4 frontColor, float fron
 }
 
 template <CompositeOp op>
-void combineAll(Layer& layer, const Piece& piece, bool pieceInFront) {
-  const Rect& r = piece.rect;
-  const float* d = piece.data.data();
+void combineAll(Layer& layer, const Rect& r, const float* data, bool pieceInFront) {
+  const float* d = data;                                              // colours
+  const float* k = d + static_cast<std::size_t>(r.pixels()) * 4;      // keys
   for (int y = r.lo.y; y < r.hi.y; ++y) {
     std::size_t i = layer.at(r.lo.x, y);
-    for (int x = r.lo.x; x < r.hi.x; ++x, ++i, d += 5) {
+    for (int x = r.lo.x; x < r.hi.x; ++x, ++i, d += 4, ++k) {
       const glm::vec4 pc(d[0], d[1], d[2], d[3]);
       const glm::vec4 c = layer.color[i];
       const float key = layer.key[i];
-      if (pieceInFront) combinePixel<op>(layer.color[i], layer.key[i], pc, d[4], c, key);
-      else combinePixel<op>(layer.color[i], layer.key[i], c, key, pc, d[4]);
+      if (pieceInFront) combinePixel<op>(layer.color[i], layer.key[i], pc, *k, c, key);
+      else combinePixel<op>(layer.color[i], layer.key[i], c, key, pc, *k);
     }
   }
 }
@@ -96,30 +99,31 @@ Piece cut(const Layer& layer, const Rect& rect) {
   Piece p;
   p.rect = rect;
   if (rect.empty()) return p;
-  p.data.resize(static_cast<std::size_t>(rect.pixels()) * 5);
-  float* d = p.data.data();
-  for (int y = rect.lo.y; y < rect.hi.y; ++y) {
-    std::size_t i = layer.at(rect.lo.x, y);
-    for (int x = rect.lo.x; x < rect.hi.x; ++x, ++i, d += 5) {
-      const glm::vec4& c = layer.color[i];
-      d[0] = c.r;
-      d[1] = c.g;
-      d[2] = c.b;
-      d[3] = c.a;
-      d[4] = layer.key[i];
-    }
+  const std::size_t pixels = static_cast<std::size_t>(rect.pixels());
+  const std::size_t width = static_cast<std::size_t>(rect.hi.x - rect.lo.x);
+  p.data.resize(pixels * 5);
+  float* colors = p.data.data();
+  float* keys = colors + pixels * 4;
+  for (int y = rect.lo.y; y < rect.hi.y; ++y, colors += 4 * width, keys += width) {
+    const std::size_t i = layer.at(rect.lo.x, y);
+    std::memcpy(colors, &layer.color[i].r, width * sizeof(glm::vec4));
+    std::memcpy(keys, &layer.key[i], width * sizeof(float));
   }
   return p;
 }
 
-void combine(Layer& layer, const Piece& piece, CompositeOp op, bool pieceInFront) {
-  if (piece.rect.empty()) return;
+void combine(Layer& layer, const Rect& rect, const float* data, CompositeOp op, bool pieceInFront) {
+  if (rect.empty()) return;
   switch (op) {
-    case CompositeOp::Max: return combineAll<CompositeOp::Max>(layer, piece, pieceInFront);
-    case CompositeOp::Min: return combineAll<CompositeOp::Min>(layer, piece, pieceInFront);
-    case CompositeOp::NearestDepth: return combineAll<CompositeOp::NearestDepth>(layer, piece, pieceInFront);
-    case CompositeOp::Over: return combineAll<CompositeOp::Over>(layer, piece, pieceInFront);
+    case CompositeOp::Max: return combineAll<CompositeOp::Max>(layer, rect, data, pieceInFront);
+    case CompositeOp::Min: return combineAll<CompositeOp::Min>(layer, rect, data, pieceInFront);
+    case CompositeOp::NearestDepth: return combineAll<CompositeOp::NearestDepth>(layer, rect, data, pieceInFront);
+    case CompositeOp::Over: return combineAll<CompositeOp::Over>(layer, rect, data, pieceInFront);
   }
+}
+
+void combine(Layer& layer, const Piece& piece, CompositeOp op, bool pieceInFront) {
+  combine(layer, piece.rect, piece.data.data(), op, pieceInFront);
 }
 
 }  // namespace voxflow::sortlast

@@ -50,8 +50,11 @@ bool isEmptyPixel(const Layer& layer, std::size_t i, CompositeOp op);
 Rect visibleRect(const Layer& layer, const Rect& region, CompositeOp op);
 
 // A rectangle of pixels cut out of a layer: what one message carries, as
-// it goes over the wire (r, g, b, a, key per pixel, rows top to bottom), so
-// that sending and receiving copy nothing.
+// it goes over the wire: first the colours (r, g, b, a per pixel, rows top
+// to bottom), then the keys (one per pixel, in the same order). The layer
+// keeps its colours and keys apart in the same way, so a sender can send a
+// rectangle straight from its layer (an MPI type of its two parts) and
+// cutting one is two row copies.
 struct Piece {
   Rect rect;
   std::vector<float> data;
@@ -63,5 +66,8 @@ Piece cut(const Layer& layer, const Rect& rect);
 // Over (and for ties of the others), whether the piece is seen before what
 // the layer holds.
 void combine(Layer& layer, const Piece& piece, CompositeOp op, bool pieceInFront);
+// The same for a piece's data held elsewhere (`data`: rect.pixels() * 5
+// floats in a Piece's order), e.g. a receive buffer used again each round.
+void combine(Layer& layer, const Rect& rect, const float* data, CompositeOp op, bool pieceInFront);
 
 }  // namespace voxflow::sortlast
