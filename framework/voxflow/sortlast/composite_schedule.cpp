@@ -30,57 +30,22 @@ int floorLog2(int n) {
   return d;
 }
 
+// Binary swap, and radix-k with k = 4 where the tree allows (fourWay): a
+// node with two binary levels below it merges its four grandchild groups in
+// one round (each rank of a quadruple owns a quarter of what the four hold
+// and gets it from the three others), any other node swaps: the two halves
+// pair up rank by rank, each pair splits the part both hold and swaps
+// halves. Rounds are numbered from the bottom: a merge comes after every
+// merge below it. With N not a power of two the deepest sibling pairs first
+// fold into one rank (round 0), so every group below is the same size.
 struct SwapBuilder {
-  const KdPartition& p;
-  glm::vec3 eye;
-  CompositePlan& plan;
-  std::vector<Rect> held;
-  int leafDepth;  // floor(log2 N): the depth of every group after folding
-  bool folds;     // N is not a power of two
-
-  // Returns the ranks holding parts of the node's picture, in position order.
-  std::vector<int> visit(int index) {
-    const KdNode& n = p.nodes[index];
-    if (n.isLeaf()) return {n.rank};
-    const KdNode& l = p.nodes[n.left];
-    const KdNode& r = p.nodes[n.right];
-    const bool leftFront = leftInFront(n, eye);
-    if (folds && l.isLeaf() && r.isLeaf() && n.depth == leafDepth) {
-      // A deepest sibling pair: the right one hands its whole picture over.
-      plan.rounds[0].push_back({r.rank, l.rank, fullImage(plan.size), !leftFront});
-      held[r.rank] = Rect{};
-      return {l.rank};
-    }
-    std::vector<int> a = visit(n.left), b = visit(n.right);
-    if (a.size() != b.size())
-      throw std::logic_error("binary swap: the k-d tree's halves hold " + std::to_string(a.size()) + " and " +
-                             std::to_string(b.size()) + " groups");
-    const std::size_t round = (folds ? 1 : 0) + static_cast<std::size_t>(leafDepth - 1 - n.depth);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const auto [keepA, keepB] = halve(held[a[i]]);
-      held[a[i]] = keepA;
-      held[b[i]] = keepB;
-      plan.rounds[round].push_back({b[i], a[i], keepA, !leftFront});
-      plan.rounds[round].push_back({a[i], b[i], keepB, leftFront});
-    }
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-  }
-};
-
-// Radix-k with k = 4 where the tree allows: a node with two binary levels
-// below it merges its four grandchild groups in one round (each rank of a
-// quadruple owns a quarter of what the four hold and gets it from the three
-// others), a node with an odd number of levels below it swaps as binary
-// swap does. Rounds are numbered from the bottom: a merge comes after every
-// merge below it.
-struct RadixBuilder {
   const KdPartition& p;
   glm::vec3 eye;
   CompositePlan& plan;
   std::vector<Rect> held;
   int leafDepth;
   bool folds;
+  bool fourWay;
 
   struct Groups {
     std::vector<int> ranks;  // in position order
@@ -104,7 +69,7 @@ struct RadixBuilder {
       return {{l.rank}, afterFolds};
     }
     const int levelsBelow = leafDepth - n.depth;
-    if (levelsBelow % 2 == 1) return swap(n);
+    if (!fourWay || levelsBelow % 2 == 1) return swap(n);
     // Four groups in position order (left-left, left-right, right-left,
     // right-right) and their order front to back.
     const std::array<int, 4> nodes{l.left, l.right, r.left, r.right};
@@ -127,7 +92,8 @@ struct RadixBuilder {
       std::array<int, 4> q{};
       for (int k = 0; k < 4; ++k) {
         if (g[k].ranks.size() != g[0].ranks.size())
-          throw std::logic_error("radix-k: the k-d tree's quarters hold groups of different sizes");
+          throw std::logic_error("radix-k: the k-d tree's quarters hold " + std::to_string(g[k].ranks.size()) + " and " +
+                                 std::to_string(g[0].ranks.size()) + " groups");
         q[k] = g[k].ranks[i];
       }
       const auto [top, bottom] = halve(held[q[0]]);
@@ -150,7 +116,8 @@ struct RadixBuilder {
   Groups swap(const KdNode& n) {
     Groups a = visit(n.left), b = visit(n.right);
     if (a.ranks.size() != b.ranks.size())
-      throw std::logic_error("radix-k: the k-d tree's halves hold groups of different sizes");
+      throw std::logic_error("binary swap: the k-d tree's halves hold " + std::to_string(a.ranks.size()) + " and " +
+                             std::to_string(b.ranks.size()) + " groups");
     const bool leftFront = leftInFront(n, eye);
     const std::size_t at = std::max(a.nextRound, b.nextRound);
     for (std::size_t i = 0; i < a.ranks.size(); ++i) {
@@ -199,31 +166,25 @@ CompositePlan planDirectSend(int ranks, glm::ivec2 size, const std::vector<int>&
   return plan;
 }
 
-CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
+static CompositePlan planSwaps(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size, bool fourWay) {
   const int n = partition.rankCount();
   CompositePlan plan;
   plan.size = size;
   plan.ranks = n;
   const int leafDepth = floorLog2(n);
   const bool folds = (1 << leafDepth) != n;
-  plan.rounds.resize((folds ? 1 : 0) + leafDepth);
-  SwapBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds};
+  SwapBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds, fourWay};
   b.visit(0);
   plan.finalRegion = b.held;
   return plan;
 }
 
+CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
+  return planSwaps(partition, eye, size, false);
+}
+
 CompositePlan planRadixK(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
-  const int n = partition.rankCount();
-  CompositePlan plan;
-  plan.size = size;
-  plan.ranks = n;
-  const int leafDepth = floorLog2(n);
-  const bool folds = (1 << leafDepth) != n;
-  RadixBuilder b{partition, eye, plan, std::vector<Rect>(n, fullImage(size)), leafDepth, folds};
-  b.visit(0);
-  plan.finalRegion = b.held;
-  return plan;
+  return planSwaps(partition, eye, size, true);
 }
 
 Layer runPlan(const CompositePlan& plan, std::vector<Layer> layers, CompositeOp op, Traffic* traffic) {
