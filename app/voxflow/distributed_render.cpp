@@ -53,9 +53,11 @@ class KeepBrick : public Processor {
     frame_->modelToWorld = volume->modelToWorld();
     const sortlast::Box& brick = frame_->partition.bricks[setup_.rank];
     const glm::vec3 dims(volume->dimensions());
-    // The region before the ray caster runs (it is downstream, so it has not yet).
-    raycaster_->setRegion(std::make_pair(glm::vec3(brick.lo) / dims, glm::vec3(brick.hi) / dims));
-    out_.setData(sortlast::keepBox(*volume, frame_->partition.withGhost(setup_.rank, setup_.ghost)));
+    // The region before the ray caster runs (it is downstream, so it has
+    // not yet): the brick in the whole's cube, on the whole's lattice.
+    raycaster_->setRegion(std::make_pair(glm::vec3(brick.lo) / dims, glm::vec3(brick.hi) / dims),
+                          RayCaster::Lattice{volume->modelToWorld(), volume->dimensions()});
+    out_.setData(sortlast::cropBox(*volume, frame_->partition.withGhost(setup_.rank, setup_.ghost)));
   }
 
  private:

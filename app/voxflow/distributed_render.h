@@ -6,8 +6,10 @@
 //   source -> KeepBrick -> RayCaster -> SortLastComposite -> (what followed)
 //
 // KeepBrick splits the volume among the ranks (sortlast/kd_partition.h),
-// keeps this rank's brick and ghost layers (a reader that reads the whole)
-// and sets the RayCaster's region to the brick; SortLastComposite composites
+// cuts this rank's brick and ghost layers out of the volume (which the
+// reader read whole) as a volume of their own, so the rank's GPU texture is
+// the box's, and sets the RayCaster's region to the brick, on the whole
+// volume's lattice; SortLastComposite composites
 // the ranks' pictures over MPI (binary swap, radix-k or direct send:
 // --compositing; in visibility order from the
 // camera), so that on rank 0 the processors after the ray caster (cross-hair,

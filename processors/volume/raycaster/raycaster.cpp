@@ -147,6 +147,7 @@ void RayCaster::initializeResources(EvaluationContext& ctx) {
   if (planeHighlight_.get()) defines.push_back("HIGHLIGHT");
   if (programGeometry_) defines.push_back("GEOMETRY");
   if (region_) defines.push_back("REGION");
+  if (region_ && lattice_) defines.push_back("BRICK");
   program_ = gl::Program();  // a failed build leaves no stale program behind
   program_ = gl::buildProgram(shaderSources(), gl::kFullscreenVertexShader, "volume/raycaster/raycaster.frag", defines);
   ++programBuilds_;
@@ -310,9 +311,11 @@ bool RayCaster::renderBands(const EvaluationContext& ctx, glm::ivec2 size) {
 
 bool RayCaster::hasRegionKeys() const { return mode_.is("mip") || mode_.is("minip"); }
 
-void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox) {
-  if (modelBox == region_) return;
+void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox, std::optional<Lattice> whole) {
+  if (!modelBox) whole.reset();
+  if (modelBox == region_ && whole == lattice_) return;
   region_ = modelBox;
+  lattice_ = whole;
   invalidate(InvalidationLevel::InvalidResources);
 }
 
@@ -344,8 +347,10 @@ void RayCaster::process(EvaluationContext& ctx) {
   if (programSkips_) updateEmptySpace(ctx, volume);
 
   const Camera camera = camera_.get();
-  const glm::mat4 modelToWorld = volume->modelToWorld();
-  const glm::ivec3 dims = volume->dimensions();
+  // The model space the rays are cast in: the volume's, or for a cut-out box
+  // the whole volume's (its textures hold the box, BRICK in raycaster.frag).
+  const glm::mat4 modelToWorld = lattice_ ? lattice_->modelToWorld : volume->modelToWorld();
+  const glm::ivec3 dims = lattice_ ? lattice_->dims : volume->dimensions();
   glm::vec2 range = depthRange(camera, modelToWorld);
   if (geometry) range = bindGeometry(*geometry, range);
   const float step = stepLength(modelToWorld, dims, rate);
@@ -375,7 +380,17 @@ void RayCaster::process(EvaluationContext& ctx) {
   const glm::vec4 planeModel(glm::transpose(linearPart(modelToWorld)) * normal, offset - glm::dot(normal, translation));
   const glm::mat3 gradientToWorld = gradientToWorldMatrix(modelToWorld, dims);
 
+  // A cut-out box: its first voxel in the whole's grid, from its placement
+  // (whole numbers, so the rounding is exact).
+  const glm::vec3 brickOrigin =
+      lattice_ ? glm::round(glm::vec3((glm::inverse(modelToWorld) * volume->modelToWorld())[3]) * glm::vec3(dims))
+               : glm::vec3(0.0f);
   const gl::Program& p = program_;
+  if (lattice_) {
+    p.setUniform("wholeDims", glm::vec3(dims));
+    p.setUniform("brickOrigin", brickOrigin);
+    p.setUniform("brickDims", glm::vec3(volume->dimensions()));
+  }
   if (packed) {
     packed->bind(0);
     p.setSampler("packedVolume", 0);
@@ -392,6 +407,7 @@ void RayCaster::process(EvaluationContext& ctx) {
     p.setUniform("brickCount", emptySpace_.size());
     p.setUniform("brickSize", static_cast<float>(BrickRanges::kSize));
     p.setUniform("voxelDims", glm::vec3(dims));
+    p.setUniform("voxelOrigin", brickOrigin);
     p.setUniform("mipLevels", mipLevels_);
   }
   p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));

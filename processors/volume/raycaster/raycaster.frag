@@ -5,7 +5,19 @@
 // SHADING_TONE, SHADING_NONE; optionally PACKED (DVR with shading: samples
 // come from the packed value + gradient texture, else from the volume's own
 // texture), SKIP (empty-space skipping), CLIP, HIGHLIGHT, GEOMETRY and
-// REGION (sort-last rendering: only the samples inside a box of the cube).
+// REGION (sort-last rendering: only the samples inside a box of the cube)
+// and BRICK (with REGION: the textures hold only a box of the volume).
+//
+// BRICK: the rays, samples and every model-space uniform are the whole
+// volume's, as if it were drawn, and each texture fetch maps its point into
+// the box the textures hold (brickTexCoord). So that a rank samples what
+// the single-process render samples, to the bit on llvmpipe, the point is
+// first rounded, in the whole's voxel units, to the 1/256 of a voxel that
+// llvmpipe's 8-bit filter weights resolve, the rounding it does itself:
+// the box's coordinate, computed another way, then falls on the same
+// weights instead of one 1/256 off now and then (which moved one pixel of
+// a DVR by 4/255 at a steep transfer function). Elsewhere the filter's own
+// precision decides how close the two come.
 // Variants are defines rather than uniforms because llvmpipe executes both
 // sides of every branch, uniform or not: a feature that is off must cost
 // nothing.
@@ -47,6 +59,18 @@ uniform vec2 volumeToValue;
 uniform vec2 rawToTf;
 uniform vec2 rawToValue;
 uniform vec3 voxelModel;       // one voxel in model units (1 / dims)
+
+#if defined(BRICK)
+uniform vec3 wholeDims;    // the whole volume's grid
+uniform vec3 brickOrigin;  // the textures' first voxel in it
+uniform vec3 brickDims;    // and how many voxels they hold
+vec3 brickTexCoord(vec3 p) {
+  vec3 weights = round(p * wholeDims * 256.0);
+  return (weights / 256.0 - brickOrigin) / brickDims;
+}
+#else
+vec3 brickTexCoord(vec3 p) { return p; }
+#endif
 uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world gradient
 // rgb: colour; a: sqrt(opacity), for DVR already corrected for the step.
 uniform sampler2D transferFunction;
@@ -97,6 +121,7 @@ uniform sampler3D emptySpace;
 uniform ivec3 brickCount;
 uniform float brickSize;
 uniform vec3 voxelDims;  // the volume's dimensions: model -> voxel coordinates
+uniform vec3 voxelOrigin;  // BRICK: the first voxel of the map's (the box's) bricks; else 0
 uniform vec4 mipLevels;  // normalised, ascending
 
 // Whole trips of kUnroll steps the ray may leap from model point p
@@ -106,7 +131,7 @@ uniform vec4 mipLevels;  // normalised, ascending
 // where they are without skipping, so DVR's early termination (tested once
 // a trip) stops at the same sample and the picture does not change.
 int leapSteps(vec3 p, vec3 du, vec3 invDu, float d) {
-  vec3 u = p * voxelDims;
+  vec3 u = p * voxelDims - voxelOrigin;
   vec3 b = floor(u / brickSize);
   vec3 lo = (b - (d - 1.0)) * brickSize;
   vec3 hi = (b + d) * brickSize;
@@ -115,7 +140,7 @@ int leapSteps(vec3 p, vec3 du, vec3 invDu, float d) {
   return d > 0.5 ? (int(max(exitSteps, 0.0)) / kUnroll) * kUnroll : 0;
 }
 vec4 brickDistances(vec3 p) {
-  ivec3 b = clamp(ivec3(floor(p * voxelDims / brickSize)), ivec3(0), brickCount - 1);
+  ivec3 b = clamp(ivec3(floor((p * voxelDims - voxelOrigin) / brickSize)), ivec3(0), brickCount - 1);
   return texelFetch(emptySpace, b, 0) * 255.0;
 }
 #endif
@@ -123,7 +148,7 @@ vec4 brickDistances(vec3 p) {
 
 #if defined(MODE_ISO)
 float valueAt(vec3 p) {
-  return texture(volume, p).r * volumeToValue.x + volumeToValue.y;
+  return texture(volume, brickTexCoord(p)).r * volumeToValue.x + volumeToValue.y;
 }
 // Sobel-style gradient at p (as pack_volume.glsl computes it per voxel):
 // central differences smoothed with (1,2,1)/4 across, in voxel steps.
@@ -253,11 +278,11 @@ void main() {
 #endif
     for (int k = 0; k < kUnroll; ++k) {
 #if defined(PACKED)
-      vec4 s = texture(packedVolume, p);
+      vec4 s = texture(packedVolume, brickTexCoord(p));
       vec4 c = texture(transferFunction, vec2(s.a * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = shadeSample(c.rgb, s.rgb * 2.0 - 1.0, L, H);
 #else
-      vec4 c = texture(transferFunction, vec2(texture(volume, p).r * rawToTf.x + rawToTf.y, 0.5));
+      vec4 c = texture(transferFunction, vec2(texture(volume, brickTexCoord(p)).r * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = c.rgb;
 #endif
       float alpha = i + k < last ? c.a * c.a : 0.0;
@@ -293,7 +318,7 @@ void main() {
     }
 #endif
     for (int k = 0; k < kUnroll; ++k) {
-      float a = kExtremumSign * texture(volume, p).r;
+      float a = kExtremumSign * texture(volume, brickTexCoord(p)).r;
       bool greater = a > m && i + k < last;
       m = greater ? a : m;
       maxIndex = greater ? i + k : maxIndex;
@@ -328,7 +353,7 @@ void main() {
     LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
 #endif
     for (int k = 0; k < kUnroll; ++k) {
-      float a = texture(volume, p).r;
+      float a = texture(volume, brickTexCoord(p)).r;
       bool hit = hitIndex < 0 && i + k < last && a >= isoRaw;
       hitIndex = hit ? i + k : hitIndex;
       p += dp;

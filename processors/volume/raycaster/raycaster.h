@@ -222,12 +222,21 @@ class RayCaster : public Processor {
   float skippableBrickFraction() const { return skippable_; }
 
   // Sort-last rendering (framework/voxflow/sortlast/): take only the samples
-  // inside `modelBox` (lo, hi: part of the volume's unit cube), on the whole
-  // volume's sample lattice, so that the pictures of the parts composite
-  // (front to back, in visibility order) into the picture of the whole. Not
-  // a property: whoever splits the work sets it; nullopt takes everything.
-  // Rebuilds the shader (REGION).
-  void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox);
+  // inside `modelBox` (lo, hi: part of the whole volume's unit cube), on the
+  // whole volume's sample lattice, so that the pictures of the parts
+  // composite (front to back, in visibility order) into the picture of the
+  // whole. The input is the whole volume, or (`whole` given) a box cut out
+  // of the volume `whole` describes (sortlast::cropBox) holding the region
+  // and its ghost layers: then the rays, samples, step and depth range are
+  // the whole's, as if it were drawn, and only the textures are the box's
+  // (raycaster.frag, BRICK). Not a property: whoever splits the work sets
+  // it; nullopt takes everything. Rebuilds the shader (REGION, BRICK).
+  struct Lattice {                  // the whole volume a cut-out box is of:
+    glm::mat4 modelToWorld{1.0f};  // its placement
+    glm::ivec3 dims{1};            // and its grid
+    bool operator==(const Lattice&) const = default;
+  };
+  void setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBox, std::optional<Lattice> whole = std::nullopt);
   // With a region in MIP mode: each pixel's maximum (raw sample units, rows
   // top to bottom, minus infinity where the region took no sample) of the
   // last picture, the key that MIP pictures of regions composite by. In
@@ -316,6 +325,7 @@ class RayCaster : public Processor {
   bool programPacked_ = false;    // ... with PACKED
   bool programSkips_ = false;     // ... with SKIP
   std::optional<std::pair<glm::vec3, glm::vec3>> region_;  // setRegion
+  std::optional<Lattice> lattice_;
   // Region + MIP: the target's two textures and the key, drawn at once.
   gl::Texture keyTexture_;
   gl::Framebuffer keyFramebuffer_;

@@ -1,6 +1,6 @@
 // Sort-last rendering with the RayCaster: each "rank" renders only the
-// samples of its k-d brick (setRegion) from a volume that holds nothing but
-// its brick and a ghost layer, and the bricks' pictures, composited in
+// samples of its k-d brick (setRegion, on the whole's lattice) from a volume
+// cut out of the whole that holds nothing but its brick and ghost layers, and the bricks' pictures, composited in
 // visibility order (framework/voxflow/sortlast/), are the picture of the
 // whole volume within 2/255. With too few ghost layers the seams show, so
 // the check can fail.
@@ -50,9 +50,10 @@ class RayCasterRegions : public RayCasterGlTest {
     const CompositeOp op = mode == "iso" ? CompositeOp::NearestDepth : CompositeOp::Over;
     std::vector<Layer> layers;
     for (int r = 0; r < ranks; ++r) {
-      source_->setVolume(keepBox(*whole, p.withGhost(r, ghost)));
+      source_->setVolume(cropBox(*whole, p.withGhost(r, ghost)));
       const glm::vec3 dims(whole->dimensions());
-      raycaster_->setRegion(std::make_pair(glm::vec3(p.bricks[r].lo) / dims, glm::vec3(p.bricks[r].hi) / dims));
+      raycaster_->setRegion(std::make_pair(glm::vec3(p.bricks[r].lo) / dims, glm::vec3(p.bricks[r].hi) / dims),
+                            RayCaster::Lattice{whole->modelToWorld(), whole->dimensions()});
       const auto part = render();
       if (!part) return 1.0f;
       layers.push_back(layerOf(*part, op));
@@ -73,6 +74,36 @@ class RayCasterRegions : public RayCasterGlTest {
 TEST_F(RayCasterRegions, ShadedDvrBricksWithTwoGhostLayersCompositeIntoTheWholePicture) {
   for (int ranks : {2, 3, 4})
     EXPECT_LE(compositeError("dvr", "phong", ranks, kGhostForGradients), 2.0f / 255.0f) << ranks << " ranks";
+}
+
+TEST_F(RayCasterRegions, ARankHoldsOnlyItsBoxOnTheGpuAndSamplesAsTheWholeDoes) {
+  // MIP takes each ray's maximum of the very samples: a brick's picture is
+  // the whole picture's wherever the brick holds the maximum, to the bit.
+  const std::shared_ptr<const Volume> whole = makePhantom(Phantom::Heart, 40).step(0);
+  build(whole, 48);
+  set("mode", "mip");
+  const auto full = render();
+  ASSERT_TRUE(full);
+  const Image reference = *full;
+  const KdPartition p = partitionVolume(whole->dimensions(), 4);
+  const glm::vec3 dims(whole->dimensions());
+  for (int r = 0; r < 4; ++r) {
+    const Box kept = p.withGhost(r, kGhostForGradients);
+    textures_.clear();
+    source_->setVolume(cropBox(*whole, kept));
+    raycaster_->setRegion(std::make_pair(glm::vec3(p.bricks[r].lo) / dims, glm::vec3(p.bricks[r].hi) / dims),
+                          RayCaster::Lattice{whole->modelToWorld(), whole->dimensions()});
+    const auto part = render();
+    ASSERT_TRUE(part);
+    // The volume texture (one byte a voxel) is the box's, not the whole's.
+    EXPECT_LE(textures_.residentBytes(), static_cast<std::size_t>(kept.voxels())) << "rank " << r;
+    EXPECT_LT(kept.voxels(), whole->voxelCount() / 2) << "rank " << r;
+    int same = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x)
+        if (part->color(x, y).a > 0.0f && part->color(x, y) == reference.color(x, y)) ++same;
+    EXPECT_GT(same, 50) << "rank " << r << ": the pixels whose maximum is in the brick";
+  }
 }
 
 TEST_F(RayCasterRegions, UnshadedDvrNeedsOneGhostLayer) {
