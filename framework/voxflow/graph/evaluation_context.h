@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace voxflow {
@@ -37,6 +39,16 @@ struct EvaluationContext {
   // exports, Python): everything runs to the end in one evaluation.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   bool pastDeadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
+
+  // The error every GL processor reports without a context (and, with
+  // `textures`, without the volume texture cache): "<processor> needs an
+  // OpenGL context ...", saying how to get one. Throws std::runtime_error.
+  void requireGl(std::string_view processor, bool textures = true) const {
+    if (gl != nullptr && (!textures || volumeTextures != nullptr)) return;
+    throw std::runtime_error(std::string(processor) +
+                             " needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow "
+                             "render`, which makes a headless EGL one)");
+  }
 };
 
 }  // namespace voxflow

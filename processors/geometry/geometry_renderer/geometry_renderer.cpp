@@ -80,9 +80,7 @@ void GeometryRenderer::buildProgram() {
 }
 
 void GeometryRenderer::initializeResources(EvaluationContext& ctx) {
-  if (ctx.gl == nullptr)
-    throw std::runtime_error(
-        "GeometryRenderer needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`)");
+  ctx.requireGl("GeometryRenderer", false);
   buildProgram();
 }
 
@@ -123,7 +121,7 @@ void GeometryRenderer::upload(const std::vector<std::shared_ptr<const Mesh>>& me
 }
 
 void GeometryRenderer::process(EvaluationContext& ctx) {
-  if (ctx.gl == nullptr) throw std::runtime_error("GeometryRenderer needs an OpenGL context");
+  ctx.requireGl("GeometryRenderer", false);
   const std::shared_ptr<const ClipPlane> clip = clipIn_.data();
   if ((clip != nullptr) != programClips_) buildProgram();  // the plane came or went
   upload(meshIn_.allData());

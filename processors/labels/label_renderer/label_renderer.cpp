@@ -139,9 +139,7 @@ LabelRenderer::LabelRenderer() : Processor(processorInfo) {
 LabelRenderer::~LabelRenderer() = default;
 
 void LabelRenderer::initializeResources(EvaluationContext& ctx) {
-  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
-    throw std::runtime_error(
-        "LabelRenderer needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`)");
+  ctx.requireGl("LabelRenderer");
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
   std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
   if (surface_.is("smooth")) defines.push_back("SMOOTH");
@@ -199,8 +197,7 @@ void LabelRenderer::updateOccupancy(const std::shared_ptr<const Volume>& volume)
 }
 
 void LabelRenderer::process(EvaluationContext& ctx) {
-  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
-    throw std::runtime_error("LabelRenderer needs an OpenGL context (none was given)");
+  ctx.requireGl("LabelRenderer");
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   if (!volume->isLabelMap())

@@ -103,13 +103,6 @@ MultiChannelRayCaster::MultiChannelRayCaster()
 
 MultiChannelRayCaster::~MultiChannelRayCaster() = default;
 
-void MultiChannelRayCaster::requireGl(const EvaluationContext& ctx) {
-  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
-    throw std::runtime_error(
-        "MultiChannelRayCaster needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow "
-        "render`, which makes a headless EGL one)");
-}
-
 int MultiChannelRayCaster::checkedChannels(const Volume& volume) {
   const int channels = volume.channels();
   if (channels == 1)
@@ -122,7 +115,7 @@ int MultiChannelRayCaster::checkedChannels(const Volume& volume) {
 }
 
 void MultiChannelRayCaster::initializeResources(EvaluationContext& ctx) {
-  requireGl(ctx);
+  ctx.requireGl("MultiChannelRayCaster");
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
   // The channel count is part of the variant: the loops over channels are
   // unrolled for it (llvmpipe runs every branch, so an absent channel must
@@ -211,7 +204,7 @@ const gl::Texture& MultiChannelRayCaster::litGradient(const std::shared_ptr<cons
 }
 
 void MultiChannelRayCaster::process(EvaluationContext& ctx) {
-  requireGl(ctx);
+  ctx.requireGl("MultiChannelRayCaster");
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   if (checkedChannels(*volume) != programChannels_) initializeResources(ctx);

@@ -138,7 +138,6 @@ class MultiChannelRayCaster : public Processor {
   void process(EvaluationContext& ctx) override;
 
  private:
-  static void requireGl(const EvaluationContext& ctx);
   // The input's channel count, or the error that says why it cannot be drawn.
   static int checkedChannels(const Volume& volume);
   void updateTransferTable(float samplingRate);

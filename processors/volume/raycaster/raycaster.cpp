@@ -108,13 +108,6 @@ RayCaster::RayCaster() : Processor(processorInfo) {
 
 RayCaster::~RayCaster() = default;
 
-void RayCaster::requireGl(const EvaluationContext& ctx) {
-  if (ctx.gl == nullptr || ctx.volumeTextures == nullptr)
-    throw std::runtime_error(
-        "RayCaster needs an OpenGL context (none was given: run with a GL context, e.g. `voxflow render`, "
-        "which makes a headless EGL one)");
-}
-
 glm::vec2 RayCaster::depthRange(const Camera& camera, const glm::mat4& modelToWorld) {
   return ray_setup::depthRange(camera, modelToWorld);
 }
@@ -124,7 +117,7 @@ float RayCaster::stepLength(const glm::mat4& modelToWorld, glm::ivec3 dims, floa
 }
 
 void RayCaster::initializeResources(EvaluationContext& ctx) {
-  requireGl(ctx);
+  ctx.requireGl("RayCaster");
   if (!pass_) pass_ = std::make_unique<gl::FullscreenPass>();
   std::vector<std::string> defines;
   defines.push_back(mode_.is("mip")     ? "MODE_MIP"
@@ -320,7 +313,7 @@ void RayCaster::setRegion(std::optional<std::pair<glm::vec3, glm::vec3>> modelBo
 }
 
 void RayCaster::process(EvaluationContext& ctx) {
-  requireGl(ctx);
+  ctx.requireGl("RayCaster");
   const std::shared_ptr<const Volume> volume = volumeIn_.data();
   if (!volume) throw std::runtime_error("no volume");
   // A shared plane or geometry that came or went changes the shader variant.

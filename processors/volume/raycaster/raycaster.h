@@ -263,7 +263,6 @@ class RayCaster : public Processor {
   void updateTransferTexture(float samplingRate, const TransferFunction& tf);
   void updateEmptySpace(EvaluationContext& ctx, const std::shared_ptr<const Volume>& volume);
   glm::vec2 bindGeometry(const Image& geometry, glm::vec2 volumeRange);
-  static void requireGl(const EvaluationContext& ctx);
   // With a deadline (the editor's frame budget): renders bands of rows into
   // target_ until the picture is done (true) or the deadline has passed
   // (false, continueLater: the next run goes on where this one stopped).
