@@ -373,15 +373,13 @@ void RayCaster::process(EvaluationContext& ctx) {
   const glm::vec4 planeModel(glm::transpose(linearPart(modelToWorld)) * normal, offset - glm::dot(normal, translation));
   const glm::mat3 gradientToWorld = gradientToWorldMatrix(modelToWorld, dims);
 
-  // A cut-out box: its first voxel in the whole's grid, from its placement
-  // (whole numbers, so the rounding is exact).
-  const glm::vec3 brickOrigin =
-      lattice_ ? glm::round(glm::vec3((glm::inverse(modelToWorld) * volume->modelToWorld())[3]) * glm::vec3(dims))
-               : glm::vec3(0.0f);
   const gl::Program& p = program_;
+  p.setUniform("voxelDims", glm::vec3(dims));
   if (lattice_) {
-    p.setUniform("wholeDims", glm::vec3(dims));
-    p.setUniform("brickOrigin", brickOrigin);
+    // A cut-out box: its first voxel in the whole's grid, from its
+    // placement (whole numbers, so the rounding is exact).
+    const glm::vec3 boxToWhole((glm::inverse(modelToWorld) * volume->modelToWorld())[3]);
+    p.setUniform("brickOrigin", glm::round(boxToWhole * glm::vec3(dims)));
     p.setUniform("brickDims", glm::vec3(volume->dimensions()));
   }
   if (packed) {
@@ -399,8 +397,6 @@ void RayCaster::process(EvaluationContext& ctx) {
     p.setSampler("emptySpace", 5);
     p.setUniform("brickCount", emptySpace_.size());
     p.setUniform("brickSize", static_cast<float>(BrickRanges::kSize));
-    p.setUniform("voxelDims", glm::vec3(dims));
-    p.setUniform("voxelOrigin", brickOrigin);
     p.setUniform("mipLevels", mipLevels_);
   }
   p.setUniform("volumeToValue", glm::vec2(mapping.scale, mapping.offset));

@@ -59,17 +59,20 @@ uniform vec2 volumeToValue;
 uniform vec2 rawToTf;
 uniform vec2 rawToValue;
 uniform vec3 voxelModel;       // one voxel in model units (1 / dims)
+uniform vec3 voxelDims;        // the grid of the model space (dims): model -> voxel coordinates
 
 #if defined(BRICK)
-uniform vec3 wholeDims;    // the whole volume's grid
-uniform vec3 brickOrigin;  // the textures' first voxel in it
+uniform vec3 brickOrigin;  // the textures' first voxel in the grid
 uniform vec3 brickDims;    // and how many voxels they hold
 vec3 brickTexCoord(vec3 p) {
-  vec3 weights = round(p * wholeDims * 256.0);
+  vec3 weights = round(p * voxelDims * 256.0);
   return (weights / 256.0 - brickOrigin) / brickDims;
 }
+// Voxel coordinates in the textures' box (the empty-space map is the box's).
+vec3 textureVoxel(vec3 p) { return p * voxelDims - brickOrigin; }
 #else
 vec3 brickTexCoord(vec3 p) { return p; }
+vec3 textureVoxel(vec3 p) { return p * voxelDims; }
 #endif
 uniform mat3 gradientToWorld;  // central difference (voxel steps) -> world gradient
 // rgb: colour; a: sqrt(opacity), for DVR already corrected for the step.
@@ -120,8 +123,6 @@ const int kUnroll = 8;
 uniform sampler3D emptySpace;
 uniform ivec3 brickCount;
 uniform float brickSize;
-uniform vec3 voxelDims;  // the volume's dimensions: model -> voxel coordinates
-uniform vec3 voxelOrigin;  // BRICK: the first voxel of the map's (the box's) bricks; else 0
 uniform vec4 mipLevels;  // normalised, ascending
 
 // Whole trips of kUnroll steps the ray may leap from model point p
@@ -131,7 +132,7 @@ uniform vec4 mipLevels;  // normalised, ascending
 // where they are without skipping, so DVR's early termination (tested once
 // a trip) stops at the same sample and the picture does not change.
 int leapSteps(vec3 p, vec3 du, vec3 invDu, float d) {
-  vec3 u = p * voxelDims - voxelOrigin;
+  vec3 u = textureVoxel(p);
   vec3 b = floor(u / brickSize);
   vec3 lo = (b - (d - 1.0)) * brickSize;
   vec3 hi = (b + d) * brickSize;
@@ -140,7 +141,7 @@ int leapSteps(vec3 p, vec3 du, vec3 invDu, float d) {
   return d > 0.5 ? (int(max(exitSteps, 0.0)) / kUnroll) * kUnroll : 0;
 }
 vec4 brickDistances(vec3 p) {
-  ivec3 b = clamp(ivec3(floor((p * voxelDims - voxelOrigin) / brickSize)), ivec3(0), brickCount - 1);
+  ivec3 b = clamp(ivec3(floor(textureVoxel(p) / brickSize)), ivec3(0), brickCount - 1);
   return texelFetch(emptySpace, b, 0) * 255.0;
 }
 #endif
