@@ -1,6 +1,5 @@
 #include "volume/multichannel_raycaster/multichannel_raycaster.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -139,6 +138,15 @@ void MultiChannelRayCaster::initializeResources(EvaluationContext& ctx) {
   litGradient_ = gl::Texture();
 }
 
+std::vector<float> MultiChannelRayCaster::exactRows() const {
+  std::vector<float> texels;
+  for (const TransferFunctionProperty& tf : transferFunctions_) {
+    const std::vector<float> row = transfer_table::exactTexels(tf.get());
+    texels.insert(texels.end(), row.begin(), row.end());
+  }
+  return texels;
+}
+
 void MultiChannelRayCaster::updateTransferTable(float samplingRate) {
   const bool exact = combine_.is("max");
   bool modified = false;
@@ -147,11 +155,7 @@ void MultiChannelRayCaster::updateTransferTable(float samplingRate) {
   if (!transferTable_ || modified) litGradient_ = gl::Texture();  // its weights change with the functions
   const glm::ivec2 size{kTransferTableSize, kMaxChannels};
   if (exact) {
-    std::vector<float> texels;
-    for (const TransferFunctionProperty& tf : transferFunctions_) {
-      const std::vector<float> row = transfer_table::exactTexels(tf.get());
-      texels.insert(texels.end(), row.begin(), row.end());
-    }
+    const std::vector<float> texels = exactRows();
     if (!transferTable_) transferTable_ = gl::Texture::create2D(GL_RGBA32F, size);
     transferTable_.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   } else {
@@ -176,13 +180,11 @@ const gl::Texture& MultiChannelRayCaster::litGradient(const std::shared_ptr<cons
   // The weights are the functions' opacities as the keys give them (a slab
   // one voxel thick), whatever the sampling rate: the lighting does not
   // change with the step.
-  std::vector<float> texels;
-  glm::vec4 shown(0.0f);
-  for (int c = 0; c < kMaxChannels; ++c) {
-    const std::vector<float> row = transfer_table::exactTexels(transferFunctions_[static_cast<std::size_t>(c)].get());
-    for (std::size_t i = 3; i < row.size(); i += 4) shown[c] = std::max(shown[c], row[i] > 0.0f ? 1.0f : 0.0f);
-    texels.insert(texels.end(), row.begin(), row.end());
-  }
+  const std::vector<float> texels = exactRows();
+  glm::vec4 shown(0.0f);  // 1 where a channel's function has an opacity above 0
+  const std::size_t rowFloats = texels.size() / kMaxChannels;
+  for (std::size_t i = 3; i < texels.size(); i += 4)
+    if (texels[i] > 0.0f) shown[static_cast<int>(i / rowFloats)] = 1.0f;
   gl::Texture functions = gl::Texture::create2D(GL_RGBA32F, {kTransferTableSize, kMaxChannels});
   functions.upload(GL_RGBA, GL_FLOAT, std::span<const float>(texels));
   functions.setFilter(GL_NEAREST, GL_NEAREST);

@@ -112,24 +112,20 @@ void main() {
         emitted += vec4(rgb * a, a);
 #endif
       }
-      // The combined colour (not premultiplied) and opacity of the sample.
 #if defined(COMBINE_OVER)
       float alpha = 1.0 - transparency;
-      vec3 color = opacitySum > 0.0 ? weighted / opacitySum : vec3(0.0);
+      vec4 sampleColor = opacitySum > 0.0 ? vec4(weighted * (alpha / opacitySum), alpha) : vec4(0.0);
 #else
-      float alpha = emitted.a;
-      vec3 color = alpha > 0.0 ? emitted.rgb / alpha : vec3(0.0);
+      vec4 sampleColor = min(emitted, vec4(1.0));
 #endif
 #if !defined(SHADING_NONE)
-      // Shading is linear in the colour but for the highlight, so lighting
-      // the combined colour once equals lighting each channel's by the same
-      // normal, the highlight weighted by the opacity.
+      // Lit: the sample's colour (not premultiplied) shaded once. Shading is
+      // linear in the colour but for the highlight, so lighting the combined
+      // colour equals lighting each channel's by the same normal, the
+      // highlight weighted by the opacity.
+      vec3 color = sampleColor.a > 0.0 ? sampleColor.rgb / sampleColor.a : vec3(0.0);
       color = shadeSample(color, texture(litGradient, p).rgb * 2.0 - 1.0, L, H);
-#endif
-#if defined(COMBINE_OVER)
-      vec4 sampleColor = vec4(color * alpha, alpha);
-#else
-      vec4 sampleColor = min(vec4(color * alpha, alpha), vec4(1.0));
+      sampleColor.rgb = color * sampleColor.a;
 #endif
       sampleColor = i + k < last ? sampleColor : vec4(0.0);
       acc += (1.0 - acc.a) * sampleColor;

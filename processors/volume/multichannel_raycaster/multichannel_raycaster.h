@@ -101,6 +101,7 @@
 // ray_setup.glsl.
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "voxflow/gl/fullscreen_pass.h"
 #include "voxflow/gl/program.h"
@@ -141,6 +142,9 @@ class MultiChannelRayCaster : public Processor {
   // The input's channel count, or the error that says why it cannot be drawn.
   static int checkedChannels(const Volume& volume);
   void updateTransferTable(float samplingRate);
+  // The functions' rows as they are (RGBA32F texels, channel 0 first): the
+  // max table, and the lit gradient's weights.
+  std::vector<float> exactRows() const;
   // The packed, opacity-weighted gradient of the channels (lit over and
   // sum), made again for another volume or other functions.
   const gl::Texture& litGradient(const std::shared_ptr<const Volume>& volume, const gl::Texture& channels,
