@@ -19,13 +19,6 @@
 
 namespace voxflow::cli {
 
-std::optional<Compositing> compositingFromName(std::string_view name) {
-  if (name == "binary-swap") return Compositing::BinarySwap;
-  if (name == "radix-k") return Compositing::RadixK;
-  if (name == "direct-send") return Compositing::DirectSend;
-  return std::nullopt;
-}
-
 #if defined(VOXFLOW_WITH_MPI)
 namespace {
 
@@ -91,10 +84,7 @@ class SortLastComposite : public Processor {
     const Camera camera = static_cast<const CameraProperty*>(raycaster_->property("camera"))->get();
     const glm::vec3 eyeModel = glm::vec3(glm::inverse(frame_->modelToWorld) * glm::vec4(camera.eye, 1.0f));
     const glm::vec3 eyeVoxel = eyeModel * glm::vec3(frame_->partition.dims);
-    const auto plan = setup_.compositing == Compositing::RadixK ? sortlast::planRadixK(frame_->partition, eyeVoxel, image->size())
-                      : setup_.compositing == Compositing::DirectSend
-                          ? sortlast::planDirectSend(setup_.ranks, image->size(), sortlast::frontToBack(frame_->partition, eyeVoxel))
-                          : sortlast::planBinarySwap(frame_->partition, eyeVoxel, image->size());
+    const auto plan = sortlast::planSchedule(setup_.compositing, frame_->partition, eyeVoxel, image->size());
     sortlast::Layer layer(image->size(), op);
     layer.color = image->colors();
     // MIP composites by the ray's maximum, the others by depth.

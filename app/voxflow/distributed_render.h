@@ -18,7 +18,8 @@
 // by its minimum (RayCaster::regionKeys).
 #include <optional>
 #include <string>
-#include <string_view>
+
+#include "voxflow/sortlast/composite_schedule.h"
 
 namespace voxflow {
 class Network;
@@ -26,16 +27,11 @@ class Network;
 
 namespace voxflow::cli {
 
-// The compositing schedule (sortlast/composite_schedule.h).
-enum class Compositing { BinarySwap, RadixK, DirectSend };
-// "binary-swap", "radix-k", "direct-send"; nullopt for anything else.
-std::optional<Compositing> compositingFromName(std::string_view name);
-
 struct DistributedRender {
   int rank = 0;
   int ranks = 1;
   int ghost = 2;  // sortlast::kGhostForGradients
-  Compositing compositing = Compositing::BinarySwap;
+  sortlast::Schedule compositing = sortlast::Schedule::BinarySwap;  // --compositing
 };
 
 // Whether this voxflow was built with MPI.

@@ -68,7 +68,7 @@ int renderCommand(const std::vector<std::string>& args) {
   }
   const auto compositingText = options.value("--compositing");
   if (compositingText && !distributed) throw UsageError("--compositing goes with --distributed");
-  const auto compositing = compositingText ? compositingFromName(*compositingText) : Compositing::BinarySwap;
+  const auto compositing = compositingText ? sortlast::scheduleFromName(*compositingText) : sortlast::Schedule::BinarySwap;
   if (!compositing)
     throw UsageError("--compositing expects binary-swap, radix-k or direct-send, got '" + *compositingText + "'");
   std::optional<int> frame;

@@ -187,6 +187,30 @@ CompositePlan planRadixK(const KdPartition& partition, glm::vec3 eye, glm::ivec2
   return planSwaps(partition, eye, size, true);
 }
 
+std::optional<Schedule> scheduleFromName(std::string_view name) {
+  for (Schedule s : {Schedule::BinarySwap, Schedule::RadixK, Schedule::DirectSend})
+    if (name == scheduleName(s)) return s;
+  return std::nullopt;
+}
+
+std::string_view scheduleName(Schedule schedule) {
+  switch (schedule) {
+    case Schedule::BinarySwap: return "binary-swap";
+    case Schedule::RadixK: return "radix-k";
+    case Schedule::DirectSend: return "direct-send";
+  }
+  return "binary-swap";
+}
+
+CompositePlan planSchedule(Schedule schedule, const KdPartition& partition, glm::vec3 eye, glm::ivec2 size) {
+  switch (schedule) {
+    case Schedule::RadixK: return planRadixK(partition, eye, size);
+    case Schedule::DirectSend: return planDirectSend(partition.rankCount(), size, frontToBack(partition, eye));
+    case Schedule::BinarySwap: break;
+  }
+  return planBinarySwap(partition, eye, size);
+}
+
 Layer runPlan(const CompositePlan& plan, std::vector<Layer> layers, CompositeOp op, Traffic* traffic) {
   if (static_cast<int>(layers.size()) != plan.ranks)
     throw std::invalid_argument("runPlan: " + std::to_string(layers.size()) + " layers for a plan of " +

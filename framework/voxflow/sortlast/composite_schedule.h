@@ -23,6 +23,8 @@
 //                 the rounds of binary swap (so half the latencies) for 1.5x
 //                 its messages; the same bytes, each rank ending with 1/N.
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -55,6 +57,13 @@ struct CompositePlan {
 CompositePlan planDirectSend(int ranks, glm::ivec2 size, const std::vector<int>& order);
 CompositePlan planBinarySwap(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size);
 CompositePlan planRadixK(const KdPartition& partition, glm::vec3 eye, glm::ivec2 size);
+
+// The three by name: "binary-swap", "radix-k", "direct-send" (what
+// `render --distributed --compositing` takes).
+enum class Schedule { BinarySwap, RadixK, DirectSend };
+std::optional<Schedule> scheduleFromName(std::string_view name);
+std::string_view scheduleName(Schedule schedule);
+CompositePlan planSchedule(Schedule schedule, const KdPartition& partition, glm::vec3 eye, glm::ivec2 size);
 
 struct Traffic {
   std::vector<std::size_t> bytesSent;    // per rank, gather included

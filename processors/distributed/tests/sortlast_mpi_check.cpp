@@ -33,14 +33,9 @@ using namespace voxflow::sortlast;
 
 namespace {
 
-const char* const kSchedules[] = {"direct send", "binary swap", "radix-k"};
+constexpr Schedule kSchedules[] = {Schedule::DirectSend, Schedule::BinarySwap, Schedule::RadixK};
 
-CompositePlan planFor(int schedule, const KdPartition& p, glm::vec3 eye, glm::ivec2 size) {
-  if (schedule == 0) return planDirectSend(p.rankCount(), size, frontToBack(p, eye));
-  return schedule == 1 ? planBinarySwap(p, eye, size) : planRadixK(p, eye, size);
-}
-
-int bench(glm::ivec2 size, int me, int n, int schedule) {
+int bench(glm::ivec2 size, int me, int n, Schedule schedule) {
   const KdPartition p = partitionVolume({256, 256, 256}, n);
   const glm::vec3 eye(128, -600, 128);
   Layer layer(size, CompositeOp::Over);
@@ -48,7 +43,7 @@ int bench(glm::ivec2 size, int me, int n, int schedule) {
     layer.color[i] = glm::vec4(0.1f, 0.1f, 0.1f, 0.25f);
     layer.key[i] = 0.5f;
   }
-  const CompositePlan plan = planFor(schedule, p, eye, size);
+  const CompositePlan plan = planSchedule(schedule, p, eye, size);
   distributed::MpiTraffic t;
   MPI_Barrier(MPI_COMM_WORLD);
   distributed::compositeOverMpi(plan, layer, CompositeOp::Over, MPI_COMM_WORLD, &t);
@@ -58,7 +53,7 @@ int bench(glm::ivec2 size, int me, int n, int schedule) {
   if (me == 0) {
     std::printf("{\"schedule\": \"%s\", \"ranks\": %d, \"rounds\": %zu, \"size\": [%d, %d], \"seconds\": %.6f, "
                 "\"image_bytes\": %zu, \"bytes_sent\": [",
-                kSchedules[schedule], n, plan.rounds.size(), size.x, size.y, t.seconds,
+                std::string(scheduleName(schedule)).c_str(), n, plan.rounds.size(), size.x, size.y, t.seconds,
                 static_cast<std::size_t>(size.x) * size.y * kBytesPerPixel);
     for (int r = 0; r < n; ++r) std::printf("%s%llu", r ? ", " : "", all[r]);
     std::printf("]}\n");
@@ -120,14 +115,13 @@ int main(int argc, char** argv) {
   }
   if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--bench") == 0) {
     int w = 0, h = 0;
-    const std::string name = argc == 4 ? argv[3] : "binary-swap";
-    const int schedule = name == "direct-send" ? 0 : name == "binary-swap" ? 1 : name == "radix-k" ? 2 : -1;
-    if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || schedule < 0) {
+    const std::optional<Schedule> schedule = scheduleFromName(argc == 4 ? argv[3] : "binary-swap");
+    if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || !schedule) {
       if (me == 0) std::fprintf(stderr, "--bench expects WxH [binary-swap|radix-k|direct-send]\n");
       MPI_Finalize();
       return 2;
     }
-    bench({w, h}, me, n, schedule);
+    bench({w, h}, me, n, *schedule);
     MPI_Finalize();
     return 0;
   }
@@ -137,11 +131,11 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   for (CompositeOp op : {CompositeOp::Over, CompositeOp::Max, CompositeOp::Min, CompositeOp::NearestDepth})
     for (const glm::vec3& eye : eyes)
-      for (int schedule : {0, 1, 2}) {
+      for (Schedule schedule : kSchedules) {
         std::mt19937 random(seed++);
         const auto layers = test::randomLayers(n, size, op, random, 3);  // every third rank sees nothing
         const std::vector<int> order = frontToBack(p, eye);
-        const CompositePlan plan = planFor(schedule, p, eye, size);
+        const CompositePlan plan = planSchedule(schedule, p, eye, size);
         const Layer got = distributed::compositeOverMpi(plan, layers[me], op, MPI_COMM_WORLD);
         if (me != 0) continue;
         Layer inOrder(size, op);
@@ -151,7 +145,7 @@ int main(int argc, char** argv) {
         // The same plan in one process does the same arithmetic in the same order.
         if (vsPlan != 0.0f || vsOrder > 1e-5f) {
           std::printf("FAIL: %d ranks, op %d, %s, eye (%g, %g, %g): differs from runPlan by %g, from in-order by %g\n",
-                      n, static_cast<int>(op), kSchedules[schedule], eye.x, eye.y, eye.z, vsPlan,
+                      n, static_cast<int>(op), std::string(scheduleName(schedule)).c_str(), eye.x, eye.y, eye.z, vsPlan,
                       vsOrder);
           ++failures;
         }
