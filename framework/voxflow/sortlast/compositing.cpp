@@ -63,34 +63,18 @@ bool isEmptyPixel(const Layer& layer, std::size_t i, CompositeOp op) {
 }
 
 Rect visibleRect(const Layer& layer, const Rect& region, CompositeOp op) {
-  // Per row, the first non-empty pixel from the left and then from the
-  // right, only outside the columns already known to be in the rectangle:
-  // a full layer costs two pixels a row, not the whole row.
+  // Per row, the first non-empty pixel from the left and the last from the
+  // right: a full layer costs two pixels a row, an empty row one pass.
   Rect r{glm::ivec2(std::numeric_limits<int>::max()), glm::ivec2(std::numeric_limits<int>::min())};
   for (int y = region.lo.y; y < region.hi.y; ++y) {
     const std::size_t row = layer.at(0, y);
-    const int leftEnd = std::min(region.hi.x, r.lo.x);  // columns left of the rectangle so far
     int first = region.lo.x;
-    while (first < leftEnd && isEmptyPixel(layer, row + first, op)) ++first;
-    const bool leftFound = first < leftEnd;
-    // Right of what is known: past `first`, or (none found) past the empty run.
-    const int rightStart = std::max(leftFound ? first + 1 : leftEnd, r.hi.x);
+    while (first < region.hi.x && isEmptyPixel(layer, row + first, op)) ++first;
+    if (first == region.hi.x) continue;
     int last = region.hi.x - 1;
-    while (last >= rightStart && isEmptyPixel(layer, row + last, op)) --last;
-    const bool rightFound = last >= rightStart;
-    if (!leftFound && !rightFound) {
-      // Nothing outside the rectangle's columns; inside them the row only
-      // matters for the rectangle's height, so one pixel of them settles it.
-      bool any = false;
-      for (int x = std::max(region.lo.x, r.lo.x); x < std::min(region.hi.x, r.hi.x) && !any; ++x)
-        any = !isEmptyPixel(layer, row + x, op);
-      if (!any) continue;
-    }
-    if (leftFound) r.lo.x = std::min(r.lo.x, first);
-    if (rightFound) r.hi.x = std::max(r.hi.x, last + 1);
-    if (leftFound && !rightFound) r.hi.x = std::max(r.hi.x, first + 1);
-    r.lo.y = std::min(r.lo.y, y);
-    r.hi.y = std::max(r.hi.y, y + 1);
+    while (isEmptyPixel(layer, row + last, op)) --last;  // stops at `first` at the latest
+    r.lo = glm::min(r.lo, glm::ivec2(first, y));
+    r.hi = glm::max(r.hi, glm::ivec2(last + 1, y + 1));
   }
   return r.empty() ? Rect{} : r;
 }
