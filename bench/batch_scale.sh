@@ -11,7 +11,7 @@
 #    sent per rank against the image size (target: at most 2x). On a machine
 #    with fewer cores than ranks this is oversubscribed: say so with the figure.
 # 3. the share of compositing in a 4-rank 1024x1024 frame (target: at most
-#    10 %), and strong and weak scaling of `voxflow render --distributed`
+#    10 %), modelled from the full layers and measured in a real frame, and strong and weak scaling of `voxflow render --distributed`
 #    over 1, 2 and 4 ranks.
 # Prints the date and load average before and after; figures for
 # docs/performance.md must come from an idle machine (load below 0.5).
@@ -64,6 +64,23 @@ render = float(sys.argv[2]) - float(sys.argv[1])
 c = json.loads(sys.argv[3])["seconds"]
 print(f"1024x1024 DVR: one process {render:.2f} s (process start included); 4 ranks: render/4 {render / 4:.2f} s + "
       f"composite {c:.3f} s: compositing {100 * c / (render / 4 + c):.0f} % of the frame (target <= 10 %)")
+PY
+  # The same share measured in a real 4-rank 1024x1024 frame of dvr.json:
+  # rank 0's own report (distributed_render.cpp) of its brick's render, its
+  # wait for the slowest rank and the composite of the bricks' pictures,
+  # whose visible rectangles are smaller than the full layers above. Ranks
+  # share cores here, so every figure in it is oversubscribed.
+  mpirun --oversubscribe -np 4 "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/frame4" \
+    --size 1024x1024 --set raycaster.early_termination=1 2>"$TMP/frame4.err" >/dev/null
+  python3 - "$TMP/frame4.err" <<'PY'
+import re, sys
+for line in open(sys.argv[1]):
+    m = re.match(r"rank 0 of 4: rendered its brick in ([\d.]+) s, waited ([\d.]+) s for the others, composited in ([\d.]+) s", line)
+    if m:
+        render, wait, comp = map(float, m.groups())
+        frame = render + wait + comp
+        print(f"4-rank 1024x1024 dvr.json frame on rank 0 (oversubscribed): render {render:.3f} s, wait {wait:.3f} s, "
+              f"composite {comp:.3f} s: compositing {100 * comp / frame:.1f} % of {frame:.3f} s (target <= 10 %)")
 PY
   # Strong scaling: one 256x256 DVR frame of the 160^3 heart over 1, 2, 4
   # ranks; weak scaling: the phantom grows with the ranks (voxels per rank

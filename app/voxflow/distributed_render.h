@@ -5,10 +5,12 @@
 //
 //   source -> KeepBrick -> RayCaster -> SortLastComposite -> (what followed)
 //
-// KeepBrick splits the volume among the ranks (sortlast/kd_partition.h),
-// cuts this rank's brick and ghost layers out of the volume (which the
-// reader read whole) as a volume of their own, so the rank's GPU texture is
-// the box's, and sets the RayCaster's region to the brick, on the whole
+// KeepBrick splits the volume among the ranks (sortlast/kd_partition.h).
+// Where a VolumeSource feeds only the RayCaster, the source reads only this
+// rank's brick and ghost layers (io/part_read.h) and the ranks agree on the
+// data range; otherwise KeepBrick cuts that box out of the whole volume as a
+// volume of its own. Either way the rank's memory and GPU texture are the
+// box's. KeepBrick then sets the RayCaster's region to the brick, on the whole
 // volume's lattice; SortLastComposite composites
 // the ranks' pictures over MPI (binary swap, radix-k or direct send:
 // --compositing; in visibility order from the

@@ -143,6 +143,7 @@ VolumeSequence VoreenDatReader::read(const std::filesystem::path& path, const Vo
   one.times.clear();
   VolumeReadOptions keep = options;
   keep.centred = false;  // placed below, once the steps are together
+  keep.part = nullptr;   // one file per step: read whole (the rank keeps its brick)
   for (std::size_t t = 0; t < h.dataFiles.size(); ++t) {
     options.report(static_cast<float>(t) / static_cast<float>(h.dataFiles.size()), "reading " + h.dataFiles[t].filename().string());
     const VolumeSequence s = readRawVolume(h.dataFiles[t], one, keep);

@@ -117,10 +117,38 @@ if tissue < 100 or tube < 10 or sphere < 10:
     print("FAIL: the MinIP does not show the tissue, the tube and the sphere")
     sys.exit(1)
 PYEOF
+# Each rank reads only its brick of the NRRD file (io/part_read.h), and the
+# ranks agree on the whole's data range: the 0 in one corner is in one
+# rank's part only, and without the agreement the others' 110 and 60 would
+# map to other opacities.
 for n in 2 3; do
   expect 0 "MinIP over $n ranks" -- mpi -np "$n" "$VOXFLOW" render "$TMP/minip.json" --distributed --out "$TMP/minip$n"
   if within 0 "$TMP/minip1/canvas.png" "$TMP/minip$n/canvas.png"; then echo "ok: $n ranks: MinIP identical"
   else echo "FAIL: $n ranks: the MinIP differs"; failures=$((failures + 1)); fi
+  parts=$(grep -c "read only that part" "$TMP/err" || true)
+  if [ "$parts" -eq "$n" ]; then echo "ok: $n ranks: each read only its part of the file"
+  else echo "FAIL: $n ranks: $parts of them read only their part"; sed 's/^/  stderr: /' "$TMP/err" | head; failures=$((failures + 1)); fi
 done
+contains "$TMP/err" "rank 2 of 3 holds x " "the ranks say which voxels they hold"
+# DVR of the same file gzip-compressed (a part is read by skipping through
+# the stream), shaded, over 3 ranks, against one process.
+python3 - "$TMP/dark.nrrd" "$TMP/dark-gz.nrrd" <<'PYEOF'
+import sys, zlib
+data = open(sys.argv[1], "rb").read()
+head, voxels = data.split(b"\n\n", 1)
+head = head.replace(b"encoding: raw", b"encoding: gzip")
+open(sys.argv[2], "wb").write(head + b"\n\n" + zlib.compress(voxels, 6))
+PYEOF
+sed -e "s|dark.nrrd|dark-gz.nrrd|" -e 's|"mode": "minip"|"mode": "dvr", "shading": "phong"|' \
+    -e 's|{"pos": 0, "color": \[1, 1, 1, 0\]}|{"pos": 0.45, "color": [1, 0.8, 0.6, 0]}|' "$TMP/minip.json" >"$TMP/dvr-gz.json"
+expect 0 "single-process DVR of a gzip NRRD" -- "$VOXFLOW" render "$TMP/dvr-gz.json" --out "$TMP/gz1" --set raycaster.early_termination=1
+expect 0 "DVR of a gzip NRRD over 3 ranks" -- mpi -np 3 "$VOXFLOW" render "$TMP/dvr-gz.json" --distributed --out "$TMP/gz3" --set raycaster.early_termination=1
+parts=$(grep -c "read only that part" "$TMP/err" || true)
+if [ "$parts" -eq 3 ]; then echo "ok: 3 ranks each read only their part of the gzip file"
+else echo "FAIL: $parts of 3 ranks read only their part of the gzip file"; failures=$((failures + 1)); fi
+if within 2 "$TMP/gz1/canvas.png" "$TMP/gz3/canvas.png"; then echo "ok: 3 ranks: DVR of the gzip NRRD within 2/255"
+else echo "FAIL: 3 ranks: the DVR of the gzip NRRD differs"; failures=$((failures + 1)); fi
+expect 2 "--distributed with automatic opacity" -- mpi -np 1 "$VOXFLOW" render "$TMP/dvr-gz.json" --distributed --set raycaster.opacity=auto --out "$TMP/x"
+contains "$TMP/err" "raycaster.opacity=transfer_function" "automatic opacity is refused, saying how to fix it"
 expect 2 "--ghost without --distributed" -- "$VOXFLOW" render "$SRC/workspaces/dvr.json" --ghost 1 --out "$TMP/x"
 finish

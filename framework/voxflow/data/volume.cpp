@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "voxflow/data/volume_checks.h"
+#include "voxflow/io/model_to_world.h"
 
 namespace voxflow {
 namespace {
@@ -134,9 +135,7 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, int channels, std::vector<std::b
   range_ = channelRanges_.front();
   for (const glm::dvec2& r : channelRanges_) range_ = {std::min(range_.x, r.x), std::max(range_.y, r.y)};
   dataRange_ = range_;
-  // Model space [0,1]^3 -> world: scale to the physical size, centre at 0.
-  const glm::vec3 extent = worldExtent();
-  modelToWorld_ = glm::translate(glm::mat4(1.0f), -0.5f * extent) * glm::scale(glm::mat4(1.0f), extent);
+  modelToWorld_ = defaultModelToWorld(dims_, spacing_);
 }
 
 void Volume::setModelToWorld(const glm::mat4& m) {

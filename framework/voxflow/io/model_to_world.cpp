@@ -1,5 +1,7 @@
 #include "voxflow/io/model_to_world.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace voxflow {
 
 glm::dmat4 indexToModelToWorld(const glm::dmat4& indexToWorld, glm::ivec3 dims) {
@@ -16,6 +18,11 @@ nlohmann::json matrixJson(const glm::dmat4& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
   return rows;
+}
+
+glm::mat4 defaultModelToWorld(glm::ivec3 dims, glm::vec3 spacing) {
+  const glm::vec3 extent = glm::vec3(dims) * spacing;
+  return glm::translate(glm::mat4(1.0f), -0.5f * extent) * glm::scale(glm::mat4(1.0f), extent);
 }
 
 glm::dmat4 centredAtOrigin(const glm::dmat4& modelToWorld) {

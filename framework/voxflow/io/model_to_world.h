@@ -10,6 +10,10 @@ namespace voxflow {
 // Volume's model-to-world from a voxel-index-to-world affine.
 glm::dmat4 indexToModelToWorld(const glm::dmat4& indexToWorld, glm::ivec3 dims);
 
+// Volume's default placement of a grid: its physical size (dims * spacing)
+// centred at the world origin, axes along the world's.
+glm::mat4 defaultModelToWorld(glm::ivec3 dims, glm::vec3 spacing);
+
 // A 4x4 matrix as JSON rows (row-major, as it is written on paper).
 nlohmann::json matrixJson(const glm::dmat4& m);
 

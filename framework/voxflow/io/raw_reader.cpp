@@ -28,6 +28,40 @@ void placeSteps(const std::filesystem::path& path, const std::vector<std::shared
   applyReadOptions(path, steps, options);
 }
 
+// Only options.part's box of every step (part_read.h), from `in` standing
+// at the first voxel of a file whose size was checked.
+VolumeSequence readRawPart(const std::filesystem::path& path, const RawVolumeDescription& d, std::istream& in,
+                           const VolumeReadOptions& options) {
+  const VoxelBox box = options.part->box(d.dims);
+  const std::size_t size = voxelSize(d.voxelType);
+  io::checkAllocation(path, static_cast<std::uint64_t>(box.voxels()) * size * static_cast<std::uint64_t>(d.timesteps),
+                      "the part of the raw volume to read");
+  const SequentialBytes source{
+      [&](std::uint64_t n) -> std::uint64_t {
+        in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+        return in ? n : 0;
+      },
+      [&](std::byte* dst, std::size_t n) -> std::size_t {
+        in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
+        return static_cast<std::size_t>(in.gcount());
+      }};
+  auto parts = readBoxOfSteps(path, source, d.dims, size, d.timesteps, box);
+  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<double> times;
+  for (int t = 0; t < d.timesteps; ++t) {
+    if (io::needsSwap(d.bigEndian)) io::swapBytesInPlace(parts[t], size);
+    steps.push_back(std::make_shared<Volume>(box.size(), d.voxelType, std::move(parts[t]), d.spacing));
+    times.push_back(t < static_cast<int>(d.times.size()) ? d.times[t] : t);
+  }
+  const glm::mat4 whole = d.indexToWorld ? glm::mat4(indexToModelToWorld(*d.indexToWorld, d.dims))
+                                         : defaultModelToWorld(d.dims, d.spacing);
+  options.part->place(steps, d.dims, box, whole, options.centred);
+  applyReadOptions(path, steps, options);
+  VolumeSequence sequence = VolumeSequence::withSharedDataRange(steps, std::move(times));
+  options.part->agreeOnRange(steps);
+  return sequence;
+}
+
 }  // namespace
 
 VolumeSequence rawVolumeFromBytes(const std::filesystem::path& path, const RawVolumeDescription& d,
@@ -89,9 +123,10 @@ VolumeSequence readRawVolume(const std::filesystem::path& path, const RawVolumeD
         io::formatByteCount(fileSize) + ")");
   }
 
-  io::checkAllocation(path, *dataBytes, "raw description " + shape + " " + std::string(voxelTypeName(d.voxelType)));
   std::istream& in = file.stream();
   in.seekg(static_cast<std::streamoff>(d.headerOffset));
+  if (options.part) return readRawPart(path, d, in, options);
+  io::checkAllocation(path, *dataBytes, "raw description " + shape + " " + std::string(voxelTypeName(d.voxelType)));
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   const bool swap = io::needsSwap(d.bigEndian);

@@ -60,7 +60,8 @@ void attachLabelTable(const std::filesystem::path& path, const std::vector<std::
 
 void applyReadOptions(const std::filesystem::path& path, const std::vector<std::shared_ptr<Volume>>& steps,
                       const VolumeReadOptions& options) {
-  if (options.centred)
+  const bool partPlaced = options.part && options.part->read();
+  if (options.centred && !partPlaced)
     for (const auto& v : steps) v->setModelToWorld(glm::mat4(centredAtOrigin(glm::dmat4(v->modelToWorld()))));
   if (options.labelTable && !steps.empty()) attachLabelTable(path, steps, *options.labelTable);
 }

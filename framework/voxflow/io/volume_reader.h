@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "voxflow/data/volume_sequence.h"
+#include "voxflow/io/part_read.h"
 
 namespace voxflow {
 
@@ -32,6 +33,9 @@ struct VolumeReadOptions {
   // name get "Label N" (labelMapTable); it replaces a table the file has.
   // Float and multi-channel volumes are refused. Null: the file's own.
   std::shared_ptr<const LabelTable> labelTable;
+  // Read only a part of each step where the reader can (part_read.h: a
+  // sort-last rank's brick); null: the whole. A reader that cannot ignores it.
+  std::shared_ptr<PartRead> part;
   // Progress of a long read: fraction in [0,1] and what is being read.
   std::function<void(float, std::string_view)> progress;
 
@@ -41,7 +45,8 @@ struct VolumeReadOptions {
 };
 
 // What every reader does to its steps before making the sequence: applies
-// `centred` and attaches `labelTable`. (Here, so a reader never copies
+// `centred` (unless a part was read: PartRead::place moved it as the whole)
+// and attaches `labelTable`. (Here, so a reader never copies
 // voxels to re-place or relabel them.) Throws std::runtime_error naming
 // `path` when the table cannot be attached.
 void applyReadOptions(const std::filesystem::path& path, const std::vector<std::shared_ptr<Volume>>& steps,

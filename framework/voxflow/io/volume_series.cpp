@@ -65,6 +65,7 @@ VolumeSequence loadVolumeSeries(const VolumeReaderRegistry& readers, const std::
     options.report(static_cast<float>(f) / static_cast<float>(files.size()), "reading " + files[f].filename().string());
     VolumeReadOptions one = options;
     one.progress = nullptr;
+    one.part = nullptr;  // a file per step: each read whole (a rank keeps its brick of each)
     const VolumeSequence s = readers.readerFor(files[f]).read(files[f], one);
     const double step = s.size() > 1 ? s.time(1) - s.time(0) : 1.0;
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -13,6 +13,8 @@
 
 #include <glm/glm.hpp>
 
+#include "voxflow/data/voxel_box.h"
+
 namespace voxflow::sortlast {
 
 // Ghost layers a rank needs around its brick so that its samples are the
@@ -24,13 +26,7 @@ inline constexpr int kGhostForValues = 1;
 inline constexpr int kGhostForGradients = 2;
 
 // Voxels [lo, hi) per axis.
-struct Box {
-  glm::ivec3 lo{0};
-  glm::ivec3 hi{0};
-  glm::ivec3 size() const { return hi - lo; }
-  long long voxels() const { return static_cast<long long>(size().x) * size().y * size().z; }
-  bool operator==(const Box&) const = default;
-};
+using Box = VoxelBox;
 
 struct KdNode {
   Box box;

@@ -101,6 +101,10 @@ std::optional<std::vector<std::byte>> merged(const std::vector<std::byte>& all, 
   return out;
 }
 
+bool typeDependsOnValues(const std::string& type) {
+  return type == "int32" || type == "uint32" || type == "int64" || type == "uint64";
+}
+
 struct Loaded {
   Parsed parsed;
   VolumeSequence sequence;
@@ -126,7 +130,13 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   }
   if (l.framesFirst)  // the interleaved frames and the steps made of them
     io::checkAllocation(path, 2 * h.voxelCount() * h.typeSize, nrrdShapeText(h) + " voxels and their frames");
-  auto parts = readNrrdVoxels(path, h, l.framesFirst ? 1 : static_cast<std::size_t>(l.timesteps));
+  // Only a part where one value per voxel is stored as it is read
+  // (part_read.h); the others read the whole and the caller keeps its box.
+  std::optional<NrrdPart> part;
+  if (options.part && !p.segmentation && !l.framesFirst && l.firstAxis == 1 && !typeDependsOnValues(h.type))
+    part = NrrdPart{l.dims, options.part->box(l.dims)};
+  auto parts = readNrrdVoxels(path, h, l.framesFirst ? 1 : static_cast<std::size_t>(l.timesteps),
+                              part ? &*part : nullptr);
   const VoxelType type = convertNrrdVoxels(path, h, parts);
   if (l.framesFirst) {
     // Frame t of every voxel is element t of each run of `timesteps`.
@@ -138,17 +148,17 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
     fail(path, "is a segmentation (it names segments) but its voxels are " + h.type + ", not integers");
   std::string mode = "single";
   if (p.segmentation && p.layers > 1) {
-    for (auto& part : parts) {
+    for (auto& voxels : parts) {
       if (layer >= 0) {
-        part = layerOf(part, p.layers, layer, voxelSize(type));
+        voxels = layerOf(voxels, p.layers, layer, voxelSize(type));
         mode = "layer " + std::to_string(layer);
       } else {
         std::string overlap;
-        auto one = merged(part, p.layers, type, l.dims, &overlap);
+        auto one = merged(voxels, p.layers, type, l.dims, &overlap);
         if (!one)
           fail(path, "holds " + std::to_string(p.layers) + " layers of overlapping segments (" + overlap +
                          "); " + kChooseLayerHint + ": " + segmentLayerList(segmentLabels(p), p.layers));
-        part = std::move(*one);
+        voxels = std::move(*one);
         mode = "merged";
       }
     }
@@ -157,9 +167,9 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   if (p.segmentation) table = std::make_shared<const LabelTable>(segmentTable(p.segments, layer));
   const int channels = p.segmentation ? 1 : l.firstAxis;
   std::vector<std::shared_ptr<Volume>> steps;
-  for (auto& part : parts) {
-    auto v = std::make_shared<Volume>(l.dims, type, channels, std::move(part), l.spacing);
-    if (l.indexToLps) v->setModelToWorld(glm::mat4(indexToModelToWorld(*l.indexToLps, l.dims)));
+  for (auto& voxels : parts) {
+    auto v = std::make_shared<Volume>(part ? part->box.size() : l.dims, type, channels, std::move(voxels), l.spacing);
+    if (l.indexToLps && !part) v->setModelToWorld(glm::mat4(indexToModelToWorld(*l.indexToLps, l.dims)));
     if (table) {
       try {
         v->setLabels(table);
@@ -170,13 +180,16 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
     steps.push_back(std::move(v));
   }
   std::vector<double> times = l.times.empty() ? std::vector<double>{0.0} : l.times;
+  if (part)
+    options.part->place(steps, l.dims, part->box,
+                        l.indexToLps ? glm::mat4(indexToModelToWorld(*l.indexToLps, l.dims))
+                                     : defaultModelToWorld(l.dims, l.spacing),
+                        options.centred);
   applyReadOptions(path, steps, options);
   options.report(1.0f, "read " + path.filename().string());
-  return {std::move(p), VolumeSequence::withSharedDataRange(std::move(steps), std::move(times)), type, mode};
-}
-
-bool typeDependsOnValues(const std::string& type) {
-  return type == "int32" || type == "uint32" || type == "int64" || type == "uint64";
+  VolumeSequence sequence = VolumeSequence::withSharedDataRange(steps, std::move(times));
+  if (part) options.part->agreeOnRange(steps);
+  return {std::move(p), std::move(sequence), type, mode};
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "voxflow/io/byte_count.h"
 #include "voxflow/io/byte_order.h"
 #include "voxflow/io/gzip_reader.h"
+#include "voxflow/io/part_read.h"
 #include "voxflow/io/regular_file.h"
 #include "voxflow/io/size_limits.h"
 #include "voxflow/io/voxel_buffer.h"
@@ -86,7 +87,7 @@ std::string nrrdShapeText(const NrrdHeader& h) {
 }
 
 std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& headerPath, const NrrdHeader& h,
-                                                   std::size_t parts) {
+                                                   std::size_t parts, const NrrdPart* part) {
   const auto totalOpt = io::checkedProduct({h.voxelCount(), h.typeSize});
   if (!totalOpt) fail(headerPath, "header says " + nrrdShapeText(h) + ": more than 2^64 bytes");
   const std::uint64_t total = *totalOpt;
@@ -94,7 +95,8 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
   const std::uint64_t partBytes = total / parts;
   // int8 becomes int16 in a second buffer; everything else converts in place.
   // Checked after what the file can hold, which says more about a lying header.
-  const std::uint64_t peak = h.type == "int8" ? total * 3 : total;
+  const std::uint64_t kept = part ? static_cast<std::uint64_t>(part->box.voxels()) * h.typeSize * parts : total;
+  const std::uint64_t peak = h.type == "int8" ? kept * 3 : kept;
   const auto checkMemory = [&] { io::checkAllocation(headerPath, peak, nrrdShapeText(h) + " voxels"); };
 
   std::uint64_t start = h.lineSkip > 0 ? afterLines(headerPath, h) : h.dataOffset;
@@ -119,7 +121,18 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
     checkMemory();
     std::istream& in = file.stream();
     in.seekg(static_cast<std::streamoff>(start));
-    for (std::size_t p = 0; p < parts; ++p) {
+    if (part) {
+      const SequentialBytes source{[&](std::uint64_t n) -> std::uint64_t {
+                                     in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+                                     return in ? n : 0;
+                                   },
+                                   [&](std::byte* dst, std::size_t n) -> std::size_t {
+                                     in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
+                                     return static_cast<std::size_t>(in.gcount());
+                                   }};
+      out = readBoxOfSteps(headerPath, source, part->dims, h.typeSize, static_cast<int>(parts), part->box);
+    }
+    for (std::size_t p = 0; p < parts && !part; ++p) {
       out.push_back(io::voxelBuffer(static_cast<std::size_t>(partBytes)));
       in.read(reinterpret_cast<char*>(out.back().data()), static_cast<std::streamsize>(partBytes));
       if (static_cast<std::uint64_t>(in.gcount()) != partBytes)
@@ -135,7 +148,12 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
     checkMemory();
     if (in.skip(static_cast<std::size_t>(h.byteSkip)) < static_cast<std::uint64_t>(h.byteSkip))
       fail(headerPath, "'byte skip: " + std::to_string(h.byteSkip) + "' is more than the gzip data holds");
-    for (std::size_t p = 0; p < parts; ++p) {
+    if (part) {
+      const SequentialBytes source{[&](std::uint64_t n) -> std::uint64_t { return in.skip(static_cast<std::size_t>(n)); },
+                                   [&](std::byte* dst, std::size_t n) { return in.read(dst, n); }};
+      out = readBoxOfSteps(headerPath, source, part->dims, h.typeSize, static_cast<int>(parts), part->box);
+    }
+    for (std::size_t p = 0; p < parts && !part; ++p) {
       std::vector<std::byte> part;
       std::uint64_t produced = 0;
       while (produced < partBytes) {

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "medical_io/nrrd/nrrd_header.h"
+#include "voxflow/data/voxel_box.h"
 #include "voxflow/data/voxel_type.h"
 
 namespace voxflow {
@@ -17,8 +20,16 @@ namespace voxflow {
 // order. Every size is checked against the file before it is allocated, and
 // a gzip buffer grows only as its data arrives. Throws std::runtime_error
 // naming `headerPath` when the data is shorter than the header says.
+//
+// With `part`: only its box of each part (part_read.h), for a file of one
+// value per voxel of a grid of `part->dims`; the file's size is still
+// checked against the whole.
+struct NrrdPart {
+  glm::ivec3 dims{0};
+  VoxelBox box;
+};
 std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& headerPath, const NrrdHeader& h,
-                                                   std::size_t parts);
+                                                   std::size_t parts, const NrrdPart* part = nullptr);
 
 // Converts the stored values in place and returns their type: uint8, int16,
 // uint16 and float as they are; int8 to int16 (exact); int32, uint32, int64,

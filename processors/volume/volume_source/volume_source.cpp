@@ -104,6 +104,8 @@ VolumeSource::~VolumeSource() = default;
 
 void VolumeSource::dropUnfinishedWork() { reading_.cancel(); }
 
+void VolumeSource::readOnlyPart(std::shared_ptr<PartRead> part) { part_ = std::move(part); }
+
 std::string VolumeSource::sourceKey() const {
   // What is read depends on these; `timestep` only picks a step of it.
   std::string key = source_.get();
@@ -114,7 +116,7 @@ std::string VolumeSource::sourceKey() const {
     add({&phantom_, &phantomSize_});
     return key;
   }
-  key += "|" + file_.get().string() + "|" + labelTable_.get().string();
+  key += "|" + file_.get().string() + "|" + labelTable_.get().string() + (part_ ? "|part" : "");
   add({&placement_});
   if (source_.is("file")) add({&dicomSeries_});
   else add({&rawDimensions_, &rawVoxelType_, &rawSpacing_, &rawBigEndian_, &rawHeaderOffset_, &rawTimesteps_});
@@ -132,6 +134,7 @@ VolumeSource::Request VolumeSource::request() const {
   r.readers = readers_;
   r.options.series = dicomSeries_.get();
   r.options.centred = placement_.is("centred");
+  r.options.part = part_;
   r.raw.dims = rawDimensions_.get();
   r.raw.voxelType = *voxelTypeFromName(rawVoxelType_.get());
   r.raw.spacing = rawSpacing_.get();

@@ -67,6 +67,12 @@ class VolumeSource : public Processor {
   explicit VolumeSource(const VolumeReaderRegistry* readers = nullptr);
   ~VolumeSource() override;  // cancels a read under way and waits for its thread
 
+  // Sort-last rendering (voxflow render --distributed): read only this
+  // process's part of the file where its reader can (part_read.h; the
+  // phantoms and some formats make or read the whole). Not a property: it is
+  // the process's share of the work, not part of the workspace. Null: whole.
+  void readOnlyPart(std::shared_ptr<PartRead> part);
+
   // How many reads or phantom generations happened (for tests of laziness).
   int loadCount() const { return loads_; }
 
@@ -112,6 +118,7 @@ class VolumeSource : public Processor {
 
   const VolumeReaderRegistry* readers_;
   Reading reading_;  // the volume read for sourceKey(), and a read under way
+  std::shared_ptr<PartRead> part_;
   int loads_ = 0;
 };
 
