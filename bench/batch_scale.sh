@@ -88,11 +88,11 @@ PY
   for n in 1 2 4; do
     s0=$(now)
     mpirun --oversubscribe -np $n "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/strong$n" \
-      --size 256x256 >/dev/null
+      --size 256x256 >/dev/null 2>&1
     s1=$(now)
     size=$(python3 -c "print(round(100 * $n ** (1 / 3)))")
     mpirun --oversubscribe -np $n "$VOXFLOW" render "$SRC/workspaces/dvr.json" --distributed --out "$TMP/weak$n" \
-      --size 256x256 --set source.phantom_size=$size >/dev/null
+      --size 256x256 --set source.phantom_size=$size >/dev/null 2>&1
     s2=$(now)
     python3 -c "print(f'render --distributed, {$n} rank(s) on $(nproc) cores: strong (160^3) {$s1 - $s0:.2f} s, weak ({$size}^3) {$s2 - $s1:.2f} s')"
   done

@@ -1,5 +1,6 @@
 #include "distributed/mpi_compositor.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -65,6 +66,20 @@ class LayerRectType {
   MPI_Datatype type_ = MPI_DATATYPE_NULL;
 };
 
+// A transfer goes as bands of whole rows of at most kBandPixels pixels, and
+// a receiver holds kRingSlots of them at a time (2 x 640 KB): enough to
+// keep one band arriving while the last is combined.
+constexpr std::size_t kBandPixels = 32768;
+constexpr std::size_t kRingSlots = 2;
+
+std::vector<Rect> bands(const Rect& r) {
+  const int width = r.hi.x - r.lo.x;
+  const int rows = std::max(1, static_cast<int>(kBandPixels) / width);
+  std::vector<Rect> out;
+  for (int y = r.lo.y; y < r.hi.y; y += rows) out.push_back(Rect{{r.lo.x, y}, {r.hi.x, std::min(r.hi.y, y + rows)}});
+  return out;
+}
+
 // Every pixel of `layer` outside `keep` made empty.
 void clearOutside(Layer& layer, const Rect& keep, sortlast::CompositeOp op) {
   const float empty = sortlast::emptyKey(op);
@@ -106,50 +121,66 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
   std::vector<Rect> visible(size);
   for (int r = 0; r < size; ++r) visible[r] = Rect{{all[4 * r], all[4 * r + 1]}, {all[4 * r + 2], all[4 * r + 3]}};
 
-  // What a rank receives in a round, one buffer used again every round:
-  // fresh memory is dear to touch (docs/performance.md).
-  std::vector<float> received;
+  std::vector<float> ring;  // kRingSlots band buffers, used again every round
   int tag = 0;
   for (const auto& round : plan.rounds) {
     ++tag;
-    std::vector<MPI_Request> requests;
-    std::vector<std::unique_ptr<LayerRectType>> outgoing;
     std::vector<Rect> rects(round.size());
-    std::vector<std::size_t> offsets(round.size(), 0);
-    std::size_t floats = 0;
-    for (std::size_t i = 0; i < round.size(); ++i) {
-      rects[i] = sortlast::intersect(visible[round[i].from], round[i].region);
-      if (round[i].to == me && !rects[i].empty()) {
-        offsets[i] = floats;
-        floats += static_cast<std::size_t>(rects[i].pixels()) * 5;
-      }
-    }
-    if (received.size() < floats) received.resize(floats);
+    for (std::size_t i = 0; i < round.size(); ++i) rects[i] = sortlast::intersect(visible[round[i].from], round[i].region);
+    // Every transfer goes in bands of rows (bands()), so that a receiver
+    // needs only a small ring of band buffers, touched once and used again
+    // for every band: a buffer for a whole transfer is megabytes of fresh
+    // memory, whose first touch cost more than its transfer
+    // (docs/performance.md). Bands of one sender and tag arrive in the
+    // order they were sent (MPI does not overtake).
+    std::vector<MPI_Request> sends;
+    std::vector<std::unique_ptr<LayerRectType>> outgoing;
+    std::vector<std::pair<std::size_t, Rect>> arriving;  // (transfer, band), in plan order
     for (std::size_t i = 0; i < round.size(); ++i) {
       const auto& tr = round[i];
-      if (rects[i].empty()) continue;
-      if (tr.from == me) {
-        // Straight from the layer, which nothing changes until every
-        // transfer of the round is done.
-        outgoing.push_back(std::make_unique<LayerRectType>(layer, rects[i]));
-        requests.emplace_back();
-        check(MPI_Isend(MPI_BOTTOM, 1, outgoing.back()->get(), tr.to, tag, comm, &requests.back()), "Isend");
-        t.bytesSent += static_cast<std::size_t>(rects[i].pixels()) * sortlast::kBytesPerPixel;
-        ++t.messages;
-      }
-      if (tr.to == me) {
-        requests.emplace_back();
-        check(MPI_Irecv(received.data() + offsets[i], count(static_cast<std::size_t>(rects[i].pixels()) * 5), MPI_FLOAT,
-                        tr.from, tag, comm, &requests.back()),
-              "Irecv");
+      if (rects[i].empty() || (tr.from != me && tr.to != me)) continue;
+      for (const Rect& band : bands(rects[i])) {
+        if (tr.from == me) {
+          // Straight from the layer; what is sent is never what is combined
+          // into in the same round (checked below).
+          outgoing.push_back(std::make_unique<LayerRectType>(layer, band));
+          sends.emplace_back();
+          check(MPI_Isend(MPI_BOTTOM, 1, outgoing.back()->get(), tr.to, tag, comm, &sends.back()), "Isend");
+          t.bytesSent += static_cast<std::size_t>(band.pixels()) * sortlast::kBytesPerPixel;
+          ++t.messages;
+        }
+        if (tr.to == me) arriving.emplace_back(i, band);
       }
     }
-    check(MPI_Waitall(count(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
-    for (std::size_t i = 0; i < round.size(); ++i) {
-      if (rects[i].empty()) continue;
-      if (round[i].to == me) sortlast::combine(layer, rects[i], received.data() + offsets[i], op, round[i].senderInFront);
-      visible[round[i].to] = sortlast::unite(visible[round[i].to], rects[i]);
+    // A plan that combines into what it also sends waits for its sends first.
+    bool overlaps = false;
+    for (std::size_t i = 0; i < round.size(); ++i)
+      for (std::size_t j = 0; j < round.size(); ++j)
+        if (round[i].to == me && round[j].from == me && !sortlast::intersect(rects[i], rects[j]).empty()) overlaps = true;
+    if (overlaps) check(MPI_Waitall(count(sends.size()), sends.data(), MPI_STATUSES_IGNORE), "Waitall");
+    // The bands are combined in plan order ("over" of several senders
+    // depends on it), each as soon as it is in.
+    const std::size_t slots = std::min(kRingSlots, arriving.size());
+    std::size_t slot = 0;  // floats: a band, at most kBandPixels unless a row is wider
+    for (const auto& a : arriving) slot = std::max(slot, static_cast<std::size_t>(a.second.pixels()) * 5);
+    if (ring.size() < slots * slot) ring.resize(slots * slot);
+    std::vector<MPI_Request> receives(slots, MPI_REQUEST_NULL);
+    const auto post = [&](std::size_t j) {
+      const Rect& band = arriving[j].second;
+      check(MPI_Irecv(ring.data() + (j % slots) * slot, count(static_cast<std::size_t>(band.pixels()) * 5),
+                      MPI_FLOAT, round[arriving[j].first].from, tag, comm, &receives[j % slots]),
+            "Irecv");
+    };
+    for (std::size_t j = 0; j < slots; ++j) post(j);
+    for (std::size_t j = 0; j < arriving.size(); ++j) {
+      check(MPI_Wait(&receives[j % slots], MPI_STATUS_IGNORE), "Wait");
+      const auto& [i, band] = arriving[j];
+      sortlast::combine(layer, band, ring.data() + (j % slots) * slot, op, round[i].senderInFront);
+      if (j + slots < arriving.size()) post(j + slots);
     }
+    check(MPI_Waitall(count(sends.size()), sends.data(), MPI_STATUSES_IGNORE), "Waitall");
+    for (std::size_t i = 0; i < round.size(); ++i)
+      if (!rects[i].empty()) visible[round[i].to] = sortlast::unite(visible[round[i].to], rects[i]);
   }
 
   // The gather: every rank's final part to the root. The root's own layer
