@@ -77,15 +77,19 @@ else
 fi
 
 # fig1: the golf ball's MotionEdges node (a ray caster), smaller for speed.
-FIG1_LEGEND='{"position": "bottom_right", "title": "golf ball, current step t = {t}"}'
+# Two steps each way, so that steps 2 and 4 of the 7 (0..6) have every
+# neighbour inside the series: past an end the still's legend also says
+# which step it shows there (test_motion_edges.cpp), which a lone legend,
+# without a series, cannot.
+FIG1_LEGEND='{"position": "bottom_right", "title": "golf ball, current step t = {t}", "preceding": 2, "succeeding": 2}'
 legend_alone "$TMP/fig1-saved.json" 256 256 3 "$FIG1_LEGEND"
 expect 0 "render a lone fig1 legend at t = 3" -- "$VOXFLOW" render "$TMP/fig1-saved.json" --out "$TMP/fig1-saved"
-for step in 1 5; do
+for step in 2 4; do
   legend_alone "$TMP/fig1-$step.json" 256 256 "$step" "$FIG1_LEGEND"
   expect 0 "render a lone fig1 legend at t = $step" -- "$VOXFLOW" render "$TMP/fig1-$step.json" --out "$TMP/fig1-alone-$step"
   expect 0 "render fig1 (node) with --set motion.current=$step" -- "$VOXFLOW" render \
     "$SRC/workspaces/fig1-motion-edges-node.json" --out "$TMP/fig1-still-$step" --size 256x256 \
-    --set "motion.current=$step" --set "$OPAQUE"
+    --set "motion.current=$step" --set motion.preceding=2 --set motion.succeeding=2 --set "$OPAQUE"
   check_step fig1-motion-edges-node "$TMP/fig1-still-$step/canvas.png" "$TMP/fig1-alone-$step/canvas.png" \
     "$TMP/fig1-saved/canvas.png" "$step" 3
 done

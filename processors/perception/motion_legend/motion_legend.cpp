@@ -1,6 +1,8 @@
 #include "perception/motion_legend/motion_legend.h"
 
 #include <algorithm>
+#include <optional>
+#include <string>
 
 #include "voxflow/image/image_rules.h"
 #include "perception/draw/draw.h"
@@ -81,16 +83,55 @@ void MotionLegend::updateDerived() {
   }
 }
 
+namespace {
+
+// Where the series behind the network's time ends and what its steps past
+// an end show: the last step is the time property's data range (set by the
+// TimeStepSelector or MotionEdges that reads the series), the rule its
+// owner's `boundary` (clamp: the end step again; wrap: cyclic data).
+// Nothing where no time property says both.
+struct SeriesEnds {
+  int last = 0;
+  bool wrap = false;
+};
+
+std::optional<SeriesEnds> seriesEnds(const Network* net) {
+  if (!net) return std::nullopt;
+  for (Property* p : net->timeProperties()) {
+    const auto* step = dynamic_cast<const IntProperty*>(p);
+    Processor* owner = p->owner();
+    const auto* boundary = owner ? dynamic_cast<const OptionProperty*>(owner->property("boundary")) : nullptr;
+    if (step && step->hasDataRange() && boundary) return SeriesEnds{step->sliderMax(), boundary->is("wrap")};
+  }
+  return std::nullopt;
+}
+
+// `plain`, the label of `offset` from step t, and where t + offset lies
+// past an end of a clamped series, what the image shows there: the end
+// step again. Without it, an edge of the last step drawn as "t+2" under
+// the one of t+1 reads as a ball that stopped, where the series ended.
+std::string boundedLabel(std::string plain, int offset, int t, const std::optional<SeriesEnds>& ends) {
+  const int target = t + offset;
+  if (!ends || ends->wrap || (target >= 0 && target <= ends->last)) return plain;
+  return plain + ": past the " + (target < 0 ? "first" : "last") + " step, shows step " +
+         std::to_string(std::clamp(target, 0, ends->last));
+}
+
+}  // namespace
+
 void MotionLegend::process(EvaluationContext&) {
   const auto input = in_.data();
   if (!enabled_.get()) {
     panel_ = glm::ivec4(0);
+    labels_.clear();
     out_.setData(input);  // passed through, not copied
     return;
   }
   auto image = std::make_shared<Image>(*input);
 
   std::vector<Entry> entries;
+  const auto ends = seriesEnds(network());
+  const int t = current_.get();
   if (!content_.is("difference")) {
     const int n = preceding_.get(), m = succeeding_.get();
     for (int offset = -n; offset <= m; ++offset) {
@@ -101,16 +142,19 @@ void MotionLegend::process(EvaluationContext&) {
       entries.push_back({Entry::Swatch::Line,
                          motion::offsetColor(offset, n, m, coldRamp_.get(), warmRamp_.get()),
                          motion::offsetThickness(offset, thickness_.get(), falloff_.get(), falloffSucceeding_.get()),
-                         motion::offsetLabel(offset)});
+                         boundedLabel(motion::offsetLabel(offset), offset, t, ends)});
     }
   }
   if (!content_.is("edges")) {
     const bool showsCurrent = intersection_.is("current");
     entries.push_back({Entry::Swatch::Box, currentColor_.get(), 0.0f, "current only (t)"});
-    entries.push_back({Entry::Swatch::Box, succeedingColor_.get(), 0.0f, "succeeding only (t+1)"});
+    entries.push_back({Entry::Swatch::Box, succeedingColor_.get(), 0.0f, boundedLabel("succeeding only (t+1)", 1, t, ends)});
     entries.push_back({Entry::Swatch::Outline, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f), 0.0f,
                        showsCurrent ? "both (image of t)" : "both (image of t+1)"});
   }
+
+  labels_.clear();
+  for (const auto& e : entries) labels_.push_back(e.label);
 
   const int s = scale_.get();
   const int pad = 6 * s, gap = 6 * s, swatchWidth = 22 * s;

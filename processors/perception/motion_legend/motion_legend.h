@@ -29,6 +29,15 @@
 //   thickness_falloff, falloff_succeeding      as in MotionEdges
 //   current_color, succeeding_color, intersection_shows   as in DifferenceCompositor
 //   text_color, panel_color                     straight RGBA
+//
+// Where the network's time comes from a series with clamped ends (a
+// TimeStepSelector's or MotionEdges' boundary `clamp`), an offset past an
+// end is labelled with the step the image shows there instead, e.g.
+// "t+2: past the last step, shows step 7": the end step's edge is drawn
+// again, and unlabelled it would read as motion that stopped.
+#include <string>
+#include <vector>
+
 #include "perception/motion_colors.h"
 #include "voxflow/properties/bool_property.h"
 #include "voxflow/properties/color_property.h"
@@ -49,6 +58,8 @@ class MotionLegend : public Processor {
 
   // The legend panel's rectangle in the last output (top-left, size).
   glm::ivec4 lastPanel() const { return panel_; }
+  // The labels of the last output's key, top to bottom.
+  const std::vector<std::string>& lastLabels() const { return labels_; }
 
  protected:
   void process(EvaluationContext& ctx) override;
@@ -87,6 +98,7 @@ class MotionLegend : public Processor {
   ColorProperty textColor_{"text_color", "Text colour", glm::vec4(1.0f)};
   ColorProperty panelColor_{"panel_color", "Panel colour", glm::vec4(0.0f, 0.0f, 0.0f, 0.6f)};
   glm::ivec4 panel_{0};
+  std::vector<std::string> labels_;
 };
 
 }  // namespace voxflow

@@ -290,6 +290,34 @@ TEST(GolfBallMotionEdgesRuns, MovingTheCurrentTimeReRunsTheSelectorsAndDownstrea
   EXPECT_EQ(report.ran[1]->id(), "canvas");
 }
 
+TEST(GolfBallMotionEdgesRuns, TheLegendSaysWhichStepAnOffsetPastTheEndShows) {
+  Rig rig(32, 64);
+  const auto& legend = static_cast<const MotionLegend&>(*rig.net->find("legend"));
+  rig.evaluate();
+  const int last = static_cast<int>(
+      static_cast<VolumeSequenceOutport*>(rig.net->find("source")->outport("sequence"))->data()->size()) - 1;
+  set(*rig.net, "select_0.current", last - 1);
+  set(*rig.net, "legend.current", last - 1);
+  rig.evaluate();
+  const std::vector<std::string> clamped{"t\u22123", "t\u22122", "t\u22121", "t (rendered)", "t+1",
+                                         "t+2: past the last step, shows step " + std::to_string(last),
+                                         "t+3: past the last step, shows step " + std::to_string(last)};
+  EXPECT_EQ(legend.lastLabels(), clamped);
+  // Inside the series every label is plain.
+  set(*rig.net, "select_0.current", 3);
+  set(*rig.net, "legend.current", 3);
+  rig.evaluate();
+  EXPECT_EQ(legend.lastLabels()[5], "t+2");
+  EXPECT_EQ(legend.lastLabels()[6], "t+3");
+  // Cyclic data wraps: t+2 is then a real later step, and plain.
+  for (auto& p : rig.net->processors())
+    if (p->property("boundary")) set(*rig.net, p->id() + ".boundary", "wrap");
+  set(*rig.net, "select_0.current", last - 1);
+  set(*rig.net, "legend.current", last - 1);
+  rig.evaluate();
+  EXPECT_EQ(legend.lastLabels()[5], "t+2");
+}
+
 TEST(GolfBallMotionEdgesNode, ASharedClipPlaneCutsTheCurrentStepAndTheEdgesOfEveryStep) {
   // The plane x = 0 keeps x >= 0: the right half of the image (the camera
   // looks along -z through the plane). Without it, the pattern covers both
