@@ -133,31 +133,38 @@ Layer compositeOverMpi(const sortlast::CompositePlan& plan, Layer layer, sortlas
     // memory, whose first touch cost more than its transfer
     // (docs/performance.md). Bands of one sender and tag arrive in the
     // order they were sent (MPI does not overtake).
+    // Bands go straight from the layer, unless this rank also combines into
+    // what it sends this round: then from copies cut first, so that nothing
+    // waits for its sends before it receives (which could deadlock).
+    bool overlaps = false;
+    for (std::size_t i = 0; i < round.size(); ++i)
+      for (std::size_t j = 0; j < round.size(); ++j)
+        if (round[i].to == me && round[j].from == me && !sortlast::intersect(rects[i], rects[j]).empty()) overlaps = true;
     std::vector<MPI_Request> sends;
     std::vector<std::unique_ptr<LayerRectType>> outgoing;
+    std::vector<sortlast::Piece> copies;
     std::vector<std::pair<std::size_t, Rect>> arriving;  // (transfer, band), in plan order
     for (std::size_t i = 0; i < round.size(); ++i) {
       const auto& tr = round[i];
       if (rects[i].empty() || (tr.from != me && tr.to != me)) continue;
       for (const Rect& band : bands(rects[i])) {
         if (tr.from == me) {
-          // Straight from the layer; what is sent is never what is combined
-          // into in the same round (checked below).
-          outgoing.push_back(std::make_unique<LayerRectType>(layer, band));
           sends.emplace_back();
-          check(MPI_Isend(MPI_BOTTOM, 1, outgoing.back()->get(), tr.to, tag, comm, &sends.back()), "Isend");
+          if (overlaps) {
+            copies.push_back(sortlast::cut(layer, band));
+            check(MPI_Isend(copies.back().data.data(), count(copies.back().data.size()), MPI_FLOAT, tr.to, tag, comm,
+                            &sends.back()),
+                  "Isend");
+          } else {
+            outgoing.push_back(std::make_unique<LayerRectType>(layer, band));
+            check(MPI_Isend(MPI_BOTTOM, 1, outgoing.back()->get(), tr.to, tag, comm, &sends.back()), "Isend");
+          }
           t.bytesSent += static_cast<std::size_t>(band.pixels()) * sortlast::kBytesPerPixel;
           ++t.messages;
         }
         if (tr.to == me) arriving.emplace_back(i, band);
       }
     }
-    // A plan that combines into what it also sends waits for its sends first.
-    bool overlaps = false;
-    for (std::size_t i = 0; i < round.size(); ++i)
-      for (std::size_t j = 0; j < round.size(); ++j)
-        if (round[i].to == me && round[j].from == me && !sortlast::intersect(rects[i], rects[j]).empty()) overlaps = true;
-    if (overlaps) check(MPI_Waitall(count(sends.size()), sends.data(), MPI_STATUSES_IGNORE), "Waitall");
     // The bands are combined in plan order ("over" of several senders
     // depends on it), each as soon as it is in.
     const std::size_t slots = std::min(kRingSlots, arriving.size());

@@ -1,5 +1,6 @@
 #include "voxflow/io/part_read.h"
 
+#include <istream>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +38,17 @@ void PartRead::agreeOnRange(const std::vector<std::shared_ptr<Volume>>& steps) c
   // The steps already share one range (withSharedDataRange): one question.
   const glm::dvec2 range = wholeRange_(steps.front()->dataRange());
   for (const auto& v : steps) v->setDataRange(range);
+}
+
+SequentialBytes sequentialBytes(std::istream& in) {
+  return {[&in](std::uint64_t n) -> std::uint64_t {
+            in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+            return in ? n : 0;
+          },
+          [&in](std::byte* dst, std::size_t n) -> std::size_t {
+            in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
+            return static_cast<std::size_t>(in.gcount());
+          }};
 }
 
 std::vector<std::vector<std::byte>> readBoxOfSteps(const std::filesystem::path& path, const SequentialBytes& source,

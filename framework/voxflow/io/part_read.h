@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -81,6 +82,8 @@ struct SequentialBytes {
   std::function<std::uint64_t(std::uint64_t)> skip;
   std::function<std::size_t(std::byte*, std::size_t)> read;
 };
+// A seekable stream as such a source (a skip is a seek).
+SequentialBytes sequentialBytes(std::istream& in);
 std::vector<std::vector<std::byte>> readBoxOfSteps(const std::filesystem::path& path, const SequentialBytes& source,
                                                    glm::ivec3 dims, std::size_t voxelBytes, int steps,
                                                    const VoxelBox& box);

@@ -36,16 +36,7 @@ VolumeSequence readRawPart(const std::filesystem::path& path, const RawVolumeDes
   const std::size_t size = voxelSize(d.voxelType);
   io::checkAllocation(path, static_cast<std::uint64_t>(box.voxels()) * size * static_cast<std::uint64_t>(d.timesteps),
                       "the part of the raw volume to read");
-  const SequentialBytes source{
-      [&](std::uint64_t n) -> std::uint64_t {
-        in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
-        return in ? n : 0;
-      },
-      [&](std::byte* dst, std::size_t n) -> std::size_t {
-        in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
-        return static_cast<std::size_t>(in.gcount());
-      }};
-  auto parts = readBoxOfSteps(path, source, d.dims, size, d.timesteps, box);
+  auto parts = readBoxOfSteps(path, sequentialBytes(in), d.dims, size, d.timesteps, box);
   std::vector<std::shared_ptr<Volume>> steps;
   std::vector<double> times;
   for (int t = 0; t < d.timesteps; ++t) {

@@ -122,21 +122,14 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
     std::istream& in = file.stream();
     in.seekg(static_cast<std::streamoff>(start));
     if (part) {
-      const SequentialBytes source{[&](std::uint64_t n) -> std::uint64_t {
-                                     in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
-                                     return in ? n : 0;
-                                   },
-                                   [&](std::byte* dst, std::size_t n) -> std::size_t {
-                                     in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
-                                     return static_cast<std::size_t>(in.gcount());
-                                   }};
-      out = readBoxOfSteps(headerPath, source, part->dims, h.typeSize, static_cast<int>(parts), part->box);
-    }
-    for (std::size_t p = 0; p < parts && !part; ++p) {
-      out.push_back(io::voxelBuffer(static_cast<std::size_t>(partBytes)));
-      in.read(reinterpret_cast<char*>(out.back().data()), static_cast<std::streamsize>(partBytes));
-      if (static_cast<std::uint64_t>(in.gcount()) != partBytes)
-        fail(headerPath, h.dataFile.filename().string() + " ended while its voxels were read (did it change?)");
+      out = readBoxOfSteps(headerPath, sequentialBytes(in), part->dims, h.typeSize, static_cast<int>(parts), part->box);
+    } else {
+      for (std::size_t p = 0; p < parts; ++p) {
+        out.push_back(io::voxelBuffer(static_cast<std::size_t>(partBytes)));
+        in.read(reinterpret_cast<char*>(out.back().data()), static_cast<std::streamsize>(partBytes));
+        if (static_cast<std::uint64_t>(in.gcount()) != partBytes)
+          fail(headerPath, h.dataFile.filename().string() + " ended while its voxels were read (did it change?)");
+      }
     }
   } else {
     io::GzipReader in(h.dataFile, io::GzipReader::Format::ZlibOrGzip, start);
@@ -152,26 +145,27 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
       const SequentialBytes source{[&](std::uint64_t n) -> std::uint64_t { return in.skip(static_cast<std::size_t>(n)); },
                                    [&](std::byte* dst, std::size_t n) { return in.read(dst, n); }};
       out = readBoxOfSteps(headerPath, source, part->dims, h.typeSize, static_cast<int>(parts), part->box);
-    }
-    for (std::size_t p = 0; p < parts && !part; ++p) {
-      std::vector<std::byte> part;
-      std::uint64_t produced = 0;
-      while (produced < partBytes) {
-        // Grows only as data arrives, so a lying header costs no more than
-        // the stream holds.
-        io::resizeVoxelBuffer(part, static_cast<std::size_t>(std::min<std::uint64_t>(
-                                        partBytes, std::max<std::uint64_t>(2 * produced, std::uint64_t{1} << 24))));
-        const std::size_t want = part.size() - static_cast<std::size_t>(produced);
-        const std::size_t got = in.read(part.data() + produced, want);
-        produced += got;
-        if (got < want) break;
+    } else {
+      for (std::size_t p = 0; p < parts; ++p) {
+        std::vector<std::byte> buffer;
+        std::uint64_t produced = 0;
+        while (produced < partBytes) {
+          // Grows only as data arrives, so a lying header costs no more than
+          // the stream holds.
+          io::resizeVoxelBuffer(buffer, static_cast<std::size_t>(std::min<std::uint64_t>(
+                                          partBytes, std::max<std::uint64_t>(2 * produced, std::uint64_t{1} << 24))));
+          const std::size_t want = buffer.size() - static_cast<std::size_t>(produced);
+          const std::size_t got = in.read(buffer.data() + produced, want);
+          produced += got;
+          if (got < want) break;
+        }
+        if (produced < partBytes) {
+          const std::uint64_t have = p * partBytes + produced;
+          fail(headerPath, claim(h, total, start) + " but the gzip data holds only " + io::formatByteCount(have) +
+                               " of voxels" + (in.truncated() ? " (the gzip stream is cut off)" : ""));
+        }
+        out.push_back(std::move(buffer));
       }
-      if (produced < partBytes) {
-        const std::uint64_t have = p * partBytes + produced;
-        fail(headerPath, claim(h, total, start) + " but the gzip data holds only " + io::formatByteCount(have) +
-                             " of voxels" + (in.truncated() ? " (the gzip stream is cut off)" : ""));
-      }
-      out.push_back(std::move(part));
     }
   }
   if (io::needsSwap(h.bigEndian))
