@@ -83,7 +83,9 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
           bool visible = o && o->visible ? *o->visible : l.visible;
           float opacity = o && o->opacity ? *o->opacity : 1.0f;
           const bool highlighted = o && o->highlight.value_or(false);
-          const std::string at = path + ":" + std::to_string(l.value);
+          // A label map of several layers may use one value in each layer.
+          const std::string at =
+              path + ":" + std::to_string(l.value) + (l.layer != 0 ? "@" + std::to_string(l.layer) : std::string());
           ImGui::PushID(at.c_str());
           ImGui::TableNextRow();
 
@@ -107,7 +109,8 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
           uiTargets().recordLastItem("label-name:" + at);
           if (ImGui::IsItemHovered()) {
             ImGui::BeginTooltip();
-            ImGui::Text("%s: value %u", l.name.c_str(), l.value);
+            if (l.layer != 0) ImGui::Text("%s: value %u in layer %d", l.name.c_str(), l.value, l.layer);
+            else ImGui::Text("%s: value %u", l.name.c_str(), l.value);
             if (!l.terminology.empty()) ImGui::TextDisabled("%s", l.terminology.c_str());
             if (o) ImGui::TextDisabled("changed: %s", LabelSettings(std::vector<LabelOverride>{*o}).toJson()[0].dump().c_str());
             ImGui::TextDisabled("click: %s; right-click: back to the table", highlighted ? "stop highlighting" : "highlight (the others fade)");
@@ -118,12 +121,14 @@ bool LabelSettingsWidget::draw(LabelSettingsProperty& property, const std::strin
               edit(l, [](LabelOverride& e) {
                 LabelOverride table;  // changes nothing: the entry goes
                 table.label = e.label;
+                table.layer = e.layer;
                 e = table;
               });
             ImGui::EndPopup();
           }
           ImGui::SameLine();
-          ImGui::TextDisabled("%u", l.value);
+          if (l.layer != 0) ImGui::TextDisabled("%u, layer %d", l.value, l.layer);
+          else ImGui::TextDisabled("%u", l.value);
 
           ImGui::TableSetColumnIndex(2);
           if (ImGui::Checkbox("##visible", &visible)) edit(l, [&](LabelOverride& e) { e.visible = visible; });

@@ -7,6 +7,10 @@
 // entries the same label; anything else is an error naming the property and
 // the entry, so a typo never leaves a label silently as it was.
 //
+// In a label map of several layers (overlapping segments) a label is known
+// by its layer and value; an entry naming a value that two layers use must
+// say "layer".
+//
 // Values present in the volume that the table does not name get
 // LabelTable::covering's "Label N" in LabelTable::defaultColor(N) (so they
 // are drawn, and can be set by their value); 0 stays background unless the
@@ -25,6 +29,7 @@ namespace voxflow {
 
 struct LabelStyle {
   std::uint32_t value = 0;
+  int layer = 0;  // of a label map of several layers (label_table.h)
   std::string name;
   glm::vec3 color{1.0f};
   bool visible = true;
@@ -46,16 +51,17 @@ class LabelStyles {
   static LabelTable presentLabels(const Volume& volume, const std::string& where);
 
   const std::vector<LabelStyle>& styles() const { return styles_; }
-  const LabelStyle* find(std::uint32_t value) const;
+  const LabelStyle* find(std::uint32_t value, int layer = 0) const;
   bool anyHighlighted() const;
   // How opaque `style` is drawn: 0 when hidden, else its opacity, times
   // `contextOpacity` for a label that is not highlighted while another is
   // (focus and context: the highlighted labels show through the others).
   float effectiveOpacity(const LabelStyle& style, float contextOpacity) const;
-  std::uint32_t maxValue() const { return styles_.empty() ? 0 : styles_.back().value; }
+  // The largest value of any layer's labels.
+  std::uint32_t maxValue() const;
 
  private:
-  std::vector<LabelStyle> styles_;  // sorted by value, as the table
+  std::vector<LabelStyle> styles_;  // sorted by layer, then value, as the table
 };
 
 }  // namespace voxflow

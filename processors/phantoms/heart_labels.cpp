@@ -1,5 +1,6 @@
 #include "phantoms/heart_labels.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -69,6 +70,51 @@ VolumeSequence makeHeartLabels(int size, const HeartGeometry& g) {
     volume->setLabels(heartLabelTable());
     steps.push_back(std::move(volume));
     times.push_back(t * g.secondsPerStep);
+  }
+  return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
+}
+
+std::shared_ptr<const LabelTable> heartInfarctLabelTable() {
+  static const auto table = [] {
+    std::vector<Label> labels = heartLabelTable()->labels();
+    Label infarct = tissue(HeartTissue::Body, "infarct", {0.98f, 0.85f, 0.1f});  // value 1, in layer 1
+    infarct.layer = 1;
+    labels.push_back(infarct);
+    return std::make_shared<const LabelTable>(std::move(labels));
+  }();
+  return table;
+}
+
+VolumeSequence makeHeartInfarctLabels(int size, const HeartGeometry& g) {
+  const VolumeSequence tissues = makeHeartLabels(size, g);
+  std::vector<std::shared_ptr<Volume>> steps;
+  std::vector<double> times;
+  for (std::size_t t = 0; t < tissues.size(); ++t) {
+    const Volume& one = *tissues.step(t);
+    const Ellipsoid outer = g.leftVentricleOuter(static_cast<int>(t));
+    std::vector<std::byte> infarct = phantom_raster::blankGrid(size);
+    label(phantom_raster::cells(infarct), size, outer, HeartTissue::Body);  // 1 inside the ventricle's outer wall
+    // Two interleaved layers: tissue, then infarct where the tissue is the
+    // ventricle's myocardium in its lateral wall.
+    const std::uint8_t* tissue = reinterpret_cast<const std::uint8_t*>(one.bytes().data());
+    const std::uint8_t* in = phantom_raster::cells(infarct);
+    std::vector<std::byte> voxels(2 * one.voxelCount());
+    std::size_t i = 0;
+    for (int z = 0; z < size; ++z)
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x, ++i) {
+          const glm::vec3 p((x + 0.5f) / size, (y + 0.5f) / size, (z + 0.5f) / size);
+          const glm::vec3 q = p - outer.centre;
+          const bool lateral = q.x > 0.45f * outer.radii.x && std::abs(q.y) < 0.6f * outer.radii.y;
+          const bool myocardium = tissue[i] == static_cast<std::uint8_t>(HeartTissue::Myocardium);
+          voxels[2 * i] = static_cast<std::byte>(tissue[i]);
+          voxels[2 * i + 1] = static_cast<std::byte>(in[i] && lateral && myocardium ? 1 : 0);
+        }
+    auto volume = std::make_shared<Volume>(one.dimensions(), VoxelType::UInt8, 2, std::move(voxels), one.spacing());
+    volume->setModelToWorld(one.modelToWorld());
+    volume->setLabels(heartInfarctLabelTable());
+    steps.push_back(std::move(volume));
+    times.push_back(tissues.time(t));
   }
   return VolumeSequence::withSharedDataRange(std::move(steps), std::move(times));
 }

@@ -25,4 +25,16 @@ std::shared_ptr<const LabelTable> heartLabelTable();
 // Throws std::invalid_argument for size < 8 or no steps.
 VolumeSequence makeHeartLabels(int size = 128, const HeartGeometry& geometry = {});
 
+// makeHeartLabels with a second layer of overlapping segments, as a
+// segmentation stores an infarct drawn inside the myocardium it lies in
+// (label_table.h): layer 0 holds the tissues as above, layer 1 the
+// infarct, value 1 there (Slicer numbers each layer from 1, so value 1 is
+// the body in layer 0 and the infarct in layer 1). The infarct is the left
+// ventricle's lateral wall (myocardium from 45% of the outer x radius out,
+// along +x, within 60% of the outer y radius of the centre): every infarct
+// voxel is a myocardium voxel of layer 0.
+VolumeSequence makeHeartInfarctLabels(int size = 128, const HeartGeometry& geometry = {});
+// heartLabelTable() and the infarct (value 1, layer 1).
+std::shared_ptr<const LabelTable> heartInfarctLabelTable();
+
 }  // namespace voxflow

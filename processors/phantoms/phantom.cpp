@@ -14,19 +14,21 @@ std::string_view phantomName(Phantom p) {
     case Phantom::Heart: return "heart";
     case Phantom::Vessels: return "vessels";
     case Phantom::HeartLabels: return "heart-labels";
+    case Phantom::HeartInfarct: return "heart-infarct";
     case Phantom::Channels: return "channels";
   }
   return "unknown";
 }
 
 std::optional<Phantom> phantomFromName(std::string_view name) {
-  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels, Phantom::HeartLabels, Phantom::Channels}) {
+  for (Phantom p : {Phantom::GolfBall, Phantom::Heart, Phantom::Vessels, Phantom::HeartLabels, Phantom::HeartInfarct,
+                    Phantom::Channels}) {
     if (phantomName(p) == name) return p;
   }
   return std::nullopt;
 }
 
-std::string_view phantomNames() { return "golfball, heart, vessels, heart-labels, channels"; }
+std::string_view phantomNames() { return "golfball, heart, vessels, heart-labels, heart-infarct, channels"; }
 
 VolumeSequence makePhantom(Phantom p, int size) {
   switch (p) {
@@ -34,6 +36,7 @@ VolumeSequence makePhantom(Phantom p, int size) {
     case Phantom::Heart: return makeHeart(size);
     case Phantom::Vessels: return makeVessels(size);
     case Phantom::HeartLabels: return makeHeartLabels(size);
+    case Phantom::HeartInfarct: return makeHeartInfarctLabels(size);
     case Phantom::Channels: return makeChannelSpheres(size);
   }
   return makeVessels(size);

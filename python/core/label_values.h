@@ -1,7 +1,7 @@
 #pragma once
 // A label map's table (voxflow/data/label_table.h) as Python sees it: a list
 // of dicts {"value", "name", "color" (r, g, b, a in 0..1), "visible",
-// "terminology", "layer"}, sorted by value, and back.
+// "terminology", "layer"}, sorted by layer, then value, and back.
 #include <memory>
 
 #include <pybind11/pybind11.h>

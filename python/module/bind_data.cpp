@@ -251,7 +251,8 @@ integer volume a label map.)")
         if (!v.volume->isLabelMap()) return py::none();
         return labelsToPython(*v.volume->labels());
       }, "A label map's table: [{'value', 'name', 'color' (r, g, b, a in 0..1), 'visible', 'terminology', "
-         "'layer'}], sorted by value; None for intensity data")
+         "'layer'}], sorted by layer, then value (a label map of several layers holds overlapping segments, "
+         "one layer per channel); None for intensity data")
       .def_property_readonly("is_label_map", [](const PyVolume& v) { return v.volume->isLabelMap(); })
       .def("__repr__", [](const PyVolume& v) { return volumeRepr(*v.volume); });
 

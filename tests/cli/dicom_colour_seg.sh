@@ -6,7 +6,8 @@
 # says its grid (from the frames' positions, a gap included), the labels'
 # names and colours; a SEG frame off the grid and a colour file with a wrong
 # sample count are refused naming the file; a SEG of overlapping segments is
-# refused listing its layers, and --series N reads layer N.
+# read with all its layers (one per channel, each label in its layer), and
+# --series N reads layer N alone.
 source "$(dirname "$0")/lib.sh"
 PY=""
 for p in python3 /usr/bin/python3; do
@@ -138,10 +139,16 @@ PY
 expect 1 "a SEG frame between the slices" -- "$VOXFLOW" info --quiet --header-only "$TMP/offgrid/offgrid.dcm"
 contains "$TMP/err" "offgrid.dcm: frame 3 lies 1 mm off the grid of slices 2 mm apart" "the message names the file and the frame"
 
-expect 1 "a SEG of overlapping segments without a layer" -- "$VOXFLOW" info --quiet "$TMP/layers/layers.dcm"
-contains "$TMP/err" 'layers.dcm: segment 1 ("Liver") and segment 2 ("Spleen") overlap at voxel 0, 0, 0 (frame 2)' "the message names the file and an overlap"
-contains "$TMP/err" "layer 0: 1 Liver, 3 Kidney; layer 1: 2 Spleen" "the message lists the layers"
-contains "$TMP/err" "--series N" "the message says how to choose"
+expect 0 "a SEG of overlapping segments without a layer reads every layer" -- "$VOXFLOW" info --quiet "$TMP/layers/layers.dcm"
+"$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["layers"] == 2 and j["layer"] == "layers" and j["channels"] == 2 and j["dimensions"] == [4, 3, 2], j
+assert j["overlap"] == 'segment 1 ("Liver") and segment 2 ("Spleen") overlap at voxel 0, 0, 0 (frame 2)', j["overlap"]
+labels = [(l["value"], l["name"], l["layer"]) for l in j["labels"]]
+assert labels == [(1, "Liver", 0), (3, "Kidney", 0), (2, "Spleen", 1)], labels
+print("ok: every layer of an overlapping SEG, each segment in its layer")
+PY
 expect 0 "info --series 1 reads the SEG's second layer" -- "$VOXFLOW" info --quiet --series 1 "$TMP/layers/layers.dcm"
 "$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
 import json, sys

@@ -78,9 +78,15 @@ assert j["segments"][1]["terminology"] == "SCT^101^vessels", j["segments"][1]
 print("ok: three segments: dimensions, geometry, channels, labels")
 PY
 
-expect 1 "overlapping layers without a choice are refused" -- "$VOXFLOW" info "$TMP/overlap.seg.nrrd"
-contains "$TMP/err" "overlapping segments (voxel (2, 0, 0) is set in layers 0 and 1)" "the message says where they overlap"
-contains "$TMP/err" "layer 1: 2 tumour" "the message lists each layer's segments"
+expect 0 "overlapping layers without a choice are read as a label map of two layers" -- "$VOXFLOW" info "$TMP/overlap.seg.nrrd"
+"$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["layers"] == 2 and j["layer"] == "layers" and j["dimensions"] == [4, 3, 2] and j["channels"] == 2, j
+labels = [(l["value"], l["name"], l["layer"]) for l in j["labels"]]
+assert labels == [(1, "liver", 0), (2, "tumour", 1)], labels
+print("ok: both layers of an overlapping segmentation, each segment in its layer")
+PY
 expect 0 "info --series 1 reads the second layer" -- "$VOXFLOW" info --series 1 "$TMP/overlap.seg.nrrd"
 "$PY" - "$TMP/out" <<'PY' || failures=$((failures + 1))
 import json, sys

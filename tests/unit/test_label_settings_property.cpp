@@ -135,11 +135,11 @@ TEST(LabelSettingsProperty, BadValuesAreRefusedNamingTheLabel) {
 
 TEST(LabelSettingsProperty, UnknownKeysAreRefused) {
   EXPECT_EQ(refusal(json::parse(R"([{"label": 3, "visibel": false}])")),
-            "entry 0 (label 3): unknown key \"visibel\" (known: label, visible, opacity, highlight, color)");
+            "entry 0 (label 3): unknown key \"visibel\" (known: label, layer, visible, opacity, highlight, color)");
   EXPECT_THAT(refusal(json::parse(R"([{"label": "liver", "alpha": 0.5}])")),
               AllOf(HasSubstr("label \"liver\""), HasSubstr("unknown key \"alpha\"")));
   LabelSettingsProperty p("label_settings", "Label settings");
-  EXPECT_EQ(p.describe()["keys"], json({"label", "visible", "opacity", "highlight", "color"}));
+  EXPECT_EQ(p.describe()["keys"], json({"label", "layer", "visible", "opacity", "highlight", "color"}));
 }
 
 TEST(LabelSettingsProperty, ColoursAlsoAsHexAndOpaqueRgba) {

@@ -4,16 +4,20 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace voxflow {
 
 LabelTable::LabelTable(std::vector<Label> labels) : labels_(std::move(labels)) {
-  std::sort(labels_.begin(), labels_.end(), [](const Label& a, const Label& b) { return a.value < b.value; });
+  std::sort(labels_.begin(), labels_.end(), [](const Label& a, const Label& b) {
+    return a.layer != b.layer ? a.layer < b.layer : a.value < b.value;
+  });
   for (std::size_t i = 0; i < labels_.size(); ++i) {
     const Label& l = labels_[i];
-    if (i > 0 && labels_[i - 1].value == l.value) {
-      throw std::invalid_argument("label table: value " + std::to_string(l.value) + " is named twice ('" +
-                                  labels_[i - 1].name + "' and '" + l.name + "')");
+    if (i > 0 && labels_[i - 1].value == l.value && labels_[i - 1].layer == l.layer) {
+      throw std::invalid_argument("label table: value " + std::to_string(l.value) +
+                                  (l.layer != 0 ? " in layer " + std::to_string(l.layer) : std::string()) +
+                                  " is named twice ('" + labels_[i - 1].name + "' and '" + l.name + "')");
     }
     for (int c = 0; c < 4; ++c) {
       if (!std::isfinite(l.color[c]) || l.color[c] < 0.0f || l.color[c] > 1.0f) {
@@ -27,26 +31,37 @@ LabelTable::LabelTable(std::vector<Label> labels) : labels_(std::move(labels)) {
   }
 }
 
-const Label* LabelTable::find(std::uint32_t value) const {
-  auto it = std::lower_bound(labels_.begin(), labels_.end(), value,
-                             [](const Label& l, std::uint32_t v) { return l.value < v; });
-  return it != labels_.end() && it->value == value ? &*it : nullptr;
+const Label* LabelTable::find(std::uint32_t value, int layer) const {
+  auto it = std::lower_bound(labels_.begin(), labels_.end(), std::pair{layer, value},
+                             [](const Label& l, const std::pair<int, std::uint32_t>& key) {
+                               return l.layer != key.first ? l.layer < key.first : l.value < key.second;
+                             });
+  return it != labels_.end() && it->value == value && it->layer == layer ? &*it : nullptr;
 }
 
+int LabelTable::layers() const { return labels_.empty() ? 1 : labels_.back().layer + 1; }
+
 LabelTable LabelTable::covering(const std::vector<std::uint32_t>& values, const LabelTable& named) {
-  std::vector<std::uint32_t> sorted = values;
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  return covering(std::vector<std::vector<std::uint32_t>>{values}, named);
+}
+
+LabelTable LabelTable::covering(const std::vector<std::vector<std::uint32_t>>& valuesOfLayer, const LabelTable& named) {
   std::vector<Label> out;
-  for (std::uint32_t v : sorted) {
-    if (const Label* l = named.find(v)) {
-      out.push_back(*l);
-    } else if (v != 0) {
-      Label l;
-      l.value = v;
-      l.name = "Label " + std::to_string(v);
-      l.color = defaultColor(v);
-      out.push_back(l);
+  for (std::size_t layer = 0; layer < valuesOfLayer.size(); ++layer) {
+    std::vector<std::uint32_t> sorted = valuesOfLayer[layer];
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    for (std::uint32_t v : sorted) {
+      if (const Label* l = named.find(v, static_cast<int>(layer))) {
+        out.push_back(*l);
+      } else if (v != 0) {
+        Label l;
+        l.value = v;
+        l.layer = static_cast<int>(layer);
+        l.name = "Label " + std::to_string(v) + (layer != 0 ? " (layer " + std::to_string(layer) + ")" : std::string());
+        l.color = defaultColor(v);
+        out.push_back(l);
+      }
     }
   }
   return LabelTable(std::move(out));

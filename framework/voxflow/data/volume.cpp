@@ -175,24 +175,30 @@ double Volume::valueAt(int x, int y, int z, int channel) const {
 void Volume::setLabels(std::shared_ptr<const LabelTable> table) {
   if (table) {
     if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume: a label map holds integers, not float32");
-    if (channels_ != 1) throw std::invalid_argument("Volume: a label map has one channel");
     const double largest = type_ == VoxelType::UInt8 ? 255.0 : type_ == VoxelType::UInt16 ? 65535.0 : 32767.0;
     for (const Label& l : table->labels()) {
       if (l.value > largest) {
         throw std::invalid_argument("Volume: label " + std::to_string(l.value) + " ('" + l.name + "') does not fit " +
                                     std::string(voxelTypeName(type_)));
       }
+      if (l.layer >= channels_) {
+        throw std::invalid_argument("Volume: label " + std::to_string(l.value) + " ('" + l.name + "') is in layer " +
+                                    std::to_string(l.layer) + ", but the label map has " + std::to_string(channels_) +
+                                    (channels_ == 1 ? " layer" : " layers") + " (one per channel)");
+      }
     }
   }
   labels_ = std::move(table);
 }
 
-std::vector<std::uint32_t> Volume::distinctValues() const {
+std::vector<std::uint32_t> Volume::distinctValues(int channel) const {
   if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume::distinctValues: float32 values are not labels");
+  if (channel < 0 || channel >= channels_)
+    throw std::invalid_argument("Volume::distinctValues: no channel " + std::to_string(channel));
   const std::size_t n = voxels_.size() / voxelSize(type_);
   std::vector<bool> seen(65536, false);
   const std::byte* p = voxels_.data();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = static_cast<std::size_t>(channel); i < n; i += static_cast<std::size_t>(channels_)) {
     switch (type_) {
       case VoxelType::UInt8: seen[load<std::uint8_t>(p + i)] = true; break;
       case VoxelType::UInt16: seen[load<std::uint16_t>(p + 2 * i)] = true; break;

@@ -69,15 +69,17 @@ class Volume {
   void setModelToWorld(const glm::mat4& m);
   glm::vec3 worldExtent() const { return glm::vec3(dims_) * spacing_; }
 
-  // The label table of a label map, or null for intensity data. Throws
-  // std::invalid_argument for a float or multi-channel volume or a table
-  // naming a value the voxel type cannot hold.
+  // The label table of a label map, or null for intensity data. A label
+  // map's channels are its layers (label_table.h): channel l holds the
+  // labels of layer l. Throws std::invalid_argument for a float volume, a
+  // table naming a value the voxel type cannot hold, or a label in a layer
+  // the volume does not have.
   const std::shared_ptr<const LabelTable>& labels() const { return labels_; }
   bool isLabelMap() const { return labels_ != nullptr; }
   void setLabels(std::shared_ptr<const LabelTable> table);
-  // The distinct values stored, sorted (integer volumes only; a label map's
-  // "present" values, which `voxflow info` lists).
-  std::vector<std::uint32_t> distinctValues() const;
+  // The distinct values stored in `channel`, sorted (integer volumes only;
+  // a label map's "present" values of that layer, which `voxflow info` lists).
+  std::vector<std::uint32_t> distinctValues(int channel = 0) const;
 
  private:
   glm::ivec3 dims_;

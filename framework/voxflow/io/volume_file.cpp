@@ -27,17 +27,24 @@ nlohmann::json tidy3(const nlohmann::json& a) {
 }
 
 // The labels of a label map's values present in any step, with their
-// names and colours from the table (or a default name and colour).
+// names and colours from the table (or a default name and colour), and
+// their layer where the map has several (overlapping segments).
 nlohmann::json presentLabels(const VolumeSequence& seq) {
-  std::vector<std::uint32_t> values;
+  const int layers = seq.step(0)->channels();
+  std::vector<std::vector<std::uint32_t>> values(static_cast<std::size_t>(layers));
   for (std::size_t i = 0; i < seq.size(); ++i) {
-    const auto present = seq.step(i)->distinctValues();
-    values.insert(values.end(), present.begin(), present.end());
+    for (int layer = 0; layer < layers; ++layer) {
+      const auto present = seq.step(i)->distinctValues(layer);
+      values[static_cast<std::size_t>(layer)].insert(values[static_cast<std::size_t>(layer)].end(), present.begin(),
+                                                     present.end());
+    }
   }
   const LabelTable table = LabelTable::covering(values, *seq.step(0)->labels());
   nlohmann::json out = nlohmann::json::array();
   for (const Label& l : table.labels()) {
-    out.push_back({{"value", l.value}, {"name", l.name}, {"color", {l.color.r, l.color.g, l.color.b, l.color.a}}});
+    nlohmann::json j{{"value", l.value}, {"name", l.name}, {"color", {l.color.r, l.color.g, l.color.b, l.color.a}}};
+    if (layers > 1) j["layer"] = l.layer;
+    out.push_back(std::move(j));
   }
   return out;
 }
@@ -89,7 +96,12 @@ nlohmann::json describeVolumeFile(const VolumeReaderRegistry& readers, const std
   if (!j.contains("channels")) j["channels"] = 1;  // readers of colour or multi-channel data say otherwise
   if (!withRange) return j;
   VolumeReadOptions chosen = options;
-  if (j.contains("series_index") && chosen.series.empty()) chosen.series = std::to_string(j["series_index"].get<int>());
+  // The series the description chose among several is the one to read. (With
+  // one series there is nothing to choose, and for a DICOM SEG alone the
+  // option would choose one of its layers, dicom_seg.h.)
+  if (j.contains("series_index") && chosen.series.empty() && j.contains("series") && j["series"].is_array() &&
+      j["series"].size() > 1)
+    chosen.series = std::to_string(j["series_index"].get<int>());
   const VolumeSequence seq = series.empty() ? reader.read(path, chosen) : loadVolumeSeries(readers, series, chosen);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < seq.size(); ++i) {

@@ -13,13 +13,13 @@
 namespace voxflow {
 namespace {
 
-constexpr const char* kKnownKeys = "label, visible, opacity, highlight, color";
+constexpr const char* kKnownKeys = "label, layer, visible, opacity, highlight, color";
 
 // The index of an earlier entry that names a label exactly as entries[i]
 // does, or npos.
 std::size_t earlierSameLabel(const std::vector<LabelOverride>& entries, std::size_t i) {
   for (std::size_t k = 0; k < i; ++k)
-    if (entries[k].label == entries[i].label) return k;
+    if (entries[k].label == entries[i].label && entries[k].layer == entries[i].layer) return k;
   return std::string::npos;
 }
 
@@ -74,6 +74,15 @@ std::optional<std::string> parseEntry(const nlohmann::json& entry, LabelOverride
   for (const auto& [name, value] : entry.items()) {
     std::optional<std::string> err;
     if (name == "label") continue;
+    if (name == "layer") {
+      int layer = 0;
+      if (!value.is_number() || numberFromJson<int>(value, layer, 0, 7))
+        err = "\"layer\" must be a layer number from 0 to 7, got " + jsonText(value);
+      else
+        out.layer = layer;
+      if (err) return err;
+      continue;
+    }
     if (name == "visible") err = parseBool(value, "visible", out.visible);
     else if (name == "highlight") err = parseBool(value, "highlight", out.highlight);
     else if (name == "opacity") {
@@ -90,13 +99,15 @@ std::optional<std::string> parseEntry(const nlohmann::json& entry, LabelOverride
 }  // namespace
 
 bool LabelOverride::names(const Label& l) const {
+  if (layer && *layer != l.layer) return false;
   if (const auto* value = std::get_if<std::uint32_t>(&label)) return *value == l.value;
   return std::get<std::string>(label) == l.name;
 }
 
 std::string LabelOverride::labelText() const {
-  if (const auto* value = std::get_if<std::uint32_t>(&label)) return std::to_string(*value);
-  return nlohmann::json(std::get<std::string>(label)).dump();
+  const std::string inLayer = layer ? " in layer " + std::to_string(*layer) : std::string();
+  if (const auto* value = std::get_if<std::uint32_t>(&label)) return std::to_string(*value) + inLayer;
+  return nlohmann::json(std::get<std::string>(label)).dump() + inLayer;
 }
 
 LabelSettings::LabelSettings(std::vector<LabelOverride> entries) : entries_(std::move(entries)) {
@@ -117,6 +128,7 @@ LabelSettings LabelSettings::edited(const Label& label, const std::function<void
   if (it == out.entries_.end()) {
     LabelOverride added;
     added.label = label.value;
+    if (label.layer != 0) added.layer = label.layer;
     out.entries_.push_back(added);
     it = out.entries_.end() - 1;
   }
@@ -135,6 +147,7 @@ nlohmann::json LabelSettings::toJson() const {
     nlohmann::json o;
     if (const auto* value = std::get_if<std::uint32_t>(&e.label)) o["label"] = *value;
     else o["label"] = std::get<std::string>(e.label);
+    if (e.layer) o["layer"] = *e.layer;
     if (e.visible) o["visible"] = *e.visible;
     if (e.opacity) o["opacity"] = jsonNumber(*e.opacity);
     if (e.highlight) o["highlight"] = *e.highlight;
@@ -182,12 +195,13 @@ LabelSettingsProperty::LabelSettingsProperty(std::string id, std::string display
     : ValueProperty(std::move(id), std::move(displayName), std::move(defaultValue), level) {
   setDescription(
       "Per-label changes to the label table, as a list: [{\"label\": \"lung\", \"visible\": false}, {\"label\": 7, "
-      "\"opacity\": 0.5, \"highlight\": true, \"color\": [1, 0, 0]}]; label is the value or the name.");
+      "\"opacity\": 0.5, \"highlight\": true, \"color\": [1, 0, 0]}]; label is the value or the name (with \"layer\" "
+      "where layers of overlapping segments share a value).");
 }
 
 nlohmann::json LabelSettingsProperty::describe() const {
   nlohmann::json j = ValueProperty::describe();
-  j["keys"] = {"label", "visible", "opacity", "highlight", "color"};
+  j["keys"] = {"label", "layer", "visible", "opacity", "highlight", "color"};
   return j;
 }
 

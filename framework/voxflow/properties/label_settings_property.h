@@ -13,8 +13,9 @@
 //    {"label": 2, "visible": false},
 //    {"label": 6, "opacity": 0.5, "color": [1, 0, 0]}]
 //
-// "label" is the label's value or its name in the volume's table; the other
-// keys are optional: visible (bool), opacity (0..1), highlight (bool), color
+// "label" is the label's value or its name in the volume's table; in a
+// label map of several layers (overlapping segments) "layer" picks the layer
+// of a value that more than one layer uses. The other keys are optional: visible (bool), opacity (0..1), highlight (bool), color
 // ([r, g, b] in 0..1 or "#rrggbb"; an alpha of 1 may follow, any other alpha
 // is refused, since opacity is its own key). [] changes nothing. Loading
 // also takes the list as a JSON string ("" for none): the property was a
@@ -44,14 +45,17 @@ namespace voxflow {
 struct LabelOverride {
   // The label: its value, or its name as the table spells it.
   std::variant<std::uint32_t, std::string> label = std::uint32_t{0};
+  // The layer the label is in; unset: any layer (label_table.h).
+  std::optional<int> layer;
   std::optional<bool> visible;
   std::optional<float> opacity;
   std::optional<bool> highlight;
   std::optional<glm::vec3> color;
 
-  // Whether this entry is about `l` (its value or its name).
+  // Whether this entry is about `l` (its value or its name, in its layer
+  // where the entry gives one).
   bool names(const Label& l) const;
-  // The label as written: 3 or "lung" (JSON text, for messages).
+  // The label as written: 3, "lung" or 1 in layer 2 (JSON text, for messages).
   std::string labelText() const;
   bool changesNothing() const { return !visible && !opacity && !highlight && !color; }
   bool operator==(const LabelOverride&) const = default;

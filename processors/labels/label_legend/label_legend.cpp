@@ -42,7 +42,8 @@ void LabelLegend::process(EvaluationContext&) {
     present_.reset();
     labelSettings_.setAvailable(nullptr);
     present_ = std::make_shared<const LabelTable>(LabelStyles::presentLabels(*labels, where));
-    stored_ = labels->distinctValues();
+    stored_.clear();
+    for (int layer = 0; layer < labels->channels(); ++layer) stored_.push_back(labels->distinctValues(layer));
     presentVolume_ = labels;
     labelSettings_.setAvailable(present_);
   }
@@ -50,7 +51,10 @@ void LabelLegend::process(EvaluationContext&) {
   std::vector<const LabelStyle*> rows;
   for (const LabelStyle& s : styles.styles()) {
     if (!s.visible || s.opacity <= 0.0f) continue;
-    if (presentOnly_.get() && !std::binary_search(stored_.begin(), stored_.end(), s.value)) continue;
+    if (presentOnly_.get()) {
+      const auto& layer = stored_.at(static_cast<std::size_t>(s.layer));
+      if (!std::binary_search(layer.begin(), layer.end(), s.value)) continue;
+    }
     rows.push_back(&s);
   }
 

@@ -62,7 +62,7 @@ class LabelLegend : public Processor {
 
   std::weak_ptr<const Volume> presentVolume_;
   std::shared_ptr<const LabelTable> present_;
-  std::vector<std::uint32_t> stored_;  // the values the volume holds
+  std::vector<std::vector<std::uint32_t>> stored_;  // the values each layer of the volume holds
   glm::ivec4 panel_{0};
 };
 

@@ -23,28 +23,34 @@ constexpr glm::ivec2 kDefaultSize{512, 512};
 constexpr int kStylesPerRow = 256;
 // The side of an empty-space brick in voxels (label_renderer.frag's kBrick).
 constexpr int kBrick = 8;
+// The layers one picture draws: the components of one texture.
+constexpr int kMaxLayers = 4;
 
 template <class T>
-void markDrawnBricks(const Volume& volume, const std::vector<bool>& drawn, std::vector<std::uint8_t>& bricks,
-                     glm::ivec3 nb) {
+void markDrawnBricks(const Volume& volume, const std::vector<std::vector<bool>>& drawn,
+                     std::vector<std::uint8_t>& bricks, glm::ivec3 nb) {
   const glm::ivec3 n = volume.dimensions();
+  const int layers = volume.channels();
   const T* v = reinterpret_cast<const T*>(volume.bytes().data());
   for (int z = 0; z < n.z; ++z)
     for (int y = 0; y < n.y; ++y) {
       const std::size_t row = (static_cast<std::size_t>(z) * n.y + y) * n.x;
       const std::size_t brickRow = (static_cast<std::size_t>(z / kBrick) * nb.y + y / kBrick) * nb.x;
-      for (int x = 0; x < n.x; ++x) {
-        const long value = static_cast<long>(v[row + x]);
-        if (value >= 0 && value < static_cast<long>(drawn.size()) && drawn[static_cast<std::size_t>(value)])
-          bricks[brickRow + x / kBrick] = 255;
-      }
+      for (int x = 0; x < n.x; ++x)
+        for (int l = 0; l < layers; ++l) {
+          const std::vector<bool>& drawnHere = drawn[static_cast<std::size_t>(l)];
+          const long value = static_cast<long>(v[(row + x) * static_cast<std::size_t>(layers) + l]);
+          if (value >= 0 && value < static_cast<long>(drawnHere.size()) && drawnHere[static_cast<std::size_t>(value)])
+            bricks[brickRow + x / kBrick] = 255;
+        }
     }
 }
 
 // Per brick of kBrick^3 voxels: 255 where a voxel of it has a label that is
-// drawn (`drawn`, indexed by value), else 0. The crisp walk leaps over the
-// bricks of 0: they add nothing to any ray.
-std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<bool>& drawn, glm::ivec3 nb) {
+// drawn (`drawn`, indexed by layer, then value), else 0. The crisp walk
+// leaps over the bricks of 0: they add nothing to any ray.
+std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<std::vector<bool>>& drawn,
+                                      glm::ivec3 nb) {
   std::vector<std::uint8_t> bricks(static_cast<std::size_t>(nb.x) * nb.y * nb.z, 0);
   switch (volume.voxelType()) {
     case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, drawn, bricks, nb); break;
@@ -144,6 +150,13 @@ void LabelRenderer::initializeResources(EvaluationContext& ctx) {
   std::vector<std::string> defines{shading_.is("none") ? "SHADING_NONE" : "SHADING_PHONG"};
   if (surface_.is("smooth")) defines.push_back("SMOOTH");
   else if (skipEmptySpace_.get()) defines.push_back("SKIP");
+  // The layer count is part of the variant, as the MultiChannelRayCaster's
+  // channels: the per-layer loop unrolls, so one layer costs what it did.
+  // (A count it cannot draw is process()'s error to report.)
+  const std::shared_ptr<const Volume> volume = volumeIn_.data();
+  const int layers = volume ? volume->channels() : 1;
+  programLayers_ = layers >= 1 && layers <= kMaxLayers ? layers : 1;
+  defines.push_back("LAYERS=" + std::to_string(programLayers_));
   program_ = gl::Program();
   program_ = gl::buildProgram(gl::ShaderSources(generated::standardProcessorShaders()), gl::kFullscreenVertexShader,
                               "labels/label_renderer/label_renderer.frag", defines);
@@ -163,19 +176,24 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
     labelSettings_.setAvailable(present_);
   }
   styles_ = LabelStyles(*present_, labelSettings_.get(), where);
-  // One texel per value up to the largest: rgb colour, a the opacity drawn.
-  const int rows = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
+  // Per layer, one texel per value up to the largest: rgb colour, a the
+  // opacity drawn.
+  const int layers = volume->channels();
+  rowsPerLayer_ = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
+  const int rows = rowsPerLayer_ * layers;
+  const std::size_t perLayer = static_cast<std::size_t>(rowsPerLayer_) * kStylesPerRow;
   std::vector<glm::vec4> texels(static_cast<std::size_t>(rows) * kStylesPerRow, glm::vec4(0.0f));
   for (const LabelStyle& s : styles_.styles())
-    texels[s.value] = glm::vec4(s.color, styles_.effectiveOpacity(s, contextOpacity_.get()));
+    texels[static_cast<std::size_t>(s.layer) * perLayer + s.value] =
+        glm::vec4(s.color, styles_.effectiveOpacity(s, contextOpacity_.get()));
   if (!styleTexture_ || styleTexture_.size().y != rows) {
     styleTexture_ = gl::Texture::create2D(GL_RGBA32F, {kStylesPerRow, rows});
     styleTexture_.setFilter(GL_NEAREST, GL_NEAREST);
     styleTexture_.setWrap(GL_CLAMP_TO_EDGE);
   }
   styleTexture_.upload(GL_RGBA, GL_FLOAT, std::span<const glm::vec4>(texels));
-  drawn_.assign(texels.size(), false);
-  for (std::size_t v = 0; v < texels.size(); ++v) drawn_[v] = texels[v].a > 0.0f;
+  drawn_.assign(static_cast<std::size_t>(layers), std::vector<bool>(perLayer, false));
+  for (std::size_t t = 0; t < texels.size(); ++t) drawn_[t / perLayer][t % perLayer] = texels[t].a > 0.0f;
   stylesVolume_ = volume;
   stylesSettings_ = labelSettings_.get();
   stylesContext_ = contextOpacity_.get();
@@ -204,6 +222,17 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     throw std::runtime_error(
         "LabelRenderer: the volume is not a label map (no label table); use a RayCaster for intensities");
   const float toLabel = rawToLabel(volume->voxelType());
+  const int layers = volume->channels();
+  if (layers > kMaxLayers)
+    throw std::runtime_error("LabelRenderer: the label map has " + std::to_string(layers) +
+                             " layers of overlapping segments; it draws at most " + std::to_string(kMaxLayers) +
+                             " at once (read one layer: VolumeSource 'dicom_series', or LabelToMesh draws them all)");
+  if (layers > 1 && surface_.is("smooth"))
+    throw std::runtime_error("LabelRenderer: surface 'smooth' draws a label map of one layer, and this one has " +
+                             std::to_string(layers) +
+                             " layers of overlapping segments: use surface 'crisp', LabelToMesh for smooth surfaces of "
+                             "every segment, or read one layer (VolumeSource 'dicom_series')");
+  if (layers != programLayers_) initializeResources(ctx);
   updateStyles(volume);
   const bool skipping = surface_.is("crisp") && skipEmptySpace_.get();
   if (skipping) updateOccupancy(volume);  // before any texture is bound for the draw
@@ -234,7 +263,8 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     p.setSampler("confidence", 2);
   }
   // The label texture last: a derived texture made above may evict others (the budget).
-  const gl::Texture& texture = ctx.volumeTextures->get(volume);
+  const gl::Texture& texture =
+      layers == 1 ? ctx.volumeTextures->get(volume) : ctx.volumeTextures->getChannels(volume);
   texture.bind(0);
   styleTexture_.bind(1);
   p.setSampler("labels", 0);
@@ -245,6 +275,7 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   }
   p.setUniform("rawToLabel", toLabel);
   p.setUniform("maxValue", static_cast<int>(styles_.maxValue()));
+  p.setUniform("rowsPerLayer", rowsPerLayer_);
   p.setUniform("dims", volume->dimensions());
   p.setUniform("normalToWorld", glm::inverseTranspose(glm::mat3(modelToWorld)));
   // The RayCaster's eye rays (ray_setup.h), so both renderers' pixels see the same rays.

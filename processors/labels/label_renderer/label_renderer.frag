@@ -2,16 +2,24 @@
 // label map, voxel by voxel (label_renderer.h). Drawn by a FullscreenPass.
 // Defines: SHADING_PHONG or SHADING_NONE (shadeSurface, from the
 // RayCaster's shading.glsl, so both renderers light alike); SMOOTH for the
-// sub-voxel surfaces (label_renderer.h, "surface").
+// sub-voxel surfaces (label_renderer.h, "surface"); LAYERS=1..4, the label
+// map's layers (channels of the label texture; SMOOTH draws one).
 #include "volume/raycaster/shading.glsl"
+
+#ifndef LAYERS
+#define LAYERS 1
+#endif
 
 in vec2 texCoord;  // [0,1]^2, (0,0) bottom-left; pixel centres
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outDepth;
 
-uniform sampler3D labels;    // the label map's own texture (nearest)
+uniform sampler3D labels;    // the label map's own texture (nearest), layer l in component l
 uniform float rawToLabel;    // texture value -> label value (255, 65535, 32767)
-uniform sampler2D styles;    // value v at (v % 256, v / 256): rgb colour, a opacity (0: not drawn)
+// Value v of layer l at (v % 256, l * rowsPerLayer + v / 256): rgb colour,
+// a opacity (0: not drawn).
+uniform sampler2D styles;
+uniform int rowsPerLayer;
 uniform int maxValue;        // the largest value styles holds
 uniform ivec3 dims;
 uniform mat3 normalToWorld;  // a model-space normal -> world (inverse transpose)
@@ -39,17 +47,19 @@ uniform sampler3D occupancy;
 const int kBrick = 8;
 #endif
 
-int labelAt(ivec3 v) { return int(texelFetch(labels, v, 0).r * rawToLabel + 0.5); }
+int labelAt(ivec3 v, int layer) { return int(texelFetch(labels, v, 0)[layer] * rawToLabel + 0.5); }
+ivec4 labelsAt(ivec3 v) { return ivec4(texelFetch(labels, v, 0) * rawToLabel + 0.5); }
 
-vec4 styleOf(int value) {
-  return value < 0 || value > maxValue ? vec4(0.0) : texelFetch(styles, ivec2(value & 255, value >> 8), 0);
+vec4 styleOf(int value, int layer) {
+  return value < 0 || value > maxValue ? vec4(0.0)
+                                       : texelFetch(styles, ivec2(value & 255, layer * rowsPerLayer + (value >> 8)), 0);
 }
 
 #if defined(SHADING_PHONG)
-// 1 where voxel p (index space) holds `value`, 0 elsewhere and outside.
-float inside(ivec3 p, int value) {
+// 1 where voxel p (index space) holds `value` in `layer`, 0 elsewhere and outside.
+float inside(ivec3 p, int value, int layer) {
   bool within = all(greaterThanEqual(p, ivec3(0))) && all(lessThan(p, dims));
-  return within && labelAt(p) == value ? 1.0 : 0.0;
+  return within && labelAt(p, layer) == value ? 1.0 : 0.0;
 }
 
 // The outward normal (world) of the label `value` at voxel v: minus the
@@ -59,14 +69,14 @@ float inside(ivec3 p, int value) {
 // term, dark lines across the surface). Where the indicator has no
 // gradient that faces the viewer (a one-voxel-thin label, a corner), the
 // face the ray entered by: faceNormal.
-vec3 labelNormal(ivec3 v, int value, vec3 faceNormal, vec3 dir) {
+vec3 labelNormal(ivec3 v, int value, int layer, vec3 faceNormal, vec3 dir) {
   vec3 g = vec3(0.0);
   for (int c = -1; c <= 1; ++c) {
     for (int b = -1; b <= 1; ++b) {
       float w = (c == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0);
-      g.x += w * (inside(v + ivec3(1, b, c), value) - inside(v + ivec3(-1, b, c), value));
-      g.y += w * (inside(v + ivec3(b, 1, c), value) - inside(v + ivec3(b, -1, c), value));
-      g.z += w * (inside(v + ivec3(b, c, 1), value) - inside(v + ivec3(b, c, -1), value));
+      g.x += w * (inside(v + ivec3(1, b, c), value, layer) - inside(v + ivec3(-1, b, c), value, layer));
+      g.y += w * (inside(v + ivec3(b, 1, c), value, layer) - inside(v + ivec3(b, -1, c), value, layer));
+      g.z += w * (inside(v + ivec3(b, c, 1), value, layer) - inside(v + ivec3(b, c, -1), value, layer));
     }
   }
   // Index gradient -> model gradient (x dims) -> world (inverse transpose).
@@ -87,7 +97,7 @@ float occupancyOfVoxel(ivec3 q, int value) {
   bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
   if (!within) return 0.0;
   float c = texelFetch(confidence, q, 0).r;
-  return labelAt(q) == value ? c : 1.0 - c;
+  return labelAt(q, 0) == value ? c : 1.0 - c;
 }
 
 float trilinearWeight(int c, vec3 f) {
@@ -111,7 +121,7 @@ int winnerAt(vec3 u) {
   for (int k = 0; k < 8; ++k) {
     ivec3 q = i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
     bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
-    l[k] = within ? labelAt(q) : -1;
+    l[k] = within ? labelAt(q, 0) : -1;
     c[k] = within ? texelFetch(confidence, q, 0).r : 1.0;
     w[k] = trilinearWeight(k, f);
   }
@@ -185,7 +195,7 @@ void main() {
     vec3 u = (o + t * d) * fdims - 0.5;
     int value = winnerAt(u);
     if (value != current) {
-      vec4 s = styleOf(value);
+      vec4 s = styleOf(value, 0);
       if (s.a > 0.0) {
         float lo = tPrev, hi = t;
         for (int k = 0; k < 8; ++k) {
@@ -231,7 +241,10 @@ void main() {
   // none (the ray starts at the near plane, inside the volume).
   int axis = tCube >= tMin ? (tLow.x >= tLow.y && tLow.x >= tLow.z ? 0 : tLow.y >= tLow.z ? 1 : 2) : -1;
 
-  int current = -1;
+  // Per layer, the label the ray is in (each layer's runs are composited on
+  // their own: in a voxel of two overlapping segments both are drawn,
+  // layer 0 first).
+  ivec4 current = ivec4(-1);
   float t = tEnter;
   int maxSteps = dims.x + dims.y + dims.z + 3;
   for (int i = 0; i < maxSteps; ++i) {
@@ -250,15 +263,17 @@ void main() {
       v = w;
       t = tOut;
       tNext = (vec3(v) + vec3(greaterThan(du, vec3(0.0))) - uo) / du;
-      current = -1;  // what lay behind was not drawn
+      current = ivec4(-1);  // what lay behind was not drawn
       if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, dims))) break;
       continue;
     }
 #endif
-    int value = labelAt(v);
-    if (value != current) {
-      current = value;
-      vec4 s = styleOf(value);
+    ivec4 values = labelsAt(v);
+    for (int layer = 0; layer < LAYERS; ++layer) {
+      int value = values[layer];
+      if (value == current[layer]) continue;
+      current[layer] = value;
+      vec4 s = styleOf(value, layer);
       if (s.a > 0.0) {
         vec3 n = -dir;
         if (axis >= 0) {
@@ -267,14 +282,14 @@ void main() {
           n = normalize(normalToWorld * m);
         }
 #if defined(SHADING_PHONG)
-        n = labelNormal(v, value, n, dir);
+        n = labelNormal(v, value, layer, n, dir);
 #endif
         vec3 c = shadeSurface(s.rgb, n, L, H);
         acc += (1.0 - acc.a) * vec4(c * s.a, s.a);
         if (tHit < 0.0) tHit = t;
-        if (acc.a >= earlyTermination) break;
       }
     }
+    if (acc.a >= earlyTermination) break;
     // To the next voxel, across the nearest face.
     if (tNext.x <= tNext.y && tNext.x <= tNext.z) {
       axis = 0;

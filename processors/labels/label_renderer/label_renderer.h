@@ -5,6 +5,12 @@
 // values are categories: label 1 next to 3 is not 2). Crisp (the voxels as
 // they are) or smooth (a sub-voxel surface per label, with normals).
 //
+// A label map of several layers (overlapping segments, label_table.h; up
+// to 4) is drawn crisp with every layer at once: each layer's runs of a
+// label are composited as the ray enters them, so an organ drawn at half
+// opacity shows the tumour inside it. Smooth draws one layer; for smooth
+// surfaces of every layer, LabelToMesh.
+//
 // Inports:
 //   volume (Volume)  a label map (Volume::labels() set); anything else is the
 //                    error status
@@ -125,8 +131,10 @@ class LabelRenderer : public Processor {
   // labels drawn then (occupancyDrawn_, by value).
   gl::Texture occupancy_;
   std::weak_ptr<const Volume> occupancyVolume_;
-  std::vector<bool> occupancyDrawn_;
-  std::vector<bool> drawn_;  // by value: whether the styles draw it (opacity above 0)
+  std::vector<std::vector<bool>> occupancyDrawn_;
+  std::vector<std::vector<bool>> drawn_;  // by layer, then value: whether the styles draw it (opacity above 0)
+  int rowsPerLayer_ = 1;                  // of styleTexture_
+  int programLayers_ = 1;                 // the LAYERS program_ was built for
   // What styleTexture_ holds: for this volume, settings and context opacity.
   std::weak_ptr<const Volume> stylesVolume_;
   LabelSettings stylesSettings_;

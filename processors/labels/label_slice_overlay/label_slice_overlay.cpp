@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -26,11 +27,11 @@ Image overlayLabels(const Volume& labels, const LabelStyles& styles, const Slice
   if (size.x <= 0 || size.y <= 0) size = {dims[u], dims[v]};
   const int k = sliceIndex(labels, slice);
 
-  // The label under every pixel (kOutside beyond the slice's rectangle):
-  // the voxel containing the pixel centre's point of the slice. A pixel is
+  // The voxel under every pixel (none beyond the slice's rectangle): the
+  // voxel containing the pixel centre's point of the slice. A pixel is
   // inside where modelPointAt does not clamp, i.e. maps back onto itself.
   const std::size_t count = static_cast<std::size_t>(size.x) * size.y;
-  std::vector<std::uint32_t> label(count, kOutside);
+  std::vector<std::optional<glm::ivec3>> voxelOf(count);
   for (int y = 0; y < size.y; ++y)
     for (int x = 0; x < size.x; ++x) {
       const glm::vec2 pixel(x + 0.5f, y + 0.5f);
@@ -41,15 +42,9 @@ Image overlayLabels(const Volume& labels, const LabelStyles& styles, const Slice
       voxel[u] = std::clamp(static_cast<int>(std::floor(m[u] * dims[u])), 0, dims[u] - 1);
       voxel[v] = std::clamp(static_cast<int>(std::floor(m[v] * dims[v])), 0, dims[v] - 1);
       voxel[w] = k;
-      const double value = labels.valueAt(voxel.x, voxel.y, voxel.z);
-      label[static_cast<std::size_t>(y) * size.x + x] = value < 0.0 ? kOutside : static_cast<std::uint32_t>(value);
+      voxelOf[static_cast<std::size_t>(y) * size.x + x] = voxel;
     }
 
-  // Opacity per style, once.
-  auto opacityOf = [&](std::uint32_t value) -> std::pair<const LabelStyle*, float> {
-    const LabelStyle* s = value == kOutside ? nullptr : styles.find(value);
-    return {s, s ? styles.effectiveOpacity(*s, settings.contextOpacity) : 0.0f};
-  };
   // The offsets within the outline width (a disc), nearest first is not
   // needed: any different neighbour makes the pixel an outline pixel.
   std::vector<glm::ivec2> disc;
@@ -64,27 +59,39 @@ Image overlayLabels(const Volume& labels, const LabelStyles& styles, const Slice
     out.setDepthRange({0.0f, extentW > 0.0f ? extentW : 1.0f});
   }
   const float sliceDepth = (k + 0.5f) / static_cast<float>(dims[w]);
-  for (int y = 0; y < size.y; ++y)
-    for (int x = 0; x < size.x; ++x) {
-      const std::uint32_t here = label[static_cast<std::size_t>(y) * size.x + x];
-      const auto [style, opacity] = opacityOf(here);
-      if (!style || opacity <= 0.0f) continue;
-      bool edge = false;
-      for (const glm::ivec2 d : disc) {
-        const int qx = x + d.x, qy = y + d.y;
-        // Beyond the image counts as beyond the slice.
-        if (qx < 0 || qy < 0 || qx >= size.x || qy >= size.y ||
-            label[static_cast<std::size_t>(qy) * size.x + qx] != here) {
-          edge = true;
-          break;
-        }
-      }
-      const float a = opacity * (edge ? 1.0f : settings.fillOpacity);
-      if (a <= 0.0f) continue;
-      glm::vec4& c = out.color(x, y);
-      c = glm::vec4(style->color * a, a) + (1.0f - a) * c;  // premultiplied "over"
-      if (!under) out.depth(x, y) = sliceDepth;
+  // Layer by layer (overlapping segments, label_table.h), each over the last.
+  std::vector<std::uint32_t> label(count);
+  for (int layer = 0; layer < labels.channels(); ++layer) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const double value = voxelOf[i] ? labels.valueAt(voxelOf[i]->x, voxelOf[i]->y, voxelOf[i]->z, layer) : -1.0;
+      label[i] = value < 0.0 ? kOutside : static_cast<std::uint32_t>(value);
     }
+    auto opacityOf = [&](std::uint32_t value) -> std::pair<const LabelStyle*, float> {
+      const LabelStyle* s = value == kOutside ? nullptr : styles.find(value, layer);
+      return {s, s ? styles.effectiveOpacity(*s, settings.contextOpacity) : 0.0f};
+    };
+    for (int y = 0; y < size.y; ++y)
+      for (int x = 0; x < size.x; ++x) {
+        const std::uint32_t here = label[static_cast<std::size_t>(y) * size.x + x];
+        const auto [style, opacity] = opacityOf(here);
+        if (!style || opacity <= 0.0f) continue;
+        bool edge = false;
+        for (const glm::ivec2 d : disc) {
+          const int qx = x + d.x, qy = y + d.y;
+          // Beyond the image counts as beyond the slice.
+          if (qx < 0 || qy < 0 || qx >= size.x || qy >= size.y ||
+              label[static_cast<std::size_t>(qy) * size.x + qx] != here) {
+            edge = true;
+            break;
+          }
+        }
+        const float a = opacity * (edge ? 1.0f : settings.fillOpacity);
+        if (a <= 0.0f) continue;
+        glm::vec4& c = out.color(x, y);
+        c = glm::vec4(style->color * a, a) + (1.0f - a) * c;  // premultiplied "over"
+        if (!under) out.depth(x, y) = sliceDepth;
+      }
+  }
   return out;
 }
 

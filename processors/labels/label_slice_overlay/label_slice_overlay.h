@@ -3,7 +3,9 @@
 // SliceRenderer's image, a mosaic cell): each label filled in its table
 // colour at fill_opacity and outlined, opaque, outline_width pixels wide on
 // its inside, so the anatomy underneath stays visible and every region's
-// edge is exact. CPU, like the SliceRenderer.
+// edge is exact. A label map of several layers (overlapping segments) is
+// drawn layer by layer, each over the one before, so a tumour inside an
+// organ shows both. CPU, like the SliceRenderer.
 //
 // Inports:
 //   image (Image, optional)  the slice view to draw over; without it the

@@ -40,11 +40,15 @@ LabelStatisticsTable measureLabels(const Volume& volume, const LabelTable& label
   const double cells = static_cast<double>(dims.x) * dims.y * dims.z;
   table.voxelVolumeMm3 = std::abs(glm::determinant(glm::dmat3(m))) / cells;
 
-  std::unordered_map<std::uint32_t, std::size_t> rowOf;
+  const int layers = volume.channels();
+  table.layers = layers;
+  std::vector<std::unordered_map<std::uint32_t, std::size_t>> rowOf(static_cast<std::size_t>(layers));
   for (const Label& l : labels.labels()) {
-    rowOf[l.value] = table.rows.size();
+    if (l.layer >= layers) continue;  // a table made for more layers than the volume has
+    rowOf[static_cast<std::size_t>(l.layer)][l.value] = table.rows.size();
     LabelMeasurement row;
     row.value = l.value;
+    row.layer = l.layer;
     row.name = l.name;
     row.voxelMin = glm::ivec3(std::numeric_limits<int>::max());
     row.voxelMax = glm::ivec3(std::numeric_limits<int>::min());
@@ -52,34 +56,37 @@ LabelStatisticsTable measureLabels(const Volume& volume, const LabelTable& label
   }
   const std::byte* bytes = volume.bytes().data();
   const VoxelType type = volume.voxelType();
-  std::size_t i = 0;
-  std::int64_t lastValue = -1;
-  LabelMeasurement* last = nullptr;
-  for (int z = 0; z < dims.z; ++z)
-    for (int y = 0; y < dims.y; ++y)
-      for (int x = 0; x < dims.x; ++x, ++i) {
-        std::int64_t v = 0;
-        if (type == VoxelType::UInt8) {
-          v = static_cast<std::uint8_t>(bytes[i]);
-        } else if (type == VoxelType::UInt16) {
-          std::uint16_t u;
-          std::memcpy(&u, bytes + 2 * i, 2);
-          v = u;
-        } else {
-          std::int16_t s;
-          std::memcpy(&s, bytes + 2 * i, 2);
-          v = s;
+  for (int layer = 0; layer < layers; ++layer) {
+    const auto& rows = rowOf[static_cast<std::size_t>(layer)];
+    std::size_t i = static_cast<std::size_t>(layer);
+    std::int64_t lastValue = -1;
+    LabelMeasurement* last = nullptr;
+    for (int z = 0; z < dims.z; ++z)
+      for (int y = 0; y < dims.y; ++y)
+        for (int x = 0; x < dims.x; ++x, i += static_cast<std::size_t>(layers)) {
+          std::int64_t v = 0;
+          if (type == VoxelType::UInt8) {
+            v = static_cast<std::uint8_t>(bytes[i]);
+          } else if (type == VoxelType::UInt16) {
+            std::uint16_t u;
+            std::memcpy(&u, bytes + 2 * i, 2);
+            v = u;
+          } else {
+            std::int16_t s;
+            std::memcpy(&s, bytes + 2 * i, 2);
+            v = s;
+          }
+          if (v != lastValue) {  // one look-up per run of a label
+            lastValue = v;
+            auto it = v >= 0 ? rows.find(static_cast<std::uint32_t>(v)) : rows.end();
+            last = it == rows.end() ? nullptr : &table.rows[it->second];
+          }
+          if (!last) continue;
+          ++last->voxels;
+          last->voxelMin = glm::min(last->voxelMin, glm::ivec3(x, y, z));
+          last->voxelMax = glm::max(last->voxelMax, glm::ivec3(x, y, z));
         }
-        if (v != lastValue) {  // one look-up per run of a label
-          lastValue = v;
-          auto it = v >= 0 ? rowOf.find(static_cast<std::uint32_t>(v)) : rowOf.end();
-          last = it == rowOf.end() ? nullptr : &table.rows[it->second];
-        }
-        if (!last) continue;
-        ++last->voxels;
-        last->voxelMin = glm::min(last->voxelMin, glm::ivec3(x, y, z));
-        last->voxelMax = glm::max(last->voxelMax, glm::ivec3(x, y, z));
-      }
+  }
   for (LabelMeasurement& row : table.rows) {
     row.volumeMm3 = static_cast<double>(row.voxels) * table.voxelVolumeMm3;
     if (row.voxels == 0) {
@@ -103,11 +110,11 @@ LabelStatisticsTable measureLabels(const Volume& volume, const LabelTable& label
 }
 
 std::string LabelStatisticsTable::csv() const {
-  std::string out =
-      "value,name,voxels,volume_mm3,voxel_min_x,voxel_min_y,voxel_min_z,voxel_max_x,voxel_max_y,voxel_max_z,"
+  std::string out = std::string(layers > 1 ? "value,layer," : "value,") +
+      "name,voxels,volume_mm3,voxel_min_x,voxel_min_y,voxel_min_z,voxel_max_x,voxel_max_y,voxel_max_z,"
       "world_min_x,world_min_y,world_min_z,world_max_x,world_max_y,world_max_z\n";
   for (const LabelMeasurement& r : rows) {
-    out += std::to_string(r.value) + "," + csvQuoted(r.name) + "," + std::to_string(r.voxels) + "," +
+    out += std::to_string(r.value) + "," + (layers > 1 ? std::to_string(r.layer) + "," : std::string()) + csvQuoted(r.name) + "," + std::to_string(r.voxels) + "," +
            number(r.volumeMm3);
     if (r.voxels == 0) {
       out += ",,,,,,,,,,,,\n";
@@ -126,6 +133,7 @@ std::string LabelStatisticsTable::json() const {
   nlohmann::json labels = nlohmann::json::array();
   for (const LabelMeasurement& r : rows) {
     nlohmann::json row{{"value", r.value}, {"name", r.name}, {"voxels", r.voxels}, {"volume_mm3", r.volumeMm3}};
+    if (layers > 1) row["layer"] = r.layer;
     if (r.voxels == 0) {
       row["voxel_box"] = nullptr;
       row["world_box_mm"] = nullptr;

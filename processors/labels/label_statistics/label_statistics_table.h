@@ -23,6 +23,7 @@ namespace voxflow {
 
 struct LabelMeasurement {
   std::uint32_t value = 0;
+  int layer = 0;  // of a label map of several layers (overlapping segments)
   std::string name;
   std::uint64_t voxels = 0;
   double volumeMm3 = 0.0;
@@ -34,16 +35,19 @@ struct LabelMeasurement {
 };
 
 struct LabelStatisticsTable {
-  std::vector<LabelMeasurement> rows;  // by value
+  std::vector<LabelMeasurement> rows;  // by layer, then value
   double voxelVolumeMm3 = 0.0;
+  int layers = 1;  // the label map's; with more than one, a voxel may count for a label of each layer
 
   // Columns: value,name,voxels,volume_mm3,voxel_min_x..z,voxel_max_x..z,
   // world_min_x..z,world_max_x..z (mm); a label with no voxels has the box
-  // columns empty. Names are quoted as CSV quotes them.
+  // columns empty; a label map of several layers has a layer column after
+  // value. Names are quoted as CSV quotes them.
   std::string csv() const;
   // {"voxel_volume_mm3": v, "labels": [{"value", "name", "voxels",
   // "volume_mm3", "voxel_box": {"min", "max"}, "world_box_mm": {"min",
-  // "max"}}]}; the boxes are null for a label with no voxels.
+  // "max"}}]}; the boxes are null for a label with no voxels; "layer" too
+  // in a label map of several layers.
   std::string json() const;
 };
 

@@ -24,27 +24,28 @@ struct Box {
   }
 };
 
-// The stored values as unsigned integers, x fastest (label maps are uint8,
-// uint16 or non-negative int16).
-std::vector<std::uint32_t> labelValues(const Volume& volume) {
+// The values stored in `layer` (a channel) as unsigned integers, x fastest
+// (label maps are uint8, uint16 or non-negative int16).
+std::vector<std::uint32_t> labelValues(const Volume& volume, int layer) {
   const std::size_t n = volume.voxelCount();
+  const std::size_t stride = static_cast<std::size_t>(volume.channels());
   std::vector<std::uint32_t> out(n);
   const std::byte* bytes = volume.bytes().data();
   switch (volume.voxelType()) {
     case VoxelType::UInt8:
-      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint8_t>(bytes[i]);
+      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint8_t>(bytes[i * stride + layer]);
       break;
     case VoxelType::UInt16:
       for (std::size_t i = 0; i < n; ++i) {
         std::uint16_t v;
-        std::memcpy(&v, bytes + 2 * i, 2);
+        std::memcpy(&v, bytes + 2 * (i * stride + layer), 2);
         out[i] = v;
       }
       break;
     case VoxelType::Int16:
       for (std::size_t i = 0; i < n; ++i) {
         std::int16_t v;
-        std::memcpy(&v, bytes + 2 * i, 2);
+        std::memcpy(&v, bytes + 2 * (i * stride + layer), 2);
         // A negative value is no label (LabelTable values are unsigned).
         out[i] = v < 0 ? std::numeric_limits<std::uint32_t>::max() : static_cast<std::uint32_t>(v);
       }
@@ -96,56 +97,62 @@ std::vector<LabelSurface> labelSurfaces(const Volume& volume, const LabelTable& 
   if (!std::isfinite(sigma) || sigma < 0.0f)
     throw std::invalid_argument("labelSurfaces: smoothing " + std::to_string(sigma) + " must be a finite sigma >= 0");
   const glm::ivec3 dims = volume.dimensions();
-  const std::vector<std::uint32_t> values = labelValues(volume);
-
-  // The one pass: every label's bounding box.
-  std::map<std::uint32_t, Box> boxes;
-  for (const Label& l : labels.labels()) boxes[l.value];
-  {
-    std::size_t i = 0;
-    auto last = boxes.end();
-    std::uint32_t lastValue = std::numeric_limits<std::uint32_t>::max();
-    for (int z = 0; z < dims.z; ++z)
-      for (int y = 0; y < dims.y; ++y)
-        for (int x = 0; x < dims.x; ++x, ++i) {
-          const std::uint32_t v = values[i];
-          if (v != lastValue) {  // runs of one label are the rule: one look-up per run
-            last = boxes.find(v);
-            lastValue = v;
-          }
-          if (last != boxes.end()) last->second.add({x, y, z});
-        }
-  }
-
   std::vector<LabelSurface> surfaces;
   const int margin = static_cast<int>(std::ceil(3.0f * sigma)) + 1;
   const std::vector<float> kernel = sigma > 0.0f ? gaussianKernel(sigma) : std::vector<float>{};
   // Voxel centre i lies at model (i + 0.5) / dims.
   const glm::mat4 indexToModel =
       glm::scale(glm::translate(glm::mat4(1.0f), 0.5f / glm::vec3(dims)), 1.0f / glm::vec3(dims));
-  for (const auto& [value, box] : boxes) {
-    if (cancelled && cancelled()) break;
-    if (box.lo.x > box.hi.x) continue;  // not present
-    const Label& label = *labels.find(value);
-    // The box with the margin, reaching beyond the volume where the label
-    // touches its border (those voxels are outside the label).
-    const glm::ivec3 lo = box.lo - margin, hi = box.hi + margin;
-    ScalarGrid grid;
-    grid.dims = hi - lo + 1;
-    grid.values.assign(static_cast<std::size_t>(grid.dims.x) * grid.dims.y * grid.dims.z, 0.0f);
-    for (int z = std::max(lo.z, 0); z <= std::min(hi.z, dims.z - 1); ++z)
-      for (int y = std::max(lo.y, 0); y <= std::min(hi.y, dims.y - 1); ++y)
-        for (int x = std::max(lo.x, 0); x <= std::min(hi.x, dims.x - 1); ++x)
-          if (values[(static_cast<std::size_t>(z) * dims.y + y) * dims.x + x] == value)
-            grid.values[(static_cast<std::size_t>(z - lo.z) * grid.dims.y + (y - lo.y)) * grid.dims.x + (x - lo.x)] =
-                1.0f;
-    if (!kernel.empty()) convolve(grid, kernel);
-    const glm::mat4 cropToIndex = glm::translate(glm::mat4(1.0f), glm::vec3(lo));
-    MeshPart part = extractSurfaceNets(grid, 0.5f, volume.modelToWorld() * indexToModel * cropToIndex);
-    if (part.indices.empty()) continue;  // smoothed away (a label thinner than the smoothing)
-    part.name = label.name;
-    part.baseColor = label.color;
-    surfaces.push_back({value, std::move(part)});
+  // Layer by layer (one in most label maps; overlapping segments lie in
+  // layers of their own, label_table.h).
+  for (int layer = 0; layer < volume.channels(); ++layer) {
+    const std::vector<std::uint32_t> values = labelValues(volume, layer);
+
+    // The one pass: every label's bounding box.
+    std::map<std::uint32_t, Box> boxes;
+    for (const Label& l : labels.labels())
+      if (l.layer == layer) boxes[l.value];
+    if (boxes.empty()) continue;
+    {
+      std::size_t i = 0;
+      auto last = boxes.end();
+      std::uint32_t lastValue = std::numeric_limits<std::uint32_t>::max();
+      for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+          for (int x = 0; x < dims.x; ++x, ++i) {
+            const std::uint32_t v = values[i];
+            if (v != lastValue) {  // runs of one label are the rule: one look-up per run
+              last = boxes.find(v);
+              lastValue = v;
+            }
+            if (last != boxes.end()) last->second.add({x, y, z});
+          }
+    }
+
+    for (const auto& [value, box] : boxes) {
+      if (cancelled && cancelled()) return surfaces;
+      if (box.lo.x > box.hi.x) continue;  // not present
+      const Label& label = *labels.find(value, layer);
+      // The box with the margin, reaching beyond the volume where the label
+      // touches its border (those voxels are outside the label).
+      const glm::ivec3 lo = box.lo - margin, hi = box.hi + margin;
+      ScalarGrid grid;
+      grid.dims = hi - lo + 1;
+      grid.values.assign(static_cast<std::size_t>(grid.dims.x) * grid.dims.y * grid.dims.z, 0.0f);
+      for (int z = std::max(lo.z, 0); z <= std::min(hi.z, dims.z - 1); ++z)
+        for (int y = std::max(lo.y, 0); y <= std::min(hi.y, dims.y - 1); ++y)
+          for (int x = std::max(lo.x, 0); x <= std::min(hi.x, dims.x - 1); ++x)
+            if (values[(static_cast<std::size_t>(z) * dims.y + y) * dims.x + x] == value)
+              grid.values[(static_cast<std::size_t>(z - lo.z) * grid.dims.y + (y - lo.y)) * grid.dims.x +
+                          (x - lo.x)] = 1.0f;
+      if (!kernel.empty()) convolve(grid, kernel);
+      const glm::mat4 cropToIndex = glm::translate(glm::mat4(1.0f), glm::vec3(lo));
+      MeshPart part = extractSurfaceNets(grid, 0.5f, volume.modelToWorld() * indexToModel * cropToIndex);
+      if (part.indices.empty()) continue;  // smoothed away (a label thinner than the smoothing)
+      part.name = label.name;
+      part.baseColor = label.color;
+      surfaces.push_back({value, layer, std::move(part)});
+    }
   }
   return surfaces;
 }
@@ -153,7 +160,7 @@ std::vector<LabelSurface> labelSurfaces(const Volume& volume, const LabelTable& 
 Mesh labelMesh(const std::vector<LabelSurface>& surfaces, const LabelStyles& styles) {
   Mesh mesh;
   for (const LabelSurface& s : surfaces) {
-    const LabelStyle* style = styles.find(s.value);
+    const LabelStyle* style = styles.find(s.value, s.layer);
     if (!style || !style->visible) continue;
     MeshPart part = s.part;
     part.name = style->name;

@@ -29,11 +29,12 @@ namespace voxflow {
 
 struct LabelSurface {
   std::uint32_t value = 0;
+  int layer = 0;  // of a label map of several layers
   MeshPart part;  // named by the label, in its table colour
 };
 
 // The surface of each label of `labels` present in `volume` (visible or
-// not: labelMesh picks), in value order. `cancelled` is asked between labels (true: the
+// not: labelMesh picks), in layer and value order. `cancelled` is asked between labels (true: the
 // work stops, the list holds what was done). Throws std::invalid_argument
 // for sigma < 0 or not finite.
 std::vector<LabelSurface> labelSurfaces(const Volume& volume, const LabelTable& labels, float sigma,

@@ -390,22 +390,17 @@ DicomSegLayers dicomSegmentationLayers(const DicomSegmentation& seg, const Volum
 
 namespace {
 
-// The layer to read: 0 for a SEG of one layer, else the one chosen (see
-// dicom_seg.h); refused, listing the layers, without a choice.
+// The layer to read: 0 for a SEG of one layer, the one chosen, or -1 for
+// every layer at once (see dicom_seg.h).
 int chosenLayer(const DicomSegmentation& seg, const DicomSegLayers& layers, const std::optional<std::string>& choice) {
-  const std::string where = seg.file.string();
-  const std::string list = segmentLayerList(layers.labels, layers.count);
   if (layers.count == 1) {
     if (choice && !choice->empty() && *choice != "0") chooseSegmentLayer(seg.file, *choice, layers.labels, 1);
     return 0;
   }
-  const std::string why = where + ": " + layers.overlap + "; a label map holds one segment per voxel, so its " +
-                          std::to_string(seg.segments.size()) + " segments are read in " +
-                          std::to_string(layers.count) + " layers of segments that do not overlap, one at a time; ";
-  if (!choice)
-    throw std::runtime_error(why + "name the SEG file itself (its folder holds several series, and --series chooses "
-                             "one of them) and " + kChooseLayerHint + ": " + list);
-  if (choice->empty()) throw std::runtime_error(why + kChooseLayerHint + ": " + list);
+  if (!choice || choice->empty()) {
+    checkLayerCount(seg.file, layers.labels, layers.count);
+    return -1;
+  }
   return chooseSegmentLayer(seg.file, *choice, layers.labels, layers.count);
 }
 
@@ -430,7 +425,7 @@ nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std
   for (const auto& s : seg.segments) highest = std::max(highest, s.number);
   j["voxel_type"] = highest <= 255 ? "uint8" : "uint16";
   j["stored_type"] = seg.fractional ? "uint8" : "bit";
-  j["channels"] = 1;
+  j["channels"] = layer < 0 ? layers.count : 1;
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& s : seg.segments) {
     const glm::vec4 c = colourOf(s);
@@ -442,7 +437,8 @@ nlohmann::json describeDicomSegmentation(const DicomSegmentation& seg, const std
   }
   j["segments"] = segments;
   j["layers"] = layers.count;
-  j["layer"] = layers.count == 1 ? std::string("single") : "layer " + std::to_string(layer);
+  if (!layers.overlap.empty()) j["overlap"] = layers.overlap;
+  j["layer"] = layers.count == 1 ? std::string("single") : layer < 0 ? std::string("layers") : "layer " + std::to_string(layer);
   j["model_to_world"] = matrixJson(g.modelToWorld);
   j["coordinates"] = "LPS";
   return j;
@@ -464,14 +460,19 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
   // layer of one file reads as the same kind of volume.
   const VoxelType type = highest <= 255 ? VoxelType::UInt8 : VoxelType::UInt16;
   const std::size_t size = voxelSize(type);
-  const auto total = io::checkedProduct({framePixels, static_cast<std::uint64_t>(g.dimensions.z), size});
+  // Every layer at once: layer l is channel l of each voxel.
+  const int channels = layer < 0 ? layers.count : 1;
+  const auto total = io::checkedProduct(
+      {framePixels, static_cast<std::uint64_t>(g.dimensions.z), size, static_cast<std::uint64_t>(channels)});
   if (!total) throw std::runtime_error(where + ": the label map's size overflows");
   io::checkAllocation(seg.file, *total, "the label map (" + std::to_string(g.dimensions.x) + "x" +
                                             std::to_string(g.dimensions.y) + "x" + std::to_string(g.dimensions.z) + ")");
   std::vector<std::byte> voxels = io::voxelBuffer(*total);
   for (std::size_t f = 0; f < seg.frames; ++f) {
     const unsigned number = seg.frameInfo[f].segment;
-    if (layers.labels[layers.ordinal.at(number)].layer != layer) continue;
+    const int layerOfFrame = layers.labels[layers.ordinal.at(number)].layer;
+    if (layer >= 0 && layerOfFrame != layer) continue;
+    const std::size_t channel = layer < 0 ? static_cast<std::size_t>(layerOfFrame) : 0;
     const std::size_t z = static_cast<std::size_t>(g.sliceOfFrame[f]);
     const unsigned char* v = layers.values.data() + f * framePixels;
     for (std::size_t i = 0; i < framePixels; ++i) {
@@ -480,7 +481,7 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
       // with different segments.
       const bool in = seg.fractional ? 2u * v[i] >= seg.maxFractional : v[i] != 0;
       if (!in) continue;
-      std::byte* voxel = voxels.data() + (z * framePixels + i) * size;
+      std::byte* voxel = voxels.data() + ((z * framePixels + i) * static_cast<std::size_t>(channels) + channel) * size;
       if (size == 1) *voxel = static_cast<std::byte>(number);
       else {
         const auto value = static_cast<std::uint16_t>(number);
@@ -490,11 +491,14 @@ VolumeSequence readDicomSegmentation(const DicomSegmentation& seg, const VolumeR
     options.report(static_cast<float>(f + 1) / static_cast<float>(seg.frames),
                    "placing " + seg.frameInfo[f].slice.name);
   }
-  auto volume = std::make_shared<Volume>(g.dimensions, type, std::move(voxels), glm::vec3(g.spacing));
+  auto volume = std::make_shared<Volume>(g.dimensions, type, channels, std::move(voxels), glm::vec3(g.spacing));
   volume->setModelToWorld(glm::mat4(g.modelToWorld));
   volume->setLabels(std::make_shared<const LabelTable>(labels));
   options.report(1.0f, "read " + std::to_string(seg.frames) + " frames of " + std::to_string(labels.size()) +
-                           " segments" + (layers.count > 1 ? " (layer " + std::to_string(layer) + ")" : ""));
+                           " segments" +
+                           (layers.count == 1 ? std::string()
+                            : layer < 0       ? " in " + std::to_string(layers.count) + " layers"
+                                              : " (layer " + std::to_string(layer) + ")"));
   applyReadOptions(seg.file, {volume}, options);
   return VolumeSequence::withSharedDataRange({volume}, {0.0});
 }

@@ -31,16 +31,16 @@
 //    layers by segment_layers.h's first fit, in Segment Number order: a
 //    layer is a set of segments none of which overlap each other. A SEG of
 //    one layer reads as one label map of all its segments (Label::layer 0).
-//    One of several layers is refused, listing the layers ("layer 0: 1
-//    Liver, 3 Tumour; layer 1: 2 Spleen") and naming an overlap, unless a
-//    layer is chosen: VolumeReadOptions::series N (`voxflow info --series
-//    N`, VolumeSource 'dicom_series') reads layer N's segments as the label
-//    map, their Label::layer N; a label map holds one value per voxel, and
-//    keeping either of two overlapping segments would silently drop the
-//    other. The series option chooses the layer where the SEG is the only
-//    series read (the file named, or a folder of it alone); in a folder of
-//    several series it chooses the series, and a multi-layer SEG there is
-//    refused saying to name the file.
+//    One of several layers reads as a label map of that many layers, one
+//    per channel, each segment in its layer (Label::layer), so every
+//    segment is kept and drawn; at most Volume::kMaxChannels layers, more
+//    are refused listing them ("layer 0: 1 Liver, 3 Tumour; layer 1: 2
+//    Spleen"). One layer alone can be chosen: VolumeReadOptions::series N
+//    (`voxflow info --series N`, VolumeSource 'dicom_series') reads layer
+//    N's segments as a label map of one layer. The series option chooses
+//    the layer where the SEG is the only series read (the file named, or a
+//    folder of it alone); in a folder of several series it chooses the
+//    series, and a multi-layer SEG there is read with all its layers.
 //  - Refused too: a frame without a position or a segment, a segment number
 //    the Segment Sequence does not list or lists twice, encapsulated or big
 //    endian 1-bit data, pixel data shorter than the frames need (before

@@ -118,16 +118,11 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   const NrrdLayout& l = p.layout;
   const int layer =
       p.segmentation && p.layers > 1 ? chooseSegmentLayer(path, options.series, segmentLabels(p), p.layers) : -1;
-  if (p.segmentation && p.layers > 1 && layer < 0) {
-    // Merging needs each value to name one segment across all layers.
-    for (std::size_t i = 0; i < p.segments.size(); ++i)
-      for (std::size_t j = i + 1; j < p.segments.size(); ++j)
-        if (p.segments[i].label.value == p.segments[j].label.value)
-          fail(path, "holds " + std::to_string(p.layers) + " layers of segments that share label values ('" +
-                         p.segments[i].label.name + "' and '" + p.segments[j].label.name + "' are both " +
-                         std::to_string(p.segments[i].label.value) +
-                         "); " + kChooseLayerHint + ": " + segmentLayerList(segmentLabels(p), p.layers));
-  }
+  // Merging into one layer needs each value to name one segment across all layers.
+  bool valuesShared = false;
+  for (std::size_t i = 0; i < p.segments.size(); ++i)
+    for (std::size_t j = i + 1; j < p.segments.size(); ++j)
+      valuesShared = valuesShared || p.segments[i].label.value == p.segments[j].label.value;
   if (l.framesFirst)  // the interleaved frames and the steps made of them
     io::checkAllocation(path, 2 * h.voxelCount() * h.typeSize, nrrdShapeText(h) + " voxels and their frames");
   // Only a part where one value per voxel is stored as it is read
@@ -146,26 +141,40 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   }
   if (p.segmentation && type == VoxelType::Float32)
     fail(path, "is a segmentation (it names segments) but its voxels are " + h.type + ", not integers");
+  // A segmentation of several layers: the layer chosen; else one label map
+  // when the layers do not overlap (nor share a value) at any step; else
+  // every layer at once, one per channel (segment_layers.h).
   std::string mode = "single";
+  int channels = p.segmentation ? 1 : l.firstAxis;
   if (p.segmentation && p.layers > 1) {
-    for (auto& voxels : parts) {
-      if (layer >= 0) {
-        voxels = layerOf(voxels, p.layers, layer, voxelSize(type));
-        mode = "layer " + std::to_string(layer);
-      } else {
-        std::string overlap;
-        auto one = merged(voxels, p.layers, type, l.dims, &overlap);
-        if (!one)
-          fail(path, "holds " + std::to_string(p.layers) + " layers of overlapping segments (" + overlap +
-                         "); " + kChooseLayerHint + ": " + segmentLayerList(segmentLabels(p), p.layers));
-        voxels = std::move(*one);
+    if (layer >= 0) {
+      for (auto& voxels : parts) voxels = layerOf(voxels, p.layers, layer, voxelSize(type));
+      mode = "layer " + std::to_string(layer);
+    } else {
+      std::vector<std::vector<std::byte>> one;
+      std::string overlap;
+      for (std::size_t t = 0; t < parts.size() && !valuesShared; ++t) {
+        auto m = merged(parts[t], p.layers, type, l.dims, &overlap);
+        if (!m) break;
+        one.push_back(std::move(*m));
+      }
+      if (one.size() == parts.size()) {
+        parts = std::move(one);
         mode = "merged";
+      } else {
+        checkLayerCount(path, segmentLabels(p), p.layers);
+        channels = p.layers;
+        mode = "layers";
       }
     }
   }
   std::shared_ptr<const LabelTable> table;
-  if (p.segmentation) table = std::make_shared<const LabelTable>(segmentTable(p.segments, layer));
-  const int channels = p.segmentation ? 1 : l.firstAxis;
+  if (p.segmentation) {
+    std::vector<Label> labels = labelsOfLayer(segmentLabels(p), layer);
+    if (mode == "merged")
+      for (Label& label : labels) label.layer = 0;
+    table = std::make_shared<const LabelTable>(std::move(labels));
+  }
   std::vector<std::shared_ptr<Volume>> steps;
   for (auto& voxels : parts) {
     auto v = std::make_shared<Volume>(part ? part->box.size() : l.dims, type, channels, std::move(voxels), l.spacing);
@@ -229,7 +238,7 @@ nlohmann::json NrrdReader::describe(const fs::path& path, const VolumeReadOption
   if (h.detached) j["data_file"] = h.dataFile.string();
   j["dimensions"] = {l.dims.x, l.dims.y, l.dims.z};
   j["timesteps"] = l.timesteps;
-  j["channels"] = p.segmentation ? 1 : l.firstAxis;
+  j["channels"] = loaded ? loaded->sequence.step(0)->channels() : p.segmentation ? 1 : l.firstAxis;
   j["spacing"] = {l.spacing.x, l.spacing.y, l.spacing.z};
   j["stored_type"] = h.type;
   if (loaded) {

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "medical_io/segmentation/segment_layers.h"
 
 namespace voxflow {
 namespace {
@@ -139,12 +138,6 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
                                  std::to_string(out[i].label.value) + " in layer " +
                                  std::to_string(out[i].label.layer) + "; they cannot be told apart");
   return out;
-}
-
-LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer) {
-  std::vector<Label> labels;
-  for (const auto& s : segments) labels.push_back(s.label);
-  return LabelTable(labelsOfLayer(labels, layer));
 }
 
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments) {

@@ -10,15 +10,15 @@
 // and no _Layer: each segment is then a layer of its own holding 1 where it
 // is (Slicer's own reading of such files).
 //
-// A Volume holds one label map, so a multi-layer file is read as:
+// A multi-layer file is read as:
 //  - one merged label map when the layers do not overlap (no voxel is set
 //    in two layers) and no label value is used in two layers: every segment
-//    keeps its value, and its Label.layer says where it came from;
-//  - otherwise one layer, chosen by VolumeReadOptions.series ("0", "1",
-//    ...; `voxflow info --series`), with the segments of that layer; with no
-//    choice the read is refused with a message listing each layer and its
-//    segments (segment_layers.h, shared with the DICOM SEG reader). A segment is
-//    never dropped without the user having chosen its layer away.
+//    keeps its value, all in layer 0;
+//  - otherwise a label map of its layers, one per channel, every segment in
+//    the layer its _Layer names (segment_layers.h, shared with the DICOM SEG
+//    reader), so overlapping segments are drawn at once;
+//  - or the one layer chosen by VolumeReadOptions.series ("0", "1", ...;
+//    `voxflow info --series`), with the segments of that layer.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -45,9 +45,6 @@ struct SlicerSegment {
 // `path` for a field that cannot be read, a layer beyond `layers`, a label
 // value of 0 or two segments with one value in one layer.
 std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path, const NrrdHeader& h, int layers);
-
-// The label table of the segments in `layer` (all of them when layer < 0).
-LabelTable segmentTable(const std::vector<SlicerSegment>& segments, int layer);
 
 // The segments for `voxflow info`.
 nlohmann::json segmentsJson(const std::vector<SlicerSegment>& segments);

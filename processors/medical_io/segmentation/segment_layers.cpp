@@ -4,6 +4,8 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "voxflow/data/volume.h"
+
 namespace voxflow {
 
 std::vector<int> firstFitLayers(std::size_t count, const std::function<bool(std::size_t, std::size_t)>& overlap) {
@@ -47,10 +49,20 @@ int chooseSegmentLayer(const std::filesystem::path& path, const std::string& ser
   return std::stoi(series);
 }
 
+void checkLayerCount(const std::filesystem::path& path, const std::vector<Label>& segments, int layers) {
+  if (layers <= Volume::kMaxChannels) return;
+  throw std::runtime_error(path.string() + ": its segments overlap in " + std::to_string(layers) +
+                           " layers; a label map holds at most " + std::to_string(Volume::kMaxChannels) +
+                           " layers at once, so " + kChooseLayerHint + ": " + segmentLayerList(segments, layers));
+}
+
 std::vector<Label> labelsOfLayer(const std::vector<Label>& segments, int layer) {
   std::vector<Label> out;
-  for (const Label& s : segments)
-    if (layer < 0 || s.layer == layer) out.push_back(s);
+  for (Label s : segments) {
+    if (layer >= 0 && s.layer != layer) continue;
+    if (layer >= 0) s.layer = 0;
+    out.push_back(std::move(s));
+  }
   return out;
 }
 

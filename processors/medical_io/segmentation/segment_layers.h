@@ -1,12 +1,13 @@
 #pragma once
 // Layers of segments: the one rule both segmentation readers follow when a
 // file's segments overlap (Slicer .seg.nrrd stores its layers, a DICOM SEG's
-// are grouped here by first fit). A Volume holds one label map, one value
-// per voxel, so segments that overlap cannot share it: such a file is read
-// one layer at a time, the layer chosen by VolumeReadOptions::series
-// (`voxflow info --series N`, VolumeSource 'dicom_series'), and without a
-// choice it is refused with the list of the layers: no segment is dropped
-// without the user having chosen its layer away.
+// are grouped here by first fit). A layer holds one value per voxel, so
+// segments that overlap cannot share one. Such a file is read whole as a
+// label map of several layers, one per channel (label_table.h: a label is
+// known by its layer and value), and every segment is drawn at once. One
+// layer alone can still be chosen by VolumeReadOptions::series (`voxflow
+// info --series N`, VolumeSource 'dicom_series'); it is then a label map of
+// one layer.
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -31,12 +32,17 @@ std::string segmentLayerList(const std::vector<Label>& segments, int layers);
 inline constexpr const char* kChooseLayerHint =
     "choose a layer by index (voxflow info --series N, VolumeSource 'dicom_series')";
 
+// Throws std::runtime_error naming `path`, listing the layers, where a label
+// map cannot hold `layers` layers at once (Volume::kMaxChannels).
+void checkLayerCount(const std::filesystem::path& path, const std::vector<Label>& segments, int layers);
+
 // The layer `series` names ("0", "1", ...), or -1 where it is empty. Throws
 // std::runtime_error naming `path` and listing the layers for anything else.
 int chooseSegmentLayer(const std::filesystem::path& path, const std::string& series,
                        const std::vector<Label>& segments, int layers);
 
-// The labels of `layer`'s segments (all of them when layer < 0).
+// The labels of `layer`'s segments, as the one layer (0) of the label map
+// read from it; all of them, each in its own layer, when layer < 0.
 std::vector<Label> labelsOfLayer(const std::vector<Label>& segments, int layer);
 
 }  // namespace voxflow

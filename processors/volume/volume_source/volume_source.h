@@ -97,6 +97,7 @@ class VolumeSource : public Processor {
   OptionProperty phantom_{"phantom", "Phantom",
                           {{"golfball", "Moving golf ball"}, {"heart", "Beating heart"}, {"vessels", "Vessel tree"},
                            {"heart-labels", "Beating heart, tissues as labels"},
+                           {"heart-infarct", "Beating heart, tissues and an infarct as overlapping labels"},
                            {"channels", "Three spheres, one per channel"}},
                           "golfball"};
   IntProperty phantomSize_{"phantom_size", "Phantom size", 128, 16, 512};

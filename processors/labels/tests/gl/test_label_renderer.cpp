@@ -310,5 +310,62 @@ TEST_F(LabelRendererGl, SkippingEmptyBricksKeepsThePicture) {
     }
 }
 
+TEST_F(LabelRendererGl, OverlappingLayersAreDrawnAtOnceEachLabelInItsLayer) {
+  // The organ (layer 0) and the tumour inside it reaching out on +x (layer
+  // 1), both label 1: label_volumes.h.
+  const glm::vec3 organ(0.9f, 0.2f, 0.1f), tumour(0.1f, 0.8f, 0.2f);
+  build(organWithTumour(), 64);
+  // From +x the tumour's bulge is in front of the organ; from -x the organ hides it.
+  set("camera", lookingFrom({200, 0, 0}));
+  auto counts = countColours(render(), {organ, tumour});
+  EXPECT_GT(counts[0], 100) << "the organ around the bulge";
+  EXPECT_GT(counts[1], 50) << "the tumour where it leaves the organ";
+  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
+  set("camera", lookingFrom({-200, 0, 0}));
+  counts = countColours(render(), {organ, tumour});
+  EXPECT_EQ(counts[1], 0) << "inside the opaque organ";
+  // Hidden by its layer and value, the organ shows the tumour inside it.
+  set("label_settings", R"([{"label": 1, "layer": 0, "visible": false}])");
+  counts = countColours(render(), {organ, tumour});
+  EXPECT_EQ(counts[0], 0);
+  EXPECT_GT(counts[1], 50);
+  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
+  // Half see-through, the organ is composited over the tumour behind it: exactly.
+  set("label_settings", R"([{"label": "organ", "opacity": 0.5}])");
+  EXPECT_EQ(render().color(32, 32), glm::vec4(organ * 0.5f + 0.5f * tumour, 1.0f));
+  // A value both layers use needs its layer.
+  set("label_settings", R"([{"label": 1, "visible": false}])");
+  evaluator_->evaluate(ctx_);
+  EXPECT_THAT(renderer_->status().toString(), HasSubstr("give \"layer\" as well"));
+  // Smooth surfaces are of one layer: refused with what to do instead.
+  set("label_settings", "[]");
+  set("surface", "smooth");
+  evaluator_->evaluate(ctx_);
+  EXPECT_THAT(renderer_->status().toString(), AllOf(HasSubstr("2 layers of overlapping segments"),
+                                                   HasSubstr("surface 'crisp'"), HasSubstr("LabelToMesh")));
+}
+
+TEST_F(LabelRendererGl, AnEmptySecondLayerDrawsTheOneLayerPictureExactly) {
+  const auto one = twoHalves();
+  const auto two = layeredLabelMap(glm::ivec3(32), 2, {namedLabel(1, "left", kRed), namedLabel(3, "right", kBlue)},
+                                   [&](int x, int y, int z, int layer) {
+                                     return layer == 0 ? static_cast<int>(one->valueAt(x, y, z)) : 0;
+                                   });
+  for (const char* shading : {"none", "phong"})
+    for (const bool skip : {true, false}) {
+      build(one, 64);
+      set("shading", shading);
+      set("skip_empty_space", skip);
+      set("camera", lookingFrom({120, 90, 150}));
+      const Image a = render();
+      build(two, 64);
+      set("shading", shading);
+      set("skip_empty_space", skip);
+      set("camera", lookingFrom({120, 90, 150}));
+      const Image b = render();
+      EXPECT_EQ(a.colors(), b.colors()) << shading << (skip ? ", skipping" : "");
+    }
+}
+
 }  // namespace
 }  // namespace voxflow::test

@@ -3,9 +3,10 @@
 // registry as `voxflow info` reads them: the grid from the frames'
 // positions (gaps filled with background), the label table's names,
 // colours (CIELab to sRGB, tested on known colours) and terminology, every
-// voxel; and the refusals: overlapping segments, frames off the grid, mixed
-// orientations, a frame of an unlisted segment; overlapping segments in
-// layers (segment_layers.h): refused without a choice, each layer read.
+// voxel; overlapping segments in layers (segment_layers.h): all layers read
+// at once, one per channel, or each layer alone; and the refusals: frames
+// off the grid, mixed orientations, a frame of an unlisted segment, more
+// layers than a label map holds.
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -204,16 +205,35 @@ TEST_F(DicomSegFile, SpacingBetweenSlicesSetsTheGridAndGapsAreBackground) {
   EXPECT_EQ(v.valueAt(0, 2, 6), 3);
 }
 
-TEST_F(DicomSegFile, OverlappingSegmentsAreRefusedNamingBoth) {
+TEST_F(DicomSegFile, OverlappingSegmentsAreKeptBothInLayersAndInfoNamesTheOverlap) {
   TestSeg m = threeSegments();
   m.frames.push_back(TestSegFrame{2, {0, 0, 10}, std::nullopt, mask([](int i, int j) { return i == 1 && j == 1; })});
   const fs::path p = save(m, "overlap.dcm");
-  const std::string e = errorOf(p);
-  EXPECT_NE(e.find("overlap.dcm"), std::string::npos) << e;
-  EXPECT_NE(e.find("segment 1 (\"Liver\") and segment 2 (\"Spleen\") overlap at voxel 1, 1, 0 (frame 5)"),
-            std::string::npos)
-      << e;
-  EXPECT_NE(e.find("layer 0: 1 Liver, 3 Tumour; layer 1: 2 Spleen"), std::string::npos) << e;
+  const nlohmann::json j = describeVolumeFile(p, {}, false);
+  EXPECT_EQ(j["overlap"], "segment 1 (\"Liver\") and segment 2 (\"Spleen\") overlap at voxel 1, 1, 0 (frame 5)")
+      << j.dump();
+  const VolumeSequence seq = loadVolumeFile(p);
+  const Volume& v = *seq.step(0);
+  ASSERT_EQ(v.channels(), 2);
+  EXPECT_EQ(v.valueAt(1, 1, 0, 0), 1);  // the liver, and ...
+  EXPECT_EQ(v.valueAt(1, 1, 0, 1), 2);  // ... the spleen over it, neither dropped
+  EXPECT_EQ(v.labels()->find(2, 1)->name, "Spleen");
+  // More layers than a label map holds are refused, listing them.
+  std::vector<Label> many;
+  for (int l = 0; l < 9; ++l) {
+    Label s;
+    s.value = static_cast<std::uint32_t>(l + 1);
+    s.name = "s" + std::to_string(l + 1);
+    s.layer = l;
+    many.push_back(s);
+  }
+  try {
+    checkLayerCount(p, many, 9);
+    ADD_FAILURE() << "9 layers";
+  } catch (const std::exception& x) {
+    EXPECT_NE(std::string(x.what()).find("at most 8 layers at once"), std::string::npos) << x.what();
+    EXPECT_NE(std::string(x.what()).find("layer 8: 9 s9"), std::string::npos) << x.what();
+  }
 }
 
 // Liver (1) and tumour (2) overlap on slice 0 (column 1); spleen (3) meets
@@ -230,23 +250,33 @@ TestSeg overlappingTumour() {
   return m;
 }
 
-TEST_F(DicomSegFile, OverlappingSegmentsAreGroupedIntoLayersAndOneIsRefusedWithoutAChoice) {
+TEST_F(DicomSegFile, OverlappingSegmentsAreGroupedIntoLayersAndReadAtOnceWithoutAChoice) {
   const fs::path p = save(overlappingTumour(), "layers.dcm");
-  const std::string e = errorOf(p);
-  EXPECT_NE(e.find("layers.dcm: segment 1 (\"liver\") and segment 2 (\"tumour\") overlap at voxel 1, 0, 0 (frame 2)"),
-            std::string::npos)
-      << e;
-  EXPECT_NE(e.find("read in 2 layers"), std::string::npos) << e;
-  EXPECT_NE(e.find("--series N"), std::string::npos) << e;
-  EXPECT_NE(e.find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos) << e;
-  // `voxflow info` refuses it the same way, naming the layers.
-  try {
-    describeVolumeFile(p, {}, false);
-    ADD_FAILURE() << "info on a SEG of two layers without a choice";
-  } catch (const std::exception& x) {
-    EXPECT_NE(std::string(x.what()).find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos)
-        << x.what();
-  }
+  const VolumeSequence seq = loadVolumeFile(p);
+  const Volume& v = *seq.step(0);
+  ASSERT_TRUE(v.isLabelMap());
+  EXPECT_EQ(v.channels(), 2);
+  ASSERT_EQ(v.labels()->size(), 3u);
+  EXPECT_EQ(v.labels()->find(1, 0)->name, "liver");
+  EXPECT_EQ(v.labels()->find(3, 0)->name, "spleen");
+  EXPECT_EQ(v.labels()->find(2, 1)->name, "tumour");
+  EXPECT_EQ(v.labels()->find(2, 0), nullptr);
+  // Layer 0 as when it is chosen alone, layer 1 the tumour, both at voxel (1, j, 0).
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) {
+        int want0 = 0;
+        if (k == 0) want0 = i < 2 ? 1 : (i == 3 && j == 0) ? 3 : 0;
+        if (k == 1) want0 = i == 0 ? 3 : 0;
+        const int want1 = (k == 0 && i == 1) || (k == 1 && i == 3) ? 2 : 0;
+        ASSERT_EQ(v.valueAt(i, j, k, 0), want0) << "layer 0 at " << i << "," << j << "," << k;
+        ASSERT_EQ(v.valueAt(i, j, k, 1), want1) << "layer 1 at " << i << "," << j << "," << k;
+      }
+  // `voxflow info` says so, with the overlap that made the second layer.
+  const nlohmann::json j = describeVolumeFile(p, {}, false);
+  EXPECT_EQ(j["layer"], "layers") << j.dump();
+  EXPECT_EQ(j["channels"], 2);
+  EXPECT_EQ(j["overlap"], "segment 1 (\"liver\") and segment 2 (\"tumour\") overlap at voxel 1, 0, 0 (frame 2)");
   VolumeReadOptions third;
   third.series = "2";
   try {
@@ -254,6 +284,8 @@ TEST_F(DicomSegFile, OverlappingSegmentsAreGroupedIntoLayersAndOneIsRefusedWitho
     ADD_FAILURE() << "layer 2 of 2";
   } catch (const std::exception& x) {
     EXPECT_NE(std::string(x.what()).find("layers.dcm: layer '2' is not one of the 2 layers"), std::string::npos)
+        << x.what();
+    EXPECT_NE(std::string(x.what()).find("layer 0: 1 liver, 3 spleen; layer 1: 2 tumour"), std::string::npos)
         << x.what();
   }
 }
@@ -289,7 +321,7 @@ TEST_F(DicomSegFile, EachLayerReadsAsALabelMapOfItsSegments) {
     ASSERT_TRUE(v.isLabelMap());
     ASSERT_EQ(v.labels()->size(), 1u);
     EXPECT_EQ(v.labels()->find(2)->name, "tumour");
-    EXPECT_EQ(v.labels()->find(2)->layer, 1);
+    EXPECT_EQ(v.labels()->find(2)->layer, 0);  // the one layer of the map read
     for (int k = 0; k < 2; ++k)
       for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 4; ++i) {
@@ -331,7 +363,15 @@ TEST_F(DicomSegFile, FractionalSegmentsOverlapWhereBothAreNonZero) {
               TestSegFrame{2, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 0; }, 10)},
               TestSegFrame{2, {0, 0, 0}, std::nullopt, mask([](int i, int) { return i == 2; }, 255)}};
   const fs::path p = save(m, "fractional.dcm");
-  EXPECT_NE(errorOf(p).find("layer 0: 1 Lesion; layer 1: 2 Edema"), std::string::npos) << errorOf(p);
+  {
+    // Layer 0: the lesion; layer 1: the edema, where it is at least half.
+    const VolumeSequence both = loadVolumeFile(p);
+    ASSERT_EQ(both.step(0)->channels(), 2);
+    EXPECT_EQ(both.step(0)->labels()->find(2, 1)->name, "Edema");
+    EXPECT_EQ(both.step(0)->valueAt(0, 0, 0, 0), 1);
+    EXPECT_EQ(both.step(0)->valueAt(0, 0, 0, 1), 0) << "10 of 255 is below half";
+    EXPECT_EQ(both.step(0)->valueAt(2, 0, 0, 1), 2);
+  }
   VolumeReadOptions options;
   options.series = "1";
   const VolumeSequence seq = loadVolumeFile(p, options);
@@ -349,7 +389,17 @@ TEST_F(DicomSegFile, ThreeSegmentsOnOneVoxelMakeThreeLayers) {
   for (unsigned s = 1; s <= 3; ++s)
     m.frames.push_back(TestSegFrame{s, {0, 0, 0}, std::nullopt, mask([](int i, int j) { return i == 0 && j == 0; })});
   const fs::path p = save(m, "three.dcm");
-  EXPECT_NE(errorOf(p).find("layer 0: 1 a; layer 1: 2 b; layer 2: 3 c"), std::string::npos) << errorOf(p);
+  const VolumeSequence seq = loadVolumeFile(p);
+  const Volume& v = *seq.step(0);
+  ASSERT_EQ(v.channels(), 3);
+  for (int layer = 0; layer < 3; ++layer) {
+    EXPECT_EQ(v.valueAt(0, 0, 0, layer), layer + 1) << "layer " << layer;
+    EXPECT_EQ(v.labels()->find(static_cast<std::uint32_t>(layer + 1), layer)->name, std::string(1, 'a' + layer));
+  }
+  VolumeReadOptions options;
+  options.series = "3";
+  EXPECT_NE(errorOf(p, options).find("layer 0: 1 a; layer 1: 2 b; layer 2: 3 c"), std::string::npos)
+      << errorOf(p, options);
 }
 
 TEST(SegmentLayers, FirstFitInTheOrderGiven) {

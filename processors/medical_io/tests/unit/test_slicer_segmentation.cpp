@@ -83,24 +83,43 @@ TEST_F(SegFiles, ThreeSegmentsBecomeALabelMapWithTheirTable) {
   EXPECT_NEAR(j["model_to_world"][0][3].get<double>(), -5.5, 1e-9);
 }
 
-TEST_F(SegFiles, OverlappingLayersAreChosenOrRefusedWithTheList) {
+TEST_F(SegFiles, OverlappingLayersAreReadAsLayersOrOneIsChosen) {
   // Layer 0: liver (1) at voxels 0..3; layer 1: tumour (1) at voxels 2..5, overlapping the liver.
   std::string voxels(2 * 24, '\0');
   for (int i = 0; i < 4; ++i) voxels[2 * i] = 1;
   for (int i = 2; i < 6; ++i) voxels[2 * i + 1] = 1;
   const auto path =
       seg("overlap.seg.nrrd", 2, segment(0, "liver", 1, 0, "1 0 0") + segment(1, "tumour", 1, 1, "0 1 0"), voxels);
-  const std::string e = errorOf(path);
-  EXPECT_NE(e.find("2 layers of segments that share label values"), std::string::npos) << e;
-  EXPECT_NE(e.find("layer 0: 1 liver; layer 1: 1 tumour"), std::string::npos) << e;
+  {
+    // Both layers at once: one channel each, the same value 1 naming the
+    // liver in layer 0 and the tumour in layer 1.
+    const auto vHeld = loadVolumeFile(path).step(0);
+    const Volume& v = *vHeld;
+    ASSERT_TRUE(v.isLabelMap());
+    EXPECT_EQ(v.channels(), 2);
+    ASSERT_EQ(v.labels()->size(), 2u);
+    EXPECT_EQ(v.labels()->find(1, 0)->name, "liver");
+    EXPECT_EQ(v.labels()->find(1, 1)->name, "tumour");
+    for (int i = 0; i < 24; ++i) {
+      EXPECT_EQ(v.valueAt(i % 4, i / 4 % 3, i / 12, 0), i < 4 ? 1 : 0) << "liver at voxel " << i;
+      EXPECT_EQ(v.valueAt(i % 4, i / 4 % 3, i / 12, 1), i >= 2 && i < 6 ? 1 : 0) << "tumour at voxel " << i;
+    }
+    const nlohmann::json j = describeVolumeFile(path);
+    EXPECT_EQ(j["layer"], "layers");
+    EXPECT_EQ(j["channels"], 2);
+    ASSERT_EQ(j["labels"].size(), 2u) << j.dump();
+    EXPECT_EQ(j["labels"][1]["name"], "tumour");
+    EXPECT_EQ(j["labels"][1]["layer"], 1);
+  }
   VolumeReadOptions second;
   second.series = "1";
   const auto vHeld = loadVolumeFile(path, second).step(0);
   const Volume& v = *vHeld;
   ASSERT_TRUE(v.isLabelMap());
+  EXPECT_EQ(v.channels(), 1);
   EXPECT_EQ(v.labels()->size(), 1u);
   EXPECT_EQ(v.labels()->find(1)->name, "tumour");
-  EXPECT_EQ(v.labels()->find(1)->layer, 1);
+  EXPECT_EQ(v.labels()->find(1)->layer, 0);  // the one layer of the map read
   EXPECT_EQ(v.valueAt(0, 0, 0), 0);
   EXPECT_EQ(v.valueAt(2, 0, 0), 1);
   EXPECT_EQ(v.valueAt(1, 1, 0), 1);  // voxel 5
@@ -108,7 +127,7 @@ TEST_F(SegFiles, OverlappingLayersAreChosenOrRefusedWithTheList) {
   second.series = "2";
   EXPECT_NE(errorOf(path, second).find("layer '2' is not one of the 2 layers"), std::string::npos);
 
-  // Distinct values that overlap in space: refused too, naming the voxel.
+  // Distinct values that overlap in space: read as layers too.
   const auto distinct =
       seg("overlap2.seg.nrrd", 2, segment(0, "liver", 1, 0, "1 0 0") + segment(1, "tumour", 2, 1, "0 1 0"),
           [&] {
@@ -116,8 +135,12 @@ TEST_F(SegFiles, OverlappingLayersAreChosenOrRefusedWithTheList) {
             for (int i = 2; i < 6; ++i) w[2 * i + 1] = 2;
             return w;
           }());
-  const std::string e2 = errorOf(distinct);
-  EXPECT_NE(e2.find("overlapping segments (voxel (2, 0, 0) is set in layers 0 and 1)"), std::string::npos) << e2;
+  const auto both = loadVolumeFile(distinct).step(0);
+  EXPECT_EQ(both->channels(), 2);
+  EXPECT_EQ(both->valueAt(2, 0, 0, 0), 1);
+  EXPECT_EQ(both->valueAt(2, 0, 0, 1), 2);
+  EXPECT_EQ(both->labels()->find(2, 1)->name, "tumour");
+  EXPECT_EQ(both->labels()->find(2, 0), nullptr);
 }
 
 TEST_F(SegFiles, LayersThatDoNotOverlapAreMerged) {
@@ -131,7 +154,8 @@ TEST_F(SegFiles, LayersThatDoNotOverlapAreMerged) {
   EXPECT_EQ(v.valueAt(0, 0, 0), 1);
   EXPECT_EQ(v.valueAt(3, 1, 0), 2);
   ASSERT_EQ(v.labels()->size(), 2u);
-  EXPECT_EQ(v.labels()->find(2)->layer, 1);
+  EXPECT_EQ(v.labels()->find(2)->layer, 0);  // merged: one layer
+  EXPECT_EQ(v.channels(), 1);
   EXPECT_EQ(describeVolumeFile(path)["layer"], "merged");
 }
 
@@ -144,8 +168,13 @@ TEST_F(SegFiles, OldFilesWithoutLabelValuesHaveOneLayerPerSegment) {
                           "(1,0,0) (0,1,0) (0,0,1)\nkinds: list domain domain domain\nencoding: raw\n"
                           "Segment0_Name:=a\nSegment0_Color:=1 0 0\nSegment1_Name:=b\nSegment1_Color:=0 0 1\n\n" +
                               voxels);
-  // Both are value 1, one per layer: no merge, a choice.
-  EXPECT_NE(errorOf(path).find("layer 0: 1 a; layer 1: 1 b"), std::string::npos);
+  // Both are value 1, one per layer: no merge; both layers, or one chosen.
+  const auto both = loadVolumeFile(path).step(0);
+  ASSERT_EQ(both->channels(), 2);
+  EXPECT_EQ(both->labels()->find(1, 0)->name, "a");
+  EXPECT_EQ(both->labels()->find(1, 1)->name, "b");
+  EXPECT_EQ(both->valueAt(0, 0, 0, 0), 1);
+  EXPECT_EQ(both->valueAt(3, 0, 0, 1), 1);
   VolumeReadOptions b;
   b.series = "1";
   const auto vHeld = loadVolumeFile(path, b).step(0);
