@@ -106,11 +106,12 @@ MetaImageHeader readMetaImageHeader(const std::filesystem::path& path) {
       for (int t = 0; t < d.timesteps; ++t) d.times.push_back(t * spacing[3]);
   }
   h.elementType = get("elementtype");
-  const std::map<std::string, VoxelType> types{{"MET_UCHAR", VoxelType::UInt8}, {"MET_SHORT", VoxelType::Int16},
-                                               {"MET_USHORT", VoxelType::UInt16}, {"MET_FLOAT", VoxelType::Float32}};
+  const std::map<std::string, VoxelType> types{{"MET_UCHAR", VoxelType::UInt8},   {"MET_SHORT", VoxelType::Int16},
+                                               {"MET_USHORT", VoxelType::UInt16}, {"MET_FLOAT", VoxelType::Float32},
+                                               {"MET_UINT", VoxelType::UInt32}};
   const auto type = types.find(h.elementType);
   if (type == types.end()) {
-    fail("ElementType '" + h.elementType + "' is not read; supported: MET_UCHAR, MET_SHORT, MET_USHORT, MET_FLOAT");
+    fail("ElementType '" + h.elementType + "' is not read; supported: MET_UCHAR, MET_SHORT, MET_USHORT, MET_FLOAT, MET_UINT");
   }
   d.voxelType = type->second;
   if (!get("elementnumberofchannels").empty() && numbersOf(get("elementnumberofchannels")) != std::vector<double>{1.0})

@@ -531,20 +531,27 @@ std::optional<std::filesystem::path> colourTableBeside(const std::filesystem::pa
 
 // A label map's voxels as integers: uint8, int16 and uint16 as they are;
 // what was read as float32 (int32, uint32, int64, float, scaled) narrowed to
-// uint16 or int16 when every value of every step is a whole number that
-// fits (integer_narrowing.h), else refused: a label's value is its name.
+// uint16, int16 or uint32 when every value of every step is a whole number
+// that fits (integer_narrowing.h), else refused: a label's value is its
+// name. Read through float32, every whole number below 2^24 is exact and no
+// other rounds onto one (2^24 + 1 rounds to 2^24), so 2^24 and above are
+// refused rather than possibly a label rounded into another.
 VoxelType labelVoxels(const std::filesystem::path& where, const NiftiHeaderInfo& h,
                       std::vector<std::vector<std::byte>>& steps) {
   if (h.voxelType != VoxelType::Float32) return h.voxelType;
+  constexpr double kExactInFloat = 16777215.0;  // 2^24 - 1
   StoredValueRange range;
   for (const auto& s : steps) scanStoredValues<float>(s, range);
   const auto to = narrowTypeFor(range);
-  if (!to)
+  if (!to || range.hi > kExactInFloat)
     fail(where, "is a label map (intent_code 1002) but its " + h.storedType + " values" +
-                    (range.whole ? " run from " + std::to_string(range.lo) + " to " + std::to_string(range.hi) +
-                                       ", beyond int16 and uint16"
-                                 : " are not all whole numbers") +
-                    "; labels must be whole numbers of at most 16 bits");
+                    (!range.whole ? std::string(" are not all whole numbers")
+                                  : " run from " + std::to_string(static_cast<long long>(range.lo)) + " to " +
+                                        std::to_string(static_cast<long long>(range.hi)) +
+                                        (to ? ", beyond 16777215 (2^24 - 1), above which this reader cannot tell "
+                                              "neighbouring labels apart"
+                                            : ", below -32768 and beyond 16 bits")) +
+                    "; labels must be whole numbers from 0 to 16777215 (or -32768 to 32767)");
   for (auto& s : steps) narrowInPlace<float>(s, *to);
   return *to;
 }

@@ -46,8 +46,10 @@
 //  - Label maps: intent_code 1002 (NIFTI_INTENT_LABEL) makes every step a
 //    label map (voxflow/data/label_table.h). Values that the rules above
 //    make float32 (int32, uint32, int64, float, scaled) become uint16 or
-//    int16 when every value is a whole number that fits, else an error: a
-//    label's value is its name and must not be rounded. Names and colours
+//    int16 when every value is a whole number that fits, else uint32 for
+//    whole numbers 0..2^24 - 1 (float32 holds every integer below 2^24
+//    exactly, and no other integer rounds onto one), else an error: a label's value is its name and must not be
+//    rounded. Names and colours
 //    come from the colour table that aux_file names when that file lies
 //    beside the header (label_tables/label_table_file.h: Slicer .ctbl or
 //    .csv, ITK-SNAP, FreeSurfer LUT); values it does not name, or all

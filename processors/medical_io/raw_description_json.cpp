@@ -55,12 +55,12 @@ RawVolumeDescription rawDescriptionFromJson(const nlohmann::json& j, const std::
   if (auto dims = vec3("dimensions", true, true)) d.dims = glm::ivec3(*dims);
   if (auto spacing = vec3("spacing", false, false)) d.spacing = glm::vec3(*spacing);
   if (!j.contains("voxel_type") || !j["voxel_type"].is_string()) {
-    problems.push_back("\"voxel_type\" is missing (one of uint8, int16, uint16, float32)");
+    problems.push_back("\"voxel_type\" is missing (one of uint8, int16, uint16, float32, uint32)");
   } else if (auto t = voxelTypeFromName(j["voxel_type"].get<std::string>())) {
     d.voxelType = *t;
   } else {
     problems.push_back("\"voxel_type\" \"" + j["voxel_type"].get<std::string>() +
-                       "\" is not one of uint8, int16, uint16, float32");
+                       "\" is not one of uint8, int16, uint16, float32, uint32");
   }
   if (j.contains("big_endian")) {
     if (j["big_endian"].is_boolean()) d.bigEndian = j["big_endian"].get<bool>();

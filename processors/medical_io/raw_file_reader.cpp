@@ -52,7 +52,7 @@ nlohmann::json describeRaw(const RawVolumeFile& raw) {
 const VolumeReaderInfo& RawFileReader::info() const {
   static const VolumeReaderInfo kInfo{
       "raw", {".json", ".raw"},
-      "raw voxels (uint8, int16, uint16, float32; either byte order; header offset; time steps) described by "
+      "raw voxels (uint8, int16, uint16, float32, uint32; either byte order; header offset; time steps) described by "
       "a voxflow-raw JSON file, or a .raw with FILE.raw.json next to it",
       false};
   return kInfo;

@@ -38,6 +38,7 @@ py::dtype dtypeOf(VoxelType t) {
     case VoxelType::Int16: return py::dtype::of<std::int16_t>();
     case VoxelType::UInt16: return py::dtype::of<std::uint16_t>();
     case VoxelType::Float32: return py::dtype::of<float>();
+    case VoxelType::UInt32: return py::dtype::of<std::uint32_t>();
   }
   return py::dtype::of<float>();
 }
@@ -49,6 +50,7 @@ std::optional<VoxelType> voxelTypeOf(const py::dtype& dt) {
   if (kind == 'i' && size == 2) return VoxelType::Int16;
   if (kind == 'u' && size == 2) return VoxelType::UInt16;
   if (kind == 'f' && size == 4) return VoxelType::Float32;
+  if (kind == 'u' && size == 4) return VoxelType::UInt32;
   return std::nullopt;
 }
 
@@ -208,7 +210,7 @@ std::shared_ptr<Volume> volumeFromArray(py::handle arrayObj, const Placement& pl
   auto type = voxelTypeOf(array.dtype());
   if (!type)
     throw py::type_error("dtype " + std::string(py::str(array.dtype())) +
-                         " is not a voxel type: use uint8, int16, uint16 or float32 (e.g. array.astype(numpy.float32))");
+                         " is not a voxel type: use uint8, int16, uint16, float32 or uint32 (e.g. array.astype(numpy.float32))");
   // Each extent must fit Volume's int before it is cast (a broadcast array
   // of shape (1, 1, 2^31) used to wrap to a negative size), and the bytes
   // are a checked product before anything is allocated.

@@ -162,7 +162,7 @@ is straight alpha (as .color gives it), float is premultiplied (as
 Volume(array, spacing=..., model_to_world=None, data_range=None, origin=None,
        direction=None, labels=None)
 
-array: (z, y, x), or (z, y, x, channel), of uint8, int16, uint16 or float32,
+array: (z, y, x), or (z, y, x, channel), of uint8, int16, uint16, float32 or uint32 (label maps beyond 16 bits),
 copied once; voxel (i, j, k) is array[k, j, i].
 
 Geometry (world millimetres; patient LPS where a reader placed the volume:

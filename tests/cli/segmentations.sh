@@ -2,7 +2,8 @@
 # Slicer .seg.nrrd with three segments, one with overlapping layers, a NIfTI
 # label map with a colour table beside it (written by nibabel), and a plain
 # NRRD with space directions whose geometry must match a hand computation
-# and the NIfTI of the same data and affine.
+# and the NIfTI of the same data and affine; a uint32 label map (nibabel)
+# whose labels go beyond 16 bits.
 source "$(dirname "$0")/lib.sh"
 PY="${VOXFLOW_PYTHON:-/usr/bin/python3}"
 [ -x "$PY" ] || PY=python3
@@ -59,6 +60,12 @@ nib.save(nib.Nifti1Image(data, affine), f"{out}/plain.nii")
 ids = np.array([0, 1, 3, 1] * 6, dtype=np.uint8)
 open(f"{out}/untabled.nrrd", "wb").write(b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 4\nencoding: raw\n\n" +
                                          ids.tobytes())
+# Labels beyond 16 bits, as nibabel writes a uint32 label map (a parcellation's ids).
+wide = np.zeros((4, 3, 2), np.uint32)
+wide[0, 0, 0], wide[1, 2, 1], wide[3, 1, 0] = 70000, 3000000, 65536
+img = nib.Nifti1Image(wide, np.diag([1.0, 1.0, 1.0, 1.0]))
+img.header.set_intent("label")
+nib.save(img, f"{out}/wide.nii.gz")
 PY
 
 expect 0 "info on a .seg.nrrd with three segments" -- "$VOXFLOW" info "$TMP/three.seg.nrrd"
@@ -149,6 +156,16 @@ expect 0 "info without the table reads intensities" -- "$VOXFLOW" info "$TMP/unt
 "$PY" -c 'import json, sys; j = json.load(open(sys.argv[1])); assert "labels" not in j, j' "$TMP/out" || failures=$((failures + 1))
 expect 2 "--label-table with --header-only is a usage error" -- "$VOXFLOW" info "$TMP/untabled.nrrd" --label-table "$TMP/labels.ctbl" --header-only
 contains "$TMP/err" "drop --header-only" "the usage error says how to fix it"
+expect 0 "info on a uint32 label map written by nibabel" -- "$VOXFLOW" info "$TMP/wide.nii.gz"
+"$PY" - "$TMP/out" "$TMP/wide.nii.gz" <<'PY' || failures=$((failures + 1))
+import json, sys
+import nibabel as nib, numpy as np
+j = json.load(open(sys.argv[1]))
+peer = np.asarray(nib.load(sys.argv[2]).dataobj)
+assert j["voxel_type"] == "uint32" and j["max"] == 3000000, j
+assert [l["value"] for l in j["labels"]] == sorted(int(v) for v in np.unique(peer) if v != 0), (j["labels"], np.unique(peer))
+print("ok: uint32 labels as nibabel reads them:", [l["value"] for l in j["labels"]])
+PY
 expect 0 "formats" -- "$VOXFLOW" formats
 contains "$TMP/out" '"name": "nrrd"' "formats lists the NRRD reader"
 finish

@@ -91,6 +91,7 @@ TEST(VolumeTextureMapping, FormatsAndMappingsPerVoxelType) {
   EXPECT_EQ(VolumeTextures::internalFormat(VoxelType::Int16), static_cast<GLenum>(GL_R16_SNORM));
   EXPECT_EQ(VolumeTextures::internalFormat(VoxelType::UInt16), static_cast<GLenum>(GL_R16));
   EXPECT_EQ(VolumeTextures::internalFormat(VoxelType::Float32), static_cast<GLenum>(GL_R32F));
+  EXPECT_EQ(VolumeTextures::internalFormat(VoxelType::UInt32), static_cast<GLenum>(GL_R32F));
 
   // uint8 over [51, 204]: s = v/255, so s = 0.2 -> 0 and s = 0.8 -> 1.
   auto u8 = makeVolume<std::uint8_t>({2, 1, 1}, VoxelType::UInt8, {51, 204});
@@ -178,7 +179,12 @@ TEST_F(GlVolumeTextures, SampledValuesMapToTheNormalizedValueForEveryVoxelType) 
       makeVolume<float>(dims, VoxelType::Float32,
                         {-5.5f, 100.25f, 0.0f, 1.0f, 3.14f, -2.0f, 50.0f, 99.0f, 7.0f, 8.0f, 9.0f, 10.0f}),
       1e-5f);
-  EXPECT_EQ(cache.uploadCount(), 5u);
+  expectNormalizedMatchesVolume(
+      cache,
+      makeVolume<std::uint32_t>(dims, VoxelType::UInt32,
+                                {0, 4294967295u, 1, 70000, 3000000000u, 65536, 12, 7, 4000000000u, 2, 3, 40000}),
+      1e-5f);
+  EXPECT_EQ(cache.uploadCount(), 6u);
 }
 
 TEST_F(GlVolumeTextures, TexturesFilterLinearlyAndClampToTheEdge) {

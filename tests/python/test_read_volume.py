@@ -211,3 +211,21 @@ def test_channels_are_an_axis_of_the_array():
     assert vol.channels == 3 and vol.shape == (4, 3, 2)
     assert vol.array.shape == (4, 3, 2, 3) and np.array_equal(vol.array, rgb)
     assert "x 3 channels" in repr(vol)
+
+
+def test_label_maps_of_several_layers_and_beyond_16_bits():
+    # Two layers (a channel each) of overlapping segments, both value 1, and
+    # uint32 values beyond 16 bits: every voxel and label as given.
+    layers = np.zeros((4, 3, 2, 2), np.uint32)
+    layers[:, :, 0, 0] = 1            # the organ, layer 0
+    layers[1:3, 1, :, 1] = 1          # the tumour over it, layer 1
+    layers[3, 2, 1, 1] = 70000        # a label beyond 16 bits
+    vol = voxflow.Volume(layers, labels=[{"value": 1, "name": "organ", "layer": 0},
+                                         {"value": 1, "name": "tumour", "layer": 1},
+                                         {"value": 70000, "name": "wide", "layer": 1}])
+    assert vol.dtype == "uint32" and vol.channels == 2 and vol.is_label_map
+    assert np.array_equal(vol.array, layers)
+    assert [(l["layer"], l["value"], l["name"]) for l in vol.labels] == [(0, 1, "organ"), (1, 1, "tumour"),
+                                                                         (1, 70000, "wide")]
+    with pytest.raises(ValueError, match=r"label 1 \('x'\) is in layer 2, but the label map has 2 layers"):
+        voxflow.Volume(layers, labels=[{"value": 1, "name": "x", "layer": 2}])

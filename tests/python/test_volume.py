@@ -64,7 +64,7 @@ def test_strided_and_byte_swapped_arrays_copy_correctly():
 
 
 def test_unsupported_arrays_are_refused_clearly():
-    with pytest.raises(TypeError, match="float64 is not a voxel type: use uint8, int16, uint16 or float32"):
+    with pytest.raises(TypeError, match="float64 is not a voxel type: use uint8, int16, uint16, float32 or uint32"):
         voxflow.Volume(np.zeros((2, 2, 2)))
     with pytest.raises(ValueError, match=r"3-D array \(z, y, x\), got shape \(2, 2\)"):
         voxflow.Volume(np.zeros((2, 2), np.uint8))

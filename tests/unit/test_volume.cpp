@@ -31,7 +31,7 @@ std::shared_ptr<const Volume> tiny(glm::ivec3 dims, VoxelType type = VoxelType::
 }
 
 TEST(VoxelType, NamesRoundTrip) {
-  for (VoxelType t : {VoxelType::UInt8, VoxelType::Int16, VoxelType::UInt16, VoxelType::Float32}) {
+  for (VoxelType t : {VoxelType::UInt8, VoxelType::Int16, VoxelType::UInt16, VoxelType::Float32, VoxelType::UInt32}) {
     ASSERT_TRUE(voxelTypeFromName(voxelTypeName(t)).has_value());
     EXPECT_EQ(*voxelTypeFromName(voxelTypeName(t)), t);
   }
@@ -40,6 +40,8 @@ TEST(VoxelType, NamesRoundTrip) {
   EXPECT_FALSE(voxelTypeFromName("int32").has_value());
   EXPECT_FALSE(voxelTypeFromName("UInt8").has_value());  // names are lower case
   EXPECT_EQ(voxelSize(VoxelType::UInt16), 2u);
+  EXPECT_EQ(voxelTypeName(VoxelType::UInt32), "uint32");
+  EXPECT_EQ(voxelSize(VoxelType::UInt32), 4u);
 }
 
 TEST(Volume, RejectsWrongByteCountAndDimensions) {
@@ -86,6 +88,9 @@ TEST(Volume, ValueRangeOfEachType) {
   EXPECT_EQ(u8.valueRange(), glm::dvec2(3.0, 255.0));
   const Volume u16({3, 1, 1}, VoxelType::UInt16, bytesOf(std::vector<std::uint16_t>{65535, 1000, 40000}));
   EXPECT_EQ(u16.valueRange(), glm::dvec2(1000.0, 65535.0));
+  const Volume u32({3, 1, 1}, VoxelType::UInt32, bytesOf(std::vector<std::uint32_t>{4294967295u, 70000, 65536}));
+  EXPECT_EQ(u32.valueRange(), glm::dvec2(65536.0, 4294967295.0));
+  EXPECT_EQ(u32.valueAt(1, 0, 0), 70000.0);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const Volume f({5, 1, 1}, VoxelType::Float32, bytesOf(std::vector<float>{nan, -2.5f, inf, 4.25f, 0.0f}));

@@ -65,6 +65,7 @@ BrickRanges::BrickRanges(const Volume& volume)
     case VoxelType::Int16: computeRanges<std::int16_t>(volume, bricks_, ranges_); break;
     case VoxelType::UInt16: computeRanges<std::uint16_t>(volume, bricks_, ranges_); break;
     case VoxelType::Float32: computeRanges<float>(volume, bricks_, ranges_); break;
+    case VoxelType::UInt32: computeRanges<std::uint32_t>(volume, bricks_, ranges_); break;
   }
 }
 

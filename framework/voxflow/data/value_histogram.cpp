@@ -52,6 +52,7 @@ ValueHistogram histogramOfIndices(const Volume& v, glm::ivec3 first, glm::ivec3 
     case VoxelType::Int16: binBox<std::int16_t>(v, first, last, h); break;
     case VoxelType::UInt16: binBox<std::uint16_t>(v, first, last, h); break;
     case VoxelType::Float32: binBox<float>(v, first, last, h); break;
+    case VoxelType::UInt32: binBox<std::uint32_t>(v, first, last, h); break;
   }
   return h;
 }

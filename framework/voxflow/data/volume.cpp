@@ -130,6 +130,7 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, int channels, std::vector<std::b
       case VoxelType::Int16: channelRanges_.push_back(channelRangeOf<std::int16_t>(voxels_, channels_, c)); break;
       case VoxelType::UInt16: channelRanges_.push_back(channelRangeOf<std::uint16_t>(voxels_, channels_, c)); break;
       case VoxelType::Float32: channelRanges_.push_back(channelRangeOf<float>(voxels_, channels_, c)); break;
+      case VoxelType::UInt32: channelRanges_.push_back(channelRangeOf<std::uint32_t>(voxels_, channels_, c)); break;
     }
   }
   range_ = channelRanges_.front();
@@ -168,6 +169,7 @@ double Volume::valueAt(int x, int y, int z, int channel) const {
     case VoxelType::Int16: return load<std::int16_t>(p);
     case VoxelType::UInt16: return load<std::uint16_t>(p);
     case VoxelType::Float32: return load<float>(p);
+    case VoxelType::UInt32: return load<std::uint32_t>(p);
   }
   return 0.0;
 }
@@ -175,7 +177,10 @@ double Volume::valueAt(int x, int y, int z, int channel) const {
 void Volume::setLabels(std::shared_ptr<const LabelTable> table) {
   if (table) {
     if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume: a label map holds integers, not float32");
-    const double largest = type_ == VoxelType::UInt8 ? 255.0 : type_ == VoxelType::UInt16 ? 65535.0 : 32767.0;
+    const double largest = type_ == VoxelType::UInt8    ? 255.0
+                           : type_ == VoxelType::UInt16 ? 65535.0
+                           : type_ == VoxelType::UInt32 ? 4294967295.0
+                                                        : 32767.0;
     for (const Label& l : table->labels()) {
       if (l.value > largest) {
         throw std::invalid_argument("Volume: label " + std::to_string(l.value) + " ('" + l.name + "') does not fit " +
@@ -196,8 +201,22 @@ std::vector<std::uint32_t> Volume::distinctValues(int channel) const {
   if (channel < 0 || channel >= channels_)
     throw std::invalid_argument("Volume::distinctValues: no channel " + std::to_string(channel));
   const std::size_t n = voxels_.size() / voxelSize(type_);
-  std::vector<bool> seen(65536, false);
   const std::byte* p = voxels_.data();
+  if (type_ == VoxelType::UInt32) {
+    // Too wide for a table of every value: the values of each run, sorted
+    // once (label maps are runs of one label).
+    std::vector<std::uint32_t> out;
+    std::uint32_t last = 0;
+    for (std::size_t i = static_cast<std::size_t>(channel); i < n; i += static_cast<std::size_t>(channels_)) {
+      const std::uint32_t v = load<std::uint32_t>(p + 4 * i);
+      if (out.empty() || v != last) out.push_back(v);
+      last = v;
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  std::vector<bool> seen(65536, false);
   for (std::size_t i = static_cast<std::size_t>(channel); i < n; i += static_cast<std::size_t>(channels_)) {
     switch (type_) {
       case VoxelType::UInt8: seen[load<std::uint8_t>(p + i)] = true; break;
@@ -207,7 +226,8 @@ std::vector<std::uint32_t> Volume::distinctValues(int channel) const {
         if (v >= 0) seen[static_cast<std::size_t>(v)] = true;  // negative values name no label
         break;
       }
-      case VoxelType::Float32: break;
+      case VoxelType::Float32:
+      case VoxelType::UInt32: break;
     }
   }
   std::vector<std::uint32_t> out;

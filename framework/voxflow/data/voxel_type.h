@@ -1,5 +1,8 @@
 #pragma once
-// The scalar types a voxel can have, with their sizes and names.
+// The scalar types a voxel can have, with their sizes and names. UInt32 is
+// for label maps whose values go beyond 16 bits (a label's value is its
+// name, so it is never narrowed into float); intensities come as the 16-bit
+// types or float32.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -7,7 +10,7 @@
 
 namespace voxflow {
 
-enum class VoxelType { UInt8, Int16, UInt16, Float32 };
+enum class VoxelType { UInt8, Int16, UInt16, Float32, UInt32 };
 
 constexpr std::size_t voxelSize(VoxelType t) {
   switch (t) {
@@ -15,11 +18,12 @@ constexpr std::size_t voxelSize(VoxelType t) {
     case VoxelType::Int16: return 2;
     case VoxelType::UInt16: return 2;
     case VoxelType::Float32: return 4;
+    case VoxelType::UInt32: return 4;
   }
   return 0;
 }
 
-// "uint8", "int16", "uint16", "float32": the names used in JSON and the CLI.
+// "uint8", "int16", "uint16", "float32", "uint32": the names used in JSON and the CLI.
 std::string_view voxelTypeName(VoxelType t);
 std::optional<VoxelType> voxelTypeFromName(std::string_view name);
 

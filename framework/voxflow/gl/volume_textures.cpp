@@ -18,6 +18,7 @@ GLenum uploadType(VoxelType type) {
     case VoxelType::Int16: return GL_SHORT;
     case VoxelType::UInt16: return GL_UNSIGNED_SHORT;
     case VoxelType::Float32: return GL_FLOAT;
+    case VoxelType::UInt32: return GL_UNSIGNED_INT;
   }
   return GL_UNSIGNED_BYTE;
 }
@@ -29,6 +30,7 @@ double sampleDivisor(VoxelType type) {
     case VoxelType::Int16: return 32767.0;
     case VoxelType::UInt16: return 65535.0;
     case VoxelType::Float32: return 1.0;
+    case VoxelType::UInt32: return 4294967295.0;
   }
   return 1.0;
 }
@@ -41,6 +43,9 @@ GLenum VolumeTextures::internalFormat(VoxelType type) {
     case VoxelType::Int16: return GL_R16_SNORM;
     case VoxelType::UInt16: return GL_R16;
     case VoxelType::Float32: return GL_R32F;
+    // Normalised by 2^32 - 1 on upload (GL's rule for unsigned integers into
+    // a float format): what sampleDivisor undoes, as for the 16-bit types.
+    case VoxelType::UInt32: return GL_R32F;
   }
   return GL_R8;
 }
@@ -65,6 +70,7 @@ GLenum VolumeTextures::internalFormat(VoxelType type, int channels) {
     case VoxelType::Int16: return rg ? GL_RG16_SNORM : GL_RGBA16_SNORM;
     case VoxelType::UInt16: return rg ? GL_RG16 : GL_RGBA16;
     case VoxelType::Float32: return rg ? GL_RG32F : GL_RGBA32F;
+    case VoxelType::UInt32: return rg ? GL_RG32F : GL_RGBA32F;
   }
   return rg ? GL_RG8 : GL_RGBA8;
 }

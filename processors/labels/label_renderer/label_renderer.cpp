@@ -25,6 +25,11 @@ constexpr int kStylesPerRow = 256;
 constexpr int kBrick = 8;
 // The layers one picture draws: the components of one texture.
 constexpr int kMaxLayers = 4;
+// The largest label value drawn: a uint32 value reaches the shader as a
+// float, value / (2^32 - 1), exact to the integer below 2^22; and the
+// style texture's 256 values a row reach 2^22 at 16384 rows, the texture
+// height every GL 4.5 driver has.
+constexpr std::uint32_t kLargestDrawnValue = (1u << 22) - 1;
 
 template <class T>
 void markDrawnBricks(const Volume& volume, const std::vector<std::vector<bool>>& drawn,
@@ -56,18 +61,21 @@ std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<st
     case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, drawn, bricks, nb); break;
     case VoxelType::UInt16: markDrawnBricks<std::uint16_t>(volume, drawn, bricks, nb); break;
     case VoxelType::Int16: markDrawnBricks<std::int16_t>(volume, drawn, bricks, nb); break;
+    case VoxelType::UInt32: markDrawnBricks<std::uint32_t>(volume, drawn, bricks, nb); break;
     case VoxelType::Float32: throw std::runtime_error("a float volume cannot be a label map");
   }
   return bricks;
 }
 
 // The factor from the label texture's sampled value to the stored value
-// (gl/volume_textures.h: uint8 s = v/255, uint16 v/65535, int16 v/32767).
+// (gl/volume_textures.h: uint8 s = v/255, uint16 v/65535, int16 v/32767,
+// uint32 v/4294967295, exact to the value below kLargestDrawnValue).
 float rawToLabel(VoxelType type) {
   switch (type) {
     case VoxelType::UInt8: return 255.0f;
     case VoxelType::UInt16: return 65535.0f;
     case VoxelType::Int16: return 32767.0f;
+    case VoxelType::UInt32: return 4294967295.0f;
     case VoxelType::Float32: break;
   }
   throw std::runtime_error("a float volume cannot be a label map");
@@ -176,6 +184,10 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
     labelSettings_.setAvailable(present_);
   }
   styles_ = LabelStyles(*present_, labelSettings_.get(), where);
+  if (styles_.maxValue() > kLargestDrawnValue)
+    throw std::runtime_error("LabelRenderer: label value " + std::to_string(styles_.maxValue()) +
+                             " is beyond the largest it draws, " + std::to_string(kLargestDrawnValue) +
+                             " (LabelToMesh, LabelSliceOverlay and LabelStatistics take any 32-bit value)");
   // Per layer, one texel per value up to the largest: rgb colour, a the
   // opacity drawn.
   const int layers = volume->channels();

@@ -71,6 +71,10 @@ LabelStatisticsTable measureLabels(const Volume& volume, const LabelTable& label
             std::uint16_t u;
             std::memcpy(&u, bytes + 2 * i, 2);
             v = u;
+          } else if (type == VoxelType::UInt32) {
+            std::uint32_t u;
+            std::memcpy(&u, bytes + 4 * i, 4);
+            v = u;
           } else {
             std::int16_t s;
             std::memcpy(&s, bytes + 2 * i, 2);

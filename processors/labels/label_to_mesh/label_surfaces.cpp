@@ -25,7 +25,7 @@ struct Box {
 };
 
 // The values stored in `layer` (a channel) as unsigned integers, x fastest
-// (label maps are uint8, uint16 or non-negative int16).
+// (label maps are uint8, uint16, uint32 or non-negative int16).
 std::vector<std::uint32_t> labelValues(const Volume& volume, int layer) {
   const std::size_t n = volume.voxelCount();
   const std::size_t stride = static_cast<std::size_t>(volume.channels());
@@ -49,6 +49,9 @@ std::vector<std::uint32_t> labelValues(const Volume& volume, int layer) {
         // A negative value is no label (LabelTable values are unsigned).
         out[i] = v < 0 ? std::numeric_limits<std::uint32_t>::max() : static_cast<std::uint32_t>(v);
       }
+      break;
+    case VoxelType::UInt32:
+      for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[i], bytes + 4 * (i * stride + layer), 4);
       break;
     case VoxelType::Float32:
       throw std::invalid_argument("labelSurfaces: a float volume is no label map");

@@ -67,6 +67,7 @@ void rescaleFrom(const char* stored, std::size_t count, const DicomPixelFormat& 
     case VoxelType::Int16: rescaleAs<In, std::int16_t>(stored, count, f, r, out); break;
     case VoxelType::UInt16: rescaleAs<In, std::uint16_t>(stored, count, f, r, out); break;
     case VoxelType::Float32: rescaleAs<In, float>(stored, count, f, r, out); break;
+    case VoxelType::UInt32: rescaleAs<In, std::uint32_t>(stored, count, f, r, out); break;  // not chosen for DICOM
   }
 }
 

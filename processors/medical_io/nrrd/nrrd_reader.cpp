@@ -71,6 +71,11 @@ std::vector<std::byte> layerOf(const std::vector<std::byte>& all, int layers, in
 
 std::uint32_t valueAt(const std::byte* p, VoxelType t) {
   if (t == VoxelType::UInt8) return static_cast<std::uint8_t>(*p);
+  if (t == VoxelType::UInt32) {
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+  }
   std::uint16_t v;
   std::memcpy(&v, p, 2);
   return v;  // int16: the bit pattern, only compared with 0 and written back

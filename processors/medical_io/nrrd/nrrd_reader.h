@@ -18,10 +18,12 @@
 //    byte order, `line skip` and `byte skip` (-1: the data ends the file).
 //  - Types uint8, int16, uint16, float as they are; int8 as int16 (exact);
 //    int32, uint32, int64, uint64 as uint16 or int16 when every value fits,
+//    else as uint32 when every value is 0..2^32-1 (labels beyond 16 bits),
 //    else refused (large integers would change as float32); double as
 //    float32 (as the NIfTI reader does). For those value-dependent types,
 //    and for a multi-layer segmentation read without a chosen layer (merged
-//    only when its layers do not overlap), describe() reads the voxels too.
+//    when its layers do not overlap, else a label map of several layers),
+//    describe() reads the voxels too.
 //  - Geometry: `space directions` (each axis's step, the spacing in its
 //    length) and `space origin` are the index-to-space affine of the voxel
 //    centres; RAS and LAS are turned into Voxflow's LPS (x and y, or y,

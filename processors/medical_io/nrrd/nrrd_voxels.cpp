@@ -73,7 +73,8 @@ VoxelType narrowAll(const std::filesystem::path& path, const NrrdHeader& h, std:
   if (!to)
     fail(path, "holds " + h.type + " values from " + std::to_string(static_cast<long long>(range.lo)) + " to " +
                    std::to_string(static_cast<long long>(range.hi)) +
-                   ", beyond int16 and uint16; they are not read as float32, which would change large integers");
+                   ", beyond int16, uint16 and uint32; they are not read as float32, which would change large "
+                   "integers");
   for (auto& p : parts) narrowInPlace<T>(p, *to);
   return *to;
 }

@@ -33,9 +33,9 @@ std::vector<std::vector<std::byte>> readNrrdVoxels(const std::filesystem::path& 
 
 // Converts the stored values in place and returns their type: uint8, int16,
 // uint16 and float as they are; int8 to int16 (exact); int32, uint32, int64,
-// uint64 to uint16 or int16 when every value of every part fits (else a
-// std::runtime_error saying the range: no float, which would change large
-// integers); double to float32 (an error for a finite value float cannot
+// uint64 to uint16 or int16 when every value of every part fits, else to
+// uint32 when every value is 0..2^32-1 (else a std::runtime_error saying the
+// range: no float, which would change large integers); double to float32 (an error for a finite value float cannot
 // hold, as the NIfTI reader does).
 VoxelType convertNrrdVoxels(const std::filesystem::path& headerPath, const NrrdHeader& h,
                             std::vector<std::vector<std::byte>>& parts);

@@ -92,8 +92,9 @@ std::vector<SlicerSegment> readSlicerSegments(const std::filesystem::path& path,
     s.id = get("ID");
     s.label.name = get("Name").empty() ? (s.id.empty() ? "Segment " + std::to_string(n) : s.id) : get("Name");
     const long long value = integer("LabelValue", 1);
-    if (value < 1 || value > 65535)
-      fail(n, "LabelValue is " + std::to_string(value) + " ('" + s.label.name + "'); must be 1 to 65535 (0 is background)");
+    if (value < 1 || value > 4294967295LL)
+      fail(n, "LabelValue is " + std::to_string(value) + " ('" + s.label.name +
+                  "'); must be 1 to 4294967295 (0 is background)");
     s.label.value = static_cast<std::uint32_t>(value);
     const long long layer = integer("Layer", oldFormat ? position : 0);
     if (layer < 0 || layer >= layers)

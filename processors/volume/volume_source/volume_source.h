@@ -109,7 +109,11 @@ class VolumeSource : public Processor {
                             "centred"};
   IVec3Property rawDimensions_{"raw_dimensions", "Raw dimensions", {1, 1, 1}, {1, 1, 1}, {4096, 4096, 4096}};
   OptionProperty rawVoxelType_{"raw_voxel_type", "Raw voxel type",
-                               {{"uint8", "uint8"}, {"int16", "int16"}, {"uint16", "uint16"}, {"float32", "float32"}},
+                               {{"uint8", "uint8"},
+                                {"int16", "int16"},
+                                {"uint16", "uint16"},
+                                {"float32", "float32"},
+                                {"uint32", "uint32"}},
                                "uint8"};
   Vec3Property rawSpacing_{"raw_spacing", "Raw spacing (mm)", {1, 1, 1}, {1e-4f, 1e-4f, 1e-4f}, {1e4f, 1e4f, 1e4f}};
   BoolProperty rawBigEndian_{"raw_big_endian", "Raw big-endian", false};

@@ -3,7 +3,10 @@
 namespace voxflow {
 
 LabelTable labelMapTable(const std::vector<std::uint32_t>& present, const LabelTable& named, VoxelType type) {
-  const std::uint32_t largest = type == VoxelType::UInt8 ? 255u : type == VoxelType::Int16 ? 32767u : 65535u;
+  const std::uint32_t largest = type == VoxelType::UInt8    ? 255u
+                                : type == VoxelType::Int16  ? 32767u
+                                : type == VoxelType::UInt32 ? 4294967295u
+                                                            : 65535u;
   std::vector<Label> labels;
   for (const Label& l : named.labels())
     if (l.value <= largest) labels.push_back(l);

@@ -226,6 +226,38 @@ TEST_F(LabelRendererGl, SixteenBitLabelsBeyond255KeepTheirOwnColours) {
   countColours(image, {kRed, kBlue});
 }
 
+TEST_F(LabelRendererGl, ThirtyTwoBitLabelsKeepTheirOwnColoursUpToTheLargestDrawn) {
+  // uint32 stripes along x: neighbouring values (65536, 65537; 4194302,
+  // 4194303, the largest drawn) each in its own colour, exactly.
+  const std::vector<std::uint32_t> stripes{65536, 65537, 1000003, 4194302, 4194303};
+  const std::vector<glm::vec3> colours{{0.9f, 0.1f, 0.1f}, {0.1f, 0.9f, 0.1f}, {0.1f, 0.1f, 0.9f},
+                                       {0.9f, 0.9f, 0.1f}, {0.1f, 0.9f, 0.9f}};
+  auto make = [&](std::uint32_t last) {
+    std::vector<std::uint32_t> values(static_cast<std::size_t>(32) * 32 * 32, 0);
+    for (int z = 8; z < 24; ++z)
+      for (int y = 8; y < 24; ++y)
+        for (int x = 8; x < 23; ++x)
+          values[(static_cast<std::size_t>(z) * 32 + y) * 32 + x] = x < 20 ? stripes[(x - 8) / 3] : last;
+    std::vector<std::byte> bytes(values.size() * 4);
+    std::memcpy(bytes.data(), values.data(), bytes.size());
+    auto v = std::make_shared<Volume>(glm::ivec3(32), VoxelType::UInt32, std::move(bytes));
+    std::vector<Label> table;
+    for (std::size_t i = 0; i < stripes.size(); ++i)
+      table.push_back(namedLabel(i + 1 < stripes.size() ? stripes[i] : last, "stripe", colours[i]));
+    v->setLabels(std::make_shared<const LabelTable>(std::move(table)));
+    return v;
+  };
+  build(make(stripes.back()), 96);
+  set("camera", lookingFrom({0, 0, 200}));
+  const auto counts = countColours(render(), colours);
+  for (int i = 0; i < 5; ++i) EXPECT_GT(counts.count(i) ? counts.at(i) : 0, 40) << "stripe " << stripes[i];
+  // One past the largest drawn: refused, naming what takes it.
+  build(make(4194304), 96);
+  evaluator_->evaluate(ctx_);
+  EXPECT_THAT(renderer_->status().toString(),
+              AllOf(HasSubstr("label value 4194304 is beyond the largest it draws, 4194303"), HasSubstr("LabelToMesh")));
+}
+
 // The silhouette's radius (pixels) from the image centre in `n` directions:
 // where the covered pixels end.
 std::vector<double> silhouetteRadii(const Image& image, int n) {

@@ -7,6 +7,7 @@
 // organ. A layer that is empty changes nothing against the one-layer map.
 #include <gmock/gmock.h>
 
+#include <cstring>
 #include <map>
 #include <utility>
 
@@ -182,6 +183,46 @@ TEST(LabelLayers, AnEmptySecondLayerChangesNothing) {
   slice.slice = 12;
   EXPECT_EQ(overlayLabels(*one, st1, slice, {0.4f, 1, 0.15f}, nullptr, {0, 0}).colors(),
             overlayLabels(*two, st2, slice, {0.4f, 1, 0.15f}, nullptr, {0, 0}).colors());
+}
+
+TEST(LabelsBeyond16Bits, Uint32LabelsAreCountedMeshedAndOverlaidAsStored) {
+  // A uint32 label map: a ball of 70000 inside a ball of 4000000000.
+  const glm::ivec3 d(24);
+  std::vector<std::uint32_t> values(static_cast<std::size_t>(d.x) * d.y * d.z, 0);
+  std::size_t i = 0, inner = 0, outer = 0;
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x, ++i) {
+        const float r = glm::length(glm::vec3(x, y, z) - glm::vec3(11.5f));
+        values[i] = r <= 4.0f ? 70000u : r <= 9.0f ? 4000000000u : 0u;
+        inner += values[i] == 70000u ? 1 : 0;
+        outer += values[i] == 4000000000u ? 1 : 0;
+      }
+  std::vector<std::byte> bytes(values.size() * 4);
+  std::memcpy(bytes.data(), values.data(), bytes.size());
+  auto v = std::make_shared<Volume>(d, VoxelType::UInt32, std::move(bytes));
+  v->setLabels(std::make_shared<const LabelTable>(std::vector<Label>{namedLabel(70000, "core", {1, 0, 0})}));
+  EXPECT_EQ(v->distinctValues(), (std::vector<std::uint32_t>{0, 70000, 4000000000u}));
+  EXPECT_EQ(v->valueRange(), glm::dvec2(0.0, 4000000000.0));
+  const LabelTable present = LabelStyles::presentLabels(*v, "x");
+  ASSERT_EQ(present.size(), 2u);
+  EXPECT_EQ(present.find(4000000000u)->name, "Label 4000000000");
+  const LabelStatisticsTable t = measureLabels(*v, present);
+  EXPECT_EQ(t.rows[0].voxels, inner);
+  EXPECT_EQ(t.rows[1].voxels, outer);
+  const auto surfaces = labelSurfaces(*v, present, 0.0f);
+  ASSERT_EQ(surfaces.size(), 2u);
+  EXPECT_EQ(surfaces[1].value, 4000000000u);
+  for (const LabelSurface& s : surfaces) EXPECT_EQ(closedAndEuler(s.part).first, true) << s.value;
+  SliceSettings slice;
+  slice.slice = 11;
+  const Image out = overlayLabels(*v, LabelStyles(present, LabelSettings{}, "x"), slice, {1.0f, 0, 0.15f}, nullptr,
+                                  {0, 0});
+  EXPECT_EQ(out.color(11, 11), glm::vec4(1, 0, 0, 1));  // the core, in its table colour
+  // A table value the voxel type cannot hold is refused as before.
+  auto small = std::make_shared<Volume>(d, VoxelType::UInt16, std::vector<std::byte>(values.size() * 2));
+  EXPECT_THROW(small->setLabels(std::make_shared<const LabelTable>(std::vector<Label>{namedLabel(70000, "x", {1, 0, 0})})),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -73,6 +73,32 @@ TEST_F(NiftiLabelMaps, Int32LabelsBecomeUInt16AndWithoutATableAreCovered) {
   EXPECT_EQ(describeVolumeFile(path, {}, false)["voxel_type"], "uint16");
 }
 
+TEST_F(NiftiLabelMaps, LabelsBeyond16BitsAreUInt32AsStored) {
+  const auto path = write("uint32.nii", labelNifti(DT_UINT32, 32, "",
+                                                   pack(std::vector<std::uint32_t>{0, 70000, 16777215, 70000})));
+  const auto vHeld = loadVolumeFile(path).step(0);
+  const Volume& v = *vHeld;
+  EXPECT_EQ(v.voxelType(), VoxelType::UInt32);
+  EXPECT_EQ(v.valueAt(1, 0, 0), 70000);
+  EXPECT_EQ(v.valueAt(0, 1, 0), 16777215);
+  ASSERT_TRUE(v.isLabelMap());
+  EXPECT_EQ(v.distinctValues(), (std::vector<std::uint32_t>{0, 70000, 16777215}));
+  EXPECT_EQ(v.labels()->find(70000)->name, "Label 70000");
+  const nlohmann::json j = describeVolumeFile(path);
+  EXPECT_EQ(j["voxel_type"], "uint32");
+  ASSERT_EQ(j["labels"].size(), 2u) << j.dump();
+  EXPECT_EQ(j["labels"][1]["value"], 16777215);
+  // 2^24 + 1 reads as 2^24 through float32: refused, not read as another label.
+  const auto past = write("past.nii", labelNifti(DT_UINT32, 32, "",
+                                                 pack(std::vector<std::uint32_t>{0, 1, 16777217, 2})));
+  try {
+    loadVolumeFile(past);
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond 16777215 (2^24 - 1)"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(NiftiLabelMaps, LabelsThatAreNotSmallWholeNumbersAreRefused) {
   const auto frac = write("frac.nii", labelNifti(DT_FLOAT32, 32, "", pack(std::vector<float>{0, 1.5f, 2, 3})));
   try {

@@ -170,10 +170,19 @@ TEST_F(NrrdFiles, WideIntegersAreNarrowedOnlyWhenEveryValueFits) {
   EXPECT_EQ(loadVolumeFile(s).step(0)->valueAt(0, 0, 0), -5);
   const auto l = write("l.nrrd", header("uint64") + pack(std::vector<std::uint64_t>{3, 1, 2, 0}));
   EXPECT_EQ(loadVolumeFile(l).step(0)->valueAt(0, 0, 0), 3);
-  const auto big = write("big.nrrd", header("uint32") + pack(std::vector<std::uint32_t>{0, 1, 70000, 7}));
+  // Beyond 16 bits and not negative: uint32, every value as it is.
+  const auto wide = write("wide.nrrd", header("uint32") + pack(std::vector<std::uint32_t>{0, 1, 70000, 4294967295u}));
+  EXPECT_EQ(loadVolumeFile(wide).step(0)->voxelType(), VoxelType::UInt32);
+  EXPECT_EQ(loadVolumeFile(wide).step(0)->valueAt(0, 1, 0), 70000);
+  EXPECT_EQ(loadVolumeFile(wide).step(0)->valueAt(1, 1, 0), 4294967295.0);
+  EXPECT_EQ(describeVolumeFile(wide, {}, false)["voxel_type"], "uint32");
+  // What no type holds exactly is refused: negatives beyond int16, values beyond 32 bits.
+  const auto big = write("big.nrrd", header("int32") + pack(std::vector<std::int32_t>{-1, 1, 70000, 7}));
   const std::string e = errorOf(big);
   EXPECT_NE(e.find("big.nrrd"), std::string::npos) << e;
-  EXPECT_NE(e.find("from 0 to 70000"), std::string::npos) << e;
+  EXPECT_NE(e.find("from -1 to 70000"), std::string::npos) << e;
+  const auto huge64 = write("huge64.nrrd", header("uint64") + pack(std::vector<std::uint64_t>{0, 1, 1ull << 33, 7}));
+  EXPECT_NE(errorOf(huge64).find("beyond int16, uint16 and uint32"), std::string::npos) << errorOf(huge64);
   const auto i8 = write("i8.nrrd", "NRRD0004\ntype: signed char\ndimension: 3\nsizes: 2 1 1\nencoding: raw\n\n" +
                                        pack(std::vector<std::int8_t>{-128, 127}));
   const auto v8Held = loadVolumeFile(i8).step(0);
