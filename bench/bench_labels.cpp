@@ -14,7 +14,9 @@
 // scripts/bench.sh.) Rendering: both Phong-shaded along -z with a narrow
 // field of view, the RayCaster at its default sampling rate with its
 // empty-space skipping (as a user gets it) and without it, the crisp walk
-// with its own; also LabelRenderer smooth for reference. Rounds are interleaved; the best wall time of each case is
+// with its own; the crisp walk through two layers (heart-infarct: the
+// tissues and an infarct overlapping the myocardium); also LabelRenderer
+// smooth for reference. Rounds are interleaved; the best wall time of each case is
 // kept with its process CPU time. Surfaces: labelSurfaces() (no GL) with
 // the default smoothing (sigma 1 voxel) for the whole table, and for each
 // label alone; the ratio is against the most expensive single label.
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
   std::printf("GL: %s\n", context->description().c_str());
   const auto intensity = makePhantom(Phantom::Heart, volumeSize).step(0);
   const auto labels = makePhantom(Phantom::HeartLabels, volumeSize).step(0);
+  // The same tissues with an infarct in a second layer (overlapping segments).
+  const auto layered = makePhantom(Phantom::HeartInfarct, volumeSize).step(0);
   std::printf("volumes: heart %d^3 uint8 (intensity) and heart-labels %d^3 (%zu labels); image %dx%d\n", volumeSize,
               volumeSize, labels->labels()->labels().size(), imageSize.x, imageSize.y);
 
@@ -79,6 +83,9 @@ int main(int argc, char** argv) {
   Pipeline crisp(labels, std::make_unique<LabelRenderer>(), imageSize);
   crisp.set("camera", cam);
   crisp.set("surface", "crisp");
+  Pipeline crispLayers(layered, std::make_unique<LabelRenderer>(), imageSize);
+  crispLayers.set("camera", cam);
+  crispLayers.set("surface", "crisp");
   Pipeline smooth(labels, std::make_unique<LabelRenderer>(), imageSize);
   smooth.set("camera", cam);
   smooth.set("surface", "smooth");
@@ -90,6 +97,7 @@ int main(int argc, char** argv) {
   std::vector<Case> cases{{"RayCaster DVR phong", &dvr, {}},
                           {"LabelRenderer crisp phong", &crisp, {}},
                           {"RayCaster DVR phong, no skipping", &dvrEverySample, {}},
+                          {"LabelRenderer crisp, 2 layers", &crispLayers, {}},
                           {"LabelRenderer smooth phong", &smooth, {}}};
   for (Case& c : cases) c.pipeline->frame(ctx);  // programs built, volumes uploaded (not timed)
   for (int r = 0; r < rounds; ++r) {
