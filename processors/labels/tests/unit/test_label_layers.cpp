@@ -9,13 +9,13 @@
 
 #include <cstring>
 #include <map>
-#include <utility>
 
 #include "labels/label_slice_overlay/label_slice_overlay.h"
 #include "labels/label_statistics/label_statistics_table.h"
 #include "labels/label_styles.h"
 #include "labels/label_to_mesh/label_surfaces.h"
 #include "labels/tests/label_volumes.h"
+#include "labels/tests/mesh_topology.h"
 
 namespace voxflow::test {
 namespace {
@@ -29,21 +29,6 @@ std::uint64_t voxelsIn(const Volume& v, int layer) {
     for (int y = 0; y < d.y; ++y)
       for (int x = 0; x < d.x; ++x) n += v.valueAt(x, y, z, layer) == 1.0 ? 1 : 0;
   return n;
-}
-
-// Whether every edge of `part` is in exactly two of its triangles, and V - E + F.
-std::pair<bool, long> closedAndEuler(const MeshPart& part) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3)
-    for (int e = 0; e < 3; ++e) {
-      std::uint32_t a = part.indices[t + e], b = part.indices[t + (e + 1) % 3];
-      if (a > b) std::swap(a, b);
-      ++edges[{a, b}];
-    }
-  bool closed = true;
-  for (const auto& [edge, count] : edges) closed &= count == 2;
-  return {closed, static_cast<long>(part.positions.size()) - static_cast<long>(edges.size()) +
-                      static_cast<long>(part.triangleCount())};
 }
 
 std::string settingsError(const LabelTable& table, const std::string& settings) {
@@ -127,7 +112,8 @@ TEST(LabelLayers, EachLayersLabelGetsAClosedPartOfItsOwn) {
   EXPECT_EQ(surfaces[1].layer, 1);
   EXPECT_EQ(surfaces[1].part.name, "tumour");
   for (const LabelSurface& surface : surfaces)
-    EXPECT_EQ(closedAndEuler(surface.part), std::make_pair(true, 2L)) << surface.part.name;
+    EXPECT_TRUE(topologyOf(surface.part).everyEdgeInTwoFaces && topologyOf(surface.part).euler() == 2)
+        << surface.part.name;
   // The tumour's surface reaches x = 15.5 + 7 + 5 voxels, past the organ's 10:
   // made from its own layer, not from what the organ leaves of it.
   float reach = -1e9f;
@@ -213,7 +199,7 @@ TEST(LabelsBeyond16Bits, Uint32LabelsAreCountedMeshedAndOverlaidAsStored) {
   const auto surfaces = labelSurfaces(*v, present, 0.0f);
   ASSERT_EQ(surfaces.size(), 2u);
   EXPECT_EQ(surfaces[1].value, 4000000000u);
-  for (const LabelSurface& s : surfaces) EXPECT_EQ(closedAndEuler(s.part).first, true) << s.value;
+  for (const LabelSurface& s : surfaces) EXPECT_TRUE(topologyOf(s.part).everyEdgeInTwoFaces) << s.value;
   SliceSettings slice;
   slice.slice = 11;
   const Image out = overlayLabels(*v, LabelStyles(present, LabelSettings{}, "x"), slice, {1.0f, 0, 0.15f}, nullptr,

@@ -16,6 +16,7 @@
 #include "labels/label_to_mesh/label_surfaces.h"
 #include "labels/label_to_mesh/label_to_mesh.h"
 #include "labels/tests/label_volumes.h"
+#include "labels/tests/mesh_topology.h"
 #include "temp_dir_test.h"
 #include "voxflow/graph/evaluator.h"
 #include "voxflow/graph/network.h"
@@ -23,28 +24,6 @@
 
 namespace voxflow::test {
 namespace {
-
-struct Topology {
-  std::size_t vertices = 0, edges = 0, faces = 0;
-  bool everyEdgeInTwoFaces = true;
-  long euler() const { return static_cast<long>(vertices) - static_cast<long>(edges) + static_cast<long>(faces); }
-};
-
-Topology topologyOf(const MeshPart& part) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3)
-    for (int e = 0; e < 3; ++e) {
-      std::uint32_t a = part.indices[t + e], b = part.indices[t + (e + 1) % 3];
-      if (a > b) std::swap(a, b);
-      ++edges[{a, b}];
-    }
-  Topology topo;
-  topo.vertices = part.positions.size();
-  topo.edges = edges.size();
-  topo.faces = part.triangleCount();
-  for (const auto& [edge, count] : edges) topo.everyEdgeInTwoFaces &= count == 2;
-  return topo;
-}
 
 // The signed volume enclosed (divergence theorem): positive for outward-wound triangles.
 double enclosedVolume(const MeshPart& part) {
