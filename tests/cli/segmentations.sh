@@ -92,6 +92,7 @@ j = json.load(open(sys.argv[1]))
 assert j["layers"] == 2 and j["layer"] == "layers" and j["dimensions"] == [4, 3, 2] and j["channels"] == 2, j
 labels = [(l["value"], l["name"], l["layer"]) for l in j["labels"]]
 assert labels == [(1, "liver", 0), (2, "tumour", 1)], labels
+assert j["overlap"] == "voxel (2, 0, 0) is set in layers 0 and 1", j.get("overlap")
 print("ok: both layers of an overlapping segmentation, each segment in its layer")
 PY
 expect 0 "info --series 1 reads the second layer" -- "$VOXFLOW" info --series 1 "$TMP/overlap.seg.nrrd"

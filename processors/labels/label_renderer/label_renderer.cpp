@@ -25,10 +25,12 @@ constexpr int kStylesPerRow = 256;
 constexpr int kBrick = 8;
 // The layers one picture draws: the components of one texture.
 constexpr int kMaxLayers = 4;
+// The style texture's rows at most: the texture height every GL 4.5 driver
+// has (GL_MAX_TEXTURE_SIZE is at least 16384).
+constexpr int kMaxStyleRows = 16384;
 // The largest label value drawn: a uint32 value reaches the shader as a
-// float, value / (2^32 - 1), exact to the integer below 2^22; and the
-// style texture's 256 values a row reach 2^22 at 16384 rows, the texture
-// height every GL 4.5 driver has.
+// float, value / (2^32 - 1), exact to the integer below 2^22; and one
+// layer's 256 values a row reach 2^22 at kMaxStyleRows.
 constexpr std::uint32_t kLargestDrawnValue = (1u << 22) - 1;
 
 template <class T>
@@ -193,6 +195,12 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
   const int layers = volume->channels();
   rowsPerLayer_ = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
   const int rows = rowsPerLayer_ * layers;
+  if (rows > kMaxStyleRows)
+    throw std::runtime_error("LabelRenderer: " + std::to_string(layers) + " layers of label values up to " +
+                             std::to_string(styles_.maxValue()) + " need " + std::to_string(rows) +
+                             " rows of colours, more than the " + std::to_string(kMaxStyleRows) +
+                             " a texture holds; draw fewer layers (VolumeSource 'dicom_series' reads one), or use "
+                             "LabelToMesh");
   const std::size_t perLayer = static_cast<std::size_t>(rowsPerLayer_) * kStylesPerRow;
   std::vector<glm::vec4> texels(static_cast<std::size_t>(rows) * kStylesPerRow, glm::vec4(0.0f));
   for (const LabelStyle& s : styles_.styles())

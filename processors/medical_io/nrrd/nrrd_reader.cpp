@@ -114,7 +114,8 @@ struct Loaded {
   Parsed parsed;
   VolumeSequence sequence;
   VoxelType type;
-  std::string layerMode;  // a segmentation's: "single", "merged" or "layer N"
+  std::string layerMode;  // a segmentation's: "single", "merged", "layers" or "layer N"
+  std::string overlap;    // read as "layers" because of an overlap: where
 };
 
 Loaded load(const fs::path& path, const VolumeReadOptions& options) {
@@ -150,6 +151,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   // when the layers do not overlap (nor share a value) at any step; else
   // every layer at once, one per channel (segment_layers.h).
   std::string mode = "single";
+  std::string overlap;
   int channels = p.segmentation ? 1 : l.firstAxis;
   if (p.segmentation && p.layers > 1) {
     if (layer >= 0) {
@@ -157,7 +159,6 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
       mode = "layer " + std::to_string(layer);
     } else {
       std::vector<std::vector<std::byte>> one;
-      std::string overlap;
       for (std::size_t t = 0; t < parts.size() && !valuesShared; ++t) {
         auto m = merged(parts[t], p.layers, type, l.dims, &overlap);
         if (!m) break;
@@ -203,7 +204,7 @@ Loaded load(const fs::path& path, const VolumeReadOptions& options) {
   options.report(1.0f, "read " + path.filename().string());
   VolumeSequence sequence = VolumeSequence::withSharedDataRange(steps, std::move(times));
   if (part) options.part->agreeOnRange(steps);
-  return {std::move(p), std::move(sequence), type, mode};
+  return {std::move(p), std::move(sequence), type, mode, overlap};
 }
 
 }  // namespace
@@ -269,6 +270,7 @@ nlohmann::json NrrdReader::describe(const fs::path& path, const VolumeReadOption
     j["layers"] = p.layers;
     if (loaded) j["layer"] = loaded->layerMode;
     else j["layer"] = p.layers == 1 ? std::string("single") : "layer " + options.series;
+    if (loaded && !loaded->overlap.empty()) j["overlap"] = loaded->overlap;
   }
   return j;
 }
