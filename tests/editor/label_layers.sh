@@ -28,32 +28,7 @@ OVERLAY_VIEW="--region 808 0 1200 400"  # its third
 count() { "$COMPARE" --count "$1" $INFARCT $2; }
 
 source "$(dirname "$0")/x_input.sh"
-start_x_server
-(cd "$TMP" && exec "$EDITOR" "$WS" --ui-map "$MAP") >"$TMP/log" 2>&1 &
-editor_pid=$!
-WIN=$(window)
-wait_for "'crisp' in m['nodes'] and m['status'].get('canvas') == 'ready' and 'canvas-export:canvas' in m['targets']" 120 ||
-  { tail "$TMP/log"; finish; }
-
-export_canvas before.png
-check "the canvas was exported before the change" test -s "$TMP/before.png"
-
-read -r x y <<<"$(point nodes crisp)"
-click "$x" "$y"
-box="label-visible:crisp.label_settings:1@1"
-wait_for "m['selected'] == 'crisp' and '$box' in m['targets'] and 'label-visible:crisp.label_settings:1' in m['targets']" &&
-  { read -r x y <<<"$(steady "$box")"; click "$x" "$y"; }
-wait_for "m['dirty']"
-sleep 0.5
-wait_for "m['status'].get('crisp') == 'ready' and m['status'].get('canvas') == 'ready'" 120
-export_canvas after.png
-check "the canvas was exported after the change" test -s "$TMP/after.png"
-keys ctrl+s
-wait_for "not m['dirty']"
-keys ctrl+q
-for _ in $(seq 50); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
-check "Ctrl+Q quit the saved workspace" bash -c "! kill -0 $editor_pid 2>/dev/null"
-editor_pid=""
+untick_label_and_save "$WS" crisp label-visible:crisp.label_settings:1@1 label-visible:crisp.label_settings:1
 
 check "the saved workspace hides the infarct by its layer in the renderer, legend and mesh, and changes nothing else" python3 -c '
 import json, sys

@@ -108,3 +108,34 @@ export_canvas() {
   for _ in $(seq 600); do [ -s "$TMP/canvas.png" ] && break; sleep 0.1; done  # a loaded machine renders slowly
   cp "$TMP/canvas.png" "$TMP/$1" 2>/dev/null
 }
+
+# untick_label_and_save WS NODE BOX READY: opens WS in the editor, exports
+# the canvas as before.png, selects NODE with a click, clicks the label row
+# target BOX once the panel lists it and READY (a further target that must be
+# listed), waits for the new picture, exports it as after.png, saves with
+# Ctrl+S and quits with Ctrl+Q (the label panel tests' session).
+untick_label_and_save() {
+  start_x_server
+  (cd "$TMP" && exec "$EDITOR" "$1" --ui-map "$MAP") >"$TMP/log" 2>&1 &
+  editor_pid=$!
+  WIN=$(window)
+  wait_for "'$2' in m['nodes'] and m['status'].get('canvas') == 'ready' and 'canvas-export:canvas' in m['targets']" 120 ||
+    { tail "$TMP/log"; finish; }
+  export_canvas before.png
+  check "the canvas was exported before the change" test -s "$TMP/before.png"
+  read -r x y <<<"$(point nodes "$2")"
+  click "$x" "$y"
+  wait_for "m['selected'] == '$2' and '$3' in m['targets'] and '$4' in m['targets']" &&
+    { read -r x y <<<"$(steady "$3")"; click "$x" "$y"; }
+  wait_for "m['dirty']"
+  sleep 0.5
+  wait_for "m['status'].get('$2') == 'ready' and m['status'].get('canvas') == 'ready'" 120
+  export_canvas after.png
+  check "the canvas was exported after the change" test -s "$TMP/after.png"
+  keys ctrl+s
+  wait_for "not m['dirty']"
+  keys ctrl+q
+  for _ in $(seq 50); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
+  check "Ctrl+Q quit the saved workspace" bash -c "! kill -0 $editor_pid 2>/dev/null"
+  editor_pid=""
+}
