@@ -177,12 +177,8 @@ double Volume::valueAt(int x, int y, int z, int channel) const {
 void Volume::setLabels(std::shared_ptr<const LabelTable> table) {
   if (table) {
     if (type_ == VoxelType::Float32) throw std::invalid_argument("Volume: a label map holds integers, not float32");
-    const double largest = type_ == VoxelType::UInt8    ? 255.0
-                           : type_ == VoxelType::UInt16 ? 65535.0
-                           : type_ == VoxelType::UInt32 ? 4294967295.0
-                                                        : 32767.0;
     for (const Label& l : table->labels()) {
-      if (l.value > largest) {
+      if (l.value > largestWholeValue(type_)) {
         throw std::invalid_argument("Volume: label " + std::to_string(l.value) + " ('" + l.name + "') does not fit " +
                                     std::string(voxelTypeName(type_)));
       }

@@ -23,8 +23,9 @@ GLenum uploadType(VoxelType type) {
   return GL_UNSIGNED_BYTE;
 }
 
-// The divisor k of s = v / k for each format (see the header).
-double sampleDivisor(VoxelType type) {
+}  // namespace
+
+double VolumeTextures::sampleDivisor(VoxelType type) {
   switch (type) {
     case VoxelType::UInt8: return 255.0;
     case VoxelType::Int16: return 32767.0;
@@ -34,8 +35,6 @@ double sampleDivisor(VoxelType type) {
   }
   return 1.0;
 }
-
-}  // namespace
 
 GLenum VolumeTextures::internalFormat(VoxelType type) {
   switch (type) {
@@ -57,7 +56,7 @@ ValueMapping mappingOf(glm::dvec2 range, VoxelType type) {
   // v = s * k, normalised n = (v - min) / (max - min) = s * k/(max-min) - min/(max-min).
   const double width = range.y - range.x;
   if (!(width > 0.0)) return {0.0f, 0.0f};  // constant volume: 0, as normalizedAt
-  const double k = sampleDivisor(type);
+  const double k = VolumeTextures::sampleDivisor(type);
   return {static_cast<float>(k / width), static_cast<float>(-range.x / width)};
 }
 

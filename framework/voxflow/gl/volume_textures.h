@@ -118,6 +118,10 @@ class VolumeTextures {
 
   // Maps the texture's sampled value to `volume`'s normalised value.
   static ValueMapping valueMapping(const Volume& volume);
+  // The factor from a sampled texel of `type` to the stored value: the
+  // integer types are normalised on upload (uint8 v/255, int16 v/32767,
+  // uint16 v/65535, uint32 v/(2^32 - 1)); float32 is as stored (1).
+  static double sampleDivisor(VoxelType type);
   static GLenum internalFormat(VoxelType type);
   // Maps getChannels()' sampled components to each channel's normalised
   // value: channelRange(c) to [0,1] (a constant channel: 0).

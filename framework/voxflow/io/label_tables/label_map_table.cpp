@@ -3,13 +3,9 @@
 namespace voxflow {
 
 LabelTable labelMapTable(const std::vector<std::uint32_t>& present, const LabelTable& named, VoxelType type) {
-  const std::uint32_t largest = type == VoxelType::UInt8    ? 255u
-                                : type == VoxelType::Int16  ? 32767u
-                                : type == VoxelType::UInt32 ? 4294967295u
-                                                            : 65535u;
   std::vector<Label> labels;
   for (const Label& l : named.labels())
-    if (l.value <= largest) labels.push_back(l);
+    if (l.value <= largestWholeValue(type)) labels.push_back(l);
   const LabelTable covered = LabelTable::covering(present, named);
   for (const Label& l : covered.labels())
     if (!named.find(l.value)) labels.push_back(l);
