@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "labels/label_voxels.h"
 #include "volume/ray_setup.h"
 #include "volume/raycaster/raycaster.h"
 #include "voxflow/gl/shader_file.h"
@@ -33,54 +34,20 @@ constexpr int kMaxStyleRows = 16384;
 // layer's 256 values a row reach 2^22 at kMaxStyleRows.
 constexpr std::uint32_t kLargestDrawnValue = (1u << 22) - 1;
 
-template <class T>
-void markDrawnBricks(const Volume& volume, const std::vector<std::vector<bool>>& drawn,
-                     std::vector<std::uint8_t>& bricks, glm::ivec3 nb) {
-  const glm::ivec3 n = volume.dimensions();
-  const int layers = volume.channels();
-  const T* v = reinterpret_cast<const T*>(volume.bytes().data());
-  for (int z = 0; z < n.z; ++z)
-    for (int y = 0; y < n.y; ++y) {
-      const std::size_t row = (static_cast<std::size_t>(z) * n.y + y) * n.x;
-      const std::size_t brickRow = (static_cast<std::size_t>(z / kBrick) * nb.y + y / kBrick) * nb.x;
-      for (int x = 0; x < n.x; ++x)
-        for (int l = 0; l < layers; ++l) {
-          const std::vector<bool>& drawnHere = drawn[static_cast<std::size_t>(l)];
-          const long value = static_cast<long>(v[(row + x) * static_cast<std::size_t>(layers) + l]);
-          if (value >= 0 && value < static_cast<long>(drawnHere.size()) && drawnHere[static_cast<std::size_t>(value)])
-            bricks[brickRow + x / kBrick] = 255;
-        }
-    }
-}
-
 // Per brick of kBrick^3 voxels: 255 where a voxel of it has a label that is
 // drawn (`drawn`, indexed by layer, then value), else 0. The crisp walk
 // leaps over the bricks of 0: they add nothing to any ray.
 std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<std::vector<bool>>& drawn,
                                       glm::ivec3 nb) {
   std::vector<std::uint8_t> bricks(static_cast<std::size_t>(nb.x) * nb.y * nb.z, 0);
-  switch (volume.voxelType()) {
-    case VoxelType::UInt8: markDrawnBricks<std::uint8_t>(volume, drawn, bricks, nb); break;
-    case VoxelType::UInt16: markDrawnBricks<std::uint16_t>(volume, drawn, bricks, nb); break;
-    case VoxelType::Int16: markDrawnBricks<std::int16_t>(volume, drawn, bricks, nb); break;
-    case VoxelType::UInt32: markDrawnBricks<std::uint32_t>(volume, drawn, bricks, nb); break;
-    case VoxelType::Float32: throw std::runtime_error("a float volume cannot be a label map");
+  for (int layer = 0; layer < volume.channels(); ++layer) {
+    const std::vector<bool>& drawnHere = drawn[static_cast<std::size_t>(layer)];
+    forEachLabelVoxel(volume, layer, [&](int x, int y, int z, std::uint32_t value) {
+      if (value < drawnHere.size() && drawnHere[value])
+        bricks[(static_cast<std::size_t>(z / kBrick) * nb.y + y / kBrick) * nb.x + x / kBrick] = 255;
+    });
   }
   return bricks;
-}
-
-// The factor from the label texture's sampled value to the stored value
-// (gl/volume_textures.h: uint8 s = v/255, uint16 v/65535, int16 v/32767,
-// uint32 v/4294967295, exact to the value below kLargestDrawnValue).
-float rawToLabel(VoxelType type) {
-  switch (type) {
-    case VoxelType::UInt8: return 255.0f;
-    case VoxelType::UInt16: return 65535.0f;
-    case VoxelType::Int16: return 32767.0f;
-    case VoxelType::UInt32: return 4294967295.0f;
-    case VoxelType::Float32: break;
-  }
-  throw std::runtime_error("a float volume cannot be a label map");
 }
 
 // Per voxel, the share of its 3x3x3 neighbourhood (Gaussian weights, sigma
@@ -88,11 +55,7 @@ float rawToLabel(VoxelType type) {
 // label, as bytes: the smooth surface's occupancies (label_renderer.frag).
 std::vector<std::uint8_t> ownLabelConfidence(const Volume& volume) {
   const glm::ivec3 n = volume.dimensions();
-  std::vector<std::uint32_t> labels(volume.voxelCount());
-  std::size_t i = 0;
-  for (int z = 0; z < n.z; ++z)
-    for (int y = 0; y < n.y; ++y)
-      for (int x = 0; x < n.x; ++x) labels[i++] = static_cast<std::uint32_t>(volume.valueAt(x, y, z));
+  const std::vector<std::uint32_t> labels = labelValuesOfLayer(volume, 0);  // smooth: one layer
   float weights[27];
   float total = 0.0f;
   for (int k = 0; k < 27; ++k) {
@@ -100,7 +63,7 @@ std::vector<std::uint8_t> ownLabelConfidence(const Volume& volume) {
     total += weights[k] = std::exp(-0.5f * static_cast<float>(dx * dx + dy * dy + dz * dz));
   }
   std::vector<std::uint8_t> out(labels.size());
-  i = 0;
+  std::size_t i = 0;
   for (int z = 0; z < n.z; ++z)
     for (int y = 0; y < n.y; ++y)
       for (int x = 0; x < n.x; ++x, ++i) {
@@ -241,7 +204,8 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   if (!volume->isLabelMap())
     throw std::runtime_error(
         "LabelRenderer: the volume is not a label map (no label table); use a RayCaster for intensities");
-  const float toLabel = rawToLabel(volume->voxelType());
+  // Texture value -> label value (a label map holds integers, Volume::setLabels).
+  const auto toLabel = static_cast<float>(gl::VolumeTextures::sampleDivisor(volume->voxelType()));
   const int layers = volume->channels();
   if (layers > kMaxLayers)
     throw std::runtime_error("LabelRenderer: the label map has " + std::to_string(layers) +

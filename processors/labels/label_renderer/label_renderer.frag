@@ -15,7 +15,7 @@ layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outDepth;
 
 uniform sampler3D labels;    // the label map's own texture (nearest), layer l in component l
-uniform float rawToLabel;    // texture value -> label value (255, 65535, 32767)
+uniform float rawToLabel;    // texture value -> label value (VolumeTextures::sampleDivisor)
 // Value v of layer l at (v % 256, l * rowsPerLayer + v / 256): rgb colour,
 // a opacity (0: not drawn).
 uniform sampler2D styles;

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
+
+#include "labels/label_voxels.h"
 
 namespace voxflow {
 namespace {
@@ -54,42 +57,21 @@ LabelStatisticsTable measureLabels(const Volume& volume, const LabelTable& label
     row.voxelMax = glm::ivec3(std::numeric_limits<int>::min());
     table.rows.push_back(row);
   }
-  const std::byte* bytes = volume.bytes().data();
-  const VoxelType type = volume.voxelType();
   for (int layer = 0; layer < layers; ++layer) {
     const auto& rows = rowOf[static_cast<std::size_t>(layer)];
-    std::size_t i = static_cast<std::size_t>(layer);
-    std::int64_t lastValue = -1;
+    std::optional<std::uint32_t> lastValue;
     LabelMeasurement* last = nullptr;
-    for (int z = 0; z < dims.z; ++z)
-      for (int y = 0; y < dims.y; ++y)
-        for (int x = 0; x < dims.x; ++x, i += static_cast<std::size_t>(layers)) {
-          std::int64_t v = 0;
-          if (type == VoxelType::UInt8) {
-            v = static_cast<std::uint8_t>(bytes[i]);
-          } else if (type == VoxelType::UInt16) {
-            std::uint16_t u;
-            std::memcpy(&u, bytes + 2 * i, 2);
-            v = u;
-          } else if (type == VoxelType::UInt32) {
-            std::uint32_t u;
-            std::memcpy(&u, bytes + 4 * i, 4);
-            v = u;
-          } else {
-            std::int16_t s;
-            std::memcpy(&s, bytes + 2 * i, 2);
-            v = s;
-          }
-          if (v != lastValue) {  // one look-up per run of a label
-            lastValue = v;
-            auto it = v >= 0 ? rows.find(static_cast<std::uint32_t>(v)) : rows.end();
-            last = it == rows.end() ? nullptr : &table.rows[it->second];
-          }
-          if (!last) continue;
-          ++last->voxels;
-          last->voxelMin = glm::min(last->voxelMin, glm::ivec3(x, y, z));
-          last->voxelMax = glm::max(last->voxelMax, glm::ivec3(x, y, z));
-        }
+    forEachLabelVoxel(volume, layer, [&](int x, int y, int z, std::uint32_t v) {
+      if (v != lastValue) {  // one look-up per run of a label
+        lastValue = v;
+        auto it = rows.find(v);
+        last = it == rows.end() ? nullptr : &table.rows[it->second];
+      }
+      if (!last) return;
+      ++last->voxels;
+      last->voxelMin = glm::min(last->voxelMin, glm::ivec3(x, y, z));
+      last->voxelMax = glm::max(last->voxelMax, glm::ivec3(x, y, z));
+    });
   }
   for (LabelMeasurement& row : table.rows) {
     row.volumeMm3 = static_cast<double>(row.voxels) * table.voxelVolumeMm3;

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "geometry/iso_surface_extractor/surface_nets.h"
+#include "labels/label_voxels.h"
 
 namespace voxflow {
 namespace {
@@ -23,41 +24,6 @@ struct Box {
     hi = glm::max(hi, p);
   }
 };
-
-// The values stored in `layer` (a channel) as unsigned integers, x fastest
-// (label maps are uint8, uint16, uint32 or non-negative int16).
-std::vector<std::uint32_t> labelValues(const Volume& volume, int layer) {
-  const std::size_t n = volume.voxelCount();
-  const std::size_t stride = static_cast<std::size_t>(volume.channels());
-  std::vector<std::uint32_t> out(n);
-  const std::byte* bytes = volume.bytes().data();
-  switch (volume.voxelType()) {
-    case VoxelType::UInt8:
-      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint8_t>(bytes[i * stride + layer]);
-      break;
-    case VoxelType::UInt16:
-      for (std::size_t i = 0; i < n; ++i) {
-        std::uint16_t v;
-        std::memcpy(&v, bytes + 2 * (i * stride + layer), 2);
-        out[i] = v;
-      }
-      break;
-    case VoxelType::Int16:
-      for (std::size_t i = 0; i < n; ++i) {
-        std::int16_t v;
-        std::memcpy(&v, bytes + 2 * (i * stride + layer), 2);
-        // A negative value is no label (LabelTable values are unsigned).
-        out[i] = v < 0 ? std::numeric_limits<std::uint32_t>::max() : static_cast<std::uint32_t>(v);
-      }
-      break;
-    case VoxelType::UInt32:
-      for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[i], bytes + 4 * (i * stride + layer), 4);
-      break;
-    case VoxelType::Float32:
-      throw std::invalid_argument("labelSurfaces: a float volume is no label map");
-  }
-  return out;
-}
 
 std::vector<float> gaussianKernel(float sigma) {
   const int radius = static_cast<int>(std::ceil(3.0f * sigma));
@@ -109,7 +75,7 @@ std::vector<LabelSurface> labelSurfaces(const Volume& volume, const LabelTable& 
   // Layer by layer (one in most label maps; overlapping segments lie in
   // layers of their own, label_table.h).
   for (int layer = 0; layer < volume.channels(); ++layer) {
-    const std::vector<std::uint32_t> values = labelValues(volume, layer);
+    const std::vector<std::uint32_t> values = labelValuesOfLayer(volume, layer);
 
     // The one pass: every label's bounding box.
     std::map<std::uint32_t, Box> boxes;
