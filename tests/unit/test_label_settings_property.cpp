@@ -142,6 +142,20 @@ TEST(LabelSettingsProperty, UnknownKeysAreRefused) {
   EXPECT_EQ(p.describe()["keys"], json({"label", "layer", "visible", "opacity", "highlight", "color"}));
 }
 
+TEST(LabelSettingsProperty, ALayerPicksAValueOfALabelMapOfSeveralLayers) {
+  LabelSettingsProperty p("label_settings", "Label settings");
+  const json list = json::parse(R"([{"label": 1, "layer": 1, "visible": false}, {"label": 1, "opacity": 0.5}])");
+  ASSERT_FALSE(p.fromJson(list).has_value());
+  EXPECT_EQ(p.toJson(), list);  // the same value in two layers is two labels, not one named twice
+  Label tumour;
+  tumour.value = 1;
+  tumour.layer = 1;
+  EXPECT_FALSE(p.get().find(tumour)->visible.value_or(true));
+  EXPECT_EQ(refusal(json::parse(R"([{"label": 1, "layer": 8}])")),
+            "entry 0 (label 1): \"layer\" must be a layer number from 0 to 7, got 8");
+  EXPECT_THAT(refusal(json::parse(R"([{"label": 1, "layer": "one"}])")), HasSubstr("\"layer\" must be a layer number"));
+}
+
 TEST(LabelSettingsProperty, ColoursAlsoAsHexAndOpaqueRgba) {
   LabelSettingsProperty p("label_settings", "Label settings");
   ASSERT_FALSE(p.fromJson(json::parse(R"([{"label": 1, "color": "#ff8000"}, {"label": 2, "color": [0, 1, 0, 1]}])")));

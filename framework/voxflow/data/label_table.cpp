@@ -39,8 +39,6 @@ const Label* LabelTable::find(std::uint32_t value, int layer) const {
   return it != labels_.end() && it->value == value && it->layer == layer ? &*it : nullptr;
 }
 
-int LabelTable::layers() const { return labels_.empty() ? 1 : labels_.back().layer + 1; }
-
 LabelTable LabelTable::covering(const std::vector<std::uint32_t>& values, const LabelTable& named) {
   return covering(std::vector<std::vector<std::uint32_t>>{values}, named);
 }

@@ -54,8 +54,6 @@ class LabelTable {
   std::size_t size() const { return labels_.size(); }
   // The label of `value` in `layer`, or nullptr where the table does not name it.
   const Label* find(std::uint32_t value, int layer = 0) const;
-  // 1 + the highest layer a label is in (1 for an empty table).
-  int layers() const;
 
   // A table naming every value in `values` (sorted or not, repeats ignored):
   // the entries of `named` where it has one, otherwise "Label N" in

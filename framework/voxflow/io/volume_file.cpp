@@ -35,8 +35,8 @@ nlohmann::json presentLabels(const VolumeSequence& seq) {
   for (std::size_t i = 0; i < seq.size(); ++i) {
     for (int layer = 0; layer < layers; ++layer) {
       const auto present = seq.step(i)->distinctValues(layer);
-      values[static_cast<std::size_t>(layer)].insert(values[static_cast<std::size_t>(layer)].end(), present.begin(),
-                                                     present.end());
+      std::vector<std::uint32_t>& into = values[static_cast<std::size_t>(layer)];
+      into.insert(into.end(), present.begin(), present.end());
     }
   }
   const LabelTable table = LabelTable::covering(values, *seq.step(0)->labels());

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "voxflow/data/volume.h"
 #include "voxflow/io/json_parse.h"
 #include "voxflow/properties/color_property.h"
 #include "voxflow/properties/json_number.h"
@@ -33,6 +34,15 @@ std::optional<std::string> parseUnit(const nlohmann::json& j, const char* key, f
   if (!j.is_number()) return std::string("\"") + key + "\" must be a number in 0..1, got " + jsonText(j);
   if (numberFromJson<float>(j, out, 0.0f, 1.0f))
     return std::string("\"") + key + "\" must lie in 0..1, got " + jsonText(j);
+  return std::nullopt;
+}
+
+std::optional<std::string> parseLayer(const nlohmann::json& j, std::optional<int>& out) {
+  int layer = 0;
+  if (!j.is_number() || numberFromJson<int>(j, layer, 0, Volume::kMaxChannels - 1))
+    return "\"layer\" must be a layer number from 0 to " + std::to_string(Volume::kMaxChannels - 1) + ", got " +
+           jsonText(j);
+  out = layer;
   return std::nullopt;
 }
 
@@ -74,16 +84,8 @@ std::optional<std::string> parseEntry(const nlohmann::json& entry, LabelOverride
   for (const auto& [name, value] : entry.items()) {
     std::optional<std::string> err;
     if (name == "label") continue;
-    if (name == "layer") {
-      int layer = 0;
-      if (!value.is_number() || numberFromJson<int>(value, layer, 0, 7))
-        err = "\"layer\" must be a layer number from 0 to 7, got " + jsonText(value);
-      else
-        out.layer = layer;
-      if (err) return err;
-      continue;
-    }
-    if (name == "visible") err = parseBool(value, "visible", out.visible);
+    if (name == "layer") err = parseLayer(value, out.layer);
+    else if (name == "visible") err = parseBool(value, "visible", out.visible);
     else if (name == "highlight") err = parseBool(value, "highlight", out.highlight);
     else if (name == "opacity") {
       float o = 1.0f;

@@ -46,7 +46,7 @@ TEST(LabelLayers, ALabelIsKnownByItsLayerAndValue) {
   ASSERT_EQ(present.size(), 2u);
   EXPECT_EQ(present.find(1, 0)->name, "organ");
   EXPECT_EQ(present.find(1, 1)->name, "tumour");
-  EXPECT_EQ(present.layers(), 2);
+  EXPECT_EQ(present.labels().back().layer + 1, 2);  // sorted by layer: the last is in the highest
 
   const LabelStyles styles(present, labelSettings(R"([{"label": 1, "layer": 1, "opacity": 0.5},
                                                       {"label": "organ", "visible": false}])"),
