@@ -77,8 +77,11 @@ VolumeSequence makeHeartLabels(int size, const HeartGeometry& g) {
 std::shared_ptr<const LabelTable> heartInfarctLabelTable() {
   static const auto table = [] {
     std::vector<Label> labels = heartLabelTable()->labels();
-    Label infarct = tissue(HeartTissue::Body, "infarct", {0.98f, 0.85f, 0.1f});  // value 1, in layer 1
+    Label infarct;
+    infarct.value = 1;  // the first segment of its layer, as Slicer numbers them
     infarct.layer = 1;
+    infarct.name = "infarct";
+    infarct.color = {0.98f, 0.85f, 0.1f, 1.0f};
     labels.push_back(infarct);
     return std::make_shared<const LabelTable>(std::move(labels));
   }();
@@ -92,23 +95,23 @@ VolumeSequence makeHeartInfarctLabels(int size, const HeartGeometry& g) {
   for (std::size_t t = 0; t < tissues.size(); ++t) {
     const Volume& one = *tissues.step(t);
     const Ellipsoid outer = g.leftVentricleOuter(static_cast<int>(t));
-    std::vector<std::byte> infarct = phantom_raster::blankGrid(size);
-    label(phantom_raster::cells(infarct), size, outer, HeartTissue::Body);  // 1 inside the ventricle's outer wall
-    // Two interleaved layers: tissue, then infarct where the tissue is the
-    // ventricle's myocardium in its lateral wall.
+    // Two interleaved layers: tissue, then the infarct where the tissue is
+    // the left ventricle's myocardium in its lateral wall (voxel centres as
+    // the tissues are painted, phantom_raster::forEachVoxelNear).
     const std::uint8_t* tissue = reinterpret_cast<const std::uint8_t*>(one.bytes().data());
-    const std::uint8_t* in = phantom_raster::cells(infarct);
+    const float inv = 1.0f / static_cast<float>(size);
     std::vector<std::byte> voxels(2 * one.voxelCount());
     std::size_t i = 0;
     for (int z = 0; z < size; ++z)
       for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x, ++i) {
-          const glm::vec3 p((x + 0.5f) / size, (y + 0.5f) / size, (z + 0.5f) / size);
+          const glm::vec3 p((x + 0.5f) * inv, (y + 0.5f) * inv, (z + 0.5f) * inv);
           const glm::vec3 q = p - outer.centre;
-          const bool lateral = q.x > 0.45f * outer.radii.x && std::abs(q.y) < 0.6f * outer.radii.y;
-          const bool myocardium = tissue[i] == static_cast<std::uint8_t>(HeartTissue::Myocardium);
+          const bool infarct = tissue[i] == static_cast<std::uint8_t>(HeartTissue::Myocardium) &&
+                               outer.signedDistance(p) < 0.0f && q.x > 0.45f * outer.radii.x &&
+                               std::abs(q.y) < 0.6f * outer.radii.y;
           voxels[2 * i] = static_cast<std::byte>(tissue[i]);
-          voxels[2 * i + 1] = static_cast<std::byte>(in[i] && lateral && myocardium ? 1 : 0);
+          voxels[2 * i + 1] = static_cast<std::byte>(infarct ? 1 : 0);
         }
     auto volume = std::make_shared<Volume>(one.dimensions(), VoxelType::UInt8, 2, std::move(voxels), one.spacing());
     volume->setModelToWorld(one.modelToWorld());
