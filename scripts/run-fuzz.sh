@@ -14,4 +14,17 @@ CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo 
 ninja -C build-fuzz fuzz_targets
 # fuzz.dicom runs with the others: its findings are fixed, and the minutes of
 # fuzzing after the last fix found nothing new (fuzz/findings/README.md).
-cd build-fuzz && ctest -L fuzz --output-on-failure
+cd build-fuzz/fuzz
+if ! ctest -L fuzz --output-on-failure; then
+  # Each failing target's sanitizer report and its findings, last, so that a
+  # CI log (which keeps only its start and end) shows them.
+  for found in findings-*/*; do
+    [ -f "$found" ] || continue
+    name=${found%%/*}; name=${name#findings-}
+    echo "=== fuzz.$name: the report ==="
+    grep -n -m1 -A40 -E '^==[0-9]+==|ERROR: libFuzzer|runtime error' "log-$name.txt" || tail -n 40 "log-$name.txt"
+    echo "=== fuzz.$name finding $(basename "$found") ($(stat -c %s "$found") bytes); replay: base64 -d > input && build-fuzz/bin/fuzz_$name input"
+    base64 -w 0 "$found"; echo
+  done
+  exit 1
+fi

@@ -173,6 +173,16 @@ class Prescan {
   // The items of a sequence (or the fragments of encapsulated pixel data)
   // whose value starts at `pos`.
   std::optional<std::string> items(std::uint64_t& pos, const Header& sq, int depth, bool fragments);
+  // A sequence or item delimiter must have length 0 (PS3.5 7.5); GDCM reads
+  // any other length as a value and allocates it (4 GB from a flipped bit).
+  std::optional<std::string> emptyDelimiter(std::uint64_t pos, const Header& d) const {
+    if (d.length == 0) return std::nullopt;
+    return fail("the delimiter " + d.tag() + " at byte " + std::to_string(pos) + " claims " + std::to_string(d.length) +
+                " bytes where it must have none; the file is damaged");
+  }
+  // The items of a UN element of undefined length, in implicit VR little
+  // endian (see value()).
+  std::optional<std::string> implicitItems(std::uint64_t& pos, const Header& un, int depth);
   // One element of the data set, its header already read; moves `pos` past it.
   std::optional<std::string> value(std::uint64_t& pos, const Header& h, int depth);
 
@@ -180,7 +190,6 @@ class Prescan {
   Walker w_;
   bool explicitVr_ = true, big_ = false;
   std::string transferSyntax_;
-  bool stopped_ = false;  // at a value the walk cannot follow (see value()): the rest is GDCM's
   std::optional<DicomPixelDataSpan> pixelData_;
 };
 
@@ -224,19 +233,31 @@ std::optional<std::string> Prescan::header(std::uint64_t pos, Header& h) {
   return std::nullopt;
 }
 
+std::optional<std::string> Prescan::implicitItems(std::uint64_t& pos, const Header& un, int depth) {
+  const bool wasExplicit = explicitVr_, wasBig = big_;
+  explicitVr_ = false;
+  big_ = false;
+  pos += un.size;
+  std::optional<std::string> problem = items(pos, un, depth, false);
+  explicitVr_ = wasExplicit;
+  big_ = wasBig;
+  if (!problem) return std::nullopt;
+  return *problem + " (inside " + un.tag() + ", UN of undefined length, whose items must be implicit VR little endian: PS3.5 6.2.2)";
+}
+
 std::optional<std::string> Prescan::value(std::uint64_t& pos, const Header& h, int depth) {
   const std::uint64_t start = pos + h.size;
   if (h.length == kUndefined) {
     const bool pixelData = h.group == 0x7FE0 && h.element == 0x0010;
     if (explicitVr_ && !h.sequence && !pixelData) {
-      // UN of undefined length holds implicit VR little endian whatever the
-      // data set's encoding (PS3.5 6.2.2): GDCM reads it item by item, and
-      // the walk stops trusting its own view of the bytes there. Any other
-      // VR cannot have an undefined length (GDCM asserts on one).
-      if (h.vr == "UN") {
-        stopped_ = true;
-        return std::nullopt;
-      }
+      // UN of undefined length holds items in implicit VR little endian,
+      // whatever the data set's encoding (PS3.5 6.2.2), and GDCM reads them
+      // so; the walk follows them the same way. Where they are not (a
+      // writer that kept them explicit), GDCM retries the whole file as
+      // explicit without checking any length (a flipped bit made it
+      // allocate 1.2 GB), so such a file is refused. Any other VR cannot
+      // have an undefined length (GDCM asserts on one).
+      if (h.vr == "UN") return implicitItems(pos, h, depth);
       return fail("element " + h.tag() + " has an undefined length but the value representation " + h.vr +
                   " (only sequences, UN and encapsulated pixel data have one); the file is damaged");
     }
@@ -269,6 +290,7 @@ std::optional<std::string> Prescan::items(std::uint64_t& pos, const Header& sq, 
       return fail("element " + sq.tag() + " holds " + item.tag() + " at byte " + std::to_string(pos) +
                   " where an item belongs; the file is damaged");
     if (item.element == 0xE0DD) {  // sequence delimiter
+      if (auto p = emptyDelimiter(pos, item)) return p;
       pos += 8;
       if (defined) return fail("sequence " + sq.tag() + " of defined length holds a sequence delimiter");
       return std::nullopt;
@@ -279,7 +301,6 @@ std::optional<std::string> Prescan::items(std::uint64_t& pos, const Header& sq, 
     if (item.length == kUndefined) {
       if (fragments) return fail("a fragment of the pixel data " + sq.tag() + " has an undefined length");
       if (auto p = elements(pos, std::nullopt, depth + 1)) return p;
-      if (stopped_) return std::nullopt;
     } else {
       if (pos > end || item.length > end - pos)
         return fail("an item of " + sq.tag() + " at byte " + std::to_string(pos - 8) + " claims " +
@@ -288,7 +309,6 @@ std::optional<std::string> Prescan::items(std::uint64_t& pos, const Header& sq, 
       const std::uint64_t itemEnd = pos + item.length;
       if (!fragments) {
         if (auto p = elements(pos, itemEnd, depth + 1)) return p;
-        if (stopped_) return std::nullopt;
       }
       pos = itemEnd;
     }
@@ -303,13 +323,13 @@ std::optional<std::string> Prescan::elements(std::uint64_t& pos, std::optional<s
     if (auto p = header(pos, h)) return p;
     if (h.group == 0xFFFE) {
       if (!end && h.element == 0xE00D) {  // item delimiter
+        if (auto p = emptyDelimiter(pos, h)) return p;
         pos += 8;
         return std::nullopt;
       }
       return fail("a delimiter " + h.tag() + " at byte " + std::to_string(pos) + " outside its place");
     }
     if (auto p = value(pos, h, depth)) return p;
-    if (stopped_) return std::nullopt;
   }
   if (pos != *end) return fail("the elements of an item overrun its length; the file is damaged");
   return std::nullopt;
@@ -405,7 +425,6 @@ std::optional<std::string> Prescan::run() {
     if (e.group == 0xFFFE) return fail("a delimiter " + e.tag() + " at byte " + std::to_string(pos) + " outside a sequence");
     if (e.group == 0x0002) return fail("element " + e.tag() + " of the file meta group inside the data set");
     if (auto p = value(pos, e, 0)) return p;
-    if (stopped_) return std::nullopt;
   }
   // Fewer bytes than an element header after the last element: GDCM asserts
   // (aborts) on reading them, zeros too once they hold a tag (4 to 7 bytes:

@@ -15,9 +15,11 @@
 // Explicit VRs of the groups GDCM's image code reads through gdcm::Attribute
 // (0018, 0020, 0028, 0054) must be compatible with GDCM's dictionary (it
 // asserts otherwise), and only SQ, UN and pixel data may have an undefined
-// length. The walk stops trusting its view at an explicit UN of undefined
-// length (implicit VR inside: GDCM's to read), at a deflated data set and at
-// zero padding after the last element.
+// length. The items of a UN of undefined length are walked in implicit VR
+// little endian, as PS3.5 6.2.2 says they are stored (and GDCM reads them),
+// and refused when they are not. Every delimiter must have length 0. The
+// walk stops at a deflated data set and at zero padding after the last
+// element.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -28,8 +30,7 @@ namespace voxflow::io {
 // Where the walk found the top-level Pixel Data, and how its bytes are laid
 // out there: what the reader needs to copy native pixels straight from the
 // file (dicom_native.h), and where the header ends (GDCM's header scan
-// reads no further). Deflated data sets and files the walk stopped in have
-// none (GDCM reads those).
+// reads no further). Deflated data sets have none (GDCM reads those).
 struct DicomPixelDataSpan {
   std::uint64_t offset = 0, length = 0;  // the value's bytes in the file (length 0 when encapsulated)
   bool encapsulated = false;             // fragments of compressed data (undefined length): GDCM's to decode

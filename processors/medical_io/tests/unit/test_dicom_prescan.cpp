@@ -43,6 +43,14 @@ TEST(DicomPrescan, EveryRegressionSeedIsRefusedForItsOwnReason) {
       {"regression-no-meta-big-endian.dcm", "no file meta information (group 0002) after the DICM prefix"},
       {"regression-undefined-length-vr.dcm", "has an undefined length but the value representation OB"},
       {"regression-trailing-zeros.dcm", "the file ends inside a data element (its last 5 bytes)"},
+      // The pixel data's sequence delimiter claimed 2^30 bytes: GDCM's
+      // fragment reader allocated them (an out-of-memory in CI's fuzz run).
+      // (0020,9113) mutated from SQ to UN of undefined length, its items
+      // left explicit: GDCM's implicit read failed, its explicit retry
+      // allocated 1.2 GB (and, for the second, crashed).
+      {"regression-un-explicit-items.dcm", "whose items must be implicit VR little endian"},
+      {"regression-un-explicit-items-abort.dcm", "whose items must be implicit VR little endian"},
+      {"regression-delimiter-length.dcm", "the delimiter (FFFE,E0DD) at byte 2476 claims 1073741824 bytes"},
       // Passes the pre-scan: an enhanced file whose functional groups made
       // gdcm::ImageReader assert; the multi-frame reader must not use it.
       {"regression-enhanced-geometry.dcm", ""},
