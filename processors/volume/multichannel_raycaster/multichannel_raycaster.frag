@@ -7,7 +7,7 @@
 // SHADING_PHONG, SHADING_TONE, SHADING_NONE; CHANNELS = 2, 3 or 4.
 // Lit (over, sum), a sample's combined colour is shaded once, by the
 // channels' opacity-weighted gradient packed per voxel (gradient_pack.h):
-// one more fetch a sample. The
+// one more fetch a sample, made with the sample's own fetch. The
 // per-channel loops run to CHANNELS, a constant, so they unroll and an
 // absent channel costs nothing (llvmpipe executes both sides of a branch).
 //
@@ -91,8 +91,25 @@ void main() {
   int depthIndex = -1;
   for (int i = 0; i < last && acc.a < earlyTermination; i += kUnroll) {
     p = p0 + float(i) * dp;
+    // A trip's fetches first, its compositing after: the eight samples'
+    // fetches (and gradients) do not depend on each other, and only so
+    // apart does the CPU overlap their cache misses under llvmpipe. Fetched
+    // one sample at a time, between the compositing, a lit frame took 1.3x
+    // as long (bench_multichannel, docs/performance.md). Same samples, same
+    // picture.
+    vec4 samples[kUnroll];
+#if !defined(SHADING_NONE)
+    vec3 gradients[kUnroll];
+#endif
     for (int k = 0; k < kUnroll; ++k) {
-      vec4 s = texture(volume, p);
+      samples[k] = texture(volume, p);
+#if !defined(SHADING_NONE)
+      gradients[k] = texture(litGradient, p).rgb;
+#endif
+      p += dp;
+    }
+    for (int k = 0; k < kUnroll; ++k) {
+      vec4 s = samples[k];
 #if defined(COMBINE_OVER)
       vec3 weighted = vec3(0.0);
       float opacitySum = 0.0;
@@ -124,13 +141,12 @@ void main() {
       // colour equals lighting each channel's by the same normal, the
       // highlight weighted by the opacity.
       vec3 color = sampleColor.a > 0.0 ? sampleColor.rgb / sampleColor.a : vec3(0.0);
-      color = shadeSample(color, texture(litGradient, p).rgb * 2.0 - 1.0, L, H);
+      color = shadeSample(color, gradients[k] * 2.0 - 1.0, L, H);
       sampleColor.rgb = color * sampleColor.a;
 #endif
       sampleColor = i + k < last ? sampleColor : vec4(0.0);
       acc += (1.0 - acc.a) * sampleColor;
       depthIndex = (depthIndex < 0 && acc.a > 0.0 && acc.a >= depthThreshold) ? i + k : depthIndex;
-      p += dp;
     }
   }
   outColor = acc;

@@ -277,13 +277,31 @@ void main() {
 #if defined(SKIP)
     LEAP(leapSteps(p, du, invDu, brickDistances(p).r))
 #endif
+    // The trip's fetches first, its compositing after: they do not depend
+    // on each other, and only so apart does the CPU overlap their cache
+    // misses under llvmpipe (DVR frames 5 to 12 % shorter,
+    // docs/performance.md). The same positions, summed as before: the same
+    // picture.
+#if defined(PACKED)
+    vec4 fetched[kUnroll];
+    {
+      vec3 q = p;
+      for (int k = 0; k < kUnroll; ++k) { fetched[k] = texture(packedVolume, brickTexCoord(q)); q += dp; }
+    }
+#else
+    float fetched[kUnroll];
+    {
+      vec3 q = p;
+      for (int k = 0; k < kUnroll; ++k) { fetched[k] = texture(volume, brickTexCoord(q)).r; q += dp; }
+    }
+#endif
     for (int k = 0; k < kUnroll; ++k) {
 #if defined(PACKED)
-      vec4 s = texture(packedVolume, brickTexCoord(p));
+      vec4 s = fetched[k];
       vec4 c = texture(transferFunction, vec2(s.a * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = shadeSample(c.rgb, s.rgb * 2.0 - 1.0, L, H);
 #else
-      vec4 c = texture(transferFunction, vec2(texture(volume, brickTexCoord(p)).r * rawToTf.x + rawToTf.y, 0.5));
+      vec4 c = texture(transferFunction, vec2(fetched[k] * rawToTf.x + rawToTf.y, 0.5));
       vec3 rgb = c.rgb;
 #endif
       float alpha = i + k < last ? c.a * c.a : 0.0;
