@@ -5,6 +5,7 @@
 #include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <cstring>
 #include <limits>
@@ -65,6 +66,11 @@ struct ParsedHeader {
   short datatype = 0;
   std::size_t storedSize = 0;
   std::uint64_t voxelsPerStep = 0;
+  // A label map of unscaled 4- or 8-byte integers: read as stored and then
+  // narrowed exactly (labelVoxels), never through float32.
+  bool wideLabels = false;
+  // The bytes of one voxel as readStep() hands it back.
+  std::size_t outputVoxelSize() const { return wideLabels ? storedSize : voxelSize(info.voxelType); }
   std::uint64_t bytesPerStep() const { return voxelsPerStep * storedSize; }
   std::uint64_t totalBytes() const { return bytesPerStep() * static_cast<std::uint64_t>(info.timesteps); }
 };
@@ -300,6 +306,8 @@ ParsedHeader interpret(const std::filesystem::path& path, const Fields& x, Parse
   while (!d.empty() && (d.back() == ' ' || d.back() == '\n')) d.pop_back();
   info.description = d;
   info.labelMap = x.intentCode == kIntentLabel;
+  p.wideLabels = info.labelMap && !info.scaled &&
+                 (p.datatype == 8 || p.datatype == 768 || p.datatype == 1024 || p.datatype == 1280);
   std::string aux = x.auxFile;
   while (!aux.empty() && (aux.back() == ' ' || aux.back() == '\n')) aux.pop_back();
   info.auxFile = aux;
@@ -419,7 +427,7 @@ Opened openAndParse(const std::filesystem::path& path) {
 
 // What readNifti() will allocate: every step in the output type.
 std::uint64_t outputBytes(const ParsedHeader& p) {
-  return p.voxelsPerStep * voxelSize(p.info.voxelType) * static_cast<std::uint64_t>(p.info.timesteps);
+  return p.voxelsPerStep * p.outputVoxelSize() * static_cast<std::uint64_t>(p.info.timesteps);
 }
 
 template <typename T>
@@ -468,7 +476,8 @@ void convertInto(const ParsedHeader& p, const std::byte* src, std::byte* dst, st
 }
 
 bool keptAsStored(const ParsedHeader& p) {
-  return !p.info.scaled && (p.datatype == 2 || p.datatype == 4 || p.datatype == 512 || p.datatype == 16);
+  return p.wideLabels ||
+         (!p.info.scaled && (p.datatype == 2 || p.datatype == 4 || p.datatype == 512 || p.datatype == 16));
 }
 
 // Reads one step into its output type, chunk by chunk. A plain file's size
@@ -480,7 +489,7 @@ bool keptAsStored(const ParsedHeader& p) {
 // when the data ends early.
 std::vector<std::byte> readStep(io::GzipReader& in, const ParsedHeader& p, std::uint64_t believable) {
   const bool swap = io::needsSwap(p.info.bigEndian);
-  const std::size_t outSize = voxelSize(p.info.voxelType);
+  const std::size_t outSize = p.outputVoxelSize();
   const std::size_t total = p.voxelsPerStep;
   std::vector<std::byte> out;
   if (!p.info.compressed || total * outSize <= believable) io::resizeVoxelBuffer(out, total * outSize);
@@ -529,15 +538,48 @@ std::optional<std::filesystem::path> colourTableBeside(const std::filesystem::pa
   return candidate;
 }
 
+// A whole number as text, however large (a uint64 label beyond 2^63).
+std::string wholeText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", v);
+  return text;
+}
+
+// Unscaled 4- and 8-byte integer labels, read as stored: narrowed to
+// uint16, int16 or uint32 when every value fits one, else refused.
+template <typename T>
+VoxelType narrowStoredLabels(const std::filesystem::path& where, const NiftiHeaderInfo& h,
+                             std::vector<std::vector<std::byte>>& steps) {
+  StoredValueRange range;
+  for (const auto& s : steps) scanStoredValues<T>(s, range);
+  const auto to = narrowTypeFor(range);
+  if (!to)
+    fail(where, "is a label map (intent_code 1002) but its " + h.storedType + " values run from " +
+                    wholeText(range.lo) + " to " + wholeText(range.hi) +
+                    "; labels must be whole numbers from 0 to 4294967295 (or -32768 to 32767)");
+  for (auto& s : steps) narrowInPlace<T>(s, *to);
+  return *to;
+}
+
 // A label map's voxels as integers: uint8, int16 and uint16 as they are;
-// what was read as float32 (int32, uint32, int64, float, scaled) narrowed to
-// uint16, int16 or uint32 when every value of every step is a whole number
-// that fits (integer_narrowing.h), else refused: a label's value is its
-// name. Read through float32, every whole number below 2^24 is exact and no
-// other rounds onto one (2^24 + 1 rounds to 2^24), so 2^24 and above are
-// refused rather than possibly a label rounded into another.
-VoxelType labelVoxels(const std::filesystem::path& where, const NiftiHeaderInfo& h,
+// unscaled int32, uint32, int64 and uint64 as stored, narrowed exactly
+// (narrowStoredLabels); what was read as float32 (float, scaled) narrowed
+// to uint16, int16 or uint32 when every value of every step is a whole
+// number that fits (integer_narrowing.h), else refused: a label's value is
+// its name. Through float32, every whole number below 2^24 is exact and no
+// other rounds onto one (2^24 + 1 rounds to 2^24), so there 2^24 and above
+// are refused rather than possibly a label rounded into another.
+VoxelType labelVoxels(const std::filesystem::path& where, const ParsedHeader& p,
                       std::vector<std::vector<std::byte>>& steps) {
+  const NiftiHeaderInfo& h = p.info;
+  if (p.wideLabels) {
+    switch (p.datatype) {
+      case 8: return narrowStoredLabels<std::int32_t>(where, h, steps);
+      case 768: return narrowStoredLabels<std::uint32_t>(where, h, steps);
+      case 1024: return narrowStoredLabels<std::int64_t>(where, h, steps);
+      default: return narrowStoredLabels<std::uint64_t>(where, h, steps);
+    }
+  }
   if (h.voxelType != VoxelType::Float32) return h.voxelType;
   constexpr double kExactInFloat = 16777215.0;  // 2^24 - 1
   StoredValueRange range;
@@ -545,13 +587,14 @@ VoxelType labelVoxels(const std::filesystem::path& where, const NiftiHeaderInfo&
   const auto to = narrowTypeFor(range);
   if (!to || range.hi > kExactInFloat)
     fail(where, "is a label map (intent_code 1002) but its " + h.storedType + " values" +
+                    (h.scaled ? std::string(" scaled by scl_slope/scl_inter") : std::string()) +
                     (!range.whole ? std::string(" are not all whole numbers")
-                                  : " run from " + std::to_string(static_cast<long long>(range.lo)) + " to " +
-                                        std::to_string(static_cast<long long>(range.hi)) +
-                                        (to ? ", beyond 16777215 (2^24 - 1), above which this reader cannot tell "
+                                  : " run from " + wholeText(range.lo) + " to " + wholeText(range.hi) +
+                                        (to ? ", beyond 16777215 (2^24 - 1), above which float values cannot tell "
                                               "neighbouring labels apart"
                                             : ", below -32768 and beyond 16 bits")) +
-                    "; labels must be whole numbers from 0 to 16777215 (or -32768 to 32767)");
+                    "; such labels must be whole numbers from 0 to 16777215 (or -32768 to 32767); integer labels "
+                    "stored unscaled may go to 4294967295");
   for (auto& s : steps) narrowInPlace<float>(s, *to);
   return *to;
 }
@@ -574,10 +617,10 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
                     io::formatByteCount(in.position()) + ")");
 
   io::checkAllocation(where, outputBytes(p), claimText(p).substr(std::string("header says ").size()) + " as " +
-                                                 std::string(voxelTypeName(h.voxelType)));
+                                                 (p.wideLabels ? h.storedType : std::string(voxelTypeName(h.voxelType))));
   std::vector<std::vector<std::byte>> buffers;
   std::vector<double> times;
-  const std::uint64_t stepBytes = p.voxelsPerStep * voxelSize(h.voxelType);
+  const std::uint64_t stepBytes = p.voxelsPerStep * p.outputVoxelSize();
   // A step of compressed data up to 16x the file's size is believed (medical
   // volumes deflate 2x to 10x); a larger claim must be proved by the stream.
   const std::uint64_t believable = 16 * in.fileSize();
@@ -600,7 +643,7 @@ VolumeSequence readNifti(const std::filesystem::path& path, const VolumeReadOpti
     times.push_back(t * h.timeStep);
     options.report(static_cast<float>(t + 1) / static_cast<float>(h.timesteps), "reading " + path.filename().string());
   }
-  const VoxelType type = h.labelMap ? labelVoxels(where, h, buffers) : h.voxelType;
+  const VoxelType type = h.labelMap ? labelVoxels(where, p, buffers) : h.voxelType;
   std::vector<std::shared_ptr<Volume>> steps;
   for (auto& voxels : buffers) {
     auto volume = std::make_shared<Volume>(h.dimensions, type, std::move(voxels), h.spacing);
@@ -666,7 +709,7 @@ nlohmann::json NiftiReader::describe(const std::filesystem::path& path, const Vo
     }
     // Wide stored types become 16-bit labels only when the values fit: that
     // takes the voxels.
-    if (h.voxelType == VoxelType::Float32) j["voxel_type"] = voxelTypeName(readNifti(path).step(0)->voxelType());
+    if (o.p.wideLabels || h.voxelType == VoxelType::Float32) j["voxel_type"] = voxelTypeName(readNifti(path).step(0)->voxelType());
   }
   j["orientation"] = h.orientation;
   if (h.orientation != "none") {

@@ -1,6 +1,7 @@
 // NIfTI label maps: intent_code 1002 makes a label map, named by the colour
 // table in aux_file when that file lies beside, "Label N" otherwise; wide
-// stored types become 16-bit labels only when every value fits. Files
+// stored types become 16-bit labels only when every value fits, 32-bit
+// ones when they fit 32 bits. Files
 // written with nifti1.h's header struct.
 #include <cstring>
 #include <string>
@@ -88,11 +89,48 @@ TEST_F(NiftiLabelMaps, LabelsBeyond16BitsAreUInt32AsStored) {
   EXPECT_EQ(j["voxel_type"], "uint32");
   ASSERT_EQ(j["labels"].size(), 2u) << j.dump();
   EXPECT_EQ(j["labels"][1]["value"], 16777215);
-  // 2^24 + 1 reads as 2^24 through float32: refused, not read as another label.
-  const auto past = write("past.nii", labelNifti(DT_UINT32, 32, "",
-                                                 pack(std::vector<std::uint32_t>{0, 1, 16777217, 2})));
+}
+
+// Unscaled integers are read as stored, never through float32, where 2^24 + 1
+// would read as 2^24: every 32-bit label is itself, and 64-bit ones too
+// while they fit 32 bits. A uint64 beyond is refused with its value.
+TEST_F(NiftiLabelMaps, IntegerLabelsOfEveryWidthAreReadExactlyUpTo32Bits) {
+  const std::vector<std::uint32_t> values{16777216, 16777217, 4000000001u, 4294967295u};
+  const auto u32 = write("u32.nii", labelNifti(DT_UINT32, 32, "", pack(values)));
+  const auto i64 = write("i64.nii", labelNifti(DT_INT64, 64, "",
+                                               pack(std::vector<std::int64_t>{16777216, 16777217, 4000000001,
+                                                                              4294967295})));
+  const auto u64 = write("u64.nii", labelNifti(DT_UINT64, 64, "",
+                                               pack(std::vector<std::uint64_t>{16777216, 16777217, 4000000001u,
+                                                                               4294967295u})));
+  for (const auto& path : {u32, i64, u64}) {
+    const auto v = loadVolumeFile(path).step(0);
+    EXPECT_EQ(v->voxelType(), VoxelType::UInt32) << path;
+    EXPECT_EQ(v->distinctValues(), values) << path;
+    EXPECT_EQ(v->valueAt(1, 0, 0), 16777217) << path;
+    EXPECT_EQ(v->labels()->find(4000000001u)->name, "Label 4000000001") << path;
+    EXPECT_EQ(describeVolumeFile(path, {}, false)["voxel_type"], "uint32") << path;
+  }
+  // int32 labels that fit 16 bits still become uint16.
+  const auto small = write("i32.nii", labelNifti(DT_INT32, 32, "", pack(std::vector<std::int32_t>{0, 7, 65535, 7})));
+  EXPECT_EQ(loadVolumeFile(small).step(0)->voxelType(), VoxelType::UInt16);
+  const auto past = write("past.nii", labelNifti(DT_UINT64, 64, "",
+                                                 pack(std::vector<std::uint64_t>{0, 1, 4294967296u, 2})));
   try {
     loadVolumeFile(past);
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("past.nii: is a label map (intent_code 1002) but its uint64 values run from 0 "
+                                         "to 4294967296; labels must be whole numbers from 0 to 4294967295"),
+              std::string::npos)
+        << e.what();
+  }
+  // A float label map past 2^24 is still refused: through float32 a label
+  // there could have been rounded into its neighbour.
+  const auto floats = write("f64.nii", labelNifti(DT_FLOAT64, 64, "",
+                                                  pack(std::vector<double>{0, 1, 16777217.0, 2})));
+  try {
+    loadVolumeFile(floats);
     ADD_FAILURE() << "read";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("beyond 16777215 (2^24 - 1)"), std::string::npos) << e.what();
