@@ -1,6 +1,7 @@
 #include "labels/label_renderer/label_renderer.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -29,10 +30,11 @@ constexpr int kMaxLayers = 4;
 // The style texture's rows at most: the texture height every GL 4.5 driver
 // has (GL_MAX_TEXTURE_SIZE is at least 16384).
 constexpr int kMaxStyleRows = 16384;
-// The largest label value drawn: a uint32 value reaches the shader as a
-// float, value / (2^32 - 1), exact to the integer below 2^22; and one
-// layer's 256 values a row reach 2^22 at kMaxStyleRows.
-constexpr std::uint32_t kLargestDrawnValue = (1u << 22) - 1;
+// The largest label value drawn as it is: a uint32 value reaches the shader
+// as a float, value / (2^32 - 1), exact to the integer below 2^22; and one
+// layer's 256 values a row reach 2^22 at kMaxStyleRows. Beyond, the map is
+// drawn through its ranks (label_ranks.h).
+constexpr std::uint32_t kLargestDirectValue = (1u << 22) - 1;
 
 // Per brick of kBrick^3 voxels: 255 where a voxel of it has a label that is
 // drawn (`drawn`, indexed by layer, then value), else 0. The crisp walk
@@ -149,26 +151,36 @@ void LabelRenderer::updateStyles(const std::shared_ptr<const Volume>& volume) {
     labelSettings_.setAvailable(present_);
   }
   styles_ = LabelStyles(*present_, labelSettings_.get(), where);
-  if (styles_.maxValue() > kLargestDrawnValue)
-    throw std::runtime_error("LabelRenderer: label value " + std::to_string(styles_.maxValue()) +
-                             " is beyond the largest it draws, " + std::to_string(kLargestDrawnValue) +
-                             " (LabelToMesh, LabelSliceOverlay and LabelStatistics take any 32-bit value)");
-  // Per layer, one texel per value up to the largest: rgb colour, a the
-  // opacity drawn.
+  // Per layer, one texel per value up to the largest (or per rank, see
+  // label_ranks.h): rgb colour, a the opacity drawn.
   const int layers = volume->channels();
-  rowsPerLayer_ = static_cast<int>(styles_.maxValue() / kStylesPerRow) + 1;
+  drawsRanks_ = styles_.maxValue() > kLargestDirectValue ||
+                (styles_.maxValue() / kStylesPerRow + 1) * static_cast<std::uint32_t>(layers) > kMaxStyleRows;
+  if (!drawsRanks_) {
+    ranked_ = RankedLabels();
+    rankedFrom_.reset();
+  } else if (rankedFrom_.lock() != volume) {
+    ranked_ = rankLabels(*volume);
+    rankedFrom_ = volume;
+  }
+  styleMax_ = drawsRanks_ ? static_cast<std::uint32_t>(ranked_.values.size()) - 1 : styles_.maxValue();
+  rowsPerLayer_ = static_cast<int>(styleMax_ / kStylesPerRow) + 1;
   const int rows = rowsPerLayer_ * layers;
   if (rows > kMaxStyleRows)
-    throw std::runtime_error("LabelRenderer: " + std::to_string(layers) + " layers of label values up to " +
-                             std::to_string(styles_.maxValue()) + " need " + std::to_string(rows) +
+    throw std::runtime_error("LabelRenderer: " + std::to_string(layers) + " layers of " +
+                             std::to_string(styleMax_ + 1) + " distinct label values need " + std::to_string(rows) +
                              " rows of colours, more than the " + std::to_string(kMaxStyleRows) +
                              " a texture holds; draw fewer layers (VolumeSource 'dicom_series' reads one), or use "
                              "LabelToMesh");
   const std::size_t perLayer = static_cast<std::size_t>(rowsPerLayer_) * kStylesPerRow;
   std::vector<glm::vec4> texels(static_cast<std::size_t>(rows) * kStylesPerRow, glm::vec4(0.0f));
-  for (const LabelStyle& s : styles_.styles())
-    texels[static_cast<std::size_t>(s.layer) * perLayer + s.value] =
-        glm::vec4(s.color, styles_.effectiveOpacity(s, contextOpacity_.get()));
+  for (const LabelStyle& s : styles_.styles()) {
+    // Drawn through ranks, a label no voxel holds has no texel (and no pixel).
+    const std::optional<std::uint32_t> index = drawsRanks_ ? ranked_.rankOf(s.value) : s.value;
+    if (index)
+      texels[static_cast<std::size_t>(s.layer) * perLayer + *index] =
+          glm::vec4(s.color, styles_.effectiveOpacity(s, contextOpacity_.get()));
+  }
   if (!styleTexture_ || styleTexture_.size().y != rows) {
     styleTexture_ = gl::Texture::create2D(GL_RGBA32F, {kStylesPerRow, rows});
     styleTexture_.setFilter(GL_NEAREST, GL_NEAREST);
@@ -204,8 +216,6 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   if (!volume->isLabelMap())
     throw std::runtime_error(
         "LabelRenderer: the volume is not a label map (no label table); use a RayCaster for intensities");
-  // Texture value -> label value (a label map holds integers, Volume::setLabels).
-  const auto toLabel = static_cast<float>(gl::VolumeTextures::sampleDivisor(volume->voxelType()));
   const int layers = volume->channels();
   if (layers > kMaxLayers)
     throw std::runtime_error("LabelRenderer: the label map has " + std::to_string(layers) +
@@ -218,8 +228,12 @@ void LabelRenderer::process(EvaluationContext& ctx) {
                              "every segment, or read one layer (VolumeSource 'dicom_series')");
   if (layers != programLayers_) initializeResources(ctx);
   updateStyles(volume);
+  // What the shader reads: the map, or its ranks where the styles are by rank.
+  const std::shared_ptr<const Volume> drawn = drawsRanks_ ? ranked_.volume : volume;
+  // Texture value -> label value (or rank): a label map holds integers (Volume::setLabels).
+  const auto toLabel = static_cast<float>(gl::VolumeTextures::sampleDivisor(drawn->voxelType()));
   const bool skipping = surface_.is("crisp") && skipEmptySpace_.get();
-  if (skipping) updateOccupancy(volume);  // before any texture is bound for the draw
+  if (skipping) updateOccupancy(drawn);  // before any texture is bound for the draw
 
   glm::ivec2 size = imageOut_.requestedSize();
   if (size.x <= 0 || size.y <= 0) size = kDefaultSize;
@@ -236,11 +250,11 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     // Made once per volume and kept with its texture (shared by every
     // LabelRenderer that shows it smooth).
     const gl::Texture& confidence =
-        ctx.volumeTextures->derived(volume, "labels/label_renderer/confidence", [&](const gl::Texture&) {
+        ctx.volumeTextures->derived(drawn, "labels/label_renderer/confidence", [&](const gl::Texture&) {
           gl::Texture t = gl::Texture::create3D(GL_R8, volume->dimensions());
           t.setFilter(GL_NEAREST, GL_NEAREST);
           t.setWrap(GL_CLAMP_TO_EDGE);
-          t.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(ownLabelConfidence(*volume)));
+          t.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(ownLabelConfidence(*drawn)));
           return t;
         });
     confidence.bind(2);
@@ -248,7 +262,7 @@ void LabelRenderer::process(EvaluationContext& ctx) {
   }
   // The label texture last: a derived texture made above may evict others (the budget).
   const gl::Texture& texture =
-      layers == 1 ? ctx.volumeTextures->get(volume) : ctx.volumeTextures->getChannels(volume);
+      layers == 1 ? ctx.volumeTextures->get(drawn) : ctx.volumeTextures->getChannels(drawn);
   texture.bind(0);
   styleTexture_.bind(1);
   p.setSampler("labels", 0);
@@ -258,7 +272,7 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     p.setSampler("occupancy", 3);
   }
   p.setUniform("rawToLabel", toLabel);
-  p.setUniform("maxValue", static_cast<int>(styles_.maxValue()));
+  p.setUniform("maxValue", static_cast<int>(styleMax_));
   p.setUniform("rowsPerLayer", rowsPerLayer_);
   p.setUniform("dims", volume->dimensions());
   p.setUniform("normalToWorld", glm::inverseTranspose(glm::mat3(modelToWorld)));

@@ -71,7 +71,11 @@
 // is where the first drawn label is entered.
 //
 // The label colours live in a small 2D texture (256 values per row), read
-// with texelFetch; a change of label_settings re-uploads only that. Needs an
+// with texelFetch; a change of label_settings re-uploads only that. A map
+// with a value beyond 2^22 - 1 (or one needing more rows than a texture
+// holds) is drawn through a copy whose voxels are their values' ranks
+// (label_ranks.h: made once per volume), so any 32-bit label keeps its own
+// colour. Needs an
 // OpenGL 4.5 context; without one the status is the error "LabelRenderer
 // needs an OpenGL context ...".
 #include <memory>
@@ -87,6 +91,7 @@
 #include "voxflow/properties/camera_property.h"
 #include "voxflow/properties/numeric_property.h"
 #include "voxflow/properties/option_property.h"
+#include "labels/label_ranks.h"
 #include "labels/label_styles.h"
 
 namespace voxflow {
@@ -99,6 +104,8 @@ class LabelRenderer : public Processor {
 
   // The styles the last picture used (for tests and the legend).
   const LabelStyles& styles() const { return styles_; }
+  // Whether the last picture was drawn through the map's ranks (label_ranks.h; for tests).
+  bool drawsThroughRanks() const { return drawsRanks_; }
 
  protected:
   void initializeResources(EvaluationContext& ctx) override;
@@ -141,6 +148,14 @@ class LabelRenderer : public Processor {
   float stylesContext_ = -1.0f;
   std::shared_ptr<const LabelTable> present_;  // the volume's labels (LabelStyles::presentLabels)
   LabelStyles styles_;
+  // A map whose values the style texture cannot index directly (one beyond
+  // 2^22 - 1, or more rows than a texture holds) is drawn through its ranks
+  // (label_ranks.h), made once for rankedFrom_; drawsRanks_ says whether
+  // the last styles did.
+  RankedLabels ranked_;
+  std::weak_ptr<const Volume> rankedFrom_;
+  bool drawsRanks_ = false;
+  std::uint32_t styleMax_ = 0;  // the largest index styleTexture_ holds: a value, or a rank
 };
 
 }  // namespace voxflow

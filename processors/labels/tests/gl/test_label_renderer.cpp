@@ -226,10 +226,13 @@ TEST_F(LabelRendererGl, SixteenBitLabelsBeyond255KeepTheirOwnColours) {
   countColours(image, {kRed, kBlue});
 }
 
-TEST_F(LabelRendererGl, ThirtyTwoBitLabelsKeepTheirOwnColoursUpToTheLargestDrawn) {
-  // uint32 stripes along x: neighbouring values (65536, 65537; 4194302,
-  // 4194303, the largest drawn) each in its own colour, exactly.
-  const std::vector<std::uint32_t> stripes{65536, 65537, 1000003, 4194302, 4194303};
+TEST_F(LabelRendererGl, ThirtyTwoBitLabelsKeepTheirOwnColoursWhateverTheirValues) {
+  // uint32 stripes along x: neighbouring values (65536, 65537; 4194302 and
+  // the last) each in its own colour, exactly. With the last at 4194303 the
+  // style texture indexes the values directly; from 4194304 (a float no
+  // longer holds value / (2^32 - 1) exactly) up to 2^32 - 1, and for an
+  // atlas's sparse ids, the map is drawn through its ranks.
+  const std::vector<std::uint32_t> stripes{65536, 65537, 1000003, 4194302};
   const std::vector<glm::vec3> colours{{0.9f, 0.1f, 0.1f}, {0.1f, 0.9f, 0.1f}, {0.1f, 0.1f, 0.9f},
                                        {0.9f, 0.9f, 0.1f}, {0.1f, 0.9f, 0.9f}};
   auto make = [&](std::uint32_t last) {
@@ -242,20 +245,23 @@ TEST_F(LabelRendererGl, ThirtyTwoBitLabelsKeepTheirOwnColoursUpToTheLargestDrawn
     std::memcpy(bytes.data(), values.data(), bytes.size());
     auto v = std::make_shared<Volume>(glm::ivec3(32), VoxelType::UInt32, std::move(bytes));
     std::vector<Label> table;
-    for (std::size_t i = 0; i < stripes.size(); ++i)
-      table.push_back(namedLabel(i + 1 < stripes.size() ? stripes[i] : last, "stripe", colours[i]));
+    for (std::size_t i = 0; i < stripes.size(); ++i) table.push_back(namedLabel(stripes[i], "stripe", colours[i]));
+    table.push_back(namedLabel(last, "last stripe", colours.back()));
+    // A label the table names but no voxel holds: no colour of its own in
+    // the picture (drawn through ranks, it has no rank). (Named with the
+    // last at 4194303, it would make the map need ranks.)
+    if (last > 4194303u && last != 4000000000u) table.push_back(namedLabel(4000000000u, "absent", {1.0f, 1.0f, 1.0f}));
     v->setLabels(std::make_shared<const LabelTable>(std::move(table)));
     return v;
   };
-  build(make(stripes.back()), 96);
-  set("camera", lookingFrom({0, 0, 200}));
-  const auto counts = countColours(render(), colours);
-  for (int i = 0; i < 5; ++i) EXPECT_GT(counts.count(i) ? counts.at(i) : 0, 40) << "stripe " << stripes[i];
-  // One past the largest drawn: refused, naming what takes it.
-  build(make(4194304), 96);
-  evaluator_->evaluate(ctx_);
-  EXPECT_THAT(renderer_->status().toString(),
-              AllOf(HasSubstr("label value 4194304 is beyond the largest it draws, 4194303"), HasSubstr("LabelToMesh")));
+  for (const std::uint32_t last : {4194303u, 4194304u, 4000000000u, 4294967295u}) {
+    build(make(last), 96);
+    set("camera", lookingFrom({0, 0, 200}));
+    const auto counts = countColours(render(), colours);
+    for (int i = 0; i < 5; ++i)
+      EXPECT_GT(counts.count(i) ? counts.at(i) : 0, 40) << "stripe " << i << ", the last " << last;
+    EXPECT_EQ(renderer_->drawsThroughRanks(), last > 4194303u) << last;
+  }
 }
 
 // The silhouette's radius (pixels) from the image centre in `n` directions:
