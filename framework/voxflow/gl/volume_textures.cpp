@@ -224,7 +224,8 @@ const Texture& VolumeTextures::upload(const std::shared_ptr<const Volume>& volum
 
 const Texture& VolumeTextures::derived(const std::shared_ptr<const Volume>& volume, const std::string& kind,
                                        const Derive& make) {
-  const Texture& source = get(volume);  // also drops dead entries
+  // The volume's own texture (a multi-channel one's is getChannels()'); also drops dead entries.
+  const Texture& source = volume && volume->channels() > 1 ? getChannels(volume) : get(volume);
   Entry& e = entries_.at(volume.get());
   if (auto it = e.derived.find(kind); it != e.derived.end()) return it->second;
   Texture texture = make(source);

@@ -52,31 +52,36 @@ std::vector<std::uint8_t> drawnBricks(const Volume& volume, const std::vector<st
   return bricks;
 }
 
-// Per voxel, the share of its 3x3x3 neighbourhood (Gaussian weights, sigma
-// one voxel; beyond the volume counts as another label) that holds its own
-// label, as bytes: the smooth surface's occupancies (label_renderer.frag).
-std::vector<std::uint8_t> ownLabelConfidence(const Volume& volume) {
+// Per voxel and layer, the share of its 3x3x3 neighbourhood (Gaussian
+// weights, sigma one voxel; beyond the volume counts as another label) that
+// holds its own label in that layer, as bytes, the layers interleaved
+// (`components` a voxel, 1, 2 or 4, unused ones 0): the smooth surfaces'
+// occupancies (label_renderer.frag).
+std::vector<std::uint8_t> ownLabelConfidence(const Volume& volume, int components) {
   const glm::ivec3 n = volume.dimensions();
-  const std::vector<std::uint32_t> labels = labelValuesOfLayer(volume, 0);  // smooth: one layer
   float weights[27];
   float total = 0.0f;
   for (int k = 0; k < 27; ++k) {
     const int dx = k % 3 - 1, dy = (k / 3) % 3 - 1, dz = k / 9 - 1;
     total += weights[k] = std::exp(-0.5f * static_cast<float>(dx * dx + dy * dy + dz * dz));
   }
-  std::vector<std::uint8_t> out(labels.size());
-  std::size_t i = 0;
-  for (int z = 0; z < n.z; ++z)
-    for (int y = 0; y < n.y; ++y)
-      for (int x = 0; x < n.x; ++x, ++i) {
-        float same = 0.0f;
-        for (int k = 0; k < 27; ++k) {
-          const int qx = x + k % 3 - 1, qy = y + (k / 3) % 3 - 1, qz = z + k / 9 - 1;
-          if (qx < 0 || qy < 0 || qz < 0 || qx >= n.x || qy >= n.y || qz >= n.z) continue;
-          if (labels[(static_cast<std::size_t>(qz) * n.y + qy) * n.x + qx] == labels[i]) same += weights[k];
+  std::vector<std::uint8_t> out(volume.voxelCount() * static_cast<std::size_t>(components), 0);
+  for (int layer = 0; layer < volume.channels(); ++layer) {
+    const std::vector<std::uint32_t> labels = labelValuesOfLayer(volume, layer);
+    std::size_t i = 0;
+    for (int z = 0; z < n.z; ++z)
+      for (int y = 0; y < n.y; ++y)
+        for (int x = 0; x < n.x; ++x, ++i) {
+          float same = 0.0f;
+          for (int k = 0; k < 27; ++k) {
+            const int qx = x + k % 3 - 1, qy = y + (k / 3) % 3 - 1, qz = z + k / 9 - 1;
+            if (qx < 0 || qy < 0 || qz < 0 || qx >= n.x || qy >= n.y || qz >= n.z) continue;
+            if (labels[(static_cast<std::size_t>(qz) * n.y + qy) * n.x + qx] == labels[i]) same += weights[k];
+          }
+          out[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(layer)] =
+              static_cast<std::uint8_t>(std::lround(255.0f * same / total));
         }
-        out[i] = static_cast<std::uint8_t>(std::lround(255.0f * same / total));
-      }
+  }
   return out;
 }
 
@@ -221,11 +226,6 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     throw std::runtime_error("LabelRenderer: the label map has " + std::to_string(layers) +
                              " layers of overlapping segments; it draws at most " + std::to_string(kMaxLayers) +
                              " at once (read one layer: VolumeSource 'dicom_series', or LabelToMesh draws them all)");
-  if (layers > 1 && surface_.is("smooth"))
-    throw std::runtime_error("LabelRenderer: surface 'smooth' draws a label map of one layer, and this one has " +
-                             std::to_string(layers) +
-                             " layers of overlapping segments: use surface 'crisp', LabelToMesh for smooth surfaces of "
-                             "every segment, or read one layer (VolumeSource 'dicom_series')");
   if (layers != programLayers_) initializeResources(ctx);
   updateStyles(volume);
   // What the shader reads: the map, or its ranks where the styles are by rank.
@@ -251,10 +251,14 @@ void LabelRenderer::process(EvaluationContext& ctx) {
     // LabelRenderer that shows it smooth).
     const gl::Texture& confidence =
         ctx.volumeTextures->derived(drawn, "labels/label_renderer/confidence", [&](const gl::Texture&) {
-          gl::Texture t = gl::Texture::create3D(GL_R8, volume->dimensions());
+          // A component a layer (three layers take four).
+          const int components = layers == 1 ? 1 : layers == 2 ? 2 : 4;
+          const GLenum internal = components == 1 ? GL_R8 : components == 2 ? GL_RG8 : GL_RGBA8;
+          const GLenum format = components == 1 ? GL_RED : components == 2 ? GL_RG : GL_RGBA;
+          gl::Texture t = gl::Texture::create3D(internal, volume->dimensions());
           t.setFilter(GL_NEAREST, GL_NEAREST);
           t.setWrap(GL_CLAMP_TO_EDGE);
-          t.upload(GL_RED, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(ownLabelConfidence(*drawn)));
+          t.upload(format, GL_UNSIGNED_BYTE, std::span<const std::uint8_t>(ownLabelConfidence(*drawn, components)));
           return t;
         });
     confidence.bind(2);

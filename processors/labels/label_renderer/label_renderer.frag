@@ -3,7 +3,7 @@
 // Defines: SHADING_PHONG or SHADING_NONE (shadeSurface, from the
 // RayCaster's shading.glsl, so both renderers light alike); SMOOTH for the
 // sub-voxel surfaces (label_renderer.h, "surface"); LAYERS=1..4, the label
-// map's layers (channels of the label texture; SMOOTH draws one).
+// map's layers (channels of the label texture).
 #include "volume/raycaster/shading.glsl"
 
 #ifndef LAYERS
@@ -37,7 +37,8 @@ uniform float stepLength;  // SMOOTH: world distance between samples
 #if defined(SMOOTH)
 // Per voxel, how much of its 3x3x3 Gaussian neighbourhood holds its own
 // label (1 deep inside a label, about 0.73 beside a flat boundary, less at
-// edges and corners): the smoothed indicator of the voxel's own label.
+// edges and corners): the smoothed indicator of the voxel's own label;
+// component l for layer l.
 uniform sampler3D confidence;
 #endif
 #if defined(SKIP)
@@ -89,62 +90,67 @@ vec3 labelNormal(ivec3 v, int value, int layer, vec3 faceNormal, vec3 dir) {
 #endif
 
 #if defined(SMOOTH)
-// The smoothed occupancy of label `value` at voxel q: its own label's
-// confidence c where q holds `value`, else 1 - c (the part of q's
+// The smoothed occupancy of label `value` of `layer` at voxel q: its own
+// label's confidence c where q holds `value`, else 1 - c (the part of q's
 // neighbourhood that is not q's label); 0 beyond the volume. Between two
 // labels the occupancies sum to 1, so their boundary is where each is 0.5.
-float occupancyOfVoxel(ivec3 q, int value) {
+float occupancyOfVoxel(ivec3 q, int value, int layer) {
   bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
   if (!within) return 0.0;
-  float c = texelFetch(confidence, q, 0).r;
-  return labelAt(q, 0) == value ? c : 1.0 - c;
+  float c = texelFetch(confidence, q, 0)[layer];
+  return labelAt(q, layer) == value ? c : 1.0 - c;
 }
 
 float trilinearWeight(int c, vec3 f) {
   return ((c & 1) != 0 ? f.x : 1.0 - f.x) * ((c & 2) != 0 ? f.y : 1.0 - f.y) * ((c & 4) != 0 ? f.z : 1.0 - f.z);
 }
 
-// The label that wins at u (voxel index coordinates, voxel centre i at i):
-// among the labels of the 8 voxels around u, the one whose occupancy,
-// interpolated trilinearly, is the largest. Beyond the volume is a label of
-// its own (-1, drawn as nothing, confidence 1), so a label at the border is
-// closed. Labels are never blended: only where
-// the winner changes is interpolated, and that is a smooth surface through
-// the smoothed occupancies rather than a cube face.
-int winnerAt(vec3 u) {
+// The label that wins at u in each layer (voxel index coordinates, voxel
+// centre i at i): among the labels of the 8 voxels around u, the one whose
+// occupancy, interpolated trilinearly, is the largest. Beyond the volume is
+// a label of its own (-1, drawn as nothing, confidence 1), so a label at
+// the border is closed. Labels are never blended: only where the winner
+// changes is interpolated, and that is a smooth surface through the
+// smoothed occupancies rather than a cube face. Each layer on its own: an
+// overlapping segment has its own surface.
+ivec4 winnersAt(vec3 u) {
   vec3 b = floor(u);
   vec3 f = u - b;
   ivec3 i0 = ivec3(b);
-  int l[8];
+  ivec4 l[8];
+  vec4 c[8];
   float w[8];
-  float c[8];
   for (int k = 0; k < 8; ++k) {
     ivec3 q = i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
     bool within = all(greaterThanEqual(q, ivec3(0))) && all(lessThan(q, dims));
-    l[k] = within ? labelAt(q, 0) : -1;
-    c[k] = within ? texelFetch(confidence, q, 0).r : 1.0;
+    l[k] = within ? labelsAt(q) : ivec4(-1);
+    c[k] = within ? texelFetch(confidence, q, 0) : vec4(1.0);
     w[k] = trilinearWeight(k, f);
   }
-  int best = -1;
-  float bestOccupancy = -1.0;
-  for (int i = 0; i < 8; ++i) {
-    float occupancy = 0.0;
-    for (int j = 0; j < 8; ++j) occupancy += w[j] * (l[j] == l[i] ? c[j] : 1.0 - c[j]);
-    if (occupancy > bestOccupancy) {
-      bestOccupancy = occupancy;
-      best = l[i];
+  ivec4 best = ivec4(-1);
+  for (int layer = 0; layer < LAYERS; ++layer) {
+    float bestOccupancy = -1.0;
+    for (int i = 0; i < 8; ++i) {
+      float occupancy = 0.0;
+      for (int j = 0; j < 8; ++j)
+        occupancy += w[j] * (l[j][layer] == l[i][layer] ? c[j][layer] : 1.0 - c[j][layer]);
+      if (occupancy > bestOccupancy) {
+        bestOccupancy = occupancy;
+        best[layer] = l[i][layer];
+      }
     }
   }
   return best;
 }
 
-// The trilinear occupancy of `value` at u.
-float occupancyAt(vec3 u, int value) {
+// The trilinear occupancy of `value` of `layer` at u.
+float occupancyAt(vec3 u, int value, int layer) {
   vec3 b = floor(u);
   vec3 f = u - b;
   ivec3 i0 = ivec3(b);
   float sum = 0.0;
-  for (int k = 0; k < 8; ++k) sum += trilinearWeight(k, f) * occupancyOfVoxel(i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1), value);
+  for (int k = 0; k < 8; ++k)
+    sum += trilinearWeight(k, f) * occupancyOfVoxel(i0 + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1), value, layer);
   return sum;
 }
 #endif
@@ -181,48 +187,64 @@ void main() {
   vec4 acc = vec4(0.0);
   float tHit = -1.0;
 #if defined(SMOOTH)
-  // Samples every stepLength from half a step in; where the winning label
-  // changes to one that is drawn, the change is found by bisection between
-  // the two samples (8 halvings: 1/256 of a step) and the label composited
-  // there, lit by the gradient of its occupancy.
+  // Samples every stepLength from half a step in; where a layer's winning
+  // label changes to one that is drawn, the change is found by bisection
+  // between the two samples (8 halvings: 1/256 of a step) and the label
+  // composited there, lit by the gradient of its occupancy. The surfaces of
+  // several layers crossed in one step are composited nearest first.
   vec3 fdims = vec3(dims);
-  int current = -1;
+  ivec4 current = ivec4(-1);
   float span = tExit - tEnter;
   int steps = int(ceil(span / stepLength));
   float tPrev = tEnter;
-  for (int i = 0; i < steps; ++i) {
+  bool done = false;
+  for (int i = 0; i < steps && !done; ++i) {
     float t = min(tEnter + (float(i) + 0.5) * stepLength, tExit);
     vec3 u = (o + t * d) * fdims - 0.5;
-    int value = winnerAt(u);
-    if (value != current) {
-      vec4 s = styleOf(value, 0);
-      if (s.a > 0.0) {
-        float lo = tPrev, hi = t;
-        for (int k = 0; k < 8; ++k) {
-          float mid = 0.5 * (lo + hi);
-          bool reached = winnerAt((o + mid * d) * fdims - 0.5) == value;
-          lo = reached ? lo : mid;
-          hi = reached ? mid : hi;
-        }
-        float tSurface = hi;  // tEnter where the ray enters the cube inside the label
-        vec3 n = -dir;
-#if defined(SHADING_PHONG)
-        vec3 us = (o + tSurface * d) * fdims - 0.5;
-        vec3 g = vec3(occupancyAt(us + vec3(0.5, 0, 0), value) - occupancyAt(us - vec3(0.5, 0, 0), value),
-                      occupancyAt(us + vec3(0, 0.5, 0), value) - occupancyAt(us - vec3(0, 0.5, 0), value),
-                      occupancyAt(us + vec3(0, 0, 0.5), value) - occupancyAt(us - vec3(0, 0, 0.5), value));
-        vec3 m = normalToWorld * (-g * fdims);
-        if (length(m) > 1e-6) {
-          m = normalize(m);
-          n = dot(m, -dir) >= 0.0 ? m : -m;  // the side the ray comes from
-        }
-#endif
-        vec3 c = shadeSurface(s.rgb, n, L, H);
-        acc += (1.0 - acc.a) * vec4(c * s.a, s.a);
-        if (tHit < 0.0) tHit = tSurface;
-        if (acc.a >= earlyTermination) break;
+    ivec4 values = winnersAt(u);
+    vec4 tSurface = vec4(-1.0);  // per layer, where this step enters its drawn label; -1 none
+    for (int layer = 0; layer < LAYERS; ++layer) {
+      int value = values[layer];
+      if (value == current[layer]) continue;
+      current[layer] = value;
+      if (styleOf(value, layer).a <= 0.0) continue;
+      float lo = tPrev, hi = t;
+      for (int k = 0; k < 8; ++k) {
+        float mid = 0.5 * (lo + hi);
+        bool reached = winnersAt((o + mid * d) * fdims - 0.5)[layer] == value;
+        lo = reached ? lo : mid;
+        hi = reached ? mid : hi;
       }
-      current = value;
+      tSurface[layer] = hi;  // tEnter where the ray enters the cube inside the label
+    }
+    for (int n = 0; n < LAYERS; ++n) {
+      int layer = -1;
+      for (int m = 0; m < LAYERS; ++m)
+        if (tSurface[m] >= 0.0 && (layer < 0 || tSurface[m] < tSurface[layer])) layer = m;
+      if (layer < 0) break;
+      float tHere = tSurface[layer];
+      tSurface[layer] = -1.0;
+      int value = values[layer];
+      vec4 s = styleOf(value, layer);
+      vec3 normal = -dir;
+#if defined(SHADING_PHONG)
+      vec3 us = (o + tHere * d) * fdims - 0.5;
+      vec3 g = vec3(occupancyAt(us + vec3(0.5, 0, 0), value, layer) - occupancyAt(us - vec3(0.5, 0, 0), value, layer),
+                    occupancyAt(us + vec3(0, 0.5, 0), value, layer) - occupancyAt(us - vec3(0, 0.5, 0), value, layer),
+                    occupancyAt(us + vec3(0, 0, 0.5), value, layer) - occupancyAt(us - vec3(0, 0, 0.5), value, layer));
+      vec3 m = normalToWorld * (-g * fdims);
+      if (length(m) > 1e-6) {
+        m = normalize(m);
+        normal = dot(m, -dir) >= 0.0 ? m : -m;  // the side the ray comes from
+      }
+#endif
+      vec3 c = shadeSurface(s.rgb, normal, L, H);
+      acc += (1.0 - acc.a) * vec4(c * s.a, s.a);
+      if (tHit < 0.0) tHit = tHere;
+      if (acc.a >= earlyTermination) {
+        done = true;
+        break;
+      }
     }
     tPrev = t;
   }

@@ -6,10 +6,10 @@
 // they are) or smooth (a sub-voxel surface per label, with normals).
 //
 // A label map of several layers (overlapping segments, label_table.h; up
-// to 4) is drawn crisp with every layer at once: each layer's runs of a
-// label are composited as the ray enters them, so an organ drawn at half
-// opacity shows the tumour inside it. Smooth draws one layer; for smooth
-// surfaces of every layer, LabelToMesh.
+// to 4) is drawn with every layer at once: each layer's runs of a label
+// (crisp) or its surfaces (smooth, a surface per layer from that layer's
+// own occupancies) are composited as the ray enters them, nearest first, so
+// an organ drawn at half opacity shows the tumour inside it.
 //
 // Inports:
 //   volume (Volume)  a label map (Volume::labels() set); anything else is the

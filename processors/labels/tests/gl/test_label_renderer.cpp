@@ -375,12 +375,24 @@ TEST_F(LabelRendererGl, OverlappingLayersAreDrawnAtOnceEachLabelInItsLayer) {
   set("label_settings", R"([{"label": 1, "visible": false}])");
   evaluator_->evaluate(ctx_);
   EXPECT_THAT(renderer_->status().toString(), HasSubstr("give \"layer\" as well"));
-  // Smooth surfaces are of one layer: refused with what to do instead.
-  set("label_settings", "[]");
+  // Smooth: a surface per layer, each from its own layer's occupancies, and
+  // the same facts hold.
   set("surface", "smooth");
-  evaluator_->evaluate(ctx_);
-  EXPECT_THAT(renderer_->status().toString(), AllOf(HasSubstr("2 layers of overlapping segments"),
-                                                   HasSubstr("surface 'crisp'"), HasSubstr("LabelToMesh")));
+  set("label_settings", "[]");
+  set("camera", lookingFrom({200, 0, 0}));
+  counts = countColours(render(), {organ, tumour});
+  EXPECT_GT(counts[0], 100) << "smooth: the organ around the bulge";
+  EXPECT_GT(counts[1], 50) << "smooth: the tumour where it leaves the organ";
+  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
+  set("camera", lookingFrom({-200, 0, 0}));
+  counts = countColours(render(), {organ, tumour});
+  EXPECT_EQ(counts[1], 0) << "smooth: inside the opaque organ";
+  set("label_settings", R"([{"label": 1, "layer": 0, "visible": false}])");
+  counts = countColours(render(), {organ, tumour});
+  EXPECT_EQ(counts[0], 0);
+  EXPECT_GT(counts[1], 50);
+  set("label_settings", R"([{"label": "organ", "opacity": 0.5}])");
+  EXPECT_EQ(render().color(32, 32), glm::vec4(organ * 0.5f + 0.5f * tumour, 1.0f)) << "smooth";
 }
 
 TEST_F(LabelRendererGl, AnEmptySecondLayerDrawsTheOneLayerPictureExactly) {
@@ -389,20 +401,24 @@ TEST_F(LabelRendererGl, AnEmptySecondLayerDrawsTheOneLayerPictureExactly) {
                                    [&](int x, int y, int z, int layer) {
                                      return layer == 0 ? static_cast<int>(one->valueAt(x, y, z)) : 0;
                                    });
-  for (const char* shading : {"none", "phong"})
-    for (const bool skip : {true, false}) {
-      build(one, 64);
-      set("shading", shading);
-      set("skip_empty_space", skip);
-      set("camera", lookingFrom({120, 90, 150}));
-      const Image a = render();
-      build(two, 64);
-      set("shading", shading);
-      set("skip_empty_space", skip);
-      set("camera", lookingFrom({120, 90, 150}));
-      const Image b = render();
-      EXPECT_EQ(a.colors(), b.colors()) << shading << (skip ? ", skipping" : "");
-    }
+  for (const char* surface : {"crisp", "smooth"})
+    for (const char* shading : {"none", "phong"})
+      for (const bool skip : {true, false}) {
+        if (std::string(surface) == "smooth" && !skip) continue;  // skipping is crisp's
+        build(one, 64);
+        set("surface", surface);
+        set("shading", shading);
+        set("skip_empty_space", skip);
+        set("camera", lookingFrom({120, 90, 150}));
+        const Image a = render();
+        build(two, 64);
+        set("surface", surface);
+        set("shading", shading);
+        set("skip_empty_space", skip);
+        set("camera", lookingFrom({120, 90, 150}));
+        const Image b = render();
+        EXPECT_EQ(a.colors(), b.colors()) << surface << ", " << shading << (skip ? ", skipping" : "");
+      }
 }
 
 }  // namespace
