@@ -353,46 +353,34 @@ TEST_F(LabelRendererGl, OverlappingLayersAreDrawnAtOnceEachLabelInItsLayer) {
   // 1), both label 1: label_volumes.h.
   const glm::vec3 organ(0.9f, 0.2f, 0.1f), tumour(0.1f, 0.8f, 0.2f);
   build(organWithTumour(), 64);
-  // From +x the tumour's bulge is in front of the organ; from -x the organ hides it.
-  set("camera", lookingFrom({200, 0, 0}));
-  auto counts = countColours(render(), {organ, tumour});
-  EXPECT_GT(counts[0], 100) << "the organ around the bulge";
-  EXPECT_GT(counts[1], 50) << "the tumour where it leaves the organ";
-  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
-  set("camera", lookingFrom({-200, 0, 0}));
-  counts = countColours(render(), {organ, tumour});
-  EXPECT_EQ(counts[1], 0) << "inside the opaque organ";
-  // Hidden by its layer and value, the organ shows the tumour inside it.
-  set("label_settings", R"([{"label": 1, "layer": 0, "visible": false}])");
-  counts = countColours(render(), {organ, tumour});
-  EXPECT_EQ(counts[0], 0);
-  EXPECT_GT(counts[1], 50);
-  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
-  // Half see-through, the organ is composited over the tumour behind it: exactly.
-  set("label_settings", R"([{"label": "organ", "opacity": 0.5}])");
-  EXPECT_EQ(render().color(32, 32), glm::vec4(organ * 0.5f + 0.5f * tumour, 1.0f));
+  // Crisp, and smooth: a surface per layer, each from its own layer's
+  // occupancies. The same facts hold for both.
+  for (const char* surface : {"crisp", "smooth"}) {
+    set("surface", surface);
+    set("label_settings", "[]");
+    // From +x the tumour's bulge is in front of the organ; from -x the organ hides it.
+    set("camera", lookingFrom({200, 0, 0}));
+    auto counts = countColours(render(), {organ, tumour});
+    EXPECT_GT(counts[0], 100) << surface << ": the organ around the bulge";
+    EXPECT_GT(counts[1], 50) << surface << ": the tumour where it leaves the organ";
+    EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f)) << surface;
+    set("camera", lookingFrom({-200, 0, 0}));
+    counts = countColours(render(), {organ, tumour});
+    EXPECT_EQ(counts[1], 0) << surface << ": inside the opaque organ";
+    // Hidden by its layer and value, the organ shows the tumour inside it.
+    set("label_settings", R"([{"label": 1, "layer": 0, "visible": false}])");
+    counts = countColours(render(), {organ, tumour});
+    EXPECT_EQ(counts[0], 0) << surface;
+    EXPECT_GT(counts[1], 50) << surface;
+    EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f)) << surface;
+    // Half see-through, the organ is composited over the tumour behind it: exactly.
+    set("label_settings", R"([{"label": "organ", "opacity": 0.5}])");
+    EXPECT_EQ(render().color(32, 32), glm::vec4(organ * 0.5f + 0.5f * tumour, 1.0f)) << surface;
+  }
   // A value both layers use needs its layer.
   set("label_settings", R"([{"label": 1, "visible": false}])");
   evaluator_->evaluate(ctx_);
   EXPECT_THAT(renderer_->status().toString(), HasSubstr("give \"layer\" as well"));
-  // Smooth: a surface per layer, each from its own layer's occupancies, and
-  // the same facts hold.
-  set("surface", "smooth");
-  set("label_settings", "[]");
-  set("camera", lookingFrom({200, 0, 0}));
-  counts = countColours(render(), {organ, tumour});
-  EXPECT_GT(counts[0], 100) << "smooth: the organ around the bulge";
-  EXPECT_GT(counts[1], 50) << "smooth: the tumour where it leaves the organ";
-  EXPECT_EQ(render().color(32, 32), glm::vec4(tumour, 1.0f));
-  set("camera", lookingFrom({-200, 0, 0}));
-  counts = countColours(render(), {organ, tumour});
-  EXPECT_EQ(counts[1], 0) << "smooth: inside the opaque organ";
-  set("label_settings", R"([{"label": 1, "layer": 0, "visible": false}])");
-  counts = countColours(render(), {organ, tumour});
-  EXPECT_EQ(counts[0], 0);
-  EXPECT_GT(counts[1], 50);
-  set("label_settings", R"([{"label": "organ", "opacity": 0.5}])");
-  EXPECT_EQ(render().color(32, 32), glm::vec4(organ * 0.5f + 0.5f * tumour, 1.0f)) << "smooth";
 }
 
 TEST_F(LabelRendererGl, AnEmptySecondLayerDrawsTheOneLayerPictureExactly) {
@@ -405,18 +393,16 @@ TEST_F(LabelRendererGl, AnEmptySecondLayerDrawsTheOneLayerPictureExactly) {
     for (const char* shading : {"none", "phong"})
       for (const bool skip : {true, false}) {
         if (std::string(surface) == "smooth" && !skip) continue;  // skipping is crisp's
-        build(one, 64);
-        set("surface", surface);
-        set("shading", shading);
-        set("skip_empty_space", skip);
-        set("camera", lookingFrom({120, 90, 150}));
-        const Image a = render();
-        build(two, 64);
-        set("surface", surface);
-        set("shading", shading);
-        set("skip_empty_space", skip);
-        set("camera", lookingFrom({120, 90, 150}));
-        const Image b = render();
+        auto picture = [&](const std::shared_ptr<Volume>& map) {
+          build(map, 64);
+          set("surface", surface);
+          set("shading", shading);
+          set("skip_empty_space", skip);
+          set("camera", lookingFrom({120, 90, 150}));
+          return render();
+        };
+        const Image a = picture(one);
+        const Image b = picture(two);
         EXPECT_EQ(a.colors(), b.colors()) << surface << ", " << shading << (skip ? ", skipping" : "");
       }
 }
