@@ -1,13 +1,10 @@
 #!/usr/bin/env bash
 # Runs one fuzz target on a copy of its seed corpus (the ctest fuzz.NAME):
 #   run_target.sh FUZZER CORPUS_DIR NAME SECONDS
-# A finding fails the test. Since CI shows only the end of a failing test's
-# output, the finding's input is printed last, in base64, with the command
-# that replays it: a finding seen in CI can be reproduced from its log alone
-#   base64 -d > input && build-fuzz/bin/fuzz_NAME input
-# The whole libFuzzer log stays in log-NAME.txt; scripts/run-fuzz.sh shows
-# a failing target's report and findings again after ctest, at the very end
-# of the output, since CI keeps only its start and its end.
+# A finding fails the test; its report and input are printed last
+# (report_findings.sh). The whole libFuzzer log stays in log-NAME.txt;
+# scripts/run-fuzz.sh prints every finding again after ctest, at the very
+# end of the output, since CI keeps only its start and its end.
 set -uo pipefail
 fuzzer="$1" seeds="$2" name="$3" seconds="$4"
 rm -rf "corpus-$name" "findings-$name" && cp -r "$seeds" "corpus-$name" && mkdir "findings-$name"
@@ -16,10 +13,5 @@ UBSAN_OPTIONS=halt_on_error=1 "$fuzzer" -max_total_time="$seconds" -timeout=10 -
   -print_final_stats=1 -artifact_prefix="findings-$name/" "corpus-$name" > "log-$name.txt" 2>&1
 status=$?
 tail -n 200 "log-$name.txt"
-for f in "findings-$name"/*; do
-  [ -f "$f" ] || continue
-  echo "fuzz.$name finding: $(basename "$f") ($(stat -c %s "$f") bytes); replay: base64 -d > input && $(basename "$fuzzer") input"
-  base64 -w 0 "$f"
-  echo
-done
+bash "$(dirname "$0")/report_findings.sh" "$name"
 exit "$status"

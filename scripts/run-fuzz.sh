@@ -16,15 +16,8 @@ ninja -C build-fuzz fuzz_targets
 # fuzzing after the last fix found nothing new (fuzz/findings/README.md).
 cd build-fuzz/fuzz
 if ! ctest -L fuzz --output-on-failure; then
-  # Each failing target's sanitizer report and its findings, last, so that a
-  # CI log (which keeps only its start and end) shows them.
-  for found in findings-*/*; do
-    [ -f "$found" ] || continue
-    name=${found%%/*}; name=${name#findings-}
-    echo "=== fuzz.$name: the report ==="
-    grep -n -m1 -A40 -E '^==[0-9]+==|ERROR: libFuzzer|runtime error' "log-$name.txt" || tail -n 40 "log-$name.txt"
-    echo "=== fuzz.$name finding $(basename "$found") ($(stat -c %s "$found") bytes); replay: base64 -d > input && build-fuzz/bin/fuzz_$name input"
-    base64 -w 0 "$found"; echo
-  done
+  # Every finding again, last, so that a CI log (which keeps only its start
+  # and end) shows it.
+  bash ../../fuzz/report_findings.sh
   exit 1
 fi

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <stdexcept>
 
 #include "labels/label_voxels.h"
 
@@ -22,14 +23,12 @@ std::vector<std::byte> rankedVoxels(const Volume& map, const RankedLabels& ranks
   std::vector<std::byte> bytes(map.voxelCount() * static_cast<std::size_t>(layers) * sizeof(Rank));
   for (int layer = 0; layer < layers; ++layer) {
     std::size_t voxel = 0;
-    std::uint32_t lastValue = 0;
-    Rank rank = static_cast<Rank>(ranks.rankOf(0).value_or(0));
+    // Label maps are runs of one value: the search only where it changes.
+    std::uint32_t lastValue = ranks.values.front();
+    Rank rank = 0;
     forEachLabelVoxel(map, layer, [&](int, int, int, std::uint32_t value) {
-      // Label maps are runs of one value: the search only where it changes.
-      // Every value is present by construction; kNoLabel (a negative int16)
-      // cannot occur in a map that needs ranks.
       if (value != lastValue) {
-        rank = static_cast<Rank>(ranks.rankOf(value).value_or(0));
+        rank = static_cast<Rank>(*ranks.rankOf(value));  // every value is present by construction
         lastValue = value;
       }
       std::memcpy(bytes.data() + (voxel * static_cast<std::size_t>(layers) + static_cast<std::size_t>(layer)) * sizeof(Rank),
@@ -43,6 +42,9 @@ std::vector<std::byte> rankedVoxels(const Volume& map, const RankedLabels& ranks
 }  // namespace
 
 RankedLabels rankLabels(const Volume& labelMap) {
+  // int16 values (with the negative "no label") fit a colour table as they are.
+  if (labelMap.voxelType() == VoxelType::Int16 || labelMap.voxelType() == VoxelType::Float32)
+    throw std::invalid_argument("rankLabels: ranks are for unsigned label maps");
   RankedLabels out;
   for (int layer = 0; layer < labelMap.channels(); ++layer) {
     const std::vector<std::uint32_t> present = labelMap.distinctValues(layer);

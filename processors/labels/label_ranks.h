@@ -19,15 +19,15 @@ struct RankedLabels {
   // The values present in any layer, ascending: rank r stands for values[r].
   std::vector<std::uint32_t> values;
   // The map with each voxel's value replaced by its rank (uint16 when the
-  // ranks fit, else uint32), same grid, layers and placement; a negative
-  // int16 label (none) never needs ranks.
+  // ranks fit, else uint32), same grid, layers and placement.
   std::shared_ptr<const Volume> volume;
 
   // The rank of `value`, or nullopt when no voxel holds it.
   std::optional<std::uint32_t> rankOf(std::uint32_t value) const;
 };
 
-// Throws std::invalid_argument for a float volume (no labels).
+// Throws std::invalid_argument for a float volume (no labels) and an int16
+// one (its values, and its negative "no label", never need ranks).
 RankedLabels rankLabels(const Volume& labelMap);
 
 }  // namespace voxflow

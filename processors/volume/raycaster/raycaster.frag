@@ -284,17 +284,16 @@ void main() {
     // picture.
 #if defined(PACKED)
     vec4 fetched[kUnroll];
-    {
-      vec3 q = p;
-      for (int k = 0; k < kUnroll; ++k) { fetched[k] = texture(packedVolume, brickTexCoord(q)); q += dp; }
-    }
+#define FETCH(q) texture(packedVolume, brickTexCoord(q))
 #else
     float fetched[kUnroll];
+#define FETCH(q) texture(volume, brickTexCoord(q)).r
+#endif
     {
       vec3 q = p;
-      for (int k = 0; k < kUnroll; ++k) { fetched[k] = texture(volume, brickTexCoord(q)).r; q += dp; }
+      for (int k = 0; k < kUnroll; ++k) { fetched[k] = FETCH(q); q += dp; }
     }
-#endif
+#undef FETCH
     for (int k = 0; k < kUnroll; ++k) {
 #if defined(PACKED)
       vec4 s = fetched[k];
